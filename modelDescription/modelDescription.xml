@@ -1,0 +1,257 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The single source of truth for the FMU's variables: build.rs reads this file and generates
+     the value references, start values, variable table, enumeration items and GUID that the
+     code uses. Edit here, never in the code. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="Parachute"
+  guid="{6f1c2b8e-4a57-4d0b-9c3e-8e2a5d1f0b71}"
+  description="Parachute inflation and descent after Mohaghegh and Jahannama, 'Decisive Roll of Filling Time on Classification of Parachute Types': t_f = n*D0/V0 (Eq. 2), (CDA)(t) = (CDA)_i + ((CDA)0 - (CDA)_i)*(t/t_f)^beta while filling (Eq. 3), m*dV/dt = m*g - 0.5*rho*(CDA)(t)*V^2 (Eq. 5). Time t = startTime is line stretch."
+  author="Parachute FMU developers"
+  version="0.1.0"
+  license="MIT OR Apache-2.0"
+  generationTool="parachute (Rust)"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="Parachute"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="m2"><BaseUnit m="2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="Canopy" description="Canopy type of Table 1 (values are Table 1's numbers)">
+      <Enumeration>
+        <Item name="FlatRibbon" value="1" description="Flat ribbon: CD0 0.45-0.50, n 14, beta 1"/>
+        <Item name="ConicalRibbon" value="2" description="Conical ribbon: CD0 0.50-0.55, n 14, beta 1"/>
+        <Item name="Ribbon" value="3" description="Ribbon: CD0 0.30-0.46, n 14, beta 1"/>
+        <Item name="Ringslot" value="4" description="Ringslot: CD0 0.56-0.65, n 14, beta 1"/>
+        <Item name="Ringsail" value="5" description="Ringsail: CD0 0.75-0.85, n 7, beta 1"/>
+        <Item name="DiscGapBand" value="6" description="Disc-gap-band: CD0 0.52-0.58, n 10, beta 1"/>
+        <Item name="Cross" value="7" description="Cross: CD0 0.60-0.85, n 11.7, beta 1"/>
+        <Item name="FlatCircular" value="8" description="Flat circular: CD0 0.75-0.80, n 8, beta 2"/>
+        <Item name="Conical" value="9" description="Conical: CD0 0.75-0.90, n 8, beta 2"/>
+        <Item name="Biconical" value="10" description="Biconical: CD0 0.75-0.92, n 8, beta 2"/>
+        <Item name="Triconical" value="11" description="Triconical: CD0 0.80-0.96, n 8, beta 2"/>
+        <Item name="ExtendedSkirt10" value="12" description="Extended skirt 10%: CD0 0.78-0.87, n 10, beta 2"/>
+        <Item name="ExtendedSkirt14_3" value="13" description="Extended skirt 14.3%: CD0 0.75-0.90, n 12, beta 2"/>
+        <Item name="Hemispherical" value="14" description="Hemispherical: CD0 0.62-0.77, n 8, beta 2"/>
+        <Item name="GuideSurface" value="15" description="Guide surface: CD0 0.28-0.42, n 5, beta 2"/>
+        <Item name="Annular" value="16" description="Annular: CD0 0.85-0.95, n 9, beta 2"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="End of filling, opening shock and steady instant as they are passed"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusError" description="Errors: bad input, calls in the wrong state (always logged)"/>
+    <Category name="logCalls" description="Every fmi2 call with its arguments"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time; line stretch is at the experiment's start time">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="canopy" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Canopy type (Table 1): gives CD0 (middle of its range), n and beta unless use_CD0, use_n or use_beta override them">
+      <Enumeration declaredType="Canopy" start="3"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="m" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Total recovery mass m (> 0)">
+      <Real unit="kg" start="100"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="V0" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Velocity at line stretch V0 (> 0, downwards), Eq. 7">
+      <Real unit="m/s" start="100"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="V_s" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Design steady descent velocity V_s (> 0): sizes D0 by Eq. 8 unless use_D0 is true">
+      <Real unit="m/s" start="10"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="rho" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Air density rho (> 0), constant over the descent">
+      <Real unit="kg/m3" start="1.2"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="g" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Gravity acceleration g (> 0)">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="SF" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Steady factor SF (> 1): the descent is steady from the first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1">
+      <Real unit="1" start="1.01"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="use_D0" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="true: the nominal diameter is D0_user; false: D0 is sized by Eq. 8 from m, g, rho, CD0 and V_s">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="D0_user" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Nominal diameter D0 given by the user (> 0); used only when use_D0 is true">
+      <Real unit="m" start="10"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="use_CD0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="true: the drag coefficient is CD0_user; false: the middle of the canopy's Table 1 range">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="CD0_user" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Drag coefficient CD0 given by the user (> 0); used only when use_CD0 is true">
+      <Real unit="1" start="0.8"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="use_n" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="true: the filling parameter is n_user; false: the canopy's Table 1 value">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="n_user" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Filling parameter n given by the user (> 0, Eq. 2); used only when use_n is true">
+      <Real unit="1" start="8"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="use_beta" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="true: the inflation exponent is beta_user (e.g. 0.5 reefed, 6 after Doherr); false: 1 for slotted and cross, 2 for solid textile">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="beta_user" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent beta given by the user (> 0, Eq. 3); used only when use_beta is true">
+      <Real unit="1" start="2"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="CDA_i" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Drag area already present at line stretch (CDA)_i (vehicle, pilot chute; &gt;= 0 and &lt;= (CDA)0); 0 in the paper">
+      <Real unit="m2" start="0"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="D0" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective nominal diameter D0 (Eq. 8, or D0_user)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="CD0" valueReference="21" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective drag coefficient CD0">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="n" valueReference="22" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective filling parameter n">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="beta" valueReference="23" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective inflation exponent beta">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="CDA0" valueReference="24" causality="calculatedParameter" variability="fixed" initial="calculated" description="Full drag area (CDA)0 = CD0*pi*D0^2/4">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="t_f" valueReference="25" causality="calculatedParameter" variability="fixed" initial="calculated" description="Filling time t_f = n*D0/V0 (Eq. 2)">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="V_t" valueReference="26" causality="calculatedParameter" variability="fixed" initial="calculated" description="Terminal velocity with the full drag area, sqrt(2*m*g/(rho*(CDA)0))">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="R_m" valueReference="27" causality="calculatedParameter" variability="fixed" initial="calculated" description="Mass ratio R_m = rho*(CDA)0^1.5/m">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="V" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Velocity V (downwards)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="x" valueReference="31" causality="output" variability="continuous" initial="calculated" description="Distance travelled since line stretch x">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="F_D" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Drag force F_D = 0.5*rho*(CDA)(t)*V^2 (Eq. 4)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="a" valueReference="33" causality="output" variability="continuous" initial="calculated" description="Acceleration dV/dt = g - F_D/m (downwards positive; negative while decelerating)">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="CDA" valueReference="34" causality="output" variability="continuous" initial="calculated" description="Drag area (CDA)(t) (Eq. 3)">
+      <Real unit="m2"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="F_max" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Opening shock: the running maximum of F_D since line stretch, located exactly (not sampled)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="t_O" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Instant of F_max, measured from line stretch">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="a_max_g" valueReference="37" causality="output" variability="continuous" initial="calculated" description="Maximum deceleration so far in multiples of g: F_max/(m*g) - 1 (the paper's 'maximum acceleration, g')">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="steady" valueReference="210" causality="output" variability="discrete" initial="calculated" description="true from the steady instant t_steady on">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="t_steady" valueReference="38" causality="output" variability="discrete" initial="calculated" description="Steady instant since line stretch (first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1), exact; 0 until reached">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="x_steady" valueReference="39" causality="output" variability="discrete" initial="calculated" description="Steady distance: x at t_steady (the paper's 'steady distance'); 0 until reached">
+      <Real unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,184 @@
+//! Closed-form solution of Eq. 5 once the drag area is constant (t >= t_f).
+//!
+//! With k = ½·rho·(CDA)0/m, V_t = sqrt(g/k) and tau = V_t/g, Eq. 5 reads
+//! dV/dt = g·(1 - V²/V_t²). With s = t - t_f and V(t_f) = V_f:
+//! - V_f > V_t: V = V_t·coth(s/tau + b), b = atanh(V_t/V_f), x = x_f + V_t·tau·ln(sinh(s/tau + b)/sinh(b));
+//! - V_f < V_t: V = V_t·tanh(s/tau + b), b = atanh(V_f/V_t), x = x_f + V_t·tau·ln(cosh(s/tau + b)/cosh(b));
+//! - V_f = V_t: V = V_t, x = x_f + V_t·s.
+//!
+//! The logarithms are evaluated as (a - b) + ln(1 ∓ e^(-2a)) - ln(1 ∓ e^(-2b)), which neither
+//! overflows for long times nor loses digits near V_t.
+
+/// atanh(r) for 0 <= r < 1, written so that r close to 1 keeps its digits when `one_minus_r`
+/// is exact (computed as a difference of velocities, not as 1 - r).
+fn atanh_split(r: f64, one_minus_r: f64) -> f64 {
+    if r < 0.5 {
+        0.5 * (r.ln_1p() - (-r).ln_1p())
+    } else {
+        0.5 * ((1.0 + r) / one_minus_r).ln()
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Branch {
+    /// V_f > V_t: decelerating towards V_t (coth).
+    Above,
+    /// V_f < V_t: accelerating towards V_t (tanh).
+    Below,
+    /// V_f = V_t.
+    Terminal,
+}
+
+/// The descent under the full drag area from (t0, V_f, x_f).
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConstantDragDescent {
+    /// Start of the closed form [s] (t_f).
+    pub t0: f64,
+    /// Velocity at t0 [m/s].
+    pub V_f: f64,
+    /// Distance at t0 [m].
+    pub x_f: f64,
+    /// Terminal velocity [m/s].
+    pub V_t: f64,
+    /// Time scale tau = V_t/g [s].
+    pub tau: f64,
+    b: f64,
+    branch: Branch,
+}
+
+/// Velocity [m/s] and distance [m] at one instant.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VX {
+    pub V: f64,
+    pub x: f64,
+}
+
+#[allow(non_snake_case)]
+impl ConstantDragDescent {
+    /// The closed form through (`t0`, `V_f`, `x_f`) with terminal velocity `V_t` [m/s] under
+    /// gravity `g` [m/s2]. `V_f` and `V_t` must be > 0.
+    pub fn new(t0: f64, V_f: f64, x_f: f64, V_t: f64, g: f64) -> Self {
+        let (branch, b) = if V_f > V_t {
+            (Branch::Above, atanh_split(V_t / V_f, (V_f - V_t) / V_f))
+        } else if V_f < V_t {
+            (Branch::Below, atanh_split(V_f / V_t, (V_t - V_f) / V_t))
+        } else {
+            (Branch::Terminal, 0.0)
+        };
+        ConstantDragDescent {
+            t0,
+            V_f,
+            x_f,
+            V_t,
+            tau: V_t / g,
+            b,
+            branch,
+        }
+    }
+
+    /// Velocity and distance at `t` >= t0.
+    pub fn at(&self, t: f64) -> VX {
+        let s = t - self.t0;
+        let u = s / self.tau;
+        let a = u + self.b;
+        let scale = self.V_t * self.tau;
+        match self.branch {
+            Branch::Above => {
+                let V = self.V_t / a.tanh();
+                // ln(sinh a / sinh b) = (a - b) + ln(1 - e^-2a) - ln(1 - e^-2b)
+                let dx = u + (-(-2.0 * a).exp_m1()).ln() - (-(-2.0 * self.b).exp_m1()).ln();
+                VX {
+                    V,
+                    x: self.x_f + scale * dx,
+                }
+            }
+            Branch::Below => {
+                let V = self.V_t * a.tanh();
+                // ln(cosh a / cosh b) = (a - b) + ln(1 + e^-2a) - ln(1 + e^-2b)
+                let dx = u + (-2.0 * a).exp().ln_1p() - (-2.0 * self.b).exp().ln_1p();
+                VX {
+                    V,
+                    x: self.x_f + scale * dx,
+                }
+            }
+            Branch::Terminal => VX {
+                V: self.V_t,
+                x: self.x_f + self.V_t * s,
+            },
+        }
+    }
+
+    /// The first instant t >= t0 at which |V/V_t - 1| <= SF - 1 (SF > 1), exactly.
+    pub fn steady_time(&self, SF: f64) -> f64 {
+        let target = match self.branch {
+            Branch::Terminal => return self.t0,
+            // V/V_t = coth(a) <= SF  <=>  a >= atanh(1/SF)
+            Branch::Above => atanh_split(1.0 / SF, (SF - 1.0) / SF),
+            // V/V_t = tanh(a) >= 2 - SF  <=>  a >= atanh(2 - SF)
+            Branch::Below => {
+                if SF >= 2.0 {
+                    return self.t0;
+                }
+                atanh_split(2.0 - SF, SF - 1.0)
+            }
+        };
+        if self.b >= target {
+            self.t0
+        } else {
+            self.t0 + self.tau * (target - self.b)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check_ode(c: &ConstantDragDescent, g: f64, t: f64) {
+        // dV/dt = g (1 - V²/V_t²) and dx/dt = V, by central differences.
+        let h = 1e-5 * c.tau;
+        let (p, m) = (c.at(t + h), c.at(t - h));
+        let v = c.at(t).V;
+        let dv = (p.V - m.V) / (2.0 * h);
+        let dx = (p.x - m.x) / (2.0 * h);
+        assert!((dv - g * (1.0 - (v / c.V_t).powi(2))).abs() < 1e-6 * g);
+        assert!((dx - v).abs() < 1e-8 * v);
+    }
+
+    #[test]
+    fn satisfies_the_ode_on_both_branches() {
+        for V_f in [100.0, 10.5, 9.5, 1.0] {
+            let c = ConstantDragDescent::new(0.4, V_f, 30.0, 10.0, 9.81);
+            assert_eq!(c.at(0.4), VX { V: V_f, x: 30.0 });
+            for t in [0.5, 1.0, 3.0] {
+                check_ode(&c, 9.81, t);
+            }
+        }
+    }
+
+    #[test]
+    fn long_times_stay_finite_and_linear() {
+        let c = ConstantDragDescent::new(0.0, 50.0, 0.0, 10.0, 9.81);
+        let a = c.at(1e6);
+        let b = c.at(1e6 + 1.0);
+        assert_eq!(a.V, 10.0);
+        assert!((b.x - a.x - 10.0).abs() < 1e-6);
+        let c = ConstantDragDescent::new(0.0, 2.0, 0.0, 10.0, 9.81);
+        assert!(c.at(1e6).x.is_finite());
+    }
+
+    #[test]
+    fn steady_time_is_where_v_hits_the_band() {
+        let c = ConstantDragDescent::new(0.4, 60.0, 0.0, 10.0, 9.81);
+        let ts = c.steady_time(1.01);
+        assert!((c.at(ts).V / 10.0 - 1.01).abs() < 1e-13);
+        let c = ConstantDragDescent::new(0.4, 2.0, 0.0, 10.0, 9.81);
+        let ts = c.steady_time(1.01);
+        assert!((c.at(ts).V / 10.0 - 0.99).abs() < 1e-13);
+        // already inside the band at t0
+        let c = ConstantDragDescent::new(0.4, 10.05, 0.0, 10.0, 9.81);
+        assert_eq!(c.steady_time(1.01), 0.4);
+    }
+}

@@ -1,0 +1,233 @@
+//! Dormand–Prince 5(4) explicit Runge–Kutta pair with step-size control (Hairer, Nørsett &
+//! Wanner, *Solving ODEs I*, II.4–II.5), for the two states y = [V, x] of Eq. 6.
+//!
+//! Output between accepted steps ("dense output") is produced by one more step of the
+//! 5th-order method from the last accepted node to the requested time. That step is shorter
+//! than the accepted one, so it is at least as accurate, and it never changes the grid of
+//! accepted nodes: results do not depend on where they are sampled.
+
+/// State vector [V, x]: velocity [m/s] and distance from line stretch [m].
+pub type Y = [f64; 2];
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const B1: f64 = 35.0 / 384.0;
+const B3: f64 = 500.0 / 1113.0;
+const B4: f64 = 125.0 / 192.0;
+const B5: f64 = -2187.0 / 6784.0;
+const B6: f64 = 11.0 / 84.0;
+// E = b(5th order) - b(4th order)
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+#[inline]
+fn comb(y: &Y, h: f64, terms: &[(f64, &Y)]) -> Y {
+    let mut out = *y;
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut s = 0.0;
+        for (a, k) in terms {
+            s += a * k[i];
+        }
+        *o += h * s;
+    }
+    out
+}
+
+/// One Dormand–Prince step of size `h` from (`t`, `y`): the 5th-order solution and the
+/// difference to the embedded 4th-order one (the local error estimate).
+pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, h: f64) -> (Y, Y) {
+    let k1 = f(t, y);
+    let k2 = f(t + C2 * h, &comb(y, h, &[(A21, &k1)]));
+    let k3 = f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)]));
+    let k4 = f(
+        t + C4 * h,
+        &comb(y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+    );
+    let k5 = f(
+        t + C5 * h,
+        &comb(y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+    );
+    let k6 = f(
+        t + h,
+        &comb(
+            y,
+            h,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        ),
+    );
+    let y5 = comb(
+        y,
+        h,
+        &[(B1, &k1), (B3, &k3), (B4, &k4), (B5, &k5), (B6, &k6)],
+    );
+    let k7 = f(t + h, &y5);
+    let mut err = [0.0; 2];
+    for (i, e) in err.iter_mut().enumerate() {
+        *e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+    }
+    (y5, err)
+}
+
+/// One accepted point of the solution.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Node {
+    /// Time [s] since line stretch.
+    pub t: f64,
+    /// State [V, x] at `t`.
+    pub y: Y,
+}
+
+/// Accuracy requested from the integrator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerance {
+    /// Relative tolerance per step.
+    pub rtol: f64,
+    /// Absolute tolerance per component.
+    pub atol: Y,
+}
+
+/// Why an integration could not finish.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolverError {
+    /// More accepted steps than the limit were needed.
+    TooManySteps { t: f64, steps: usize },
+    /// The step size fell below the resolution of `t`, or the solution stopped being finite.
+    StepSizeUnderflow { t: f64 },
+}
+
+impl std::fmt::Display for SolverError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolverError::TooManySteps { t, steps } => write!(
+                f,
+                "the integrator needed more than {steps} steps (stopped at t = {t} s)"
+            ),
+            SolverError::StepSizeUnderflow { t } => write!(
+                f,
+                "the integrator's step size underflowed or the solution became non-finite at t = {t} s"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SolverError {}
+
+/// Integrates y' = f(t, y) from (`t0`, `y0`) to exactly `t_end` with adaptive steps and
+/// returns every accepted node, the first being (`t0`, `y0`) and the last exactly `t_end`.
+pub fn integrate<F: Fn(f64, &Y) -> Y>(
+    f: &F,
+    t0: f64,
+    y0: Y,
+    t_end: f64,
+    tol: &Tolerance,
+    max_steps: usize,
+) -> Result<Vec<Node>, SolverError> {
+    let mut nodes = vec![Node { t: t0, y: y0 }];
+    let span = t_end - t0;
+    let mut t = t0;
+    let mut y = y0;
+    // A small first step; the controller grows it quickly. It must be small because the
+    // right-hand side may be singular at t0 (beta < 1 gives an infinite d(CDA)/dt).
+    let mut h = span * 1e-4;
+    let mut rejected_last = false;
+    while t < t_end {
+        if nodes.len() > max_steps {
+            return Err(SolverError::TooManySteps {
+                t,
+                steps: max_steps,
+            });
+        }
+        let last = t + h >= t_end;
+        if last {
+            h = t_end - t;
+        }
+        if h <= f64::EPSILON * t.abs().max(span) * 0.5 {
+            return Err(SolverError::StepSizeUnderflow { t });
+        }
+        let (y_new, e) = step(f, t, &y, h);
+        let mut sum = 0.0;
+        for i in 0..2 {
+            let sc = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
+            sum += (e[i] / sc).powi(2);
+        }
+        let err = (sum / 2.0).sqrt();
+        if !err.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
+            h *= 0.1;
+            rejected_last = true;
+            continue;
+        }
+        if err <= 1.0 {
+            t = if last { t_end } else { t + h };
+            y = y_new;
+            nodes.push(Node { t, y });
+            let mut fac = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            };
+            if rejected_last {
+                fac = fac.min(1.0);
+            }
+            rejected_last = false;
+            h *= fac;
+        } else {
+            h *= (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
+            rejected_last = true;
+        }
+    }
+    Ok(nodes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fifth_order_on_a_known_solution() {
+        // y0' = -y0 (exp), y1' = cos t.
+        let f = |t: f64, y: &Y| [-y[0], t.cos()];
+        let exact = |h: f64| [(-h).exp(), h.sin()];
+        let (y1, _) = step(&f, 0.0, &[1.0, 0.0], 0.1);
+        let (y2, _) = step(&f, 0.0, &[1.0, 0.0], 0.05);
+        let e1 = (y1[0] - exact(0.1)[0]).abs();
+        let e2 = (y2[0] - exact(0.05)[0]).abs();
+        // local error is O(h^6): halving h divides it by about 64
+        assert!(e1 / e2 > 40.0 && e1 / e2 < 90.0, "ratio {}", e1 / e2);
+    }
+
+    #[test]
+    fn hits_the_end_exactly_and_meets_the_tolerance() {
+        let f = |_t: f64, y: &Y| [-y[0], y[0]];
+        let tol = Tolerance {
+            rtol: 1e-12,
+            atol: [1e-18, 1e-18],
+        };
+        let nodes = integrate(&f, 0.0, [1.0, 0.0], 0.7, &tol, 100_000).unwrap();
+        let last = nodes.last().unwrap();
+        assert_eq!(last.t, 0.7);
+        let exact = (-0.7f64).exp();
+        assert!((last.y[0] - exact).abs() < 1e-11 * exact);
+        assert!((last.y[1] - (1.0 - exact)).abs() < 1e-11);
+    }
+}

@@ -1,0 +1,17 @@
+//! The physics core: pure Rust, no FFI, nothing about FMI.
+//!
+//! - [`canopy`]: Table 1 of the paper.
+//! - [`params`]: inputs, validation, sizing (Eq. 8), filling time (Eq. 2), drag area (Eq. 3).
+//! - [`dopri`]: the Dormand–Prince 5(4) integrator.
+//! - [`closed_form`]: the exact solution with constant drag area.
+//! - [`trajectory`]: one descent with its events.
+
+pub mod canopy;
+pub mod closed_form;
+pub mod dopri;
+pub mod params;
+pub mod trajectory;
+
+pub use canopy::{Canopy, CanopyClass, CANOPIES};
+pub use params::{Inputs, Parachute, ParamError};
+pub use trajectory::{Sample, Shock, Trajectory};

@@ -1,0 +1,319 @@
+//! Parameters of one descent and the quantities derived from them (Eqs. 2, 3 and 8).
+
+use super::canopy::Canopy;
+use std::f64::consts::PI;
+use std::fmt;
+
+/// What the user chooses. Every value is SI. The `Option` overrides replace the
+/// canopy's Table 1 values (a custom or reefed canopy); `None` keeps Table 1.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    /// Table 1 number of the canopy type, 1..=16.
+    pub canopy: i32,
+    /// Total recovery mass m [kg].
+    pub m: f64,
+    /// Velocity at line stretch V0 [m/s] (Eq. 7).
+    pub V0: f64,
+    /// Design steady descent velocity V_s [m/s], used by Eq. 8 to size D0.
+    pub V_s: f64,
+    /// Air density rho [kg/m3].
+    pub rho: f64,
+    /// Gravity acceleration g [m/s2].
+    pub g: f64,
+    /// Steady factor SF [1]: steady once |V/V_t - 1| <= SF - 1.
+    pub SF: f64,
+    /// Nominal diameter D0 [m] given by the user instead of Eq. 8.
+    pub D0: Option<f64>,
+    /// Drag coefficient CD0 [1] instead of the middle of Table 1's range.
+    pub CD0: Option<f64>,
+    /// Filling parameter n [1] instead of Table 1's.
+    pub n: Option<f64>,
+    /// Inflation exponent beta [1] instead of the class's 1 or 2 (0.5 reefed, 6 Doherr).
+    pub beta: Option<f64>,
+    /// Drag area present at line stretch (CDA)_i [m2] (vehicle, pilot chute); 0 in the paper.
+    pub CDA_i: f64,
+}
+
+impl Default for Inputs {
+    /// Table 2's first row: a ribbon canopy, 100 kg, 100 m/s, sized for 10 m/s.
+    fn default() -> Self {
+        Inputs {
+            canopy: 3,
+            m: 100.0,
+            V0: 100.0,
+            V_s: 10.0,
+            rho: 1.2,
+            g: 9.81,
+            SF: 1.01,
+            D0: None,
+            CD0: None,
+            n: None,
+            beta: None,
+            CDA_i: 0.0,
+        }
+    }
+}
+
+/// Why a set of inputs describes no descent.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamError {
+    /// The canopy number is not in Table 1.
+    UnknownCanopy(i32),
+    /// A value that must be finite and > 0 is not.
+    NotPositive(&'static str, f64),
+    /// A value that must be finite and >= 0 is not.
+    Negative(&'static str, f64),
+    /// SF must be finite and > 1.
+    SteadyFactor(f64),
+    /// The drag area at line stretch exceeds the full drag area.
+    InitialDragArea { CDA_i: f64, CDA0: f64 },
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParamError::UnknownCanopy(no) => {
+                write!(f, "canopy = {no} is not a Table 1 canopy (1..16)")
+            }
+            ParamError::NotPositive(name, v) => {
+                write!(f, "{name} = {v} must be finite and > 0")
+            }
+            ParamError::Negative(name, v) => write!(f, "{name} = {v} must be finite and >= 0"),
+            ParamError::SteadyFactor(v) => write!(f, "SF = {v} must be finite and > 1"),
+            ParamError::InitialDragArea { CDA_i, CDA0 } => write!(
+                f,
+                "CDA_i = {CDA_i} m2 exceeds the full drag area (CDA)0 = {CDA0} m2"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Checks that `v` is finite and > 0.
+pub fn positive(name: &'static str, v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::NotPositive(name, v))
+    }
+}
+
+/// Checks that `v` is finite and >= 0.
+pub fn non_negative(name: &'static str, v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::Negative(name, v))
+    }
+}
+
+/// Checks that the steady factor is finite and > 1.
+pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v > 1.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::SteadyFactor(v))
+    }
+}
+
+/// One fully determined descent: the effective values the equations use.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Parachute {
+    /// Total recovery mass m [kg].
+    pub m: f64,
+    /// Velocity at line stretch V0 [m/s].
+    pub V0: f64,
+    /// Air density rho [kg/m3].
+    pub rho: f64,
+    /// Gravity acceleration g [m/s2].
+    pub g: f64,
+    /// Steady factor SF [1].
+    pub SF: f64,
+    /// Effective nominal diameter D0 [m] (Eq. 8, or given).
+    pub D0: f64,
+    /// Effective drag coefficient CD0 [1].
+    pub CD0: f64,
+    /// Effective filling parameter n [1].
+    pub n: f64,
+    /// Effective inflation exponent beta [1] (Eq. 3).
+    pub beta: f64,
+    /// Full drag area (CDA)0 = CD0·pi·D0²/4 [m2].
+    pub CDA0: f64,
+    /// Drag area at line stretch (CDA)_i [m2].
+    pub CDA_i: f64,
+    /// Filling time t_f = n·D0/V0 [s] (Eq. 2).
+    pub t_f: f64,
+    /// Terminal velocity V_t = sqrt(2·m·g/(rho·(CDA)0)) [m/s] with the full drag area.
+    pub V_t: f64,
+    /// Mass ratio R_m = rho·(CDA)0^1.5/m [1].
+    pub R_m: f64,
+}
+
+/// Eq. 8: the nominal diameter D0 [m] for which the full canopy descends steadily at `V_s`:
+/// m·g = ½·rho·CD0·(pi·D0²/4)·V_s².
+#[allow(non_snake_case)]
+pub fn nominal_diameter(m: f64, g: f64, rho: f64, CD0: f64, V_s: f64) -> f64 {
+    (8.0 * m * g / (PI * rho * CD0 * V_s * V_s)).sqrt()
+}
+
+#[allow(non_snake_case)]
+impl Parachute {
+    /// Validates `inputs` and derives the effective descent.
+    pub fn new(inputs: &Inputs) -> Result<Parachute, ParamError> {
+        let canopy =
+            Canopy::by_no(inputs.canopy).ok_or(ParamError::UnknownCanopy(inputs.canopy))?;
+        let m = positive("m", inputs.m)?;
+        let V0 = positive("V0", inputs.V0)?;
+        let V_s = positive("V_s", inputs.V_s)?;
+        let rho = positive("rho", inputs.rho)?;
+        let g = positive("g", inputs.g)?;
+        let SF = steady_factor(inputs.SF)?;
+        let CD0 = positive("CD0", inputs.CD0.unwrap_or(canopy.CD0()))?;
+        let n = positive("n", inputs.n.unwrap_or(canopy.n))?;
+        let beta = positive("beta", inputs.beta.unwrap_or(canopy.beta()))?;
+        let D0 = match inputs.D0 {
+            Some(d) => positive("D0", d)?,
+            None => nominal_diameter(m, g, rho, CD0, V_s),
+        };
+        let CDA_i = non_negative("CDA_i", inputs.CDA_i)?;
+        let CDA0 = CD0 * PI * D0 * D0 / 4.0;
+        if CDA_i > CDA0 {
+            return Err(ParamError::InitialDragArea { CDA_i, CDA0 });
+        }
+        let t_f = n * D0 / V0;
+        let V_t = (2.0 * m * g / (rho * CDA0)).sqrt();
+        let R_m = rho * CDA0.powf(1.5) / m;
+        for (name, v) in [("t_f", t_f), ("V_t", V_t), ("CDA0", CDA0), ("R_m", R_m)] {
+            // Finite inputs can still overflow or underflow here.
+            positive(name, v)?;
+        }
+        Ok(Parachute {
+            m,
+            V0,
+            rho,
+            g,
+            SF,
+            D0,
+            CD0,
+            n,
+            beta,
+            CDA0,
+            CDA_i,
+            t_f,
+            V_t,
+            R_m,
+        })
+    }
+
+    /// Drag area (CDA)(t) [m2] at `t` [s] after line stretch (Eq. 3, with (CDA)_i):
+    /// (CDA)_i + ((CDA)0 - (CDA)_i)·(t/t_f)^beta while filling, (CDA)0 afterwards.
+    pub fn CDA(&self, t: f64) -> f64 {
+        if t >= self.t_f {
+            self.CDA0
+        } else {
+            self.CDA_i + (self.CDA0 - self.CDA_i) * (t.max(0.0) / self.t_f).powf(self.beta)
+        }
+    }
+
+    /// Time derivative of the drag area d(CDA)/dt [m2/s]; 0 once filled (the left limit at t_f
+    /// is not 0: it is the one-sided value of the filling law).
+    pub fn dCDA_dt(&self, t: f64) -> f64 {
+        if t >= self.t_f {
+            0.0
+        } else {
+            (self.CDA0 - self.CDA_i) * self.beta / self.t_f
+                * (t.max(0.0) / self.t_f).powf(self.beta - 1.0)
+        }
+    }
+
+    /// Drag force F_D = ½·rho·CDA·V² [N] (Eq. 4).
+    pub fn F_D(&self, CDA: f64, V: f64) -> f64 {
+        0.5 * self.rho * CDA * V * V
+    }
+
+    /// Acceleration dV/dt = g - F_D/m [m/s2] (Eq. 5; positive downwards).
+    pub fn accel(&self, t: f64, V: f64) -> f64 {
+        self.g - self.F_D(self.CDA(t), V) / self.m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn eq8_sizes_for_the_design_velocity() {
+        let p = Parachute::new(&Inputs::default()).unwrap();
+        // With Eq. 8 the terminal velocity of the full canopy is V_s.
+        assert!((p.V_t - 10.0).abs() < 1e-12);
+        let D0 = nominal_diameter(100.0, 9.81, 1.2, 0.38, 10.0);
+        assert!((p.D0 - D0).abs() < 1e-15 * D0);
+        assert!((p.t_f - 14.0 * D0 / 100.0).abs() < 1e-15);
+        // Table 2 prints t_f = 1.039 s for the ribbon canopy; the paper's unprinted rho, g
+        // and CD0 leave about 0.3 % (shared facts: within 0.4 %), so 0.5 % is the bound.
+        assert!((p.t_f / 1.039 - 1.0).abs() < 5e-3, "t_f = {}", p.t_f);
+    }
+
+    #[test]
+    fn eq8_filling_time_scales_with_sqrt_mass() {
+        let p1 = Parachute::new(&Inputs::default()).unwrap();
+        let p2 = Parachute::new(&Inputs {
+            m: 1500.0,
+            ..Inputs::default()
+        })
+        .unwrap();
+        assert!((p2.t_f / p1.t_f - 15f64.sqrt()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn overrides_replace_table_1() {
+        let p = Parachute::new(&Inputs {
+            D0: Some(11.5),
+            CD0: Some(0.8),
+            n: Some(9.0),
+            beta: Some(0.5),
+            ..Inputs::default()
+        })
+        .unwrap();
+        assert_eq!((p.D0, p.CD0, p.n, p.beta), (11.5, 0.8, 9.0, 0.5));
+        assert!((p.CDA0 - 0.8 * PI * 11.5 * 11.5 / 4.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn drag_area_law_is_continuous_at_t_f() {
+        let p = Parachute::new(&Inputs {
+            CDA_i: 1.0,
+            ..Inputs::default()
+        })
+        .unwrap();
+        assert_eq!(p.CDA(0.0), 1.0);
+        let below = p.CDA(p.t_f * (1.0 - 1e-15));
+        assert!((below - p.CDA0).abs() < 1e-12 * p.CDA0);
+        assert_eq!(p.CDA(p.t_f), p.CDA0);
+        assert_eq!(p.CDA(2.0 * p.t_f), p.CDA0);
+    }
+
+    #[test]
+    fn bad_inputs_are_named() {
+        let bad = |i: Inputs| Parachute::new(&i).unwrap_err().to_string();
+        let d = Inputs::default();
+        assert!(bad(Inputs { m: -1.0, ..d }).contains("m = -1"));
+        assert!(bad(Inputs { V0: f64::NAN, ..d }).contains("V0 = NaN"));
+        assert!(bad(Inputs { canopy: 17, ..d }).contains("canopy = 17"));
+        assert!(bad(Inputs { SF: 1.0, ..d }).contains("SF"));
+        assert!(bad(Inputs {
+            beta: Some(0.0),
+            ..d
+        })
+        .contains("beta"));
+        assert!(bad(Inputs { CDA_i: 1e9, ..d }).contains("exceeds"));
+        assert!(bad(Inputs {
+            rho: f64::INFINITY,
+            ..d
+        })
+        .contains("rho"));
+    }
+}

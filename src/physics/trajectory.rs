@@ -1,0 +1,321 @@
+//! The whole descent of one parachute: the filling phase integrated once with adaptive
+//! Dormand–Prince steps ending exactly at t_f, the closed form afterwards, and the events
+//! (opening shock, steady instant) located exactly.
+//!
+//! Everything here is a pure function of the parameters and the tolerance, so two instances
+//! with the same inputs give bit-identical results, whatever times they are sampled at.
+
+use super::closed_form::{ConstantDragDescent, VX};
+use super::dopri::{self, Node, SolverError, Tolerance, Y};
+use super::params::Parachute;
+
+/// Default relative tolerance of the filling-phase integration.
+pub const DEFAULT_RTOL: f64 = 1e-12;
+/// Limit on accepted steps of the filling phase.
+pub const MAX_STEPS: usize = 500_000;
+
+/// The model's outputs at one instant.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Time since line stretch [s].
+    pub t: f64,
+    /// Velocity V [m/s] (positive downwards).
+    pub V: f64,
+    /// Distance from line stretch x [m].
+    pub x: f64,
+    /// Drag area (CDA)(t) [m2] (Eq. 3).
+    pub CDA: f64,
+    /// Drag force F_D [N] (Eq. 4).
+    pub F_D: f64,
+    /// Acceleration dV/dt [m/s2] (Eq. 5).
+    pub a: f64,
+}
+
+/// The opening shock seen so far: the running maximum of F_D over [0, t].
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shock {
+    /// Largest drag force so far, F_max [N].
+    pub F_max: f64,
+    /// Its instant t_O [s] since line stretch.
+    pub t_O: f64,
+    /// The deceleration at that instant in multiples of g: F_max/(m·g) - 1 [1].
+    pub a_max_g: f64,
+}
+
+/// A local maximum of F_D inside the filling phase.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Peak {
+    /// Instant [s].
+    pub t: f64,
+    /// F_D there [N].
+    pub F_D: f64,
+}
+
+/// The precomputed descent.
+#[allow(non_snake_case)]
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trajectory {
+    /// The parameters it was computed for.
+    pub p: Parachute,
+    /// Relative tolerance used.
+    pub rtol: f64,
+    nodes: Vec<Node>,
+    peaks: Vec<Peak>,
+    F_D0: f64,
+    F_Df: f64,
+    post: ConstantDragDescent,
+    /// First instant t >= t_f with |V/V_t - 1| <= SF - 1 [s].
+    pub t_steady: f64,
+    /// Distance travelled until t_steady (the paper's steady distance) [m].
+    pub x_steady: f64,
+}
+
+#[allow(non_snake_case)]
+impl Trajectory {
+    /// Integrates the filling phase of `p` at relative tolerance `rtol` and locates the events.
+    pub fn new(p: Parachute, rtol: f64) -> Result<Trajectory, SolverError> {
+        let rhs = |t: f64, y: &Y| [p.accel(t, y[0]), y[0]];
+        let v_scale = p.V0.max(p.V_t);
+        let tol = Tolerance {
+            rtol,
+            atol: [rtol * 1e-3 * v_scale, rtol * 1e-3 * v_scale * p.t_f],
+        };
+        let nodes = dopri::integrate(&rhs, 0.0, [p.V0, 0.0], p.t_f, &tol, MAX_STEPS)?;
+        let end = nodes.last().expect("integrate returns at least one node");
+        let (V_f, x_f) = (end.y[0], end.y[1]);
+        let post = ConstantDragDescent::new(p.t_f, V_f, x_f, p.V_t, p.g);
+        let t_steady = post.steady_time(p.SF);
+        let x_steady = post.at(t_steady).x;
+        let mut tr = Trajectory {
+            p,
+            rtol,
+            peaks: Vec::new(),
+            F_D0: p.F_D(p.CDA_i, p.V0),
+            F_Df: p.F_D(p.CDA0, V_f),
+            nodes,
+            post,
+            t_steady,
+            x_steady,
+        };
+        tr.peaks = tr.find_peaks();
+        Ok(tr)
+    }
+
+    /// The accepted integration nodes of the filling phase (first t = 0, last t = t_f).
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// Interior maxima of F_D during filling, in time order.
+    pub fn peaks(&self) -> &[Peak] {
+        &self.peaks
+    }
+
+    /// dF_D/dt divided by ½·rho·V [N/s per (kg/m3·m/s)]: its sign is the sign of dF_D/dt.
+    /// Uses the filling law's left limit at t = t_f.
+    fn shock_indicator(&self, t: f64, V: f64) -> f64 {
+        let p = &self.p;
+        let r = t / p.t_f;
+        let cda = p.CDA_i + (p.CDA0 - p.CDA_i) * r.powf(p.beta);
+        let dcda = (p.CDA0 - p.CDA_i) * p.beta / p.t_f * r.powf(p.beta - 1.0);
+        let a = p.g - 0.5 * p.rho * cda * V * V / p.m;
+        dcda * V + 2.0 * cda * a
+    }
+
+    /// Sign of the indicator just after t = 0.
+    fn shock_indicator_at_zero(&self) -> f64 {
+        let p = &self.p;
+        if p.CDA_i == 0.0 || p.beta < 1.0 {
+            1.0 // F_D rises from 0, or d(CDA)/dt is infinite at 0
+        } else {
+            self.shock_indicator(0.0, p.V0)
+        }
+    }
+
+    /// The state at `t` in [t_n, t_{n+1}] by one 5th-order step from node `n`.
+    fn dense(&self, n: usize, t: f64) -> Y {
+        let node = &self.nodes[n];
+        if t == node.t {
+            return node.y;
+        }
+        let p = &self.p;
+        let rhs = |t: f64, y: &Y| [p.accel(t, y[0]), y[0]];
+        dopri::step(&rhs, node.t, &node.y, t - node.t).0
+    }
+
+    fn find_peaks(&self) -> Vec<Peak> {
+        let mut peaks = Vec::new();
+        let mut e_prev = self.shock_indicator_at_zero();
+        for n in 0..self.nodes.len() - 1 {
+            let b = self.nodes[n + 1];
+            let e_b = self.shock_indicator(b.t, b.y[0]);
+            if e_prev > 0.0 && e_b <= 0.0 {
+                let t = if e_b == 0.0 {
+                    b.t
+                } else {
+                    self.locate_peak(n, e_prev, e_b)
+                };
+                let y = self.dense(n, t);
+                peaks.push(Peak {
+                    t,
+                    F_D: self.p.F_D(self.p.CDA(t), y[0]),
+                });
+            }
+            e_prev = e_b;
+        }
+        peaks
+    }
+
+    /// Illinois (modified regula falsi) on the shock indicator inside node interval `n`.
+    fn locate_peak(&self, n: usize, e_a0: f64, e_b0: f64) -> f64 {
+        let (mut a, mut b) = (self.nodes[n].t, self.nodes[n + 1].t);
+        let (mut fa, mut fb) = (e_a0, e_b0);
+        let mut side = 0i8;
+        for it in 0..200 {
+            if b - a <= 4.0 * f64::EPSILON * b.abs() {
+                break;
+            }
+            let mut c = (a * fb - b * fa) / (fb - fa);
+            // fall back to bisection when the secant leaves the bracket or stalls
+            if !(c > a && c < b) || it % 8 == 7 {
+                c = 0.5 * (a + b);
+            }
+            let fc = self.shock_indicator(c, self.dense(n, c)[0]);
+            if fc > 0.0 {
+                a = c;
+                fa = fc;
+                if side == 1 {
+                    fb *= 0.5;
+                }
+                side = 1;
+            } else if fc < 0.0 {
+                b = c;
+                fb = fc;
+                if side == -1 {
+                    fa *= 0.5;
+                }
+                side = -1;
+            } else {
+                return c;
+            }
+        }
+        if fa.abs() < fb.abs() {
+            a
+        } else {
+            b
+        }
+    }
+
+    /// The outputs at `t` [s] since line stretch (t >= 0). `cursor` caches the node interval
+    /// of the previous call, so a forward-marching caller pays no search.
+    pub fn sample(&self, t: f64, cursor: &mut usize) -> Sample {
+        let p = &self.p;
+        let t = t.max(0.0);
+        let (V, x) = if t >= p.t_f {
+            let VX { V, x } = self.post.at(t);
+            (V, x)
+        } else {
+            let last = self.nodes.len() - 1;
+            let mut n = (*cursor).min(last - 1);
+            while n > 0 && self.nodes[n].t > t {
+                n -= 1;
+            }
+            while n + 1 < last && self.nodes[n + 1].t <= t {
+                n += 1;
+            }
+            *cursor = n;
+            let y = self.dense(n, t);
+            (y[0], y[1])
+        };
+        let CDA = p.CDA(t);
+        let F_D = p.F_D(CDA, V);
+        Sample {
+            t,
+            V,
+            x,
+            CDA,
+            F_D,
+            a: p.g - F_D / p.m,
+        }
+    }
+
+    /// The running maximum of F_D over [0, s.t], exact: F_D is monotone between the located
+    /// interior peaks, the kink at t_f and the ends.
+    pub fn shock(&self, s: &Sample) -> Shock {
+        let mut F_max = self.F_D0;
+        let mut t_O = 0.0;
+        for pk in self.peaks.iter().take_while(|pk| pk.t <= s.t) {
+            if pk.F_D > F_max {
+                F_max = pk.F_D;
+                t_O = pk.t;
+            }
+        }
+        if s.t >= self.p.t_f && self.F_Df > F_max {
+            F_max = self.F_Df;
+            t_O = self.p.t_f;
+        }
+        if s.F_D > F_max {
+            F_max = s.F_D;
+            t_O = s.t;
+        }
+        Shock {
+            F_max,
+            t_O,
+            a_max_g: F_max / (self.p.m * self.p.g) - 1.0,
+        }
+    }
+
+    /// The shock over the whole descent (at t = t_steady or t_f, whichever is later: F_D is
+    /// monotone after t_f).
+    pub fn opening_shock(&self) -> Shock {
+        let t = self.t_steady.max(self.p.t_f);
+        self.shock(&self.sample(t, &mut 0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::params::Inputs;
+    use super::*;
+
+    fn traj(i: Inputs) -> Trajectory {
+        Trajectory::new(Parachute::new(&i).unwrap(), DEFAULT_RTOL).unwrap()
+    }
+
+    #[test]
+    fn ends_exactly_at_t_f_and_continues_smoothly() {
+        let tr = traj(Inputs::default());
+        assert_eq!(tr.nodes().last().unwrap().t, tr.p.t_f);
+        let tf = tr.p.t_f;
+        let a = tr.sample(tf * (1.0 - 1e-12), &mut 0);
+        let b = tr.sample(tf, &mut 0);
+        assert!((a.V - b.V).abs() < 1e-9 * b.V);
+        assert!((a.x - b.x).abs() < 1e-9 * b.x);
+    }
+
+    #[test]
+    fn the_peak_is_a_root_of_dfd_dt() {
+        let tr = traj(Inputs::default());
+        assert_eq!(tr.peaks().len(), 1);
+        let pk = tr.peaks()[0];
+        let h = 1e-6;
+        let f = |t| tr.sample(t, &mut 0).F_D;
+        assert!(f(pk.t - h) < pk.F_D && f(pk.t + h) < pk.F_D);
+    }
+
+    #[test]
+    fn sampling_order_does_not_matter() {
+        let tr = traj(Inputs::default());
+        let mut c = 0;
+        let fwd: Vec<_> = (0..200)
+            .map(|i| tr.sample(i as f64 * 0.01, &mut c))
+            .collect();
+        for (i, s) in fwd.iter().enumerate().rev() {
+            let mut c2 = 0;
+            assert_eq!(*s, tr.sample(i as f64 * 0.01, &mut c2));
+        }
+    }
+}
