@@ -89,6 +89,8 @@ struct Typed {
     start: Option<String>,
     #[serde(rename = "@declaredType")]
     declared_type: Option<String>,
+    #[serde(rename = "@unit")]
+    unit: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -270,12 +272,15 @@ fn main() {
         };
         writeln!(
             table,
-            "    VarInfo {{ name: {:?}, vr: {}, ty: VarType::{ty}, causality: Causality::{}, variability: Variability::{}, initial: Initial::{}, declared_type: {declared} }},",
+            "    VarInfo {{ name: {:?}, vr: {}, ty: VarType::{ty}, causality: Causality::{}, variability: Variability::{}, initial: Initial::{}, declared_type: {declared}, unit: {:?}, start: {:?}, description: {:?} }},",
             v.name,
             v.value_reference,
             camel(causality),
             camel(variability),
-            camel(initial)
+            camel(initial),
+            el.unit.clone().unwrap_or_default(),
+            el.start.clone().unwrap_or_default(),
+            v.description.clone().unwrap_or_default()
         )
         .unwrap();
         let ident = v.name.replace(['.', '[', ']', ','], "_");

@@ -5,5 +5,7 @@
 #![allow(non_snake_case)]
 
 pub mod fmi2;
+pub mod model;
 pub mod model_description;
+pub mod paper;
 pub mod physics;

@@ -50,6 +50,11 @@ pub struct VarInfo {
     pub variability: Variability,
     pub initial: Initial,
     pub declared_type: Option<&'static str>,
+    /// Unit name ("" if none).
+    pub unit: &'static str,
+    /// Start value as written in the XML ("" if none).
+    pub start: &'static str,
+    pub description: &'static str,
 }
 
 /// Finds the variable with base type `ty` and value reference `vr`.

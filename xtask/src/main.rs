@@ -1,1 +1,54 @@
-fn main() {}
+//! Build automation: `cargo xtask <task>` (see README.md).
+//!
+//! - `fmu`:  build the release library and write target/fmu/Parachute.fmu
+//! - `demo`: the main job: Table 2 through the packaged FMU, beside the paper
+//! - `test`: the whole test suite (cargo tests, then Python tests in a pinned venv)
+
+// Names follow the paper's nomenclature (V0, t_O, ...).
+#![allow(non_snake_case)]
+
+mod demo;
+mod fmu;
+mod test;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// The workspace root.
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
+}
+
+/// Runs a command in the workspace root, failing on a non-zero exit.
+pub fn run(cmd: &mut Command) -> Result<(), String> {
+    eprintln!("xtask: $ {cmd:?}");
+    let status = cmd
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("cannot start {cmd:?}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{cmd:?} failed with {status}"))
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => fmu::build().map(|p| println!("wrote {}", p.display())),
+        Some("demo") => demo::run(),
+        Some("test") => test::run(),
+        _ => Err("usage: cargo xtask <fmu | demo | test>".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,169 @@
+//! A small, explicit binary format for serialized FMU states: little-endian fields, framed
+//! by a magic number, a format version, the GUID and an FNV-1a 64-bit checksum, so that
+//! random, truncated, oversized or foreign bytes are rejected instead of misread.
+
+/// Appends fields to a buffer.
+#[derive(Default, Debug)]
+pub struct Writer {
+    pub buf: Vec<u8>,
+}
+
+impl Writer {
+    pub fn f64(&mut self, v: f64) {
+        self.buf.extend_from_slice(&v.to_bits().to_le_bytes());
+    }
+    pub fn u32(&mut self, v: u32) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn i32(&mut self, v: i32) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn bool(&mut self, v: bool) {
+        self.buf.push(v as u8);
+    }
+    pub fn bytes(&mut self, v: &[u8]) {
+        self.u32(v.len() as u32);
+        self.buf.extend_from_slice(v);
+    }
+}
+
+/// Reads fields back; every read fails cleanly at the end of the data.
+#[derive(Debug)]
+pub struct Reader<'a> {
+    data: &'a [u8],
+}
+
+/// Why bytes are not a valid state.
+pub type ReadError = String;
+
+impl<'a> Reader<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        Reader { data }
+    }
+    fn take(&mut self, n: usize) -> Result<&'a [u8], ReadError> {
+        if self.data.len() < n {
+            return Err("serialized FMU state is truncated".into());
+        }
+        let (head, tail) = self.data.split_at(n);
+        self.data = tail;
+        Ok(head)
+    }
+    pub fn f64(&mut self) -> Result<f64, ReadError> {
+        let b = self.take(8)?;
+        Ok(f64::from_bits(u64::from_le_bytes(b.try_into().unwrap())))
+    }
+    pub fn u32(&mut self) -> Result<u32, ReadError> {
+        Ok(u32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+    }
+    pub fn i32(&mut self) -> Result<i32, ReadError> {
+        Ok(i32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+    }
+    pub fn bool(&mut self) -> Result<bool, ReadError> {
+        match self.take(1)?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(format!("serialized FMU state has a bad Boolean byte {b}")),
+        }
+    }
+    pub fn bytes(&mut self) -> Result<&'a [u8], ReadError> {
+        let n = self.u32()? as usize;
+        self.take(n)
+    }
+    /// Fails unless every byte was read.
+    pub fn finish(&self) -> Result<(), ReadError> {
+        if self.data.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "serialized FMU state has {} unexpected trailing bytes",
+                self.data.len()
+            ))
+        }
+    }
+}
+
+/// FNV-1a, 64 bit.
+pub fn fnv1a64(data: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in data {
+        h ^= *b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// The frame's magic number.
+pub const MAGIC: &[u8; 8] = b"FMI2STAT";
+/// Version of the frame and payload layout; bump on any change.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// Frames `payload`: magic, version, GUID, payload, checksum of everything before it.
+pub fn frame(guid: &str, payload: &[u8]) -> Vec<u8> {
+    let mut w = Writer::default();
+    w.buf.extend_from_slice(MAGIC);
+    w.u32(FORMAT_VERSION);
+    w.bytes(guid.as_bytes());
+    w.bytes(payload);
+    let sum = fnv1a64(&w.buf);
+    w.buf.extend_from_slice(&sum.to_le_bytes());
+    w.buf
+}
+
+/// Checks a frame and returns its payload.
+pub fn unframe<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], ReadError> {
+    if data.len() < MAGIC.len() + 8 || &data[..MAGIC.len()] != MAGIC {
+        return Err("bytes are not a serialized FMU state of this FMU (bad magic)".into());
+    }
+    let (body, sum) = data.split_at(data.len() - 8);
+    if fnv1a64(body).to_le_bytes() != sum {
+        return Err("serialized FMU state is corrupt (checksum mismatch)".into());
+    }
+    let mut r = Reader::new(&body[MAGIC.len()..]);
+    let version = r.u32()?;
+    if version != FORMAT_VERSION {
+        return Err(format!(
+            "serialized FMU state has format version {version}, this FMU reads {FORMAT_VERSION}"
+        ));
+    }
+    let g = r.bytes()?;
+    if g != guid.as_bytes() {
+        return Err("serialized FMU state comes from an FMU with another GUID".into());
+    }
+    let payload = r.bytes()?;
+    r.finish()?;
+    Ok(payload)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frames_round_trip_and_reject_damage() {
+        let f = frame("{g}", b"hello");
+        assert_eq!(unframe("{g}", &f).unwrap(), b"hello");
+        assert!(unframe("{other}", &f).unwrap_err().contains("GUID"));
+        for i in 0..f.len() {
+            let mut d = f.clone();
+            d[i] ^= 0x40;
+            assert!(unframe("{g}", &d).is_err(), "flip at {i} accepted");
+        }
+        for n in 0..f.len() {
+            assert!(unframe("{g}", &f[..n]).is_err());
+        }
+        let mut long = f.clone();
+        long.push(0);
+        assert!(unframe("{g}", &long).is_err());
+    }
+
+    #[test]
+    fn reader_stops_at_the_end() {
+        let mut w = Writer::default();
+        w.f64(1.5);
+        w.bool(true);
+        let mut r = Reader::new(&w.buf);
+        assert_eq!(r.f64().unwrap(), 1.5);
+        assert!(r.bool().unwrap());
+        assert!(r.u32().is_err());
+    }
+}

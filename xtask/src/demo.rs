@@ -1,0 +1,180 @@
+//! `cargo xtask demo`, the main job: builds the FMU, runs Table 2's 16 canopies through the
+//! packaged FMU with the `fmi` crate's importer, prints them beside the paper with the
+//! deviations, and writes target/demo/table2.csv.
+
+use crate::{fmu, root};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use parachute::model_description::vr;
+use parachute::paper::{self, Column};
+use std::fmt::Write as _;
+
+/// What the FMU reports for one case.
+pub struct Result {
+    pub t_f: f64,
+    pub x_steady: f64,
+    pub a_max_g: f64,
+    pub t_O: f64,
+}
+
+/// Runs one (canopy, m, V0) case through the packaged FMU at communication step `h` until
+/// the FMU reports the steady instant.
+pub fn run_case(
+    import: &Fmi2Import,
+    canopy: i32,
+    m: f64,
+    V0: f64,
+    h: f64,
+) -> std::result::Result<Result, String> {
+    fn e(what: &'static str) -> impl Fn(fmi::fmi2::Fmi2Error) -> String {
+        move |err| format!("{what}: {err:?}")
+    }
+    let mut inst = import
+        .instantiate_cs("demo", false, false)
+        .map_err(|err| format!("instantiate: {err:?}"))?;
+    Common::set_integer(&mut inst, &[vr::canopy], &[canopy]).map_err(e("set canopy"))?;
+    Common::set_real(&mut inst, &[vr::m, vr::V0], &[m, V0]).map_err(e("set m, V0"))?;
+    let stop = 60.0;
+    Common::setup_experiment(&mut inst, None, 0.0, Some(stop)).map_err(e("setup"))?;
+    Common::enter_initialization_mode(&mut inst).map_err(e("enter init"))?;
+    Common::exit_initialization_mode(&mut inst).map_err(e("exit init"))?;
+    let mut n = 0u32;
+    loop {
+        let t = n as f64 * h;
+        if t >= stop {
+            return Err("no steady descent before the stop time".into());
+        }
+        CoSimulation::do_step(&inst, t, h, true).map_err(e("do_step"))?;
+        n += 1;
+        let mut steady = [0];
+        Common::get_boolean(&mut inst, &[vr::steady], &mut steady).map_err(e("get"))?;
+        if steady[0] != 0 {
+            break;
+        }
+    }
+    let mut v = [0.0; 4];
+    Common::get_real(
+        &mut inst,
+        &[vr::t_f, vr::x_steady, vr::a_max_g, vr::t_O],
+        &mut v,
+    )
+    .map_err(e("get"))?;
+    Ok(Result {
+        t_f: v[0],
+        x_steady: v[1],
+        a_max_g: v[2],
+        t_O: v[3],
+    })
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    a / b - 1.0
+}
+
+pub fn run() -> std::result::Result<(), String> {
+    let path = fmu::build()?;
+    let import: Fmi2Import =
+        fmi::import::from_path(&path).map_err(|e| format!("import {}: {e}", path.display()))?;
+    let rows: Vec<_> = paper::rows().into_iter().filter(|r| r.table == 2).collect();
+    println!(
+        "Table 2 (m = 100 kg, V0 = 100 m/s, V_s = 10 m/s, rho = 1.2 kg/m3, g = 9.81 m/s2, CD0 = middle of Table 1's range)"
+    );
+    println!(
+        "through {} with the fmi crate's importer, h = 0.01 s\n",
+        path.display()
+    );
+    println!(
+        "{:<22} {:>9} {:>9} {:>7} | {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} | {:>6} {:>6} | verdict",
+        "canopy",
+        "x_s paper",
+        "x_s FMU",
+        "dev %",
+        "t_f pap",
+        "t_f FMU",
+        "dev %",
+        "a paper",
+        "a FMU",
+        "dev %",
+        "t_O p",
+        "t_O F"
+    );
+    let mut csv = String::from("canopy_no,canopy,x_steady_paper_m,x_steady_fmu_m,t_f_paper_s,t_f_fmu_s,a_max_paper_g,a_max_fmu_g,t_O_paper_s,t_O_fmu_s,verdict\n");
+    let (mut ok, mut outliers, mut bad) = (0, 0, 0);
+    for (i, r) in rows.iter().enumerate() {
+        eprint!("\rxtask: case {}/{}", i + 1, rows.len());
+        let f = run_case(&import, r.canopy, r.m, r.V0, 0.01)?;
+        let dx = rel(f.x_steady, r.x_steady);
+        let dt = rel(f.t_f, r.t_f);
+        let da = rel(f.a_max_g, r.a_max_g);
+        let mut verdict = Vec::new();
+        let mut check = |good: bool, col: Option<Column>, what: &str| {
+            if !good {
+                match col.and_then(|c| paper::discrepancy(r.table, r.canopy, c)) {
+                    Some(_) => verdict.push(format!("paper outlier ({what})")),
+                    None => verdict.push(format!("FAIL {what}")),
+                }
+            }
+        };
+        check(
+            dx.abs() <= paper::TOL_X_STEADY,
+            Some(Column::SteadyDistance),
+            "x_steady",
+        );
+        check(dt.abs() <= paper::TOL_T_F, None, "t_f");
+        check(
+            da.abs() <= paper::TOL_A_MAX,
+            Some(Column::MaxAcceleration),
+            "a_max",
+        );
+        check((f.t_O - r.t_O).abs() <= paper::TOL_T_O, None, "t_O");
+        let v = if verdict.is_empty() {
+            ok += 1;
+            "ok".to_string()
+        } else {
+            if verdict.iter().any(|s| s.starts_with("FAIL")) {
+                bad += 1;
+            } else {
+                outliers += 1;
+            }
+            verdict.join(", ")
+        };
+        eprint!("\r{:30}\r", "");
+        println!(
+            "{:<22} {:>9.2} {:>9.2} {:>+7.2} | {:>7.3} {:>7.3} {:>+7.2} | {:>7.2} {:>7.2} {:>+7.2} | {:>6.3} {:>6.3} | {v}",
+            r.name, r.x_steady, f.x_steady, 100.0 * dx, r.t_f, f.t_f, 100.0 * dt, r.a_max_g, f.a_max_g, 100.0 * da, r.t_O, f.t_O
+        );
+        writeln!(
+            csv,
+            "{},{},{},{:.6},{},{:.6},{},{:.6},{},{:.6},{}",
+            r.canopy,
+            r.name,
+            r.x_steady,
+            f.x_steady,
+            r.t_f,
+            f.t_f,
+            r.a_max_g,
+            f.a_max_g,
+            r.t_O,
+            f.t_O,
+            v
+        )
+        .unwrap();
+    }
+    println!(
+        "\nbounds: x_steady and t_f within {} %, a_max within {} %, t_O within {} s",
+        100.0 * paper::TOL_X_STEADY,
+        100.0 * paper::TOL_A_MAX,
+        paper::TOL_T_O
+    );
+    for d in paper::DISCREPANCIES.iter().filter(|d| d.table == 2) {
+        println!("paper outlier: {}", d.why);
+    }
+    let out = root().join("target/demo/table2.csv");
+    std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
+    std::fs::write(&out, csv).map_err(|e| e.to_string())?;
+    println!("{ok} rows within bounds, {outliers} with the paper's own outliers, {bad} failing; wrote {}", out.display());
+    if bad > 0 {
+        return Err(format!("{bad} rows outside the bounds"));
+    }
+    Ok(())
+}

@@ -1,0 +1,142 @@
+//! `cargo xtask fmu`: release build, then target/fmu/Parachute.fmu with modelDescription.xml,
+//! binaries/linux64/Parachute.so and documentation/index.html.
+
+use crate::{root, run};
+use parachute::fmi2::vars::{Causality, VarInfo};
+use parachute::model_description::{MODEL_IDENTIFIER, VARIABLES};
+use parachute::physics::{CanopyClass, CANOPIES};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::Command;
+use zip::write::SimpleFileOptions;
+
+/// Path of the packaged FMU.
+pub fn fmu_path() -> PathBuf {
+    root()
+        .join("target/fmu")
+        .join(format!("{MODEL_IDENTIFIER}.fmu"))
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn rows(vars: &[&VarInfo]) -> String {
+    vars.iter()
+        .map(|v| {
+            format!(
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                esc(v.name),
+                esc(v.unit),
+                esc(v.start),
+                v.vr,
+                esc(v.description)
+            )
+        })
+        .collect()
+}
+
+/// documentation/index.html: the model, its equations, the variables (from the XML via the
+/// generated table), the canopy table (from the physics core) and the limits.
+pub fn documentation() -> String {
+    let group =
+        |c: Causality| -> Vec<&VarInfo> { VARIABLES.iter().filter(|v| v.causality == c).collect() };
+    let canopies: String = CANOPIES
+        .iter()
+        .map(|c| {
+            format!(
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.2}-{:.2}</td><td>{:.3}</td><td>{}</td><td>{}</td></tr>\n",
+                c.no,
+                esc(c.name),
+                match c.class {
+                    CanopyClass::Slotted => "slotted",
+                    CanopyClass::SolidTextile => "solid textile",
+                },
+                c.CD0_min,
+                c.CD0_max,
+                c.CD0(),
+                c.n,
+                c.beta()
+            )
+        })
+        .collect();
+    let head = "<tr><th>name</th><th>unit</th><th>start</th><th>value reference</th><th>description</th></tr>";
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>Parachute FMU</title>
+<style>body{{font-family:sans-serif;max-width:60em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #aaa;padding:2px 6px}}</style>
+</head><body>
+<h1>Parachute: inflation and descent of a recovery parachute</h1>
+<p>An FMI 2.0 Co-Simulation FMU of the model of F. Mohaghegh and M. R. Jahannama,
+<em>Decisive Roll of Filling Time on Classification of Parachute Types</em>. A payload of mass m
+reaches line stretch at velocity V0 (t = 0 is the experiment's start time); the canopy fills
+during the filling time t_f, then descends with its full drag area.</p>
+<h2>Equations</h2>
+<ul>
+<li>Filling time (Eq. 2): t_f = n·D0/V0</li>
+<li>Drag area (Eq. 3): (CDA)(t) = (CDA)_i + ((CDA)0 − (CDA)_i)·(t/t_f)^β for t &lt; t_f, (CDA)0 afterwards; (CDA)0 = CD0·π·D0²/4; the paper has (CDA)_i = 0</li>
+<li>Drag (Eq. 4): F_D = ½·ρ·(CDA)(t)·V²</li>
+<li>Motion (Eqs. 5-7): m·dV/dt = m·g − F_D, dx/dt = V, V(0) = V0, x(0) = 0</li>
+<li>Sizing (Eq. 8): D0 = sqrt(8·m·g/(π·ρ·CD0·V_s²)), unless <code>use_D0</code> gives D0 directly</li>
+<li>Steady (the paper's SF): the first t ≥ t_f with |V/V_t − 1| ≤ SF − 1, with V_t = sqrt(2·m·g/(ρ·(CDA)0))</li>
+</ul>
+<h2>Numerics</h2>
+<p>The filling phase is integrated once, at initialization, by an adaptive Dormand–Prince 5(4)
+method at relative tolerance 1e-12 (or the tolerance given to fmi2SetupExperiment), ending
+exactly at t_f. After t_f the exact closed form (coth/tanh, with the matching logarithms for x)
+is used. The opening shock (maximum of F_D) is located by root-finding on dF_D/dt = 0, and the
+steady instant by inverting the closed form. Outputs therefore do not depend on the
+communication step size.</p>
+<h2>Canopies (Table 1)</h2>
+<p>The <code>canopy</code> parameter is an Enumeration with Table 1's numbers. CD0 defaults to the
+middle of the range; <code>use_CD0</code>, <code>use_n</code> and <code>use_beta</code> override a
+canopy's values (for example β = 0.5 reefed, β = 6 after Doherr).</p>
+<table><tr><th>no.</th><th>type</th><th>class</th><th>CD0 range</th><th>CD0 used</th><th>n</th><th>β</th></tr>
+{canopies}</table>
+<h2>Parameters</h2><table>{head}{}</table>
+<h2>Calculated parameters</h2><table>{head}{}</table>
+<h2>Outputs</h2><table>{head}{}</table>
+<h2>Limits</h2>
+<ul>
+<li>Vertical descent only, constant air density and gravity, no added mass, no over-inflation, no wake recontact: the paper's model.</li>
+<li>Eq. 2 is stated for 46 ≤ V0 ≤ 152 m/s and R_m ≤ 10; the FMU computes outside that range but the model's validity is the user's judgement.</li>
+<li>Parameters are fixed: they can be set before initialization only. The FMU has no inputs.</li>
+<li>Model Exchange is not provided yet; its functions are exported and answer fmi2Error.</li>
+<li>Every physical parameter must be finite and &gt; 0 (SF &gt; 1, CDA_i ≥ 0 and ≤ (CDA)0); bad values get fmi2Error with a message.</li>
+</ul>
+</body></html>
+"#,
+        rows(&group(Causality::Parameter)),
+        rows(&group(Causality::CalculatedParameter)),
+        rows(&group(Causality::Output)),
+    )
+}
+
+/// Builds and packages the FMU; returns its path.
+pub fn build() -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    run(Command::new(&cargo).args(["build", "--release", "--package", "parachute", "--lib"]))?;
+    let lib = root().join("target/release/libparachute.so");
+    let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let xml_path = root().join("modelDescription/modelDescription.xml");
+    let xml = std::fs::read(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+    let out = fmu_path();
+    std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
+    let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let doc = documentation();
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), &xml),
+        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary),
+        ("documentation/index.html".into(), doc.as_bytes()),
+    ];
+    for (name, data) in entries {
+        zip.start_file(name, opts).map_err(|e| e.to_string())?;
+        zip.write_all(data).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(out)
+}

@@ -1,0 +1,42 @@
+//! `cargo xtask test`: the whole suite. Builds the FMU, runs every cargo test (physics,
+//! FMI layer, importer tests on the packaged FMU), then the Python tests (fmpy, fmutool,
+//! scipy reference) in a venv with pinned packages that this task creates.
+
+use crate::{fmu, root, run as sh};
+use std::path::Path;
+use std::process::Command;
+
+pub fn run_python_tests() -> Result<(), String> {
+    let venv = root().join(".venv");
+    let py = venv.join("bin/python");
+    let req = root().join("tests/python/requirements.txt");
+    let stamp = venv.join(".requirements");
+    let wanted = std::fs::read_to_string(&req).map_err(|e| format!("{}: {e}", req.display()))?;
+    if !py.exists() {
+        sh(Command::new("python3").args(["-m", "venv"]).arg(&venv))?;
+    }
+    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
+        sh(Command::new(&py)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+                "-r",
+            ])
+            .arg(&req))?;
+        std::fs::write(&stamp, &wanted).map_err(|e| e.to_string())?;
+    }
+    sh(Command::new(&py)
+        .args(["-m", "pytest", "-q", "tests/python"])
+        .env("PARACHUTE_FMU", fmu::fmu_path()))
+}
+
+pub fn run() -> Result<(), String> {
+    let path = fmu::build()?;
+    assert!(Path::new(&path).exists());
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    sh(Command::new(&cargo).args(["test", "--workspace"]))?;
+    run_python_tests()
+}
