@@ -1,0 +1,202 @@
+//! Loads the packaged target/fmu/Parachute.fmu through the `fmi` crate's importer (a real
+//! importer, not our own code) and drives it. Run `cargo xtask fmu` first (`cargo xtask test`
+//! does).
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use parachute::model_description::vr;
+use fmi::traits::FmiStatus;
+use std::path::PathBuf;
+
+fn fmu_path() -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Parachute.fmu");
+    assert!(p.exists(), "{} is missing: run `cargo xtask fmu`", p.display());
+    p
+}
+
+fn import() -> Fmi2Import {
+    fmi::import::from_path(fmu_path()).expect("import the packaged FMU")
+}
+
+fn initialized(imp: &Fmi2Import, name: &str, canopy: i32, m: f64) -> InstanceCS {
+    let mut i = imp.instantiate_cs(name, false, false).expect("instantiate");
+    Common::set_integer(&mut i, &[vr::canopy], &[canopy]).unwrap();
+    Common::set_real(&mut i, &[vr::m], &[m]).unwrap();
+    Common::setup_experiment(&mut i, None, 0.0, Some(20.0)).unwrap();
+    Common::enter_initialization_mode(&mut i).unwrap();
+    Common::exit_initialization_mode(&mut i).unwrap();
+    i
+}
+
+const OUT: [u32; 3] = [vr::V, vr::x, vr::F_D];
+
+fn get3(i: &mut InstanceCS) -> [f64; 3] {
+    let mut v = [0.0; 3];
+    Common::get_real(i, &OUT, &mut v).unwrap();
+    v
+}
+
+/// Steps from the current time `t` to `t_end` with step `h`; returns the new time.
+fn advance(i: &mut InstanceCS, mut t: f64, t_end: f64, h: f64) -> f64 {
+    let n = ((t_end - t) / h).round() as usize;
+    let t0 = t;
+    for k in 0..n {
+        CoSimulation::do_step(i, t, h, true).unwrap();
+        t = t0 + (k + 1) as f64 * h;
+    }
+    t
+}
+
+#[test]
+fn runs_to_the_steady_instant_and_matches_table_2_row_1() {
+    let imp = import();
+    let mut i = initialized(&imp, "a", 3, 100.0);
+    advance(&mut i, 0.0, 8.0, 0.01);
+    let mut s = [0];
+    Common::get_boolean(&mut i, &[vr::steady], &mut s).unwrap();
+    assert_eq!(s[0], 1);
+    let mut v = [0.0; 2];
+    Common::get_real(&mut i, &[vr::x_steady, vr::t_f], &mut v).unwrap();
+    // Table 2, Ribbon: 79.76 m and 1.039 s; bounds 0.5 % (issue 2).
+    assert!((v[0] / 79.76 - 1.0).abs() < 5e-3, "x_steady {}", v[0]);
+    assert!((v[1] / 1.039 - 1.0).abs() < 5e-3, "t_f {}", v[1]);
+}
+
+#[test]
+fn outputs_do_not_depend_on_the_communication_step() {
+    let imp = import();
+    let mut fine = initialized(&imp, "fine", 8, 100.0);
+    let mut coarse = initialized(&imp, "coarse", 8, 100.0);
+    let (mut tf, mut tc) = (0.0, 0.0);
+    for k in 1..=8 {
+        let t = 0.25 * k as f64;
+        tf = advance(&mut fine, tf, t, 1e-3);
+        tc = advance(&mut coarse, tc, t, 0.25);
+        let (a, b) = (get3(&mut fine), get3(&mut coarse));
+        for j in 0..3 {
+            // Both are the same exact function of time; only the communication points'
+            // rounding (t = t0 + k·h) differs, so 1e-12 is generous.
+            assert!((a[j] - b[j]).abs() <= 1e-12 * b[j].abs().max(1.0), "t={t} {a:?} {b:?}");
+        }
+    }
+}
+
+#[test]
+fn parameters_reach_the_calculated_parameters() {
+    let imp = import();
+    let a = initialized(&imp, "a", 3, 100.0);
+    let b = initialized(&imp, "b", 3, 1500.0);
+    let tf = |mut i: InstanceCS| {
+        let mut v = [0.0];
+        Common::get_real(&mut i, &[vr::t_f], &mut v).unwrap();
+        v[0]
+    };
+    // Eq. 8: t_f2/t_f1 = sqrt(m2/m1)
+    assert!((tf(b) / tf(a) - 15f64.sqrt()).abs() < 1e-13);
+}
+
+#[test]
+fn state_rollback_and_serialized_restart_are_bit_identical() {
+    let imp = import();
+    let mut i = initialized(&imp, "a", 13, 100.0);
+    let t = advance(&mut i, 0.0, 0.2, 0.01);
+    let st = i.get_fmu_state().unwrap();
+    let bytes = i.serialize_fmu_state(&st).unwrap();
+    advance(&mut i, t, 1.0, 0.01);
+    let first = get3(&mut i);
+    // roll back
+    i.set_fmu_state(&st).ok().unwrap();
+    advance(&mut i, t, 1.0, 0.01);
+    assert_eq!(first, get3(&mut i));
+    // restart another instance from the bytes
+    let mut j = imp.instantiate_cs("b", false, false).unwrap();
+    let st2 = j.deserialize_fmu_state(&bytes).unwrap();
+    j.set_fmu_state(&st2).ok().unwrap();
+    advance(&mut j, t, 1.0, 0.01);
+    assert_eq!(first, get3(&mut j));
+}
+
+#[test]
+fn two_instances_are_independent() {
+    let imp = import();
+    let mut a = initialized(&imp, "a", 1, 100.0);
+    let mut b = initialized(&imp, "b", 16, 1500.0);
+    let mut a_alone = initialized(&imp, "c", 1, 100.0);
+    let (mut ta, mut tb) = (0.0, 0.0);
+    for k in 1..=5 {
+        ta = advance(&mut a, ta, 0.3 * k as f64, 0.05);
+        tb = advance(&mut b, tb, 0.3 * k as f64, 0.1);
+    }
+    advance(&mut a_alone, 0.0, 1.5, 0.05);
+    assert_eq!(get3(&mut a), get3(&mut a_alone));
+    assert_ne!(get3(&mut a), get3(&mut b));
+}
+
+#[test]
+fn bad_input_is_an_error_and_reset_recovers() {
+    let imp = import();
+    let mut i = imp.instantiate_cs("bad", false, false).unwrap();
+    assert!(Common::set_real(&mut i, &[vr::m], &[-1.0]).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    assert!(Common::set_real(&mut i, &[vr::V0], &[f64::NAN]).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    assert!(Common::set_integer(&mut i, &[vr::canopy], &[17]).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    assert!(Common::set_real(&mut i, &[9999], &[1.0]).is_err(), "unknown value reference");
+    assert!(Common::reset(&mut i).is_ok());
+    assert!(Common::set_real(&mut i, &[vr::t_f], &[1.0]).is_err(), "calculated parameter");
+    assert!(Common::reset(&mut i).is_ok());
+    // wrong state: a step before initialization
+    assert!(CoSimulation::do_step(&i, 0.0, 0.1, true).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    // wrong state: setting a fixed parameter after initialization
+    Common::setup_experiment(&mut i, None, 0.0, Some(1.0)).unwrap();
+    Common::enter_initialization_mode(&mut i).unwrap();
+    Common::exit_initialization_mode(&mut i).unwrap();
+    assert!(Common::set_real(&mut i, &[vr::m], &[50.0]).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    // a step that does not start at the FMU's time, and one past the stop time
+    Common::setup_experiment(&mut i, None, 0.0, Some(1.0)).unwrap();
+    Common::enter_initialization_mode(&mut i).unwrap();
+    Common::exit_initialization_mode(&mut i).unwrap();
+    assert!(CoSimulation::do_step(&i, 0.5, 0.1, true).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    Common::setup_experiment(&mut i, None, 0.0, Some(1.0)).unwrap();
+    Common::enter_initialization_mode(&mut i).unwrap();
+    Common::exit_initialization_mode(&mut i).unwrap();
+    assert!(CoSimulation::do_step(&i, 0.0, 1.5, true).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    // corrupt serialized state
+    assert!(i.deserialize_fmu_state(&[1, 2, 3, 4]).is_err());
+    assert!(Common::reset(&mut i).is_ok());
+    // usable again after all of that
+    Common::setup_experiment(&mut i, None, 0.0, Some(1.0)).unwrap();
+    Common::enter_initialization_mode(&mut i).unwrap();
+    Common::exit_initialization_mode(&mut i).unwrap();
+    advance(&mut i, 0.0, 1.0, 0.1);
+    assert!(get3(&mut i).iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn the_packaged_model_description_is_the_source_xml() {
+    let f = std::fs::File::open(fmu_path()).unwrap();
+    let mut z = zip::ZipArchive::new(f).unwrap();
+    let mut xml = String::new();
+    std::io::Read::read_to_string(&mut z.by_name("modelDescription.xml").unwrap(), &mut xml)
+        .unwrap();
+    let src = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
+    )
+    .unwrap();
+    assert_eq!(xml, src);
+    assert!(xml.contains(parachute::model_description::GUID));
+    for name in ["binaries/linux64/Parachute.so", "documentation/index.html"] {
+        assert!(z.by_name(name).is_ok(), "{name} missing");
+    }
+    // The fmi crate's schema parses it (a second, independent parser).
+    let imp = import();
+    use fmi::traits::FmiImport;
+    let md = imp.model_description();
+    assert_eq!(md.guid, parachute::model_description::GUID);
+    assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, "Parachute");
+}
