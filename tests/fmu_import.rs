@@ -4,13 +4,17 @@
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use parachute::model_description::vr;
 use fmi::traits::FmiStatus;
+use parachute::model_description::vr;
 use std::path::PathBuf;
 
 fn fmu_path() -> PathBuf {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Parachute.fmu");
-    assert!(p.exists(), "{} is missing: run `cargo xtask fmu`", p.display());
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo xtask fmu`",
+        p.display()
+    );
     p
 }
 
@@ -76,7 +80,10 @@ fn outputs_do_not_depend_on_the_communication_step() {
         for j in 0..3 {
             // Both are the same exact function of time; only the communication points'
             // rounding (t = t0 + k·h) differs, so 1e-12 is generous.
-            assert!((a[j] - b[j]).abs() <= 1e-12 * b[j].abs().max(1.0), "t={t} {a:?} {b:?}");
+            assert!(
+                (a[j] - b[j]).abs() <= 1e-12 * b[j].abs().max(1.0),
+                "t={t} {a:?} {b:?}"
+            );
         }
     }
 }
@@ -142,9 +149,15 @@ fn bad_input_is_an_error_and_reset_recovers() {
     assert!(Common::reset(&mut i).is_ok());
     assert!(Common::set_integer(&mut i, &[vr::canopy], &[17]).is_err());
     assert!(Common::reset(&mut i).is_ok());
-    assert!(Common::set_real(&mut i, &[9999], &[1.0]).is_err(), "unknown value reference");
+    assert!(
+        Common::set_real(&mut i, &[9999], &[1.0]).is_err(),
+        "unknown value reference"
+    );
     assert!(Common::reset(&mut i).is_ok());
-    assert!(Common::set_real(&mut i, &[vr::t_f], &[1.0]).is_err(), "calculated parameter");
+    assert!(
+        Common::set_real(&mut i, &[vr::t_f], &[1.0]).is_err(),
+        "calculated parameter"
+    );
     assert!(Common::reset(&mut i).is_ok());
     // wrong state: a step before initialization
     assert!(CoSimulation::do_step(&i, 0.0, 0.1, true).is_err());
@@ -198,5 +211,8 @@ fn the_packaged_model_description_is_the_source_xml() {
     use fmi::traits::FmiImport;
     let md = imp.model_description();
     assert_eq!(md.guid, parachute::model_description::GUID);
-    assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, "Parachute");
+    assert_eq!(
+        md.co_simulation.as_ref().unwrap().model_identifier,
+        "Parachute"
+    );
 }
