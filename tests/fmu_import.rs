@@ -216,3 +216,116 @@ fn the_packaged_model_description_is_the_source_xml() {
         "Parachute"
     );
 }
+
+/// The 44 functions of FMI 2.0 (25 common, 9 Co-Simulation, 10 Model Exchange).
+const FMI2_FUNCTIONS: [&str; 44] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
+#[test]
+fn the_binary_exports_exactly_the_fmi2_functions() {
+    let f = std::fs::File::open(fmu_path()).unwrap();
+    let mut z = zip::ZipArchive::new(f).unwrap();
+    let mut so = Vec::new();
+    std::io::Read::read_to_end(
+        &mut z.by_name("binaries/linux64/Parachute.so").unwrap(),
+        &mut so,
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("parachute-syms-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let lib = dir.join("Parachute.so");
+    std::fs::write(&lib, so).unwrap();
+    let out = std::process::Command::new("nm")
+        .args(["-D", "--defined-only", "--format=posix"])
+        .arg(&lib)
+        .output()
+        .expect("nm (binutils) runs");
+    assert!(out.status.success());
+    let mut got: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
+        .collect();
+    got.sort();
+    let mut want: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    want.sort();
+    assert_eq!(got, want);
+}
+
+#[test]
+fn reset_restores_the_start_values() {
+    let imp = import();
+    let mut i = initialized(&imp, "a", 5, 50.0);
+    advance(&mut i, 0.0, 1.0, 0.1);
+    Common::reset(&mut i).unwrap();
+    Common::setup_experiment(&mut i, None, 0.0, None).unwrap();
+    Common::enter_initialization_mode(&mut i).unwrap();
+    let mut c = [0];
+    Common::get_integer(&mut i, &[vr::canopy], &mut c).unwrap();
+    let mut v = [0.0; 3];
+    Common::get_real(&mut i, &[vr::m, vr::V, vr::x], &mut v).unwrap();
+    assert_eq!((c[0], v), (3, [100.0, 100.0, 0.0]));
+}
+
+#[test]
+fn the_tolerance_drives_the_solver() {
+    let imp = import();
+    let run = |tol: Option<f64>| {
+        let mut i = imp.instantiate_cs("tol", false, false).unwrap();
+        Common::setup_experiment(&mut i, tol, 0.0, None).unwrap();
+        Common::enter_initialization_mode(&mut i).unwrap();
+        Common::exit_initialization_mode(&mut i).unwrap();
+        advance(&mut i, 0.0, 0.5, 0.5);
+        get3(&mut i)[0]
+    };
+    let (fine, loose) = (run(None), run(Some(1e-4)));
+    assert_ne!(
+        fine, loose,
+        "a loose tolerance must change the internal steps"
+    );
+    // DOPRI5 at rtol 1e-4 is still accurate to about 1e-5 relative here.
+    assert!((fine - loose).abs() < 1e-3 * fine);
+}
