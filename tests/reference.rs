@@ -68,6 +68,19 @@ impl Reference<'_> {
     }
 }
 
+/// Bisection for a sign change of `f` from + (at `a`) to - (at `b`): 60 halvings.
+fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    for _ in 0..60 {
+        let c = 0.5 * (a + b);
+        if f(c) > 0.0 {
+            a = c
+        } else {
+            b = c
+        }
+    }
+    0.5 * (a + b)
+}
+
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs().max(1e-300)
 }
@@ -115,18 +128,10 @@ fn check(inputs: Inputs) {
         let e = 1e-7 * p.t_f;
         fd(t + e) - fd(t - e)
     };
-    let (mut a, mut b) = (1e-3 * p.t_f, p.t_f * (1.0 - 1e-6));
+    let (a, b) = (1e-3 * p.t_f, p.t_f * (1.0 - 1e-6));
     if d(b) < 0.0 {
-        for _ in 0..60 {
-            let c = 0.5 * (a + b);
-            if d(c) > 0.0 {
-                a = c
-            } else {
-                b = c
-            }
-        }
         let shock = tr.opening_shock();
-        let t_ref = 0.5 * (a + b);
+        let t_ref = bisect(d, a, b);
         assert!(
             close(shock.t_O, t_ref, 1e-6),
             "t_O {} vs {t_ref}",
@@ -142,16 +147,7 @@ fn check(inputs: Inputs) {
     // Steady instant: bisection on V - SF·V_t after t_f, by the reference alone.
     let g = |t: f64| r.at(t)[0] - p.SF * p.V_t;
     if g(p.t_f) > 0.0 {
-        let (mut a, mut b) = (p.t_f, t_end);
-        for _ in 0..60 {
-            let c = 0.5 * (a + b);
-            if g(c) > 0.0 {
-                a = c
-            } else {
-                b = c
-            }
-        }
-        let t_ref = 0.5 * (a + b);
+        let t_ref = bisect(g, p.t_f, t_end);
         assert!(
             close(tr.t_steady, t_ref, 1e-9),
             "t_steady {} vs {t_ref}",

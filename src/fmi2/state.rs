@@ -75,16 +75,8 @@ const ANY_INSTANCE: u32 = m(&[
     Terminated,
     Error,
 ]);
-const GETTERS: u32 = m(&[
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-]);
+/// Get* and the like: every instance state but Instantiated.
+const GETTERS: u32 = ANY_INSTANCE & !(Instantiated as u32);
 
 /// Every fmi2 function that takes an instance.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
