@@ -236,11 +236,6 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The first check of a Get: the variable exists with this type.
-    pub fn check_get(&self, ty: VarType, vr: u32) -> Result<(), String> {
-        self.var(ty, vr).map(|_| ())
-    }
-
     /// fmi2GetReal.
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
