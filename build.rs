@@ -209,6 +209,7 @@ fn main() {
     let mut vrs = String::new();
     let mut starts = String::new();
     let mut seen = HashSet::new();
+    let mut lookup_arms = String::new();
     let mut outputs = BTreeSet::new();
     let mut initial_unknowns = BTreeSet::new();
     for (i, v) in md.model_variables.variables.iter().enumerate() {
@@ -258,6 +259,12 @@ fn main() {
                 v.name, v.value_reference
             ));
         }
+        writeln!(
+            lookup_arms,
+            "        (VarType::{ty}, {}) => Some(&VARIABLES[{i}]),",
+            v.value_reference
+        )
+        .unwrap();
         if causality == "output" {
             outputs.insert(index);
         }
@@ -338,6 +345,11 @@ fn main() {
     let n = md.model_variables.variables.len();
     writeln!(out, "/// Every ScalarVariable, in XML order (index i + 1).").unwrap();
     writeln!(out, "pub static VARIABLES: [VarInfo; {n}] = [\n{table}];").unwrap();
+    writeln!(
+        out,
+        "/// The variable of base type `ty` with value reference `vr`: one `match`, which the\n/// compiler turns into a jump table (fmi2GetReal calls it for every value).\n#[inline]\npub fn lookup(ty: VarType, vr: u32) -> Option<&'static VarInfo> {{\n    match (ty, vr) {{\n{lookup_arms}        _ => None,\n    }}\n}}"
+    )
+    .unwrap();
     writeln!(out, "/// Value references by variable name.").unwrap();
     writeln!(
         out,

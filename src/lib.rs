@@ -9,3 +9,4 @@ pub mod model;
 pub mod model_description;
 pub mod paper;
 pub mod physics;
+pub mod reference;

@@ -4,11 +4,11 @@
 
 use crate::fmi2::bytes::{ReadError, Reader, Writer};
 use crate::fmi2::model::{EventSink, Model};
-use crate::fmi2::vars::VarInfo;
+use crate::fmi2::vars::{VarInfo, VarType};
 use crate::model_description::{start, vr, GUID, LOG_CATEGORIES, VARIABLES};
 use crate::physics::params::{non_negative, positive, steady_factor};
 use crate::physics::trajectory::DEFAULT_RTOL;
-use crate::physics::{Canopy, Inputs, Parachute, Sample, Shock, Trajectory};
+use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
 
 /// The parameter values as the user set them (before overrides are resolved).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -72,11 +72,10 @@ impl Params {
     }
 }
 
-/// The outputs at the current time.
+/// The outputs at the current time (the shock, a running maximum, is derived on request).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Outputs {
     s: Sample,
-    shock: Shock,
     steady: bool,
 }
 
@@ -113,24 +112,27 @@ impl ParachuteModel {
         Ok(self.traj.as_ref().expect("just built"))
     }
 
-    fn outputs(&mut self) -> Result<Outputs, String> {
-        if let Some(o) = self.out {
-            return Ok(o);
+    /// The outputs at the current time, and their trajectory.
+    #[inline]
+    fn outputs(&mut self) -> Result<(&Outputs, &Trajectory), String> {
+        if self.out.is_none() {
+            self.trajectory()?;
+            self.out = Some(self.compute_outputs());
         }
-        self.trajectory()?;
-        let o = self.compute_outputs();
-        self.out = Some(o);
-        Ok(o)
+        match (&self.out, &self.traj) {
+            (Some(o), Some(tr)) => Ok((o, tr)),
+            _ => unreachable!("outputs are computed from an existing trajectory"),
+        }
     }
 
     /// The outputs at the current time; the trajectory must exist.
+    #[inline]
     fn compute_outputs(&mut self) -> Outputs {
         let tr = self.traj.as_ref().expect("trajectory exists");
         let tau = self.t - self.start_time;
         let s = tr.sample(tau, &mut self.cursor);
         Outputs {
             s,
-            shock: tr.shock(&s),
             steady: tau >= tr.t_steady,
         }
     }
@@ -150,6 +152,10 @@ impl Model for ParachuteModel {
     const GUID: &'static str = GUID;
     const LOG_CATEGORIES: &'static [&'static str] = &LOG_CATEGORIES;
 
+    fn lookup(ty: VarType, vr: u32) -> Option<&'static VarInfo> {
+        crate::model_description::lookup(ty, vr)
+    }
+
     fn new() -> Self {
         ParachuteModel {
             params: Params::start(),
@@ -162,6 +168,7 @@ impl Model for ParachuteModel {
         }
     }
 
+    #[inline]
     fn get_real(&mut self, r: u32) -> Result<f64, String> {
         let p = &self.params;
         Ok(match r {
@@ -185,19 +192,20 @@ impl Model for ParachuteModel {
             vr::V_t => self.parachute()?.V_t,
             vr::R_m => self.parachute()?.R_m,
             _ => {
-                let o = self.outputs()?;
+                let (o, tr) = self.outputs()?;
+                let shock = || tr.shock(&o.s);
                 match r {
                     vr::V => o.s.V,
                     vr::x => o.s.x,
                     vr::F_D => o.s.F_D,
                     vr::a => o.s.a,
                     vr::CDA => o.s.CDA,
-                    vr::F_max => o.shock.F_max,
-                    vr::t_O => o.shock.t_O,
-                    vr::a_max_g => o.shock.a_max_g,
+                    vr::F_max => shock().F_max,
+                    vr::t_O => shock().t_O,
+                    vr::a_max_g => shock().a_max_g,
                     vr::t_steady | vr::x_steady if !o.steady => 0.0,
-                    vr::t_steady => self.traj.as_ref().map_or(0.0, |t| t.t_steady),
-                    vr::x_steady => self.traj.as_ref().map_or(0.0, |t| t.x_steady),
+                    vr::t_steady => tr.t_steady,
+                    vr::x_steady => tr.x_steady,
                     _ => return Err(format!("Real value reference {r} has no value")),
                 }
             }
@@ -218,7 +226,7 @@ impl Model for ParachuteModel {
             vr::use_CD0 => Ok(p.use_CD0),
             vr::use_n => Ok(p.use_n),
             vr::use_beta => Ok(p.use_beta),
-            vr::steady => Ok(self.outputs()?.steady),
+            vr::steady => Ok(self.outputs()?.0.steady),
             _ => Err(format!("Boolean value reference {r} has no value")),
         }
     }
@@ -288,6 +296,7 @@ impl Model for ParachuteModel {
         self.t
     }
 
+    #[inline]
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
         let tau0 = self.t - self.start_time;
         self.t = t_end;
@@ -377,5 +386,29 @@ impl Model for ParachuteModel {
             m.outputs()?;
         }
         Ok(m)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::vars::lookup;
+
+    #[test]
+    fn the_generated_lookup_agrees_with_the_table() {
+        for ty in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            for r in 0..1000 {
+                assert_eq!(
+                    <ParachuteModel as Model>::lookup(ty, r),
+                    lookup(&VARIABLES, ty, r),
+                    "{ty:?} {r}"
+                );
+            }
+        }
     }
 }

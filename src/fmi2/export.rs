@@ -373,13 +373,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> Fmi2Status {
     guard(c, Func::GetBoolean, |i| {
         let vrs = in_slice(vr, nvr, "vr[]")?;
-        let values = out_slice(value, nvr, "value[]")?;
-        let mut b = vec![false; nvr];
-        let s = i.get_boolean(vrs, &mut b)?;
-        for (o, v) in values.iter_mut().zip(b) {
-            *o = v as Fmi2Boolean;
-        }
-        Ok(s)
+        i.get_boolean(vrs, out_slice(value, nvr, "value[]")?)
     })
 }
 
@@ -432,12 +426,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
     guard(c, Func::SetBoolean, |i| {
-        let vrs = in_slice(vr, nvr, "vr[]")?;
-        let values: Vec<bool> = in_slice(value, nvr, "value[]")?
-            .iter()
-            .map(|v| *v != 0)
-            .collect();
-        i.set_boolean(vrs, &values)
+        i.set_boolean(in_slice(vr, nvr, "vr[]")?, in_slice(value, nvr, "value[]")?)
     })
 }
 

@@ -5,7 +5,7 @@
 use super::bytes::{self, Reader, Writer};
 use super::model::Model;
 use super::state::{Func, State};
-use super::vars::{lookup, Causality, Initial, VarInfo, VarType, Variability};
+use super::vars::{Causality, Initial, VarInfo, VarType, Variability};
 use std::fmt;
 
 /// fmi2Status.
@@ -98,6 +98,7 @@ impl<M: Model> Instance<M> {
 
     /// Runs `f` if `func` is allowed in the current state; any error is logged and moves
     /// the instance to the Error state, as the standard prescribes for fmi2Error.
+    #[inline]
     pub fn call(&mut self, func: Func, f: impl FnOnce(&mut Self) -> CallResult) -> Status {
         if self.category_on("logCalls") {
             self.log(Status::Ok, "logCalls", format_args!("{}", func.name()));
@@ -195,8 +196,9 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
+    #[inline]
     fn var(&self, ty: VarType, vr: u32) -> Result<&'static VarInfo, String> {
-        lookup(M::VARIABLES, ty, vr).ok_or_else(|| {
+        M::lookup(ty, vr).ok_or_else(|| {
             let other = M::VARIABLES.iter().find(|v| v.vr == vr);
             match other {
                 Some(v) => format!(
@@ -237,6 +239,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2GetReal.
+    #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             let v = self.var(VarType::Real, *vr)?;
@@ -258,11 +261,11 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// fmi2GetBoolean.
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> CallResult {
+    /// fmi2GetBoolean, into fmi2Boolean (C int) values.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             self.var(VarType::Boolean, *vr)?;
-            *out = self.model.get_boolean(*vr)?;
+            *out = self.model.get_boolean(*vr)? as i32;
         }
         Ok(Status::Ok)
     }
@@ -295,18 +298,19 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// fmi2SetBoolean.
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
+    /// fmi2SetBoolean, from fmi2Boolean (C int) values: any non-zero value is true.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         for (vr, value) in vrs.iter().zip(values) {
             let v = self.var(VarType::Boolean, *vr)?;
             self.check_settable(v)?;
-            self.model.set_boolean(*vr, *value)?;
+            self.model.set_boolean(*vr, *value != 0)?;
         }
         Ok(Status::Ok)
     }
 
     /// fmi2DoStep: the step must start at the FMU's time (to rounding), have h > 0 and end
     /// at or before a defined stop time.
+    #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return Err(format!(

@@ -8,7 +8,7 @@
 //! - `export`: the 44 `extern "C"` entry points, the only `unsafe` code.
 
 pub mod bytes;
-mod export;
+pub mod export;
 pub mod instance;
 pub mod model;
 pub mod state;

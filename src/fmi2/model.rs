@@ -3,7 +3,7 @@
 //! for values it owns and validates their ranges.
 
 use super::bytes::{ReadError, Reader, Writer};
-use super::vars::VarInfo;
+use super::vars::{self, VarInfo, VarType};
 use std::fmt;
 
 /// Something the model reports while it computes (only formatted if the category is on).
@@ -17,6 +17,12 @@ pub trait Model: Clone + Sized + 'static {
     const GUID: &'static str;
     /// The log categories (generated from modelDescription.xml).
     const LOG_CATEGORIES: &'static [&'static str];
+
+    /// The variable of base type `ty` with value reference `vr`. The default searches
+    /// [`Model::VARIABLES`]; a model may supply a faster generated lookup.
+    fn lookup(ty: VarType, vr: u32) -> Option<&'static VarInfo> {
+        vars::lookup(Self::VARIABLES, ty, vr)
+    }
 
     /// A model with every start value.
     fn new() -> Self;

@@ -7,7 +7,9 @@
 //! - V_f = V_t: V = V_t, x = x_f + V_t·s.
 //!
 //! The logarithms are evaluated as (a - b) + ln(1 ∓ e^(-2a)) - ln(1 ∓ e^(-2b)), which neither
-//! overflows for long times nor loses digits near V_t.
+//! overflows for long times nor loses digits near V_t. One evaluation costs one exponential and
+//! one `ln`: with E = e^(-2a) - 1 (from `exp`, or `exp_m1` near a = 0), coth a = (2 + E)/(-E), tanh a = (-E)/(2 + E),
+//! 1 - e^(-2a) = -E and 1 + e^(-2a) = 2 + E; the b terms are constants.
 
 /// atanh(r) for 0 <= r < 1, written so that r close to 1 keeps its digits when `one_minus_r`
 /// is exact (computed as a difference of velocities, not as 1 - r).
@@ -43,7 +45,11 @@ pub struct ConstantDragDescent {
     pub V_t: f64,
     /// Time scale tau = V_t/g [s].
     pub tau: f64,
+    /// 1/tau [1/s].
+    inv_tau: f64,
     b: f64,
+    /// ln(1 ∓ e^(-2b)), the constant part of x.
+    ln_b: f64,
     branch: Branch,
 }
 
@@ -67,46 +73,55 @@ impl ConstantDragDescent {
         } else {
             (Branch::Terminal, 0.0)
         };
+        let e_b = (-2.0 * b).exp_m1();
+        let ln_b = match branch {
+            Branch::Above => (-e_b).ln(),
+            Branch::Below => (2.0 + e_b).ln(),
+            Branch::Terminal => 0.0,
+        };
         ConstantDragDescent {
             t0,
             V_f,
             x_f,
             V_t,
             tau: V_t / g,
+            inv_tau: g / V_t,
             b,
+            ln_b,
             branch,
         }
     }
 
-    /// Velocity and distance at `t` >= t0.
+    /// Velocity and distance at `t` >= t0 (exactly (V_f, x_f) at t0).
+    #[inline]
     pub fn at(&self, t: f64) -> VX {
         let s = t - self.t0;
-        let u = s / self.tau;
-        let a = u + self.b;
+        if s == 0.0 {
+            return VX {
+                V: self.V_f,
+                x: self.x_f,
+            };
+        }
+        let u = s * self.inv_tau;
         let scale = self.V_t * self.tau;
-        match self.branch {
-            Branch::Above => {
-                let V = self.V_t / a.tanh();
-                // ln(sinh a / sinh b) = (a - b) + ln(1 - e^-2a) - ln(1 - e^-2b)
-                let dx = u + (-(-2.0 * a).exp_m1()).ln() - (-(-2.0 * self.b).exp_m1()).ln();
-                VX {
-                    V,
-                    x: self.x_f + scale * dx,
-                }
-            }
-            Branch::Below => {
-                let V = self.V_t * a.tanh();
-                // ln(cosh a / cosh b) = (a - b) + ln(1 + e^-2a) - ln(1 + e^-2b)
-                let dx = u + (-2.0 * a).exp().ln_1p() - (-2.0 * self.b).exp().ln_1p();
-                VX {
-                    V,
-                    x: self.x_f + scale * dx,
-                }
-            }
-            Branch::Terminal => VX {
-                V: self.V_t,
-                x: self.x_f + self.V_t * s,
-            },
+        // E = e^(-2a) - 1, a = u + b. For 2a > 0.7 > ln 2, e^(-2a) < 1/2 and the subtraction
+        // loses no digits, so the cheaper `exp` serves; near a = 0 `exp_m1` keeps them.
+        let two_a = 2.0 * (u + self.b);
+        let E = if two_a > 0.7 {
+            (-two_a).exp() - 1.0
+        } else {
+            (-two_a).exp_m1()
+        };
+        let (V, dx) = match self.branch {
+            // V = V_t coth a; ln(sinh a / sinh b) = u + ln(1 - e^-2a) - ln(1 - e^-2b)
+            Branch::Above => (self.V_t * (2.0 + E) / -E, u + (-E).ln() - self.ln_b),
+            // V = V_t tanh a; ln(cosh a / cosh b) = u + ln(1 + e^-2a) - ln(1 + e^-2b)
+            Branch::Below => (self.V_t * -E / (2.0 + E), u + (2.0 + E).ln() - self.ln_b),
+            Branch::Terminal => (self.V_t, u),
+        };
+        VX {
+            V,
+            x: self.x_f + scale * dx,
         }
     }
 

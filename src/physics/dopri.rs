@@ -54,10 +54,11 @@ fn comb(y: &Y, h: f64, terms: &[(f64, &Y)]) -> Y {
     out
 }
 
-/// One Dormand–Prince step of size `h` from (`t`, `y`): the 5th-order solution and the
-/// difference to the embedded 4th-order one (the local error estimate).
-pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, h: f64) -> (Y, Y) {
-    let k1 = f(t, y);
+/// The 5th-order solution of one Dormand–Prince step of size `h` from (`t`, `y`), given the
+/// slope `k1` = f(t, y) (the node's, so it is not evaluated again), and the stages k1..k6.
+#[inline]
+fn solution<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, [Y; 6]) {
+    let k1 = *k1;
     let k2 = f(t + C2 * h, &comb(y, h, &[(A21, &k1)]));
     let k3 = f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)]));
     let k4 = f(
@@ -81,12 +82,26 @@ pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, h: f64) -> (Y, Y) {
         h,
         &[(B1, &k1), (B3, &k3), (B4, &k4), (B5, &k5), (B6, &k6)],
     );
+    (y5, [k1, k2, k3, k4, k5, k6])
+}
+
+/// The 5th-order solution of a step of size `h` from (`t`, `y`) with slope `k1` = f(t, y):
+/// five evaluations of `f`. Dense output uses it from the nearest accepted node.
+pub fn advance<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> Y {
+    solution(f, t, y, k1, h).0
+}
+
+/// One Dormand–Prince step of size `h` from (`t`, `y`) with slope `k1` = f(t, y): the
+/// 5th-order solution, the difference to the embedded 4th-order one (the local error
+/// estimate), and the slope at the new point (first same as last).
+pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, Y, Y) {
+    let (y5, [k1, _, k3, k4, k5, k6]) = solution(f, t, y, k1, h);
     let k7 = f(t + h, &y5);
     let mut err = [0.0; 2];
     for (i, e) in err.iter_mut().enumerate() {
         *e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
     }
-    (y5, err)
+    (y5, err, k7)
 }
 
 /// One accepted point of the solution.
@@ -96,6 +111,8 @@ pub struct Node {
     pub t: f64,
     /// State [V, x] at `t`.
     pub y: Y,
+    /// Slope f(t, y) there.
+    pub dy: Y,
 }
 
 /// Accuracy requested from the integrator.
@@ -143,10 +160,15 @@ pub fn integrate<F: Fn(f64, &Y) -> Y>(
     tol: &Tolerance,
     max_steps: usize,
 ) -> Result<Vec<Node>, SolverError> {
-    let mut nodes = vec![Node { t: t0, y: y0 }];
+    let mut nodes = vec![Node {
+        t: t0,
+        y: y0,
+        dy: f(t0, &y0),
+    }];
     let span = t_end - t0;
     let mut t = t0;
     let mut y = y0;
+    let mut dy = nodes[0].dy;
     // A small first step; the controller grows it quickly. It must be small because the
     // right-hand side may be singular at t0 (beta < 1 gives an infinite d(CDA)/dt).
     let mut h = span * 1e-4;
@@ -165,7 +187,7 @@ pub fn integrate<F: Fn(f64, &Y) -> Y>(
         if h <= f64::EPSILON * t.abs().max(span) * 0.5 {
             return Err(SolverError::StepSizeUnderflow { t });
         }
-        let (y_new, e) = step(f, t, &y, h);
+        let (y_new, e, dy_new) = step(f, t, &y, &dy, h);
         let mut sum = 0.0;
         for i in 0..2 {
             let sc = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
@@ -180,7 +202,8 @@ pub fn integrate<F: Fn(f64, &Y) -> Y>(
         if err <= 1.0 {
             t = if last { t_end } else { t + h };
             y = y_new;
-            nodes.push(Node { t, y });
+            dy = dy_new;
+            nodes.push(Node { t, y, dy });
             let mut fac = if err == 0.0 {
                 5.0
             } else {
@@ -208,8 +231,9 @@ mod tests {
         // y0' = -y0 (exp), y1' = cos t.
         let f = |t: f64, y: &Y| [-y[0], t.cos()];
         let exact = |h: f64| [(-h).exp(), h.sin()];
-        let (y1, _) = step(&f, 0.0, &[1.0, 0.0], 0.1);
-        let (y2, _) = step(&f, 0.0, &[1.0, 0.0], 0.05);
+        let y0 = [1.0, 0.0];
+        let (y1, _, _) = step(&f, 0.0, &y0, &f(0.0, &y0), 0.1);
+        let (y2, _, _) = step(&f, 0.0, &y0, &f(0.0, &y0), 0.05);
         let e1 = (y1[0] - exact(0.1)[0]).abs();
         let e2 = (y2[0] - exact(0.05)[0]).abs();
         // local error is O(h^6): halving h divides it by about 64

@@ -118,6 +118,21 @@ pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
     }
 }
 
+/// r^e for the filling law (Eq. 3), r = t/t_f in [0, 1]. The exponents of Table 1 (beta = 1
+/// or 2, and beta - 1) are done as products: `powf` is the costliest part of Eq. 6.
+#[inline]
+pub fn ratio_pow(r: f64, e: f64) -> f64 {
+    if e == 0.0 {
+        1.0
+    } else if e == 1.0 {
+        r
+    } else if e == 2.0 {
+        r * r
+    } else {
+        r.powf(e)
+    }
+}
+
 /// One fully determined descent: the effective values the equations use.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -214,7 +229,7 @@ impl Parachute {
         if t >= self.t_f {
             self.CDA0
         } else {
-            self.CDA_i + (self.CDA0 - self.CDA_i) * (t.max(0.0) / self.t_f).powf(self.beta)
+            self.CDA_i + (self.CDA0 - self.CDA_i) * ratio_pow(t.max(0.0) / self.t_f, self.beta)
         }
     }
 
@@ -225,7 +240,7 @@ impl Parachute {
             0.0
         } else {
             (self.CDA0 - self.CDA_i) * self.beta / self.t_f
-                * (t.max(0.0) / self.t_f).powf(self.beta - 1.0)
+                * ratio_pow(t.max(0.0) / self.t_f, self.beta - 1.0)
         }
     }
 

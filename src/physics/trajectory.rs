@@ -7,7 +7,7 @@
 
 use super::closed_form::{ConstantDragDescent, VX};
 use super::dopri::{self, Node, SolverError, Tolerance, Y};
-use super::params::Parachute;
+use super::params::{ratio_pow, Parachute};
 
 /// Default relative tolerance of the filling-phase integration.
 pub const DEFAULT_RTOL: f64 = 1e-12;
@@ -119,8 +119,8 @@ impl Trajectory {
     fn shock_indicator(&self, t: f64, V: f64) -> f64 {
         let p = &self.p;
         let r = t / p.t_f;
-        let cda = p.CDA_i + (p.CDA0 - p.CDA_i) * r.powf(p.beta);
-        let dcda = (p.CDA0 - p.CDA_i) * p.beta / p.t_f * r.powf(p.beta - 1.0);
+        let cda = p.CDA_i + (p.CDA0 - p.CDA_i) * ratio_pow(r, p.beta);
+        let dcda = (p.CDA0 - p.CDA_i) * p.beta / p.t_f * ratio_pow(r, p.beta - 1.0);
         let a = p.g - 0.5 * p.rho * cda * V * V / p.m;
         dcda * V + 2.0 * cda * a
     }
@@ -143,7 +143,7 @@ impl Trajectory {
         }
         let p = &self.p;
         let rhs = |t: f64, y: &Y| [p.accel(t, y[0]), y[0]];
-        dopri::step(&rhs, node.t, &node.y, t - node.t).0
+        dopri::advance(&rhs, node.t, &node.y, &node.dy, t - node.t)
     }
 
     fn find_peaks(&self) -> Vec<Peak> {
@@ -211,6 +211,7 @@ impl Trajectory {
 
     /// The outputs at `t` [s] since line stretch (t >= 0). `cursor` caches the node interval
     /// of the previous call, so a forward-marching caller pays no search.
+    #[inline]
     pub fn sample(&self, t: f64, cursor: &mut usize) -> Sample {
         let p = &self.p;
         let t = t.max(0.0);
@@ -220,11 +221,13 @@ impl Trajectory {
         } else {
             let last = self.nodes.len() - 1;
             let mut n = (*cursor).min(last - 1);
-            while n > 0 && self.nodes[n].t > t {
-                n -= 1;
-            }
-            while n + 1 < last && self.nodes[n + 1].t <= t {
-                n += 1;
+            if self.nodes[n].t > t || self.nodes[n + 1].t <= t {
+                if self.nodes[n + 2.min(last - n)].t > t && self.nodes[n].t <= t {
+                    n += 1; // the next interval: the usual forward march
+                } else {
+                    // a jump: the last node at or before t, by bisection
+                    n = self.nodes[..last].partition_point(|nd| nd.t <= t).max(1) - 1;
+                }
             }
             *cursor = n;
             let y = self.dense(n, t);

@@ -3,10 +3,12 @@
 //! - `fmu`:  build the release library and write target/fmu/Parachute.fmu
 //! - `demo`: the main job: Table 2 through the packaged FMU, beside the paper
 //! - `test`: the whole test suite (cargo tests, then Python tests in a pinned venv)
+//! - `bench`: benchmarks and docs/performance.md (`--quick`: a short smoke run)
 
 // Names follow the paper's nomenclature (V0, t_O, ...).
 #![allow(non_snake_case)]
 
+mod bench;
 mod demo;
 mod fmu;
 mod test;
@@ -42,7 +44,8 @@ fn main() -> ExitCode {
         Some("fmu") => fmu::build().map(|p| println!("wrote {}", p.display())),
         Some("demo") => demo::run(),
         Some("test") => test::run(),
-        _ => Err("usage: cargo xtask <fmu | demo | test>".into()),
+        Some("bench") => bench::run(args.iter().any(|a| a == "--quick")),
+        _ => Err("usage: cargo xtask <fmu | demo | test | bench [--quick]>".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

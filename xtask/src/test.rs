@@ -3,10 +3,12 @@
 //! scipy reference) in a venv with pinned packages that this task creates.
 
 use crate::{fmu, root, run as sh};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
-pub fn run_python_tests() -> Result<(), String> {
+/// The project's venv (.venv) with the pinned packages of tests/python/requirements.txt,
+/// created or updated when the pins change; returns its python.
+pub fn venv_python() -> Result<PathBuf, String> {
     let venv = root().join(".venv");
     let py = venv.join("bin/python");
     let req = root().join("tests/python/requirements.txt");
@@ -28,6 +30,11 @@ pub fn run_python_tests() -> Result<(), String> {
             .arg(&req))?;
         std::fs::write(&stamp, &wanted).map_err(|e| e.to_string())?;
     }
+    Ok(py)
+}
+
+pub fn run_python_tests() -> Result<(), String> {
+    let py = venv_python()?;
     sh(Command::new(&py)
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("PARACHUTE_FMU", fmu::fmu_path()))

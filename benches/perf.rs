@@ -1,0 +1,476 @@
+//! The performance harness (`cargo xtask bench`, or `cargo bench --bench perf`): the FMU's
+//! C ABI in a co-simulation master's loop, full runs of Table 2, and the paper's fixed-step
+//! method as the baseline, measured in the same run. See docs/performance.md.
+//!
+//! Method: each measurement repeats a sample (a timed loop of calls) after 3 warm-up samples
+//! until it has at least 15 samples and has spent its time budget; it reports the median
+//! and the quartiles of the per-unit time. Ratios are taken between medians of the same run.
+//!
+//! Arguments: `--out DIR` (default target/bench), `--quick` (short budgets, for CI smoke runs),
+//! `--lib PATH` (default $PARACHUTE_LIB or target/release/libparachute.so).
+
+#![allow(non_snake_case)] // the paper's nomenclature (F_max, ...)
+
+#[path = "../tests/common/host.rs"]
+mod host;
+
+use host::{Api, Fmu};
+use parachute::model_description::vr;
+use parachute::physics::{Inputs, Parachute, CANOPIES};
+use parachute::reference::{fixed_step, rk4::Reference, Events};
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+/// Median and quartiles of one measurement [ns per unit].
+#[derive(Clone, Copy)]
+struct Stats {
+    median: f64,
+    q1: f64,
+    q3: f64,
+}
+
+struct Harness {
+    budget: Duration,
+    progress: (usize, usize),
+}
+
+impl Harness {
+    /// Times `sample`, which runs some units of work and returns (timed duration, units).
+    fn measure(&mut self, what: &str, mut sample: impl FnMut() -> (Duration, u64)) -> Stats {
+        self.progress.0 += 1;
+        eprint!("[{:>2}/{}] {what} ... ", self.progress.0, self.progress.1);
+        for _ in 0..3 {
+            sample();
+        }
+        let mut per_unit = Vec::new();
+        let start = Instant::now();
+        while per_unit.len() < 15 || (start.elapsed() < self.budget && per_unit.len() < 100_000) {
+            let (d, units) = sample();
+            per_unit.push(d.as_nanos() as f64 / units.max(1) as f64);
+        }
+        per_unit.sort_by(f64::total_cmp);
+        let q = |f: f64| per_unit[((per_unit.len() - 1) as f64 * f).round() as usize];
+        let s = Stats {
+            median: q(0.5),
+            q1: q(0.25),
+            q3: q(0.75),
+        };
+        eprintln!("{} (n = {})", fmt_ns(s.median), per_unit.len());
+        s
+    }
+}
+
+fn fmt_ns(ns: f64) -> String {
+    if ns >= 1e6 {
+        format!("{:.3} ms", ns / 1e6)
+    } else if ns >= 1e3 {
+        format!("{:.2} µs", ns / 1e3)
+    } else {
+        format!("{ns:.1} ns")
+    }
+}
+
+fn timed(f: impl FnOnce() -> u64) -> (Duration, u64) {
+    let t = Instant::now();
+    let n = f();
+    (t.elapsed(), n)
+}
+
+const OUT_VRS: [u32; 3] = [vr::V, vr::x, vr::F_D];
+
+/// One master-loop step: doStep, then the three reads.
+#[inline]
+fn master_step(fmu: &mut Fmu, t: f64, h: f64, out: &mut [f64; 3]) {
+    let s = fmu.do_step(t, h) | fmu.get_reals(&OUT_VRS, out);
+    debug_assert_eq!(s, 0);
+    black_box(out);
+}
+
+/// A full 10 s run of the master loop at step h (instantiate, initialize, 10/h steps, free);
+/// returns the final F_max and x_steady read through the API.
+fn fmu_run(api: &Api, inputs: &Inputs, h: f64, t_end: f64, tol: Option<f64>) -> (f64, f64) {
+    let mut fmu = Fmu::new(api);
+    fmu.set_integer(vr::canopy, inputs.canopy);
+    fmu.set_real(vr::m, inputs.m);
+    fmu.set_real(vr::V0, inputs.V0);
+    fmu.initialize(tol);
+    let mut out = [0.0; 3];
+    let n = (t_end / h).round() as u64;
+    for k in 0..n {
+        master_step(&mut fmu, k as f64 * h, h, &mut out);
+    }
+    (fmu.get_real(vr::F_max), fmu.get_real(vr::x_steady))
+}
+
+/// Times `n` master-loop steps of size `h` from `t0` (reached by one untimed step), over a
+/// batch of fresh instances so that even a few steps per instance make a long timed loop.
+fn phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
+    let batch = (2000 / n.max(1)).max(1) as usize;
+    let mut fmus: Vec<Fmu> = (0..batch)
+        .map(|_| {
+            let mut f = Fmu::new(api);
+            f.initialize(None);
+            if t0 > 0.0 {
+                assert_eq!(f.do_step(0.0, t0), 0);
+            }
+            f
+        })
+        .collect();
+    let mut out = [0.0; 3];
+    timed(|| {
+        for fmu in &mut fmus {
+            for k in 0..n {
+                master_step(fmu, t0 + k as f64 * h, h, &mut out);
+            }
+        }
+        n * batch as u64
+    })
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    ((a - b) / b).abs()
+}
+
+/// max(|ΔF_max/F_max|, |Δx_steady/x_steady|) against the reference.
+fn event_error(F_max: f64, x_steady: f64, r: &Events) -> (f64, f64) {
+    (rel(F_max, r.F_max), rel(x_steady, r.x_steady))
+}
+
+fn sci(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else {
+        format!("{v:.1e}")
+    }
+}
+
+#[allow(non_snake_case)]
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let mut out_dir = PathBuf::from("target/bench");
+    let mut quick = false;
+    let mut lib =
+        std::env::var("PARACHUTE_LIB").unwrap_or_else(|_| "target/release/libparachute.so".into());
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--out" => out_dir = args.next().expect("--out DIR").into(),
+            "--quick" => quick = true,
+            "--lib" => lib = args.next().expect("--lib PATH"),
+            _ => {} // cargo bench passes --bench
+        }
+    }
+    std::fs::create_dir_all(&out_dir).expect("create the output directory");
+    // SAFETY: loading the FMU's own shared library runs no initialisers beyond Rust's std.
+    let library = unsafe { libloading::Library::new(&lib) }
+        .unwrap_or_else(|e| panic!("cannot load {lib}: {e} (run `cargo xtask fmu` first)"));
+    let api = Api::load(&library);
+    let hs = [1e-4, 1e-3, 1e-2, 0.1, 1.0];
+    let dts = [1e-2, 1e-3, 1e-4, 1e-5];
+    let tols = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12];
+    let spans = [10.0, 1e2, 1e3, 1e4, 1e5];
+    let mut h = Harness {
+        budget: Duration::from_millis(if quick { 30 } else { 600 }),
+        progress: (
+            0,
+            2 * hs.len() + 2 + 2 * CANOPIES.len() + dts.len() + tols.len() + spans.len() + 2,
+        ),
+    };
+    let case = Inputs::default(); // Table 2, first row
+    let p = Parachute::new(&case).expect("Table 2 case");
+    let reference = Reference::new(&p, 10.0).events_until(10.0);
+    let mut md = String::new();
+
+    // --- 1. the master loop, per step, while filling and after full inflation -------------
+    let mut loop_rows = Vec::new();
+    for &hh in &hs {
+        // the steps that end strictly before t_f, and those from t_f to the end of the
+        // default experiment (10 s)
+        let n_fill = (p.t_f / hh).ceil() as u64 - 1;
+        let n_post = ((10.0 - p.t_f) / hh).floor() as u64;
+        let fill = (n_fill > 0).then(|| {
+            h.measure(&format!("doStep+GetReal while filling, h = {hh:e}"), || {
+                phase(&api, 0.0, hh, n_fill)
+            })
+        });
+        let post = h.measure(
+            &format!("doStep+GetReal after inflation, h = {hh:e}"),
+            || phase(&api, p.t_f, hh, n_post),
+        );
+        loop_rows.push((hh, fill, post));
+    }
+    let euler_step = h.measure(
+        "paper's method, one Euler step (dt = 1e-4, 10 s run)",
+        || {
+            let r = timed(|| fixed_step::run(&p, 1e-4, 10.0, false).steps);
+            black_box(r)
+        },
+    );
+    writeln!(
+        md,
+        "### The master loop: fmi2DoStep, then fmi2GetReal of V, x and F_D\n"
+    )
+    .unwrap();
+    writeln!(md, "Table 2's first row (ribbon, m = 100 kg, V0 = 100 m/s, t_f = {:.4} s). While filling: the steps from 0 that end before t_f. After inflation: the steps from t_f to 10 s (the default experiment). Median [quartiles] per step; per simulated second = per step / h.\n", p.t_f).unwrap();
+    writeln!(md, "| h [s] | while filling: ns/step | ns per simulated s | after inflation: ns/step | ns per simulated s |").unwrap();
+    writeln!(md, "|---:|---:|---:|---:|---:|").unwrap();
+    for (hh, fill, post) in &loop_rows {
+        let f = fill.map_or(("n/a (h > t_f)".into(), "n/a".into()), |s| {
+            (
+                format!("{:.0} [{:.0}, {:.0}]", s.median, s.q1, s.q3),
+                format!("{:.3e}", s.median / hh),
+            )
+        });
+        writeln!(
+            md,
+            "| {hh:e} | {} | {} | {:.1} [{:.1}, {:.1}] | {:.3e} |",
+            f.0,
+            f.1,
+            post.median,
+            post.q1,
+            post.q3,
+            post.median / hh
+        )
+        .unwrap();
+    }
+    writeln!(md, "\nBaseline in the same run: the paper's method costs {:.1} ns per Euler step of Eq. 6 (averaged over a 10 s run at dt = 1e-4 s), that is {:.3e} ns per simulated second.\n", euler_step.median, euler_step.median / 1e-4).unwrap();
+
+    // --- 2. the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4 ------------------
+    let fmu_10s = h.measure("FMU: full 10 s run, h = 1e-3 (instantiate to free)", || {
+        timed(|| {
+            black_box(fmu_run(&api, &case, 1e-3, 10.0, None));
+            1
+        })
+    });
+    let euler_10s = h.measure("paper's method: full 10 s run, dt = 1e-4", || {
+        timed(|| {
+            black_box(fixed_step::run(&p, 1e-4, 10.0, false));
+            1
+        })
+    });
+    let (fmu_F, fmu_x) = fmu_run(&api, &case, 1e-3, 10.0, None);
+    let e_run = fixed_step::run(&p, 1e-4, 10.0, false).events;
+    let fmu_err = event_error(fmu_F, fmu_x, &reference);
+    let eul_err = event_error(e_run.F_max, e_run.x_steady, &reference);
+    // the reference's own accuracy bounds how small a measured error can be
+    let floor = 1e-13;
+    let gain = |e: f64, f: f64| e / f.max(floor);
+    let cost_ratio = fmu_10s.median / euler_10s.median;
+    let acc_F = gain(eul_err.0, fmu_err.0);
+    let acc_x = gain(eul_err.1, fmu_err.1);
+    let post_1e3 = loop_rows[1].2.median;
+    writeln!(md, "### Target: a 10 s run of the master loop\n").unwrap();
+    writeln!(
+        md,
+        "| method | time per run | rel. error F_max | rel. error x_steady |"
+    )
+    .unwrap();
+    writeln!(md, "|---|---:|---:|---:|").unwrap();
+    writeln!(md, "| FMU, h = 1e-3 s (instantiate, initialize, 10 000 × (doStep + 3 reads), free) | {} | {} | {} |", fmt_ns(fmu_10s.median), sci(fmu_err.0), sci(fmu_err.1)).unwrap();
+    writeln!(
+        md,
+        "| paper's method, Euler dt = 1e-4 s (100 000 steps) | {} | {} | {} |\n",
+        fmt_ns(euler_10s.median),
+        sci(eul_err.0),
+        sci(eul_err.1)
+    )
+    .unwrap();
+    writeln!(md, "Errors are against the RK4 reference, whose own accuracy is about {floor:.0e}; an FMU error below that is counted as {floor:.0e} in the ratios.\n").unwrap();
+    let verdict = |ok: bool| if ok { "**met**" } else { "**missed**" };
+    writeln!(md, "| target | measured | |").unwrap();
+    writeln!(md, "|---|---:|---|").unwrap();
+    writeln!(
+        md,
+        "| FMU cost / baseline cost <= 1 | {cost_ratio:.2} | {} |",
+        verdict(cost_ratio <= 1.0)
+    )
+    .unwrap();
+    writeln!(
+        md,
+        "| accuracy gain in F_max >= 1e5 | {acc_F:.1e} | {} |",
+        verdict(acc_F >= 1e5)
+    )
+    .unwrap();
+    writeln!(
+        md,
+        "| accuracy gain in x_steady >= 1e5 | {acc_x:.1e} | {} |",
+        verdict(acc_x >= 1e5)
+    )
+    .unwrap();
+    writeln!(
+        md,
+        "| one step after inflation (h = 1e-3) < 100 ns | {post_1e3:.1} ns | {} |\n",
+        verdict(post_1e3 < 100.0)
+    )
+    .unwrap();
+
+    // --- 3. full runs to the steady instant, all of Table 2 --------------------------------
+    writeln!(
+        md,
+        "### Full runs to the steady instant, Table 2 (m = 100 kg, V0 = 100 m/s)\n"
+    )
+    .unwrap();
+    writeln!(md, "FMU: instantiate, set the canopy, initialize, then doStep (h = 1e-3 s) + GetReal(V, x, F_D) + GetBoolean(steady) until steady, free. Baseline: the paper's Euler at dt = 1e-4 s until steady.\n").unwrap();
+    writeln!(md, "| canopy | t_steady [s] | FMU per run | baseline per run | FMU / baseline | FMU rel. error x_steady | baseline rel. error x_steady |").unwrap();
+    writeln!(md, "|---|---:|---:|---:|---:|---:|---:|").unwrap();
+    let mut ratios = Vec::new();
+    for c in &CANOPIES {
+        let inp = Inputs {
+            canopy: c.no,
+            ..case
+        };
+        let pc = Parachute::new(&inp).expect("Table 2 case");
+        let run = || {
+            let mut fmu = Fmu::new(&api);
+            fmu.set_integer(vr::canopy, c.no);
+            fmu.initialize(None);
+            let mut out = [0.0; 3];
+            let mut k = 0u64;
+            while !fmu.get_boolean(vr::steady) {
+                master_step(&mut fmu, k as f64 * 1e-3, 1e-3, &mut out);
+                k += 1;
+            }
+            fmu.get_real(vr::x_steady)
+        };
+        let f = h.measure(&format!("FMU run to steady, {}", c.name), || {
+            timed(|| {
+                black_box(run());
+                1
+            })
+        });
+        let b = h.measure(&format!("baseline run to steady, {}", c.name), || {
+            timed(|| {
+                black_box(fixed_step::run(&pc, 1e-4, f64::INFINITY, true));
+                1
+            })
+        });
+        let r = Reference::new(&pc, 0.0).events_until(f64::INFINITY);
+        let xb = fixed_step::run(&pc, 1e-4, f64::INFINITY, true)
+            .events
+            .x_steady;
+        ratios.push(f.median / b.median);
+        writeln!(
+            md,
+            "| {} | {:.3} | {} | {} | {:.2} | {} | {} |",
+            c.name,
+            r.t_steady,
+            fmt_ns(f.median),
+            fmt_ns(b.median),
+            f.median / b.median,
+            sci(rel(run(), r.x_steady)),
+            sci(rel(xb, r.x_steady))
+        )
+        .unwrap();
+    }
+    ratios.sort_by(f64::total_cmp);
+    writeln!(
+        md,
+        "\nFMU / baseline over the 16 canopies: median {:.2}, range {:.2} to {:.2}.\n",
+        ratios[8], ratios[0], ratios[15]
+    )
+    .unwrap();
+
+    // --- 4. work-precision ----------------------------------------------------------------
+    let mut csv = String::from("method,setting,cost_ns,err_F_max,err_x_steady\n");
+    writeln!(md, "### Work and precision (10 s run, Table 2 first row)\n").unwrap();
+    writeln!(
+        md,
+        "| method | setting | time per run | rel. error F_max | rel. error x_steady |"
+    )
+    .unwrap();
+    writeln!(md, "|---|---|---:|---:|---:|").unwrap();
+    for &dt in &dts {
+        let s = h.measure(&format!("paper's method, dt = {dt:e}"), || {
+            timed(|| {
+                black_box(fixed_step::run(&p, dt, 10.0, false));
+                1
+            })
+        });
+        let e = fixed_step::run(&p, dt, 10.0, false).events;
+        let (eF, ex) = event_error(e.F_max, e.x_steady, &reference);
+        writeln!(
+            md,
+            "| paper's method (Euler) | dt = {dt:e} s | {} | {} | {} |",
+            fmt_ns(s.median),
+            sci(eF),
+            sci(ex)
+        )
+        .unwrap();
+        writeln!(csv, "euler,dt={dt:e},{},{eF:e},{ex:e}", s.median).unwrap();
+    }
+    for &tol in &tols {
+        let s = h.measure(&format!("FMU 10 s run, tolerance {tol:e}"), || {
+            timed(|| {
+                black_box(fmu_run(&api, &case, 1e-3, 10.0, Some(tol)));
+                1
+            })
+        });
+        let (F, x) = fmu_run(&api, &case, 1e-3, 10.0, Some(tol));
+        let (eF, ex) = event_error(F, x, &reference);
+        writeln!(
+            md,
+            "| FMU (h = 1e-3 s) | tolerance = {tol:e} | {} | {} | {} |",
+            fmt_ns(s.median),
+            sci(eF),
+            sci(ex)
+        )
+        .unwrap();
+        writeln!(csv, "fmu,tol={tol:e},{},{eF:e},{ex:e}", s.median).unwrap();
+    }
+    writeln!(md).unwrap();
+
+    // --- 5. cost against the simulated span ----------------------------------------------
+    writeln!(
+        md,
+        "### Cost against the simulated time span (h = 1 s after inflation)\n"
+    )
+    .unwrap();
+    writeln!(md, "| span [s] | steps | ns per step |").unwrap();
+    writeln!(md, "|---:|---:|---:|").unwrap();
+    for &span in &spans {
+        let n = span as u64;
+        let s = h.measure(&format!("after inflation to t = {span:e} s, h = 1"), || {
+            let mut fmu = Fmu::new(&api);
+            fmu.initialize(None);
+            assert_eq!(fmu.do_step(0.0, p.t_f), 0);
+            let mut out = [0.0; 3];
+            timed(|| {
+                for k in 0..n {
+                    master_step(&mut fmu, p.t_f + k as f64, 1.0, &mut out);
+                }
+                assert!(out.iter().all(|v| v.is_finite()));
+                n
+            })
+        });
+        writeln!(md, "| {span:e} | {n} | {:.1} |", s.median).unwrap();
+    }
+    let init = h.measure(
+        "instantiate + initialize + free (the filling-phase integration)",
+        || {
+            timed(|| {
+                let mut fmu = Fmu::new(&api);
+                fmu.initialize(None);
+                1
+            })
+        },
+    );
+    writeln!(
+        md,
+        "\nInstantiate, initialize (which integrates the whole filling phase once) and free: {}.\n",
+        fmt_ns(init.median)
+    )
+    .unwrap();
+
+    std::fs::write(out_dir.join("tables.md"), md).expect("write tables.md");
+    std::fs::write(out_dir.join("work_precision.csv"), csv).expect("write work_precision.csv");
+    std::fs::write(
+        out_dir.join("summary.json"),
+        format!(
+            "{{\"cost_ratio\": {cost_ratio}, \"accuracy_gain_F_max\": {acc_F}, \"accuracy_gain_x_steady\": {acc_x}, \"post_step_ns\": {post_1e3}, \"fmu_10s_ns\": {}, \"euler_10s_ns\": {}}}\n",
+            fmu_10s.median, euler_10s.median
+        ),
+    )
+    .expect("write summary.json");
+    eprintln!("wrote {}", out_dir.display());
+}

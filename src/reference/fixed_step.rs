@@ -1,0 +1,97 @@
+//! The paper's method (section III): "an explicit solution" of Eq. 6 at a fixed time step of
+//! 0.01, 0.001 or 0.0001 s, stopped when V reaches SF·V_t. The paper does not name its
+//! scheme; this is the plainest explicit one, forward Euler, with the events read off the
+//! steps: F_max is the largest F_D at a step, t_O that step's time, and the steady instant the
+//! first step (at or after t_f) that meets the criterion. The grid t_k = k·dt does not hit t_f.
+//!
+//! It exists as a baseline for benchmarks and reports, so it is written as plainly as the
+//! paper describes it, not tuned.
+
+use super::{dV_dt, is_steady, Events};
+use crate::physics::Parachute;
+
+/// The result of one fixed-step run.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixedStepRun {
+    /// Events sampled at the steps.
+    pub events: Events,
+    /// Velocity [m/s] at the last step.
+    pub V: f64,
+    /// Distance [m] at the last step.
+    pub x: f64,
+    /// Time of the last step [s].
+    pub t: f64,
+    /// Steps taken.
+    pub steps: u64,
+}
+
+/// Forward Euler on Eq. 6 with step `dt` [s] from line stretch until `t_end` [s] (or until
+/// the steady instant, if `stop_at_steady`).
+#[allow(non_snake_case)]
+pub fn run(p: &Parachute, dt: f64, t_end: f64, stop_at_steady: bool) -> FixedStepRun {
+    let (mut V, mut x) = (p.V0, 0.0);
+    let mut F_max = f64::NEG_INFINITY;
+    let mut t_O = 0.0;
+    let (mut t_steady, mut x_steady) = (f64::NAN, f64::NAN);
+    let mut k = 0u64;
+    loop {
+        let t = k as f64 * dt;
+        let a = dV_dt(p, t, V);
+        let F_D = p.m * (p.g - a);
+        if F_D > F_max {
+            F_max = F_D;
+            t_O = t;
+        }
+        if t_steady.is_nan() && t >= p.t_f && is_steady(p, V) {
+            t_steady = t;
+            x_steady = x;
+            if stop_at_steady {
+                break;
+            }
+        }
+        if t >= t_end {
+            break;
+        }
+        x += dt * V;
+        V += dt * a;
+        k += 1;
+    }
+    FixedStepRun {
+        events: Events {
+            F_max,
+            t_O,
+            a_max_g: F_max / (p.m * p.g) - 1.0,
+            t_steady,
+            x_steady,
+        },
+        V,
+        x,
+        t: k as f64 * dt,
+        steps: k,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Inputs;
+    use crate::reference::rk4::Reference;
+
+    /// Forward Euler converges at first order: halving dt halves the error in x_steady and
+    /// F_max (to within 20 %, the grid's phase relative to the events varies).
+    #[test]
+    fn converges_at_first_order_to_the_reference() {
+        let p = Parachute::new(&Inputs::default()).unwrap();
+        let r = Reference::new(&p, 0.0).events_until(f64::INFINITY);
+        let err = |dt: f64| {
+            let e = run(&p, dt, 100.0, true).events;
+            ((e.x_steady - r.x_steady).abs(), (e.F_max - r.F_max).abs())
+        };
+        let (a, b) = (err(1e-4), err(0.5e-4));
+        for (ea, eb) in [(a.0, b.0), (a.1, b.1)] {
+            let order = (ea / eb).log2();
+            assert!((0.6..1.4).contains(&order), "observed order {order}");
+        }
+    }
+}

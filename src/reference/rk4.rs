@@ -1,0 +1,175 @@
+//! The independent high-accuracy reference: classical RK4 at a fixed step h = t_f/2^14 (so the
+//! grid has a node exactly at t_f, and the global error, O(h^4), is about 1e-13 relative for
+//! the paper's cases), run straight through t_f with no closed form. Between nodes, one partial
+//! RK4 step from the node before. Events by bisection (60 halvings, to the last bit) on the
+//! analytic dF_D/dt and on the steady criterion, evaluated on that reference solution.
+
+use super::{dV_dt, is_steady, Events};
+use crate::physics::Parachute;
+
+/// Grid steps per filling time.
+pub const STEPS_PER_T_F: f64 = 16384.0;
+
+/// The reference solution of one descent.
+pub struct Reference {
+    p: Parachute,
+    h: f64,
+    /// (V, x) at t = k·h.
+    nodes: Vec<[f64; 2]>,
+}
+
+#[allow(non_snake_case)]
+impl Reference {
+    /// The reference from line stretch until `t_end` [s], extended if needed until the descent
+    /// is steady (at most `max_steps` steps).
+    pub fn new(p: &Parachute, t_end: f64) -> Reference {
+        const MAX_STEPS: usize = 50_000_000;
+        let h = p.t_f / STEPS_PER_T_F;
+        let mut r = Reference {
+            p: *p,
+            h,
+            nodes: vec![[p.V0, 0.0]],
+        };
+        loop {
+            let k = r.nodes.len() - 1;
+            let t = k as f64 * h;
+            let y = r.nodes[k];
+            let done = t >= t_end && t >= p.t_f && is_steady(p, y[0]);
+            if done || k >= MAX_STEPS {
+                break;
+            }
+            let y1 = r.step(t, y, h);
+            r.nodes.push(y1);
+        }
+        r
+    }
+
+    /// The parameters.
+    pub fn parachute(&self) -> &Parachute {
+        &self.p
+    }
+
+    fn step(&self, t: f64, y: [f64; 2], h: f64) -> [f64; 2] {
+        let p = &self.p;
+        let v1 = y[0];
+        let k1 = dV_dt(p, t, v1);
+        let v2 = v1 + h / 2.0 * k1;
+        let k2 = dV_dt(p, t + h / 2.0, v2);
+        let v3 = v1 + h / 2.0 * k2;
+        let k3 = dV_dt(p, t + h / 2.0, v3);
+        let v4 = v1 + h * k3;
+        let k4 = dV_dt(p, t + h, v4);
+        [
+            v1 + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4),
+            // x' = V, with the same stages
+            y[1] + h / 6.0 * (v1 + 2.0 * v2 + 2.0 * v3 + v4),
+        ]
+    }
+
+    /// Last time covered [s].
+    pub fn t_end(&self) -> f64 {
+        (self.nodes.len() - 1) as f64 * self.h
+    }
+
+    /// (V [m/s], x [m]) at `t` in [0, t_end].
+    pub fn at(&self, t: f64) -> [f64; 2] {
+        let k = ((t / self.h).floor().max(0.0) as usize).min(self.nodes.len() - 1);
+        let s = k as f64 * self.h;
+        if t > s {
+            self.step(s, self.nodes[k], t - s)
+        } else {
+            self.nodes[k]
+        }
+    }
+
+    fn cda(&self, t: f64) -> f64 {
+        let p = &self.p;
+        if t < p.t_f {
+            p.CDA_i + (p.CDA0 - p.CDA_i) * (t / p.t_f).powf(p.beta)
+        } else {
+            p.CDA0
+        }
+    }
+
+    /// F_D [N] at `t`.
+    pub fn F_D(&self, t: f64) -> f64 {
+        let V = self.at(t)[0];
+        0.5 * self.p.rho * self.cda(t) * V * V
+    }
+
+    /// The sign of dF_D/dt inside the filling phase: d(CDA)/dt·V + 2·CDA·dV/dt.
+    fn shock_indicator(&self, t: f64) -> f64 {
+        let p = &self.p;
+        let V = self.at(t)[0];
+        let dcda = (p.CDA0 - p.CDA_i) * p.beta / p.t_f * (t / p.t_f).powf(p.beta - 1.0);
+        dcda * V + 2.0 * self.cda(t) * dV_dt(p, t, V)
+    }
+
+    /// The events over [0, `t`]: the largest F_D (interior peaks of the filling phase, the
+    /// ends and the kink at t_f; F_D is monotone after t_f) and the steady instant.
+    pub fn events_until(&self, t: f64) -> Events {
+        let p = self.p;
+        let t = t.min(self.t_end());
+        let mut best = (self.F_D(0.0), 0.0);
+        let mut consider = |F: f64, at: f64| {
+            if F > best.0 {
+                best = (F, at);
+            }
+        };
+        let k_f = (p.t_f / self.h).round() as usize;
+        let mut e_prev = self.shock_indicator(0.5 * self.h);
+        for k in 1..=k_f {
+            let b = (k as f64 * self.h).min(p.t_f * (1.0 - 1e-15));
+            if b > t {
+                break;
+            }
+            let e_b = self.shock_indicator(b);
+            if e_prev > 0.0 && e_b <= 0.0 {
+                let tp = bisect(|s| self.shock_indicator(s), (k - 1) as f64 * self.h, b);
+                consider(self.F_D(tp), tp);
+            }
+            e_prev = e_b;
+        }
+        if t >= p.t_f {
+            consider(self.F_D(p.t_f), p.t_f);
+        }
+        consider(self.F_D(t), t);
+        let (t_steady, x_steady) = self.steady().unwrap_or((f64::NAN, f64::NAN));
+        Events {
+            F_max: best.0,
+            t_O: best.1,
+            a_max_g: best.0 / (p.m * p.g) - 1.0,
+            t_steady,
+            x_steady,
+        }
+    }
+
+    /// The steady instant and distance, if the reference reaches them.
+    pub fn steady(&self) -> Option<(f64, f64)> {
+        let p = &self.p;
+        let k_f = (p.t_f / self.h).round() as usize;
+        if is_steady(p, self.nodes[k_f.min(self.nodes.len() - 1)][0]) {
+            return Some((p.t_f, self.at(p.t_f)[1]));
+        }
+        let k = (k_f..self.nodes.len()).find(|&k| is_steady(p, self.nodes[k][0]))?;
+        let dist = |s: f64| (self.at(s)[0] / p.V_t - 1.0).abs() - (p.SF - 1.0);
+        let ts = bisect(dist, (k - 1) as f64 * self.h, k as f64 * self.h);
+        Some((ts, self.at(ts)[1]))
+    }
+}
+
+/// Bisection for a sign change of `f` from + (at `a`) to <= 0 (at `b`), to the last bit.
+fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    for _ in 0..80 {
+        let c = 0.5 * (a + b);
+        if c <= a || c >= b {
+            break;
+        }
+        if f(c) > 0.0 {
+            a = c
+        } else {
+            b = c
+        }
+    }
+    b
+}

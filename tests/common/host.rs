@@ -1,0 +1,216 @@
+//! A minimal FMI 2.0 Co-Simulation host for Rust tests and benchmarks: the fmi2 function
+//! pointers either from the packaged shared library (dlopen, as a master loads it) or from this
+//! crate's own exports (in-process, so a test's global allocator sees every allocation).
+//! Calling C function pointers is unsafe by nature; each call states why it is sound.
+#![allow(dead_code, non_snake_case)]
+
+use parachute::model_description::GUID;
+use std::ffi::{c_char, c_int, c_uint, c_void, CString};
+
+pub type Component = *mut c_void;
+type Str = *const c_char;
+
+/// fmi2CallbackFunctions, as the standard lays it out.
+#[repr(C)]
+pub struct Callbacks {
+    logger: *const c_void,
+    allocate_memory: *const c_void,
+    free_memory: *const c_void,
+    step_finished: *const c_void,
+    component_environment: *mut c_void,
+}
+
+/// The logger. The standard declares it variadic; stable Rust cannot define a variadic
+/// function, so this takes the one `char*` the FMU passes after its "%s" format (the FMU never
+/// sends anything else). On x86-64 System V a variadic call passes its arguments in the same
+/// registers as this fixed signature.
+extern "C" fn logger(_env: *mut c_void, _name: Str, status: c_int, _cat: Str, _fmt: Str, msg: Str) {
+    if status >= 3 && !msg.is_null() {
+        // SAFETY: the FMU passes a NUL-terminated message valid for the call.
+        let m = unsafe { std::ffi::CStr::from_ptr(msg) };
+        eprintln!("FMU error: {}", m.to_string_lossy());
+    }
+}
+
+pub static CALLBACKS: Callbacks = Callbacks {
+    logger: logger as *const c_void,
+    allocate_memory: std::ptr::null(),
+    free_memory: std::ptr::null(),
+    step_finished: std::ptr::null(),
+    component_environment: std::ptr::null_mut(),
+};
+// SAFETY: the table is immutable and holds only function and null pointers.
+unsafe impl Sync for Callbacks {}
+
+type VrPtr = *const c_uint;
+
+type InstantiateFn =
+    unsafe extern "C" fn(Str, c_int, Str, Str, *const Callbacks, c_int, c_int) -> Component;
+
+/// The fmi2 functions a Co-Simulation master calls.
+pub struct Api {
+    pub instantiate: InstantiateFn,
+    pub free_instance: unsafe extern "C" fn(Component),
+    pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
+    pub enter_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
+    pub exit_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
+    pub do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
+    pub get_real: unsafe extern "C" fn(Component, VrPtr, usize, *mut f64) -> c_int,
+    pub get_boolean: unsafe extern "C" fn(Component, VrPtr, usize, *mut c_int) -> c_int,
+    pub set_real: unsafe extern "C" fn(Component, VrPtr, usize, *const f64) -> c_int,
+    pub set_integer: unsafe extern "C" fn(Component, VrPtr, usize, *const c_int) -> c_int,
+}
+
+macro_rules! api_from {
+    ($get:ident, $instantiate:expr) => {
+        Api {
+            instantiate: $instantiate,
+            free_instance: $get!(fmi2FreeInstance),
+            setup_experiment: $get!(fmi2SetupExperiment),
+            enter_initialization_mode: $get!(fmi2EnterInitializationMode),
+            exit_initialization_mode: $get!(fmi2ExitInitializationMode),
+            do_step: $get!(fmi2DoStep),
+            get_real: $get!(fmi2GetReal),
+            get_boolean: $get!(fmi2GetBoolean),
+            set_real: $get!(fmi2SetReal),
+            set_integer: $get!(fmi2SetInteger),
+        }
+    };
+}
+
+impl Api {
+    /// This crate's own exports, linked into the test binary.
+    pub fn in_process() -> Api {
+        use parachute::fmi2::export as e;
+        macro_rules! direct {
+            ($f:ident) => {
+                e::$f as _
+            };
+        }
+        let f = e::fmi2Instantiate;
+        // SAFETY: the two signatures differ only in the pointee of the callbacks pointer, and
+        // `Callbacks` has the same repr(C) layout as the FMU's fmi2CallbackFunctions.
+        let instantiate =
+            unsafe { std::mem::transmute::<*const (), InstantiateFn>(f as *const ()) };
+        api_from!(direct, instantiate)
+    }
+
+    /// The exports of a shared library (the FMU's binary). The library must outlive the Api.
+    pub fn load(lib: &libloading::Library) -> Api {
+        macro_rules! sym {
+            ($f:ident) => {
+                // SAFETY: the symbol is the FMU's export of that name, whose C signature is the
+                // standard's, which the field type spells out; `lib` outlives the Api.
+                *unsafe { lib.get(concat!(stringify!($f), "\0").as_bytes()) }
+                    .unwrap_or_else(|e| panic!("{}: {e}", stringify!($f)))
+            };
+        }
+        api_from!(sym, sym!(fmi2Instantiate))
+    }
+}
+
+/// One instance, freed on drop.
+pub struct Fmu<'a> {
+    pub api: &'a Api,
+    pub c: Component,
+}
+
+fn ok(status: c_int, what: &str) {
+    assert_eq!(status, 0, "{what} returned status {status}");
+}
+
+impl<'a> Fmu<'a> {
+    /// Instantiates a Co-Simulation instance with logging off.
+    pub fn new(api: &'a Api) -> Fmu<'a> {
+        let name = CString::new("host").unwrap();
+        let guid = CString::new(GUID).unwrap();
+        // SAFETY: all strings are NUL-terminated and outlive the call; CALLBACKS is static.
+        let c = unsafe {
+            (api.instantiate)(
+                name.as_ptr(),
+                1,
+                guid.as_ptr(),
+                c"".as_ptr(),
+                &CALLBACKS,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate failed");
+        Fmu { api, c }
+    }
+
+    pub fn set_real(&mut self, vr: u32, v: f64) {
+        // SAFETY: one value reference and one value, both live for the call.
+        ok(
+            unsafe { (self.api.set_real)(self.c, &vr, 1, &v) },
+            "fmi2SetReal",
+        );
+    }
+
+    pub fn set_integer(&mut self, vr: u32, v: i32) {
+        // SAFETY: as set_real.
+        ok(
+            unsafe { (self.api.set_integer)(self.c, &vr, 1, &v) },
+            "fmi2SetInteger",
+        );
+    }
+
+    /// SetupExperiment (tolerance if given, start 0, no stop time) and initialization.
+    pub fn initialize(&mut self, tolerance: Option<f64>) {
+        let (tol_on, tol) = (tolerance.is_some() as c_int, tolerance.unwrap_or(0.0));
+        // SAFETY: `self.c` is a live instance; these take no pointers.
+        unsafe {
+            ok(
+                (self.api.setup_experiment)(self.c, tol_on, tol, 0.0, 0, 0.0),
+                "fmi2SetupExperiment",
+            );
+            ok(
+                (self.api.enter_initialization_mode)(self.c),
+                "fmi2EnterInitializationMode",
+            );
+            ok(
+                (self.api.exit_initialization_mode)(self.c),
+                "fmi2ExitInitializationMode",
+            );
+        }
+    }
+
+    /// fmi2DoStep; returns the status.
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> c_int {
+        // SAFETY: `self.c` is a live instance; no pointers.
+        unsafe { (self.api.do_step)(self.c, t, h, 1) }
+    }
+
+    /// fmi2GetReal into `out`; returns the status.
+    #[inline]
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> c_int {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: both arrays have vrs.len() elements and live for the call.
+        unsafe { (self.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+    }
+
+    pub fn get_real(&mut self, vr: u32) -> f64 {
+        let mut v = [0.0];
+        ok(self.get_reals(&[vr], &mut v), "fmi2GetReal");
+        v[0]
+    }
+
+    pub fn get_boolean(&mut self, vr: u32) -> bool {
+        let mut v: c_int = 0;
+        // SAFETY: one value reference and one output, both live for the call.
+        ok(
+            unsafe { (self.api.get_boolean)(self.c, &vr, 1, &mut v) },
+            "fmi2GetBoolean",
+        );
+        v != 0
+    }
+}
+
+impl Drop for Fmu<'_> {
+    fn drop(&mut self) {
+        // SAFETY: `self.c` came from fmi2Instantiate and is freed exactly once, here.
+        unsafe { (self.api.free_instance)(self.c) }
+    }
+}
