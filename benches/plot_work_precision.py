@@ -29,7 +29,7 @@ for ax, key, title in zip(axes, ["err_F_max", "err_x_steady"], ["F_max", "x_stea
     ax.set_xlabel("time per 10 s run [ms]")
     ax.grid(True, which="both", alpha=0.3)
 axes[0].set_ylabel("relative error against the RK4 reference")
-axes[0].legend(fontsize=8, loc="lower left")
+axes[0].legend(fontsize=8, loc="center left")
 fig.tight_layout()
 fig.savefig(sys.argv[2], dpi=110, metadata={"Software": None})
 print(f"wrote {sys.argv[2]}")

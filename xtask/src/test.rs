@@ -1,6 +1,7 @@
 //! `cargo xtask test`: the whole suite. Builds the FMU, runs every cargo test (physics,
 //! FMI layer, importer tests on the packaged FMU), then the Python tests (fmpy, fmutool,
-//! scipy reference) in a venv with pinned packages that this task creates.
+//! scipy reference) in a venv with pinned packages that this task creates, and last a short
+//! smoke run of `cargo xtask bench --quick`.
 
 use crate::{fmu, root, run as sh};
 use std::path::{Path, PathBuf};
@@ -45,5 +46,7 @@ pub fn run() -> Result<(), String> {
     assert!(Path::new(&path).exists());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     sh(Command::new(&cargo).args(["test", "--workspace"]))?;
-    run_python_tests()
+    run_python_tests()?;
+    // the benchmark command must keep working: a short smoke run (no timing is asserted)
+    crate::bench::run(true)
 }
