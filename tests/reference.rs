@@ -33,7 +33,12 @@ fn check(inputs: Inputs) {
     let shock = tr.opening_shock();
     // t_O: a maximum is flat, so its instant is known to ~sqrt(eps) of the peak's curvature;
     // 1e-6 relative is what both root-finders resolve. F_max itself is exact to 1e-10.
-    assert!(close(shock.t_O, e.t_O, 1e-6), "t_O {} vs {}", shock.t_O, e.t_O);
+    assert!(
+        close(shock.t_O, e.t_O, 1e-6),
+        "t_O {} vs {}",
+        shock.t_O,
+        e.t_O
+    );
     assert!(
         close(shock.F_max, e.F_max, 1e-10),
         "F_max {} vs {}",

@@ -3,6 +3,8 @@
 //! - `fmu`:  build the release library and write target/fmu/Parachute.fmu
 //! - `demo`: the main job: Table 2 through the packaged FMU, beside the paper
 //! - `test`: the whole test suite (cargo tests, then Python tests in a pinned venv)
+//! - `report`: the whole paper through the FMU, into target/report/ and docs/validation/
+//!   (`--check`: fail if docs/validation/ is not what the code produces)
 //! - `bench`: benchmarks and docs/performance.md (`--quick`: a short smoke run)
 
 // Names follow the paper's nomenclature (V0, t_O, ...).
@@ -11,6 +13,7 @@
 mod bench;
 mod demo;
 mod fmu;
+mod report;
 mod test;
 
 use std::path::{Path, PathBuf};
@@ -44,8 +47,11 @@ fn main() -> ExitCode {
         Some("fmu") => fmu::build().map(|p| println!("wrote {}", p.display())),
         Some("demo") => demo::run(),
         Some("test") => test::run(),
+        Some("report") => report::run(args.iter().any(|a| a == "--check")),
         Some("bench") => bench::run(args.iter().any(|a| a == "--quick")),
-        _ => Err("usage: cargo xtask <fmu | demo | test | bench [--quick]>".into()),
+        _ => Err(
+            "usage: cargo xtask <fmu | demo | test | report [--check] | bench [--quick]>".into(),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

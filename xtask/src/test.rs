@@ -1,7 +1,8 @@
 //! `cargo xtask test`: the whole suite. Builds the FMU, runs every cargo test (physics,
 //! FMI layer, importer tests on the packaged FMU), then the Python tests (fmpy, fmutool,
 //! scipy reference) in a venv with pinned packages that this task creates, and last a short
-//! smoke run of `cargo xtask bench --quick`.
+//! smoke run of `cargo xtask bench --quick`, after `cargo xtask report --check` (the committed
+//! docs/validation/ must be what the code produces).
 
 use crate::{fmu, root, run as sh};
 use std::path::{Path, PathBuf};
@@ -47,6 +48,8 @@ pub fn run() -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     sh(Command::new(&cargo).args(["test", "--workspace"]))?;
     run_python_tests()?;
+    // the committed docs/validation/ must be what the code produces
+    crate::report::run(true)?;
     // the benchmark command must keep working: a short smoke run (no timing is asserted)
     crate::bench::run(true)
 }
