@@ -115,6 +115,40 @@ pub const TOL_X_STEADY: f64 = 5e-3;
 pub const TOL_A_MAX: f64 = 1e-2;
 pub const TOL_T_O: f64 = 0.01;
 
+/// How a computed row compares with the printed one, under the bounds above: "ok", or the
+/// columns that differ, each marked "paper outlier (...)" when a documented discrepancy covers
+/// it and "FAIL (...)" otherwise.
+#[allow(non_snake_case)]
+pub fn verdict(r: &PaperRow, t_f: f64, x_steady: f64, a_max_g: f64, t_O: f64) -> String {
+    let mut v = Vec::new();
+    let mut judge = |good: bool, col: Option<Column>, what: &str| {
+        if !good {
+            match col.and_then(|c| discrepancy(r.table, r.canopy, c)) {
+                Some(_) => v.push(format!("paper outlier ({what})")),
+                None => v.push(format!("FAIL ({what})")),
+            }
+        }
+    };
+    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+    judge(
+        rel(x_steady, r.x_steady) <= TOL_X_STEADY,
+        Some(Column::SteadyDistance),
+        "x_steady",
+    );
+    judge(rel(t_f, r.t_f) <= TOL_T_F, None, "t_f");
+    judge(
+        rel(a_max_g, r.a_max_g) <= TOL_A_MAX,
+        Some(Column::MaxAcceleration),
+        "a_max",
+    );
+    judge((t_O - r.t_O).abs() <= TOL_T_O, None, "t_O");
+    if v.is_empty() {
+        "ok".into()
+    } else {
+        v.join(", ")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,7 +6,7 @@ use crate::{fmu, root};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use parachute::model_description::vr;
-use parachute::paper::{self, Column};
+use parachute::paper;
 use std::fmt::Write as _;
 
 /// What the FMU reports for one case.
@@ -106,38 +106,14 @@ pub fn run() -> std::result::Result<(), String> {
         let dx = rel(f.x_steady, r.x_steady);
         let dt = rel(f.t_f, r.t_f);
         let da = rel(f.a_max_g, r.a_max_g);
-        let mut verdict = Vec::new();
-        let mut check = |good: bool, col: Option<Column>, what: &str| {
-            if !good {
-                match col.and_then(|c| paper::discrepancy(r.table, r.canopy, c)) {
-                    Some(_) => verdict.push(format!("paper outlier ({what})")),
-                    None => verdict.push(format!("FAIL {what}")),
-                }
-            }
-        };
-        check(
-            dx.abs() <= paper::TOL_X_STEADY,
-            Some(Column::SteadyDistance),
-            "x_steady",
-        );
-        check(dt.abs() <= paper::TOL_T_F, None, "t_f");
-        check(
-            da.abs() <= paper::TOL_A_MAX,
-            Some(Column::MaxAcceleration),
-            "a_max",
-        );
-        check((f.t_O - r.t_O).abs() <= paper::TOL_T_O, None, "t_O");
-        let v = if verdict.is_empty() {
+        let v = paper::verdict(r, f.t_f, f.x_steady, f.a_max_g, f.t_O);
+        if v == "ok" {
             ok += 1;
-            "ok".to_string()
+        } else if v.contains("FAIL") {
+            bad += 1;
         } else {
-            if verdict.iter().any(|s| s.starts_with("FAIL")) {
-                bad += 1;
-            } else {
-                outliers += 1;
-            }
-            verdict.join(", ")
-        };
+            outliers += 1;
+        }
         eprint!("\r{:30}\r", "");
         println!(
             "{:<22} {:>9.2} {:>9.2} {:>+7.2} | {:>7.3} {:>7.3} {:>+7.2} | {:>7.2} {:>7.2} {:>+7.2} | {:>6.3} {:>6.3} | {v}",

@@ -10,7 +10,7 @@ use crate::{fmu, root, run as sh};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use parachute::model_description::vr;
-use parachute::paper::{self, Column};
+use parachute::paper;
 use parachute::physics::{Canopy, Inputs, Parachute, CANOPIES};
 use parachute::reference::{fixed_step, rk4::Reference};
 use std::fmt::Write as _;
@@ -222,39 +222,14 @@ pub fn run(check: bool) -> Result<(), String> {
     for (i, r) in rows.iter().enumerate() {
         eprint!("\rxtask: Tables 2-6, row {}/{}", i + 1, rows.len());
         let f = simulate(&import, &Case::paper(r.canopy, r.m, r.V0), 0.01, None)?;
-        let mut verdict = Vec::new();
-        let mut judge = |dev: f64, bound: f64, col: Option<Column>, what: &str| {
-            if dev.abs() > bound {
-                match col.and_then(|c| paper::discrepancy(r.table, r.canopy, c)) {
-                    Some(_) => verdict.push(format!("paper outlier ({what})")),
-                    None => verdict.push(format!("FAIL ({what})")),
-                }
-            }
-        };
-        judge(
-            pct(f.x_steady, r.x_steady),
-            100.0 * paper::TOL_X_STEADY,
-            Some(Column::SteadyDistance),
-            "x_steady",
-        );
-        judge(pct(f.t_f, r.t_f), 100.0 * paper::TOL_T_F, None, "t_f");
-        judge(
-            pct(f.a_max_g, r.a_max_g),
-            100.0 * paper::TOL_A_MAX,
-            Some(Column::MaxAcceleration),
-            "a_max",
-        );
-        judge((f.t_O - r.t_O) / paper::TOL_T_O, 1.0, None, "t_O");
-        let v = if verdict.is_empty() {
+        let v = paper::verdict(r, f.t_f, f.x_steady, f.a_max_g, f.t_O);
+        if v == "ok" {
             n_ok += 1;
-            "ok".to_string()
-        } else if verdict.iter().any(|s| s.starts_with("FAIL")) {
+        } else if v.contains("FAIL") {
             n_fail += 1;
-            verdict.join(", ")
         } else {
             n_out += 1;
-            verdict.join(", ")
-        };
+        }
         writeln!(
             csv,
             "{},{},{},{},{:.4},{},{:.5},{},{:.4},{},{:.5},{},{:.5},{v}",
