@@ -15,6 +15,8 @@ struct Md {
     guid: String,
     #[serde(rename = "@fmiVersion")]
     fmi_version: String,
+    #[serde(rename = "@numberOfEventIndicators")]
+    number_of_event_indicators: Option<usize>,
     #[serde(rename = "CoSimulation")]
     co_simulation: Option<Interface>,
     #[serde(rename = "ModelExchange")]
@@ -91,6 +93,8 @@ struct Typed {
     declared_type: Option<String>,
     #[serde(rename = "@unit")]
     unit: Option<String>,
+    #[serde(rename = "@derivative")]
+    derivative: Option<usize>,
 }
 
 #[derive(Deserialize)]
@@ -129,12 +133,18 @@ struct Unknowns {
 struct Unknown {
     #[serde(rename = "@index")]
     index: usize,
+    #[serde(rename = "@dependencies")]
+    dependencies: Option<String>,
+    #[serde(rename = "@dependenciesKind")]
+    dependencies_kind: Option<String>,
 }
 
 #[derive(Deserialize)]
 struct ModelStructure {
     #[serde(rename = "Outputs", default)]
     outputs: Unknowns,
+    #[serde(rename = "Derivatives", default)]
+    derivatives: Unknowns,
     #[serde(rename = "InitialUnknowns", default)]
     initial_unknowns: Unknowns,
 }
@@ -210,6 +220,8 @@ fn main() {
     let mut starts = String::new();
     let mut seen = HashSet::new();
     let mut lookup_arms = String::new();
+    // (derivative index, state index), from the `derivative` attributes
+    let mut derivatives = BTreeSet::new();
     let mut outputs = BTreeSet::new();
     let mut initial_unknowns = BTreeSet::new();
     for (i, v) in md.model_variables.variables.iter().enumerate() {
@@ -265,6 +277,18 @@ fn main() {
             v.value_reference
         )
         .unwrap();
+        if let Some(state) = el.derivative {
+            derivatives.insert(index);
+            if state == 0 || state > md.model_variables.variables.len() {
+                fail(format!(
+                    "{}: derivative={state} is not a variable index",
+                    v.name
+                ));
+            }
+            if ty != "Real" || matches!(initial, "approx" | "calculated") {
+                initial_unknowns.insert(index);
+            }
+        }
         if causality == "output" {
             outputs.insert(index);
         }
@@ -290,7 +314,16 @@ fn main() {
             v.description.clone().unwrap_or_default()
         )
         .unwrap();
-        let ident = v.name.replace(['.', '[', ']', ','], "_");
+        // der(V) -> der_V
+        let ident = match v
+            .name
+            .strip_prefix("der(")
+            .and_then(|r| r.strip_suffix(')'))
+        {
+            Some(state) => format!("der_{state}"),
+            None => v.name.clone(),
+        }
+        .replace(['.', '[', ']', ','], "_");
         writeln!(
             vrs,
             "    /// `{}`: {}",
@@ -342,6 +375,94 @@ fn main() {
             "ModelStructure/InitialUnknowns must list exactly {initial_unknowns:?}"
         ));
     }
+    if listed(&md.model_structure.derivatives, "Derivatives") != derivatives {
+        fail(format!(
+            "ModelStructure/Derivatives must list exactly the derivatives {derivatives:?}"
+        ));
+    }
+    let vars = &md.model_variables.variables;
+    let vr_of = |index: usize| -> u32 {
+        vars.get(index.wrapping_sub(1))
+            .map(|v| v.value_reference)
+            .unwrap_or_else(|| fail(format!("index {index} is not a variable")))
+    };
+    let kinds = ["dependent", "constant", "fixed", "tunable", "discrete"];
+    let mut deps = String::new();
+    for u in md
+        .model_structure
+        .outputs
+        .unknowns
+        .iter()
+        .chain(&md.model_structure.derivatives.unknowns)
+    {
+        let Some(d) = &u.dependencies else {
+            fail(format!(
+                "Unknown {}: give its dependencies explicitly",
+                u.index
+            ));
+        };
+        let list: Vec<usize> = d
+            .split_whitespace()
+            .map(|x| {
+                x.parse()
+                    .unwrap_or_else(|_| fail(format!("bad dependencies {d:?}")))
+            })
+            .collect();
+        let kind: Vec<&str> = u
+            .dependencies_kind
+            .as_deref()
+            .unwrap_or_else(|| fail(format!("Unknown {}: give dependenciesKind", u.index)))
+            .split_whitespace()
+            .collect();
+        if kind.len() != list.len() || kind.iter().any(|k| !kinds.contains(k)) {
+            fail(format!("Unknown {}: bad dependenciesKind", u.index));
+        }
+        let known: Vec<String> = list.iter().map(|&i| vr_of(i).to_string()).collect();
+        writeln!(
+            deps,
+            "    ({}, &[{}], &[{}]),",
+            vr_of(u.index),
+            known.join(", "),
+            kind.iter()
+                .map(|k| format!("{k:?}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+        .unwrap();
+    }
+    let states: Vec<String> = md
+        .model_structure
+        .derivatives
+        .unknowns
+        .iter()
+        .map(|u| {
+            let der = &vars[u.index - 1];
+            let state = der
+                .real
+                .as_ref()
+                .and_then(|r| r.derivative)
+                .expect("checked above");
+            format!("({}, {})", vr_of(state), der.value_reference)
+        })
+        .collect();
+    writeln!(
+        out,
+        "/// (state, derivative) value references, in ModelStructure/Derivatives order.\npub const STATES: [(u32, u32); {}] = [{}];",
+        states.len(),
+        states.join(", ")
+    )
+    .unwrap();
+    writeln!(
+        out,
+        "/// numberOfEventIndicators.\npub const NUMBER_OF_EVENT_INDICATORS: usize = {};",
+        md.number_of_event_indicators.unwrap_or(0)
+    )
+    .unwrap();
+    writeln!(
+        out,
+        "/// The declared dependencies of Outputs and Derivatives: (unknown, knowns, kinds) by\n/// value reference.\n#[allow(clippy::type_complexity)]\npub static DEPENDENCIES: &[(u32, &[u32], &[&str])] = &[\n{deps}];"
+    )
+    .unwrap();
     let n = md.model_variables.variables.len();
     writeln!(out, "/// Every ScalarVariable, in XML order (index i + 1).").unwrap();
     writeln!(out, "pub static VARIABLES: [VarInfo; {n}] = [\n{table}];").unwrap();

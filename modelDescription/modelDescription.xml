@@ -12,20 +12,32 @@
   license="MIT OR Apache-2.0"
   generationTool="parachute (Rust)"
   variableNamingConvention="flat"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="2">
+
+  <!-- Model Exchange: states V and x; time event at t = t_f; event indicators: dF_D/dt (the
+       opening-shock peak) and the steady criterion. -->
+  <ModelExchange
+    modelIdentifier="Parachute"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="true"/>
 
   <CoSimulation
     modelIdentifier="Parachute"
     needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="false"
-    maxOutputDerivativeOrder="0"
+    maxOutputDerivativeOrder="2"
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
 
   <UnitDefinitions>
     <Unit name="1"/>
@@ -216,22 +228,35 @@
     <ScalarVariable name="x_steady" valueReference="39" causality="output" variability="discrete" initial="calculated" description="Steady distance: x at t_steady (the paper's 'steady distance'); 0 until reached">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="der(V)" valueReference="40" causality="local" variability="continuous" initial="calculated" description="Derivative of the state V: dV/dt = g - 0.5*rho*(CDA)(t)*V^2/m (Eq. 5)">
+      <Real unit="m/s2" derivative="26"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="der(x)" valueReference="41" causality="local" variability="continuous" initial="calculated" description="Derivative of the state x: dx/dt = V">
+      <Real unit="m/s" derivative="27"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
+    <!-- Exact dependencies on the knowns (the states V = 26 and x = 27; time is implicit). -->
     <Outputs>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
+      <Unknown index="26" dependencies="26" dependenciesKind="constant"/>
+      <Unknown index="27" dependencies="27" dependenciesKind="constant"/>
+      <Unknown index="28" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="30" dependencies="" dependenciesKind=""/>
+      <Unknown index="31" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="32" dependencies="" dependenciesKind=""/>
+      <Unknown index="33" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="" dependenciesKind=""/>
+      <Unknown index="35" dependencies="" dependenciesKind=""/>
+      <Unknown index="36" dependencies="" dependenciesKind=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="37" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="26" dependenciesKind="constant"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="18"/>
       <Unknown index="19"/>
@@ -252,6 +277,8 @@
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,9 +3,10 @@
 //! variables but not the C ABI.
 
 use crate::fmi2::bytes::{ReadError, Reader, Writer};
-use crate::fmi2::model::{EventSink, Model};
+use crate::fmi2::model::{EventInfo, EventSink, Model};
 use crate::fmi2::vars::{VarInfo, VarType};
 use crate::model_description::{start, vr, GUID, LOG_CATEGORIES, VARIABLES};
+use crate::physics::derivatives::{dCDA_dparams, time_derivs, TimeDerivs};
 use crate::physics::params::{non_negative, positive, steady_factor};
 use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
@@ -79,6 +80,80 @@ struct Outputs {
     steady: bool,
 }
 
+/// Model Exchange: the importer integrates the states; the model keeps the events.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Me {
+    p: Parachute,
+    /// Absolute time [s] (fmi2SetTime).
+    t: f64,
+    /// States [V, x] (fmi2SetContinuousStates).
+    y: [f64; 2],
+    /// Running maximum of F_D over the event and accepted points so far [N], and its instant
+    /// since line stretch [s].
+    F_max: f64,
+    t_O: f64,
+    /// The time event t = t_f has been handled.
+    t_f_done: bool,
+    steady: bool,
+    t_steady: f64,
+    x_steady: f64,
+}
+
+/// One instant's values, from either interface.
+#[derive(Clone, Copy)]
+struct Point {
+    p: Parachute,
+    tau: f64,
+    V: f64,
+    x: f64,
+    CDA: f64,
+    F_D: f64,
+    a: f64,
+    F_max: f64,
+    t_O: f64,
+    steady: bool,
+    t_steady: f64,
+    x_steady: f64,
+}
+
+impl Me {
+    fn point(&self, start_time: f64) -> Point {
+        let p = self.p;
+        let tau = self.t - start_time;
+        let [V, x] = self.y;
+        let CDA = p.CDA(tau);
+        let F_D = p.F_D(CDA, V);
+        let (F_max, t_O) = if F_D > self.F_max {
+            (F_D, tau)
+        } else {
+            (self.F_max, self.t_O)
+        };
+        Point {
+            p,
+            tau,
+            V,
+            x,
+            CDA,
+            F_D,
+            a: p.g - F_D / p.m,
+            F_max,
+            t_O,
+            steady: self.steady,
+            t_steady: self.t_steady,
+            x_steady: self.x_steady,
+        }
+    }
+
+    /// Takes the current point into the running maximum of F_D.
+    fn record_max(&mut self, start_time: f64) -> bool {
+        let pt = self.point(start_time);
+        let new = pt.F_max > self.F_max;
+        self.F_max = pt.F_max;
+        self.t_O = pt.t_O;
+        new
+    }
+}
+
 /// The FMU's model: parameters, experiment, time and the precomputed descent.
 #[derive(Clone, Debug)]
 pub struct ParachuteModel {
@@ -91,6 +166,8 @@ pub struct ParachuteModel {
     traj: Option<Trajectory>,
     out: Option<Outputs>,
     cursor: usize,
+    /// Set when the instance runs as Model Exchange (after initialization).
+    me: Option<Me>,
 }
 
 fn finite(name: &str, v: f64) -> Result<f64, String> {
@@ -142,9 +219,74 @@ impl ParachuteModel {
         self.out = None;
     }
 
+    /// The values at the current instant, from the importer's states (Model Exchange) or
+    /// from the precomputed descent (Co-Simulation).
+    #[inline]
+    fn point(&mut self) -> Result<Point, String> {
+        if let Some(me) = &self.me {
+            return Ok(me.point(self.start_time));
+        }
+        let (o, tr) = self.outputs()?;
+        let shock = tr.shock(&o.s);
+        Ok(Point {
+            p: tr.p,
+            tau: o.s.t,
+            V: o.s.V,
+            x: o.s.x,
+            CDA: o.s.CDA,
+            F_D: o.s.F_D,
+            a: o.s.a,
+            F_max: shock.F_max,
+            t_O: shock.t_O,
+            steady: o.steady,
+            t_steady: tr.t_steady,
+            x_steady: tr.x_steady,
+        })
+    }
+
+    fn me(&mut self) -> Result<&mut Me, String> {
+        self.me.as_mut().ok_or_else(not_me)
+    }
+
     fn parachute(&mut self) -> Result<Parachute, String> {
         Ok(self.trajectory()?.p)
     }
+}
+
+/// A calculated parameter.
+fn calculated(p: &Parachute, r: u32) -> f64 {
+    match r {
+        vr::D0 => p.D0,
+        vr::CD0 => p.CD0,
+        vr::n => p.n,
+        vr::beta => p.beta,
+        vr::CDA0 => p.CDA0,
+        vr::t_f => p.t_f,
+        vr::V_t => p.V_t,
+        _ => p.R_m,
+    }
+}
+
+/// An output (or a state derivative) at a point.
+fn output(pt: &Point, r: u32) -> Result<f64, String> {
+    Ok(match r {
+        vr::V | vr::der_x => pt.V,
+        vr::x => pt.x,
+        vr::F_D => pt.F_D,
+        vr::a | vr::der_V => pt.a,
+        vr::CDA => pt.CDA,
+        vr::F_max => pt.F_max,
+        vr::t_O => pt.t_O,
+        vr::a_max_g => pt.F_max / (pt.p.m * pt.p.g) - 1.0,
+        vr::t_steady | vr::x_steady if !pt.steady => 0.0,
+        vr::t_steady => pt.t_steady,
+        vr::x_steady => pt.x_steady,
+        _ => return Err(format!("Real value reference {r} has no value")),
+    })
+}
+
+fn not_me() -> String {
+    "not in Model Exchange".into()
 }
 
 impl Model for ParachuteModel {
@@ -165,6 +307,7 @@ impl Model for ParachuteModel {
             traj: None,
             out: None,
             cursor: 0,
+            me: None,
         }
     }
 
@@ -183,6 +326,12 @@ impl Model for ParachuteModel {
             vr::n_user => p.n_user,
             vr::beta_user => p.beta_user,
             vr::CDA_i => p.CDA_i,
+            vr::D0 | vr::CD0 | vr::n | vr::beta | vr::CDA0 | vr::t_f | vr::V_t | vr::R_m
+                if self.me.is_some() =>
+            {
+                let p = self.me.as_ref().map(|me| me.p).expect("checked");
+                calculated(&p, r)
+            }
             vr::D0 => self.parachute()?.D0,
             vr::CD0 => self.parachute()?.CD0,
             vr::n => self.parachute()?.n,
@@ -191,24 +340,20 @@ impl Model for ParachuteModel {
             vr::t_f => self.parachute()?.t_f,
             vr::V_t => self.parachute()?.V_t,
             vr::R_m => self.parachute()?.R_m,
-            _ => {
-                let (o, tr) = self.outputs()?;
-                let shock = || tr.shock(&o.s);
+            // the hot path of a co-simulation master: read the cached sample in place
+            vr::V | vr::x | vr::F_D | vr::a | vr::CDA | vr::der_V | vr::der_x
+                if self.me.is_none() =>
+            {
+                let s = &self.outputs()?.0.s;
                 match r {
-                    vr::V => o.s.V,
-                    vr::x => o.s.x,
-                    vr::F_D => o.s.F_D,
-                    vr::a => o.s.a,
-                    vr::CDA => o.s.CDA,
-                    vr::F_max => shock().F_max,
-                    vr::t_O => shock().t_O,
-                    vr::a_max_g => shock().a_max_g,
-                    vr::t_steady | vr::x_steady if !o.steady => 0.0,
-                    vr::t_steady => tr.t_steady,
-                    vr::x_steady => tr.x_steady,
-                    _ => return Err(format!("Real value reference {r} has no value")),
+                    vr::V | vr::der_x => s.V,
+                    vr::x => s.x,
+                    vr::F_D => s.F_D,
+                    vr::CDA => s.CDA,
+                    _ => s.a,
                 }
             }
+            _ => output(&self.point()?, r)?,
         })
     }
 
@@ -226,7 +371,7 @@ impl Model for ParachuteModel {
             vr::use_CD0 => Ok(p.use_CD0),
             vr::use_n => Ok(p.use_n),
             vr::use_beta => Ok(p.use_beta),
-            vr::steady => Ok(self.outputs()?.0.steady),
+            vr::steady => Ok(self.point()?.steady),
             _ => Err(format!("Boolean value reference {r} has no value")),
         }
     }
@@ -288,12 +433,189 @@ impl Model for ParachuteModel {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<(), String> {
-        self.outputs().map(|_| ())
+    fn exit_initialization_mode(&mut self, model_exchange: bool) -> Result<(), String> {
+        if !model_exchange {
+            return self.outputs().map(|_| ());
+        }
+        let p = Parachute::new(&self.params.inputs()).map_err(|e| e.to_string())?;
+        self.me = Some(Me {
+            p,
+            t: self.start_time,
+            y: [p.V0, 0.0],
+            F_max: p.F_D(p.CDA_i, p.V0),
+            t_O: 0.0,
+            t_f_done: false,
+            steady: false,
+            t_steady: 0.0,
+            x_steady: 0.0,
+        });
+        Ok(())
     }
 
     fn time(&self) -> f64 {
-        self.t
+        self.me.as_ref().map_or(self.t, |me| me.t)
+    }
+
+    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String> {
+        let pt = self.point()?;
+        let p = &pt.p;
+        let sized = !self.params.use_D0;
+        let (dCDA_dm, dCDA_dV0) = dCDA_dparams(p, pt.tau, sized);
+        let half_rho_V2 = 0.5 * p.rho * pt.V * pt.V;
+        // ∂(CDA)/∂known and ∂F_D/∂known at fixed states
+        let (dCDA, dF) = match known {
+            vr::V => (0.0, p.rho * pt.CDA * pt.V),
+            vr::x => (0.0, 0.0),
+            vr::m => (dCDA_dm, half_rho_V2 * dCDA_dm),
+            vr::V0 => (dCDA_dV0, half_rho_V2 * dCDA_dV0),
+            _ => {
+                return Err(format!(
+                "value reference {known} is not a known of the partial derivatives (V, x, m, V0)"
+            ))
+            }
+        };
+        let d_explicit_m = |f: f64| if known == vr::m { f } else { 0.0 };
+        let at_max = pt.F_D >= pt.F_max;
+        Ok(match unknown {
+            vr::V => (known == vr::V) as i32 as f64,
+            vr::x => (known == vr::x) as i32 as f64,
+            vr::der_x => (known == vr::V) as i32 as f64,
+            vr::F_D => dF,
+            vr::a | vr::der_V => -dF / p.m + d_explicit_m(pt.F_D / (p.m * p.m)),
+            vr::CDA => dCDA,
+            vr::F_max => at_max as i32 as f64 * dF,
+            vr::a_max_g => {
+                at_max as i32 as f64 * dF / (p.m * p.g) - d_explicit_m(pt.F_max / (p.m * p.m * p.g))
+            }
+            vr::t_O | vr::t_steady | vr::x_steady => 0.0,
+            _ => {
+                return Err(format!(
+                    "value reference {unknown} is not an output or a state derivative"
+                ))
+            }
+        })
+    }
+
+    fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, String> {
+        let pt = self.point()?;
+        if order == 0 {
+            return output(&pt, r);
+        }
+        if !(1..=2).contains(&order) {
+            return Err(format!(
+                "order {order} is not 1 or 2 (maxOutputDerivativeOrder = 2)"
+            ));
+        }
+        let k = order as usize;
+        let TimeDerivs { V, x, F_D, CDA } = time_derivs(&pt.p, pt.tau, pt.V, pt.x)
+            .ok_or_else(|| format!("d^{k}/dt^{k} is infinite at t = {} (beta < 2)", pt.tau))?;
+        // F_max follows F_D while F_D rises through a new maximum, and is constant otherwise
+        let rising = pt.F_D >= pt.F_max && F_D[1] > 0.0;
+        let F_max = if rising { F_D[k] } else { 0.0 };
+        Ok(match r {
+            vr::V => V[k],
+            vr::x => x[k],
+            vr::F_D => F_D[k],
+            vr::a => -F_D[k] / pt.p.m,
+            vr::CDA => CDA[k],
+            vr::F_max => F_max,
+            vr::a_max_g => F_max / (pt.p.m * pt.p.g),
+            _ => 0.0, // t_O, t_steady, x_steady: piecewise constant
+        })
+    }
+
+    const N_STATES: usize = 2;
+    const N_EVENT_INDICATORS: usize = crate::model_description::NUMBER_OF_EVENT_INDICATORS;
+
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        self.me()?.t = t;
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.me()?.y = [x[0], x[1]];
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(&self.me()?.y);
+        Ok(())
+    }
+
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), String> {
+        // before initialization: from the start values
+        let p = match &self.me {
+            Some(me) => me.p,
+            None => Parachute::new(&self.params.inputs()).map_err(|e| e.to_string())?,
+        };
+        // The smaller velocity scale: importers take the absolute tolerance as rtol·nominal,
+        // and near the steady descent V is V_t.
+        x.copy_from_slice(&[p.V0.min(p.V_t), (p.V_t * p.t_f).max(1.0)]);
+        Ok(())
+    }
+
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        let start = self.start_time;
+        let pt = self.me()?.point(start);
+        dx.copy_from_slice(&[pt.a, pt.V]);
+        Ok(())
+    }
+
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
+        let start = self.start_time;
+        let me = self.me()?;
+        let pt = me.point(start);
+        let p = &pt.p;
+        // z0: dF_D/dt, scaled to O(1); its + to - crossings are the opening-shock peaks
+        let scale = 0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f;
+        let z0 = time_derivs(p, pt.tau, pt.V, pt.x).map_or(1.0, |d| d.F_D[1] / scale);
+        // z1: >= 0 once steady (eligible from t_f on, which is a time event)
+        let z1 = if me.t < start + p.t_f {
+            -1.0
+        } else {
+            (p.SF - 1.0) - (pt.V / p.V_t - 1.0).abs()
+        };
+        z[0] = if z0.is_finite() { z0 } else { 1.0 };
+        z[1] = z1;
+        Ok(())
+    }
+
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String> {
+        let start = self.start_time;
+        let me = self.me()?;
+        let p = me.p;
+        if me.record_max(start) {
+            events(format_args!(
+                "running maximum of F_D = {} N at t = {} s after line stretch",
+                me.F_max, me.t_O
+            ));
+        }
+        if !me.t_f_done && me.t >= start + p.t_f {
+            me.t_f_done = true;
+            events(format_args!(
+                "canopy filled at t_f = {} s after line stretch",
+                p.t_f
+            ));
+        }
+        if me.t_f_done && !me.steady && (me.y[0] / p.V_t - 1.0).abs() <= p.SF - 1.0 {
+            me.steady = true;
+            me.t_steady = me.t - start;
+            me.x_steady = me.y[1];
+            events(format_args!(
+                "steady descent at t = {} s after line stretch, steady distance x = {} m",
+                me.t_steady, me.x_steady
+            ));
+        }
+        Ok(EventInfo {
+            next_event_time: (!me.t_f_done).then_some(start + p.t_f),
+            ..EventInfo::default()
+        })
+    }
+
+    fn completed_integrator_step(&mut self) -> Result<bool, String> {
+        let start = self.start_time;
+        self.me()?.record_max(start);
+        Ok(false)
     }
 
     #[inline]
@@ -348,6 +670,16 @@ impl Model for ParachuteModel {
         w.f64(self.rtol);
         w.f64(self.t);
         w.bool(self.out.is_some());
+        w.bool(self.me.is_some());
+        if let Some(me) = &self.me {
+            for v in [me.t, me.y[0], me.y[1], me.F_max, me.t_O] {
+                w.f64(v);
+            }
+            w.bool(me.t_f_done);
+            w.bool(me.steady);
+            w.f64(me.t_steady);
+            w.f64(me.x_steady);
+        }
     }
 
     fn load(r: &mut Reader<'_>) -> Result<Self, ReadError> {
@@ -384,6 +716,22 @@ impl Model for ParachuteModel {
         m.t = t;
         if r.bool()? {
             m.outputs()?;
+        }
+        if r.bool()? {
+            m.exit_initialization_mode(true)?;
+            let me = m.me.as_mut().expect("just set");
+            let mut f = || -> Result<f64, ReadError> {
+                let v = r.f64()?;
+                finite("Model Exchange state", v)
+            };
+            me.t = f()?;
+            me.y = [f()?, f()?];
+            me.F_max = f()?;
+            me.t_O = f()?;
+            me.t_f_done = r.bool()?;
+            me.steady = r.bool()?;
+            me.t_steady = r.f64()?;
+            me.x_steady = r.f64()?;
         }
         Ok(m)
     }

@@ -5,7 +5,7 @@
 
 #![allow(clippy::missing_safety_doc)] // the contract of every function is the FMI 2.0 standard
 
-use super::instance::{CallResult, Handle, Instance, LogFn, Status};
+use super::instance::{CallResult, Handle, Instance, Interface, LogFn, Status};
 use super::model::Model;
 use super::state::Func;
 use crate::model::ParachuteModel;
@@ -220,19 +220,21 @@ fn instantiate(
         }
         Err(e) => return fail(&e),
     }
-    match fmu_type {
-        FMI2_CO_SIMULATION => {}
-        FMI2_MODEL_EXCHANGE if crate::model_description::HAS_MODEL_EXCHANGE => {}
+    let kind = match fmu_type {
+        FMI2_CO_SIMULATION => Interface::CoSimulation,
+        FMI2_MODEL_EXCHANGE if crate::model_description::HAS_MODEL_EXCHANGE => {
+            Interface::ModelExchange
+        }
         FMI2_MODEL_EXCHANGE => {
             return fail("this FMU implements Co-Simulation only (fmuType = fmi2ModelExchange)")
         }
         t => return fail(&format!("unknown fmuType {t}")),
-    }
+    };
     let log_name = name.clone();
     let log: LogFn = Box::new(move |status, category, msg| {
         call_logger(logger, env, &log_name, status, category, msg)
     });
-    Box::into_raw(Box::new(Instance::<M>::new(log, logging_on))) as Fmi2Component
+    Box::into_raw(Box::new(Instance::<M>::new(kind, log, logging_on))) as Fmi2Component
 }
 
 #[no_mangle]
@@ -546,15 +548,20 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
-    _v_unknown_ref: *const Fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known_ref: *const Fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const f64,
-    _dv_unknown: *mut f64,
+    v_unknown_ref: *const Fmi2ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const Fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const f64,
+    dv_unknown: *mut f64,
 ) -> Fmi2Status {
-    guard(c, Func::GetDirectionalDerivative, |_| {
-        Err("not provided (providesDirectionalDerivative = false)".into())
+    guard(c, Func::GetDirectionalDerivative, |i| {
+        i.directional_derivative(
+            in_slice(v_unknown_ref, n_unknown, "vUnknown_ref[]")?,
+            in_slice(v_known_ref, n_known, "vKnown_ref[]")?,
+            in_slice(dv_known, n_known, "dvKnown[]")?,
+            out_slice(dv_unknown, n_unknown, "dvUnknown[]")?,
+        )
     })
 }
 
@@ -585,15 +592,15 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
-    _order: *const c_int,
-    _value: *mut f64,
+    order: *const c_int,
+    value: *mut f64,
 ) -> Fmi2Status {
-    guard(c, Func::GetRealOutputDerivatives, |_| {
-        if in_slice(vr, nvr, "vr[]")?.is_empty() {
-            Ok(Status::Ok)
-        } else {
-            Err("not provided (maxOutputDerivativeOrder = 0)".into())
-        }
+    guard(c, Func::GetRealOutputDerivatives, |i| {
+        i.output_derivatives(
+            in_slice(vr, nvr, "vr[]")?,
+            in_slice(order, nvr, "order[]")?,
+            out_slice(value, nvr, "value[]")?,
+        )
     })
 }
 
@@ -670,90 +677,133 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 }
 
 // ------------------------------------------------------------------------------------------
-// Model Exchange: exported because importers resolve every symbol. A Co-Simulation instance
-// never enters the Model Exchange states, so the state machine refuses each call.
+// Model Exchange (a Co-Simulation instance is refused these by the instance's call guard)
 // ------------------------------------------------------------------------------------------
 
-const NO_ME: &str = "Model Exchange is not implemented by this FMU";
+/// fmi2EventInfo.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventInfoC {
+    pub new_discrete_states_needed: Fmi2Boolean,
+    pub terminate_simulation: Fmi2Boolean,
+    pub nominals_of_continuous_states_changed: Fmi2Boolean,
+    pub values_of_continuous_states_changed: Fmi2Boolean,
+    pub next_event_time_defined: Fmi2Boolean,
+    pub next_event_time: f64,
+}
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
-    guard(c, Func::EnterEventMode, |_| Err(NO_ME.into()))
+    guard(c, Func::EnterEventMode, |i| i.enter_event_mode())
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2NewDiscreteStates(
     c: Fmi2Component,
-    _event_info: *mut c_void,
+    event_info: *mut EventInfoC,
 ) -> Fmi2Status {
-    guard(c, Func::NewDiscreteStates, |_| Err(NO_ME.into()))
+    guard(c, Func::NewDiscreteStates, |i| {
+        if event_info.is_null() {
+            return Err("fmi2EventInfo is NULL".into());
+        }
+        let e = i.new_discrete_states()?;
+        let info = EventInfoC {
+            new_discrete_states_needed: e.new_discrete_states_needed as Fmi2Boolean,
+            terminate_simulation: e.terminate_simulation as Fmi2Boolean,
+            nominals_of_continuous_states_changed: e.nominals_of_continuous_states_changed
+                as Fmi2Boolean,
+            values_of_continuous_states_changed: e.values_of_continuous_states_changed
+                as Fmi2Boolean,
+            next_event_time_defined: e.next_event_time.is_some() as Fmi2Boolean,
+            next_event_time: e.next_event_time.unwrap_or(0.0),
+        };
+        write_out(event_info, info, "fmi2EventInfo")?;
+        Ok(Status::Ok)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
-    guard(c, Func::EnterContinuousTimeMode, |_| Err(NO_ME.into()))
+    guard(c, Func::EnterContinuousTimeMode, |i| {
+        i.enter_continuous_time_mode()
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     c: Fmi2Component,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
-    _enter_event_mode: *mut Fmi2Boolean,
-    _terminate_simulation: *mut Fmi2Boolean,
+    enter_event_mode: *mut Fmi2Boolean,
+    terminate_simulation: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    guard(c, Func::CompletedIntegratorStep, |_| Err(NO_ME.into()))
+    guard(c, Func::CompletedIntegratorStep, |i| {
+        let (enter, terminate) = i.completed_integrator_step()?;
+        write_out(enter_event_mode, enter as Fmi2Boolean, "enterEventMode")?;
+        write_out(
+            terminate_simulation,
+            terminate as Fmi2Boolean,
+            "terminateSimulation",
+        )?;
+        Ok(Status::Ok)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, _time: f64) -> Fmi2Status {
-    guard(c, Func::SetTime, |_| Err(NO_ME.into()))
+pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: f64) -> Fmi2Status {
+    guard(c, Func::SetTime, |i| i.set_time(time))
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetContinuousStates(
     c: Fmi2Component,
-    _x: *const f64,
-    _nx: usize,
+    x: *const f64,
+    nx: usize,
 ) -> Fmi2Status {
-    guard(c, Func::SetContinuousStates, |_| Err(NO_ME.into()))
+    guard(c, Func::SetContinuousStates, |i| {
+        i.set_continuous_states(in_slice(x, nx, "x[]")?)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDerivatives(
     c: Fmi2Component,
-    _derivatives: *mut f64,
-    _nx: usize,
+    derivatives: *mut f64,
+    nx: usize,
 ) -> Fmi2Status {
-    guard(c, Func::GetDerivatives, |_| Err(NO_ME.into()))
+    guard(c, Func::GetDerivatives, |i| {
+        i.derivatives(out_slice(derivatives, nx, "derivatives[]")?)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetEventIndicators(
     c: Fmi2Component,
-    _event_indicators: *mut f64,
-    _ni: usize,
+    event_indicators: *mut f64,
+    ni: usize,
 ) -> Fmi2Status {
-    guard(c, Func::GetEventIndicators, |_| Err(NO_ME.into()))
+    guard(c, Func::GetEventIndicators, |i| {
+        i.event_indicators(out_slice(event_indicators, ni, "eventIndicators[]")?)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetContinuousStates(
     c: Fmi2Component,
-    _x: *mut f64,
-    _nx: usize,
+    x: *mut f64,
+    nx: usize,
 ) -> Fmi2Status {
-    guard(c, Func::GetContinuousStates, |_| Err(NO_ME.into()))
+    guard(c, Func::GetContinuousStates, |i| {
+        i.continuous_states(out_slice(x, nx, "x[]")?)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     c: Fmi2Component,
-    _x_nominal: *mut f64,
-    _nx: usize,
+    x_nominal: *mut f64,
+    nx: usize,
 ) -> Fmi2Status {
-    guard(
-        c,
-        Func::GetNominalsOfContinuousStates,
-        |_| Err(NO_ME.into()),
-    )
+    guard(c, Func::GetNominalsOfContinuousStates, |i| {
+        i.nominals(out_slice(x_nominal, nx, "x_nominal[]")?)
+    })
 }

@@ -3,7 +3,7 @@
 //! C ABI in `export.rs` turns pointers into the slices and strings this module takes.
 
 use super::bytes::{self, Reader, Writer};
-use super::model::Model;
+use super::model::{EventInfo, Model};
 use super::state::{Func, State};
 use super::vars::{Causality, Initial, VarInfo, VarType, Variability};
 use std::fmt;
@@ -37,8 +37,16 @@ pub struct Snapshot<M> {
 /// Opaque handle of an FMU state, as the C layer hands it out (the snapshot's address).
 pub type Handle = usize;
 
+/// The interface an instance was created for (fmi2Type).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
 /// A model instance.
 pub struct Instance<M: Model> {
+    kind: Interface,
     log: LogFn,
     logging_on: bool,
     categories: Vec<bool>,
@@ -55,8 +63,9 @@ fn time_slack(a: f64, b: f64) -> f64 {
 
 impl<M: Model> Instance<M> {
     /// A new instance in state Instantiated with the model's start values.
-    pub fn new(log: LogFn, logging_on: bool) -> Self {
+    pub fn new(kind: Interface, log: LogFn, logging_on: bool) -> Self {
         Instance {
+            kind,
             log,
             logging_on,
             categories: vec![logging_on; M::LOG_CATEGORIES.len()],
@@ -102,6 +111,19 @@ impl<M: Model> Instance<M> {
     pub fn call(&mut self, func: Func, f: impl FnOnce(&mut Self) -> CallResult) -> Status {
         if self.category_on("logCalls") {
             self.log(Status::Ok, "logCalls", format_args!("{}", func.name()));
+        }
+        let wrong_interface = match func.interface() {
+            Some(true) => self.kind != Interface::ModelExchange,
+            Some(false) => self.kind != Interface::CoSimulation,
+            None => false,
+        };
+        if wrong_interface {
+            let msg = format!(
+                "{}: illegal call sequence (not a function of {:?})",
+                func.name(),
+                self.kind
+            );
+            return self.fail(&msg);
         }
         if !func.allowed_in(self.state) {
             let msg = format!(
@@ -177,8 +199,13 @@ impl<M: Model> Instance<M> {
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        self.model.exit_initialization_mode()?;
-        self.state = State::StepComplete;
+        let me = self.kind == Interface::ModelExchange;
+        self.model.exit_initialization_mode(me)?;
+        self.state = if me {
+            State::EventMode
+        } else {
+            State::StepComplete
+        };
         Ok(Status::Ok)
     }
 
@@ -331,18 +358,8 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
-        let Instance {
-            model,
-            log,
-            logging_on,
-            categories,
-            ..
-        } = self;
-        let events_on = *logging_on
-            && M::LOG_CATEGORIES
-                .iter()
-                .position(|c| *c == "logEvents")
-                .is_some_and(|i| categories[i]);
+        let events_on = self.category_on("logEvents");
+        let Instance { model, log, .. } = self;
         let mut sink = |args: fmt::Arguments<'_>| {
             if events_on {
                 log(Status::Ok, "logEvents", &args.to_string());
@@ -350,6 +367,131 @@ impl<M: Model> Instance<M> {
         };
         model.do_step(t_end, &mut sink)?;
         Ok(Status::Ok)
+    }
+
+    /// fmi2GetDirectionalDerivative: dv_unknown = J · dv_known, J[i][j] = ∂unknown_i/∂known_j.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> CallResult {
+        for vr in unknowns.iter().chain(knowns) {
+            self.var(VarType::Real, *vr)?;
+        }
+        if let Some(v) = dv_known.iter().find(|v| !v.is_finite()) {
+            return Err(format!("dvKnown contains {v}"));
+        }
+        for (u, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
+            let mut sum = 0.0;
+            for (k, dv) in knowns.iter().zip(dv_known) {
+                sum += self.model.partial_derivative(*u, *k)? * dv;
+            }
+            *out = sum;
+        }
+        Ok(Status::Ok)
+    }
+
+    /// fmi2GetRealOutputDerivatives.
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> CallResult {
+        for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
+            let v = self.var(VarType::Real, *vr)?;
+            if v.causality != Causality::Output {
+                return Err(format!("{} is not an output", v.name));
+            }
+            *out = self.model.output_derivative(*vr, *order)?;
+        }
+        Ok(Status::Ok)
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(format!("time = {t} must be finite"));
+        }
+        self.model.set_time(t)?;
+        Ok(Status::Ok)
+    }
+
+    fn check_nx(n: usize, want: usize, what: &str) -> Result<(), String> {
+        if n == want {
+            Ok(())
+        } else {
+            Err(format!("{what}: {n} elements given, the model has {want}"))
+        }
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        Self::check_nx(x.len(), M::N_STATES, "nx")?;
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(format!("continuous state value {v} must be finite"));
+        }
+        self.model.set_continuous_states(x)?;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        Self::check_nx(x.len(), M::N_STATES, "nx")?;
+        self.model.continuous_states(x)?;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn nominals(&mut self, x: &mut [f64]) -> CallResult {
+        Self::check_nx(x.len(), M::N_STATES, "nx")?;
+        self.model.nominals(x)?;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        Self::check_nx(dx.len(), M::N_STATES, "nx")?;
+        self.model.derivatives(dx)?;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2GetEventIndicators.
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> CallResult {
+        Self::check_nx(z.len(), M::N_EVENT_INDICATORS, "ni")?;
+        self.model.event_indicators(z)?;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.state = State::EventMode;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.state = State::ContinuousTimeMode;
+        Ok(Status::Ok)
+    }
+
+    /// fmi2NewDiscreteStates.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, String> {
+        let events_on = self.category_on("logEvents");
+        let Instance { model, log, .. } = self;
+        let mut sink = |args: fmt::Arguments<'_>| {
+            if events_on {
+                log(Status::Ok, "logEvents", &args.to_string());
+            }
+        };
+        model.event_update(&mut sink)
+    }
+
+    /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation).
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
+        Ok((self.model.completed_integrator_step()?, false))
     }
 
     /// fmi2GetRealStatus: only fmi2LastSuccessfulTime (kind 2) is available.

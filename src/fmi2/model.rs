@@ -9,7 +9,18 @@ use std::fmt;
 /// Something the model reports while it computes (only formatted if the category is on).
 pub type EventSink<'a> = &'a mut dyn FnMut(fmt::Arguments<'_>);
 
-/// A model behind the FMI 2.0 Co-Simulation interface.
+/// What fmi2NewDiscreteStates reports (fmi2EventInfo).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_of_continuous_states_changed: bool,
+    pub values_of_continuous_states_changed: bool,
+    /// The next time event, if any [s].
+    pub next_event_time: Option<f64>,
+}
+
+/// A model behind the FMI 2.0 Co-Simulation and Model Exchange interfaces.
 pub trait Model: Clone + Sized + 'static {
     /// The variable table (generated from modelDescription.xml).
     const VARIABLES: &'static [VarInfo];
@@ -43,12 +54,44 @@ pub trait Model: Clone + Sized + 'static {
     /// fmi2SetupExperiment: start time and, if given, the relative tolerance.
     fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String>;
     /// fmi2ExitInitializationMode: the parameters are final; compute what depends on them.
-    fn exit_initialization_mode(&mut self) -> Result<(), String>;
+    /// `model_exchange`: the importer integrates the states (otherwise the model does, in
+    /// do_step).
+    fn exit_initialization_mode(&mut self, model_exchange: bool) -> Result<(), String>;
     /// Current time [s].
     fn time(&self) -> f64;
     /// Advances to `t_end` (> time()). Must not allocate on the heap unless `events` is
     /// called, and then only for formatting.
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String>;
+
+    /// fmi2GetDirectionalDerivative for one (unknown, known) pair: ∂unknown/∂known at the
+    /// current point.
+    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String>;
+    /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of a Real output (CS).
+    fn output_derivative(&mut self, vr: u32, order: i32) -> Result<f64, String>;
+
+    // Model Exchange. The layer checks states and array lengths first.
+
+    /// Number of continuous states (ModelStructure/Derivatives).
+    const N_STATES: usize;
+    /// numberOfEventIndicators.
+    const N_EVENT_INDICATORS: usize;
+    /// fmi2SetTime [s].
+    fn set_time(&mut self, t: f64) -> Result<(), String>;
+    /// fmi2SetContinuousStates (N_STATES values).
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+    /// fmi2GetContinuousStates.
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String>;
+    /// fmi2GetNominalsOfContinuousStates.
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), String>;
+    /// fmi2GetDerivatives.
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
+    /// fmi2GetEventIndicators (N_EVENT_INDICATORS values).
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String>;
+    /// fmi2NewDiscreteStates: handle the event at the current time and state.
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String>;
+    /// fmi2CompletedIntegratorStep: an integrator step was accepted at the current point.
+    /// Returns whether the model wants event mode.
+    fn completed_integrator_step(&mut self) -> Result<bool, String>;
 
     /// Appends the complete model state.
     fn save(&self, w: &mut Writer);

@@ -240,6 +240,34 @@ impl Func {
         self.allowed() & state.bit() != 0
     }
 
+    /// `Some(true)` for the Model Exchange functions, `Some(false)` for the Co-Simulation
+    /// ones, `None` for the common ones. A shared state (Terminated, Error) does not make a
+    /// function of the other interface legal.
+    pub const fn interface(self) -> Option<bool> {
+        match self {
+            Func::SetRealInputDerivatives
+            | Func::GetRealOutputDerivatives
+            | Func::DoStep
+            | Func::CancelStep
+            | Func::GetStatus
+            | Func::GetRealStatus
+            | Func::GetIntegerStatus
+            | Func::GetBooleanStatus
+            | Func::GetStringStatus => Some(false),
+            Func::EnterEventMode
+            | Func::NewDiscreteStates
+            | Func::EnterContinuousTimeMode
+            | Func::CompletedIntegratorStep
+            | Func::SetTime
+            | Func::SetContinuousStates
+            | Func::GetDerivatives
+            | Func::GetEventIndicators
+            | Func::GetContinuousStates
+            | Func::GetNominalsOfContinuousStates => Some(true),
+            _ => None,
+        }
+    }
+
     /// The C name, for messages.
     pub fn name(self) -> &'static str {
         match self {

@@ -5,9 +5,12 @@
 //! - [`dopri`]: the Dormand–Prince 5(4) integrator.
 //! - [`closed_form`]: the exact solution with constant drag area.
 //! - [`trajectory`]: one descent with its events.
+//! - [`derivatives`]: analytic time and parameter derivatives (output and directional
+//!   derivatives, event indicators).
 
 pub mod canopy;
 pub mod closed_form;
+pub mod derivatives;
 pub mod dopri;
 pub mod params;
 pub mod trajectory;

@@ -59,7 +59,19 @@ pub struct Api {
     pub get_boolean: unsafe extern "C" fn(Component, VrPtr, usize, *mut c_int) -> c_int,
     pub set_real: unsafe extern "C" fn(Component, VrPtr, usize, *const f64) -> c_int,
     pub set_integer: unsafe extern "C" fn(Component, VrPtr, usize, *const c_int) -> c_int,
+    pub get_directional_derivative:
+        unsafe extern "C" fn(Component, VrPtr, usize, VrPtr, usize, *const f64, *mut f64) -> c_int,
+    pub get_real_output_derivatives:
+        unsafe extern "C" fn(Component, VrPtr, usize, *const c_int, *mut f64) -> c_int,
+    pub set_time: unsafe extern "C" fn(Component, f64) -> c_int,
+    pub set_continuous_states: unsafe extern "C" fn(Component, *const f64, usize) -> c_int,
+    pub get_derivatives: unsafe extern "C" fn(Component, *mut f64, usize) -> c_int,
+    pub new_discrete_states: unsafe extern "C" fn(Component, *mut EventInfo) -> c_int,
+    pub enter_continuous_time_mode: unsafe extern "C" fn(Component) -> c_int,
 }
+
+/// fmi2EventInfo.
+pub use parachute::fmi2::export::EventInfoC as EventInfo;
 
 macro_rules! api_from {
     ($get:ident, $instantiate:expr) => {
@@ -74,6 +86,13 @@ macro_rules! api_from {
             get_boolean: $get!(fmi2GetBoolean),
             set_real: $get!(fmi2SetReal),
             set_integer: $get!(fmi2SetInteger),
+            get_directional_derivative: $get!(fmi2GetDirectionalDerivative),
+            get_real_output_derivatives: $get!(fmi2GetRealOutputDerivatives),
+            set_time: $get!(fmi2SetTime),
+            set_continuous_states: $get!(fmi2SetContinuousStates),
+            get_derivatives: $get!(fmi2GetDerivatives),
+            new_discrete_states: $get!(fmi2NewDiscreteStates),
+            enter_continuous_time_mode: $get!(fmi2EnterContinuousTimeMode),
         }
     };
 }
@@ -122,13 +141,22 @@ fn ok(status: c_int, what: &str) {
 impl<'a> Fmu<'a> {
     /// Instantiates a Co-Simulation instance with logging off.
     pub fn new(api: &'a Api) -> Fmu<'a> {
+        Fmu::with_type(api, 1)
+    }
+
+    /// Instantiates a Model Exchange instance with logging off.
+    pub fn new_me(api: &'a Api) -> Fmu<'a> {
+        Fmu::with_type(api, 0)
+    }
+
+    fn with_type(api: &'a Api, fmu_type: c_int) -> Fmu<'a> {
         let name = CString::new("host").unwrap();
         let guid = CString::new(GUID).unwrap();
         // SAFETY: all strings are NUL-terminated and outlive the call; CALLBACKS is static.
         let c = unsafe {
             (api.instantiate)(
                 name.as_ptr(),
-                1,
+                fmu_type,
                 guid.as_ptr(),
                 c"".as_ptr(),
                 &CALLBACKS,
@@ -205,6 +233,66 @@ impl<'a> Fmu<'a> {
             "fmi2GetBoolean",
         );
         v != 0
+    }
+}
+
+impl Fmu<'_> {
+    /// ∂unknown/∂known by fmi2GetDirectionalDerivative (seed 1).
+    pub fn partial(&mut self, unknown: u32, known: u32) -> f64 {
+        let mut out = 0.0;
+        // SAFETY: one unknown, one known, one seed and one output, all live for the call.
+        let s = unsafe {
+            (self.api.get_directional_derivative)(self.c, &unknown, 1, &known, 1, &1.0, &mut out)
+        };
+        ok(s, "fmi2GetDirectionalDerivative");
+        out
+    }
+
+    /// d^order/dt^order of output `vr` by fmi2GetRealOutputDerivatives.
+    pub fn output_derivative(&mut self, vr: u32, order: i32) -> f64 {
+        let mut out = 0.0;
+        // SAFETY: one value reference, order and output, all live for the call.
+        let s = unsafe { (self.api.get_real_output_derivatives)(self.c, &vr, 1, &order, &mut out) };
+        ok(s, "fmi2GetRealOutputDerivatives");
+        out
+    }
+
+    /// Model Exchange after initialization: the event iteration, then continuous-time mode.
+    pub fn enter_continuous_time(&mut self) {
+        let mut info = EventInfo::default();
+        // SAFETY: `info` is a live fmi2EventInfo.
+        ok(
+            unsafe { (self.api.new_discrete_states)(self.c, &mut info) },
+            "fmi2NewDiscreteStates",
+        );
+        // SAFETY: no pointers.
+        ok(
+            unsafe { (self.api.enter_continuous_time_mode)(self.c) },
+            "fmi2EnterContinuousTimeMode",
+        );
+    }
+
+    /// fmi2SetTime and fmi2SetContinuousStates.
+    pub fn set_point(&mut self, t: f64, x: [f64; 2]) {
+        // SAFETY: no pointers / two live states.
+        unsafe {
+            ok((self.api.set_time)(self.c, t), "fmi2SetTime");
+            ok(
+                (self.api.set_continuous_states)(self.c, x.as_ptr(), 2),
+                "fmi2SetContinuousStates",
+            );
+        }
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn derivatives(&mut self) -> [f64; 2] {
+        let mut dx = [0.0; 2];
+        // SAFETY: two live outputs.
+        ok(
+            unsafe { (self.api.get_derivatives)(self.c, dx.as_mut_ptr(), 2) },
+            "fmi2GetDerivatives",
+        );
+        dx
     }
 }
 

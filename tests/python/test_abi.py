@@ -67,15 +67,13 @@ class Inst:
         return all(fmt == b"%s" for _, _, fmt, _ in self.log)
 
 
-def test_wrong_guid_null_callbacks_and_model_exchange_are_refused(fmu):
+def test_wrong_guid_null_callbacks_and_unknown_fmu_types_are_refused(fmu):
     i = Inst(fmu, guid="{00000000-0000-0000-0000-000000000000}")
     assert i.c is None and "GUID" in i.last()
     assert Inst(fmu, callbacks=False).c is None
     lib = fmu[0]
     null_logger = Callbacks(LOGGER(), None, None, None, None)
     assert lib.fmi2Instantiate(b"t", 1, fmu[1].encode(), b"", C.byref(null_logger), 0, 0) is None
-    i = Inst(fmu, fmu_type=0)
-    assert i.c is None and "Co-Simulation only" in i.last()
     i = Inst(fmu, fmu_type=7)
     assert i.c is None and "fmuType" in i.last()
 
@@ -124,6 +122,21 @@ def test_unknown_canopy_and_unknown_value_reference(fmu):
     assert i.Reset() == OK
     assert i.SetReal(None, C.c_size_t(0), None) == OK
     i.FreeInstance()
+
+
+def test_model_exchange_instance_refuses_co_simulation_functions(fmu):
+    i = Inst(fmu, fmu_type=0)
+    assert i.c is not None
+    i.init()
+    assert i.DoStep(C.c_double(0), C.c_double(0.1), 1) == ERROR
+    assert "not a function of ModelExchange" in i.last()
+    assert i.Reset() == OK
+    i.FreeInstance()
+    cs = Inst(fmu)
+    cs.init()
+    assert cs.SetTime(C.c_double(0.1)) == ERROR
+    assert "not a function of CoSimulation" in cs.last()
+    cs.FreeInstance()
 
 
 def test_calls_in_the_wrong_state(fmu):

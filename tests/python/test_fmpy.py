@@ -70,8 +70,8 @@ OUT = ["V", "x", "F_D", "F_max", "t_O", "x_steady", "t_steady"]
 
 
 def run(fmu_path, h, canopy=3, stop=10.0, **start):
-    return simulate_fmu(fmu_path, stop_time=stop, output_interval=h, output=OUT,
-                        start_values=dict(canopy=canopy, **start))
+    return simulate_fmu(fmu_path, fmi_type="CoSimulation", stop_time=stop, output_interval=h,
+                        output=OUT, start_values=dict(canopy=canopy, **start))
 
 
 def at(res, t):

@@ -69,10 +69,14 @@ pub fn documentation() -> String {
 <style>body{{font-family:sans-serif;max-width:60em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #aaa;padding:2px 6px}}</style>
 </head><body>
 <h1>Parachute: inflation and descent of a recovery parachute</h1>
-<p>An FMI 2.0 Co-Simulation FMU of the model of F. Mohaghegh and M. R. Jahannama,
+<p>An FMI 2.0 FMU (Co-Simulation and Model Exchange) of the model of F. Mohaghegh and M. R. Jahannama,
 <em>Decisive Roll of Filling Time on Classification of Parachute Types</em>. A payload of mass m
 reaches line stretch at velocity V0 (t = 0 is the experiment's start time); the canopy fills
 during the filling time t_f, then descends with its full drag area.</p>
+<p>Co-Simulation: the FMU integrates itself with exact events, for any step size. Model
+Exchange: states V and x, a time event at t_f, event indicators dF_D/dt (opening-shock peak)
+and the steady criterion. Both: analytic directional derivatives; CS: output derivatives up to
+order 2.</p>
 <h2>Equations</h2>
 <ul>
 <li>Filling time (Eq. 2): t_f = n·D0/V0</li>

@@ -1,0 +1,142 @@
+//! Analytic derivatives of Eq. 3-6: time derivatives of the outputs (for output derivatives
+//! and the opening-shock event indicator) and partial derivatives with respect to the state V
+//! and the parameters m and V0 (for directional derivatives). At t = t_f every time derivative
+//! is the right-hand limit (the canopy is full from t_f on), which is the value a master needs
+//! to extrapolate over the next step.
+
+use super::params::{ratio_pow, Parachute};
+
+/// d^k(CDA)/dt^k for k = 0, 1, 2 at `t` [s] since line stretch (right-hand limits), or `None`
+/// where a derivative is infinite (t = 0 with beta < 2, beta ≠ 1).
+#[allow(non_snake_case)]
+pub fn CDA_derivs(p: &Parachute, t: f64) -> Option<[f64; 3]> {
+    if t >= p.t_f {
+        return Some([p.CDA0, 0.0, 0.0]);
+    }
+    let t = t.max(0.0);
+    let r = t / p.t_f;
+    let dA = p.CDA0 - p.CDA_i;
+    let b = p.beta;
+    let d1 = dA * b / p.t_f * ratio_pow(r, b - 1.0);
+    let d2 = if b == 1.0 {
+        0.0
+    } else {
+        dA * b * (b - 1.0) / (p.t_f * p.t_f) * ratio_pow(r, b - 2.0)
+    };
+    let out = [p.CDA(t), d1, d2];
+    out.iter().all(|v| v.is_finite()).then_some(out)
+}
+
+/// The outputs and their first two time derivatives at one instant.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeDerivs {
+    /// V, dV/dt, d²V/dt² [m/s, m/s2, m/s3].
+    pub V: [f64; 3],
+    /// x, dx/dt, d²x/dt² [m, m/s, m/s2].
+    pub x: [f64; 3],
+    /// F_D, dF_D/dt, d²F_D/dt² [N, N/s, N/s2].
+    pub F_D: [f64; 3],
+    /// CDA and its derivatives [m2, m2/s, m2/s2].
+    pub CDA: [f64; 3],
+}
+
+/// The time derivatives along the solution through (t, V, x): dV/dt = a by Eq. 5, and
+/// dF_D/dt = ½·rho·(CDA'·V² + 2·CDA·V·a), differentiated once more for the second order.
+#[allow(non_snake_case)]
+pub fn time_derivs(p: &Parachute, t: f64, V: f64, x: f64) -> Option<TimeDerivs> {
+    let c = CDA_derivs(p, t)?;
+    let q = 0.5 * p.rho;
+    let F = q * c[0] * V * V;
+    let a = p.g - F / p.m;
+    let dF = q * (c[1] * V * V + 2.0 * c[0] * V * a);
+    let da = -dF / p.m;
+    let d2F = q * (c[2] * V * V + 4.0 * c[1] * V * a + 2.0 * c[0] * (a * a + V * da));
+    Some(TimeDerivs {
+        V: [V, a, da],
+        x: [x, V, a],
+        F_D: [F, dF, d2F],
+        CDA: c,
+    })
+}
+
+/// Partial derivatives of (CDA)(t) at fixed t with respect to m and V0 [m2/kg, m2/(m/s)].
+/// `sized`: D0 comes from Eq. 8 (so (CDA)0 ∝ m and t_f ∝ sqrt(m)); otherwise D0 is given.
+#[allow(non_snake_case)]
+pub fn dCDA_dparams(p: &Parachute, t: f64, sized: bool) -> (f64, f64) {
+    let (dCDA0_dm, dtf_dm) = if sized {
+        (p.CDA0 / p.m, 0.5 * p.t_f / p.m)
+    } else {
+        (0.0, 0.0)
+    };
+    let dtf_dV0 = -p.t_f / p.V0;
+    if t >= p.t_f {
+        return (dCDA0_dm, 0.0);
+    }
+    let r = t.max(0.0) / p.t_f;
+    // CDA = CDA_i + (CDA0 - CDA_i)·r^beta, r = t/t_f
+    let dCDA_dCDA0 = ratio_pow(r, p.beta);
+    let dCDA_dtf = if r == 0.0 {
+        0.0
+    } else {
+        -(p.CDA0 - p.CDA_i) * p.beta * ratio_pow(r, p.beta) / p.t_f
+    };
+    (
+        dCDA_dCDA0 * dCDA0_dm + dCDA_dtf * dtf_dm,
+        dCDA_dtf * dtf_dV0,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Inputs;
+
+    fn p(i: Inputs) -> Parachute {
+        Parachute::new(&i).unwrap()
+    }
+
+    #[test]
+    fn cda_derivatives_match_differences() {
+        for beta in [1.0, 2.0, 2.7] {
+            let p = p(Inputs {
+                beta: Some(beta),
+                CDA_i: 0.3,
+                ..Inputs::default()
+            });
+            let t = 0.37 * p.t_f;
+            let h = 1e-5 * p.t_f;
+            let c = CDA_derivs(&p, t).unwrap();
+            let d1 = (p.CDA(t + h) - p.CDA(t - h)) / (2.0 * h);
+            let d2 = (p.CDA(t + h) - 2.0 * p.CDA(t) + p.CDA(t - h)) / (h * h);
+            assert!((c[1] - d1).abs() < 1e-8 * d1.abs().max(1.0), "{beta}");
+            assert!((c[2] - d2).abs() < 1e-4 * d2.abs().max(1.0), "{beta}");
+        }
+    }
+
+    #[test]
+    fn parameter_partials_match_differences() {
+        for sized in [true, false] {
+            let base = Inputs {
+                D0: (!sized).then_some(7.4),
+                ..Inputs::default()
+            };
+            let pp = p(base);
+            for t in [0.3 * pp.t_f, 0.9 * pp.t_f, 2.0 * pp.t_f] {
+                let (dm, dv) = dCDA_dparams(&pp, t, sized);
+                let e = 1e-6;
+                let f = |m: f64, V0: f64| p(Inputs { m, V0, ..base }).CDA(t);
+                let fm = (f(100.0 * (1.0 + e), 100.0) - f(100.0 * (1.0 - e), 100.0)) / (200.0 * e);
+                let fv = (f(100.0, 100.0 * (1.0 + e)) - f(100.0, 100.0 * (1.0 - e))) / (200.0 * e);
+                assert!(
+                    (dm - fm).abs() < 1e-6 * fm.abs().max(1e-3),
+                    "{sized} {t} {dm} {fm}"
+                );
+                assert!(
+                    (dv - fv).abs() < 1e-6 * fv.abs().max(1e-3),
+                    "{sized} {t} {dv} {fv}"
+                );
+            }
+        }
+    }
+}
