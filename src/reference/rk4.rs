@@ -1,8 +1,9 @@
-//! The independent high-accuracy reference: classical RK4 at a fixed step h = t_f/2^14 (so the
-//! grid has a node exactly at t_f, and the global error, O(h^4), is about 1e-13 relative for
-//! the paper's cases), run straight through t_f with no closed form. Between nodes, one partial
-//! RK4 step from the node before. Events by bisection (60 halvings, to the last bit) on the
-//! analytic dF_D/dt and on the steady criterion, evaluated on that reference solution.
+//! The independent high-accuracy reference: classical RK4 at a fixed step h = t_f/2^14 up to
+//! t_f (so the grid has a node exactly at t_f, and the global error, O(h^4), is about 1e-13
+//! relative for the paper's cases), then at a fixed step of min(t_f, tau)/2^12 with
+//! tau = V_t/g, the time scale of the constant-drag phase (integrated, not the closed form).
+//! Between nodes, one partial RK4 step from the node before. Events by bisection (to the
+//! last bit) on the analytic dF_D/dt and on the steady criterion, on that solution.
 
 use super::{dV_dt, is_steady, Events};
 use crate::physics::Parachute;
@@ -13,9 +14,14 @@ pub const STEPS_PER_T_F: f64 = 16384.0;
 /// The reference solution of one descent.
 pub struct Reference {
     p: Parachute,
+    /// Step of the filling phase.
     h: f64,
-    /// (V, x) at t = k·h.
+    /// (V, x) at t = k·h, k = 0..=2^14 (the last at t_f).
     nodes: Vec<[f64; 2]>,
+    /// Step after t_f.
+    h2: f64,
+    /// (V, x) at t = t_f + k·h2.
+    post: Vec<[f64; 2]>,
 }
 
 #[allow(non_snake_case)]
@@ -25,21 +31,30 @@ impl Reference {
     pub fn new(p: &Parachute, t_end: f64) -> Reference {
         const MAX_STEPS: usize = 50_000_000;
         let h = p.t_f / STEPS_PER_T_F;
+        let tau = p.V_t / p.g;
+        let h2 = p.t_f.min(tau) / 4096.0;
         let mut r = Reference {
             p: *p,
             h,
             nodes: vec![[p.V0, 0.0]],
+            h2,
+            post: Vec::new(),
         };
-        loop {
-            let k = r.nodes.len() - 1;
-            let t = k as f64 * h;
+        for k in 0..STEPS_PER_T_F as usize {
             let y = r.nodes[k];
-            let done = t >= t_end && t >= p.t_f && is_steady(p, y[0]);
-            if done || k >= MAX_STEPS {
+            let y1 = r.step(k as f64 * h, y, h);
+            r.nodes.push(y1);
+        }
+        r.post.push(*r.nodes.last().expect("filled"));
+        loop {
+            let k = r.post.len() - 1;
+            let t = p.t_f + k as f64 * h2;
+            let y = r.post[k];
+            if (t >= t_end && is_steady(p, y[0])) || k >= MAX_STEPS {
                 break;
             }
-            let y1 = r.step(t, y, h);
-            r.nodes.push(y1);
+            let y1 = r.step(t, y, h2);
+            r.post.push(y1);
         }
         r
     }
@@ -68,17 +83,22 @@ impl Reference {
 
     /// Last time covered [s].
     pub fn t_end(&self) -> f64 {
-        (self.nodes.len() - 1) as f64 * self.h
+        self.p.t_f + (self.post.len() - 1) as f64 * self.h2
     }
 
     /// (V [m/s], x [m]) at `t` in [0, t_end].
     pub fn at(&self, t: f64) -> [f64; 2] {
-        let k = ((t / self.h).floor().max(0.0) as usize).min(self.nodes.len() - 1);
-        let s = k as f64 * self.h;
-        if t > s {
-            self.step(s, self.nodes[k], t - s)
+        let (t0, h, nodes) = if t <= self.p.t_f {
+            (0.0, self.h, &self.nodes)
         } else {
-            self.nodes[k]
+            (self.p.t_f, self.h2, &self.post)
+        };
+        let k = (((t - t0) / h).floor().max(0.0) as usize).min(nodes.len() - 1);
+        let s = t0 + k as f64 * h;
+        if t > s {
+            self.step(s, nodes[k], t - s)
+        } else {
+            nodes[k]
         }
     }
 
@@ -147,13 +167,13 @@ impl Reference {
     /// The steady instant and distance, if the reference reaches them.
     pub fn steady(&self) -> Option<(f64, f64)> {
         let p = &self.p;
-        let k_f = (p.t_f / self.h).round() as usize;
-        if is_steady(p, self.nodes[k_f.min(self.nodes.len() - 1)][0]) {
-            return Some((p.t_f, self.at(p.t_f)[1]));
+        if is_steady(p, self.post[0][0]) {
+            return Some((p.t_f, self.post[0][1]));
         }
-        let k = (k_f..self.nodes.len()).find(|&k| is_steady(p, self.nodes[k][0]))?;
+        let k = (0..self.post.len()).find(|&k| is_steady(p, self.post[k][0]))?;
         let dist = |s: f64| (self.at(s)[0] / p.V_t - 1.0).abs() - (p.SF - 1.0);
-        let ts = bisect(dist, (k - 1) as f64 * self.h, k as f64 * self.h);
+        let t = |k: usize| p.t_f + k as f64 * self.h2;
+        let ts = bisect(dist, t(k - 1), t(k));
         Some((ts, self.at(ts)[1]))
     }
 }

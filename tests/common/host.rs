@@ -20,16 +20,32 @@ pub struct Callbacks {
     component_environment: *mut c_void,
 }
 
+thread_local! {
+    /// What the FMU logged on this thread (the FMU calls the logger on the caller's thread).
+    static LOG: std::cell::RefCell<Vec<(c_int, String)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Takes the (status, message) pairs logged on this thread so far.
+pub fn take_log() -> Vec<(c_int, String)> {
+    LOG.with(|l| std::mem::take(&mut *l.borrow_mut()))
+}
+
 /// The logger. The standard declares it variadic; stable Rust cannot define a variadic
 /// function, so this takes the one `char*` the FMU passes after its "%s" format (the FMU never
-/// sends anything else). On x86-64 System V a variadic call passes its arguments in the same
-/// registers as this fixed signature.
-extern "C" fn logger(_env: *mut c_void, _name: Str, status: c_int, _cat: Str, _fmt: Str, msg: Str) {
-    if status >= 3 && !msg.is_null() {
-        // SAFETY: the FMU passes a NUL-terminated message valid for the call.
-        let m = unsafe { std::ffi::CStr::from_ptr(msg) };
-        eprintln!("FMU error: {}", m.to_string_lossy());
+/// sends anything else, and the test asserts the format). On x86-64 System V a variadic call
+/// passes its arguments in the same registers as this fixed signature.
+extern "C" fn logger(_env: *mut c_void, _name: Str, status: c_int, _cat: Str, fmt: Str, msg: Str) {
+    if fmt.is_null() || msg.is_null() {
+        return;
     }
+    // SAFETY: the FMU passes NUL-terminated strings valid for the call.
+    let (fmt, msg) = unsafe { (std::ffi::CStr::from_ptr(fmt), std::ffi::CStr::from_ptr(msg)) };
+    let text = if fmt.to_bytes() == b"%s" {
+        msg.to_string_lossy().into_owned()
+    } else {
+        format!("<format {:?} is not %s>", fmt)
+    };
+    LOG.with(|l| l.borrow_mut().push((status, text)));
 }
 
 pub static CALLBACKS: Callbacks = Callbacks {
@@ -39,6 +55,19 @@ pub static CALLBACKS: Callbacks = Callbacks {
     step_finished: std::ptr::null(),
     component_environment: std::ptr::null_mut(),
 };
+impl Callbacks {
+    /// A callback table whose logger is NULL (which fmi2Instantiate must refuse).
+    pub fn without_logger() -> Callbacks {
+        Callbacks {
+            logger: std::ptr::null(),
+            allocate_memory: std::ptr::null(),
+            free_memory: std::ptr::null(),
+            step_finished: std::ptr::null(),
+            component_environment: std::ptr::null_mut(),
+        }
+    }
+}
+
 // SAFETY: the table is immutable and holds only function and null pointers.
 unsafe impl Sync for Callbacks {}
 
