@@ -219,7 +219,8 @@ fn main() {
     let mut vrs = String::new();
     let mut starts = String::new();
     let mut seen = HashSet::new();
-    let mut lookup_arms = String::new();
+    // (type, vr) -> index into VARIABLES, for the generated lookup tables
+    let mut by_type: std::collections::BTreeMap<&str, Vec<(u32, usize)>> = Default::default();
     // (derivative index, state index), from the `derivative` attributes
     let mut derivatives = BTreeSet::new();
     let mut outputs = BTreeSet::new();
@@ -271,12 +272,7 @@ fn main() {
                 v.name, v.value_reference
             ));
         }
-        writeln!(
-            lookup_arms,
-            "        (VarType::{ty}, {}) => Some(&VARIABLES[{i}]),",
-            v.value_reference
-        )
-        .unwrap();
+        by_type.entry(ty).or_default().push((v.value_reference, i));
         if let Some(state) = el.derivative {
             derivatives.insert(index);
             if state == 0 || state > md.model_variables.variables.len() {
@@ -466,9 +462,35 @@ fn main() {
     let n = md.model_variables.variables.len();
     writeln!(out, "/// Every ScalarVariable, in XML order (index i + 1).").unwrap();
     writeln!(out, "pub static VARIABLES: [VarInfo; {n}] = [\n{table}];").unwrap();
+    let mut arms = String::new();
+    for ty in ["Real", "Integer", "Boolean", "String"] {
+        let entries = by_type.get(ty).cloned().unwrap_or_default();
+        let len = entries.iter().map(|e| e.0 as usize + 1).max().unwrap_or(0);
+        if len > 4096 {
+            fail(format!(
+                "{ty} value references up to {len}: too sparse for a lookup table"
+            ));
+        }
+        let mut table = vec![0u16; len];
+        for (r, i) in entries {
+            table[r as usize] = (i + 1) as u16;
+        }
+        writeln!(
+            out,
+            "static LOOKUP_{}: [u16; {len}] = {table:?};",
+            ty.to_uppercase()
+        )
+        .unwrap();
+        writeln!(
+            arms,
+            "        VarType::{ty} => &LOOKUP_{},",
+            ty.to_uppercase()
+        )
+        .unwrap();
+    }
     writeln!(
         out,
-        "/// The variable of base type `ty` with value reference `vr`: one `match`, which the\n/// compiler turns into a jump table (fmi2GetReal calls it for every value).\n#[inline]\npub fn lookup(ty: VarType, vr: u32) -> Option<&'static VarInfo> {{\n    match (ty, vr) {{\n{lookup_arms}        _ => None,\n    }}\n}}"
+        "/// The variable of base type `ty` with value reference `vr`, from a table indexed by the\n/// value reference (1 + its index in VARIABLES, 0 for none): fmi2GetReal calls it for\n/// every value.\n#[inline]\npub fn lookup(ty: VarType, vr: u32) -> Option<&'static VarInfo> {{\n    let table: &[u16] = match ty {{\n{arms}    }};\n    match table.get(vr as usize) {{\n        Some(&i) if i > 0 => Some(&VARIABLES[i as usize - 1]),\n        _ => None,\n    }}\n}}"
     )
     .unwrap();
     writeln!(out, "/// Value references by variable name.").unwrap();

@@ -340,21 +340,31 @@ impl Model for ParachuteModel {
             vr::t_f => self.parachute()?.t_f,
             vr::V_t => self.parachute()?.V_t,
             vr::R_m => self.parachute()?.R_m,
-            // the hot path of a co-simulation master: read the cached sample in place
-            vr::V | vr::x | vr::F_D | vr::a | vr::CDA | vr::der_V | vr::der_x
-                if self.me.is_none() =>
-            {
-                let s = &self.outputs()?.0.s;
-                match r {
-                    vr::V | vr::der_x => s.V,
+            _ => output(&self.point()?, r)?,
+        })
+    }
+
+    #[inline]
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        // a co-simulation master's hot path: outputs of the cached sample, read in place
+        let hot = |r: &u32| matches!(*r, vr::V | vr::x | vr::F_D | vr::a | vr::CDA);
+        if self.me.is_none() && vrs.iter().all(hot) {
+            let s = &self.outputs()?.0.s;
+            for (r, out) in vrs.iter().zip(values.iter_mut()) {
+                *out = match *r {
+                    vr::V => s.V,
                     vr::x => s.x,
                     vr::F_D => s.F_D,
                     vr::CDA => s.CDA,
                     _ => s.a,
-                }
+                };
             }
-            _ => output(&self.point()?, r)?,
-        })
+            return Ok(());
+        }
+        for (r, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = self.get_real(*r)?;
+        }
+        Ok(())
     }
 
     fn get_integer(&mut self, r: u32) -> Result<i32, String> {

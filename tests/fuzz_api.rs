@@ -3,8 +3,7 @@
 //! sequence: V and x finite, x non-decreasing while V > 0, F_D >= 0, F_max >= F_D and
 //! t_O <= the current time.
 //!
-//! PARACHUTE_FUZZ_SEQUENCES sets the number of sequences (default 2 000; `cargo xtask test`
-//! runs 100 000 in a release build).
+//! PARACHUTE_FUZZ_SEQUENCES sets the number of sequences (default 100 000, about 20 s).
 
 #![allow(non_snake_case)]
 
@@ -30,7 +29,7 @@ fn value() -> impl Strategy<Value = f64> {
         1 => Just(f64::NAN),
         1 => Just(f64::INFINITY),
         1 => Just(0.0),
-        1 => (-100.0..0.0f64),
+        1 => -100.0..0.0f64,
     ]
 }
 
@@ -188,7 +187,7 @@ fn random_call_sequences_never_crash_and_keep_the_invariants() {
     let n: u32 = std::env::var("PARACHUTE_FUZZ_SEQUENCES")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(2_000);
+        .unwrap_or(100_000);
     let api = Api::in_process();
     let mut runner = TestRunner::new(Config {
         cases: n,

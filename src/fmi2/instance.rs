@@ -37,11 +37,12 @@ pub struct Snapshot<M> {
 /// Opaque handle of an FMU state, as the C layer hands it out (the snapshot's address).
 pub type Handle = usize;
 
-/// The interface an instance was created for (fmi2Type).
+/// The interface an instance was created for (fmi2Type, whose C values these are).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
 pub enum Interface {
-    ModelExchange,
-    CoSimulation,
+    ModelExchange = 0,
+    CoSimulation = 1,
 }
 
 /// A model instance.
@@ -268,13 +269,20 @@ impl<M: Model> Instance<M> {
     /// fmi2GetReal.
     #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
-        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            let v = self.var(VarType::Real, *vr)?;
-            *out = if v.causality == Causality::Independent {
-                self.model.time()
-            } else {
-                self.model.get_real(*vr)?
-            };
+        // check every reference first, then let the model answer them in one go
+        let mut time = false;
+        for vr in vrs {
+            time |= self.var(VarType::Real, *vr)?.causality == Causality::Independent;
+        }
+        if time {
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                *out = match M::lookup(VarType::Real, *vr) {
+                    Some(v) if v.causality == Causality::Independent => self.model.time(),
+                    _ => self.model.get_real(*vr)?,
+                };
+            }
+        } else {
+            self.model.get_reals(vrs, values)?;
         }
         Ok(Status::Ok)
     }
@@ -568,6 +576,7 @@ impl<M: Model> Instance<M> {
     pub fn serialize_fmu_state(&self, h: Handle) -> Result<Vec<u8>, String> {
         let snap = &self.snapshots[self.find_snapshot(h)?];
         let mut w = Writer::default();
+        w.u32(self.kind as u32);
         w.u32(snap.state.code());
         snap.model.save(&mut w);
         Ok(bytes::frame(M::GUID, &w.buf))
@@ -581,17 +590,25 @@ impl<M: Model> Instance<M> {
     ) -> Result<Handle, String> {
         let payload = bytes::unframe(M::GUID, data)?;
         let mut r = Reader::new(payload);
+        let kind = r.u32()?;
+        if kind != self.kind as u32 {
+            return Err(format!(
+                "serialized FMU state is of interface {kind}, this instance is {:?} ({})",
+                self.kind, self.kind as u32
+            ));
+        }
         let code = r.u32()?;
+        // the states an instance of this interface can be in (and so can have saved)
+        let reachable = |s: &State| match s {
+            State::Instantiated | State::InitializationMode | State::Terminated | State::Error => {
+                true
+            }
+            State::StepComplete => self.kind == Interface::CoSimulation,
+            State::EventMode | State::ContinuousTimeMode => self.kind == Interface::ModelExchange,
+            _ => false,
+        };
         let state = State::from_code(code)
-            .filter(|s| {
-                matches!(
-                    s,
-                    State::Instantiated
-                        | State::InitializationMode
-                        | State::StepComplete
-                        | State::Terminated
-                )
-            })
+            .filter(reachable)
             .ok_or_else(|| format!("serialized FMU state has an invalid instance state {code}"))?;
         let model = M::load(&mut r)?;
         r.finish()?;

@@ -40,6 +40,14 @@ pub trait Model: Clone + Sized + 'static {
 
     /// Value of a Real variable.
     fn get_real(&mut self, vr: u32) -> Result<f64, String>;
+    /// Values of Real variables (checked Real and not the independent variable); a model may
+    /// answer a batch faster than one by one.
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = self.get_real(*vr)?;
+        }
+        Ok(())
+    }
     /// Value of an Integer or Enumeration variable.
     fn get_integer(&mut self, vr: u32) -> Result<i32, String>;
     /// Value of a Boolean variable.

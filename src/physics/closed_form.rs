@@ -107,16 +107,42 @@ impl ConstantDragDescent {
         // E = e^(-2a) - 1, a = u + b. For 2a > 0.7 > ln 2, e^(-2a) < 1/2 and the subtraction
         // loses no digits, so the cheaper `exp` serves; near a = 0 `exp_m1` keeps them.
         let two_a = 2.0 * (u + self.b);
-        let E = if two_a > 0.7 {
-            (-two_a).exp() - 1.0
+        // e = e^(-2a). Once e < 1e-4, ln(1 ∓ e) is its series to e³ (the next term, e⁴/4,
+        // is below 2.5e-17 of the u it is added to), which spares the logarithm for most of
+        // the steady descent; once 2a > 40, e is below half an ulp of 1 and V = V_t exactly.
+        if two_a > 40.0 {
+            return VX {
+                V: self.V_t,
+                x: self.x_f + scale * (u - self.ln_b),
+            };
+        }
+        let (e, E) = if two_a > 0.7 {
+            let e = (-two_a).exp();
+            (e, e - 1.0)
         } else {
-            (-two_a).exp_m1()
+            let E = (-two_a).exp_m1();
+            (1.0 + E, E)
         };
+        let small = e < 1e-4;
         let (V, dx) = match self.branch {
             // V = V_t coth a; ln(sinh a / sinh b) = u + ln(1 - e^-2a) - ln(1 - e^-2b)
-            Branch::Above => (self.V_t * (2.0 + E) / -E, u + (-E).ln() - self.ln_b),
+            Branch::Above => {
+                let ln = if small {
+                    -e * (1.0 + e * (0.5 + e / 3.0))
+                } else {
+                    (-E).ln()
+                };
+                (self.V_t * (2.0 + E) / -E, u + ln - self.ln_b)
+            }
             // V = V_t tanh a; ln(cosh a / cosh b) = u + ln(1 + e^-2a) - ln(1 + e^-2b)
-            Branch::Below => (self.V_t * -E / (2.0 + E), u + (2.0 + E).ln() - self.ln_b),
+            Branch::Below => {
+                let ln = if small {
+                    e * (1.0 - e * (0.5 - e / 3.0))
+                } else {
+                    (2.0 + E).ln()
+                };
+                (self.V_t * -E / (2.0 + E), u + ln - self.ln_b)
+            }
             Branch::Terminal => (self.V_t, u),
         };
         VX {
@@ -169,6 +195,31 @@ mod tests {
             assert_eq!(c.at(0.4), VX { V: V_f, x: 30.0 });
             for t in [0.5, 1.0, 3.0] {
                 check_ode(&c, 9.81, t);
+            }
+        }
+    }
+
+    #[test]
+    fn the_series_and_the_cut_off_agree_with_the_logarithms() {
+        // across e = 1e-4 (the series) and 2a = 40 (V = V_t): x as the direct formula gives it
+        for V_f in [60.0, 2.0] {
+            let c = ConstantDragDescent::new(0.0, V_f, 0.0, 10.0, 9.81);
+            let direct = |t: f64| {
+                let u = t / c.tau;
+                let a = u + c.b;
+                let f = |z: f64| match c.branch {
+                    Branch::Above => (-(-2.0 * z).exp_m1()).ln(),
+                    _ => (-2.0 * z).exp().ln_1p(),
+                };
+                c.V_t * c.tau * (u + f(a) - f(c.b))
+            };
+            for a in [4.0, 4.6, 4.62, 5.0, 8.0, 19.9, 20.1, 30.0] {
+                let t = (a - c.b) * c.tau;
+                let x = c.at(t).x;
+                assert!(
+                    (x - direct(t)).abs() <= 4.0 * f64::EPSILON * x,
+                    "{V_f} a {a}"
+                );
             }
         }
     }

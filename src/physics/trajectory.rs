@@ -66,6 +66,9 @@ pub struct Trajectory {
     peaks: Vec<Peak>,
     F_D0: f64,
     F_Df: f64,
+    /// 1/m [1/kg]: sampling multiplies instead of dividing (a division is the longest
+    /// latency in a step after inflation).
+    inv_m: f64,
     post: ConstantDragDescent,
     /// First instant t >= t_f with |V/V_t - 1| <= SF - 1 [s].
     pub t_steady: f64,
@@ -95,6 +98,7 @@ impl Trajectory {
             peaks: Vec::new(),
             F_D0: p.F_D(p.CDA_i, p.V0),
             F_Df: p.F_D(p.CDA0, V_f),
+            inv_m: 1.0 / p.m,
             nodes,
             post,
             t_steady,
@@ -241,7 +245,7 @@ impl Trajectory {
             x,
             CDA,
             F_D,
-            a: p.g - F_D / p.m,
+            a: p.g - F_D * self.inv_m,
         }
     }
 

@@ -1,14 +1,15 @@
 //! The independent high-accuracy reference: classical RK4 at a fixed step h = t_f/2^14 up to
 //! t_f (so the grid has a node exactly at t_f, and the global error, O(h^4), is about 1e-13
 //! relative for the paper's cases), then at a fixed step of min(t_f, tau)/2^12 with
-//! tau = V_t/g, the time scale of the constant-drag phase (integrated, not the closed form).
+//! tau = (V_t/g)·min(1, V_t/V(t_f)), the time scale of the constant-drag phase (integrated,
+//! not the closed form).
 //! Between nodes, one partial RK4 step from the node before. Events by bisection (to the
 //! last bit) on the analytic dF_D/dt and on the steady criterion, on that solution.
 
 use super::{dV_dt, is_steady, Events};
 use crate::physics::Parachute;
 
-/// Grid steps per filling time.
+/// Least grid steps per filling time.
 pub const STEPS_PER_T_F: f64 = 16384.0;
 
 /// The reference solution of one descent.
@@ -30,22 +31,33 @@ impl Reference {
     /// is steady (at most `max_steps` steps).
     pub fn new(p: &Parachute, t_end: f64) -> Reference {
         const MAX_STEPS: usize = 50_000_000;
-        let h = p.t_f / STEPS_PER_T_F;
-        let tau = p.V_t / p.g;
-        let h2 = p.t_f.min(tau) / 4096.0;
+        // 2^14 steps per t_f, more (a power of 2, so that the grid still ends exactly at t_f)
+        // while a step exceeds 1/2048 of the time scale V_t/g, or where beta < 1 makes the
+        // right-hand side singular at t = 0 (RK4 drops to order 1.5 there)
+        let mut n_fill = STEPS_PER_T_F;
+        let scale = (p.V_t / p.g) * (p.V_t / p.V0).min(1.0);
+        while p.t_f / n_fill > scale / 2048.0 || (p.beta < 1.0 && n_fill < 4_194_304.0) {
+            n_fill *= 2.0;
+        }
+        let h = p.t_f / n_fill;
         let mut r = Reference {
             p: *p,
             h,
             nodes: vec![[p.V0, 0.0]],
-            h2,
+            h2: 0.0,
             post: Vec::new(),
         };
-        for k in 0..STEPS_PER_T_F as usize {
+        for k in 0..n_fill as usize {
             let y = r.nodes[k];
             let y1 = r.step(k as f64 * h, y, h);
             r.nodes.push(y1);
         }
-        r.post.push(*r.nodes.last().expect("filled"));
+        let y_f = *r.nodes.last().expect("filled");
+        // the time scale after t_f: tau = V_t/g, shortened by V_t/V_f while V_f > V_t
+        let tau = p.V_t / p.g * (p.V_t / y_f[0].abs().max(p.V_t));
+        r.h2 = p.t_f.min(tau) / 4096.0;
+        let h2 = r.h2;
+        r.post.push(y_f);
         loop {
             let k = r.post.len() - 1;
             let t = p.t_f + k as f64 * h2;
@@ -86,8 +98,14 @@ impl Reference {
         self.p.t_f + (self.post.len() - 1) as f64 * self.h2
     }
 
-    /// (V [m/s], x [m]) at `t` in [0, t_end].
+    /// (V [m/s], x [m]) at `t` in [0, t_end] (panics beyond: a long partial step would not
+    /// be a reference).
     pub fn at(&self, t: f64) -> [f64; 2] {
+        assert!(
+            t <= self.t_end() + self.h2.max(self.h),
+            "t = {t} is beyond the reference's end {}",
+            self.t_end()
+        );
         let (t0, h, nodes) = if t <= self.p.t_f {
             (0.0, self.h, &self.nodes)
         } else {
@@ -136,7 +154,7 @@ impl Reference {
                 best = (F, at);
             }
         };
-        let k_f = (p.t_f / self.h).round() as usize;
+        let k_f = self.nodes.len() - 1;
         let mut e_prev = self.shock_indicator(0.5 * self.h);
         for k in 1..=k_f {
             let b = (k as f64 * self.h).min(p.t_f * (1.0 - 1e-15));

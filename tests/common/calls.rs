@@ -30,7 +30,8 @@ pub enum Call {
     SetInteger(u32, i32),
     SetBoolean(u32, bool),
     SetString,
-    /// Get a new FMU state, set it back, serialize it, deserialize it and free both.
+    /// Get a new FMU state, set it back, serialize it, deserialize it and free both. Returns
+    /// -1 (no fmi2Status) if getting the state succeeded but a later step failed.
     FmuStateRoundTrip,
     GetDirectionalDerivative(u32, u32),
     SetRealInputDerivatives,
@@ -114,9 +115,14 @@ impl Call {
                     st = st.max(e::fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s2));
                     st = st.max(e::fmi2FreeFMUstate(c, &mut s));
                     if !s2.is_null() {
+                        st = st.max(e::fmi2SetFMUstate(c, s2));
                         st = st.max(e::fmi2FreeFMUstate(c, &mut s2));
                     }
-                    st
+                    if st == 0 {
+                        0
+                    } else {
+                        -1
+                    }
                 }
                 Call::GetDirectionalDerivative(u, k) => {
                     let mut out = 0.0;

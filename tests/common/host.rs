@@ -6,6 +6,7 @@
 
 use parachute::model_description::GUID;
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
+use std::ptr;
 
 pub type Component = *mut c_void;
 type Str = *const c_char;
@@ -97,6 +98,16 @@ pub struct Api {
     pub get_derivatives: unsafe extern "C" fn(Component, *mut f64, usize) -> c_int,
     pub new_discrete_states: unsafe extern "C" fn(Component, *mut EventInfo) -> c_int,
     pub enter_continuous_time_mode: unsafe extern "C" fn(Component) -> c_int,
+    pub reset: unsafe extern "C" fn(Component) -> c_int,
+    pub get_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_int,
+    pub set_fmu_state: unsafe extern "C" fn(Component, *mut c_void) -> c_int,
+    pub free_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_int,
+    pub serialized_fmu_state_size:
+        unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> c_int,
+    pub serialize_fmu_state:
+        unsafe extern "C" fn(Component, *mut c_void, *mut c_char, usize) -> c_int,
+    pub deserialize_fmu_state:
+        unsafe extern "C" fn(Component, *const c_char, usize, *mut *mut c_void) -> c_int,
 }
 
 /// fmi2EventInfo.
@@ -122,6 +133,13 @@ macro_rules! api_from {
             get_derivatives: $get!(fmi2GetDerivatives),
             new_discrete_states: $get!(fmi2NewDiscreteStates),
             enter_continuous_time_mode: $get!(fmi2EnterContinuousTimeMode),
+            reset: $get!(fmi2Reset),
+            get_fmu_state: $get!(fmi2GetFMUstate),
+            set_fmu_state: $get!(fmi2SetFMUstate),
+            free_fmu_state: $get!(fmi2FreeFMUstate),
+            serialized_fmu_state_size: $get!(fmi2SerializedFMUstateSize),
+            serialize_fmu_state: $get!(fmi2SerializeFMUstate),
+            deserialize_fmu_state: $get!(fmi2DeSerializeFMUstate),
         }
     };
 }
@@ -322,6 +340,40 @@ impl Fmu<'_> {
             "fmi2GetDerivatives",
         );
         dx
+    }
+}
+
+impl Fmu<'_> {
+    /// fmi2Reset.
+    pub fn reset(&mut self) {
+        // SAFETY: no pointers.
+        ok(unsafe { (self.api.reset)(self.c) }, "fmi2Reset");
+    }
+
+    /// Gets an FMU state, sets it back, serializes and deserializes it, and frees both.
+    pub fn fmu_state_round_trip(&mut self) {
+        let a = self.api;
+        let (mut s, mut s2): (*mut c_void, *mut c_void) = (ptr::null_mut(), ptr::null_mut());
+        let mut size = 0usize;
+        // SAFETY: live instance; `s`, `s2`, `size` are live outputs; `buf` has `size` bytes.
+        unsafe {
+            ok((a.get_fmu_state)(self.c, &mut s), "fmi2GetFMUstate");
+            ok((a.set_fmu_state)(self.c, s), "fmi2SetFMUstate");
+            ok(
+                (a.serialized_fmu_state_size)(self.c, s, &mut size),
+                "fmi2SerializedFMUstateSize",
+            );
+            let mut buf = vec![0 as c_char; size];
+            ok(
+                (a.serialize_fmu_state)(self.c, s, buf.as_mut_ptr(), size),
+                "fmi2SerializeFMUstate",
+            );
+            let st = (a.deserialize_fmu_state)(self.c, buf.as_ptr(), size, &mut s2);
+            assert_eq!(st, 0, "fmi2DeSerializeFMUstate: {:?}", take_log());
+            ok((a.set_fmu_state)(self.c, s2), "fmi2SetFMUstate");
+            ok((a.free_fmu_state)(self.c, &mut s), "fmi2FreeFMUstate");
+            ok((a.free_fmu_state)(self.c, &mut s2), "fmi2FreeFMUstate");
+        }
     }
 }
 

@@ -1,6 +1,7 @@
 //! `cargo xtask test`: the whole suite. Builds the FMU, runs every cargo test (physics,
 //! FMI layer, importer tests on the packaged FMU), then the Python tests (fmpy, fmutool,
-//! scipy reference) in a venv with pinned packages that this task creates, and last a short
+//! scipy reference) in a venv with pinned packages that this task creates, valgrind memcheck
+//! over a host loop (examples/memcheck.rs), and last a short
 //! smoke run of `cargo xtask bench --quick`, after `cargo xtask report --check` (the committed
 //! docs/validation/ must be what the code produces).
 
@@ -42,12 +43,30 @@ pub fn run_python_tests() -> Result<(), String> {
         .env("PARACHUTE_FMU", fmu::fmu_path()))
 }
 
+/// valgrind memcheck over a host loop (examples/memcheck.rs) on the FMU's binary: any memory
+/// error, or any definitely or indirectly lost byte, fails.
+fn memcheck() -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    sh(Command::new(&cargo).args(["build", "--release", "--example", "memcheck"]))?;
+    sh(Command::new("valgrind")
+        .args([
+            "--error-exitcode=1",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite,indirect",
+            "--show-leak-kinds=definite,indirect",
+        ])
+        .arg(root().join("target/release/examples/memcheck"))
+        .arg(root().join("target/release/libparachute.so"))
+        .arg("20"))
+}
+
 pub fn run() -> Result<(), String> {
     let path = fmu::build()?;
     assert!(Path::new(&path).exists());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     sh(Command::new(&cargo).args(["test", "--workspace"]))?;
     run_python_tests()?;
+    memcheck()?;
     // the committed docs/validation/ must be what the code produces
     crate::report::run(true)?;
     // the benchmark command must keep working: a short smoke run (no timing is asserted)

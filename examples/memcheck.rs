@@ -1,0 +1,52 @@
+//! A host program for valgrind memcheck (`cargo xtask test` runs it under valgrind): loads the
+//! FMU's shared library and loops over instantiate, initialize, run, FMU states (get, set,
+//! serialize, deserialize, free), directional and output derivatives, Model Exchange calls,
+//! a refused call with its reset, and free.
+//!
+//! usage: memcheck LIBRARY [ROUNDS]
+
+#[path = "../tests/common/host.rs"]
+mod host;
+
+use host::{Api, Fmu};
+use parachute::model_description::vr;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let lib = args.next().expect("usage: memcheck LIBRARY [ROUNDS]");
+    let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(20);
+    // SAFETY: loading the FMU's own shared library runs no initialisers beyond Rust's std.
+    let library = unsafe { libloading::Library::new(&lib) }.expect("load the library");
+    let api = Api::load(&library);
+    let mut checksum = 0.0;
+    for k in 0..rounds {
+        // Co-Simulation
+        let mut f = Fmu::new(&api);
+        f.set_integer(vr::canopy, 1 + (k % 16) as i32);
+        f.set_real(vr::m, 50.0 + k as f64);
+        f.initialize(Some(1e-10));
+        let mut out = [0.0; 3];
+        for s in 0..200 {
+            assert_eq!(f.do_step(s as f64 * 0.02, 0.02), 0);
+            assert_eq!(f.get_reals(&[vr::V, vr::x, vr::F_D], &mut out), 0);
+        }
+        checksum += out[1] + f.partial(vr::F_D, vr::V) + f.output_derivative(vr::V, 2);
+        f.fmu_state_round_trip();
+        // a refused call, then reset and run again
+        let mut v = [0.0];
+        assert_eq!(f.get_reals(&[9999], &mut v), 3);
+        f.reset();
+        f.initialize(None);
+        assert_eq!(f.do_step(0.0, 1.0), 0);
+        drop(f);
+        // Model Exchange
+        let mut m = Fmu::new_me(&api);
+        m.initialize(None);
+        m.enter_continuous_time();
+        m.set_point(0.3, [90.0, 25.0]);
+        checksum += m.derivatives()[0] + m.partial(vr::der_V, vr::m);
+        m.fmu_state_round_trip();
+    }
+    host::take_log();
+    println!("{rounds} rounds, checksum {checksum:.6}");
+}
