@@ -24,6 +24,7 @@ native_ns = json.load(open(summary_path))["fmu_10s_ns"]
 unzipped = extract(fmu)
 md = read_model_description(unzipped)
 kwargs = dict(
+    fmi_type="CoSimulation",
     model_description=md,
     validate=False,
     stop_time=10.0,
