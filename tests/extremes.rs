@@ -145,35 +145,18 @@ fn masses_and_velocities_over_the_whole_range() {
 #[test]
 fn inflation_exponents_half_and_six() {
     let api = Api::in_process();
-    check_case(
-        &api,
-        Inputs {
-            beta: Some(6.0),
-            canopy: 8,
-            ..Inputs::default()
-        },
-        REL,
-    );
+    let d = Inputs::default();
     // beta = 0.5: d(CDA)/dt is infinite at t = 0; the reference takes 2^22 steps there (at
     // 2^18 its order-1.5 error is still 1e-9; measured against DOPRI at rtol 1e-14)
-    check_case(
-        &api,
-        Inputs {
-            beta: Some(0.5),
-            canopy: 3,
-            ..Inputs::default()
-        },
-        REL,
-    );
-    check_case(
-        &api,
-        Inputs {
-            beta: Some(0.5),
-            CDA_i: 1.0,
-            ..Inputs::default()
-        },
-        REL,
-    );
+    for (beta, canopy, CDA_i) in [(6.0, 8, 0.0), (0.5, 3, 0.0), (0.5, 3, 1.0)] {
+        let i = Inputs {
+            beta: Some(beta),
+            canopy,
+            CDA_i,
+            ..d
+        };
+        check_case(&api, i, REL);
+    }
 }
 
 #[test]

@@ -242,17 +242,22 @@ fn null_instances_bad_guids_callbacks_and_types() {
 fn bad_steps() {
     let api = Api::in_process();
     let mut f = Fmu::new(&api);
-    assert_eq!(
-        Call::SetupExperiment {
+    // initialized with a stop time of 1 s
+    let init = |f: &Fmu| {
+        let setup = Call::SetupExperiment {
             tol: None,
             start: 0.0,
-            stop: Some(1.0)
+            stop: Some(1.0),
+        };
+        for c in [
+            setup,
+            Call::EnterInitializationMode,
+            Call::ExitInitializationMode,
+        ] {
+            assert_eq!(c.run(f.c), OK);
         }
-        .run(f.c),
-        OK
-    );
-    assert_eq!(Call::EnterInitializationMode.run(f.c), OK);
-    assert_eq!(Call::ExitInitializationMode.run(f.c), OK);
+    };
+    init(&f);
     for (t, h, words) in [
         (0.0, 0.0, "h > 0"),
         (0.0, -0.1, "h > 0"),
@@ -268,17 +273,7 @@ fn bad_steps() {
             &format!("DoStep({t}, {h})"),
         );
         assert_eq!(Call::Reset.run(f.c), OK);
-        assert_eq!(
-            Call::SetupExperiment {
-                tol: None,
-                start: 0.0,
-                stop: Some(1.0)
-            }
-            .run(f.c),
-            OK
-        );
-        assert_eq!(Call::EnterInitializationMode.run(f.c), OK);
-        assert_eq!(Call::ExitInitializationMode.run(f.c), OK);
+        init(&f);
     }
     // the last step may end exactly at the stop time
     assert_eq!(f.do_step(0.0, 1.0), OK);
