@@ -236,6 +236,10 @@
     <ScalarVariable name="der(x)" valueReference="41" causality="local" variability="continuous" initial="calculated" description="Derivative of the state x: dx/dt = V">
       <Real unit="m/s" derivative="27"/>
     </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="canopy_no" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Canopy type as a plain Integer (Table 1 row 1..16), for importers that do not show Enumerations (Ecos): when not 0 it overrides canopy; 0 = use canopy">
+      <Integer start="0" min="0" max="16"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

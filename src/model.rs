@@ -15,6 +15,8 @@ use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Params {
     canopy: i32,
+    /// The Integer view of the canopy (0: use `canopy`), for importers without Enumerations.
+    canopy_no: i32,
     m: f64,
     V0: f64,
     V_s: f64,
@@ -37,6 +39,7 @@ impl Params {
     fn start() -> Self {
         Params {
             canopy: start::canopy,
+            canopy_no: start::canopy_no,
             m: start::m,
             V0: start::V0,
             V_s: start::V_s,
@@ -57,7 +60,11 @@ impl Params {
 
     fn inputs(&self) -> Inputs {
         Inputs {
-            canopy: self.canopy,
+            canopy: if self.canopy_no != 0 {
+                self.canopy_no
+            } else {
+                self.canopy
+            },
             m: self.m,
             V0: self.V0,
             V_s: self.V_s,
@@ -370,6 +377,7 @@ impl Model for ParachuteModel {
     fn get_integer(&mut self, r: u32) -> Result<i32, String> {
         match r {
             vr::canopy => Ok(self.params.canopy),
+            vr::canopy_no => Ok(self.params.canopy_no),
             _ => Err(format!("Integer value reference {r} has no value")),
         }
     }
@@ -413,6 +421,14 @@ impl Model for ParachuteModel {
                 let c = Canopy::by_no(v)
                     .ok_or_else(|| format!("canopy = {v} is not a Table 1 canopy (1..16)"))?;
                 self.params.canopy = c.no;
+            }
+            vr::canopy_no => {
+                if v != 0 && Canopy::by_no(v).is_none() {
+                    return Err(format!(
+                        "canopy_no = {v} is neither 0 (use canopy) nor a Table 1 canopy (1..16)"
+                    ));
+                }
+                self.params.canopy_no = v;
             }
             _ => return Err(format!("Integer value reference {r} is not settable")),
         }
@@ -664,6 +680,7 @@ impl Model for ParachuteModel {
     fn save(&self, w: &mut Writer) {
         let p = &self.params;
         w.i32(p.canopy);
+        w.i32(p.canopy_no);
         for v in [p.m, p.V0, p.V_s, p.rho, p.g, p.SF] {
             w.f64(v);
         }
@@ -695,6 +712,7 @@ impl Model for ParachuteModel {
     fn load(r: &mut Reader<'_>) -> Result<Self, ReadError> {
         let mut m = ParachuteModel::new();
         m.set_integer(vr::canopy, r.i32()?)?;
+        m.set_integer(vr::canopy_no, r.i32()?)?;
         for v in [vr::m, vr::V0, vr::V_s, vr::rho, vr::g, vr::SF] {
             m.set_real(v, r.f64()?)?;
         }

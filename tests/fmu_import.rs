@@ -329,3 +329,40 @@ fn the_tolerance_drives_the_solver() {
     // DOPRI5 at rtol 1e-4 is still accurate to about 1e-5 relative here.
     assert!((fine - loose).abs() < 1e-3 * fine);
 }
+
+/// `canopy_no` (the Integer view for importers without Enumerations, issue 6): 0 follows
+/// `canopy`, any other value overrides it, and the run is bit-identical to setting `canopy`.
+#[test]
+fn canopy_no_overrides_canopy_and_zero_follows_it() {
+    let imp = import();
+    let run = |canopy: i32, canopy_no: Option<i32>| {
+        let mut i = imp.instantiate_cs("c", false, false).expect("instantiate");
+        Common::set_integer(&mut i, &[vr::canopy], &[canopy]).unwrap();
+        if let Some(n) = canopy_no {
+            Common::set_integer(&mut i, &[vr::canopy_no], &[n]).unwrap();
+        }
+        Common::setup_experiment(&mut i, None, 0.0, None).unwrap();
+        Common::enter_initialization_mode(&mut i).unwrap();
+        Common::exit_initialization_mode(&mut i).unwrap();
+        advance(&mut i, 0.0, 3.0, 0.05);
+        let mut v = [0.0; 4];
+        Common::get_real(&mut i, &[vr::t_f, vr::F_max, vr::V, vr::x], &mut v).unwrap();
+        let mut c = [0; 2];
+        Common::get_integer(&mut i, &[vr::canopy, vr::canopy_no], &mut c).unwrap();
+        (v.map(f64::to_bits), c)
+    };
+    let (by_enum, _) = run(8, None);
+    let (by_no, c) = run(3, Some(8));
+    assert_eq!(
+        by_enum, by_no,
+        "canopy_no = 8 must run exactly as canopy = 8"
+    );
+    assert_eq!(c, [3, 8], "both parameters read back as set");
+    let (zero, _) = run(8, Some(0));
+    assert_eq!(by_enum, zero, "canopy_no = 0 follows canopy");
+    assert_ne!(
+        run(3, None).0,
+        by_enum,
+        "a different canopy must change the run"
+    );
+}

@@ -80,7 +80,8 @@ fn call() -> impl Strategy<Value = Call> {
         1 => real_vr().prop_map(Call::GetInteger),
         1 => real_vr().prop_map(Call::GetBoolean),
         1 => (real_vr(), value()).prop_map(|(r, v)| Call::SetReal(r, v)),
-        1 => (-2..19i32).prop_map(|v| Call::SetInteger(vr::canopy, v)),
+        1 => (prop_oneof![Just(vr::canopy), Just(vr::canopy_no)], -2..19i32)
+            .prop_map(|(r, v)| Call::SetInteger(r, v)),
         1 => (prop_oneof![Just(vr::use_D0), Just(vr::use_n), Just(vr::steady)], any::<bool>())
             .prop_map(|(r, v)| Call::SetBoolean(r, v)),
         1 => Just(Call::FmuStateRoundTrip),

@@ -103,6 +103,15 @@ fn unknown_canopies_and_fixed_parameters_after_initialization() {
         );
         recovers(&mut f, false);
     }
+    for v in [17, -1, i32::MAX, i32::MIN] {
+        let mut f = Fmu::new(&api);
+        refused(
+            Call::SetInteger(vr::canopy_no, v).run(f.c),
+            "canopy_no",
+            &format!("canopy_no {v}"),
+        );
+        recovers(&mut f, false);
+    }
     let mut f = Fmu::new(&api);
     f.initialize(None);
     refused(
@@ -115,6 +124,12 @@ fn unknown_canopies_and_fixed_parameters_after_initialization() {
         Call::SetInteger(vr::canopy, 4).run(f.c),
         "cannot be set",
         "canopy after init",
+    );
+    recovers(&mut f, false);
+    refused(
+        Call::SetInteger(vr::canopy_no, 4).run(f.c),
+        "cannot be set",
+        "canopy_no after init",
     );
     // a calculated parameter or an output is never settable
     let mut f = Fmu::new(&api);
