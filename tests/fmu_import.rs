@@ -8,15 +8,10 @@ use fmi::traits::FmiStatus;
 use parachute::model_description::vr;
 use std::path::PathBuf;
 
-fn fmu_path() -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Parachute.fmu");
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo xtask fmu`",
-        p.display()
-    );
-    p
-}
+#[path = "common/artifact.rs"]
+mod artifact;
+
+use artifact::fmu_path;
 
 fn import() -> Fmi2Import {
     fmi::import::from_path(fmu_path()).expect("import the packaged FMU")
@@ -217,80 +212,15 @@ fn the_packaged_model_description_is_the_source_xml() {
     );
 }
 
-/// The 44 functions of FMI 2.0 (25 common, 9 Co-Simulation, 10 Model Exchange).
-const FMI2_FUNCTIONS: [&str; 44] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
-];
-
 #[test]
 fn the_binary_exports_exactly_the_fmi2_functions() {
-    let f = std::fs::File::open(fmu_path()).unwrap();
-    let mut z = zip::ZipArchive::new(f).unwrap();
-    let mut so = Vec::new();
-    std::io::Read::read_to_end(
-        &mut z.by_name("binaries/linux64/Parachute.so").unwrap(),
-        &mut so,
-    )
-    .unwrap();
-    let dir = std::env::temp_dir().join(format!("parachute-syms-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let lib = dir.join("Parachute.so");
-    std::fs::write(&lib, so).unwrap();
-    let out = std::process::Command::new("nm")
-        .args(["-D", "--defined-only", "--format=posix"])
-        .arg(&lib)
-        .output()
-        .expect("nm (binutils) runs");
-    assert!(out.status.success());
-    let mut got: Vec<String> = String::from_utf8_lossy(&out.stdout)
-        .lines()
-        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
-        .collect();
+    let so = artifact::fmu_file("binaries/linux64/Parachute.so");
+    let mut got = artifact::exports(&so);
     got.sort();
-    let mut want: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    let mut want: Vec<String> = artifact::FMI2_FUNCTIONS
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     want.sort();
     assert_eq!(got, want);
 }

@@ -1,5 +1,6 @@
-//! `cargo xtask fmu`: release build, then target/fmu/Parachute.fmu with modelDescription.xml,
-//! binaries/linux64/Parachute.so and documentation/index.html.
+//! `cargo xtask fmu`: release builds for Linux and (cross-built with MinGW) Windows, then
+//! target/fmu/Parachute.fmu with modelDescription.xml, binaries/linux64/Parachute.so,
+//! binaries/win64/Parachute.dll and documentation/index.html.
 
 use crate::{root, run};
 use parachute::fmi2::vars::{Causality, VarInfo};
@@ -118,12 +119,53 @@ canopy's values (for example β = 0.5 reefed, β = 6 after Doherr).</p>
     )
 }
 
+/// The Rust target of the Windows binary (linker and static CRT: .cargo/config.toml).
+pub const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
+
+/// Builds the Windows DLL; explains what to install when the cross toolchain is missing.
+fn build_windows(cargo: &str) -> Result<Vec<u8>, String> {
+    let installed = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).contains(WINDOWS_TARGET))
+        .unwrap_or(true); // no rustup: let cargo report what is missing
+    if !installed {
+        return Err(format!(
+            "the Windows binary needs the Rust target: rustup target add {WINDOWS_TARGET}"
+        ));
+    }
+    if Command::new("x86_64-w64-mingw32-gcc")
+        .arg("--version")
+        .output()
+        .is_err()
+    {
+        return Err(
+            "the Windows binary needs MinGW's linker: apt-get install gcc-mingw-w64-x86-64".into(),
+        );
+    }
+    run(Command::new(cargo).args([
+        "build",
+        "--release",
+        "--package",
+        "parachute",
+        "--lib",
+        "--target",
+        WINDOWS_TARGET,
+    ]))?;
+    let dll = root().join(format!("target/{WINDOWS_TARGET}/release/parachute.dll"));
+    std::fs::read(&dll).map_err(|e| format!("{}: {e}", dll.display()))
+}
+
 /// Builds and packages the FMU; returns its path.
 pub fn build() -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    eprintln!("[fmu 1/3] linux64 release build");
     run(Command::new(&cargo).args(["build", "--release", "--package", "parachute", "--lib"]))?;
     let lib = root().join("target/release/libparachute.so");
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    eprintln!("[fmu 2/3] win64 release build ({WINDOWS_TARGET})");
+    let dll = build_windows(&cargo)?;
+    eprintln!("[fmu 3/3] packaging");
     let xml_path = root().join("modelDescription/modelDescription.xml");
     let xml = std::fs::read(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
     let out = fmu_path();
@@ -132,9 +174,10 @@ pub fn build() -> Result<PathBuf, String> {
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let doc = documentation();
-    let entries: [(String, &[u8]); 3] = [
+    let entries: [(String, &[u8]); 4] = [
         ("modelDescription.xml".into(), &xml),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary),
+        (format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), &dll),
         ("documentation/index.html".into(), doc.as_bytes()),
     ];
     for (name, data) in entries {

@@ -1,0 +1,103 @@
+//! The packaged FMU as a file: its entries and its binaries' export tables (ELF and PE, read
+//! with the `object` crate).
+#![allow(dead_code)]
+
+use object::Object;
+use std::io::Read;
+use std::path::PathBuf;
+
+/// target/fmu/Parachute.fmu (`cargo xtask fmu` writes it; `cargo xtask test` runs that first).
+pub fn fmu_path() -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Parachute.fmu");
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo xtask fmu`",
+        p.display()
+    );
+    p
+}
+
+/// The bytes of one entry of the packaged FMU.
+pub fn fmu_file(name: &str) -> Vec<u8> {
+    let f = std::fs::File::open(fmu_path()).unwrap();
+    let mut z = zip::ZipArchive::new(f).unwrap();
+    let mut entry = z
+        .by_name(name)
+        .unwrap_or_else(|e| panic!("{name} in the FMU: {e}"));
+    let mut data = Vec::new();
+    entry.read_to_end(&mut data).unwrap();
+    data
+}
+
+/// The names a shared library or DLL exports.
+pub fn exports(binary: &[u8]) -> Vec<String> {
+    let file = object::File::parse(binary).expect("an ELF or PE binary");
+    file.exports()
+        .expect("export table")
+        .iter()
+        .map(|e| String::from_utf8_lossy(e.name()).into_owned())
+        .collect()
+}
+
+/// The libraries a binary imports from (PE: the DLL names of its import table; ELF: DT_NEEDED
+/// is not listed by `object`, so this is for PE).
+pub fn imported_libraries(binary: &[u8]) -> Vec<String> {
+    let file = object::File::parse(binary).expect("a PE binary");
+    let mut libs: Vec<String> = file
+        .imports()
+        .expect("import table")
+        .iter()
+        .map(|i| String::from_utf8_lossy(i.library()).into_owned())
+        .collect();
+    libs.sort();
+    libs.dedup();
+    libs
+}
+
+/// The 44 functions of FMI 2.0 (25 common, 9 Co-Simulation, 10 Model Exchange).
+pub const FMI2_FUNCTIONS: [&str; 44] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+];
