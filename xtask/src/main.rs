@@ -6,11 +6,14 @@
 //! - `report`: the whole paper through the FMU, into target/report/ and docs/validation/
 //!   (`--check`: fail if docs/validation/ is not what the code produces)
 //! - `bench`: benchmarks and docs/performance.md (`--quick`: a short smoke run)
+//! - `cross-check`: the FMU, reference results and ReadMe in the FMI cross-check layout
+//!   (`--out DIR`, default target/cross-check)
 
 // Names follow the paper's nomenclature (V0, t_O, ...).
 #![allow(non_snake_case)]
 
 mod bench;
+mod cross_check;
 mod demo;
 mod fmu;
 mod report;
@@ -49,8 +52,10 @@ fn main() -> ExitCode {
         Some("test") => test::run(),
         Some("report") => report::run(args.iter().any(|a| a == "--check")),
         Some("bench") => bench::run(args.iter().any(|a| a == "--quick")),
+        Some("cross-check") => cross_check::run(&args[1..]),
         _ => Err(
-            "usage: cargo xtask <fmu | demo | test | report [--check] | bench [--quick]>".into(),
+            "usage: cargo xtask <fmu | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR]>"
+                .into(),
         ),
     };
     match result {

@@ -1,9 +1,10 @@
 //! `cargo xtask test`: the whole suite. Builds the FMU, runs every cargo test (physics,
-//! FMI layer, importer tests on the packaged FMU), then the Python tests (fmpy, fmutool,
-//! scipy reference) in a venv with pinned packages that this task creates, valgrind memcheck
-//! over a host loop (examples/memcheck.rs), and last a short
-//! smoke run of `cargo xtask bench --quick`, after `cargo xtask report --check` (the committed
-//! docs/validation/ must be what the code produces).
+//! FMI layer, importer tests on the packaged FMU, the Windows DLL under wine), writes the
+//! cross-check tree, then the Python tests (fmpy, fmutool, scipy reference, Ecos, the fmpy
+//! container, fmpy's cross-check tools, the Dask sweep) in a venv with pinned packages that
+//! this task creates, valgrind memcheck over a host loop (examples/memcheck.rs), and last a
+//! short smoke run of `cargo xtask bench --quick`, after `cargo xtask report --check` (the
+//! committed docs/validation/ must be what the code produces).
 
 use crate::{fmu, root, run as sh};
 use std::path::{Path, PathBuf};
@@ -65,6 +66,8 @@ pub fn run() -> Result<(), String> {
     assert!(Path::new(&path).exists());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     sh(Command::new(&cargo).args(["test", "--workspace"]))?;
+    // the cross-check tree that tests/python/test_cross_check.py validates
+    crate::cross_check::run(&[])?;
     run_python_tests()?;
     memcheck()?;
     // the committed docs/validation/ must be what the code produces

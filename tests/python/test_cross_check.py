@@ -1,0 +1,101 @@
+"""The FMI cross-check results (`cargo xtask cross-check`, issue 6), checked with fmpy's own
+cross-check tools: the vendor-repository validator accepts them, and fmpy's cross-check
+simulation marks the FMU passed for Co-Simulation and Model Exchange.
+
+`cargo xtask test` writes target/cross-check before the Python tests run; PARACHUTE_CROSS_CHECK
+points elsewhere."""
+
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.cross_check.validate_vendor_repo import validate_repo
+from fmpy.util import read_ref_opt_file, validate_result
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+MODEL = "Parachute"
+TOOL, VERSION = "parachute", "0.1.0"
+
+
+@pytest.fixture(scope="module")
+def repo(tmp_path_factory):
+    """A copy of the cross-check tree (the tools write results into it)."""
+    src = pathlib.Path(os.environ.get("PARACHUTE_CROSS_CHECK", ROOT / "target/cross-check"))
+    assert (src / "fmus").is_dir(), f"{src}/fmus is missing: run `cargo xtask cross-check`"
+    dst = tmp_path_factory.mktemp("xc") / "repo"
+    shutil.copytree(src / "fmus", dst / "fmus")
+    return dst
+
+
+def model_dir(repo, fmi_type, platform="linux64"):
+    return repo / "fmus" / "2.0" / fmi_type / platform / TOOL / VERSION / MODEL
+
+
+def test_the_layout_has_every_file(repo):
+    for fmi_type in ("cs", "me"):
+        for platform in ("linux64", "win64"):
+            d = model_dir(repo, fmi_type, platform)
+            names = sorted(p.name for p in d.iterdir())
+            assert names == sorted([f"{MODEL}.fmu", f"{MODEL}_ref.csv", f"{MODEL}_ref.opt",
+                                    "ReadMe.md"]), d
+            readme = (d / "ReadMe.md").read_text()
+            assert ("Co-Simulation" if fmi_type == "cs" else "Model Exchange") in readme
+
+
+def test_the_reference_lists_every_output(repo):
+    d = model_dir(repo, "cs")
+    md = read_model_description(str(d / f"{MODEL}.fmu"))
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    ref = np.genfromtxt(d / f"{MODEL}_ref.csv", delimiter=",", names=True, deletechars="")
+    assert list(ref.dtype.names) == ["time"] + outputs
+    opt = read_ref_opt_file(str(d / f"{MODEL}_ref.opt"))
+    assert ref["time"][0] == opt["StartTime"] and ref["time"][-1] == pytest.approx(opt["StopTime"])
+    assert len(ref) <= 1000  # the rules' limit
+    # the experiment reaches steady descent, so every output moves
+    assert ref["steady"][-1] == 1 and ref["x_steady"][-1] > 0
+
+
+def test_the_vendor_validator_accepts_the_fmus(repo):
+    fmus, results, problems = validate_repo(str(repo))
+    assert problems == []
+    assert (fmus, results) == (4, 0)
+
+
+def test_fmpy_cross_check_simulation_passes(repo):
+    """fmpy's cross-check run (`python -m fmpy.cross_check --simulate`), as an importing tool
+    runs it, on the linux64 FMUs (fmpy runs on this platform; it would label a run of the
+    win64 directory as a win64 result although it loads the Linux binary)."""
+    results = repo / "results"
+    subprocess.run([sys.executable, "-m", "fmpy.cross_check", "--fmus_dir", str(repo / "fmus"),
+                    "--result_dir", str(results), "--report", str(repo / "report.html"),
+                    "--simulate", "--include", "linux64"], check=True, cwd=repo)
+    import fmpy
+    for fmi_type in ("cs", "me"):
+        d = (results / "2.0" / fmi_type / "linux64" / "FMPy" / fmpy.__version__ / TOOL /
+             VERSION / MODEL)
+        assert (d / "passed").is_file(), sorted(p.name for p in d.iterdir())
+        assert not (d / "failed").exists()
+        assert (d / f"{MODEL}_out.csv").is_file() and (d / "result.png").is_file()
+    # and the validator accepts the results beside the FMUs
+    fmus, n_results, problems = validate_repo(str(repo))
+    assert problems == []
+    assert (fmus, n_results) == (4, 2)
+
+
+def test_model_exchange_against_the_reference(repo):
+    """fmpy's cross-check simulation does not pick the interface (it runs Co-Simulation when
+    an FMU has both), so the me/ reference is also checked here with fmpy's Model Exchange
+    solver (CVode at the .opt's RelTol) and fmpy's cross-check criterion."""
+    d = model_dir(repo, "me")
+    opt = read_ref_opt_file(str(d / f"{MODEL}_ref.opt"))
+    ref = np.genfromtxt(d / f"{MODEL}_ref.csv", delimiter=",", names=True, deletechars="")
+    res = simulate_fmu(str(d / f"{MODEL}.fmu"), fmi_type="ModelExchange",
+                       stop_time=opt["StopTime"], output_interval=opt["StepSize"],
+                       relative_tolerance=opt["RelTol"], output=list(ref.dtype.names[1:]))
+    # fmpy's criterion: the share of samples outside the reference's band (0 = all inside)
+    assert validate_result(result=res, reference=ref) == 0
