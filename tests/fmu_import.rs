@@ -196,9 +196,27 @@ fn the_packaged_model_description_is_the_source_xml() {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
     )
     .unwrap();
-    assert_eq!(xml, src);
+    // the build adds one attribute, generationDateAndTime (xs:dateTime, UTC, from the commit)
+    let line = xml
+        .lines()
+        .find(|l| l.trim_start().starts_with("generationDateAndTime="))
+        .expect("generationDateAndTime");
+    let date = line
+        .trim()
+        .trim_start_matches("generationDateAndTime=")
+        .trim_matches('"');
+    let b = date.as_bytes();
+    assert!(
+        b.len() == 20 && b[4] == b'-' && b[10] == b'T' && b[19] == b'Z',
+        "{date}"
+    );
+    assert_eq!(xml.replacen(&format!("{line}\n"), "", 1), src);
     assert!(xml.contains(parachute::model_description::GUID));
-    for name in ["binaries/linux64/Parachute.so", "documentation/index.html"] {
+    for name in [
+        "binaries/linux64/Parachute.so",
+        "binaries/win64/Parachute.dll",
+        "documentation/index.html",
+    ] {
         assert!(z.by_name(name).is_ok(), "{name} missing");
     }
     // The fmi crate's schema parses it (a second, independent parser).

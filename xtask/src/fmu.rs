@@ -98,6 +98,14 @@ communication step size.</p>
 <p>The <code>canopy</code> parameter is an Enumeration with Table 1's numbers. CD0 defaults to the
 middle of the range; <code>use_CD0</code>, <code>use_n</code> and <code>use_beta</code> override a
 canopy's values (for example β = 0.5 reefed, β = 6 after Doherr).</p>
+<p>Importers that do not show Enumerations (Ecos, for example) pick the canopy with the plain
+Integer parameter <code>canopy_no</code> (value reference 101): 0, its start value, means "use
+<code>canopy</code>", and 1-16 overrides it. It has its own value reference rather than being an
+alias of <code>canopy</code>, because FMI 2.0 allows at most one settable variable in an alias set.</p>
+<h2>Platforms</h2>
+<p>binaries/linux64 (x86-64 Linux, glibc) and binaries/win64 (x86-64 Windows 10 or later,
+statically linked: it needs no MinGW or Visual C++ runtime DLL). Both binaries give the same
+results to within a few units in the last place.</p>
 <table><tr><th>no.</th><th>type</th><th>class</th><th>CD0 range</th><th>CD0 used</th><th>n</th><th>β</th></tr>
 {canopies}</table>
 <h2>Parameters</h2><table>{head}{}</table>
@@ -108,7 +116,7 @@ canopy's values (for example β = 0.5 reefed, β = 6 after Doherr).</p>
 <li>Vertical descent only, constant air density and gravity, no added mass, no over-inflation, no wake recontact: the paper's model.</li>
 <li>Eq. 2 is stated for 46 ≤ V0 ≤ 152 m/s and R_m ≤ 10; the FMU computes outside that range but the model's validity is the user's judgement.</li>
 <li>Parameters are fixed: they can be set before initialization only. The FMU has no inputs.</li>
-<li>Model Exchange is not provided yet; its functions are exported and answer fmi2Error.</li>
+<li>Model Exchange: the importer's solver integrates V and x; its accuracy is the solver's. Co-Simulation is exact to about 1e-12 for any step.</li>
 <li>Every physical parameter must be finite and &gt; 0 (SF &gt; 1, CDA_i ≥ 0 and ≤ (CDA)0); bad values get fmi2Error with a message.</li>
 </ul>
 </body></html>
@@ -156,6 +164,52 @@ fn build_windows(cargo: &str) -> Result<Vec<u8>, String> {
     std::fs::read(&dll).map_err(|e| format!("{}: {e}", dll.display()))
 }
 
+/// The FMU's generationDateAndTime (xs:dateTime, UTC): SOURCE_DATE_EPOCH if set, else the
+/// commit date of HEAD, so the same commit packages the same bytes. None outside a git tree.
+fn generation_date() -> Option<String> {
+    let out = match std::env::var("SOURCE_DATE_EPOCH") {
+        Ok(epoch) => Command::new("date")
+            .args(["-u", "-d", &format!("@{epoch}"), "+%Y-%m-%dT%H:%M:%SZ"])
+            .output(),
+        Err(_) => Command::new("git")
+            .args([
+                "log",
+                "-1",
+                "--format=%cd",
+                "--date=format-local:%Y-%m-%dT%H:%M:%SZ",
+            ])
+            .env("TZ", "UTC")
+            .current_dir(root())
+            .output(),
+    }
+    .ok()?;
+    let date = String::from_utf8(out.stdout).ok()?.trim().to_string();
+    (out.status.success() && date.len() == 20).then_some(date)
+}
+
+/// The packaged modelDescription.xml: the source file with generationDateAndTime added after
+/// generationTool (the one attribute that belongs to the build, not to the source).
+pub fn packaged_xml(src: &str, date: Option<&str>) -> Result<String, String> {
+    let Some(date) = date else {
+        return Ok(src.to_string());
+    };
+    let key = "generationTool=\"";
+    let at = src
+        .find(key)
+        .ok_or("modelDescription.xml has no generationTool")?;
+    let end = at
+        + key.len()
+        + src[at + key.len()..]
+            .find('"')
+            .ok_or("bad generationTool")?
+        + 1;
+    Ok(format!(
+        "{}\n  generationDateAndTime=\"{date}\"{}",
+        &src[..end],
+        &src[end..]
+    ))
+}
+
 /// Builds and packages the FMU; returns its path.
 pub fn build() -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
@@ -167,7 +221,9 @@ pub fn build() -> Result<PathBuf, String> {
     let dll = build_windows(&cargo)?;
     eprintln!("[fmu 3/3] packaging");
     let xml_path = root().join("modelDescription/modelDescription.xml");
-    let xml = std::fs::read(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+    let src =
+        std::fs::read_to_string(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+    let xml = packaged_xml(&src, generation_date().as_deref())?.into_bytes();
     let out = fmu_path();
     std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
