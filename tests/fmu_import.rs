@@ -232,15 +232,7 @@ fn the_packaged_model_description_is_the_source_xml() {
 
 #[test]
 fn the_binary_exports_exactly_the_fmi2_functions() {
-    let so = artifact::fmu_file("binaries/linux64/Parachute.so");
-    let mut got = artifact::exports(&so);
-    got.sort();
-    let mut want: Vec<String> = artifact::FMI2_FUNCTIONS
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    want.sort();
-    assert_eq!(got, want);
+    artifact::assert_exports_exactly_fmi2(&artifact::fmu_file("binaries/linux64/Parachute.so"));
 }
 
 #[test]

@@ -94,23 +94,21 @@ fn bad_parameter_values_are_errors() {
 #[test]
 fn unknown_canopies_and_fixed_parameters_after_initialization() {
     let api = Api::in_process();
-    for v in [0, 17, -1, i32::MAX, i32::MIN] {
-        let mut f = Fmu::new(&api);
-        refused(
-            Call::SetInteger(vr::canopy, v).run(f.c),
-            "canopy",
-            &format!("canopy {v}"),
-        );
-        recovers(&mut f, false);
-    }
-    for v in [17, -1, i32::MAX, i32::MIN] {
-        let mut f = Fmu::new(&api);
-        refused(
-            Call::SetInteger(vr::canopy_no, v).run(f.c),
-            "canopy_no",
-            &format!("canopy_no {v}"),
-        );
-        recovers(&mut f, false);
+    // canopy_no = 0 is valid (it means "use canopy")
+    let bad: [(u32, &str, &[i32]); 2] = [
+        (vr::canopy, "canopy", &[0, 17, -1, i32::MAX, i32::MIN]),
+        (vr::canopy_no, "canopy_no", &[17, -1, i32::MAX, i32::MIN]),
+    ];
+    for (r, name, values) in bad {
+        for &v in values {
+            let mut f = Fmu::new(&api);
+            refused(
+                Call::SetInteger(r, v).run(f.c),
+                &format!("{name} = {v}"),
+                &format!("{name} {v}"),
+            );
+            recovers(&mut f, false);
+        }
     }
     let mut f = Fmu::new(&api);
     f.initialize(None);

@@ -43,14 +43,7 @@ fn is_system_dll(name: &str) -> bool {
 
 #[test]
 fn the_dll_exports_exactly_the_fmi2_functions() {
-    let mut got = artifact::exports(&dll());
-    got.sort();
-    let mut want: Vec<String> = artifact::FMI2_FUNCTIONS
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    want.sort();
-    assert_eq!(got, want);
+    artifact::assert_exports_exactly_fmi2(&dll());
 }
 
 #[test]

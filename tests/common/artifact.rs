@@ -39,6 +39,15 @@ pub fn exports(binary: &[u8]) -> Vec<String> {
         .collect()
 }
 
+/// Asserts that a binary exports the 44 fmi2 functions and nothing else.
+pub fn assert_exports_exactly_fmi2(binary: &[u8]) {
+    let mut got = exports(binary);
+    got.sort();
+    let mut want: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    want.sort();
+    assert_eq!(got, want);
+}
+
 /// The libraries a binary imports from (PE: the DLL names of its import table; ELF: DT_NEEDED
 /// is not listed by `object`, so this is for PE).
 pub fn imported_libraries(binary: &[u8]) -> Vec<String> {
