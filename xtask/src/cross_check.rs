@@ -99,8 +99,8 @@ fn readme(fmi_type: &str, platform: &str) -> String {
            to scipy's DOP853 (1e-9).\n\
          - Outputs: {}. `steady` is a Boolean, written 0/1.\n\
          - {me}\n\
-         - The FMU holds both binaries (linux64 and win64) and both interfaces; this directory's\n\
-           files are the same as its siblings'.\n\n\
+         - The FMU holds both binaries (linux64 and win64) and both interfaces; the FMU, the\n\
+           reference and the options are the same in all four directories.\n\n\
          Written by `cargo xtask cross-check`.\n",
         outs.join(", "),
         kind = if fmi_type == "cs" {

@@ -62,16 +62,30 @@ fn memcheck() -> Result<(), String> {
 }
 
 pub fn run() -> Result<(), String> {
+    let stage = |k: u32, what: &str| eprintln!("[test {k}/7] {what}");
+    stage(1, "build and package the FMU");
     let path = fmu::build()?;
     assert!(Path::new(&path).exists());
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    stage(
+        2,
+        "cargo tests (physics, FMI layer, importers, fuzzing, Windows DLL under wine)",
+    );
     sh(Command::new(&cargo).args(["test", "--workspace"]))?;
     // the cross-check tree that tests/python/test_cross_check.py validates
+    stage(3, "cross-check tree");
     crate::cross_check::run(&[])?;
+    stage(
+        4,
+        "Python tests (fmpy, fmutool, Ecos, container, cross-check, Dask)",
+    );
     run_python_tests()?;
+    stage(5, "valgrind memcheck");
     memcheck()?;
     // the committed docs/validation/ must be what the code produces
+    stage(6, "report --check");
     crate::report::run(true)?;
     // the benchmark command must keep working: a short smoke run (no timing is asserted)
+    stage(7, "bench --quick (smoke run)");
     crate::bench::run(true)
 }
