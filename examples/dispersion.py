@@ -128,11 +128,14 @@ def sweep(samples, fmu_path, client=None, chunk=50, progress=True):
     futures = [client.submit(mod.run_chunk, fmu_path, c, pure=False) for c in chunks]
     index = {f.key: k for k, f in enumerate(futures)}
     results = [None] * len(chunks)
+    tty = sys.stderr.isatty()
     for done, f in enumerate(as_completed(futures), start=1):
         results[index[f.key]] = f.result()
-        if progress:
-            print(f"\r[dispersion] {done}/{len(chunks)} chunks of {chunk} samples done",
-                  end="" if done < len(chunks) else "\n", file=sys.stderr, flush=True)
+        # a live line on a terminal; in a log, about every 10 %
+        if progress and (tty or done == len(chunks) or done % max(1, len(chunks) // 10) == 0):
+            print(f"{chr(13) if tty else ''}[dispersion] {done}/{len(chunks)} chunks of {chunk} "
+                  f"samples done", end="" if tty and done < len(chunks) else "\n",
+                  file=sys.stderr, flush=True)
     return np.vstack(results)
 
 
@@ -154,7 +157,7 @@ def _as_module(client):
 def local_cluster(workers):
     from distributed import Client, LocalCluster
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None)
+                           dashboard_address=":0")  # any free port: clusters may coexist
     return cluster, Client(cluster)
 
 

@@ -76,3 +76,14 @@ def test_the_command_line_on_a_scheduler_address(fmu_path, cluster, tmp_path):
     assert all(float(r["F_max"]) > 0 and float(r["x_steady"]) > 0 for r in rows)
     png = (tmp_path / "dispersion.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
+
+
+def test_the_command_line_defaults_to_a_local_cluster(fmu_path, tmp_path, capsys):
+    rc = dispersion.main(["--samples", "20", "--chunk", "5", "--fmu", fmu_path,
+                          "--out", str(tmp_path)])
+    assert rc == 0
+    err = capsys.readouterr().err
+    assert "[dispersion] 4/4 chunks of 5 samples done" in err
+    assert (tmp_path / "dispersion.png").stat().st_size > 10_000
+    with open(tmp_path / "dispersion.csv") as f:
+        assert len(list(csv.DictReader(f))) == 20
