@@ -9,8 +9,6 @@
 
 import ctypes
 import os
-import pathlib
-import subprocess
 import sys
 
 import numpy as np
@@ -22,17 +20,7 @@ from fmpy import simulate_fmu
 ctypes.CDLL(os.path.join(sys.prefix, "lib", "libtbb.so.12"), mode=ctypes.RTLD_GLOBAL)
 from ecospy import EcosSimulation, EcosSimulationStructure, SimulationListener  # noqa: E402
 
-HERE = pathlib.Path(__file__).resolve().parent
 OUT = ["V", "x", "F_D", "F_max", "t_O", "t_steady", "x_steady"]
-
-
-@pytest.fixture(scope="module")
-def load_cell(tmp_path_factory):
-    """LoadCell.fmu, built from its Python source by pythonfmu."""
-    dest = tmp_path_factory.mktemp("loadcell")
-    subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f",
-                    str(HERE / "fmus" / "LoadCell.py"), "-d", str(dest)], check=True)
-    return str(dest / "LoadCell.fmu")
 
 
 class Recorder(SimulationListener):

@@ -1,8 +1,12 @@
-from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real, Integer
+from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, Integer, Real
 
 
 class LoadCell(Fmi2Slave):
-    """A payload load cell and g-load monitor: reads the riser force F [N]."""
+    """A payload load cell and g-load monitor: reads the riser force F [N].
+
+    The outputs are initial="exact" (their start values are the initial values): pythonfmu
+    writes no ModelStructure/InitialUnknowns, which outputs with the default initial
+    ("calculated") would need, and fmpy's validation would refuse the FMU."""
 
     author = "parachute tests"
     description = "Payload load cell: g-load n = F/(m*g), peak force, step counter"
@@ -20,11 +24,13 @@ class LoadCell(Fmi2Slave):
         self.register_variable(Real("F", causality=Fmi2Causality.input))
         self.register_variable(Real("m", causality=Fmi2Causality.parameter, variability=Fmi2Variability.tunable))
         self.register_variable(Real("g", causality=Fmi2Causality.parameter, variability=Fmi2Variability.tunable))
-        self.register_variable(Real("F_seen", causality=Fmi2Causality.output))
-        self.register_variable(Real("n_load", causality=Fmi2Causality.output))
-        self.register_variable(Real("F_peak", causality=Fmi2Causality.output))
-        self.register_variable(Real("t_seen", causality=Fmi2Causality.output))
-        self.register_variable(Integer("steps", causality=Fmi2Causality.output))
+        self.register_variable(Real("F_seen", causality=Fmi2Causality.output, initial=Fmi2Initial.exact))
+        self.register_variable(Real("n_load", causality=Fmi2Causality.output, initial=Fmi2Initial.exact))
+        self.register_variable(Real("F_peak", causality=Fmi2Causality.output, initial=Fmi2Initial.exact))
+        self.register_variable(Real("t_seen", causality=Fmi2Causality.output, initial=Fmi2Initial.exact))
+        self.register_variable(Integer("steps", causality=Fmi2Causality.output,
+                                       variability=Fmi2Variability.discrete,
+                                       initial=Fmi2Initial.exact))
 
     def do_step(self, current_time, step_size):
         self.F_seen = self.F
