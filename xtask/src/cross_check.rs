@@ -15,7 +15,8 @@
 use crate::{fmu, root};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use parachute::model_description::{vr, MODEL_IDENTIFIER, VARIABLES};
+use parachute::fmi2::vars::{Causality, VarType};
+use parachute::model_description::{MODEL_IDENTIFIER, VARIABLES};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -31,13 +32,12 @@ const STEP: f64 = 0.02;
 /// fmpy's cross-check simulation uses RelTol for the ME solver; CS ignores it.
 const REL_TOL: f64 = 1e-6;
 
-/// The outputs the reference lists (every output of the FMU).
+/// The outputs the reference lists (every output of the FMU), with whether each is Boolean.
 fn outputs() -> Vec<(&'static str, u32, bool)> {
-    let boolean = [vr::steady];
     VARIABLES
         .iter()
-        .filter(|v| v.causality == parachute::fmi2::vars::Causality::Output)
-        .map(|v| (v.name, v.vr, boolean.contains(&v.vr)))
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| (v.name, v.vr, v.ty == VarType::Boolean))
         .collect()
 }
 
