@@ -161,7 +161,46 @@ fn fail(msg: String) -> ! {
     panic!("modelDescription/modelDescription.xml: {msg}")
 }
 
+/// FNV-1a 64 over every file the FMU binary is built from, in path order: the binary's
+/// source identity, which the packaged FMU carries (resources/source-hash) so that tests
+/// refuse a stale one.
+fn source_hash() -> String {
+    fn walk(dir: &Path, files: &mut Vec<std::path::PathBuf>) {
+        println!("cargo:rerun-if-changed={}", dir.display());
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                walk(&p, files);
+            } else {
+                files.push(p);
+            }
+        }
+    }
+    let mut files = vec![
+        Path::new("build.rs").to_path_buf(),
+        Path::new("Cargo.toml").to_path_buf(),
+    ];
+    for dir in ["src", "modelDescription", "fmus"] {
+        walk(Path::new(dir), &mut files);
+    }
+    files.retain(|p| !p.components().any(|c| c.as_os_str() == "target"));
+    files.sort();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for f in &files {
+        println!("cargo:rerun-if-changed={}", f.display());
+        let data = std::fs::read(f).unwrap_or_default();
+        for b in f.to_string_lossy().bytes().chain([0]).chain(data) {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    format!("{h:016x}")
+}
+
 fn main() {
+    println!("cargo:rustc-env=PARACHUTE_SOURCE_HASH={}", source_hash());
     let path = Path::new("modelDescription/modelDescription.xml");
     println!("cargo:rerun-if-changed={}", path.display());
     let xml = std::fs::read_to_string(path).unwrap_or_else(|e| fail(format!("cannot read: {e}")));

@@ -7,11 +7,12 @@
 //! and the quartiles of the per-unit time. Ratios are taken between medians of the same run.
 //!
 //! Arguments: `--out DIR` (default target/bench), `--quick` (short budgets, for CI smoke runs),
-//! `--lib PATH` (default $PARACHUTE_LIB or target/release/libparachute.so).
+//! `--lib PATH` (default $PARACHUTE_LIB or target/release/libparachute_fmu.so).
 
 #![allow(non_snake_case)] // the paper's nomenclature (F_max, ...)
 
-#[path = "../tests/common/host.rs"]
+#[path = "../tests/integration/common/host.rs"]
+#[allow(dead_code)] // a host for every test; this program uses part of it
 mod host;
 
 use host::{Api, Fmu};
@@ -151,8 +152,8 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let mut out_dir = PathBuf::from("target/bench");
     let mut quick = false;
-    let mut lib =
-        std::env::var("PARACHUTE_LIB").unwrap_or_else(|_| "target/release/libparachute.so".into());
+    let mut lib = std::env::var("PARACHUTE_LIB")
+        .unwrap_or_else(|_| "target/release/libparachute_fmu.so".into());
     while let Some(a) = args.next() {
         match a.as_str() {
             "--out" => out_dir = args.next().expect("--out DIR").into(),

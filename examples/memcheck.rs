@@ -5,7 +5,8 @@
 //!
 //! usage: memcheck LIBRARY [ROUNDS]
 
-#[path = "../tests/common/host.rs"]
+#[path = "../tests/integration/common/host.rs"]
+#[allow(dead_code)] // a host for every test; this program uses part of it
 mod host;
 
 use host::{Api, Fmu};

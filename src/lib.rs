@@ -1,12 +1,25 @@
-//! Parachute inflation and descent (Mohaghegh & Jahannama) as an FMI 2.0 FMU.
+//! Parachute inflation and descent (Mohaghegh & Jahannama) as FMI 2.0 FMUs.
 //! See ARCHITECTURE.md for the code map.
+//!
+//! - [`physics`]: the paper's model, pure Rust.
+//! - [`fmi`], [`fmi2`]: the generic FMI layer; it names no model. [`fmi2::abi`] is the only
+//!   module with `unsafe`.
+//! - [`model`]: the Parachute model behind that layer; the FMU binary (fmus/parachute) is
+//!   one [`export_fmi2!`] line.
+#![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 // Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).
 #![allow(non_snake_case)]
 
+pub mod fmi;
 pub mod fmi2;
 pub mod model;
 pub mod model_description;
 pub mod paper;
 pub mod physics;
 pub mod reference;
+
+/// A hash of the sources the FMU binary is built from (src/, modelDescription/, build.rs,
+/// Cargo.toml), computed by build.rs. The binary carries it (see [`export_fmi2!`]) so that
+/// tests can refuse a packaged FMU that was built from other sources.
+pub const SOURCE_HASH: &str = env!("PARACHUTE_SOURCE_HASH");

@@ -1,15 +1,27 @@
-//! The parachute model behind the FMI layer: maps value references (generated from
+//! The parachute model behind the generic FMI layer: maps value references (generated from
 //! modelDescription.xml) to the physics core. Like a Reference-FMU's `model.c`, it knows the
 //! variables but not the C ABI.
+//!
+//! The model is in one [`Phase`] at a time: before initialization ends (`Setup`), as
+//! Co-Simulation (`Cs`, with the precomputed descent) or as Model Exchange (`Me`, with the
+//! importer's states). Each phase holds exactly what it needs, so no path has to assume that
+//! something exists, and a deserialized state can only be one of these.
 
-use crate::fmi2::bytes::{ReadError, Reader, Writer};
-use crate::fmi2::model::{EventInfo, EventSink, Model};
-use crate::fmi2::vars::{VarInfo, VarType};
-use crate::model_description::{start, vr, GUID, LOG_CATEGORIES, VARIABLES};
-use crate::physics::derivatives::{dCDA_dparams, time_derivs, TimeDerivs};
+use crate::fmi::bytes::{ReadError, Reader, Writer};
+use crate::fmi::model::{CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange};
+use crate::fmi::vars::Description;
+use crate::model_description::{start, vr, DESCRIPTION};
+use crate::physics::derivatives::{partials, shock_indicator, time_derivs, At, Known, TimeDerivs};
 use crate::physics::params::{non_negative, positive, steady_factor};
 use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
+
+/// The model's FMI 2.0 functions without C names, for hosts that link it in-process (tests,
+/// benchmarks). The FMU binary (fmus/parachute) exports the same functions under their C
+/// names with `export_fmi2!(ParachuteModel: CoSimulation, ModelExchange)`.
+pub mod fmi2 {
+    crate::export_fmi2!(in_process super::ParachuteModel: CoSimulation, ModelExchange);
+}
 
 /// The parameter values as the user set them (before overrides are resolved).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -78,16 +90,53 @@ impl Params {
             CDA_i: self.CDA_i,
         }
     }
+
+    fn parachute(&self) -> Result<Parachute, String> {
+        Parachute::new(&self.inputs()).map_err(|e| e.to_string())
+    }
+
+    fn trajectory(&self, rtol: f64) -> Result<Trajectory, String> {
+        Trajectory::new(self.parachute()?, rtol).map_err(|e| e.to_string())
+    }
 }
 
-/// The outputs at the current time (the shock, a running maximum, is derived on request).
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Outputs {
+/// Where the model is in its life.
+#[derive(Clone, Debug)]
+enum Phase {
+    /// Before initialization ends. The descent is built on the first Get (initialization
+    /// mode) and kept, as is a failure to build it, until a parameter changes.
+    Setup(Option<Result<Trajectory, String>>),
+    /// Co-Simulation: the precomputed descent and the outputs at the current time.
+    Cs(Cs),
+    /// Model Exchange: the importer integrates the states.
+    Me(Me),
+}
+
+/// Co-Simulation after initialization.
+#[derive(Clone, Debug)]
+struct Cs {
+    traj: Trajectory,
+    /// Current (absolute) time [s].
+    t: f64,
+    /// The outputs at `t`.
     s: Sample,
-    steady: bool,
+    /// The node interval of the last sample (a forward march pays no search).
+    cursor: usize,
 }
 
-/// Model Exchange: the importer integrates the states; the model keeps the events.
+impl Cs {
+    fn new(traj: Trajectory, start_time: f64, t: f64) -> Cs {
+        let mut cursor = 0;
+        let s = traj.sample(t - start_time, &mut cursor);
+        Cs { traj, t, s, cursor }
+    }
+
+    fn point(&self) -> Point {
+        point_of(&self.traj, &self.s)
+    }
+}
+
+/// Model Exchange after initialization: the importer's time and states, and the events.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Me {
     p: Parachute,
@@ -99,11 +148,17 @@ struct Me {
     /// since line stretch [s].
     F_max: f64,
     t_O: f64,
+    /// Whether the shock indicator was positive (F_D rising) at the last accepted point.
+    rising: bool,
     /// The time event t = t_f has been handled.
     t_f_done: bool,
+    /// The shock indicator from t_f on, frozen at its value there.
+    z_shock_after: f64,
     steady: bool,
     t_steady: f64,
     x_steady: f64,
+    /// The steady indicator once steady was found (nothing more to find).
+    z_steady_after: f64,
 }
 
 /// One instant's values, from either interface.
@@ -118,12 +173,72 @@ struct Point {
     a: f64,
     F_max: f64,
     t_O: f64,
+    a_max_g: f64,
     steady: bool,
     t_steady: f64,
     x_steady: f64,
 }
 
+fn point_of(tr: &Trajectory, s: &Sample) -> Point {
+    let shock = tr.shock(s);
+    Point {
+        p: tr.p,
+        tau: s.t,
+        V: s.V,
+        x: s.x,
+        CDA: s.CDA,
+        F_D: s.F_D,
+        a: s.a,
+        F_max: shock.F_max,
+        t_O: shock.t_O,
+        a_max_g: shock.a_max_g,
+        steady: s.t >= tr.t_steady,
+        t_steady: tr.t_steady,
+        x_steady: tr.x_steady,
+    }
+}
+
+/// The texts of the events both interfaces report (logEvents).
+mod event_text {
+    use crate::fmi::model::EventSink;
+
+    pub fn peak(events: EventSink<'_>, F_D: f64, t: f64) {
+        events(format_args!(
+            "drag force peak F_D = {F_D} N at t = {t} s after line stretch"
+        ));
+    }
+
+    pub fn filled(events: EventSink<'_>, t_f: f64) {
+        events(format_args!(
+            "canopy filled at t_f = {t_f} s after line stretch"
+        ));
+    }
+
+    pub fn steady(events: EventSink<'_>, t: f64, x: f64) {
+        events(format_args!(
+            "steady descent at t = {t} s after line stretch, steady distance x = {x} m"
+        ));
+    }
+}
+
 impl Me {
+    fn new(p: Parachute, start_time: f64) -> Me {
+        Me {
+            p,
+            t: start_time,
+            y: [p.V0, 0.0],
+            F_max: p.F_D(p.CDA_i, p.V0),
+            t_O: 0.0,
+            rising: shock_indicator(&p, 0.0, p.V0, 0.0) > 0.0,
+            t_f_done: false,
+            z_shock_after: 0.0,
+            steady: false,
+            t_steady: 0.0,
+            x_steady: 0.0,
+            z_steady_after: 0.0,
+        }
+    }
+
     fn point(&self, start_time: f64) -> Point {
         let p = self.p;
         let tau = self.t - start_time;
@@ -145,36 +260,82 @@ impl Me {
             a: p.g - F_D / p.m,
             F_max,
             t_O,
+            a_max_g: F_max / (p.m * p.g) - 1.0,
             steady: self.steady,
             t_steady: self.t_steady,
             x_steady: self.x_steady,
         }
     }
 
-    /// Takes the current point into the running maximum of F_D.
-    fn record_max(&mut self, start_time: f64) -> bool {
+    /// The two event indicators: the opening shock (dF_D/dt during filling) and the steady
+    /// criterion (eligible from t_f). Each is frozen, with the sign it had, once it has
+    /// nothing left to find, so neither sits at or chatters around zero.
+    fn indicators(&self, start_time: f64) -> [f64; 2] {
+        let tau = self.t - start_time;
+        let z_shock = if self.t_f_done {
+            self.z_shock_after
+        } else {
+            shock_indicator(&self.p, tau, self.y[0], self.y[1])
+        };
+        let z_steady = match (self.t_f_done, self.steady) {
+            (false, _) => -1.0,
+            (true, false) => self.p.steady_margin(self.y[0]),
+            (true, true) => self.z_steady_after,
+        };
+        [z_shock, z_steady]
+    }
+
+    /// Takes the current point into the running maximum of F_D, and reports a peak of F_D
+    /// if the shock indicator has turned from rising to falling since the last point.
+    fn record(&mut self, start_time: f64, events: EventSink<'_>) {
         let pt = self.point(start_time);
-        let new = pt.F_max > self.F_max;
         self.F_max = pt.F_max;
         self.t_O = pt.t_O;
-        new
+        if !self.t_f_done {
+            let rising = self.indicators(start_time)[0] > 0.0;
+            if self.rising && !rising {
+                event_text::peak(events, pt.F_D, pt.tau);
+            }
+            self.rising = rising;
+        }
+    }
+
+    /// The event update at the current point: the time event t_f, and the steady instant.
+    fn event_update(&mut self, start_time: f64, events: EventSink<'_>) -> EventInfo {
+        let p = self.p;
+        let at_t_f = !self.t_f_done && self.t >= start_time + p.t_f;
+        if at_t_f {
+            // the indicator keeps the value the importer last saw; F_D peaks here at most
+            // as the kink of a full canopy, which CS does not report as a peak either
+            let z = self.indicators(start_time)[0];
+            self.z_shock_after = if z == 0.0 { -1.0 } else { z };
+            self.t_f_done = true;
+            self.rising = false;
+            event_text::filled(events, p.t_f);
+        }
+        if self.t_f_done && !self.steady && p.is_steady(self.y[0]) {
+            self.steady = true;
+            self.t_steady = self.t - start_time;
+            self.x_steady = self.y[1];
+            // steady at the t_f event: the importer last saw -1; at a crossing: positive
+            self.z_steady_after = if at_t_f { -1.0 } else { 1.0 };
+            event_text::steady(events, self.t_steady, self.x_steady);
+        }
+        EventInfo {
+            next_event_time: (!self.t_f_done).then_some(start_time + p.t_f),
+            ..EventInfo::default()
+        }
     }
 }
 
-/// The FMU's model: parameters, experiment, time and the precomputed descent.
+/// The FMU's model: parameters, experiment and phase.
 #[derive(Clone, Debug)]
 pub struct ParachuteModel {
     params: Params,
+    /// Line stretch [s].
     start_time: f64,
     rtol: f64,
-    /// Current (absolute) time [s]; line stretch is at `start_time`.
-    t: f64,
-    /// The descent for the current parameters; `None` after a parameter changed.
-    traj: Option<Trajectory>,
-    out: Option<Outputs>,
-    cursor: usize,
-    /// Set when the instance runs as Model Exchange (after initialization).
-    me: Option<Me>,
+    phase: Phase,
 }
 
 fn finite(name: &str, v: f64) -> Result<f64, String> {
@@ -185,93 +346,26 @@ fn finite(name: &str, v: f64) -> Result<f64, String> {
     }
 }
 
-impl ParachuteModel {
-    fn trajectory(&mut self) -> Result<&Trajectory, String> {
-        if self.traj.is_none() {
-            let p = Parachute::new(&self.params.inputs()).map_err(|e| e.to_string())?;
-            let tr = Trajectory::new(p, self.rtol).map_err(|e| e.to_string())?;
-            self.traj = Some(tr);
-            self.cursor = 0;
-        }
-        Ok(self.traj.as_ref().expect("just built"))
-    }
-
-    /// The outputs at the current time, and their trajectory.
-    #[inline]
-    fn outputs(&mut self) -> Result<(&Outputs, &Trajectory), String> {
-        if self.out.is_none() {
-            self.trajectory()?;
-            self.out = Some(self.compute_outputs());
-        }
-        match (&self.out, &self.traj) {
-            (Some(o), Some(tr)) => Ok((o, tr)),
-            _ => unreachable!("outputs are computed from an existing trajectory"),
-        }
-    }
-
-    /// The outputs at the current time; the trajectory must exist.
-    #[inline]
-    fn compute_outputs(&mut self) -> Outputs {
-        let tr = self.traj.as_ref().expect("trajectory exists");
-        let tau = self.t - self.start_time;
-        let s = tr.sample(tau, &mut self.cursor);
-        Outputs {
-            s,
-            steady: tau >= tr.t_steady,
-        }
-    }
-
-    fn invalidate(&mut self) {
-        self.traj = None;
-        self.out = None;
-    }
-
-    /// The values at the current instant, from the importer's states (Model Exchange) or
-    /// from the precomputed descent (Co-Simulation).
-    #[inline]
-    fn point(&mut self) -> Result<Point, String> {
-        if let Some(me) = &self.me {
-            return Ok(me.point(self.start_time));
-        }
-        let (o, tr) = self.outputs()?;
-        let shock = tr.shock(&o.s);
-        Ok(Point {
-            p: tr.p,
-            tau: o.s.t,
-            V: o.s.V,
-            x: o.s.x,
-            CDA: o.s.CDA,
-            F_D: o.s.F_D,
-            a: o.s.a,
-            F_max: shock.F_max,
-            t_O: shock.t_O,
-            steady: o.steady,
-            t_steady: tr.t_steady,
-            x_steady: tr.x_steady,
-        })
-    }
-
-    fn me(&mut self) -> Result<&mut Me, String> {
-        self.me.as_mut().ok_or_else(not_me)
-    }
-
-    fn parachute(&mut self) -> Result<Parachute, String> {
-        Ok(self.trajectory()?.p)
-    }
+/// The calculated parameters of `p` by value reference.
+fn calculated(p: &Parachute) -> [(u32, f64); 8] {
+    [
+        (vr::D0, p.D0),
+        (vr::CD0, p.CD0),
+        (vr::n, p.n),
+        (vr::beta, p.beta),
+        (vr::CDA0, p.CDA0),
+        (vr::t_f, p.t_f),
+        (vr::V_t, p.V_t),
+        (vr::R_m, p.R_m),
+    ]
 }
 
-/// A calculated parameter.
-fn calculated(p: &Parachute, r: u32) -> f64 {
-    match r {
-        vr::D0 => p.D0,
-        vr::CD0 => p.CD0,
-        vr::n => p.n,
-        vr::beta => p.beta,
-        vr::CDA0 => p.CDA0,
-        vr::t_f => p.t_f,
-        vr::V_t => p.V_t,
-        _ => p.R_m,
-    }
+/// Whether `r` is a calculated parameter.
+fn is_calculated(r: u32) -> bool {
+    matches!(
+        r,
+        vr::D0 | vr::CD0 | vr::n | vr::beta | vr::CDA0 | vr::t_f | vr::V_t | vr::R_m
+    )
 }
 
 /// An output (or a state derivative) at a point.
@@ -284,7 +378,7 @@ fn output(pt: &Point, r: u32) -> Result<f64, String> {
         vr::CDA => pt.CDA,
         vr::F_max => pt.F_max,
         vr::t_O => pt.t_O,
-        vr::a_max_g => pt.F_max / (pt.p.m * pt.p.g) - 1.0,
+        vr::a_max_g => pt.a_max_g,
         vr::t_steady | vr::x_steady if !pt.steady => 0.0,
         vr::t_steady => pt.t_steady,
         vr::x_steady => pt.x_steady,
@@ -296,25 +390,140 @@ fn not_me() -> String {
     "not in Model Exchange".into()
 }
 
-impl Model for ParachuteModel {
-    const VARIABLES: &'static [VarInfo] = &VARIABLES;
-    const GUID: &'static str = GUID;
-    const LOG_CATEGORIES: &'static [&'static str] = &LOG_CATEGORIES;
-
-    fn lookup(ty: VarType, vr: u32) -> Option<&'static VarInfo> {
-        crate::model_description::lookup(ty, vr)
+impl ParachuteModel {
+    /// The descent being set up (built on first use, a failure remembered).
+    fn setup_trajectory(&mut self) -> Result<&Trajectory, String> {
+        let Phase::Setup(built) = &mut self.phase else {
+            return Err("initialization has ended".into());
+        };
+        let (params, rtol) = (&self.params, self.rtol);
+        built
+            .get_or_insert_with(|| params.trajectory(rtol))
+            .as_ref()
+            .map_err(Clone::clone)
     }
+
+    /// The values at the current instant.
+    #[inline]
+    fn point(&mut self) -> Result<Point, String> {
+        let start = self.start_time;
+        match &self.phase {
+            Phase::Cs(cs) => Ok(cs.point()),
+            Phase::Me(me) => Ok(me.point(start)),
+            Phase::Setup(_) => {
+                let tr = self.setup_trajectory()?;
+                Ok(point_of(tr, &tr.sample(0.0, &mut 0)))
+            }
+        }
+    }
+
+    /// The effective parameters.
+    fn parachute(&mut self) -> Result<Parachute, String> {
+        match &self.phase {
+            Phase::Cs(cs) => Ok(cs.traj.p),
+            Phase::Me(me) => Ok(me.p),
+            Phase::Setup(_) => Ok(self.setup_trajectory()?.p),
+        }
+    }
+
+    fn me(&mut self) -> Result<&mut Me, String> {
+        match &mut self.phase {
+            Phase::Me(me) => Ok(me),
+            _ => Err(not_me()),
+        }
+    }
+
+    /// A parameter changed: what was built from the old values is gone.
+    fn invalidate(&mut self) {
+        self.phase = Phase::Setup(None);
+    }
+
+    fn set_canopy(&mut self, r: u32, v: i32) -> Result<(), String> {
+        match r {
+            vr::canopy => {
+                let c = Canopy::by_no(v)
+                    .ok_or_else(|| format!("canopy = {v} is not a Table 1 canopy (1..16)"))?;
+                self.params.canopy = c.no;
+            }
+            vr::canopy_no => {
+                if v != 0 && Canopy::by_no(v).is_none() {
+                    return Err(format!(
+                        "canopy_no = {v} is neither 0 (use canopy) nor a Table 1 canopy (1..16)"
+                    ));
+                }
+                self.params.canopy_no = v;
+            }
+            _ => return Err(format!("Integer value reference {r} is not settable")),
+        }
+        Ok(())
+    }
+
+    /// Reads the Model Exchange block of a serialized state and checks it against the run
+    /// that could have written it.
+    fn load_me(&self, r: &mut Reader<'_>) -> Result<Me, ReadError> {
+        let p = self.params.parachute()?;
+        let start = self.start_time;
+        let mut me = Me::new(p, start);
+        let mut f = |name: &str| -> Result<f64, ReadError> { finite(name, r.f64()?) };
+        me.t = f("Model Exchange time")?;
+        me.y = [f("V")?, f("x")?];
+        me.F_max = f("F_max")?;
+        me.t_O = f("t_O")?;
+        me.z_shock_after = f("shock indicator")?;
+        me.t_steady = f("t_steady")?;
+        me.x_steady = f("x_steady")?;
+        me.z_steady_after = f("steady indicator")?;
+        me.rising = r.bool()?;
+        me.t_f_done = r.bool()?;
+        me.steady = r.bool()?;
+        let tau = me.t - start;
+        let checks = [
+            (tau >= 0.0, "time before the start time"),
+            (me.F_max >= 0.0, "negative F_max"),
+            ((0.0..=tau).contains(&me.t_O), "t_O outside [0, t]"),
+            (
+                !me.t_f_done || me.t >= start + p.t_f,
+                "t_f passed before t_f",
+            ),
+            (
+                !me.t_f_done || me.z_shock_after != 0.0,
+                "a zero shock indicator after t_f",
+            ),
+            (!me.steady || me.t_f_done, "steady before t_f"),
+            (
+                me.steady || (me.t_steady == 0.0 && me.x_steady == 0.0),
+                "a steady instant without steady descent",
+            ),
+            (
+                !me.steady || (p.t_f <= me.t_steady && me.t_steady <= tau),
+                "t_steady outside [t_f, t]",
+            ),
+            (
+                !me.steady || me.z_steady_after.abs() == 1.0,
+                "a steady indicator other than -1 or 1",
+            ),
+        ];
+        match checks.iter().find(|(ok, _)| !ok) {
+            None => Ok(me),
+            Some((_, what)) => Err(format!("serialized FMU state is inconsistent: {what}")),
+        }
+    }
+}
+
+/// Phase codes of the serialized state.
+const SETUP: u32 = 0;
+const CS: u32 = 1;
+const ME: u32 = 2;
+
+impl Model for ParachuteModel {
+    const DESCRIPTION: &'static Description = &DESCRIPTION;
 
     fn new() -> Self {
         ParachuteModel {
             params: Params::start(),
             start_time: 0.0,
             rtol: DEFAULT_RTOL,
-            t: 0.0,
-            traj: None,
-            out: None,
-            cursor: 0,
-            me: None,
+            phase: Phase::Setup(None),
         }
     }
 
@@ -333,20 +542,11 @@ impl Model for ParachuteModel {
             vr::n_user => p.n_user,
             vr::beta_user => p.beta_user,
             vr::CDA_i => p.CDA_i,
-            vr::D0 | vr::CD0 | vr::n | vr::beta | vr::CDA0 | vr::t_f | vr::V_t | vr::R_m
-                if self.me.is_some() =>
-            {
-                let p = self.me.as_ref().map(|me| me.p).expect("checked");
-                calculated(&p, r)
+            _ if is_calculated(r) => {
+                let p = self.parachute()?;
+                let found = calculated(&p).into_iter().find(|(v, _)| *v == r);
+                found.map_or_else(|| Err(format!("{r} is not calculated")), |(_, v)| Ok(v))?
             }
-            vr::D0 => self.parachute()?.D0,
-            vr::CD0 => self.parachute()?.CD0,
-            vr::n => self.parachute()?.n,
-            vr::beta => self.parachute()?.beta,
-            vr::CDA0 => self.parachute()?.CDA0,
-            vr::t_f => self.parachute()?.t_f,
-            vr::V_t => self.parachute()?.V_t,
-            vr::R_m => self.parachute()?.R_m,
             _ => output(&self.point()?, r)?,
         })
     }
@@ -355,18 +555,20 @@ impl Model for ParachuteModel {
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         // a co-simulation master's hot path: outputs of the cached sample, read in place
         let hot = |r: &u32| matches!(*r, vr::V | vr::x | vr::F_D | vr::a | vr::CDA);
-        if self.me.is_none() && vrs.iter().all(hot) {
-            let s = &self.outputs()?.0.s;
-            for (r, out) in vrs.iter().zip(values.iter_mut()) {
-                *out = match *r {
-                    vr::V => s.V,
-                    vr::x => s.x,
-                    vr::F_D => s.F_D,
-                    vr::CDA => s.CDA,
-                    _ => s.a,
-                };
+        if let Phase::Cs(cs) = &self.phase {
+            if vrs.iter().all(hot) {
+                let s = &cs.s;
+                for (r, out) in vrs.iter().zip(values.iter_mut()) {
+                    *out = match *r {
+                        vr::V => s.V,
+                        vr::x => s.x,
+                        vr::F_D => s.F_D,
+                        vr::CDA => s.CDA,
+                        _ => s.a,
+                    };
+                }
+                return Ok(());
             }
-            return Ok(());
         }
         for (r, out) in vrs.iter().zip(values.iter_mut()) {
             *out = self.get_real(*r)?;
@@ -416,22 +618,7 @@ impl Model for ParachuteModel {
     }
 
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
-        match r {
-            vr::canopy => {
-                let c = Canopy::by_no(v)
-                    .ok_or_else(|| format!("canopy = {v} is not a Table 1 canopy (1..16)"))?;
-                self.params.canopy = c.no;
-            }
-            vr::canopy_no => {
-                if v != 0 && Canopy::by_no(v).is_none() {
-                    return Err(format!(
-                        "canopy_no = {v} is neither 0 (use canopy) nor a Table 1 canopy (1..16)"
-                    ));
-                }
-                self.params.canopy_no = v;
-            }
-            _ => return Err(format!("Integer value reference {r} is not settable")),
-        }
+        self.set_canopy(r, v)?;
         self.invalidate();
         Ok(())
     }
@@ -451,7 +638,6 @@ impl Model for ParachuteModel {
 
     fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String> {
         self.start_time = finite("startTime", start_time)?;
-        self.t = start_time;
         // The tolerance drives the filling-phase integrator; below 1e-14 a double cannot
         // follow it, above 1e-2 the events would be meaningless.
         self.rtol = tolerance.map_or(DEFAULT_RTOL, |t| t.clamp(1e-14, 1e-2));
@@ -459,60 +645,63 @@ impl Model for ParachuteModel {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self, model_exchange: bool) -> Result<(), String> {
-        if !model_exchange {
-            return self.outputs().map(|_| ());
-        }
-        let p = Parachute::new(&self.params.inputs()).map_err(|e| e.to_string())?;
-        self.me = Some(Me {
-            p,
-            t: self.start_time,
-            y: [p.V0, 0.0],
-            F_max: p.F_D(p.CDA_i, p.V0),
-            t_O: 0.0,
-            t_f_done: false,
-            steady: false,
-            t_steady: 0.0,
-            x_steady: 0.0,
-        });
+    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String> {
+        let start = self.start_time;
+        self.phase = match interface {
+            Interface::CoSimulation => {
+                let traj = self.setup_trajectory()?.clone();
+                Phase::Cs(Cs::new(traj, start, start))
+            }
+            Interface::ModelExchange => Phase::Me(Me::new(self.params.parachute()?, start)),
+        };
         Ok(())
     }
 
     fn time(&self) -> f64 {
-        self.me.as_ref().map_or(self.t, |me| me.t)
+        match &self.phase {
+            Phase::Setup(_) => self.start_time,
+            Phase::Cs(cs) => cs.t,
+            Phase::Me(me) => me.t,
+        }
+    }
+
+    fn initialized(&self) -> Option<Interface> {
+        match &self.phase {
+            Phase::Setup(_) => None,
+            Phase::Cs(_) => Some(Interface::CoSimulation),
+            Phase::Me(_) => Some(Interface::ModelExchange),
+        }
     }
 
     fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String> {
         let pt = self.point()?;
-        let p = &pt.p;
-        let sized = !self.params.use_D0;
-        let (dCDA_dm, dCDA_dV0) = dCDA_dparams(p, pt.tau, sized);
-        let half_rho_V2 = 0.5 * p.rho * pt.V * pt.V;
-        // ∂(CDA)/∂known and ∂F_D/∂known at fixed states
-        let (dCDA, dF) = match known {
-            vr::V => (0.0, p.rho * pt.CDA * pt.V),
-            vr::x => (0.0, 0.0),
-            vr::m => (dCDA_dm, half_rho_V2 * dCDA_dm),
-            vr::V0 => (dCDA_dV0, half_rho_V2 * dCDA_dV0),
+        let known = match known {
+            vr::V => Known::V,
+            vr::x => Known::X,
+            vr::m => Known::M,
+            vr::V0 => Known::V0,
             _ => {
                 return Err(format!(
                 "value reference {known} is not a known of the partial derivatives (V, x, m, V0)"
             ))
             }
         };
-        let d_explicit_m = |f: f64| if known == vr::m { f } else { 0.0 };
-        let at_max = pt.F_D >= pt.F_max;
+        let at = At {
+            t: pt.tau,
+            V: pt.V,
+            CDA: pt.CDA,
+            F_D: pt.F_D,
+            F_max: pt.F_max,
+        };
+        let d = partials(&pt.p, &at, !self.params.use_D0, known);
         Ok(match unknown {
-            vr::V => (known == vr::V) as i32 as f64,
-            vr::x => (known == vr::x) as i32 as f64,
-            vr::der_x => (known == vr::V) as i32 as f64,
-            vr::F_D => dF,
-            vr::a | vr::der_V => -dF / p.m + d_explicit_m(pt.F_D / (p.m * p.m)),
-            vr::CDA => dCDA,
-            vr::F_max => at_max as i32 as f64 * dF,
-            vr::a_max_g => {
-                at_max as i32 as f64 * dF / (p.m * p.g) - d_explicit_m(pt.F_max / (p.m * p.m * p.g))
-            }
+            vr::V | vr::der_x => d.V,
+            vr::x => d.x,
+            vr::F_D => d.F_D,
+            vr::a | vr::der_V => d.a,
+            vr::CDA => d.CDA,
+            vr::F_max => d.F_max,
+            vr::a_max_g => d.a_max_g,
             vr::t_O | vr::t_steady | vr::x_steady => 0.0,
             _ => {
                 return Err(format!(
@@ -520,6 +709,119 @@ impl Model for ParachuteModel {
                 ))
             }
         })
+    }
+
+    fn save(&self, w: &mut Writer) {
+        let p = &self.params;
+        w.i32(p.canopy);
+        w.i32(p.canopy_no);
+        for v in [p.m, p.V0, p.V_s, p.rho, p.g, p.SF] {
+            w.f64(v);
+        }
+        w.bool(p.use_D0);
+        w.f64(p.D0_user);
+        w.bool(p.use_CD0);
+        w.f64(p.CD0_user);
+        w.bool(p.use_n);
+        w.f64(p.n_user);
+        w.bool(p.use_beta);
+        w.f64(p.beta_user);
+        w.f64(p.CDA_i);
+        w.f64(self.start_time);
+        w.f64(self.rtol);
+        match &self.phase {
+            // what Setup caches is derived from the above again on load
+            Phase::Setup(_) => w.u32(SETUP),
+            Phase::Cs(cs) => {
+                w.u32(CS);
+                w.f64(cs.t);
+            }
+            Phase::Me(me) => {
+                w.u32(ME);
+                for v in [me.t, me.y[0], me.y[1], me.F_max, me.t_O, me.z_shock_after] {
+                    w.f64(v);
+                }
+                for v in [me.t_steady, me.x_steady, me.z_steady_after] {
+                    w.f64(v);
+                }
+                for b in [me.rising, me.t_f_done, me.steady] {
+                    w.bool(b);
+                }
+            }
+        }
+    }
+
+    fn load(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
+        let mut m = ParachuteModel::new();
+        m.set_integer(vr::canopy, r.i32()?)?;
+        m.set_integer(vr::canopy_no, r.i32()?)?;
+        for v in [vr::m, vr::V0, vr::V_s, vr::rho, vr::g, vr::SF] {
+            m.set_real(v, r.f64()?)?;
+        }
+        for (b, v) in [
+            (vr::use_D0, vr::D0_user),
+            (vr::use_CD0, vr::CD0_user),
+            (vr::use_n, vr::n_user),
+            (vr::use_beta, vr::beta_user),
+        ] {
+            m.set_boolean(b, r.bool()?)?;
+            m.set_real(v, r.f64()?)?;
+        }
+        m.set_real(vr::CDA_i, r.f64()?)?;
+        m.start_time = finite("startTime", r.f64()?)?;
+        let rtol = r.f64()?;
+        if !(1e-14..=1e-2).contains(&rtol) {
+            return Err(format!(
+                "serialized FMU state has an invalid tolerance {rtol}"
+            ));
+        }
+        m.rtol = rtol;
+        let start = m.start_time;
+        m.phase = match (r.u32()?, interface) {
+            (SETUP, _) => Phase::Setup(None),
+            (CS, Interface::CoSimulation) => {
+                let t = finite("time", r.f64()?)?;
+                if t < start {
+                    return Err(format!(
+                        "serialized FMU state has time {t} before its start time {start}"
+                    ));
+                }
+                Phase::Cs(Cs::new(m.params.trajectory(rtol)?, start, t))
+            }
+            (ME, Interface::ModelExchange) => Phase::Me(m.load_me(r)?),
+            (code, _) => {
+                return Err(format!(
+                    "serialized FMU state has phase {code}, which a {interface:?} instance cannot be in"
+                ))
+            }
+        };
+        Ok(m)
+    }
+}
+
+impl CoSimulation for ParachuteModel {
+    #[inline]
+    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
+        let start = self.start_time;
+        let Phase::Cs(cs) = &mut self.phase else {
+            return Err("not initialized for Co-Simulation".into());
+        };
+        let tau0 = cs.t - start;
+        cs.t = t_end;
+        cs.s = cs.traj.sample(t_end - start, &mut cs.cursor);
+        let tr = &cs.traj;
+        let tau1 = cs.s.t;
+        let passed = |te: f64| tau0 < te && te <= tau1;
+        for pk in tr.peaks().iter().filter(|pk| passed(pk.t)) {
+            event_text::peak(events, pk.F_D, pk.t);
+        }
+        if passed(tr.p.t_f) {
+            event_text::filled(events, tr.p.t_f);
+        }
+        if passed(tr.t_steady) {
+            event_text::steady(events, tr.t_steady, tr.x_steady);
+        }
+        Ok(())
     }
 
     fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, String> {
@@ -549,10 +851,9 @@ impl Model for ParachuteModel {
             _ => 0.0, // t_O, t_steady, x_steady: piecewise constant
         })
     }
+}
 
-    const N_STATES: usize = 2;
-    const N_EVENT_INDICATORS: usize = crate::model_description::NUMBER_OF_EVENT_INDICATORS;
-
+impl ModelExchange for ParachuteModel {
     fn set_time(&mut self, t: f64) -> Result<(), String> {
         self.me()?.t = t;
         Ok(())
@@ -570,9 +871,9 @@ impl Model for ParachuteModel {
 
     fn nominals(&mut self, x: &mut [f64]) -> Result<(), String> {
         // before initialization: from the start values
-        let p = match &self.me {
-            Some(me) => me.p,
-            None => Parachute::new(&self.params.inputs()).map_err(|e| e.to_string())?,
+        let p = match &self.phase {
+            Phase::Me(me) => me.p,
+            _ => self.params.parachute()?,
         };
         // The smaller velocity scale: importers take the absolute tolerance as rtol·nominal,
         // and near the steady descent V is V_t.
@@ -589,186 +890,28 @@ impl Model for ParachuteModel {
 
     fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
         let start = self.start_time;
-        let me = self.me()?;
-        let pt = me.point(start);
-        let p = &pt.p;
-        // z0: dF_D/dt, scaled to O(1); its + to - crossings are the opening-shock peaks
-        let scale = 0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f;
-        let z0 = time_derivs(p, pt.tau, pt.V, pt.x).map_or(1.0, |d| d.F_D[1] / scale);
-        // z1: >= 0 once steady (eligible from t_f on, which is a time event)
-        let z1 = if me.t < start + p.t_f {
-            -1.0
-        } else {
-            (p.SF - 1.0) - (pt.V / p.V_t - 1.0).abs()
-        };
-        z[0] = if z0.is_finite() { z0 } else { 1.0 };
-        z[1] = z1;
+        z.copy_from_slice(&self.me()?.indicators(start));
         Ok(())
     }
 
     fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String> {
         let start = self.start_time;
         let me = self.me()?;
-        let p = me.p;
-        if me.record_max(start) {
-            events(format_args!(
-                "running maximum of F_D = {} N at t = {} s after line stretch",
-                me.F_max, me.t_O
-            ));
-        }
-        if !me.t_f_done && me.t >= start + p.t_f {
-            me.t_f_done = true;
-            events(format_args!(
-                "canopy filled at t_f = {} s after line stretch",
-                p.t_f
-            ));
-        }
-        if me.t_f_done && !me.steady && (me.y[0] / p.V_t - 1.0).abs() <= p.SF - 1.0 {
-            me.steady = true;
-            me.t_steady = me.t - start;
-            me.x_steady = me.y[1];
-            events(format_args!(
-                "steady descent at t = {} s after line stretch, steady distance x = {} m",
-                me.t_steady, me.x_steady
-            ));
-        }
-        Ok(EventInfo {
-            next_event_time: (!me.t_f_done).then_some(start + p.t_f),
-            ..EventInfo::default()
-        })
+        me.record(start, events);
+        Ok(me.event_update(start, events))
     }
 
-    fn completed_integrator_step(&mut self) -> Result<bool, String> {
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, String> {
         let start = self.start_time;
-        self.me()?.record_max(start);
+        self.me()?.record(start, events);
         Ok(false)
-    }
-
-    #[inline]
-    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
-        let tau0 = self.t - self.start_time;
-        self.t = t_end;
-        let o = self.compute_outputs();
-        self.out = Some(o);
-        let tr = self
-            .traj
-            .as_ref()
-            .expect("trajectory exists after initialization");
-        let tau1 = o.s.t;
-        let passed = |te: f64| tau0 < te && te <= tau1;
-        for pk in tr.peaks().iter().filter(|pk| passed(pk.t)) {
-            events(format_args!(
-                "drag force peak F_D = {} N at t = {} s after line stretch",
-                pk.F_D, pk.t
-            ));
-        }
-        if passed(tr.p.t_f) {
-            events(format_args!(
-                "canopy filled at t_f = {} s after line stretch",
-                tr.p.t_f
-            ));
-        }
-        if passed(tr.t_steady) {
-            events(format_args!(
-                "steady descent at t = {} s after line stretch, steady distance x = {} m",
-                tr.t_steady, tr.x_steady
-            ));
-        }
-        Ok(())
-    }
-
-    fn save(&self, w: &mut Writer) {
-        let p = &self.params;
-        w.i32(p.canopy);
-        w.i32(p.canopy_no);
-        for v in [p.m, p.V0, p.V_s, p.rho, p.g, p.SF] {
-            w.f64(v);
-        }
-        w.bool(p.use_D0);
-        w.f64(p.D0_user);
-        w.bool(p.use_CD0);
-        w.f64(p.CD0_user);
-        w.bool(p.use_n);
-        w.f64(p.n_user);
-        w.bool(p.use_beta);
-        w.f64(p.beta_user);
-        w.f64(p.CDA_i);
-        w.f64(self.start_time);
-        w.f64(self.rtol);
-        w.f64(self.t);
-        w.bool(self.out.is_some());
-        w.bool(self.me.is_some());
-        if let Some(me) = &self.me {
-            for v in [me.t, me.y[0], me.y[1], me.F_max, me.t_O] {
-                w.f64(v);
-            }
-            w.bool(me.t_f_done);
-            w.bool(me.steady);
-            w.f64(me.t_steady);
-            w.f64(me.x_steady);
-        }
-    }
-
-    fn load(r: &mut Reader<'_>) -> Result<Self, ReadError> {
-        let mut m = ParachuteModel::new();
-        m.set_integer(vr::canopy, r.i32()?)?;
-        m.set_integer(vr::canopy_no, r.i32()?)?;
-        for v in [vr::m, vr::V0, vr::V_s, vr::rho, vr::g, vr::SF] {
-            m.set_real(v, r.f64()?)?;
-        }
-        for (b, v) in [
-            (vr::use_D0, vr::D0_user),
-            (vr::use_CD0, vr::CD0_user),
-            (vr::use_n, vr::n_user),
-            (vr::use_beta, vr::beta_user),
-        ] {
-            m.set_boolean(b, r.bool()?)?;
-            m.set_real(v, r.f64()?)?;
-        }
-        m.set_real(vr::CDA_i, r.f64()?)?;
-        let start_time = finite("startTime", r.f64()?)?;
-        let rtol = r.f64()?;
-        if !(1e-14..=1e-2).contains(&rtol) {
-            return Err(format!(
-                "serialized FMU state has an invalid tolerance {rtol}"
-            ));
-        }
-        let t = finite("time", r.f64()?)?;
-        if t < start_time {
-            return Err(format!(
-                "serialized FMU state has time {t} before its start time {start_time}"
-            ));
-        }
-        m.start_time = start_time;
-        m.rtol = rtol;
-        m.t = t;
-        if r.bool()? {
-            m.outputs()?;
-        }
-        if r.bool()? {
-            m.exit_initialization_mode(true)?;
-            let me = m.me.as_mut().expect("just set");
-            let mut f = || -> Result<f64, ReadError> {
-                let v = r.f64()?;
-                finite("Model Exchange state", v)
-            };
-            me.t = f()?;
-            me.y = [f()?, f()?];
-            me.F_max = f()?;
-            me.t_O = f()?;
-            me.t_f_done = r.bool()?;
-            me.steady = r.bool()?;
-            me.t_steady = r.f64()?;
-            me.x_steady = r.f64()?;
-        }
-        Ok(m)
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-    use crate::fmi2::vars::lookup;
+    use crate::fmi::vars::{lookup, VarType};
+    use crate::model_description::{lookup as generated, VARIABLES};
 
     #[test]
     fn the_generated_lookup_agrees_with_the_table() {
@@ -779,11 +922,7 @@ mod tests {
             VarType::String,
         ] {
             for r in 0..1000 {
-                assert_eq!(
-                    <ParachuteModel as Model>::lookup(ty, r),
-                    lookup(&VARIABLES, ty, r),
-                    "{ty:?} {r}"
-                );
+                assert_eq!(generated(ty, r), lookup(&VARIABLES, ty, r), "{ty:?} {r}");
             }
         }
     }

@@ -2,10 +2,10 @@
 //! experiment's time and stop time, and FMU states. Safe Rust, generic over the model; the
 //! C ABI in `export.rs` turns pointers into the slices and strings this module takes.
 
-use super::bytes::{self, Reader, Writer};
-use super::model::{EventInfo, Model};
-use super::state::{Func, State};
-use super::vars::{Causality, Initial, VarInfo, VarType, Variability};
+use super::state::{Func, Scope, State};
+use crate::fmi::bytes::{self, Reader, Writer};
+use crate::fmi::model::{lookup, CoSimulation, EventInfo, Interface, Model, ModelExchange};
+use crate::fmi::vars::{Causality, Initial, LogCategory, VarInfo, VarType, Variability};
 use std::fmt;
 
 /// fmi2Status.
@@ -20,8 +20,49 @@ pub enum Status {
     Pending = 5,
 }
 
-/// The result of an instance call: a status, or an error message for the logger.
-pub type CallResult = Result<Status, String>;
+/// What a call that did not fail answers (an error is the `Err` of [`CallResult`], so that
+/// no successful path can report fmi2Error without moving to the Error state).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Done {
+    Ok,
+    /// fmi2Discard: the information asked for is not available (status functions).
+    Discard,
+}
+
+impl From<Done> for Status {
+    fn from(d: Done) -> Status {
+        match d {
+            Done::Ok => Status::Ok,
+            Done::Discard => Status::Discard,
+        }
+    }
+}
+
+/// The result of an instance call: success, or an error message for the logger.
+pub type CallResult = Result<Done, String>;
+
+/// fmi2StatusKind, the argument of the fmi2Get*Status functions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+}
+
+impl StatusKind {
+    /// The C value (fmi2DoStepStatus = 0, ...), or None for an unknown kind.
+    pub fn from_c(kind: i32) -> Option<StatusKind> {
+        [
+            StatusKind::DoStepStatus,
+            StatusKind::PendingStatus,
+            StatusKind::LastSuccessfulTime,
+            StatusKind::Terminated,
+        ]
+        .get(usize::try_from(kind).ok()?)
+        .copied()
+    }
+}
 
 /// Where log messages go: (status, category, message). Built by the C layer around the
 /// importer's logger callback.
@@ -34,27 +75,23 @@ pub struct Snapshot<M> {
     pub state: State,
 }
 
-/// Opaque handle of an FMU state, as the C layer hands it out (the snapshot's address).
+/// Opaque handle of an FMU state, as the C layer hands it out: a number drawn from a
+/// per-instance counter (never an address), so a freed handle is never valid again.
 pub type Handle = usize;
-
-/// The interface an instance was created for (fmi2Type, whose C values these are).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u32)]
-pub enum Interface {
-    ModelExchange = 0,
-    CoSimulation = 1,
-}
 
 /// A model instance.
 pub struct Instance<M: Model> {
     kind: Interface,
     log: LogFn,
     logging_on: bool,
-    categories: Vec<bool>,
+    /// Whether each of the layer's [`LogCategory`]s is switched on.
+    categories: [bool; LogCategory::ALL.len()],
     pub(crate) state: State,
     pub(crate) model: M,
     stop_time: Option<f64>,
-    snapshots: Vec<Box<Snapshot<M>>>,
+    snapshots: Vec<(Handle, Snapshot<M>)>,
+    /// The last handle handed out.
+    last_handle: Handle,
 }
 
 /// Time comparisons accept this many ulps of the larger magnitude (a master's t + h).
@@ -69,11 +106,12 @@ impl<M: Model> Instance<M> {
             kind,
             log,
             logging_on,
-            categories: vec![logging_on; M::LOG_CATEGORIES.len()],
+            categories: [logging_on; LogCategory::ALL.len()],
             state: State::Instantiated,
             model: M::new(),
             stop_time: None,
             snapshots: Vec::new(),
+            last_handle: 0,
         }
     }
 
@@ -82,24 +120,25 @@ impl<M: Model> Instance<M> {
         self.state
     }
 
-    fn category_on(&self, category: &str) -> bool {
-        self.logging_on
-            && M::LOG_CATEGORIES
-                .iter()
-                .position(|c| *c == category)
-                .is_some_and(|i| self.categories[i])
+    #[inline]
+    fn category_on(&self, category: LogCategory) -> bool {
+        self.logging_on && self.categories[category as usize]
     }
 
     /// Logs `args` in `category` if it is switched on. Errors are always logged.
-    pub fn log(&self, status: Status, category: &str, args: fmt::Arguments<'_>) {
+    pub fn log(&self, status: Status, category: LogCategory, args: fmt::Arguments<'_>) {
         if status >= Status::Error || self.category_on(category) {
-            (self.log)(status, category, &args.to_string());
+            (self.log)(status, category.name(), &args.to_string());
         }
     }
 
     /// Logs an error and moves to the Error state (or keeps Fatal).
     pub fn fail(&mut self, msg: &str) -> Status {
-        self.log(Status::Error, "logStatusError", format_args!("{msg}"));
+        self.log(
+            Status::Error,
+            LogCategory::StatusError,
+            format_args!("{msg}"),
+        );
         if self.state != State::Fatal {
             self.state = State::Error;
         }
@@ -110,13 +149,17 @@ impl<M: Model> Instance<M> {
     /// the instance to the Error state, as the standard prescribes for fmi2Error.
     #[inline]
     pub fn call(&mut self, func: Func, f: impl FnOnce(&mut Self) -> CallResult) -> Status {
-        if self.category_on("logCalls") {
-            self.log(Status::Ok, "logCalls", format_args!("{}", func.name()));
+        if self.category_on(LogCategory::Calls) {
+            self.log(
+                Status::Ok,
+                LogCategory::Calls,
+                format_args!("{}", func.name()),
+            );
         }
-        let wrong_interface = match func.interface() {
-            Some(true) => self.kind != Interface::ModelExchange,
-            Some(false) => self.kind != Interface::CoSimulation,
-            None => false,
+        let wrong_interface = match func.scope() {
+            Scope::ModelExchange => self.kind != Interface::ModelExchange,
+            Scope::CoSimulation => self.kind != Interface::CoSimulation,
+            Scope::Common => false,
         };
         if wrong_interface {
             let msg = format!(
@@ -135,7 +178,7 @@ impl<M: Model> Instance<M> {
             return self.fail(&msg);
         }
         match f(self) {
-            Ok(s) => s,
+            Ok(done) => done.into(),
             Err(msg) => self.fail(&format!("{}: {msg}", func.name())),
         }
     }
@@ -144,25 +187,26 @@ impl<M: Model> Instance<M> {
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
         if categories.is_empty() {
             self.logging_on = on;
-            self.categories.iter_mut().for_each(|c| *c = on);
-            return Ok(Status::Ok);
+            self.categories = [on; LogCategory::ALL.len()];
+            return Ok(Done::Ok);
         }
+        let declared = M::DESCRIPTION.log_categories;
         for name in categories {
-            let i = M::LOG_CATEGORIES
-                .iter()
-                .position(|c| c == name)
-                .ok_or_else(|| {
-                    format!(
-                        "unknown log category {name:?} (declared: {})",
-                        M::LOG_CATEGORIES.join(", ")
-                    )
-                })?;
-            self.categories[i] = on;
+            if !declared.contains(name) {
+                return Err(format!(
+                    "unknown log category {name:?} (declared: {})",
+                    declared.join(", ")
+                ));
+            }
+            // a declared category the layer never logs in is accepted and has no effect
+            if let Some(c) = LogCategory::ALL.iter().find(|c| c.name() == *name) {
+                self.categories[*c as usize] = on;
+            }
         }
         if on {
             self.logging_on = true;
         }
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2SetupExperiment.
@@ -189,31 +233,29 @@ impl<M: Model> Instance<M> {
         }
         self.model.setup_experiment(start, tolerance)?;
         self.stop_time = stop;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> CallResult {
         self.state = State::InitializationMode;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        let me = self.kind == Interface::ModelExchange;
-        self.model.exit_initialization_mode(me)?;
-        self.state = if me {
-            State::EventMode
-        } else {
-            State::StepComplete
+        self.model.exit_initialization_mode(self.kind)?;
+        self.state = match self.kind {
+            Interface::ModelExchange => State::EventMode,
+            Interface::CoSimulation => State::StepComplete,
         };
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> CallResult {
         self.state = State::Terminated;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2Reset: back to Instantiated with the start values. FMU states stay valid.
@@ -221,13 +263,13 @@ impl<M: Model> Instance<M> {
         self.model = M::new();
         self.stop_time = None;
         self.state = State::Instantiated;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     #[inline]
     fn var(&self, ty: VarType, vr: u32) -> Result<&'static VarInfo, String> {
-        M::lookup(ty, vr).ok_or_else(|| {
-            let other = M::VARIABLES.iter().find(|v| v.vr == vr);
+        lookup::<M>(ty, vr).ok_or_else(|| {
+            let other = M::DESCRIPTION.variables.iter().find(|v| v.vr == vr);
             match other {
                 Some(v) => format!(
                     "value reference {vr} is {} of type {:?}, not {ty:?}",
@@ -266,7 +308,8 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// fmi2GetReal.
+    /// fmi2GetReal. No value leaves non-finite: a model that computes one answers an error
+    /// that names the variable.
     #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
         // check every reference first, then let the model answer them in one go
@@ -276,7 +319,7 @@ impl<M: Model> Instance<M> {
         }
         if time {
             for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                *out = match M::lookup(VarType::Real, *vr) {
+                *out = match lookup::<M>(VarType::Real, *vr) {
                     Some(v) if v.causality == Causality::Independent => self.model.time(),
                     _ => self.model.get_real(*vr)?,
                 };
@@ -284,7 +327,22 @@ impl<M: Model> Instance<M> {
         } else {
             self.model.get_reals(vrs, values)?;
         }
-        Ok(Status::Ok)
+        Self::all_finite(vrs, values)
+    }
+
+    /// Ok if every value is finite, else an error naming the first variable that is not.
+    #[inline]
+    fn all_finite(vrs: &[u32], values: &[f64]) -> CallResult {
+        match values.iter().position(|v| !v.is_finite()) {
+            None => Ok(Done::Ok),
+            Some(i) => Err(Self::non_finite(vrs[i], values[i])),
+        }
+    }
+
+    #[cold]
+    fn non_finite(vr: u32, v: f64) -> String {
+        let name = lookup::<M>(VarType::Real, vr).map_or("?", |v| v.name);
+        format!("{name} = {v} is not finite (the parameters are outside the model's range)")
     }
 
     /// fmi2GetInteger.
@@ -293,7 +351,7 @@ impl<M: Model> Instance<M> {
             self.var(VarType::Integer, *vr)?;
             *out = self.model.get_integer(*vr)?;
         }
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2GetBoolean, into fmi2Boolean (C int) values.
@@ -302,11 +360,15 @@ impl<M: Model> Instance<M> {
             self.var(VarType::Boolean, *vr)?;
             *out = self.model.get_boolean(*vr)? as i32;
         }
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
-    /// fmi2GetString: this layer knows String variables only by their table entry.
+    /// fmi2GetString and fmi2SetString: this layer knows String variables only by their
+    /// table entry.
     pub fn check_string_vrs(&self, vrs: &[u32]) -> CallResult {
+        if vrs.is_empty() {
+            return Ok(Done::Ok);
+        }
         for vr in vrs {
             self.var(VarType::String, *vr)?;
         }
@@ -320,7 +382,7 @@ impl<M: Model> Instance<M> {
             self.check_settable(v)?;
             self.model.set_real(*vr, *value)?;
         }
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2SetInteger.
@@ -330,7 +392,7 @@ impl<M: Model> Instance<M> {
             self.check_settable(v)?;
             self.model.set_integer(*vr, *value)?;
         }
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2SetBoolean, from fmi2Boolean (C int) values: any non-zero value is true.
@@ -340,41 +402,7 @@ impl<M: Model> Instance<M> {
             self.check_settable(v)?;
             self.model.set_boolean(*vr, *value != 0)?;
         }
-        Ok(Status::Ok)
-    }
-
-    /// fmi2DoStep: the step must start at the FMU's time (to rounding), have h > 0 and end
-    /// at or before a defined stop time.
-    #[inline]
-    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
-        if !(t.is_finite() && h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, h > 0"
-            ));
-        }
-        let now = self.model.time();
-        if (t - now).abs() > time_slack(t, now) {
-            return Err(format!(
-                "currentCommunicationPoint = {t} is not the FMU's current time {now}"
-            ));
-        }
-        let t_end = t + h;
-        if let Some(stop) = self.stop_time {
-            if t_end > stop + time_slack(t_end, stop) {
-                return Err(format!(
-                    "the step to {t_end} passes the defined stopTime = {stop}"
-                ));
-            }
-        }
-        let events_on = self.category_on("logEvents");
-        let Instance { model, log, .. } = self;
-        let mut sink = |args: fmt::Arguments<'_>| {
-            if events_on {
-                log(Status::Ok, "logEvents", &args.to_string());
-            }
-        };
-        model.do_step(t_end, &mut sink)?;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2GetDirectionalDerivative: dv_unknown = J · dv_known, J[i][j] = ∂unknown_i/∂known_j.
@@ -398,7 +426,179 @@ impl<M: Model> Instance<M> {
             }
             *out = sum;
         }
-        Ok(Status::Ok)
+        Self::all_finite(unknowns, dv_unknown)
+    }
+
+    /// The sink through which the model reports events: formatted and logged only when
+    /// logEvents is on.
+    fn with_events<R>(
+        &mut self,
+        f: impl FnOnce(&mut M, crate::fmi::model::EventSink<'_>) -> R,
+    ) -> R {
+        let on = self.category_on(LogCategory::Events);
+        let Instance { model, log, .. } = self;
+        let mut sink = |args: fmt::Arguments<'_>| {
+            if on {
+                log(Status::Ok, LogCategory::Events.name(), &args.to_string());
+            }
+        };
+        f(model, &mut sink)
+    }
+
+    /// fmi2GetRealStatus: only fmi2LastSuccessfulTime is available.
+    pub fn get_real_status(&self, kind: i32) -> Result<(Done, f64), String> {
+        match StatusKind::from_c(kind) {
+            Some(StatusKind::LastSuccessfulTime) => Ok((Done::Ok, self.model.time())),
+            Some(_) => Ok((Done::Discard, 0.0)),
+            None => Err(format!("unknown fmi2StatusKind {kind}")),
+        }
+    }
+
+    /// fmi2GetBooleanStatus: only fmi2Terminated is available; never true.
+    pub fn get_boolean_status(&self, kind: i32) -> Result<(Done, bool), String> {
+        match StatusKind::from_c(kind) {
+            Some(StatusKind::Terminated) => Ok((Done::Ok, false)),
+            Some(_) => Ok((Done::Discard, false)),
+            None => Err(format!("unknown fmi2StatusKind {kind}")),
+        }
+    }
+
+    fn find_snapshot(&self, h: Handle) -> Result<usize, String> {
+        self.snapshots
+            .iter()
+            .position(|(k, _)| *k == h)
+            .ok_or_else(|| {
+                format!("FMU state {h:#x} does not belong to this instance (or was freed)")
+            })
+    }
+
+    fn store_snapshot(
+        &mut self,
+        existing: Option<Handle>,
+        snap: Snapshot<M>,
+    ) -> Result<Handle, String> {
+        if let Some(h) = existing {
+            let i = self.find_snapshot(h)?;
+            self.snapshots[i].1 = snap;
+            return Ok(h);
+        }
+        // handles count up from 1 and are never reused; a wrap-around would take 2^64 calls
+        self.last_handle = self.last_handle.wrapping_add(1).max(1);
+        self.snapshots.push((self.last_handle, snap));
+        Ok(self.last_handle)
+    }
+
+    /// fmi2GetFMUstate: a new state, or `existing` overwritten.
+    pub fn get_fmu_state(&mut self, existing: Option<Handle>) -> Result<Handle, String> {
+        let snap = Snapshot {
+            model: self.model.clone(),
+            state: self.state,
+        };
+        self.store_snapshot(existing, snap)
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_fmu_state(&mut self, h: Handle) -> CallResult {
+        let i = self.find_snapshot(h)?;
+        let snap = &self.snapshots[i].1;
+        self.model = snap.model.clone();
+        self.state = snap.state;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2FreeFMUstate.
+    pub fn free_fmu_state(&mut self, h: Handle) -> CallResult {
+        let i = self.find_snapshot(h)?;
+        self.snapshots.swap_remove(i);
+        Ok(Done::Ok)
+    }
+
+    /// The bytes of a state (fmi2SerializedFMUstateSize and fmi2SerializeFMUstate).
+    pub fn serialize_fmu_state(&self, h: Handle) -> Result<Vec<u8>, String> {
+        let snap = &self.snapshots[self.find_snapshot(h)?].1;
+        let mut w = Writer::default();
+        w.u32(self.kind as u32);
+        w.u32(snap.state.code());
+        snap.model.save(&mut w);
+        Ok(bytes::frame(M::DESCRIPTION.guid, &w.buf))
+    }
+
+    /// Whether an instance of this interface in `state` can hold a model initialized for
+    /// `initialized` (the cross-field invariant a serialized state must satisfy).
+    fn consistent(&self, state: State, initialized: Option<Interface>) -> bool {
+        let running = initialized == Some(self.kind);
+        match state {
+            State::Instantiated | State::InitializationMode => initialized.is_none(),
+            State::StepComplete => self.kind == Interface::CoSimulation && running,
+            State::EventMode | State::ContinuousTimeMode => {
+                self.kind == Interface::ModelExchange && running
+            }
+            State::Terminated => running,
+            State::Error => running || initialized.is_none(),
+            _ => false,
+        }
+    }
+
+    /// fmi2DeSerializeFMUstate: a new state, or `existing` overwritten. The bytes are
+    /// untrusted: a state is accepted only if some run could have reached it.
+    pub fn deserialize_fmu_state(
+        &mut self,
+        data: &[u8],
+        existing: Option<Handle>,
+    ) -> Result<Handle, String> {
+        let payload = bytes::unframe(M::DESCRIPTION.guid, data)?;
+        let mut r = Reader::new(payload);
+        let kind = r.u32()?;
+        if kind != self.kind as u32 {
+            return Err(format!(
+                "serialized FMU state is of interface {kind}, this instance is {:?} ({})",
+                self.kind, self.kind as u32
+            ));
+        }
+        let code = r.u32()?;
+        let state = State::from_code(code)
+            .ok_or_else(|| format!("serialized FMU state has an invalid instance state {code}"))?;
+        let model = M::load(&mut r, self.kind)?;
+        r.finish()?;
+        if !self.consistent(state, model.initialized()) {
+            return Err(format!(
+                "serialized FMU state is inconsistent: instance state {state:?} with a model {}",
+                match model.initialized() {
+                    Some(i) => format!("initialized for {i:?}"),
+                    None => "not initialized".into(),
+                }
+            ));
+        }
+        self.store_snapshot(existing, Snapshot { model, state })
+    }
+}
+
+impl<M: CoSimulation> Instance<M> {
+    /// fmi2DoStep: the step must start at the FMU's time (to rounding), have h > 0, end at a
+    /// finite time and at or before a defined stop time.
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let t_end = t + h;
+        if !(t_end.is_finite() && h > 0.0) {
+            return Err(format!(
+                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, h > 0, and end at a finite time"
+            ));
+        }
+        let now = self.model.time();
+        if (t - now).abs() > time_slack(t, now) {
+            return Err(format!(
+                "currentCommunicationPoint = {t} is not the FMU's current time {now}"
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t_end > stop + time_slack(t_end, stop) {
+                return Err(format!(
+                    "the step to {t_end} passes the defined stopTime = {stop}"
+                ));
+            }
+        }
+        self.with_events(|model, sink| model.do_step(t_end, sink))?;
+        Ok(Done::Ok)
     }
 
     /// fmi2GetRealOutputDerivatives.
@@ -415,16 +615,41 @@ impl<M: Model> Instance<M> {
             }
             *out = self.model.output_derivative(*vr, *order)?;
         }
-        Ok(Status::Ok)
+        Self::all_finite(vrs, values)
     }
 
+    /// fmi2SetRealInputDerivatives.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.var(VarType::Real, *vr)?;
+            if v.causality != Causality::Input {
+                return Err(format!("{} is not an input", v.name));
+            }
+            if !value.is_finite() {
+                return Err(format!(
+                    "the derivative of {} must be finite, not {value}",
+                    v.name
+                ));
+            }
+            self.model.set_input_derivative(*vr, *order, *value)?;
+        }
+        Ok(Done::Ok)
+    }
+}
+
+impl<M: ModelExchange> Instance<M> {
     /// fmi2SetTime.
     pub fn set_time(&mut self, t: f64) -> CallResult {
         if !t.is_finite() {
             return Err(format!("time = {t} must be finite"));
         }
         self.model.set_time(t)?;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     fn check_nx(n: usize, want: usize, what: &str) -> Result<(), String> {
@@ -437,181 +662,75 @@ impl<M: Model> Instance<M> {
 
     /// fmi2SetContinuousStates.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
-        Self::check_nx(x.len(), M::N_STATES, "nx")?;
+        Self::check_nx(x.len(), M::DESCRIPTION.n_states, "nx")?;
         if let Some(v) = x.iter().find(|v| !v.is_finite()) {
             return Err(format!("continuous state value {v} must be finite"));
         }
         self.model.set_continuous_states(x)?;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
+    }
+
+    /// A model answer of `n` values, checked finite.
+    fn states_out(
+        &mut self,
+        x: &mut [f64],
+        n: usize,
+        what: &str,
+        f: fn(&mut M, &mut [f64]) -> Result<(), String>,
+    ) -> CallResult {
+        Self::check_nx(x.len(), n, what)?;
+        f(&mut self.model, x)?;
+        match x.iter().position(|v| !v.is_finite()) {
+            None => Ok(Done::Ok),
+            Some(i) => Err(format!("{what}: element {i} is {} (not finite)", x[i])),
+        }
     }
 
     /// fmi2GetContinuousStates.
     pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
-        Self::check_nx(x.len(), M::N_STATES, "nx")?;
-        self.model.continuous_states(x)?;
-        Ok(Status::Ok)
+        self.states_out(x, M::DESCRIPTION.n_states, "nx", M::continuous_states)
     }
 
     /// fmi2GetNominalsOfContinuousStates.
     pub fn nominals(&mut self, x: &mut [f64]) -> CallResult {
-        Self::check_nx(x.len(), M::N_STATES, "nx")?;
-        self.model.nominals(x)?;
-        Ok(Status::Ok)
+        self.states_out(x, M::DESCRIPTION.n_states, "nx", M::nominals)
     }
 
     /// fmi2GetDerivatives.
     pub fn derivatives(&mut self, dx: &mut [f64]) -> CallResult {
-        Self::check_nx(dx.len(), M::N_STATES, "nx")?;
-        self.model.derivatives(dx)?;
-        Ok(Status::Ok)
+        self.states_out(dx, M::DESCRIPTION.n_states, "nx", M::derivatives)
     }
 
     /// fmi2GetEventIndicators.
     pub fn event_indicators(&mut self, z: &mut [f64]) -> CallResult {
-        Self::check_nx(z.len(), M::N_EVENT_INDICATORS, "ni")?;
-        self.model.event_indicators(z)?;
-        Ok(Status::Ok)
+        self.states_out(
+            z,
+            M::DESCRIPTION.n_event_indicators,
+            "ni",
+            M::event_indicators,
+        )
     }
 
     /// fmi2EnterEventMode.
     pub fn enter_event_mode(&mut self) -> CallResult {
         self.state = State::EventMode;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2EnterContinuousTimeMode.
     pub fn enter_continuous_time_mode(&mut self) -> CallResult {
         self.state = State::ContinuousTimeMode;
-        Ok(Status::Ok)
+        Ok(Done::Ok)
     }
 
     /// fmi2NewDiscreteStates.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, String> {
-        let events_on = self.category_on("logEvents");
-        let Instance { model, log, .. } = self;
-        let mut sink = |args: fmt::Arguments<'_>| {
-            if events_on {
-                log(Status::Ok, "logEvents", &args.to_string());
-            }
-        };
-        model.event_update(&mut sink)
+        self.with_events(|model, sink| model.event_update(sink))
     }
 
     /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation).
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
-        Ok((self.model.completed_integrator_step()?, false))
-    }
-
-    /// fmi2GetRealStatus: only fmi2LastSuccessfulTime (kind 2) is available.
-    pub fn get_real_status(&self, kind: i32) -> Result<(Status, f64), String> {
-        if kind == 2 {
-            Ok((Status::Ok, self.model.time()))
-        } else {
-            Ok((Status::Discard, 0.0))
-        }
-    }
-
-    /// fmi2GetBooleanStatus: only fmi2Terminated (kind 3) is available; never true.
-    pub fn get_boolean_status(&self, kind: i32) -> Result<(Status, bool), String> {
-        if kind == 3 {
-            Ok((Status::Ok, false))
-        } else {
-            Ok((Status::Discard, false))
-        }
-    }
-
-    fn find_snapshot(&self, h: Handle) -> Result<usize, String> {
-        self.snapshots
-            .iter()
-            .position(|s| &**s as *const Snapshot<M> as Handle == h)
-            .ok_or_else(|| format!("FMU state {h:#x} does not belong to this instance"))
-    }
-
-    fn store_snapshot(
-        &mut self,
-        existing: Option<Handle>,
-        snap: Snapshot<M>,
-    ) -> Result<Handle, String> {
-        match existing {
-            Some(h) => {
-                let i = self.find_snapshot(h)?;
-                *self.snapshots[i] = snap;
-                Ok(h)
-            }
-            None => {
-                let b = Box::new(snap);
-                let h = &*b as *const Snapshot<M> as Handle;
-                self.snapshots.push(b);
-                Ok(h)
-            }
-        }
-    }
-
-    /// fmi2GetFMUstate: a new state, or `existing` overwritten.
-    pub fn get_fmu_state(&mut self, existing: Option<Handle>) -> Result<Handle, String> {
-        let snap = Snapshot {
-            model: self.model.clone(),
-            state: self.state,
-        };
-        self.store_snapshot(existing, snap)
-    }
-
-    /// fmi2SetFMUstate.
-    pub fn set_fmu_state(&mut self, h: Handle) -> CallResult {
-        let i = self.find_snapshot(h)?;
-        let snap = &self.snapshots[i];
-        self.model = snap.model.clone();
-        self.state = snap.state;
-        Ok(Status::Ok)
-    }
-
-    /// fmi2FreeFMUstate.
-    pub fn free_fmu_state(&mut self, h: Handle) -> CallResult {
-        let i = self.find_snapshot(h)?;
-        self.snapshots.swap_remove(i);
-        Ok(Status::Ok)
-    }
-
-    /// The bytes of a state (fmi2SerializedFMUstateSize and fmi2SerializeFMUstate).
-    pub fn serialize_fmu_state(&self, h: Handle) -> Result<Vec<u8>, String> {
-        let snap = &self.snapshots[self.find_snapshot(h)?];
-        let mut w = Writer::default();
-        w.u32(self.kind as u32);
-        w.u32(snap.state.code());
-        snap.model.save(&mut w);
-        Ok(bytes::frame(M::GUID, &w.buf))
-    }
-
-    /// fmi2DeSerializeFMUstate: a new state, or `existing` overwritten.
-    pub fn deserialize_fmu_state(
-        &mut self,
-        data: &[u8],
-        existing: Option<Handle>,
-    ) -> Result<Handle, String> {
-        let payload = bytes::unframe(M::GUID, data)?;
-        let mut r = Reader::new(payload);
-        let kind = r.u32()?;
-        if kind != self.kind as u32 {
-            return Err(format!(
-                "serialized FMU state is of interface {kind}, this instance is {:?} ({})",
-                self.kind, self.kind as u32
-            ));
-        }
-        let code = r.u32()?;
-        // the states an instance of this interface can be in (and so can have saved)
-        let reachable = |s: &State| match s {
-            State::Instantiated | State::InitializationMode | State::Terminated | State::Error => {
-                true
-            }
-            State::StepComplete => self.kind == Interface::CoSimulation,
-            State::EventMode | State::ContinuousTimeMode => self.kind == Interface::ModelExchange,
-            _ => false,
-        };
-        let state = State::from_code(code)
-            .filter(reachable)
-            .ok_or_else(|| format!("serialized FMU state has an invalid instance state {code}"))?;
-        let model = M::load(&mut r)?;
-        r.finish()?;
-        self.store_snapshot(existing, Snapshot { model, state })
+        let enter = self.with_events(|model, sink| model.completed_integrator_step(sink))?;
+        Ok((enter, false))
     }
 }

@@ -1,15 +1,13 @@
-//! The generic FMI 2.0 layer: thin, and it knows nothing about parachutes.
+//! The generic FMI 2.0 layer: thin, and it names no model.
 //!
-//! - [`vars`]: the variable table's types (the table is generated from modelDescription.xml).
 //! - [`state`]: the standard's state machine as one table of masks.
-//! - [`model`]: the trait a model implements.
 //! - [`instance`]: state checks, value references, logging, time, FMU states (safe Rust).
-//! - [`bytes`]: the serialized FMU state format.
-//! - `export`: the 44 `extern "C"` entry points, the only `unsafe` code.
+//! - [`abi`]: the 44 `extern "C"` functions, generic over the model, and the
+//!   [`export_fmi2!`](crate::export_fmi2) macro that gives them their C names for one model;
+//!   the only module with `unsafe`.
 
-pub mod bytes;
-pub mod export;
+#[allow(unsafe_code)]
+pub mod abi;
+mod export;
 pub mod instance;
-pub mod model;
 pub mod state;
-pub mod vars;

@@ -78,241 +78,109 @@ const ANY_INSTANCE: u32 = m(&[
 /// Get* and the like: every instance state but Instantiated.
 const GETTERS: u32 = ANY_INSTANCE & !(Instantiated as u32);
 
-/// Every fmi2 function that takes an instance.
+/// Which interface a function belongs to. A shared state (Terminated, Error) does not make a
+/// function of the other interface legal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Func {
-    SetDebugLogging,
-    FreeInstance,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    GetString,
-    SetReal,
-    SetInteger,
-    SetBoolean,
-    SetString,
-    GetFMUstate,
-    SetFMUstate,
-    FreeFMUstate,
-    SerializedFMUstateSize,
-    SerializeFMUstate,
-    DeSerializeFMUstate,
-    GetDirectionalDerivative,
-    // Co-Simulation
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    GetRealStatus,
-    GetIntegerStatus,
-    GetBooleanStatus,
-    GetStringStatus,
-    // Model Exchange
-    EnterEventMode,
-    NewDiscreteStates,
-    EnterContinuousTimeMode,
-    CompletedIntegratorStep,
-    SetTime,
-    SetContinuousStates,
-    GetDerivatives,
-    GetEventIndicators,
-    GetContinuousStates,
-    GetNominalsOfContinuousStates,
+pub enum Scope {
+    Common,
+    CoSimulation,
+    ModelExchange,
 }
 
-impl Func {
-    /// Every function, for tests that walk the table.
-    pub const ALL: [Func; 41] = [
-        Func::SetDebugLogging,
-        Func::FreeInstance,
-        Func::SetupExperiment,
-        Func::EnterInitializationMode,
-        Func::ExitInitializationMode,
-        Func::Terminate,
-        Func::Reset,
-        Func::GetReal,
-        Func::GetInteger,
-        Func::GetBoolean,
-        Func::GetString,
-        Func::SetReal,
-        Func::SetInteger,
-        Func::SetBoolean,
-        Func::SetString,
-        Func::GetFMUstate,
-        Func::SetFMUstate,
-        Func::FreeFMUstate,
-        Func::SerializedFMUstateSize,
-        Func::SerializeFMUstate,
-        Func::DeSerializeFMUstate,
-        Func::GetDirectionalDerivative,
-        Func::SetRealInputDerivatives,
-        Func::GetRealOutputDerivatives,
-        Func::DoStep,
-        Func::CancelStep,
-        Func::GetStatus,
-        Func::GetRealStatus,
-        Func::GetIntegerStatus,
-        Func::GetBooleanStatus,
-        Func::GetStringStatus,
-        Func::EnterEventMode,
-        Func::NewDiscreteStates,
-        Func::EnterContinuousTimeMode,
-        Func::CompletedIntegratorStep,
-        Func::SetTime,
-        Func::SetContinuousStates,
-        Func::GetDerivatives,
-        Func::GetEventIndicators,
-        Func::GetContinuousStates,
-        Func::GetNominalsOfContinuousStates,
-    ];
-
-    /// The states the function may be called in (the standard's state tables; the same
-    /// masks as the Modelica Association's Reference-FMUs).
-    pub const fn allowed(self) -> u32 {
-        match self {
-            Func::SetDebugLogging => ANY_INSTANCE | StepInProgress as u32,
-            Func::FreeInstance | Func::Reset => ANY_INSTANCE,
-            Func::GetFMUstate
-            | Func::SetFMUstate
-            | Func::FreeFMUstate
-            | Func::SerializedFMUstateSize
-            | Func::SerializeFMUstate
-            | Func::DeSerializeFMUstate => ANY_INSTANCE,
-            Func::SetupExperiment | Func::EnterInitializationMode => Instantiated as u32,
-            Func::ExitInitializationMode => InitializationMode as u32,
-            Func::Terminate => m(&[EventMode, ContinuousTimeMode, StepComplete, StepFailed]),
-            Func::GetReal
-            | Func::GetInteger
-            | Func::GetBoolean
-            | Func::GetString
-            | Func::GetDirectionalDerivative => GETTERS,
-            Func::SetReal => m(&[
-                Instantiated,
-                InitializationMode,
-                EventMode,
-                ContinuousTimeMode,
-                StepComplete,
-            ]),
-            Func::SetInteger | Func::SetBoolean | Func::SetString => {
-                m(&[Instantiated, InitializationMode, EventMode, StepComplete])
-            }
-            Func::SetRealInputDerivatives => m(&[Instantiated, InitializationMode, StepComplete]),
-            Func::GetRealOutputDerivatives => {
-                m(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])
-            }
-            Func::DoStep => StepComplete as u32,
-            Func::CancelStep => StepInProgress as u32,
-            Func::GetStatus
-            | Func::GetRealStatus
-            | Func::GetIntegerStatus
-            | Func::GetBooleanStatus
-            | Func::GetStringStatus => m(&[StepComplete, StepInProgress, StepFailed, Terminated]),
-            Func::EnterEventMode => m(&[EventMode, ContinuousTimeMode]),
-            Func::NewDiscreteStates | Func::EnterContinuousTimeMode => EventMode as u32,
-            Func::CompletedIntegratorStep | Func::SetContinuousStates => ContinuousTimeMode as u32,
-            Func::SetTime => m(&[EventMode, ContinuousTimeMode]),
-            Func::GetEventIndicators | Func::GetContinuousStates => m(&[
-                InitializationMode,
-                EventMode,
-                ContinuousTimeMode,
-                Terminated,
-                Error,
-            ]),
-            Func::GetDerivatives => m(&[EventMode, ContinuousTimeMode, Terminated, Error]),
-            Func::GetNominalsOfContinuousStates => m(&[
-                Instantiated,
-                EventMode,
-                ContinuousTimeMode,
-                Terminated,
-                Error,
-            ]),
+/// The one table of fmi2 functions that take an instance: name, interface and the states
+/// each may be called in (the standard's state tables, sections 3.2.3 and 4.2.4). The enum,
+/// its list, the C names, the scopes and the masks are all generated from it.
+macro_rules! functions {
+    ($($f:ident: $scope:ident = $mask:expr;)*) => {
+        /// Every fmi2 function that takes an instance.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum Func {
+            $($f,)*
         }
-    }
 
+        impl Func {
+            /// Every function, in the table's order.
+            pub const ALL: &'static [Func] = &[$(Func::$f,)*];
+
+            /// The states the function may be called in. These are the standard's tables,
+            /// as Reference-FMUs encode them, with one addition: the standard's "error"
+            /// state is a state of its own here (every function that reports an error
+            /// moves the instance there; Reset, FreeInstance, the getters and FMU states
+            /// stay allowed, as the standard allows them after fmi2Error).
+            pub const fn allowed(self) -> u32 {
+                match self {
+                    $(Func::$f => $mask,)*
+                }
+            }
+
+            /// The interface the function belongs to.
+            pub const fn scope(self) -> Scope {
+                match self {
+                    $(Func::$f => Scope::$scope,)*
+                }
+            }
+
+            /// The C name, for messages.
+            pub const fn name(self) -> &'static str {
+                match self {
+                    $(Func::$f => concat!("fmi2", stringify!($f)),)*
+                }
+            }
+        }
+    };
+}
+
+functions! {
+    SetDebugLogging: Common = ANY_INSTANCE | StepInProgress as u32;
+    FreeInstance: Common = ANY_INSTANCE;
+    SetupExperiment: Common = Instantiated as u32;
+    EnterInitializationMode: Common = Instantiated as u32;
+    ExitInitializationMode: Common = InitializationMode as u32;
+    Terminate: Common = m(&[EventMode, ContinuousTimeMode, StepComplete, StepFailed]);
+    Reset: Common = ANY_INSTANCE;
+    GetReal: Common = GETTERS;
+    GetInteger: Common = GETTERS;
+    GetBoolean: Common = GETTERS;
+    GetString: Common = GETTERS;
+    SetReal: Common = m(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepComplete]);
+    SetInteger: Common = m(&[Instantiated, InitializationMode, EventMode, StepComplete]);
+    SetBoolean: Common = m(&[Instantiated, InitializationMode, EventMode, StepComplete]);
+    SetString: Common = m(&[Instantiated, InitializationMode, EventMode, StepComplete]);
+    GetFMUstate: Common = ANY_INSTANCE;
+    SetFMUstate: Common = ANY_INSTANCE;
+    FreeFMUstate: Common = ANY_INSTANCE;
+    SerializedFMUstateSize: Common = ANY_INSTANCE;
+    SerializeFMUstate: Common = ANY_INSTANCE;
+    DeSerializeFMUstate: Common = ANY_INSTANCE;
+    GetDirectionalDerivative: Common = GETTERS;
+    SetRealInputDerivatives: CoSimulation = m(&[Instantiated, InitializationMode, StepComplete]);
+    GetRealOutputDerivatives: CoSimulation = m(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    DoStep: CoSimulation = StepComplete as u32;
+    CancelStep: CoSimulation = StepInProgress as u32;
+    GetStatus: CoSimulation = STATUS;
+    GetRealStatus: CoSimulation = STATUS;
+    GetIntegerStatus: CoSimulation = STATUS;
+    GetBooleanStatus: CoSimulation = STATUS;
+    GetStringStatus: CoSimulation = STATUS;
+    EnterEventMode: ModelExchange = m(&[EventMode, ContinuousTimeMode]);
+    NewDiscreteStates: ModelExchange = EventMode as u32;
+    EnterContinuousTimeMode: ModelExchange = EventMode as u32;
+    CompletedIntegratorStep: ModelExchange = ContinuousTimeMode as u32;
+    SetTime: ModelExchange = m(&[EventMode, ContinuousTimeMode]);
+    SetContinuousStates: ModelExchange = ContinuousTimeMode as u32;
+    GetDerivatives: ModelExchange = m(&[EventMode, ContinuousTimeMode, Terminated, Error]);
+    GetEventIndicators: ModelExchange = m(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]);
+    GetContinuousStates: ModelExchange = m(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]);
+    GetNominalsOfContinuousStates: ModelExchange = m(&[Instantiated, EventMode, ContinuousTimeMode, Terminated, Error]);
+}
+
+/// The CS status functions.
+const STATUS: u32 = m(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+
+impl Func {
     /// Whether the function may be called in `state`.
     pub fn allowed_in(self, state: State) -> bool {
         self.allowed() & state.bit() != 0
-    }
-
-    /// `Some(true)` for the Model Exchange functions, `Some(false)` for the Co-Simulation
-    /// ones, `None` for the common ones. A shared state (Terminated, Error) does not make a
-    /// function of the other interface legal.
-    pub const fn interface(self) -> Option<bool> {
-        match self {
-            Func::SetRealInputDerivatives
-            | Func::GetRealOutputDerivatives
-            | Func::DoStep
-            | Func::CancelStep
-            | Func::GetStatus
-            | Func::GetRealStatus
-            | Func::GetIntegerStatus
-            | Func::GetBooleanStatus
-            | Func::GetStringStatus => Some(false),
-            Func::EnterEventMode
-            | Func::NewDiscreteStates
-            | Func::EnterContinuousTimeMode
-            | Func::CompletedIntegratorStep
-            | Func::SetTime
-            | Func::SetContinuousStates
-            | Func::GetDerivatives
-            | Func::GetEventIndicators
-            | Func::GetContinuousStates
-            | Func::GetNominalsOfContinuousStates => Some(true),
-            _ => None,
-        }
-    }
-
-    /// The C name, for messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            Func::SetDebugLogging => "fmi2SetDebugLogging",
-            Func::FreeInstance => "fmi2FreeInstance",
-            Func::SetupExperiment => "fmi2SetupExperiment",
-            Func::EnterInitializationMode => "fmi2EnterInitializationMode",
-            Func::ExitInitializationMode => "fmi2ExitInitializationMode",
-            Func::Terminate => "fmi2Terminate",
-            Func::Reset => "fmi2Reset",
-            Func::GetReal => "fmi2GetReal",
-            Func::GetInteger => "fmi2GetInteger",
-            Func::GetBoolean => "fmi2GetBoolean",
-            Func::GetString => "fmi2GetString",
-            Func::SetReal => "fmi2SetReal",
-            Func::SetInteger => "fmi2SetInteger",
-            Func::SetBoolean => "fmi2SetBoolean",
-            Func::SetString => "fmi2SetString",
-            Func::GetFMUstate => "fmi2GetFMUstate",
-            Func::SetFMUstate => "fmi2SetFMUstate",
-            Func::FreeFMUstate => "fmi2FreeFMUstate",
-            Func::SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
-            Func::SerializeFMUstate => "fmi2SerializeFMUstate",
-            Func::DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
-            Func::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
-            Func::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
-            Func::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
-            Func::DoStep => "fmi2DoStep",
-            Func::CancelStep => "fmi2CancelStep",
-            Func::GetStatus => "fmi2GetStatus",
-            Func::GetRealStatus => "fmi2GetRealStatus",
-            Func::GetIntegerStatus => "fmi2GetIntegerStatus",
-            Func::GetBooleanStatus => "fmi2GetBooleanStatus",
-            Func::GetStringStatus => "fmi2GetStringStatus",
-            Func::EnterEventMode => "fmi2EnterEventMode",
-            Func::NewDiscreteStates => "fmi2NewDiscreteStates",
-            Func::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
-            Func::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
-            Func::SetTime => "fmi2SetTime",
-            Func::SetContinuousStates => "fmi2SetContinuousStates",
-            Func::GetDerivatives => "fmi2GetDerivatives",
-            Func::GetEventIndicators => "fmi2GetEventIndicators",
-            Func::GetContinuousStates => "fmi2GetContinuousStates",
-            Func::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
-        }
     }
 }
 

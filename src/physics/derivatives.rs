@@ -87,6 +87,89 @@ pub fn dCDA_dparams(p: &Parachute, t: f64, sized: bool) -> (f64, f64) {
     )
 }
 
+/// The opening-shock event indicator at `t` [s] since line stretch, for an importer's
+/// root-finding: dF_D/dt scaled to O(1) by ½·rho·(CDA)0·V0²/t_f, whose + to - crossings
+/// during filling are the peaks of F_D. It never sits at zero where nothing is to be found:
+/// - at t = 0 with (CDA)_i = 0 and beta > 1, dF_D/dt is 0; the indicator is divided by the
+///   positive (t/t_f)^(beta-1), which leaves its sign and roots unchanged and starts it at
+///   beta (F_D rises from line stretch);
+/// - where dF_D/dt is infinite (t = 0, beta < 1) it is +1 (F_D rises);
+/// - after t_f the caller freezes it (F_D has no maximum once the canopy is full).
+#[allow(non_snake_case)]
+pub fn shock_indicator(p: &Parachute, t: f64, V: f64, x: f64) -> f64 {
+    if p.CDA_i == 0.0 && p.beta > 1.0 && t < p.t_f {
+        let a = p.accel(t, V);
+        return (p.beta * V * V + 2.0 * t.max(0.0) * V * a) / (p.V0 * p.V0);
+    }
+    let scale = 0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f;
+    match time_derivs(p, t, V, x).map(|d| d.F_D[1] / scale) {
+        Some(z) if z.is_finite() => z,
+        _ => 1.0,
+    }
+}
+
+/// What a directional derivative is taken with respect to (at fixed states).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Known {
+    V,
+    X,
+    M,
+    V0,
+}
+
+/// Partial derivatives of the outputs with respect to one [`Known`], at fixed states
+/// (chain rule through Eq. 3-6; for m and V0 through Eq. 2 and, if `sized`, Eq. 8).
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Partials {
+    pub V: f64,
+    pub x: f64,
+    pub CDA: f64,
+    pub F_D: f64,
+    /// of a = dV/dt (and of der(V)).
+    pub a: f64,
+    pub F_max: f64,
+    pub a_max_g: f64,
+}
+
+/// The values at one instant that [`partials`] needs.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct At {
+    /// Time since line stretch [s].
+    pub t: f64,
+    pub V: f64,
+    pub CDA: f64,
+    pub F_D: f64,
+    /// The running maximum of F_D [N].
+    pub F_max: f64,
+}
+
+/// ∂(outputs)/∂known at `at`.
+#[allow(non_snake_case)]
+pub fn partials(p: &Parachute, at: &At, sized: bool, known: Known) -> Partials {
+    let (dCDA_dm, dCDA_dV0) = dCDA_dparams(p, at.t, sized);
+    let half_rho_V2 = 0.5 * p.rho * at.V * at.V;
+    let (dCDA, dF) = match known {
+        Known::V => (0.0, p.rho * at.CDA * at.V),
+        Known::X => (0.0, 0.0),
+        Known::M => (dCDA_dm, half_rho_V2 * dCDA_dm),
+        Known::V0 => (dCDA_dV0, half_rho_V2 * dCDA_dV0),
+    };
+    // a = g - F_D/m and a_max_g = F_max/(m g) - 1 also depend on m explicitly
+    let explicit_m = |f: f64| if known == Known::M { f } else { 0.0 };
+    let at_max = if at.F_D >= at.F_max { 1.0 } else { 0.0 };
+    Partials {
+        V: if known == Known::V { 1.0 } else { 0.0 },
+        x: if known == Known::X { 1.0 } else { 0.0 },
+        CDA: dCDA,
+        F_D: dF,
+        a: -dF / p.m + explicit_m(at.F_D / (p.m * p.m)),
+        F_max: at_max * dF,
+        a_max_g: at_max * dF / (p.m * p.g) - explicit_m(at.F_max / (p.m * p.m * p.g)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

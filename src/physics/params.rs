@@ -233,20 +233,19 @@ impl Parachute {
         }
     }
 
-    /// Time derivative of the drag area d(CDA)/dt [m2/s]; 0 once filled (the left limit at t_f
-    /// is not 0: it is the one-sided value of the filling law).
-    pub fn dCDA_dt(&self, t: f64) -> f64 {
-        if t >= self.t_f {
-            0.0
-        } else {
-            (self.CDA0 - self.CDA_i) * self.beta / self.t_f
-                * ratio_pow(t.max(0.0) / self.t_f, self.beta - 1.0)
-        }
-    }
-
     /// Drag force F_D = ½·rho·CDA·V² [N] (Eq. 4).
     pub fn F_D(&self, CDA: f64, V: f64) -> f64 {
         0.5 * self.rho * CDA * V * V
+    }
+
+    /// The steady criterion: |V/V_t - 1| <= SF - 1 (the paper's "steady" once t >= t_f).
+    pub fn is_steady(&self, V: f64) -> bool {
+        self.steady_margin(V) >= 0.0
+    }
+
+    /// (SF - 1) - |V/V_t - 1| [1]: >= 0 exactly when V is steady.
+    pub fn steady_margin(&self, V: f64) -> f64 {
+        (self.SF - 1.0) - (V / self.V_t - 1.0).abs()
     }
 
     /// Acceleration dV/dt = g - F_D/m [m/s2] (Eq. 5; positive downwards).

@@ -38,7 +38,7 @@ fn machine() -> String {
 
 pub fn run(quick: bool) -> Result<(), String> {
     let fmu_file = fmu::build()?;
-    let lib = root().join("target/release/libparachute.so");
+    let lib = crate::fmu::linux_library();
     let out = root().join(if quick {
         "target/bench-quick"
     } else {

@@ -15,7 +15,7 @@
 use crate::{fmu, root};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use parachute::fmi2::vars::{Causality, VarType};
+use parachute::fmi::vars::{Causality, VarType};
 use parachute::model_description::{MODEL_IDENTIFIER, VARIABLES};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

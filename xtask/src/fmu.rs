@@ -3,7 +3,7 @@
 //! binaries/win64/Parachute.dll and documentation/index.html.
 
 use crate::{root, run};
-use parachute::fmi2::vars::{Causality, VarInfo};
+use parachute::fmi::vars::{Causality, VarInfo};
 use parachute::model_description::{MODEL_IDENTIFIER, VARIABLES};
 use parachute::physics::{CanopyClass, CANOPIES};
 use std::io::Write;
@@ -128,6 +128,18 @@ results to within a few units in the last place.</p>
 }
 
 /// The Rust target of the Windows binary (linker and static CRT: .cargo/config.toml).
+/// The workspace package whose cdylib is the FMU's binary.
+pub const FMU_PACKAGE: &str = "parachute-fmu";
+
+/// The Linux release library of [`FMU_PACKAGE`].
+pub fn linux_library() -> PathBuf {
+    root().join("target/release/libparachute_fmu.so")
+}
+
+/// The FMU entry that names the sources its binaries were built from
+/// (`parachute::SOURCE_HASH`); the tests refuse an FMU whose entry differs from theirs.
+pub const SOURCE_HASH_ENTRY: &str = "resources/source-hash";
+
 pub const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
 
 /// Builds the Windows DLL; explains what to install when the cross toolchain is missing.
@@ -155,12 +167,11 @@ fn build_windows(cargo: &str) -> Result<Vec<u8>, String> {
         "build",
         "--release",
         "--package",
-        "parachute",
-        "--lib",
+        FMU_PACKAGE,
         "--target",
         WINDOWS_TARGET,
     ]))?;
-    let dll = root().join(format!("target/{WINDOWS_TARGET}/release/parachute.dll"));
+    let dll = root().join(format!("target/{WINDOWS_TARGET}/release/parachute_fmu.dll"));
     std::fs::read(&dll).map_err(|e| format!("{}: {e}", dll.display()))
 }
 
@@ -214,8 +225,8 @@ pub fn packaged_xml(src: &str, date: Option<&str>) -> Result<String, String> {
 pub fn build() -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     eprintln!("[fmu 1/3] linux64 release build");
-    run(Command::new(&cargo).args(["build", "--release", "--package", "parachute", "--lib"]))?;
-    let lib = root().join("target/release/libparachute.so");
+    run(Command::new(&cargo).args(["build", "--release", "--package", FMU_PACKAGE]))?;
+    let lib = linux_library();
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     eprintln!("[fmu 2/3] win64 release build ({WINDOWS_TARGET})");
     let dll = build_windows(&cargo)?;
@@ -230,7 +241,8 @@ pub fn build() -> Result<PathBuf, String> {
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let doc = documentation();
-    let entries: [(String, &[u8]); 4] = [
+    let entries: [(String, &[u8]); 5] = [
+        (SOURCE_HASH_ENTRY.into(), parachute::SOURCE_HASH.as_bytes()),
         ("modelDescription.xml".into(), &xml),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary),
         (format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), &dll),

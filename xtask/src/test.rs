@@ -57,7 +57,7 @@ fn memcheck() -> Result<(), String> {
             "--show-leak-kinds=definite,indirect",
         ])
         .arg(root().join("target/release/examples/memcheck"))
-        .arg(root().join("target/release/libparachute.so"))
+        .arg(crate::fmu::linux_library())
         .arg("20"))
 }
 

@@ -1,25 +1,42 @@
 //! The packaged FMU as a file: its entries and its binaries' export tables (ELF and PE, read
 //! with the `object` crate).
-#![allow(dead_code)]
 
 use object::Object;
 use std::io::Read;
 use std::path::PathBuf;
 
-/// target/fmu/Parachute.fmu (`cargo xtask fmu` writes it; `cargo xtask test` runs that first).
-pub fn fmu_path() -> PathBuf {
+/// target/fmu/Parachute.fmu, which `cargo xtask fmu` writes (`cargo xtask test` first).
+///
+/// - Missing: None, and the test that asked skips with a message on stderr; unless
+///   PARACHUTE_REQUIRE_FMU is set (as `cargo xtask test` sets it), then it fails.
+/// - Built from other sources than this test binary (its resources/source-hash is not
+///   `parachute::SOURCE_HASH`): the test fails, so a stale binary is never tested.
+pub fn fmu_path() -> Option<PathBuf> {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Parachute.fmu");
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo xtask fmu`",
+    if !p.exists() {
+        assert!(
+            std::env::var_os("PARACHUTE_REQUIRE_FMU").is_none(),
+            "{} is missing: run `cargo xtask fmu`",
+            p.display()
+        );
+        eprintln!(
+            "SKIPPED: {} is missing; run `cargo xtask fmu` (or `cargo xtask test`) to test the packaged FMU",
+            p.display()
+        );
+        return None;
+    }
+    let hash = entry(&p, "resources/source-hash");
+    assert_eq!(
+        String::from_utf8_lossy(&hash),
+        parachute::SOURCE_HASH,
+        "{} was built from other sources than these tests: run `cargo xtask fmu`",
         p.display()
     );
-    p
+    Some(p)
 }
 
-/// The bytes of one entry of the packaged FMU.
-pub fn fmu_file(name: &str) -> Vec<u8> {
-    let f = std::fs::File::open(fmu_path()).unwrap();
+fn entry(fmu: &std::path::Path, name: &str) -> Vec<u8> {
+    let f = std::fs::File::open(fmu).unwrap();
     let mut z = zip::ZipArchive::new(f).unwrap();
     let mut entry = z
         .by_name(name)
@@ -27,6 +44,11 @@ pub fn fmu_file(name: &str) -> Vec<u8> {
     let mut data = Vec::new();
     entry.read_to_end(&mut data).unwrap();
     data
+}
+
+/// The bytes of one entry of the packaged FMU (None: skipped, see [`fmu_path`]).
+pub fn fmu_file(name: &str) -> Option<Vec<u8>> {
+    Some(entry(&fmu_path()?, name))
 }
 
 /// The names a shared library or DLL exports.

@@ -9,10 +9,8 @@
 
 #![allow(non_snake_case)]
 
-mod common;
-
-use common::host::{Api, Fmu};
-use parachute::fmi2::vars::VarType;
+use crate::common::host::{Api, Fmu};
+use parachute::fmi::vars::VarType;
 use parachute::model_description::{lookup, vr, DEPENDENCIES, STATES};
 
 fn close(a: f64, b: f64, rel: f64, abs: f64) -> bool {

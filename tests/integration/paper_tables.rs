@@ -4,9 +4,7 @@
 //! outliers at their measured deviation, so the test fails if the model changes.
 #![allow(non_snake_case)] // the paper's nomenclature (V0, t_O, ...)
 
-mod common;
-
-use common::host::{Api, Fmu};
+use crate::common::host::{Api, Fmu};
 use parachute::model_description::vr;
 use parachute::paper::{self, Column, PaperRow};
 

@@ -1,10 +1,9 @@
 //! Every fmi2 function that takes an instance, called with plausible arguments through the
 //! FMU's exports (in-process), for the state-table and fuzz tests. Unsafe by nature: each call
 //! passes live buffers of the lengths it states.
-#![allow(dead_code)]
 
-use parachute::fmi2::export as e;
-use parachute::fmi2::export::EventInfoC;
+use parachute::fmi2::abi::EventInfoC;
+use parachute::model::fmi2 as e;
 use parachute::model_description::vr;
 use std::ffi::{c_char, c_int, c_void};
 use std::ptr;

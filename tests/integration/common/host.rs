@@ -2,7 +2,7 @@
 //! pointers either from the packaged shared library (dlopen, as a master loads it) or from this
 //! crate's own exports (in-process, so a test's global allocator sees every allocation).
 //! Calling C function pointers is unsafe by nature; each call states why it is sound.
-#![allow(dead_code, non_snake_case)]
+#![allow(non_snake_case)]
 
 use parachute::model_description::GUID;
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
@@ -11,15 +11,8 @@ use std::ptr;
 pub type Component = *mut c_void;
 type Str = *const c_char;
 
-/// fmi2CallbackFunctions, as the standard lays it out.
-#[repr(C)]
-pub struct Callbacks {
-    logger: *const c_void,
-    allocate_memory: *const c_void,
-    free_memory: *const c_void,
-    step_finished: *const c_void,
-    component_environment: *mut c_void,
-}
+/// fmi2CallbackFunctions: the FMU's own declaration, the one there is.
+pub type Callbacks = parachute::fmi2::abi::CallbackFunctions;
 
 thread_local! {
     /// What the FMU logged on this thread (the FMU calls the logger on the caller's thread).
@@ -49,28 +42,45 @@ extern "C" fn logger(_env: *mut c_void, _name: Str, status: c_int, _cat: Str, fm
     LOG.with(|l| l.borrow_mut().push((status, text)));
 }
 
-pub static CALLBACKS: Callbacks = Callbacks {
-    logger: logger as *const c_void,
-    allocate_memory: std::ptr::null(),
-    free_memory: std::ptr::null(),
-    step_finished: std::ptr::null(),
-    component_environment: std::ptr::null_mut(),
+/// The logger as the callback table holds it. Stable Rust cannot define a variadic
+/// function, so the fixed-signature `logger` stands in for one: on x86-64 (System V and
+/// Windows) a variadic call passes its leading arguments exactly as this signature takes
+/// them. The Miri test (tests/miri) uses a real variadic logger instead.
+const LOGGER: parachute::fmi2::abi::LoggerFn = {
+    type Fixed = extern "C" fn(*mut c_void, Str, c_int, Str, Str, Str);
+    // SAFETY: see above; both are `extern "C"` function pointers of the same size.
+    unsafe { std::mem::transmute::<Fixed, parachute::fmi2::abi::LoggerFn>(logger as Fixed) }
 };
-impl Callbacks {
-    /// A callback table whose logger is NULL (which fmi2Instantiate must refuse).
-    pub fn without_logger() -> Callbacks {
-        Callbacks {
-            logger: std::ptr::null(),
-            allocate_memory: std::ptr::null(),
-            free_memory: std::ptr::null(),
-            step_finished: std::ptr::null(),
-            component_environment: std::ptr::null_mut(),
-        }
+
+/// A callback table that may live in a static.
+pub struct SyncCallbacks(pub Callbacks);
+
+// SAFETY: the table is immutable and holds only function pointers and a null environment.
+unsafe impl Sync for SyncCallbacks {}
+
+impl std::ops::Deref for SyncCallbacks {
+    type Target = Callbacks;
+    fn deref(&self) -> &Callbacks {
+        &self.0
     }
 }
 
-// SAFETY: the table is immutable and holds only function and null pointers.
-unsafe impl Sync for Callbacks {}
+/// The callback table with this module's logger.
+pub static CALLBACKS: SyncCallbacks = SyncCallbacks(Callbacks {
+    logger: Some(LOGGER),
+    allocate_memory: None,
+    free_memory: None,
+    step_finished: None,
+    component_environment: std::ptr::null_mut(),
+});
+
+/// A callback table whose logger is NULL (which fmi2Instantiate must refuse).
+pub fn without_logger() -> Callbacks {
+    Callbacks {
+        logger: None,
+        ..CALLBACKS.0
+    }
+}
 
 type VrPtr = *const c_uint;
 
@@ -78,6 +88,7 @@ type InstantiateFn =
     unsafe extern "C" fn(Str, c_int, Str, Str, *const Callbacks, c_int, c_int) -> Component;
 
 /// The fmi2 functions a Co-Simulation master calls.
+#[allow(dead_code)] // some are called only by benches/perf.rs and examples/memcheck.rs
 pub struct Api {
     pub instantiate: InstantiateFn,
     pub free_instance: unsafe extern "C" fn(Component),
@@ -111,7 +122,7 @@ pub struct Api {
 }
 
 /// fmi2EventInfo.
-pub use parachute::fmi2::export::EventInfoC as EventInfo;
+pub use parachute::fmi2::abi::EventInfoC as EventInfo;
 
 macro_rules! api_from {
     ($get:ident, $instantiate:expr) => {
@@ -147,21 +158,17 @@ macro_rules! api_from {
 impl Api {
     /// This crate's own exports, linked into the test binary.
     pub fn in_process() -> Api {
-        use parachute::fmi2::export as e;
+        use parachute::model::fmi2 as e;
         macro_rules! direct {
             ($f:ident) => {
                 e::$f as _
             };
         }
-        let f = e::fmi2Instantiate;
-        // SAFETY: the two signatures differ only in the pointee of the callbacks pointer, and
-        // `Callbacks` has the same repr(C) layout as the FMU's fmi2CallbackFunctions.
-        let instantiate =
-            unsafe { std::mem::transmute::<*const (), InstantiateFn>(f as *const ()) };
-        api_from!(direct, instantiate)
+        api_from!(direct, e::fmi2Instantiate)
     }
 
     /// The exports of a shared library (the FMU's binary). The library must outlive the Api.
+    #[allow(dead_code)] // benches/perf.rs and examples/memcheck.rs load the .so
     pub fn load(lib: &libloading::Library) -> Api {
         macro_rules! sym {
             ($f:ident) => {
@@ -206,7 +213,7 @@ impl<'a> Fmu<'a> {
                 fmu_type,
                 guid.as_ptr(),
                 c"".as_ptr(),
-                &CALLBACKS,
+                &CALLBACKS.0,
                 0,
                 0,
             )
@@ -343,6 +350,7 @@ impl Fmu<'_> {
     }
 }
 
+#[allow(dead_code)] // used by examples/memcheck.rs
 impl Fmu<'_> {
     /// fmi2Reset.
     pub fn reset(&mut self) {

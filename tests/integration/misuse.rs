@@ -4,11 +4,9 @@
 
 #![allow(non_snake_case)]
 
-mod common;
-
-use common::calls::Call;
-use common::host::{take_log, Api, Callbacks, Fmu, CALLBACKS};
-use parachute::fmi2::export as e;
+use crate::common::calls::Call;
+use crate::common::host::{take_log, Api, Callbacks, Fmu, CALLBACKS};
+use parachute::model::fmi2 as e;
 use parachute::model_description::{vr, GUID};
 use std::ffi::{c_int, c_void, CString};
 use std::ptr;
@@ -228,12 +226,12 @@ fn null_instances_bad_guids_callbacks_and_types() {
         // SAFETY: NUL-terminated strings; `cb` is NULL or a live callback table.
         unsafe { e::fmi2Instantiate(name.as_ptr(), t, g.as_ptr(), c"".as_ptr(), cb.cast(), 0, 0) }
     };
-    assert!(inst(1, &bad_guid, &CALLBACKS).is_null());
+    assert!(inst(1, &bad_guid, &*CALLBACKS).is_null());
     refused(ERROR, "GUID", "wrong GUID");
     assert!(inst(1, &guid, ptr::null()).is_null(), "NULL callbacks");
-    let no_logger = Callbacks::without_logger();
+    let no_logger = crate::common::host::without_logger();
     assert!(inst(1, &guid, &no_logger).is_null(), "NULL logger");
-    assert!(inst(7, &guid, &CALLBACKS).is_null());
+    assert!(inst(7, &guid, &*CALLBACKS).is_null());
     refused(ERROR, "fmuType", "fmuType 7");
     // SAFETY: a NULL instance name is checked.
     let c = unsafe {
@@ -242,7 +240,7 @@ fn null_instances_bad_guids_callbacks_and_types() {
             1,
             guid.as_ptr(),
             ptr::null(),
-            (&CALLBACKS as *const Callbacks).cast(),
+            &*CALLBACKS as *const Callbacks,
             0,
             0,
         )
@@ -391,7 +389,7 @@ fn corrupt_serialized_states_are_refused() {
 }
 
 fn last_time_of(f: &Fmu) -> f64 {
-    common::calls::last_time(f.c)
+    crate::common::calls::last_time(f.c)
 }
 
 #[test]

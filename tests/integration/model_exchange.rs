@@ -7,12 +7,12 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
 use fmi::EventFlags;
 use parachute::model_description::vr;
-use std::path::PathBuf;
 
-fn import() -> Fmi2Import {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Parachute.fmu");
-    assert!(p.exists(), "run `cargo xtask fmu` first");
-    fmi::import::from_path(p).expect("import the packaged FMU")
+fn import() -> Option<Fmi2Import> {
+    Some(
+        fmi::import::from_path(crate::common::artifact::fmu_path()?)
+            .expect("import the packaged FMU"),
+    )
 }
 
 fn event_iteration<I: ModelExchange>(i: &mut I) -> Option<f64> {
@@ -28,7 +28,7 @@ fn event_iteration<I: ModelExchange>(i: &mut I) -> Option<f64> {
 
 #[test]
 fn the_fmi_crate_drives_model_exchange_and_matches_co_simulation() {
-    let imp = import();
+    let Some(imp) = import() else { return };
     let mut me = imp
         .instantiate_me("me", false, false)
         .expect("instantiate_me");

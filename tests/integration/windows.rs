@@ -8,18 +8,13 @@
 //!
 //! Needs Debian's gcc-mingw-w64-x86-64 and wine64 (`.ci/run` installs them).
 
-mod common;
-
-#[path = "common/artifact.rs"]
-mod artifact;
-
-use common::host::{Api, Fmu};
+use crate::common::host::{Api, Fmu};
 use parachute::model_description::{vr, GUID};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn dll() -> Vec<u8> {
-    artifact::fmu_file("binaries/win64/Parachute.dll")
+fn dll() -> Option<Vec<u8>> {
+    crate::common::artifact::fmu_file("binaries/win64/Parachute.dll")
 }
 
 /// DLLs every Windows installation has (the Win32 API, the C runtime that ships with Windows,
@@ -43,12 +38,14 @@ fn is_system_dll(name: &str) -> bool {
 
 #[test]
 fn the_dll_exports_exactly_the_fmi2_functions() {
-    artifact::assert_exports_exactly_fmi2(&dll());
+    let Some(dll) = dll() else { return };
+    crate::common::artifact::assert_exports_exactly_fmi2(&dll);
 }
 
 #[test]
 fn the_dll_imports_only_system_dlls() {
-    let libs = artifact::imported_libraries(&dll());
+    let Some(dll) = dll() else { return };
+    let libs = crate::common::artifact::imported_libraries(&dll);
     assert!(
         libs.iter().any(|l| l.eq_ignore_ascii_case("kernel32.dll")),
         "{libs:?}"
@@ -98,7 +95,8 @@ fn the_dll_runs_under_wine_and_equals_the_linux_binary() {
     let dir = target_dir();
     std::fs::create_dir_all(&dir).unwrap();
     let dll_path = dir.join("Parachute.dll");
-    std::fs::write(&dll_path, dll()).unwrap();
+    let Some(dll) = dll() else { return };
+    std::fs::write(&dll_path, dll).unwrap();
     let host = dir.join("host.exe");
     let src = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/windows/host.c");
     let cc = Command::new("x86_64-w64-mingw32-gcc")

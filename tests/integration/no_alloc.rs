@@ -3,9 +3,7 @@
 //! binary, which links the FMU's exports in-process. It counts per thread, so the test
 //! harness's own threads do not show up in the count of the thread that drives the FMU.
 
-mod common;
-
-use common::host::{Api, Fmu};
+use crate::common::host::{Api, Fmu};
 use parachute::model_description::vr;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

@@ -1,9 +1,7 @@
 //! Independent instances: 8 threads × 100 instances, each with its own parameters, give
 //! results bit-identical to the same 800 runs done serially.
 
-mod common;
-
-use common::host::{Api, Fmu};
+use crate::common::host::{Api, Fmu};
 use parachute::model_description::vr;
 
 /// The outputs of run `i` (its own canopy, mass and velocity): every step's V, x, F_D and the

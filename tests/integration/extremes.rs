@@ -6,10 +6,8 @@
 
 #![allow(non_snake_case)]
 
-mod common;
-
-use common::calls::{last_time, Call};
-use common::host::{take_log, Api, Fmu};
+use crate::common::calls::{last_time, Call};
+use crate::common::host::{take_log, Api, Fmu};
 use parachute::model_description::vr;
 use parachute::physics::{Inputs, Parachute};
 use parachute::reference::rk4::Reference;

@@ -1,0 +1,7 @@
+//! What the generic FMI layers share, whatever the FMI version: the traits a model
+//! implements ([`model`]), its variable table's types ([`vars`]) and the serialized
+//! FMU-state format ([`bytes`]). Nothing here names a model or a C type.
+
+pub mod bytes;
+pub mod model;
+pub mod vars;

@@ -1,0 +1,134 @@
+//! What a model provides to the generic FMI layers. The layers check states, value
+//! references, types, settability and array lengths before they call any of these, so a
+//! model only answers for values it owns and validates their ranges.
+//!
+//! [`Model`] is what every model implements; [`CoSimulation`] and [`ModelExchange`] are the
+//! interfaces a model may add. A model that lacks one writes nothing for it: the export
+//! macro is told which interfaces it has and the layer refuses the others. Nothing here
+//! is specific to FMI 2.0, so that an FMI 3.0 layer can drive the same models.
+
+use super::bytes::{ReadError, Reader, Writer};
+use super::vars::{Description, VarType};
+use std::fmt;
+
+/// Something the model reports while it computes (only formatted if the category is on).
+pub type EventSink<'a> = &'a mut dyn FnMut(fmt::Arguments<'_>);
+
+/// What an event update reports (FMI 2.0 fmi2EventInfo).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: bool,
+    pub terminate_simulation: bool,
+    pub nominals_of_continuous_states_changed: bool,
+    pub values_of_continuous_states_changed: bool,
+    /// The next time event, if any [s].
+    pub next_event_time: Option<f64>,
+}
+
+/// The interface an instance runs as.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
+pub enum Interface {
+    ModelExchange = 0,
+    CoSimulation = 1,
+}
+
+/// What every model provides.
+pub trait Model: Clone + Sized + 'static {
+    /// The model's modelDescription.xml, as build.rs generated it.
+    const DESCRIPTION: &'static Description;
+
+    /// A model with every start value.
+    fn new() -> Self;
+
+    /// Value of a Real variable.
+    fn get_real(&mut self, vr: u32) -> Result<f64, String>;
+    /// Values of Real variables (checked Real and not the independent variable); a model may
+    /// answer a batch faster than one by one.
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = self.get_real(*vr)?;
+        }
+        Ok(())
+    }
+    /// Value of an Integer or Enumeration variable.
+    fn get_integer(&mut self, vr: u32) -> Result<i32, String>;
+    /// Value of a Boolean variable.
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, String>;
+    /// Sets a Real variable; rejects out-of-range values without changing anything.
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+    /// Sets an Integer or Enumeration variable.
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
+    /// Sets a Boolean variable.
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String>;
+
+    /// The experiment: start time and, if given, the relative tolerance.
+    fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String>;
+    /// End of initialization: the parameters are final; compute what depends on them for
+    /// the interface the instance runs as.
+    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String>;
+    /// Current time [s].
+    fn time(&self) -> f64;
+    /// The interface initialization was completed for, or None before that.
+    fn initialized(&self) -> Option<Interface>;
+
+    /// One partial derivative ∂unknown/∂known at the current point (directional and
+    /// adjoint derivatives are built from these).
+    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String> {
+        let _ = (unknown, known);
+        Err("this model provides no partial derivatives".into())
+    }
+
+    /// Appends the complete model state.
+    fn save(&self, w: &mut Writer);
+    /// Reads a state written by [`Model::save`]. Untrusted input: every value and every
+    /// relation between values is checked, and what can be derived is derived again, so the
+    /// result is a model some run could have reached, or an error.
+    fn load(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError>;
+}
+
+/// A model that integrates itself between communication points.
+pub trait CoSimulation: Model {
+    /// Advances to `t_end` (> time()). Must not allocate on the heap unless `events` is
+    /// called, and then only for formatting.
+    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String>;
+    /// The `order`-th time derivative of a Real output at the current time.
+    fn output_derivative(&mut self, vr: u32, order: i32) -> Result<f64, String> {
+        let _ = (vr, order);
+        Err("this model provides no output derivatives".into())
+    }
+    /// Sets the `order`-th time derivative of a Real input, held over the next step.
+    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String> {
+        let _ = (order, value);
+        Err(format!(
+            "value reference {vr} is not an input that can be interpolated"
+        ))
+    }
+}
+
+/// A model whose continuous states the importer integrates.
+pub trait ModelExchange: Model {
+    /// Sets the time [s].
+    fn set_time(&mut self, t: f64) -> Result<(), String>;
+    /// Sets the continuous states (`DESCRIPTION.n_states` finite values).
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+    /// The continuous states.
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String>;
+    /// The states' nominal values.
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), String>;
+    /// The states' time derivatives.
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
+    /// The event indicators (`DESCRIPTION.n_event_indicators` values).
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String>;
+    /// Handles the event at the current time and state.
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String>;
+    /// An integrator step was accepted at the current point. Returns whether the model
+    /// wants event mode.
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, String>;
+}
+
+/// The variable of base type `ty` with value reference `vr` of model `M`.
+#[inline]
+pub fn lookup<M: Model>(ty: VarType, vr: u32) -> Option<&'static super::vars::VarInfo> {
+    (M::DESCRIPTION.lookup)(ty, vr)
+}

@@ -1,0 +1,1020 @@
+//! The C ABI: the 44 `fmi2*` functions, generic over the model, and [`export_fmi2!`], which
+//! gives them their C names for one model. This is the only module with `unsafe`.
+//!
+//! - Every pointer from the host is turned into a reference, slice or string once, by an
+//!   `unsafe fn` whose `# Safety` section says what the standard guarantees.
+//! - Every instance function runs inside [`guard`]: it refuses a call on an instance that is
+//!   already inside a call (a logger that calls back into the FMU), so no second `&mut`
+//!   to an instance can exist; it catches every panic; errors go to the logger with "%s".
+//! - fmi2FreeInstance from inside a call is deferred until that call returns.
+
+use super::instance::{CallResult, Done, Handle, Instance, LogFn, Status};
+use super::state::Func;
+use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
+use std::cell::{Cell, UnsafeCell};
+use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+pub type Component = *mut c_void;
+pub type Fmi2Status = c_int;
+pub type Fmi2String = *const c_char;
+pub type Fmi2Boolean = c_int;
+pub type ValueReference = c_uint;
+pub type FmuState = *mut c_void;
+
+/// fmi2CallbackLogger: (componentEnvironment, instanceName, status, category, message, ...).
+pub type LoggerFn =
+    unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, ...);
+
+/// fmi2CallbackFunctions, the one declaration of it (hosts in the tests use this one too).
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct CallbackFunctions {
+    pub logger: Option<LoggerFn>,
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
+    pub component_environment: *mut c_void,
+}
+
+/// fmi2EventInfo.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventInfoC {
+    pub new_discrete_states_needed: Fmi2Boolean,
+    pub terminate_simulation: Fmi2Boolean,
+    pub nominals_of_continuous_states_changed: Fmi2Boolean,
+    pub values_of_continuous_states_changed: Fmi2Boolean,
+    pub next_event_time_defined: Fmi2Boolean,
+    pub next_event_time: f64,
+}
+
+impl From<EventInfo> for EventInfoC {
+    fn from(e: EventInfo) -> Self {
+        EventInfoC {
+            new_discrete_states_needed: e.new_discrete_states_needed.into(),
+            terminate_simulation: e.terminate_simulation.into(),
+            nominals_of_continuous_states_changed: e.nominals_of_continuous_states_changed.into(),
+            values_of_continuous_states_changed: e.values_of_continuous_states_changed.into(),
+            next_event_time_defined: e.next_event_time.is_some().into(),
+            next_event_time: e.next_event_time.unwrap_or(0.0),
+        }
+    }
+}
+
+const FMI2_MODEL_EXCHANGE: c_int = 0;
+const FMI2_CO_SIMULATION: c_int = 1;
+
+fn c_string(s: &str) -> CString {
+    CString::new(s.replace('\0', "\u{fffd}")).unwrap_or_default()
+}
+
+/// The host's logger and what it needs, kept by the instance.
+#[derive(Clone)]
+struct Logger {
+    logger: LoggerFn,
+    env: *mut c_void,
+    name: CString,
+}
+
+impl Logger {
+    /// Calls the host's logger with "%s" as the format, so no text is ever interpreted as a
+    /// printf format.
+    fn log(&self, status: Status, category: &str, msg: &str) {
+        let category = c_string(category);
+        let msg = c_string(msg);
+        // SAFETY: `logger` is the host's fmi2CallbackLogger (non-NULL, checked at
+        // instantiation); every string is NUL-terminated and outlives the call; the format
+        // "%s" consumes exactly the one `char*` vararg passed.
+        unsafe {
+            (self.logger)(
+                self.env,
+                self.name.as_ptr(),
+                status as Fmi2Status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            )
+        }
+    }
+}
+
+/// What an `fmi2Component` points to: the instance, and what guards it.
+struct Shell<M: Model> {
+    /// Inside a call on this instance.
+    busy: Cell<bool>,
+    /// Inside the logging of a refused reentrant call (so a logger that keeps calling in
+    /// cannot recurse without end).
+    refusing: Cell<bool>,
+    /// fmi2FreeInstance was called from inside a call; free when that call returns.
+    free_pending: Cell<bool>,
+    logger: Logger,
+    instance: UnsafeCell<Instance<M>>,
+}
+
+impl<M: Model> Shell<M> {
+    #[cold]
+    fn refuse_reentrant(&self, func: Func) -> Fmi2Status {
+        if !self.refusing.replace(true) {
+            let msg = format!(
+                "{}: refused: called while another call on this instance is running (from its logger?)",
+                func.name()
+            );
+            self.logger.log(Status::Error, "logStatusError", &msg);
+            self.refusing.set(false);
+        }
+        Status::Error as Fmi2Status
+    }
+}
+
+/// Reads a C string argument.
+///
+/// # Safety
+/// `p` is NULL or points to a NUL-terminated string that stays valid for `'a`.
+unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL, and NUL-terminated and valid for 'a by this function's contract.
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map_err(|_| format!("{what} is not UTF-8"))
+}
+
+fn check_len<T>(n: usize, what: &str) -> Result<(), String> {
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        Err(format!("{what} has an impossible length {n}"))
+    } else {
+        Ok(())
+    }
+}
+
+/// An input array of `n` elements.
+///
+/// # Safety
+/// `p` is NULL or points to `n` initialized elements that stay valid and unmodified for `'a`.
+unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL with {n} elements"));
+    }
+    check_len::<T>(n, what)?;
+    // SAFETY: non-NULL, n elements valid for 'a by this function's contract, and n·size
+    // fits in isize (checked).
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// An output array of `n` elements.
+///
+/// # Safety
+/// `p` is NULL or points to `n` writable elements that nothing else accesses for `'a`.
+unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL with {n} elements"));
+    }
+    check_len::<T>(n, what)?;
+    // SAFETY: non-NULL, n writable elements with no other access for 'a by this function's
+    // contract, and n·size fits in isize (checked).
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// Writes one value through an output pointer.
+///
+/// # Safety
+/// `p` is NULL or points to writable storage for a `T`.
+unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL and writable by this function's contract.
+    unsafe { p.write(v) };
+    Ok(())
+}
+
+/// Reads the fmi2FMUstate variable a host passes by pointer (NULL handle: none yet).
+///
+/// # Safety
+/// `state` is NULL or points to a readable fmi2FMUstate.
+unsafe fn existing(state: *mut FmuState) -> Result<Option<Handle>, String> {
+    if state.is_null() {
+        return Err("FMUstate pointer is NULL".into());
+    }
+    // SAFETY: non-NULL and readable by this function's contract.
+    let h = unsafe { state.read() } as Handle;
+    Ok((h != 0).then_some(h))
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// The guard every instance function goes through: NULL and reentrancy checks, the state
+/// machine (in [`Instance::call`]), panics caught, a deferred free.
+///
+/// # Safety
+/// `c` is NULL or a component returned by [`fmi2Instantiate`] for this `M` and not yet
+/// freed; calls on one instance are not concurrent (FMI 2.0 §2.1.5).
+unsafe fn guard<M: Model>(
+    c: Component,
+    func: Func,
+    f: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> Fmi2Status {
+    if c.is_null() {
+        return Status::Error as Fmi2Status;
+    }
+    let shell_ptr = c as *mut Shell<M>;
+    // SAFETY: a live component by this function's contract. Only a shared reference is
+    // made; the instance itself is reached through the UnsafeCell below.
+    let shell = unsafe { &*shell_ptr };
+    if shell.busy.replace(true) {
+        return shell.refuse_reentrant(func);
+    }
+    // SAFETY: `busy` was false, so no reference to the instance exists (reentrant calls are
+    // refused above and calls are not concurrent); this is the only one until busy is reset.
+    let inst = unsafe { &mut *shell.instance.get() };
+    let status = match catch_unwind(AssertUnwindSafe(|| inst.call(func, f))) {
+        Ok(s) => s,
+        Err(p) => {
+            let msg = format!("{}: internal error: {}", func.name(), panic_text(&*p));
+            catch_unwind(AssertUnwindSafe(|| inst.fail(&msg))).unwrap_or(Status::Error)
+        }
+    };
+    shell.busy.set(false);
+    if shell.free_pending.get() {
+        // SAFETY: the host freed the instance during this call; no reference to it is used
+        // after this point, and it came from Box::into_raw in fmi2Instantiate.
+        drop(unsafe { Box::from_raw(shell_ptr) });
+    }
+    status as Fmi2Status
+}
+
+/// A function of an interface the model does not have.
+///
+/// # Safety
+/// As for [`guard`].
+pub unsafe fn refused<M: Model>(c: Component, func: Func) -> Fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, func, |_| {
+            Err("the model does not provide this interface".into())
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// Platform, creation and destruction
+// ------------------------------------------------------------------------------------------
+
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// fmi2Instantiate. The interfaces are those modelDescription.xml declares, which the
+/// export macro checks against the ones it was given at compile time.
+///
+/// # Safety
+/// The pointers are NULL or as FMI 2.0 §2.1.5 specifies.
+unsafe fn instantiate<M: Model>(
+    instance_name: Fmi2String,
+    fmu_type: c_int,
+    guid: Fmi2String,
+    functions: *const CallbackFunctions,
+    logging_on: bool,
+) -> Component {
+    if functions.is_null() {
+        return ptr::null_mut();
+    }
+    // SAFETY: non-NULL `functions` points to an fmi2CallbackFunctions by the standard; it is
+    // copied here and not kept.
+    let functions = unsafe { *functions };
+    let Some(logger) = functions.logger else {
+        return ptr::null_mut();
+    };
+    let env = functions.component_environment;
+    // SAFETY: instanceName is a C string by the standard.
+    let name = match unsafe { c_str(instance_name, "instanceName") } {
+        Ok(n) => c_string(n),
+        Err(e) => {
+            let anon = Logger {
+                logger,
+                env,
+                name: CString::default(),
+            };
+            anon.log(
+                Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {e}"),
+            );
+            return ptr::null_mut();
+        }
+    };
+    let logger = Logger { logger, env, name };
+    let fail = |msg: &str| {
+        logger.log(
+            Status::Error,
+            "logStatusError",
+            &format!("fmi2Instantiate: {msg}"),
+        );
+        ptr::null_mut()
+    };
+    let d = M::DESCRIPTION;
+    // SAFETY: fmuGUID is a C string by the standard.
+    match unsafe { c_str(guid, "fmuGUID") } {
+        Ok(g) if g == d.guid => {}
+        Ok(g) => {
+            return fail(&format!(
+                "fmuGUID {g} does not match this FMU's GUID {}",
+                d.guid
+            ))
+        }
+        Err(e) => return fail(&e),
+    }
+    let kind = match fmu_type {
+        FMI2_CO_SIMULATION if d.co_simulation => Interface::CoSimulation,
+        FMI2_MODEL_EXCHANGE if d.model_exchange => Interface::ModelExchange,
+        FMI2_CO_SIMULATION | FMI2_MODEL_EXCHANGE => {
+            return fail(&format!("this FMU does not implement fmuType {fmu_type}"))
+        }
+        t => return fail(&format!("unknown fmuType {t}")),
+    };
+    let for_instance = logger.clone();
+    let log: LogFn = Box::new(move |status, category, msg| for_instance.log(status, category, msg));
+    let shell = Shell {
+        busy: Cell::new(false),
+        refusing: Cell::new(false),
+        free_pending: Cell::new(false),
+        logger,
+        instance: UnsafeCell::new(Instance::<M>::new(kind, log, logging_on)),
+    };
+    Box::into_raw(Box::new(shell)) as Component
+}
+
+/// # Safety
+/// The pointers are NULL or as FMI 2.0 §2.1.5 specifies.
+pub unsafe extern "C" fn fmi2Instantiate<M: Model>(
+    instance_name: Fmi2String,
+    fmu_type: c_int,
+    fmu_guid: Fmi2String,
+    _fmu_resource_location: Fmi2String,
+    functions: *const CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Component {
+    catch_unwind(|| {
+        // SAFETY: forwarded contract.
+        unsafe {
+            instantiate::<M>(
+                instance_name,
+                fmu_type,
+                fmu_guid,
+                functions,
+                logging_on != 0,
+            )
+        }
+    })
+    .unwrap_or(ptr::null_mut())
+}
+
+/// # Safety
+/// `c` is NULL or a live component of this `M`; it is not used after this call.
+pub unsafe extern "C" fn fmi2FreeInstance<M: Model>(c: Component) {
+    if c.is_null() {
+        return;
+    }
+    let shell_ptr = c as *mut Shell<M>;
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a live component by this function's contract (shared reference only).
+        let shell = unsafe { &*shell_ptr };
+        if shell.busy.get() {
+            // called from inside a call on this instance: free when that call returns
+            shell.free_pending.set(true);
+            return;
+        }
+        // SAFETY: not busy, so no reference to the shell is live; it came from
+        // Box::into_raw in fmi2Instantiate and the host gives it up here.
+        drop(unsafe { Box::from_raw(shell_ptr) });
+    }));
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5 (as for every function below).
+pub unsafe extern "C" fn fmi2SetDebugLogging<M: Model>(
+    c: Component,
+    logging_on: Fmi2Boolean,
+    n_categories: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    // SAFETY (every guard call in this module): `c` is the host's component, as the standard
+    // requires, and the closure's pointers are the host's arguments of the stated lengths.
+    unsafe {
+        guard::<M>(c, Func::SetDebugLogging, |i| {
+            let ptrs = in_slice(categories, n_categories, "categories[]")?;
+            let names = ptrs
+                .iter()
+                .map(|p| c_str(*p, "category"))
+                .collect::<Result<Vec<_>, _>>()?;
+            i.set_debug_logging(logging_on != 0, &names)
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// Initialization, termination, reset
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetupExperiment<M: Model>(
+    c: Component,
+    tolerance_defined: Fmi2Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: f64,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetupExperiment, |i| {
+            i.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2EnterInitializationMode<M: Model>(c: Component) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::EnterInitializationMode, |i| {
+            i.enter_initialization_mode()
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2ExitInitializationMode<M: Model>(c: Component) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::ExitInitializationMode, |i| {
+            i.exit_initialization_mode()
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2Terminate<M: Model>(c: Component) -> Fmi2Status {
+    unsafe { guard::<M>(c, Func::Terminate, |i| i.terminate()) }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2Reset<M: Model>(c: Component) -> Fmi2Status {
+    unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
+}
+
+// ------------------------------------------------------------------------------------------
+// Getting and setting values
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetReal<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut f64,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetReal, |i| {
+            i.get_real(
+                in_slice(vr, nvr, "vr[]")?,
+                out_slice(value, nvr, "value[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetInteger<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut c_int,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetInteger, |i| {
+            i.get_integer(
+                in_slice(vr, nvr, "vr[]")?,
+                out_slice(value, nvr, "value[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetBoolean<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetBoolean, |i| {
+            i.get_boolean(
+                in_slice(vr, nvr, "vr[]")?,
+                out_slice(value, nvr, "value[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetString<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetString, |i| {
+            out_slice(value, nvr, "value[]")?;
+            i.check_string_vrs(in_slice(vr, nvr, "vr[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetReal<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const f64,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetReal, |i| {
+            i.set_real(in_slice(vr, nvr, "vr[]")?, in_slice(value, nvr, "value[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetInteger<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const c_int,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetInteger, |i| {
+            i.set_integer(in_slice(vr, nvr, "vr[]")?, in_slice(value, nvr, "value[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetBoolean<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetBoolean, |i| {
+            i.set_boolean(in_slice(vr, nvr, "vr[]")?, in_slice(value, nvr, "value[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetString<M: Model>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetString, |i| {
+            in_slice(value, nvr, "value[]")?;
+            i.check_string_vrs(in_slice(vr, nvr, "vr[]")?)
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// FMU states and derivatives
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetFMUstate<M: Model>(
+    c: Component,
+    state: *mut FmuState,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetFMUstate, |i| {
+            let h = i.get_fmu_state(existing(state)?)?;
+            write_out(state, h as FmuState, "FMUstate")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetFMUstate<M: Model>(c: Component, state: FmuState) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetFMUstate, |i| {
+            if state.is_null() {
+                return Err("FMUstate is NULL".into());
+            }
+            i.set_fmu_state(state as Handle)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2FreeFMUstate<M: Model>(
+    c: Component,
+    state: *mut FmuState,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::FreeFMUstate, |i| {
+            let Some(h) = existing(state)? else {
+                return Ok(Done::Ok); // freeing NULL is a no-op
+            };
+            i.free_fmu_state(h)?;
+            write_out(state, ptr::null_mut(), "FMUstate")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: Model>(
+    c: Component,
+    state: FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SerializedFMUstateSize, |i| {
+            let bytes = i.serialize_fmu_state(state as Handle)?;
+            write_out(size, bytes.len(), "size")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SerializeFMUstate<M: Model>(
+    c: Component,
+    state: FmuState,
+    serialized: *mut c_char,
+    size: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SerializeFMUstate, |i| {
+            let bytes = i.serialize_fmu_state(state as Handle)?;
+            if size < bytes.len() {
+                return Err(format!(
+                    "size = {size} is smaller than the state's {} bytes",
+                    bytes.len()
+                ));
+            }
+            out_slice(serialized as *mut u8, bytes.len(), "serializedState[]")?
+                .copy_from_slice(&bytes);
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: Model>(
+    c: Component,
+    serialized: *const c_char,
+    size: usize,
+    state: *mut FmuState,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::DeSerializeFMUstate, |i| {
+            let data = in_slice(serialized as *const u8, size, "serializedState[]")?;
+            let h = i.deserialize_fmu_state(data, existing(state)?)?;
+            write_out(state, h as FmuState, "FMUstate")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative<M: Model>(
+    c: Component,
+    v_unknown_ref: *const ValueReference,
+    n_unknown: usize,
+    v_known_ref: *const ValueReference,
+    n_known: usize,
+    dv_known: *const f64,
+    dv_unknown: *mut f64,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetDirectionalDerivative, |i| {
+            i.directional_derivative(
+                in_slice(v_unknown_ref, n_unknown, "vUnknown_ref[]")?,
+                in_slice(v_known_ref, n_known, "vKnown_ref[]")?,
+                in_slice(dv_known, n_known, "dvKnown[]")?,
+                out_slice(dv_unknown, n_unknown, "dvUnknown[]")?,
+            )
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// Co-Simulation
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: CoSimulation>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    order: *const c_int,
+    value: *const f64,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetRealInputDerivatives, |i| {
+            i.set_input_derivatives(
+                in_slice(vr, nvr, "vr[]")?,
+                in_slice(order, nvr, "order[]")?,
+                in_slice(value, nvr, "value[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: CoSimulation>(
+    c: Component,
+    vr: *const ValueReference,
+    nvr: usize,
+    order: *const c_int,
+    value: *mut f64,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetRealOutputDerivatives, |i| {
+            i.output_derivatives(
+                in_slice(vr, nvr, "vr[]")?,
+                in_slice(order, nvr, "order[]")?,
+                out_slice(value, nvr, "value[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2DoStep<M: CoSimulation>(
+    c: Component,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::DoStep, |i| {
+            i.do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2CancelStep<M: CoSimulation>(c: Component) -> Fmi2Status {
+    // Only allowed in StepInProgress, which this synchronous layer never enters.
+    unsafe { guard::<M>(c, Func::CancelStep, |_| Ok(Done::Ok)) }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetStatus<M: CoSimulation>(
+    c: Component,
+    _kind: c_int,
+    _value: *mut Fmi2Status,
+) -> Fmi2Status {
+    // fmi2DoStepStatus and fmi2PendingStatus exist only after fmi2Pending, never returned.
+    unsafe { guard::<M>(c, Func::GetStatus, |_| Ok(Done::Discard)) }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetRealStatus<M: CoSimulation>(
+    c: Component,
+    kind: c_int,
+    value: *mut f64,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetRealStatus, |i| {
+            let (s, v) = i.get_real_status(kind)?;
+            write_out(value, v, "value")?;
+            Ok(s)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetIntegerStatus<M: CoSimulation>(
+    c: Component,
+    _kind: c_int,
+    _value: *mut c_int,
+) -> Fmi2Status {
+    unsafe { guard::<M>(c, Func::GetIntegerStatus, |_| Ok(Done::Discard)) }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetBooleanStatus<M: CoSimulation>(
+    c: Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetBooleanStatus, |i| {
+            let (s, v) = i.get_boolean_status(kind)?;
+            write_out(value, v.into(), "value")?;
+            Ok(s)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetStringStatus<M: CoSimulation>(
+    c: Component,
+    _kind: c_int,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
+    unsafe { guard::<M>(c, Func::GetStringStatus, |_| Ok(Done::Discard)) }
+}
+
+// ------------------------------------------------------------------------------------------
+// Model Exchange
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2EnterEventMode<M: ModelExchange>(c: Component) -> Fmi2Status {
+    unsafe { guard::<M>(c, Func::EnterEventMode, |i| i.enter_event_mode()) }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2NewDiscreteStates<M: ModelExchange>(
+    c: Component,
+    event_info: *mut EventInfoC,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::NewDiscreteStates, |i| {
+            if event_info.is_null() {
+                return Err("fmi2EventInfo is NULL".into());
+            }
+            let e = i.new_discrete_states()?;
+            write_out(event_info, e.into(), "fmi2EventInfo")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode<M: ModelExchange>(c: Component) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::EnterContinuousTimeMode, |i| {
+            i.enter_continuous_time_mode()
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: ModelExchange>(
+    c: Component,
+    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+    enter_event_mode: *mut Fmi2Boolean,
+    terminate_simulation: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::CompletedIntegratorStep, |i| {
+            let (enter, terminate) = i.completed_integrator_step()?;
+            write_out(enter_event_mode, enter.into(), "enterEventMode")?;
+            write_out(
+                terminate_simulation,
+                terminate.into(),
+                "terminateSimulation",
+            )?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetTime<M: ModelExchange>(c: Component, time: f64) -> Fmi2Status {
+    unsafe { guard::<M>(c, Func::SetTime, |i| i.set_time(time)) }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2SetContinuousStates<M: ModelExchange>(
+    c: Component,
+    x: *const f64,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::SetContinuousStates, |i| {
+            i.set_continuous_states(in_slice(x, nx, "x[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetDerivatives<M: ModelExchange>(
+    c: Component,
+    derivatives: *mut f64,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetDerivatives, |i| {
+            i.derivatives(out_slice(derivatives, nx, "derivatives[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetEventIndicators<M: ModelExchange>(
+    c: Component,
+    event_indicators: *mut f64,
+    ni: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetEventIndicators, |i| {
+            i.event_indicators(out_slice(event_indicators, ni, "eventIndicators[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetContinuousStates<M: ModelExchange>(
+    c: Component,
+    x: *mut f64,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetContinuousStates, |i| {
+            i.continuous_states(out_slice(x, nx, "x[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 §2.1.5.
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates<M: ModelExchange>(
+    c: Component,
+    x_nominal: *mut f64,
+    nx: usize,
+) -> Fmi2Status {
+    unsafe {
+        guard::<M>(c, Func::GetNominalsOfContinuousStates, |i| {
+            i.nominals(out_slice(x_nominal, nx, "x_nominal[]")?)
+        })
+    }
+}

@@ -1,0 +1,18 @@
+//! The Rust integration tests, as one test binary (one link of the crate): C-ABI hosts
+//! in-process and over the packaged FMU, the `fmi` crate's importer, references, properties,
+//! fuzzing, threads, allocation counts and the Windows DLL. Shared hosts are in [`common`].
+
+mod common;
+mod derivatives;
+mod extremes;
+mod fmu_import;
+mod fuzz_api;
+mod misuse;
+mod model_exchange;
+mod no_alloc;
+mod paper_tables;
+mod properties;
+mod reference;
+mod signatures;
+mod threads;
+mod windows;
