@@ -95,6 +95,10 @@ struct Typed {
     unit: Option<String>,
     #[serde(rename = "@derivative")]
     derivative: Option<usize>,
+    #[serde(rename = "@min")]
+    min: Option<String>,
+    #[serde(rename = "@max")]
+    max: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -154,6 +158,17 @@ fn camel(s: &str) -> String {
     match c.next() {
         Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
         None => String::new(),
+    }
+}
+
+/// A min or max attribute as Rust (`Some(1e-3)` or `None`); it must be a finite number.
+fn bound(name: &str, what: &str, v: &Option<String>) -> String {
+    match v {
+        None => "None".into(),
+        Some(s) => match s.parse::<f64>() {
+            Ok(x) if x.is_finite() => format!("Some({x:?})"),
+            _ => fail(format!("{name}: {what} = {s:?} is not a finite number")),
+        },
     }
 }
 
@@ -338,7 +353,7 @@ fn main() {
         };
         writeln!(
             table,
-            "    VarInfo {{ name: {:?}, vr: {}, ty: VarType::{ty}, causality: Causality::{}, variability: Variability::{}, initial: Initial::{}, declared_type: {declared}, unit: {:?}, start: {:?}, description: {:?} }},",
+            "    VarInfo {{ name: {:?}, vr: {}, ty: VarType::{ty}, causality: Causality::{}, variability: Variability::{}, initial: Initial::{}, declared_type: {declared}, unit: {:?}, start: {:?}, min: {}, max: {}, description: {:?} }},",
             v.name,
             v.value_reference,
             camel(causality),
@@ -346,6 +361,8 @@ fn main() {
             camel(initial),
             el.unit.clone().unwrap_or_default(),
             el.start.clone().unwrap_or_default(),
+            bound(&v.name, "min", &el.min),
+            bound(&v.name, "max", &el.max),
             v.description.clone().unwrap_or_default()
         )
         .unwrap();

@@ -94,27 +94,27 @@
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="m" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Total recovery mass m (> 0)">
-      <Real unit="kg" start="100"/>
+      <Real unit="kg" start="100" min="1e-3" max="1e7"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="V0" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Velocity at line stretch V0 (> 0, downwards), Eq. 7">
-      <Real unit="m/s" start="100"/>
+      <Real unit="m/s" start="100" min="1e-2" max="1e4"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="V_s" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Design steady descent velocity V_s (> 0): sizes D0 by Eq. 8 unless use_D0 is true">
-      <Real unit="m/s" start="10"/>
+      <Real unit="m/s" start="10" min="1e-2" max="1e3"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="rho" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Air density rho (> 0), constant over the descent">
-      <Real unit="kg/m3" start="1.2"/>
+      <Real unit="kg/m3" start="1.2" min="1e-5" max="1e2"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="g" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Gravity acceleration g (> 0)">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" start="9.81" min="1e-3" max="1e3"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="SF" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Steady factor SF (> 1): the descent is steady from the first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1">
-      <Real unit="1" start="1.01"/>
+      <Real unit="1" start="1.01" max="10"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="use_D0" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="true: the nominal diameter is D0_user; false: D0 is sized by Eq. 8 from m, g, rho, CD0 and V_s">
@@ -122,7 +122,7 @@
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="D0_user" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Nominal diameter D0 given by the user (> 0); used only when use_D0 is true">
-      <Real unit="m" start="10"/>
+      <Real unit="m" start="10" min="1e-3" max="1e3"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="use_CD0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="true: the drag coefficient is CD0_user; false: the middle of the canopy's Table 1 range">
@@ -130,7 +130,7 @@
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="CD0_user" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Drag coefficient CD0 given by the user (> 0); used only when use_CD0 is true">
-      <Real unit="1" start="0.8"/>
+      <Real unit="1" start="0.8" min="1e-3" max="10"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="use_n" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="true: the filling parameter is n_user; false: the canopy's Table 1 value">
@@ -138,7 +138,7 @@
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="n_user" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Filling parameter n given by the user (> 0, Eq. 2); used only when use_n is true">
-      <Real unit="1" start="8"/>
+      <Real unit="1" start="8" min="1e-2" max="1e3"/>
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="use_beta" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="true: the inflation exponent is beta_user (e.g. 0.5 reefed, 6 after Doherr); false: 1 for slotted and cross, 2 for solid textile">
@@ -146,11 +146,11 @@
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="beta_user" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent beta given by the user (> 0, Eq. 3); used only when use_beta is true">
-      <Real unit="1" start="2"/>
+      <Real unit="1" start="2" min="0.1" max="20"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="CDA_i" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Drag area already present at line stretch (CDA)_i (vehicle, pilot chute; &gt;= 0 and &lt;= (CDA)0); 0 in the paper">
-      <Real unit="m2" start="0"/>
+      <Real unit="m2" start="0" min="0" max="1e6"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="D0" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective nominal diameter D0 (Eq. 8, or D0_user)">

@@ -152,7 +152,7 @@ struct Me {
     rising: bool,
     /// The time event t = t_f has been handled.
     t_f_done: bool,
-    /// The shock indicator from t_f on, frozen at its value there.
+    /// The shock indicator from t_f on: -1 or 1, the sign it had there.
     z_shock_after: f64,
     steady: bool,
     t_steady: f64,
@@ -229,7 +229,7 @@ impl Me {
             y: [p.V0, 0.0],
             F_max: p.F_D(p.CDA_i, p.V0),
             t_O: 0.0,
-            rising: shock_indicator(&p, 0.0, p.V0, 0.0) > 0.0,
+            rising: shock_indicator(&p, 0.0, p.V0) > 0.0,
             t_f_done: false,
             z_shock_after: 0.0,
             steady: false,
@@ -275,7 +275,7 @@ impl Me {
         let z_shock = if self.t_f_done {
             self.z_shock_after
         } else {
-            shock_indicator(&self.p, tau, self.y[0], self.y[1])
+            shock_indicator(&self.p, tau, self.y[0])
         };
         let z_steady = match (self.t_f_done, self.steady) {
             (false, _) => -1.0,
@@ -305,10 +305,12 @@ impl Me {
         let p = self.p;
         let at_t_f = !self.t_f_done && self.t >= start_time + p.t_f;
         if at_t_f {
-            // the indicator keeps the value the importer last saw; F_D peaks here at most
-            // as the kink of a full canopy, which CS does not report as a peak either
+            // from here on the indicator keeps the sign the importer last saw (a host that
+            // does not re-evaluate the indicators after a time event sees no crossing); F_D
+            // can peak here only as the kink of the full canopy, which CS does not report
+            // as a peak either
             let z = self.indicators(start_time)[0];
-            self.z_shock_after = if z == 0.0 { -1.0 } else { z };
+            self.z_shock_after = if z > 0.0 { 1.0 } else { -1.0 };
             self.t_f_done = true;
             self.rising = false;
             event_text::filled(events, p.t_f);
@@ -486,8 +488,8 @@ impl ParachuteModel {
                 "t_f passed before t_f",
             ),
             (
-                !me.t_f_done || me.z_shock_after != 0.0,
-                "a zero shock indicator after t_f",
+                !me.t_f_done || me.z_shock_after.abs() == 1.0,
+                "a shock indicator other than -1 or 1 after t_f",
             ),
             (!me.steady || me.t_f_done, "steady before t_f"),
             (
@@ -807,8 +809,15 @@ impl CoSimulation for ParachuteModel {
             return Err("not initialized for Co-Simulation".into());
         };
         let tau0 = cs.t - start;
+        let s = cs.traj.sample(t_end - start, &mut cs.cursor);
+        if ![s.t, s.V, s.x, s.F_D].iter().all(|v| v.is_finite()) {
+            return Err(format!(
+                "the descent at t = {t_end} s is not finite (V = {}, x = {}): the step leaves the model's range",
+                s.V, s.x
+            ));
+        }
         cs.t = t_end;
-        cs.s = cs.traj.sample(t_end - start, &mut cs.cursor);
+        cs.s = s;
         let tr = &cs.traj;
         let tau1 = cs.s.t;
         let passed = |te: f64| tau0 < te && te <= tau1;

@@ -41,7 +41,7 @@ pub enum Initial {
 }
 
 /// One ScalarVariable of modelDescription.xml.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VarInfo {
     pub name: &'static str,
     pub vr: u32,
@@ -54,7 +54,17 @@ pub struct VarInfo {
     pub unit: &'static str,
     /// Start value as written in the XML ("" if none).
     pub start: &'static str,
+    /// The XML's min and max (Real variables): a value outside is refused by the layer.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
     pub description: &'static str,
+}
+
+impl VarInfo {
+    /// Whether `v` lies within min and max (NaN never does).
+    pub fn in_range(&self, v: f64) -> bool {
+        self.min.is_none_or(|lo| v >= lo) && self.max.is_none_or(|hi| v <= hi) && !v.is_nan()
+    }
 }
 
 /// Finds the variable with base type `ty` and value reference `vr`.

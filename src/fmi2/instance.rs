@@ -380,9 +380,23 @@ impl<M: Model> Instance<M> {
         for (vr, value) in vrs.iter().zip(values) {
             let v = self.var(VarType::Real, *vr)?;
             self.check_settable(v)?;
+            if !v.in_range(*value) {
+                return Err(Self::out_of_range(v, *value));
+            }
             self.model.set_real(*vr, *value)?;
         }
         Ok(Done::Ok)
+    }
+
+    #[cold]
+    fn out_of_range(v: &VarInfo, value: f64) -> String {
+        let show = |b: Option<f64>| b.map_or("-".into(), |b| b.to_string());
+        format!(
+            "{} = {value} is outside its range [{}, {}] (modelDescription.xml min and max)",
+            v.name,
+            show(v.min),
+            show(v.max)
+        )
     }
 
     /// fmi2SetInteger.

@@ -88,23 +88,31 @@ pub fn dCDA_dparams(p: &Parachute, t: f64, sized: bool) -> (f64, f64) {
 }
 
 /// The opening-shock event indicator at `t` [s] since line stretch, for an importer's
-/// root-finding: dF_D/dt scaled to O(1) by ½·rho·(CDA)0·V0²/t_f, whose + to - crossings
-/// during filling are the peaks of F_D. It never sits at zero where nothing is to be found:
-/// - at t = 0 with (CDA)_i = 0 and beta > 1, dF_D/dt is 0; the indicator is divided by the
-///   positive (t/t_f)^(beta-1), which leaves its sign and roots unchanged and starts it at
-///   beta (F_D rises from line stretch);
-/// - where dF_D/dt is infinite (t = 0, beta < 1) it is +1 (F_D rises);
-/// - after t_f the caller freezes it (F_D has no maximum once the canopy is full).
+/// root-finding: dF_D/dt = ½·rho·(CDA'·V² + 2·CDA·V·a) of the filling law, scaled to O(1)
+/// by ½·rho·(CDA)0·V0²/t_f. Its + to - crossings during filling are the peaks of F_D.
+///
+/// - The filling law's derivative is taken at min(t, t_f) from the left, so the indicator
+///   is continuous up to t_f and the kink of F_D at t_f is no crossing (the caller freezes
+///   the indicator from t_f on: F_D has no maximum once the canopy is full).
+/// - It never sits at zero where nothing is to be found: at t = 0 with (CDA)_i = 0 and
+///   beta > 1, dF_D/dt is 0, so the indicator is divided by the positive (t/t_f)^(beta-1),
+///   which keeps its sign and roots and starts it at beta; where dF_D/dt is infinite
+///   (t = 0, beta < 1) it is +1 (F_D rises from line stretch).
 #[allow(non_snake_case)]
-pub fn shock_indicator(p: &Parachute, t: f64, V: f64, x: f64) -> f64 {
-    if p.CDA_i == 0.0 && p.beta > 1.0 && t < p.t_f {
-        let a = p.accel(t, V);
-        return (p.beta * V * V + 2.0 * t.max(0.0) * V * a) / (p.V0 * p.V0);
+pub fn shock_indicator(p: &Parachute, t: f64, V: f64) -> f64 {
+    let t = t.clamp(0.0, p.t_f);
+    let r = t / p.t_f;
+    let a = p.g - p.F_D(p.CDA(t), V) / p.m;
+    if p.CDA_i == 0.0 && p.beta > 1.0 {
+        return (p.beta * V * V + 2.0 * t * V * a) / (p.V0 * p.V0);
     }
-    let scale = 0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f;
-    match time_derivs(p, t, V, x).map(|d| d.F_D[1] / scale) {
-        Some(z) if z.is_finite() => z,
-        _ => 1.0,
+    let dCDA = (p.CDA0 - p.CDA_i) * p.beta / p.t_f * ratio_pow(r, p.beta - 1.0);
+    let dF = 0.5 * p.rho * (dCDA * V * V + 2.0 * p.CDA(t) * V * a);
+    let z = dF / (0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f);
+    if z.is_finite() {
+        z
+    } else {
+        1.0
     }
 }
 

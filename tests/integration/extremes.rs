@@ -192,27 +192,23 @@ fn communication_steps_from_1e_9_to_1e4_s() {
 }
 
 #[test]
-fn undefined_physics_is_a_clear_error() {
+fn parameters_outside_the_physical_range_are_refused() {
     let api = Api::in_process();
-    // a mass so small that the drag area underflows: no descent is defined
-    let mut f = Fmu::new(&api);
-    f.set_real(vr::m, 1e-320);
-    assert_eq!(
-        Call::SetupExperiment {
-            tol: None,
-            start: 0.0,
-            stop: None
-        }
-        .run(f.c),
-        0
-    );
-    assert_eq!(Call::EnterInitializationMode.run(f.c), 0);
-    take_log();
-    assert_eq!(Call::ExitInitializationMode.run(f.c), 3);
-    let log = take_log();
-    assert!(
-        log.iter()
-            .any(|(_, m)| m.contains("must be finite and > 0")),
-        "{log:?}"
-    );
+    // a mass so small that the drag area would underflow (no descent is defined there):
+    // refused by modelDescription.xml's min, which the layer enforces for every Real
+    for (r, v) in [
+        (vr::m, 1e-320),
+        (vr::m, 1e8),
+        (vr::g, 1e-310),
+        (vr::V0, 1e-200),
+    ] {
+        let f = Fmu::new(&api);
+        take_log();
+        assert_eq!(Call::SetReal(r, v).run(f.c), 3, "{r} = {v}");
+        let log = take_log();
+        assert!(
+            log.iter().any(|(_, m)| m.contains("is outside its range")),
+            "{log:?}"
+        );
+    }
 }

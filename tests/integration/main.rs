@@ -2,11 +2,15 @@
 //! in-process and over the packaged FMU, the `fmi` crate's importer, references, properties,
 //! fuzzing, threads, allocation counts and the Windows DLL. Shared hosts are in [`common`].
 
+// Names follow the paper (V0, t_f, F_max, ...).
+#![allow(non_snake_case)]
+
 mod common;
 mod derivatives;
 mod extremes;
 mod fmu_import;
 mod fuzz_api;
+mod me_no_reinit;
 mod misuse;
 mod model_exchange;
 mod no_alloc;

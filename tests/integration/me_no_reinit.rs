@@ -1,0 +1,370 @@
+//! Model Exchange under a host that does what CVode does inside Reference-FMUs' fmusim, and
+//! no more: an adaptive integrator with root-finding on the event indicators that is never
+//! re-initialised after an event. That is the host that exposed an indicator sitting at
+//! zero (fmusim aborted with "cvRcheck2: Root found at and very near t"). The host keeps
+//! CVode's rules for its stored indicator values:
+//! - after each accepted step they are the values at the step's end (before any event);
+//! - after a root (state event) they are evaluated again at the root, after the event, and
+//!   an indicator that is exactly 0 there and just after it is an error (CVode's cvRcheck2);
+//! - after a time event (stop time) they are not evaluated again.
+//!
+//! At every tolerance and parameter set tried, the run must see exactly the real events
+//! (the interior F_D peaks, the end of filling, the steady instant), and an indicator with
+//! nothing left to find must stay away from zero.
+
+use parachute::model::fmi2 as e;
+use parachute::model_description::{vr, GUID};
+use parachute::physics::derivatives::time_derivs;
+use parachute::physics::{Inputs, Parachute, Trajectory};
+use std::ffi::{c_int, c_void, CString};
+
+const N: usize = 2;
+
+struct Me {
+    c: *mut c_void,
+}
+
+fn ok(status: c_int, what: &str) {
+    assert_eq!(status, 0, "{what} returned {status}");
+}
+
+impl Me {
+    fn new(params: &[(u32, f64)], canopy: i32, rtol: f64) -> Me {
+        let use_beta = params.iter().any(|(r, _)| *r == vr::beta_user) as c_int;
+        let name = CString::new("no-reinit").unwrap();
+        let guid = CString::new(GUID).unwrap();
+        // SAFETY: NUL-terminated strings and a static callback table, live for the call.
+        let c = unsafe {
+            e::fmi2Instantiate(
+                name.as_ptr(),
+                0,
+                guid.as_ptr(),
+                c"".as_ptr(),
+                &crate::common::host::CALLBACKS.0,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        // SAFETY (every call below): `c` is live; every pointer is a live local of the
+        // length passed.
+        unsafe {
+            for (r, v) in params {
+                ok(e::fmi2SetReal(c, r, 1, v), "fmi2SetReal");
+            }
+            ok(
+                e::fmi2SetInteger(c, &vr::canopy, 1, &canopy),
+                "fmi2SetInteger",
+            );
+            ok(
+                e::fmi2SetBoolean(c, &vr::use_beta, 1, &use_beta),
+                "fmi2SetBoolean",
+            );
+            let cat = c"logEvents".as_ptr();
+            ok(e::fmi2SetDebugLogging(c, 1, 1, &cat), "fmi2SetDebugLogging");
+            ok(e::fmi2SetupExperiment(c, 1, rtol, 0.0, 0, 0.0), "setup");
+            ok(e::fmi2EnterInitializationMode(c), "enter init");
+            ok(e::fmi2ExitInitializationMode(c), "exit init");
+        }
+        Me { c }
+    }
+
+    /// Event iteration; returns the next time event.
+    fn event_iteration(&mut self) -> Option<f64> {
+        let mut info = parachute::fmi2::abi::EventInfoC::default();
+        loop {
+            // SAFETY: live instance and a live event-info record.
+            ok(
+                unsafe { e::fmi2NewDiscreteStates(self.c, &mut info) },
+                "nds",
+            );
+            if info.new_discrete_states_needed == 0 {
+                break;
+            }
+        }
+        (info.next_event_time_defined != 0).then_some(info.next_event_time)
+    }
+
+    fn set(&mut self, t: f64, x: &[f64; N]) {
+        // SAFETY: live instance, N states.
+        unsafe {
+            ok(e::fmi2SetTime(self.c, t), "fmi2SetTime");
+            ok(e::fmi2SetContinuousStates(self.c, x.as_ptr(), N), "states");
+        }
+    }
+
+    fn f(&mut self, t: f64, x: &[f64; N]) -> [f64; N] {
+        self.set(t, x);
+        let mut dx = [0.0; N];
+        // SAFETY: live instance, N derivatives.
+        ok(
+            unsafe { e::fmi2GetDerivatives(self.c, dx.as_mut_ptr(), N) },
+            "der",
+        );
+        dx
+    }
+
+    fn g(&mut self, t: f64, x: &[f64; N]) -> [f64; 2] {
+        self.set(t, x);
+        let mut z = [0.0; 2];
+        // SAFETY: live instance, 2 indicators.
+        ok(
+            unsafe { e::fmi2GetEventIndicators(self.c, z.as_mut_ptr(), 2) },
+            "ind",
+        );
+        z
+    }
+
+    fn event(&mut self) -> Option<f64> {
+        // SAFETY: live instance.
+        unsafe { ok(e::fmi2EnterEventMode(self.c), "enter event mode") };
+        let next = self.event_iteration();
+        // SAFETY: live instance.
+        unsafe { ok(e::fmi2EnterContinuousTimeMode(self.c), "enter CT mode") };
+        next
+    }
+
+    fn real(&mut self, r: u32) -> f64 {
+        let mut v = f64::NAN;
+        // SAFETY: live instance, one value.
+        ok(
+            unsafe { e::fmi2GetReal(self.c, &r, 1, &mut v) },
+            "fmi2GetReal",
+        );
+        v
+    }
+}
+
+impl Drop for Me {
+    fn drop(&mut self) {
+        // SAFETY: live instance, freed once.
+        unsafe { e::fmi2FreeInstance(self.c) };
+    }
+}
+
+/// One Bogacki–Shampine 3(2) step: the 3rd-order solution and the error estimate.
+fn bs32(me: &mut Me, t: f64, x: &[f64; N], h: f64) -> ([f64; N], [f64; N]) {
+    let add = |a: &[f64; N], k: &[(f64, [f64; N])]| {
+        let mut y = *a;
+        for (c, kk) in k {
+            for i in 0..N {
+                y[i] += h * c * kk[i];
+            }
+        }
+        y
+    };
+    let k1 = me.f(t, x);
+    let k2 = me.f(t + 0.5 * h, &add(x, &[(0.5, k1)]));
+    let k3 = me.f(t + 0.75 * h, &add(x, &[(0.75, k2)]));
+    let y = add(x, &[(2.0 / 9.0, k1), (1.0 / 3.0, k2), (4.0 / 9.0, k3)]);
+    let k4 = me.f(t + h, &y);
+    let z = add(
+        x,
+        &[(7.0 / 24.0, k1), (0.25, k2), (1.0 / 3.0, k3), (0.125, k4)],
+    );
+    (y, [y[0] - z[0], y[1] - z[1]])
+}
+
+/// What one run saw.
+#[derive(Debug, Default)]
+struct Seen {
+    state_events: usize,
+    time_events: usize,
+    /// The smallest |indicator| at accepted points after both indicators had nothing left
+    /// to find (after the steady instant).
+    min_after: f64,
+    F_max: f64,
+    t_O: f64,
+    t_steady: f64,
+}
+
+/// Integrates to `t_end` as described in the module documentation.
+#[allow(non_snake_case)]
+fn run(me: &mut Me, rtol: f64, t_end: f64) -> Seen {
+    let mut seen = Seen {
+        min_after: f64::INFINITY,
+        ..Seen::default()
+    };
+    let mut next_time_event = me.event_iteration();
+    // SAFETY: live instance.
+    unsafe { ok(e::fmi2EnterContinuousTimeMode(me.c), "enter CT mode") };
+    let mut nominal = [0.0; N];
+    let mut x = [0.0; N];
+    // SAFETY: live instance, N values each.
+    unsafe {
+        ok(
+            e::fmi2GetNominalsOfContinuousStates(me.c, nominal.as_mut_ptr(), N),
+            "nominals",
+        );
+        ok(
+            e::fmi2GetContinuousStates(me.c, x.as_mut_ptr(), N),
+            "states",
+        );
+    }
+    let mut t = 0.0;
+    let mut glo = me.g(t, &x);
+    let smallh = |t: f64, h: f64| 100.0 * f64::EPSILON * (t.abs() + h.abs());
+    if glo.contains(&0.0) {
+        // cvRcheck1: a zero at the start must not persist
+        let g = me.g(smallh(t, 1e-3), &x);
+        assert!(!g.contains(&0.0), "an indicator is zero at and near t0");
+    }
+    let mut h: f64 = 1e-3;
+    while t < t_end {
+        let stop = next_time_event.unwrap_or(t_end).min(t_end);
+        let h_try = h.min(stop - t);
+        let (y, err) = bs32(me, t, &x, h_try);
+        let e_norm = (0..N)
+            .map(|i| (err[i] / (rtol * (y[i].abs().max(nominal[i])))).abs())
+            .fold(0.0f64, f64::max);
+        if e_norm > 1.0 {
+            h = h_try * (0.9 * e_norm.powf(-1.0 / 3.0)).max(0.2);
+            continue;
+        }
+        let t_new = if h_try == stop - t { stop } else { t + h_try };
+        let ghi = me.g(t_new, &y);
+        let crossed = |a: &[f64; 2], b: &[f64; 2]| (0..2).any(|i| b[i] == 0.0 || a[i] * b[i] < 0.0);
+        if crossed(&glo, &ghi) {
+            // locate the earliest root by bisection on the step length (CVode's ttol)
+            let (mut lo, mut hi) = (0.0, t_new - t);
+            let ttol = smallh(t, t_new - t);
+            while hi - lo > ttol {
+                let mid = 0.5 * (lo + hi);
+                let (ym, _) = bs32(me, t, &x, mid);
+                if crossed(&glo, &me.g(t + mid, &ym)) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let (yr, _) = bs32(me, t, &x, hi);
+            t += hi;
+            x = yr;
+            me.set(t, &x);
+            seen.state_events += 1;
+            if let Some(next) = me.event() {
+                next_time_event = Some(next);
+            } else {
+                next_time_event = None;
+            }
+            // cvRcheck2: the indicators again, at the root, after the event
+            glo = me.g(t, &x);
+            if glo.contains(&0.0) {
+                let (yp, _) = bs32(me, t, &x, smallh(t, h));
+                let gp = me.g(t + smallh(t, h), &yp);
+                for i in 0..2 {
+                    assert!(
+                        !(glo[i] == 0.0 && gp[i] == 0.0),
+                        "indicator {i}: root found at and very near t = {t}"
+                    );
+                }
+            }
+            continue;
+        }
+        t = t_new;
+        x = y;
+        glo = ghi;
+        me.set(t, &x);
+        let (mut enter, mut terminate) = (0, 0);
+        // SAFETY: live instance, two flags.
+        ok(
+            unsafe { e::fmi2CompletedIntegratorStep(me.c, 1, &mut enter, &mut terminate) },
+            "completed step",
+        );
+        assert_eq!((enter, terminate), (0, 0));
+        if seen.t_steady > 0.0 {
+            seen.min_after = seen.min_after.min(glo[0].abs()).min(glo[1].abs());
+        }
+        if Some(t) == next_time_event {
+            seen.time_events += 1;
+            next_time_event = me.event();
+            // a stop-time return: CVode does not evaluate the indicators again
+        }
+        if me.real(vr::t_steady) > 0.0 && seen.t_steady == 0.0 {
+            seen.t_steady = me.real(vr::t_steady);
+        }
+        h = (h_try * (0.9 * e_norm.max(1e-10).powf(-1.0 / 3.0)).min(5.0)).min(0.05);
+    }
+    seen.F_max = me.real(vr::F_max);
+    seen.t_O = me.real(vr::t_O);
+    seen
+}
+
+/// The sign changes of dF_D/dt inside the filling phase: the interior maxima of F_D (the
+/// peaks) and minima (with a drag area at line stretch F_D first falls). Read off the
+/// reference descent on a grid of 20 000 points, with the analytic dF_D/dt.
+fn extrema_while_filling(tr: &Trajectory) -> usize {
+    let n = 20_000;
+    let mut c = 0;
+    let signs: Vec<bool> = (1..n)
+        .map(|k| {
+            let t = tr.p.t_f * k as f64 / n as f64;
+            let s = tr.sample(t, &mut c);
+            let d = time_derivs(&tr.p, t, s.V, s.x).unwrap();
+            d.F_D[1] > 0.0
+        })
+        .collect();
+    signs.windows(2).filter(|w| w[0] != w[1]).count()
+}
+
+#[test]
+#[allow(non_snake_case)]
+fn a_host_without_reinitialisation_sees_exactly_the_real_events() {
+    let cases: &[(i32, &[(u32, f64)])] = &[
+        (3, &[]),
+        (8, &[(vr::m, 150.0)]),
+        (13, &[(vr::m, 150.0)]),
+        (1, &[(vr::m, 1500.0)]),
+        (16, &[(vr::V0, 50.0)]),
+        (8, &[(vr::CDA_i, 0.3)]),
+        (5, &[(vr::beta_user, 0.5)]),
+        (9, &[(vr::beta_user, 6.0)]),
+    ];
+    for (canopy, params) in cases {
+        let mut inputs = Inputs {
+            canopy: *canopy,
+            ..Inputs::default()
+        };
+        for (r, v) in *params {
+            match *r {
+                vr::m => inputs.m = *v,
+                vr::V0 => inputs.V0 = *v,
+                vr::CDA_i => inputs.CDA_i = *v,
+                vr::beta_user => inputs.beta = Some(*v),
+                _ => unreachable!(),
+            }
+        }
+        let tr = Trajectory::new(Parachute::new(&inputs).unwrap(), 1e-12).unwrap();
+        let shock = tr.opening_shock();
+        let extrema = extrema_while_filling(&tr);
+        assert!(extrema >= tr.peaks().len());
+        for rtol in [1e-4, 1e-5, 1e-6, 1e-7, 1e-8] {
+            let mut me = Me::new(params, *canopy, rtol);
+            crate::common::host::take_log();
+            let seen = run(&mut me, rtol, 2.0 * tr.t_steady);
+            let log = crate::common::host::take_log();
+            let logged = |what: &str| log.iter().filter(|(_, m)| m.contains(what)).count();
+            let what = format!("canopy {canopy} {params:?} rtol {rtol}: {seen:?}");
+            // the extrema of F_D and the steady instant are state events, t_f the one
+            // time event
+            assert_eq!(seen.state_events, extrema + 1, "{what}");
+            assert_eq!(seen.time_events, 1, "{what}");
+            // both indicators are ±1 once they have nothing left to find
+            assert!(seen.min_after >= 1.0, "{what}");
+            assert!(seen.t_steady > 0.0, "{what}");
+            // logEvents reports what CS reports: each peak, the end of filling, steady
+            assert_eq!(
+                logged("drag force peak"),
+                tr.peaks().len(),
+                "{what} {log:?}"
+            );
+            assert_eq!(logged("canopy filled"), 1, "{what} {log:?}");
+            assert_eq!(logged("steady descent"), 1, "{what} {log:?}");
+            // the host's own accuracy: at most a few hundred steps at local tolerance rtol
+            assert!(
+                (seen.F_max / shock.F_max - 1.0).abs() < 1e3 * rtol,
+                "{what} {shock:?}"
+            );
+        }
+    }
+}
