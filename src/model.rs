@@ -9,7 +9,7 @@
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange};
-use crate::fmi::vars::Description;
+use crate::fmi::vars::{Description, VarType};
 use crate::model_description::{start, vr, DESCRIPTION};
 use crate::physics::derivatives::{partials, shock_indicator, time_derivs, At, Known, TimeDerivs};
 use crate::physics::params::{non_negative, positive, steady_factor};
@@ -460,6 +460,19 @@ impl ParachuteModel {
         Ok(())
     }
 
+    /// A parameter from a serialized state: within the XML's min and max, as fmi2SetReal
+    /// requires, then validated by the model.
+    fn load_real(&mut self, r: u32, v: f64) -> Result<(), ReadError> {
+        match (DESCRIPTION.lookup)(VarType::Real, r) {
+            Some(var) if var.in_range(v) => self.set_real(r, v),
+            Some(var) => Err(format!(
+                "serialized FMU state has {} = {v}, outside its range",
+                var.name
+            )),
+            None => Err(format!("value reference {r} is not a Real")),
+        }
+    }
+
     /// Reads the Model Exchange block of a serialized state and checks it against the run
     /// that could have written it.
     fn load_me(&self, r: &mut Reader<'_>) -> Result<Me, ReadError> {
@@ -758,7 +771,7 @@ impl Model for ParachuteModel {
         m.set_integer(vr::canopy, r.i32()?)?;
         m.set_integer(vr::canopy_no, r.i32()?)?;
         for v in [vr::m, vr::V0, vr::V_s, vr::rho, vr::g, vr::SF] {
-            m.set_real(v, r.f64()?)?;
+            m.load_real(v, r.f64()?)?;
         }
         for (b, v) in [
             (vr::use_D0, vr::D0_user),
@@ -767,9 +780,9 @@ impl Model for ParachuteModel {
             (vr::use_beta, vr::beta_user),
         ] {
             m.set_boolean(b, r.bool()?)?;
-            m.set_real(v, r.f64()?)?;
+            m.load_real(v, r.f64()?)?;
         }
-        m.set_real(vr::CDA_i, r.f64()?)?;
+        m.load_real(vr::CDA_i, r.f64()?)?;
         m.start_time = finite("startTime", r.f64()?)?;
         let rtol = r.f64()?;
         if !(1e-14..=1e-2).contains(&rtol) {
@@ -919,6 +932,7 @@ impl ModelExchange for ParachuteModel {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
     use crate::fmi::vars::{lookup, VarType};
     use crate::model_description::{lookup as generated, VARIABLES};
 
@@ -934,5 +948,32 @@ mod tests {
                 assert_eq!(generated(ty, r), lookup(&VARIABLES, ty, r), "{ty:?} {r}");
             }
         }
+    }
+
+    #[test]
+    fn a_failed_descent_is_built_once_and_remembered() {
+        let mut m = ParachuteModel::new();
+        // a filling phase too stiff for the explicit integrator's step limit
+        for (r, v) in [(vr::m, 1e-3), (vr::V_s, 1e-2), (vr::V0, 1e-2)] {
+            m.set_real(r, v).unwrap();
+        }
+        let first = m.get_real(vr::F_D).unwrap_err();
+        assert!(first.contains("steps"), "{first}");
+        assert!(matches!(&m.phase, Phase::Setup(Some(Err(e))) if *e == first));
+        assert_eq!(m.get_real(vr::x).unwrap_err(), first);
+        assert_eq!(
+            m.exit_initialization_mode(Interface::CoSimulation)
+                .unwrap_err(),
+            first
+        );
+        // a parameter change forgets it
+        m.set_real(vr::V0, 100.0).unwrap();
+        assert!(matches!(&m.phase, Phase::Setup(None)));
+        assert!(m.get_real(vr::F_D).is_ok());
+    }
+
+    #[test]
+    fn the_start_values_are_the_physics_defaults() {
+        assert_eq!(Params::start().inputs(), Inputs::default());
     }
 }

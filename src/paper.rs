@@ -115,18 +115,59 @@ pub const TOL_X_STEADY: f64 = 5e-3;
 pub const TOL_A_MAX: f64 = 1e-2;
 pub const TOL_T_O: f64 = 0.01;
 
-/// How a computed row compares with the printed one, under the bounds above: "ok", or the
-/// columns that differ, each marked "paper outlier (...)" when a documented discrepancy covers
-/// it and "FAIL (...)" otherwise.
-#[allow(non_snake_case)]
-pub fn verdict(r: &PaperRow, t_f: f64, x_steady: f64, a_max_g: f64, t_O: f64) -> String {
-    let mut v = Vec::new();
-    let mut judge = |good: bool, col: Option<Column>, what: &str| {
-        if !good {
-            match col.and_then(|c| discrepancy(r.table, r.canopy, c)) {
-                Some(_) => v.push(format!("paper outlier ({what})")),
-                None => v.push(format!("FAIL ({what})")),
+/// How one column of a computed row compares with the printed value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Finding {
+    /// Outside the bound, and a documented discrepancy of the paper covers it.
+    PaperOutlier(&'static str),
+    /// Outside the bound with no documented reason: a failure.
+    Fail(&'static str),
+}
+
+/// How a computed row compares with the printed one, under the bounds above: the columns
+/// outside their bounds (none: the row agrees).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Verdict(pub Vec<Finding>);
+
+impl Verdict {
+    /// Every column within its bound.
+    pub fn ok(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// Some column is outside its bound without a documented discrepancy.
+    pub fn failed(&self) -> bool {
+        self.0.iter().any(|f| matches!(f, Finding::Fail(_)))
+    }
+}
+
+/// "ok", or the findings: "paper outlier (x_steady)", "FAIL (t_f)", ...
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.ok() {
+            return f.write_str("ok");
+        }
+        for (i, finding) in self.0.iter().enumerate() {
+            let sep = if i == 0 { "" } else { ", " };
+            match finding {
+                Finding::PaperOutlier(what) => write!(f, "{sep}paper outlier ({what})")?,
+                Finding::Fail(what) => write!(f, "{sep}FAIL ({what})")?,
             }
+        }
+        Ok(())
+    }
+}
+
+/// The verdict on a computed row.
+#[allow(non_snake_case)]
+pub fn verdict(r: &PaperRow, t_f: f64, x_steady: f64, a_max_g: f64, t_O: f64) -> Verdict {
+    let mut v = Vec::new();
+    let mut judge = |good: bool, col: Option<Column>, what: &'static str| {
+        if !good {
+            v.push(match col.and_then(|c| discrepancy(r.table, r.canopy, c)) {
+                Some(_) => Finding::PaperOutlier(what),
+                None => Finding::Fail(what),
+            });
         }
     };
     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
@@ -142,11 +183,7 @@ pub fn verdict(r: &PaperRow, t_f: f64, x_steady: f64, a_max_g: f64, t_O: f64) ->
         "a_max",
     );
     judge((t_O - r.t_O).abs() <= TOL_T_O, None, "t_O");
-    if v.is_empty() {
-        "ok".into()
-    } else {
-        v.join(", ")
-    }
+    Verdict(v)
 }
 
 #[cfg(test)]

@@ -206,8 +206,14 @@ unsafe fn existing(state: *mut FmuState) -> Result<Option<Handle>, String> {
         return Err("FMUstate pointer is NULL".into());
     }
     // SAFETY: non-NULL and readable by this function's contract.
-    let h = unsafe { state.read() } as Handle;
+    let h = unsafe { state.read() }.addr();
     Ok((h != 0).then_some(h))
+}
+
+/// An FMU-state handle as the fmi2FMUstate the host keeps: a number, never dereferenced
+/// (so it carries no provenance).
+fn handle_ptr(h: Handle) -> FmuState {
+    ptr::without_provenance_mut(h)
 }
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
@@ -636,7 +642,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate<M: Model>(
     unsafe {
         guard::<M>(c, Func::GetFMUstate, |i| {
             let h = i.get_fmu_state(existing(state)?)?;
-            write_out(state, h as FmuState, "FMUstate")?;
+            write_out(state, handle_ptr(h), "FMUstate")?;
             Ok(Done::Ok)
         })
     }
@@ -650,7 +656,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate<M: Model>(c: Component, state: FmuState
             if state.is_null() {
                 return Err("FMUstate is NULL".into());
             }
-            i.set_fmu_state(state as Handle)
+            i.set_fmu_state(state.addr())
         })
     }
 }
@@ -682,7 +688,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: Model>(
 ) -> Fmi2Status {
     unsafe {
         guard::<M>(c, Func::SerializedFMUstateSize, |i| {
-            let bytes = i.serialize_fmu_state(state as Handle)?;
+            let bytes = i.serialize_fmu_state(state.addr())?;
             write_out(size, bytes.len(), "size")?;
             Ok(Done::Ok)
         })
@@ -699,7 +705,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: Model>(
 ) -> Fmi2Status {
     unsafe {
         guard::<M>(c, Func::SerializeFMUstate, |i| {
-            let bytes = i.serialize_fmu_state(state as Handle)?;
+            let bytes = i.serialize_fmu_state(state.addr())?;
             if size < bytes.len() {
                 return Err(format!(
                     "size = {size} is smaller than the state's {} bytes",
@@ -725,7 +731,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: Model>(
         guard::<M>(c, Func::DeSerializeFMUstate, |i| {
             let data = in_slice(serialized as *const u8, size, "serializedState[]")?;
             let h = i.deserialize_fmu_state(data, existing(state)?)?;
-            write_out(state, h as FmuState, "FMUstate")?;
+            write_out(state, handle_ptr(h), "FMUstate")?;
             Ok(Done::Ok)
         })
     }

@@ -68,27 +68,7 @@ const fn row(
     }
 }
 
-use CanopyClass::{Slotted, SolidTextile};
-
-/// Table 1 of the paper, in the paper's order (index = number - 1).
-pub const CANOPIES: [Canopy; 16] = [
-    row(1, "Flat ribbon", Slotted, 0.45, 0.50, 14.0),
-    row(2, "Conical ribbon", Slotted, 0.50, 0.55, 14.0),
-    row(3, "Ribbon", Slotted, 0.30, 0.46, 14.0),
-    row(4, "Ringslot", Slotted, 0.56, 0.65, 14.0),
-    row(5, "Ringsail", Slotted, 0.75, 0.85, 7.0),
-    row(6, "Disc-gap-band", Slotted, 0.52, 0.58, 10.0),
-    row(7, "Cross", Slotted, 0.60, 0.85, 11.7),
-    row(8, "Flat circular", SolidTextile, 0.75, 0.80, 8.0),
-    row(9, "Conical", SolidTextile, 0.75, 0.90, 8.0),
-    row(10, "Biconical", SolidTextile, 0.75, 0.92, 8.0),
-    row(11, "Triconical", SolidTextile, 0.80, 0.96, 8.0),
-    row(12, "Extended skirt 10%", SolidTextile, 0.78, 0.87, 10.0),
-    row(13, "Extended skirt 14.3%", SolidTextile, 0.75, 0.90, 12.0),
-    row(14, "Hemispherical", SolidTextile, 0.62, 0.77, 8.0),
-    row(15, "Guide surface", SolidTextile, 0.28, 0.42, 5.0),
-    row(16, "Annular", SolidTextile, 0.85, 0.95, 9.0),
-];
+include!(concat!(env!("OUT_DIR"), "/canopies.rs"));
 
 #[cfg(test)]
 mod tests {
@@ -111,5 +91,39 @@ mod tests {
         assert_eq!(Canopy::by_no(7).unwrap().beta(), 1.0); // cross is in the beta = 1 group
         assert_eq!(Canopy::by_no(8).unwrap().beta(), 2.0);
         assert!((Canopy::by_no(3).unwrap().CD0() - 0.38).abs() < 1e-15);
+    }
+
+    /// data/canopies.csv (which CANOPIES is generated from) against the paper's printed
+    /// Table 1, cell by cell: number, type, CD0 range and n; the class from the merged class
+    /// cells (rows 1-7 slotted, 8-16 solid textile).
+    #[test]
+    fn transcription_matches_the_paper() {
+        let printed = include_str!("../../data/paper-table1.txt");
+        let rows: Vec<Vec<&str>> = printed
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .map(|l| l.split('\t').collect::<Vec<_>>())
+            .filter(|c| c.len() == 5 && c[1].parse::<i32>().is_ok())
+            .collect();
+        assert_eq!(rows.len(), CANOPIES.len());
+        for (c, row) in CANOPIES.iter().zip(&rows) {
+            assert_eq!(row[1].parse::<i32>().unwrap(), c.no);
+            assert_eq!(row[2], c.name, "type of row {}", c.no);
+            let (lo, hi) = row[3].split_once('-').expect("a range");
+            let num = |s: &str| s.trim().parse::<f64>().unwrap();
+            assert_eq!(
+                (num(lo), num(hi)),
+                (c.CD0_min, c.CD0_max),
+                "CD0 of {}",
+                c.name
+            );
+            assert_eq!(num(row[4]), c.n, "n of {}", c.name);
+            let class = if c.no <= 7 {
+                CanopyClass::Slotted
+            } else {
+                CanopyClass::SolidTextile
+            };
+            assert_eq!(c.class, class, "class of {}", c.name);
+        }
     }
 }

@@ -4,7 +4,10 @@
 
 // Names follow the paper (V0, t_f, F_max, ...).
 #![allow(non_snake_case)]
+// Under Miri the test loggers are real variadic functions (common::host::logger_fn!).
+#![cfg_attr(miri, feature(c_variadic))]
 
+mod c_abi;
 mod common;
 mod derivatives;
 mod extremes;
@@ -18,5 +21,6 @@ mod paper_tables;
 mod properties;
 mod reference;
 mod signatures;
+mod state_fuzz;
 mod threads;
 mod windows;

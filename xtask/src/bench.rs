@@ -3,7 +3,6 @@
 //! and docs/performance.md assembled from what this run measured. `--quick` is a short smoke
 //! run into target/bench-quick that leaves docs/ alone.
 
-use crate::test::venv_python;
 use crate::{fmu, root, run as sh};
 use std::process::Command;
 
@@ -45,7 +44,7 @@ pub fn run(quick: bool) -> Result<(), String> {
         "target/bench"
     });
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let cargo = crate::cargo();
     let mut bench = Command::new(&cargo);
     bench
         .args(["bench", "--bench", "perf", "--", "--out"])
@@ -56,7 +55,7 @@ pub fn run(quick: bool) -> Result<(), String> {
         bench.arg("--quick");
     }
     sh(&mut bench)?;
-    let py = venv_python()?;
+    let py = crate::venv::python()?;
     let summary = read(&out.join("summary.json"))?;
     let mut share = Command::new(&py);
     share

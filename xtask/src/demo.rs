@@ -1,10 +1,10 @@
 //! `cargo xtask demo`, the main job: builds the FMU, runs Table 2's 16 canopies through the
-//! packaged FMU with the `fmi` crate's importer, prints them beside the paper with the
-//! deviations, and writes target/demo/table2.csv.
+//! packaged FMU's binary (loaded by this task's own small host, so a bare Rust toolchain
+//! suffices), prints them beside the paper with the deviations, and writes
+//! target/demo/table2.csv.
 
-use crate::{fmu, root};
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common};
+use crate::host::Library;
+use crate::{fmu, progress::Progress};
 use parachute::model_description::vr;
 use parachute::paper;
 use std::fmt::Write as _;
@@ -20,45 +20,31 @@ pub struct Result {
 /// Runs one (canopy, m, V0) case through the packaged FMU at communication step `h` until
 /// the FMU reports the steady instant.
 pub fn run_case(
-    import: &Fmi2Import,
+    lib: &Library,
     canopy: i32,
     m: f64,
     V0: f64,
     h: f64,
 ) -> std::result::Result<Result, String> {
-    fn e(what: &'static str) -> impl Fn(fmi::fmi2::Fmi2Error) -> String {
-        move |err| format!("{what}: {err:?}")
-    }
-    let mut inst = import
-        .instantiate_cs("demo", false, false)
-        .map_err(|err| format!("instantiate: {err:?}"))?;
-    Common::set_integer(&mut inst, &[vr::canopy], &[canopy]).map_err(e("set canopy"))?;
-    Common::set_real(&mut inst, &[vr::m, vr::V0], &[m, V0]).map_err(e("set m, V0"))?;
+    let mut inst = lib.instantiate()?;
+    inst.set_integer(&[vr::canopy], &[canopy])?;
+    inst.set_real(&[vr::m, vr::V0], &[m, V0])?;
     let stop = 60.0;
-    Common::setup_experiment(&mut inst, None, 0.0, Some(stop)).map_err(e("setup"))?;
-    Common::enter_initialization_mode(&mut inst).map_err(e("enter init"))?;
-    Common::exit_initialization_mode(&mut inst).map_err(e("exit init"))?;
+    inst.initialize(stop)?;
     let mut n = 0u32;
     loop {
         let t = n as f64 * h;
         if t >= stop {
             return Err("no steady descent before the stop time".into());
         }
-        CoSimulation::do_step(&inst, t, h, true).map_err(e("do_step"))?;
+        inst.do_step(t, h)?;
         n += 1;
-        let mut steady = [0];
-        Common::get_boolean(&mut inst, &[vr::steady], &mut steady).map_err(e("get"))?;
-        if steady[0] != 0 {
+        if inst.get_boolean(vr::steady)? {
             break;
         }
     }
     let mut v = [0.0; 4];
-    Common::get_real(
-        &mut inst,
-        &[vr::t_f, vr::x_steady, vr::a_max_g, vr::t_O],
-        &mut v,
-    )
-    .map_err(e("get"))?;
+    inst.get_real(&[vr::t_f, vr::x_steady, vr::a_max_g, vr::t_O], &mut v)?;
     Ok(Result {
         t_f: v[0],
         x_steady: v[1],
@@ -73,14 +59,13 @@ fn rel(a: f64, b: f64) -> f64 {
 
 pub fn run() -> std::result::Result<(), String> {
     let path = fmu::build()?;
-    let import: Fmi2Import =
-        fmi::import::from_path(&path).map_err(|e| format!("import {}: {e}", path.display()))?;
+    let lib = Library::load(&path, &crate::target_dir().join("demo"))?;
     let rows: Vec<_> = paper::rows().into_iter().filter(|r| r.table == 2).collect();
     println!(
         "Table 2 (m = 100 kg, V0 = 100 m/s, V_s = 10 m/s, rho = 1.2 kg/m3, g = 9.81 m/s2, CD0 = middle of Table 1's range)"
     );
     println!(
-        "through {} with the fmi crate's importer, h = 0.01 s\n",
+        "through {} (its linux64 binary), h = 0.01 s\n",
         path.display()
     );
     println!(
@@ -100,21 +85,22 @@ pub fn run() -> std::result::Result<(), String> {
     );
     let mut csv = String::from("canopy_no,canopy,x_steady_paper_m,x_steady_fmu_m,t_f_paper_s,t_f_fmu_s,a_max_paper_g,a_max_fmu_g,t_O_paper_s,t_O_fmu_s,verdict\n");
     let (mut ok, mut outliers, mut bad) = (0, 0, 0);
-    for (i, r) in rows.iter().enumerate() {
-        eprint!("\rxtask: case {}/{}", i + 1, rows.len());
-        let f = run_case(&import, r.canopy, r.m, r.V0, 0.01)?;
+    let mut progress = Progress::new("demo", rows.len());
+    for r in &rows {
+        progress.step(&r.name);
+        let f = run_case(&lib, r.canopy, r.m, r.V0, 0.01)?;
         let dx = rel(f.x_steady, r.x_steady);
         let dt = rel(f.t_f, r.t_f);
         let da = rel(f.a_max_g, r.a_max_g);
         let v = paper::verdict(r, f.t_f, f.x_steady, f.a_max_g, f.t_O);
-        if v == "ok" {
+        if v.ok() {
             ok += 1;
-        } else if v.contains("FAIL") {
+        } else if v.failed() {
             bad += 1;
         } else {
             outliers += 1;
         }
-        eprint!("\r{:30}\r", "");
+        progress.clear();
         println!(
             "{:<22} {:>9.2} {:>9.2} {:>+7.2} | {:>7.3} {:>7.3} {:>+7.2} | {:>7.2} {:>7.2} {:>+7.2} | {:>6.3} {:>6.3} | {v}",
             r.name, r.x_steady, f.x_steady, 100.0 * dx, r.t_f, f.t_f, 100.0 * dt, r.a_max_g, f.a_max_g, 100.0 * da, r.t_O, f.t_O
@@ -145,7 +131,7 @@ pub fn run() -> std::result::Result<(), String> {
     for d in paper::DISCREPANCIES.iter().filter(|d| d.table == 2) {
         println!("paper outlier: {}", d.why);
     }
-    let out = root().join("target/demo/table2.csv");
+    let out = crate::target_dir().join("demo/table2.csv");
     std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
     std::fs::write(&out, csv).map_err(|e| e.to_string())?;
     println!("{ok} rows within bounds, {outliers} with the paper's own outliers, {bad} failing; wrote {}", out.display());

@@ -13,8 +13,8 @@ use zip::write::SimpleFileOptions;
 
 /// Path of the packaged FMU.
 pub fn fmu_path() -> PathBuf {
-    root()
-        .join("target/fmu")
+    crate::target_dir()
+        .join("fmu")
         .join(format!("{MODEL_IDENTIFIER}.fmu"))
 }
 
@@ -133,7 +133,7 @@ pub const FMU_PACKAGE: &str = "parachute-fmu";
 
 /// The Linux release library of [`FMU_PACKAGE`].
 pub fn linux_library() -> PathBuf {
-    root().join("target/release/libparachute_fmu.so")
+    crate::target_dir().join("release/libparachute_fmu.so")
 }
 
 /// The FMU entry that names the sources its binaries were built from
@@ -142,8 +142,47 @@ pub const SOURCE_HASH_ENTRY: &str = "resources/source-hash";
 
 pub const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
 
-/// Builds the Windows DLL; explains what to install when the cross toolchain is missing.
-fn build_windows(cargo: &str) -> Result<Vec<u8>, String> {
+/// What adds the Windows binary, for messages.
+const WINDOWS_SETUP: &str = "rustup target add x86_64-pc-windows-gnu && apt-get install --no-install-recommends gcc-mingw-w64-x86-64";
+
+/// Whether the FMU must carry the Windows binary: PARACHUTE_REQUIRE_WIN64 is set (by CI
+/// and `cargo xtask test`) or `cargo xtask fmu --require-win64` was given; otherwise a
+/// machine without the cross toolchain packages linux64 only and says so.
+pub fn win64_required() -> bool {
+    std::env::var_os("PARACHUTE_REQUIRE_WIN64").is_some()
+}
+
+/// What is missing for the Windows binary, if anything.
+fn windows_missing() -> Option<&'static str> {
+    let installed = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).contains(WINDOWS_TARGET))
+        .unwrap_or(true); // no rustup: let cargo report what is missing
+    if !installed {
+        return Some("the Rust target x86_64-pc-windows-gnu");
+    }
+    let linker = Command::new("x86_64-w64-mingw32-gcc")
+        .arg("--version")
+        .output();
+    if linker.is_err() {
+        return Some("MinGW's linker (gcc-mingw-w64-x86-64)");
+    }
+    None
+}
+
+/// Builds the Windows DLL, or None (with one line saying how to add it) where the cross
+/// toolchain is missing and win64 is not required.
+fn build_windows(cargo: &str) -> Result<Option<Vec<u8>>, String> {
+    if let Some(what) = windows_missing() {
+        if win64_required() {
+            return Err(format!("the Windows binary needs {what}: {WINDOWS_SETUP}"));
+        }
+        eprintln!(
+            "xtask: packaging linux64 only ({what} is missing); to add win64: {WINDOWS_SETUP}"
+        );
+        return Ok(None);
+    }
     let installed = Command::new("rustup")
         .args(["target", "list", "--installed"])
         .output()
@@ -171,8 +210,10 @@ fn build_windows(cargo: &str) -> Result<Vec<u8>, String> {
         "--target",
         WINDOWS_TARGET,
     ]))?;
-    let dll = root().join(format!("target/{WINDOWS_TARGET}/release/parachute_fmu.dll"));
-    std::fs::read(&dll).map_err(|e| format!("{}: {e}", dll.display()))
+    let dll = crate::target_dir().join(format!("{WINDOWS_TARGET}/release/parachute_fmu.dll"));
+    std::fs::read(&dll)
+        .map(Some)
+        .map_err(|e| format!("{}: {e}", dll.display()))
 }
 
 /// The FMU's generationDateAndTime (xs:dateTime, UTC): SOURCE_DATE_EPOCH if set, else the
@@ -221,9 +262,15 @@ pub fn packaged_xml(src: &str, date: Option<&str>) -> Result<String, String> {
     ))
 }
 
-/// Builds and packages the FMU; returns its path.
+/// Builds and packages the FMU (once per xtask run: the demo, report, bench and test tasks
+/// all ask for it); returns its path.
 pub fn build() -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    static BUILT: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    BUILT.get_or_init(build_and_package).clone()
+}
+
+fn build_and_package() -> Result<PathBuf, String> {
+    let cargo = crate::cargo();
     eprintln!("[fmu 1/3] linux64 release build");
     run(Command::new(&cargo).args(["build", "--release", "--package", FMU_PACKAGE]))?;
     let lib = linux_library();
@@ -241,13 +288,15 @@ pub fn build() -> Result<PathBuf, String> {
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let doc = documentation();
-    let entries: [(String, &[u8]); 5] = [
+    let mut entries: Vec<(String, &[u8])> = vec![
         (SOURCE_HASH_ENTRY.into(), parachute::SOURCE_HASH.as_bytes()),
         ("modelDescription.xml".into(), &xml),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary),
-        (format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), &dll),
         ("documentation/index.html".into(), doc.as_bytes()),
     ];
+    if let Some(dll) = &dll {
+        entries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), dll));
+    }
     for (name, data) in entries {
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(data).map_err(|e| e.to_string())?;

@@ -5,7 +5,6 @@
 //! PNG figures drawn by xtask/report_figures.py) and refreshes docs/validation/. With
 //! `--check` it writes target/report/ only and fails if docs/validation/ differs from it.
 
-use crate::test::venv_python;
 use crate::{fmu, root, run as sh};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -243,13 +242,14 @@ pub fn run(check: bool) -> Result<(), String> {
     let mut results = Vec::new();
     let mut csv = String::from("table,canopy_no,canopy,x_steady_paper_m,x_steady_fmu_m,t_f_paper_s,t_f_fmu_s,a_max_paper_g,a_max_fmu_g,t_O_paper_s,t_O_fmu_s,t_O_over_t_f_paper,t_O_over_t_f_fmu,verdict\n");
     let (mut n_ok, mut n_out, mut n_fail) = (0, 0, 0);
-    for (i, r) in rows.iter().enumerate() {
-        eprint!("\rxtask: Tables 2-6, row {}/{}", i + 1, rows.len());
+    let mut progress = crate::progress::Progress::new("report: Tables 2-6", rows.len());
+    for r in rows.iter() {
+        progress.step(&r.name);
         let f = simulate(&import, &Case::paper(r.canopy, r.m, r.V0), 0.01, None)?;
         let v = paper::verdict(r, f.t_f, f.x_steady, f.a_max_g, f.t_O);
-        if v == "ok" {
+        if v.ok() {
             n_ok += 1;
-        } else if v.contains("FAIL") {
+        } else if v.failed() {
             n_fail += 1;
         } else {
             n_out += 1;
@@ -274,7 +274,7 @@ pub fn run(check: bool) -> Result<(), String> {
         .unwrap();
         results.push((r.clone(), f, v));
     }
-    eprintln!();
+    drop(progress);
     std::fs::write(out.join("data/tables.csv"), &csv).map_err(|e| e.to_string())?;
     writeln!(md, "## Tables 2-6\n").unwrap();
     writeln!(md, "Every row of the paper's Tables 2-6 (80 rows, `data/tables.csv`), each run through the FMU at a communication step of 0.01 s until it reports the steady instant. Bounds: the filling time and the steady distance within {} %, the maximum acceleration within {} % (the paper prints 3-4 digits), t_O within {} s (printed with 2-3 digits). Summary: **{n_ok} rows within every bound, {n_out} rows where only a documented paper outlier differs, {n_fail} failing.**\n", 100.0 * paper::TOL_T_F, 100.0 * paper::TOL_A_MAX, paper::TOL_T_O).unwrap();
@@ -312,8 +312,9 @@ pub fn run(check: bool) -> Result<(), String> {
     writeln!(md, "## Figures 2-7\n").unwrap();
     writeln!(md, "Velocity against time for the slotted and cross group (beta = 1, left) and the solid-textile group (beta = 2, right) at each (m, V0) case, from the FMU at a communication step of 0.005 s; Figure 3 is the acceleration for m = 100 kg, V0 = 100 m/s. Data in `data/fig*.csv`.\n").unwrap();
     let mut heavy_rise = Vec::new();
+    let mut progress = crate::progress::Progress::new("report: Figures 2-7", TABLES.len());
     for &(table, m, V0, fig) in &TABLES {
-        eprint!("\rxtask: Figure {fig}");
+        progress.step(&format!("Figure {fig}"));
         let t_end = results
             .iter()
             .filter(|x| x.0.table == table)
@@ -361,11 +362,11 @@ pub fn run(check: bool) -> Result<(), String> {
             .unwrap();
         }
     }
-    eprintln!();
+    drop(progress);
 
     // --- the claims of section V ------------------------------------------------------------
     writeln!(md, "## The claims of section V, checked\n").unwrap();
-    let group = |table: u32, beta: f64| -> Vec<&(paper::PaperRow, Run, String)> {
+    let group = |table: u32, beta: f64| -> Vec<&(paper::PaperRow, Run, paper::Verdict)> {
         results
             .iter()
             .filter(|x| x.0.table == table && canopy(x.0.canopy).beta() == beta)
@@ -627,7 +628,7 @@ pub fn run(check: bool) -> Result<(), String> {
     writeln!(md, "\nThe FMU's outputs do not depend on the communication step: the filling phase is integrated once, on its own adaptive grid that ends exactly at t_f, outputs between its nodes come from a 5th-order step from the nearest node, the constant-drag phase is the closed form, and the peak and the steady instant are roots located by root-finding. The paper's method errs at first order in dt and, in addition, by reading the events at its steps; the paper's own check (\"the results coincided well\" at 0.01, 0.001 and 0.0001 s) compares only the printed digits.\n").unwrap();
 
     std::fs::write(out.join("README.md"), &md).map_err(|e| e.to_string())?;
-    let py = venv_python()?;
+    let py = crate::venv::python()?;
     sh(Command::new(&py).arg("xtask/report_figures.py").arg(&out))?;
     let docs = root().join("docs/validation");
     if check {

@@ -7,38 +7,11 @@
 //! committed docs/validation/ must be what the code produces).
 
 use crate::{fmu, root, run as sh};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-/// The project's venv (.venv) with the pinned packages of tests/python/requirements.txt,
-/// created or updated when the pins change; returns its python.
-pub fn venv_python() -> Result<PathBuf, String> {
-    let venv = root().join(".venv");
-    let py = venv.join("bin/python");
-    let req = root().join("tests/python/requirements.txt");
-    let stamp = venv.join(".requirements");
-    let wanted = std::fs::read_to_string(&req).map_err(|e| format!("{}: {e}", req.display()))?;
-    if !py.exists() {
-        sh(Command::new("python3").args(["-m", "venv"]).arg(&venv))?;
-    }
-    if std::fs::read_to_string(&stamp).ok().as_deref() != Some(wanted.as_str()) {
-        sh(Command::new(&py)
-            .args([
-                "-m",
-                "pip",
-                "install",
-                "--quiet",
-                "--disable-pip-version-check",
-                "-r",
-            ])
-            .arg(&req))?;
-        std::fs::write(&stamp, &wanted).map_err(|e| e.to_string())?;
-    }
-    Ok(py)
-}
-
 pub fn run_python_tests() -> Result<(), String> {
-    let py = venv_python()?;
+    let py = crate::venv::python()?;
     sh(Command::new(&py)
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("PARACHUTE_FMU", fmu::fmu_path()))
@@ -47,8 +20,7 @@ pub fn run_python_tests() -> Result<(), String> {
 /// valgrind memcheck over a host loop (examples/memcheck.rs) on the FMU's binary: any memory
 /// error, or any definitely or indirectly lost byte, fails.
 fn memcheck() -> Result<(), String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    sh(Command::new(&cargo).args(["build", "--release", "--example", "memcheck"]))?;
+    sh(Command::new(crate::cargo()).args(["build", "--release", "--example", "memcheck"]))?;
     sh(Command::new("valgrind")
         .args([
             "--error-exitcode=1",
@@ -61,31 +33,143 @@ fn memcheck() -> Result<(), String> {
         .arg("20"))
 }
 
+/// The in-process C-ABI tests (tests/integration/c_abi.rs: a logger that calls back into
+/// the FMU, FMU-state handles, crafted states) under Miri, with real variadic loggers.
+/// Strict provenance: FMU-state handles are numbers, never addresses. Deterministic floats:
+/// Miri otherwise perturbs exp and ln by a few ulps per call, and the bit-for-bit
+/// continuation test compares two computations of the same descent.
+fn miri() -> Result<(), String> {
+    sh(Command::new(crate::cargo())
+        .args([
+            "+nightly",
+            "miri",
+            "test",
+            "--test",
+            "integration",
+            "c_abi::",
+        ])
+        .env(
+            "MIRIFLAGS",
+            "-Zmiri-strict-provenance -Zmiri-deterministic-floats",
+        ))
+}
+
+/// The same tests, and the fuzzers of the C ABI and of serialized states, on an
+/// AddressSanitizer build (nightly; its own target directory).
+fn asan() -> Result<(), String> {
+    sh(Command::new(crate::cargo())
+        .args([
+            "+nightly",
+            "test",
+            "--target",
+            "x86_64-unknown-linux-gnu",
+            "--test",
+            "integration",
+            "--",
+        ])
+        .args(["c_abi::", "state_fuzz::", "fuzz_api::"])
+        .env("RUSTFLAGS", "-Zsanitizer=address")
+        .env("CARGO_TARGET_DIR", root().join("target/asan"))
+        .env("PARACHUTE_FUZZ_SEQUENCES", "10000"))
+}
+
+/// The main job on a bare toolchain: the xtask that runs the demo depends on no bindgen
+/// (so no libclang), and `cargo xtask demo` succeeds in a fresh target directory with MinGW
+/// hidden from PATH and LIBCLANG_PATH unset, packaging linux64 only.
+fn bare_demo() -> Result<(), String> {
+    let tree = Command::new(crate::cargo())
+        .args([
+            "tree",
+            "--package",
+            "xtask",
+            "--edges",
+            "normal,build",
+            "--prefix",
+            "none",
+        ])
+        .current_dir(root())
+        .output()
+        .map_err(|e| e.to_string())?;
+    let tree = String::from_utf8_lossy(&tree.stdout);
+    if let Some(dep) = ["bindgen", "fmi-sys", "clang-sys"]
+        .iter()
+        .find(|d| tree.contains(*d))
+    {
+        return Err(format!(
+            "the demo's xtask depends on {dep}, which needs libclang"
+        ));
+    }
+    // PATH without the Windows cross toolchain: every other program of PATH's directories
+    let bare = crate::target_dir().join("bare");
+    let bin = bare.join("bin");
+    let _ = std::fs::remove_dir_all(&bin);
+    std::fs::create_dir_all(&bin).map_err(|e| e.to_string())?;
+    let path = std::env::var("PATH").unwrap_or_default();
+    for dir in std::env::split_paths(&path) {
+        for entry in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
+            let name = entry.file_name();
+            let link = bin.join(&name);
+            if !name.to_string_lossy().contains("mingw32") && !link.exists() {
+                let _ = std::os::unix::fs::symlink(entry.path(), link);
+            }
+        }
+    }
+    let out = Command::new(crate::cargo())
+        .args(["xtask", "demo"])
+        .current_dir(root())
+        .env("PATH", &bin)
+        .env("CARGO_TARGET_DIR", bare.join("target"))
+        .env_remove("LIBCLANG_PATH")
+        .env_remove("PARACHUTE_REQUIRE_WIN64")
+        .output()
+        .map_err(|e| e.to_string())?;
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    let rows = stdout.lines().filter(|l| l.contains(" | ")).count();
+    if !out.status.success() || rows != 17 || !stderr.contains("packaging linux64 only") {
+        return Err(format!(
+            "the bare-toolchain demo failed ({}):\n{stdout}\n{stderr}",
+            out.status
+        ));
+    }
+    Ok(())
+}
+
 pub fn run() -> Result<(), String> {
-    let stage = |k: u32, what: &str| eprintln!("[test {k}/7] {what}");
-    stage(1, "build and package the FMU");
+    let stages = 10;
+    let stage = |k: u32, what: &str| eprintln!("[test {k}/{stages}] {what}");
+    stage(1, "build and package the FMU (linux64 and win64)");
     let path = fmu::build()?;
     assert!(Path::new(&path).exists());
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     stage(
         2,
         "cargo tests (physics, FMI layer, importers, fuzzing, Windows DLL under wine)",
     );
-    sh(Command::new(&cargo).args(["test", "--workspace"]))?;
+    sh(Command::new(crate::cargo())
+        .args(["test", "--workspace"])
+        .env("PARACHUTE_REQUIRE_FMU", "1"))?;
+    stage(3, "the C-ABI tests under Miri");
+    miri()?;
+    stage(4, "the C-ABI tests and fuzzers under AddressSanitizer");
+    asan()?;
     // the cross-check tree that tests/python/test_cross_check.py validates
-    stage(3, "cross-check tree");
+    stage(5, "cross-check tree");
     crate::cross_check::run(&[])?;
     stage(
-        4,
+        6,
         "Python tests (fmpy, fmutool, Ecos, container, cross-check, Dask)",
     );
     run_python_tests()?;
-    stage(5, "valgrind memcheck");
+    stage(7, "valgrind memcheck");
     memcheck()?;
     // the committed docs/validation/ must be what the code produces
-    stage(6, "report --check");
+    stage(8, "report --check");
     crate::report::run(true)?;
     // the benchmark command must keep working: a short smoke run (no timing is asserted)
-    stage(7, "bench --quick (smoke run)");
-    crate::bench::run(true)
+    stage(9, "bench --quick (smoke run)");
+    crate::bench::run(true)?;
+    stage(10, "the demo on a bare toolchain (no libclang, no MinGW)");
+    bare_demo()
 }

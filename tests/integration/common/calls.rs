@@ -3,6 +3,7 @@
 //! passes live buffers of the lengths it states.
 
 use parachute::fmi2::abi::EventInfoC;
+use parachute::fmi2::state::Func;
 use parachute::model::fmi2 as e;
 use parachute::model_description::vr;
 use std::ffi::{c_char, c_int, c_void};
@@ -193,61 +194,65 @@ impl Call {
         }
     }
 
-    /// One plausible call of each function (valid arguments), for the state tables.
+    /// One plausible call (valid arguments) of the function, for the state tables; None for
+    /// the functions those tables leave out (creation, destruction, logging, Reset and the
+    /// FMU-state functions, which the round trip stands for). An exhaustive match over the
+    /// layer's one table of functions, so a function added there must be answered here.
+    pub fn plausible(f: Func) -> Option<Call> {
+        Some(match f {
+            Func::SetupExperiment => Call::SetupExperiment {
+                tol: None,
+                start: 0.0,
+                stop: None,
+            },
+            Func::EnterInitializationMode => Call::EnterInitializationMode,
+            Func::ExitInitializationMode => Call::ExitInitializationMode,
+            Func::Terminate => Call::Terminate,
+            Func::GetReal => Call::GetReal(vr::V),
+            Func::GetInteger => Call::GetInteger(vr::canopy),
+            Func::GetBoolean => Call::GetBoolean(vr::steady),
+            Func::GetString => Call::GetString,
+            Func::SetReal => Call::SetReal(vr::m, 100.0),
+            Func::SetInteger => Call::SetInteger(vr::canopy, 3),
+            Func::SetBoolean => Call::SetBoolean(vr::use_D0, false),
+            Func::SetString => Call::SetString,
+            Func::GetFMUstate => Call::FmuStateRoundTrip,
+            Func::GetDirectionalDerivative => Call::GetDirectionalDerivative(vr::F_D, vr::V),
+            Func::SetRealInputDerivatives => Call::SetRealInputDerivatives,
+            Func::GetRealOutputDerivatives => Call::GetRealOutputDerivatives(vr::V, 1),
+            Func::DoStep => Call::DoStep(0.01),
+            Func::CancelStep => Call::CancelStep,
+            Func::GetStatus => Call::GetStatus,
+            Func::GetRealStatus => Call::GetRealStatus,
+            Func::GetIntegerStatus => Call::GetIntegerStatus,
+            Func::GetBooleanStatus => Call::GetBooleanStatus,
+            Func::GetStringStatus => Call::GetStringStatus,
+            Func::EnterEventMode => Call::EnterEventMode,
+            Func::NewDiscreteStates => Call::NewDiscreteStates,
+            Func::EnterContinuousTimeMode => Call::EnterContinuousTimeMode,
+            Func::CompletedIntegratorStep => Call::CompletedIntegratorStep,
+            Func::SetTime => Call::SetTime(0.0),
+            Func::SetContinuousStates => Call::SetContinuousStates(100.0, 0.0),
+            Func::GetDerivatives => Call::GetDerivatives,
+            Func::GetEventIndicators => Call::GetEventIndicators,
+            Func::GetContinuousStates => Call::GetContinuousStates,
+            Func::GetNominalsOfContinuousStates => Call::GetNominalsOfContinuousStates,
+            Func::SetDebugLogging
+            | Func::FreeInstance
+            | Func::Reset
+            | Func::SetFMUstate
+            | Func::FreeFMUstate
+            | Func::SerializedFMUstateSize
+            | Func::SerializeFMUstate
+            | Func::DeSerializeFMUstate => return None,
+        })
+    }
+
+    /// [`Call::plausible`] of every function, with its C name.
     pub fn every() -> Vec<(&'static str, Call)> {
-        vec![
-            (
-                "fmi2SetupExperiment",
-                Call::SetupExperiment {
-                    tol: None,
-                    start: 0.0,
-                    stop: None,
-                },
-            ),
-            ("fmi2EnterInitializationMode", Call::EnterInitializationMode),
-            ("fmi2ExitInitializationMode", Call::ExitInitializationMode),
-            ("fmi2Terminate", Call::Terminate),
-            ("fmi2GetReal", Call::GetReal(vr::V)),
-            ("fmi2GetInteger", Call::GetInteger(vr::canopy)),
-            ("fmi2GetBoolean", Call::GetBoolean(vr::steady)),
-            ("fmi2GetString", Call::GetString),
-            ("fmi2SetReal", Call::SetReal(vr::m, 100.0)),
-            ("fmi2SetInteger", Call::SetInteger(vr::canopy, 3)),
-            ("fmi2SetBoolean", Call::SetBoolean(vr::use_D0, false)),
-            ("fmi2SetString", Call::SetString),
-            ("fmi2GetFMUstate", Call::FmuStateRoundTrip),
-            (
-                "fmi2GetDirectionalDerivative",
-                Call::GetDirectionalDerivative(vr::F_D, vr::V),
-            ),
-            ("fmi2SetRealInputDerivatives", Call::SetRealInputDerivatives),
-            (
-                "fmi2GetRealOutputDerivatives",
-                Call::GetRealOutputDerivatives(vr::V, 1),
-            ),
-            ("fmi2DoStep", Call::DoStep(0.01)),
-            ("fmi2CancelStep", Call::CancelStep),
-            ("fmi2GetStatus", Call::GetStatus),
-            ("fmi2GetRealStatus", Call::GetRealStatus),
-            ("fmi2GetIntegerStatus", Call::GetIntegerStatus),
-            ("fmi2GetBooleanStatus", Call::GetBooleanStatus),
-            ("fmi2GetStringStatus", Call::GetStringStatus),
-            ("fmi2EnterEventMode", Call::EnterEventMode),
-            ("fmi2NewDiscreteStates", Call::NewDiscreteStates),
-            ("fmi2EnterContinuousTimeMode", Call::EnterContinuousTimeMode),
-            ("fmi2CompletedIntegratorStep", Call::CompletedIntegratorStep),
-            ("fmi2SetTime", Call::SetTime(0.0)),
-            (
-                "fmi2SetContinuousStates",
-                Call::SetContinuousStates(100.0, 0.0),
-            ),
-            ("fmi2GetDerivatives", Call::GetDerivatives),
-            ("fmi2GetEventIndicators", Call::GetEventIndicators),
-            ("fmi2GetContinuousStates", Call::GetContinuousStates),
-            (
-                "fmi2GetNominalsOfContinuousStates",
-                Call::GetNominalsOfContinuousStates,
-            ),
-        ]
+        Func::ALL
+            .iter()
+            .filter_map(|f| Some((f.name(), Call::plausible(*f)?)))
+            .collect()
     }
 }

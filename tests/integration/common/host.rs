@@ -24,33 +24,82 @@ pub fn take_log() -> Vec<(c_int, String)> {
     LOG.with(|l| std::mem::take(&mut *l.borrow_mut()))
 }
 
-/// The logger. The standard declares it variadic; stable Rust cannot define a variadic
-/// function, so this takes the one `char*` the FMU passes after its "%s" format (the FMU never
-/// sends anything else, and the test asserts the format). On x86-64 System V a variadic call
-/// passes its arguments in the same registers as this fixed signature.
-extern "C" fn logger(_env: *mut c_void, _name: Str, status: c_int, _cat: Str, fmt: Str, msg: Str) {
+/// Defines a `const` logger of the standard's variadic type from a handler
+/// `fn(env, status, format, message)`, which receives the one `char*` that follows the
+/// FMU's "%s" format (the FMU never sends anything else). Under Miri it is a real variadic
+/// function (nightly's `c_variadic`), so the ABI is exactly the standard's. Stable Rust
+/// cannot define one, so elsewhere a fixed-arity function stands in: on x86-64 (System V
+/// and Windows) a variadic call passes its leading arguments exactly as that takes them.
+macro_rules! logger_fn {
+    ($vis:vis const $name:ident = $handler:path;) => {
+        #[cfg(miri)]
+        $vis const $name: parachute::fmi2::abi::LoggerFn = {
+            unsafe extern "C" fn f(
+                env: *mut std::ffi::c_void,
+                _name: *const std::ffi::c_char,
+                status: std::ffi::c_int,
+                _category: *const std::ffi::c_char,
+                fmt: *const std::ffi::c_char,
+                mut args: ...
+            ) {
+                // SAFETY: the FMU passes one `char*` after its "%s" format.
+                let msg = unsafe { args.next_arg::<*const std::ffi::c_char>() };
+                $handler(env, status, fmt, msg)
+            }
+            f
+        };
+        #[cfg(not(miri))]
+        $vis const $name: parachute::fmi2::abi::LoggerFn = {
+            extern "C" fn f(
+                env: *mut std::ffi::c_void,
+                _name: *const std::ffi::c_char,
+                status: std::ffi::c_int,
+                _category: *const std::ffi::c_char,
+                fmt: *const std::ffi::c_char,
+                msg: *const std::ffi::c_char,
+            ) {
+                $handler(env, status, fmt, msg)
+            }
+            type Fixed = extern "C" fn(
+                *mut std::ffi::c_void,
+                *const std::ffi::c_char,
+                std::ffi::c_int,
+                *const std::ffi::c_char,
+                *const std::ffi::c_char,
+                *const std::ffi::c_char,
+            );
+            // SAFETY: see the macro's documentation; both are `extern "C"` function
+            // pointers of the same size.
+            unsafe { std::mem::transmute::<Fixed, parachute::fmi2::abi::LoggerFn>(f as Fixed) }
+        };
+    };
+}
+#[allow(unused_imports)] // the benches and examples that include this host define no logger
+pub(crate) use logger_fn;
+
+/// The message a logger received, checked to come with the "%s" format.
+pub fn message(fmt: Str, msg: Str) -> Option<String> {
     if fmt.is_null() || msg.is_null() {
-        return;
+        return None;
     }
     // SAFETY: the FMU passes NUL-terminated strings valid for the call.
     let (fmt, msg) = unsafe { (std::ffi::CStr::from_ptr(fmt), std::ffi::CStr::from_ptr(msg)) };
-    let text = if fmt.to_bytes() == b"%s" {
+    Some(if fmt.to_bytes() == b"%s" {
         msg.to_string_lossy().into_owned()
     } else {
         format!("<format {:?} is not %s>", fmt)
-    };
-    LOG.with(|l| l.borrow_mut().push((status, text)));
+    })
 }
 
-/// The logger as the callback table holds it. Stable Rust cannot define a variadic
-/// function, so the fixed-signature `logger` stands in for one: on x86-64 (System V and
-/// Windows) a variadic call passes its leading arguments exactly as this signature takes
-/// them. The Miri test (tests/miri) uses a real variadic logger instead.
-const LOGGER: parachute::fmi2::abi::LoggerFn = {
-    type Fixed = extern "C" fn(*mut c_void, Str, c_int, Str, Str, Str);
-    // SAFETY: see above; both are `extern "C"` function pointers of the same size.
-    unsafe { std::mem::transmute::<Fixed, parachute::fmi2::abi::LoggerFn>(logger as Fixed) }
-};
+fn record(_env: *mut c_void, status: c_int, fmt: Str, msg: Str) {
+    if let Some(text) = message(fmt, msg) {
+        LOG.with(|l| l.borrow_mut().push((status, text)));
+    }
+}
+
+logger_fn! {
+    const LOGGER = record;
+}
 
 /// A callback table that may live in a static.
 pub struct SyncCallbacks(pub Callbacks);

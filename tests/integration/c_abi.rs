@@ -1,0 +1,449 @@
+//! The C ABI as a trust boundary, in-process and small enough to run under Miri and
+//! AddressSanitizer as well (`cargo xtask test` runs this module under both; see
+//! docs/reliability.md):
+//! - a logger that calls back into the instance it is logging for (GetReal, Reset,
+//!   FreeInstance from inside a call) gets fmi2Error, or for FreeInstance a deferred free,
+//!   and never a second `&mut` to the instance;
+//! - a freed FMU-state handle is refused, even if a new state was made since;
+//! - serialized FMU states are untrusted input: a crafted one is refused with fmi2Error, a
+//!   real one continues bit for bit.
+
+use crate::common::host::{logger_fn, message, take_log, Callbacks, CALLBACKS};
+use parachute::fmi::bytes;
+use parachute::model::fmi2 as e;
+use parachute::model_description::{vr, GUID};
+use std::ffi::{c_char, c_int, c_void, CString};
+use std::ptr;
+
+const OK: c_int = 0;
+const ERROR: c_int = 3;
+
+/// What a reentrant logger does when it is called.
+#[derive(Clone, Copy, PartialEq)]
+enum Reenter {
+    GetReal,
+    Reset,
+    Free,
+}
+
+/// The logger's environment: the instance, what to do, what happened.
+struct Ctx {
+    c: *mut c_void,
+    action: Reenter,
+    /// Statuses of the calls the logger made into the FMU.
+    statuses: Vec<c_int>,
+    messages: Vec<String>,
+    freed: bool,
+}
+
+fn reenter(env: *mut c_void, _status: c_int, fmt: *const c_char, msg: *const c_char) {
+    let ctx = env as *mut Ctx;
+    // SAFETY: `env` is the Ctx the test put into the callback table, which the test does
+    // not touch while the FMU runs. Every borrow here is short and none is held across the
+    // call into the FMU, which may call this logger again.
+    let (c, action, freed) = unsafe {
+        (*ctx).messages.extend(message(fmt, msg));
+        ((*ctx).c, (*ctx).action, (*ctx).freed)
+    };
+    if c.is_null() || freed {
+        return;
+    }
+    // SAFETY: the instance is live (not yet freed by this logger); one value each.
+    let status = unsafe {
+        match action {
+            Reenter::GetReal => {
+                let mut v = 0.0;
+                e::fmi2GetReal(c, &vr::V, 1, &mut v)
+            }
+            Reenter::Reset => e::fmi2Reset(c),
+            Reenter::Free => {
+                e::fmi2FreeInstance(c);
+                (*ctx).freed = true;
+                return;
+            }
+        }
+    };
+    // SAFETY: as above.
+    unsafe { (*ctx).statuses.push(status) };
+}
+
+logger_fn! {
+    const REENTER = reenter;
+}
+
+/// A CS instance whose logger calls back as `ctx.action` says; logEvents on (only, so the
+/// logger runs for errors and events, not for every call). `ctx` is reached only through
+/// this pointer until the test takes it back with [`done`].
+fn instance(ctx: *mut Ctx) -> *mut c_void {
+    let callbacks = Callbacks {
+        logger: Some(REENTER),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: ctx as *mut c_void,
+    };
+    let guid = CString::new(GUID).unwrap();
+    // SAFETY: the strings and the table outlive the call (the FMU copies the table).
+    let c = unsafe {
+        e::fmi2Instantiate(
+            c"reentrant".as_ptr(),
+            1,
+            guid.as_ptr(),
+            c"".as_ptr(),
+            &callbacks,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    let events = c"logEvents".as_ptr();
+    // SAFETY: `c` is live; one category name.
+    assert_eq!(unsafe { e::fmi2SetDebugLogging(c, 1, 1, &events) }, OK);
+    // SAFETY: `ctx` is the live box of [`ctx`]; the FMU is not running.
+    unsafe { (*ctx).c = c };
+    c
+}
+
+/// A logger environment on the heap, as a raw pointer (the FMU's logger reaches it too).
+fn ctx(action: Reenter) -> *mut Ctx {
+    Box::into_raw(Box::new(Ctx {
+        c: ptr::null_mut(),
+        action,
+        statuses: Vec::new(),
+        messages: Vec::new(),
+        freed: false,
+    }))
+}
+
+/// The environment back, once no call into the FMU is running.
+fn done(ctx: *mut Ctx) -> Box<Ctx> {
+    // SAFETY: from Box::into_raw in [`ctx`]; the FMU no longer calls the logger.
+    unsafe { Box::from_raw(ctx) }
+}
+
+/// Initializes a CS instance at the start values (line stretch at 0).
+///
+/// # Safety
+/// `c` is a live CS instance in state Instantiated.
+unsafe fn initialize(c: *mut c_void) {
+    // SAFETY: forwarded contract.
+    unsafe {
+        assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(e::fmi2EnterInitializationMode(c), OK);
+        assert_eq!(e::fmi2ExitInitializationMode(c), OK);
+    }
+}
+
+#[test]
+fn a_logger_that_reads_the_instance_while_an_error_is_logged_is_refused() {
+    let env = ctx(Reenter::GetReal);
+    let c = instance(env);
+    // SAFETY: `c` is live; one value reference and one value.
+    let status = unsafe { e::fmi2SetReal(c, &vr::m, 1, &-1.0) };
+    assert_eq!(status, ERROR);
+    // SAFETY: the FMU is not running; read through the pointer the logger also uses
+    let ctx = unsafe { &*env };
+    // the logger's GetReal was refused while the SetReal ran, with a message of its own
+    assert!(!ctx.statuses.is_empty() && ctx.statuses.iter().all(|s| *s == ERROR));
+    assert!(
+        ctx.messages.iter().any(|m| m.contains("refused")),
+        "{:?}",
+        ctx.messages
+    );
+    // afterwards the instance answers again (Error allows getters), and Reset recovers
+    let mut v = 0.0;
+    // SAFETY: `c` is live.
+    unsafe {
+        assert_eq!(e::fmi2GetReal(c, &vr::m, 1, &mut v), OK);
+        assert_eq!(v, 100.0);
+        assert_eq!(e::fmi2Reset(c), OK);
+        e::fmi2FreeInstance(c);
+    }
+    done(env);
+}
+
+#[test]
+fn a_logger_that_resets_during_a_step_is_refused_and_the_step_completes() {
+    let env = ctx(Reenter::Reset);
+    let c = instance(env);
+    let mut x = [0.0; 2];
+    // SAFETY: `c` is live; two value references and two values.
+    unsafe {
+        initialize(c);
+        // the step passes the peak and t_f, which are logged as events
+        assert_eq!(e::fmi2DoStep(c, 0.0, 2.0, 1), OK);
+        assert_eq!(
+            e::fmi2GetReal(c, [vr::t_O, vr::t_f].as_ptr(), 2, x.as_mut_ptr()),
+            OK
+        );
+        e::fmi2FreeInstance(c);
+    }
+    let ctx = done(env);
+    assert!(ctx.statuses.len() >= 2 && ctx.statuses.iter().all(|s| *s == ERROR));
+    assert!(0.0 < x[0] && x[0] < x[1], "{x:?}");
+}
+
+#[test]
+fn a_logger_that_frees_the_instance_during_a_step_frees_it_afterwards() {
+    let env = ctx(Reenter::Free);
+    let c = instance(env);
+    // SAFETY: `c` is live until the logger frees it; it is not used after the step.
+    let status = unsafe {
+        initialize(c);
+        e::fmi2DoStep(c, 0.0, 2.0, 1)
+    };
+    assert_eq!(status, OK);
+    assert!(done(env).freed);
+    // Miri and ASan check that nothing touched the instance after the deferred free and that
+    // it was freed (no leak)
+}
+
+/// A CS instance with the test host's logger, initialized and stepped to `t`.
+fn stepped(t: f64) -> *mut c_void {
+    let guid = CString::new(GUID).unwrap();
+    // SAFETY: static callbacks, strings live for the call; then a live instance.
+    unsafe {
+        let c = e::fmi2Instantiate(
+            c"s".as_ptr(),
+            1,
+            guid.as_ptr(),
+            c"".as_ptr(),
+            &CALLBACKS.0,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        initialize(c);
+        if t > 0.0 {
+            assert_eq!(e::fmi2DoStep(c, 0.0, t, 1), OK);
+        }
+        c
+    }
+}
+
+#[test]
+fn a_freed_fmu_state_handle_stays_invalid() {
+    let c = stepped(0.5);
+    let mut s1: *mut c_void = ptr::null_mut();
+    let mut s2: *mut c_void = ptr::null_mut();
+    // SAFETY: `c` is live; the handles are locals.
+    unsafe {
+        assert_eq!(e::fmi2GetFMUstate(c, &mut s1), OK);
+        let stale = s1;
+        assert_eq!(e::fmi2FreeFMUstate(c, &mut s1), OK);
+        assert!(s1.is_null());
+        assert_eq!(e::fmi2GetFMUstate(c, &mut s2), OK);
+        assert_ne!(s2, stale, "a new state reuses a freed handle");
+        take_log();
+        assert_eq!(e::fmi2SetFMUstate(c, stale), ERROR);
+        assert!(take_log()
+            .iter()
+            .any(|(_, m)| m.contains("does not belong")));
+        assert_eq!(e::fmi2Reset(c), OK);
+        assert_eq!(e::fmi2FreeFMUstate(c, &mut s2), OK);
+        e::fmi2FreeInstance(c);
+    }
+}
+
+/// The serialized state of `c`'s current state.
+fn serialize(c: *mut c_void) -> Vec<u8> {
+    let mut s: *mut c_void = ptr::null_mut();
+    let mut n = 0;
+    // SAFETY: `c` is live; `buf` has the size the FMU reported.
+    unsafe {
+        assert_eq!(e::fmi2GetFMUstate(c, &mut s), OK);
+        assert_eq!(e::fmi2SerializedFMUstateSize(c, s, &mut n), OK);
+        let mut buf = vec![0u8; n];
+        assert_eq!(
+            e::fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), n),
+            OK
+        );
+        assert_eq!(e::fmi2FreeFMUstate(c, &mut s), OK);
+        buf
+    }
+}
+
+/// Deserializes `data` into `c` and sets it; the status of the deserialization.
+fn restore(c: *mut c_void, data: &[u8]) -> c_int {
+    let mut s: *mut c_void = ptr::null_mut();
+    // SAFETY: `c` is live; `data` is a live buffer of its length.
+    unsafe {
+        let status = e::fmi2DeSerializeFMUstate(c, data.as_ptr().cast(), data.len(), &mut s);
+        if status == OK {
+            assert_eq!(e::fmi2SetFMUstate(c, s), OK);
+            assert_eq!(e::fmi2FreeFMUstate(c, &mut s), OK);
+        }
+        status
+    }
+}
+
+/// `data` with its payload changed by `f` and the frame (checksum) made anew, as a
+/// crafted or buggy writer would.
+fn crafted(data: &[u8], f: impl FnOnce(&mut Vec<u8>)) -> Vec<u8> {
+    let mut payload = bytes::unframe(GUID, data).unwrap().to_vec();
+    f(&mut payload);
+    bytes::frame(GUID, &payload)
+}
+
+/// Offsets in the payload (see ParachuteModel::save): interface, instance state, the
+/// parameters (2 i32, 6 f64, 4 × (bool, f64), f64), start time, tolerance, then the phase.
+const STATE: usize = 4;
+const PHASE: usize = 4 + 4 + 8 + 48 + 36 + 8 + 8 + 8;
+
+#[test]
+fn a_real_state_continues_bit_for_bit() {
+    let c = stepped(0.3);
+    let data = serialize(c);
+    let d = stepped(0.0);
+    assert_eq!(restore(d, &data), OK);
+    let mut a = [0.0; 3];
+    let mut b = [0.0; 3];
+    let vrs = [vr::V, vr::x, vr::F_max];
+    // SAFETY: live instances; three values each.
+    unsafe {
+        assert_eq!(e::fmi2DoStep(c, 0.3, 0.4, 1), OK);
+        assert_eq!(e::fmi2DoStep(d, 0.3, 0.4, 1), OK);
+        assert_eq!(e::fmi2GetReal(c, vrs.as_ptr(), 3, a.as_mut_ptr()), OK);
+        assert_eq!(e::fmi2GetReal(d, vrs.as_ptr(), 3, b.as_mut_ptr()), OK);
+        e::fmi2FreeInstance(c);
+        e::fmi2FreeInstance(d);
+    }
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+}
+
+#[test]
+fn crafted_states_are_refused() {
+    let c = stepped(0.3);
+    let cs = serialize(c);
+    // SAFETY: `c` is live.
+    unsafe { assert_eq!(e::fmi2Reset(c), OK) };
+    let fresh = serialize(c); // Instantiated, phase Setup
+    let step_complete = bytes::unframe(GUID, &cs).unwrap()[STATE..STATE + 4].to_vec();
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "StepComplete with a model that was never initialized",
+            crafted(&fresh, |p| {
+                p[STATE..STATE + 4].copy_from_slice(&step_complete)
+            }),
+            "inconsistent",
+        ),
+        (
+            "a Co-Simulation state with a Model Exchange phase",
+            crafted(&cs, |p| {
+                p[PHASE..PHASE + 4].copy_from_slice(&2u32.to_le_bytes())
+            }),
+            "cannot be in",
+        ),
+        (
+            "a Co-Simulation time of infinity",
+            crafted(&cs, |p| {
+                p[PHASE + 4..PHASE + 12].copy_from_slice(&f64::INFINITY.to_le_bytes())
+            }),
+            "must be finite",
+        ),
+        (
+            "a negative mass",
+            crafted(&cs, |p| p[16..24].copy_from_slice(&(-1.0f64).to_le_bytes())),
+            "m = -1",
+        ),
+        ("trailing bytes", crafted(&cs, |p| p.push(0)), ""),
+    ];
+    for (what, data, words) in cases {
+        take_log();
+        assert_eq!(restore(c, &data), ERROR, "{what}");
+        let log = take_log();
+        assert!(
+            log.iter().any(|(s, m)| *s == ERROR && m.contains(words)),
+            "{what}: {log:?}"
+        );
+        // SAFETY: `c` is live.
+        unsafe { assert_eq!(e::fmi2Reset(c), OK) };
+    }
+    // SAFETY: `c` is live.
+    unsafe { e::fmi2FreeInstance(c) };
+}
+
+/// An ME instance past the t_f event at t = 2 s (V = 12, x = 40), with the test host's
+/// logger.
+fn me_past_t_f() -> *mut c_void {
+    let guid = CString::new(GUID).unwrap();
+    let mut info = parachute::fmi2::abi::EventInfoC::default();
+    // SAFETY: static callbacks and live locals; then a live instance.
+    unsafe {
+        let c = e::fmi2Instantiate(
+            c"me".as_ptr(),
+            0,
+            guid.as_ptr(),
+            c"".as_ptr(),
+            &CALLBACKS.0,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        initialize(c);
+        assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
+        assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
+        assert_eq!(e::fmi2SetTime(c, 2.0), OK);
+        assert_eq!(e::fmi2SetContinuousStates(c, [12.0, 40.0].as_ptr(), 2), OK);
+        assert_eq!(e::fmi2EnterEventMode(c), OK);
+        assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
+        assert_eq!(info.next_event_time_defined, 0, "t_f is past");
+        c
+    }
+}
+
+#[test]
+fn crafted_model_exchange_states_are_refused() {
+    let c = me_past_t_f();
+    let me = serialize(c);
+    assert_eq!(restore(c, &me), OK);
+    let f64_at = |off: usize, v: f64| {
+        move |p: &mut Vec<u8>| p[PHASE + off..PHASE + off + 8].copy_from_slice(&v.to_le_bytes())
+    };
+    let bool_at = |off: usize, v: u8| move |p: &mut Vec<u8>| p[PHASE + off] = v;
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "t_steady = inf",
+            crafted(&me, f64_at(52, f64::INFINITY)),
+            "t_steady",
+        ),
+        (
+            "x_steady = NaN",
+            crafted(&me, f64_at(60, f64::NAN)),
+            "x_steady",
+        ),
+        (
+            "V = inf",
+            crafted(&me, f64_at(12, f64::INFINITY)),
+            "V = inf",
+        ),
+        (
+            "steady without t_f",
+            crafted(&me, |p| {
+                bool_at(77, 0)(p);
+                bool_at(78, 1)(p);
+            }),
+            "inconsistent",
+        ),
+        (
+            "a steady instant without steady descent",
+            crafted(&me, f64_at(52, 1.0)),
+            "inconsistent",
+        ),
+        ("t_O after t", crafted(&me, f64_at(36, 5.0)), "t_O"),
+        ("a bool of 2", crafted(&me, bool_at(76, 2)), ""),
+    ];
+    for (what, data, words) in cases {
+        take_log();
+        assert_eq!(restore(c, &data), ERROR, "{what}");
+        let log = take_log();
+        assert!(
+            log.iter().any(|(s, m)| *s == ERROR && m.contains(words)),
+            "{what}: {log:?}"
+        );
+        // SAFETY: `c` is live.
+        unsafe { assert_eq!(e::fmi2Reset(c), OK) };
+    }
+    // SAFETY: `c` is live.
+    unsafe { e::fmi2FreeInstance(c) };
+}
