@@ -2,7 +2,7 @@
 //! modelDescription.xml) to the physics core. Like a Reference-FMU's `model.c`, it knows the
 //! variables but not the C ABI.
 //!
-//! The model is in one [`Phase`] at a time: before initialization ends (`Setup`), as
+//! The model is in one `Phase` at a time: before initialization ends (`Setup`), as
 //! Co-Simulation (`Cs`, with the precomputed descent) or as Model Exchange (`Me`, with the
 //! importer's states). Each phase holds exactly what it needs, so no path has to assume that
 //! something exists, and a deserialized state can only be one of these.
@@ -116,7 +116,7 @@ enum Phase {
 #[derive(Clone, Debug)]
 struct Cs {
     traj: Trajectory,
-    /// Current (absolute) time [s].
+    /// Current (absolute) time \[s\].
     t: f64,
     /// The outputs at `t`.
     s: Sample,
@@ -140,12 +140,12 @@ impl Cs {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Me {
     p: Parachute,
-    /// Absolute time [s] (fmi2SetTime).
+    /// Absolute time \[s\] (fmi2SetTime).
     t: f64,
-    /// States [V, x] (fmi2SetContinuousStates).
+    /// States \[V, x\] (fmi2SetContinuousStates).
     y: [f64; 2],
-    /// Running maximum of F_D over the event and accepted points so far [N], and its instant
-    /// since line stretch [s].
+    /// Running maximum of F_D over the event and accepted points so far \[N\], and its instant
+    /// since line stretch \[s\].
     F_max: f64,
     t_O: f64,
     /// Whether the shock indicator was positive (F_D rising) at the last accepted point.
@@ -334,7 +334,7 @@ impl Me {
 #[derive(Clone, Debug)]
 pub struct ParachuteModel {
     params: Params,
-    /// Line stretch [s].
+    /// Line stretch \[s\].
     start_time: f64,
     rtol: f64,
     phase: Phase,

@@ -6,23 +6,23 @@
 pub struct PaperRow {
     /// Table number, 2..=6.
     pub table: u32,
-    /// Recovery mass m [kg].
+    /// Recovery mass m \[kg\].
     pub m: f64,
-    /// Velocity at line stretch V0 [m/s].
+    /// Velocity at line stretch V0 \[m/s\].
     pub V0: f64,
     /// Table 1 canopy number.
     pub canopy: i32,
     /// Canopy name as printed.
     pub name: String,
-    /// Steady distance [m].
+    /// Steady distance \[m\].
     pub x_steady: f64,
-    /// Filling time t_f [s].
+    /// Filling time t_f \[s\].
     pub t_f: f64,
-    /// Maximum acceleration [g].
+    /// Maximum acceleration \[g\].
     pub a_max_g: f64,
-    /// Opening-shock instant t_O [s].
+    /// Opening-shock instant t_O \[s\].
     pub t_O: f64,
-    /// t_O/t_f [1].
+    /// t_O/t_f \[1\].
     pub t_O_over_t_f: f64,
 }
 

@@ -21,7 +21,7 @@ pub struct EventInfo {
     pub terminate_simulation: bool,
     pub nominals_of_continuous_states_changed: bool,
     pub values_of_continuous_states_changed: bool,
-    /// The next time event, if any [s].
+    /// The next time event, if any \[s\].
     pub next_event_time: Option<f64>,
 }
 
@@ -67,7 +67,7 @@ pub trait Model: Clone + Sized + 'static {
     /// End of initialization: the parameters are final; compute what depends on them for
     /// the interface the instance runs as.
     fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String>;
-    /// Current time [s].
+    /// Current time \[s\].
     fn time(&self) -> f64;
     /// The interface initialization was completed for, or None before that.
     fn initialized(&self) -> Option<Interface>;
@@ -108,7 +108,7 @@ pub trait CoSimulation: Model {
 
 /// A model whose continuous states the importer integrates.
 pub trait ModelExchange: Model {
-    /// Sets the time [s].
+    /// Sets the time \[s\].
     fn set_time(&mut self, t: f64) -> Result<(), String>;
     /// Sets the continuous states (`DESCRIPTION.n_states` finite values).
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;

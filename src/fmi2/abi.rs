@@ -1,9 +1,9 @@
-//! The C ABI: the 44 `fmi2*` functions, generic over the model, and [`export_fmi2!`], which
+//! The C ABI: the 44 `fmi2*` functions, generic over the model, and [`export_fmi2!`](crate::export_fmi2), which
 //! gives them their C names for one model. This is the only module with `unsafe`.
 //!
 //! - Every pointer from the host is turned into a reference, slice or string once, by an
 //!   `unsafe fn` whose `# Safety` section says what the standard guarantees.
-//! - Every instance function runs inside [`guard`]: it refuses a call on an instance that is
+//! - Every instance function runs inside `guard`: it refuses a call on an instance that is
 //!   already inside a call (a logger that calls back into the FMU), so no second `&mut`
 //!   to an instance can exist; it catches every panic; errors go to the logger with "%s".
 //! - fmi2FreeInstance from inside a call is deferred until that call returns.
@@ -266,7 +266,7 @@ unsafe fn guard<M: Model>(
 /// A function of an interface the model does not have.
 ///
 /// # Safety
-/// As for [`guard`].
+/// As for `guard`.
 pub unsafe fn refused<M: Model>(c: Component, func: Func) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {

@@ -419,7 +419,7 @@ impl<M: Model> Instance<M> {
         Ok(Done::Ok)
     }
 
-    /// fmi2GetDirectionalDerivative: dv_unknown = J · dv_known, J[i][j] = ∂unknown_i/∂known_j.
+    /// fmi2GetDirectionalDerivative: dv_unknown = J · dv_known, J\[i\]\[j\] = ∂unknown_i/∂known_j.
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],

@@ -18,22 +18,22 @@ pub struct Canopy {
     pub name: &'static str,
     /// Slotted (beta = 1) or solid textile (beta = 2).
     pub class: CanopyClass,
-    /// Lower end of the drag coefficient range CD0 [1].
+    /// Lower end of the drag coefficient range CD0 \[1\].
     pub CD0_min: f64,
-    /// Upper end of the drag coefficient range CD0 [1].
+    /// Upper end of the drag coefficient range CD0 \[1\].
     pub CD0_max: f64,
-    /// Filling parameter n [1] of Eq. 1 and Eq. 2.
+    /// Filling parameter n \[1\] of Eq. 1 and Eq. 2.
     pub n: f64,
 }
 
 #[allow(non_snake_case)]
 impl Canopy {
-    /// Default drag coefficient CD0 [1]: the middle of Table 1's range.
+    /// Default drag coefficient CD0 \[1\]: the middle of Table 1's range.
     pub fn CD0(&self) -> f64 {
         0.5 * (self.CD0_min + self.CD0_max)
     }
 
-    /// Inflation exponent beta [1] of Eq. 3: 1 for slotted and cross, 2 for solid textile.
+    /// Inflation exponent beta \[1\] of Eq. 3: 1 for slotted and cross, 2 for solid textile.
     pub fn beta(&self) -> f64 {
         match self.class {
             CanopyClass::Slotted => 1.0,

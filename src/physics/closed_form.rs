@@ -35,17 +35,17 @@ enum Branch {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConstantDragDescent {
-    /// Start of the closed form [s] (t_f).
+    /// Start of the closed form \[s\] (t_f).
     pub t0: f64,
-    /// Velocity at t0 [m/s].
+    /// Velocity at t0 \[m/s\].
     pub V_f: f64,
-    /// Distance at t0 [m].
+    /// Distance at t0 \[m\].
     pub x_f: f64,
-    /// Terminal velocity [m/s].
+    /// Terminal velocity \[m/s\].
     pub V_t: f64,
-    /// Time scale tau = V_t/g [s].
+    /// Time scale tau = V_t/g \[s\].
     pub tau: f64,
-    /// 1/tau [1/s].
+    /// 1/tau \[1/s\].
     inv_tau: f64,
     b: f64,
     /// ln(1 ∓ e^(-2b)), the constant part of x.
@@ -53,7 +53,7 @@ pub struct ConstantDragDescent {
     branch: Branch,
 }
 
-/// Velocity [m/s] and distance [m] at one instant.
+/// Velocity \[m/s\] and distance \[m\] at one instant.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VX {
@@ -63,8 +63,8 @@ pub struct VX {
 
 #[allow(non_snake_case)]
 impl ConstantDragDescent {
-    /// The closed form through (`t0`, `V_f`, `x_f`) with terminal velocity `V_t` [m/s] under
-    /// gravity `g` [m/s2]. `V_f` and `V_t` must be > 0.
+    /// The closed form through (`t0`, `V_f`, `x_f`) with terminal velocity `V_t` \[m/s\] under
+    /// gravity `g` \[m/s2\]. `V_f` and `V_t` must be > 0.
     pub fn new(t0: f64, V_f: f64, x_f: f64, V_t: f64, g: f64) -> Self {
         let (branch, b) = if V_f > V_t {
             (Branch::Above, atanh_split(V_t / V_f, (V_f - V_t) / V_f))

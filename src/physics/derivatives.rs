@@ -6,7 +6,7 @@
 
 use super::params::{ratio_pow, Parachute};
 
-/// d^k(CDA)/dt^k for k = 0, 1, 2 at `t` [s] since line stretch (right-hand limits), or `None`
+/// d^k(CDA)/dt^k for k = 0, 1, 2 at `t` \[s\] since line stretch (right-hand limits), or `None`
 /// where a derivative is infinite (t = 0 with beta < 2, beta ≠ 1).
 #[allow(non_snake_case)]
 pub fn CDA_derivs(p: &Parachute, t: f64) -> Option<[f64; 3]> {
@@ -31,13 +31,13 @@ pub fn CDA_derivs(p: &Parachute, t: f64) -> Option<[f64; 3]> {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TimeDerivs {
-    /// V, dV/dt, d²V/dt² [m/s, m/s2, m/s3].
+    /// V, dV/dt, d²V/dt² \[m/s, m/s2, m/s3\].
     pub V: [f64; 3],
-    /// x, dx/dt, d²x/dt² [m, m/s, m/s2].
+    /// x, dx/dt, d²x/dt² \[m, m/s, m/s2\].
     pub x: [f64; 3],
-    /// F_D, dF_D/dt, d²F_D/dt² [N, N/s, N/s2].
+    /// F_D, dF_D/dt, d²F_D/dt² \[N, N/s, N/s2\].
     pub F_D: [f64; 3],
-    /// CDA and its derivatives [m2, m2/s, m2/s2].
+    /// CDA and its derivatives \[m2, m2/s, m2/s2\].
     pub CDA: [f64; 3],
 }
 
@@ -60,7 +60,7 @@ pub fn time_derivs(p: &Parachute, t: f64, V: f64, x: f64) -> Option<TimeDerivs> 
     })
 }
 
-/// Partial derivatives of (CDA)(t) at fixed t with respect to m and V0 [m2/kg, m2/(m/s)].
+/// Partial derivatives of (CDA)(t) at fixed t with respect to m and V0 \[m2/kg, m2/(m/s)\].
 /// `sized`: D0 comes from Eq. 8 (so (CDA)0 ∝ m and t_f ∝ sqrt(m)); otherwise D0 is given.
 #[allow(non_snake_case)]
 pub fn dCDA_dparams(p: &Parachute, t: f64, sized: bool) -> (f64, f64) {
@@ -87,7 +87,7 @@ pub fn dCDA_dparams(p: &Parachute, t: f64, sized: bool) -> (f64, f64) {
     )
 }
 
-/// The opening-shock event indicator at `t` [s] since line stretch, for an importer's
+/// The opening-shock event indicator at `t` \[s\] since line stretch, for an importer's
 /// root-finding: dF_D/dt = ½·rho·(CDA'·V² + 2·CDA·V·a) of the filling law, scaled to O(1)
 /// by ½·rho·(CDA)0·V0²/t_f. Its + to - crossings during filling are the peaks of F_D.
 ///
@@ -144,12 +144,12 @@ pub struct Partials {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct At {
-    /// Time since line stretch [s].
+    /// Time since line stretch \[s\].
     pub t: f64,
     pub V: f64,
     pub CDA: f64,
     pub F_D: f64,
-    /// The running maximum of F_D [N].
+    /// The running maximum of F_D \[N\].
     pub F_max: f64,
 }
 

@@ -1,12 +1,12 @@
 //! Dormand–Prince 5(4) explicit Runge–Kutta pair with step-size control (Hairer, Nørsett &
-//! Wanner, *Solving ODEs I*, II.4–II.5), for the two states y = [V, x] of Eq. 6.
+//! Wanner, *Solving ODEs I*, II.4–II.5), for the two states y = \[V, x\] of Eq. 6.
 //!
 //! Output between accepted steps ("dense output") is produced by one more step of the
 //! 5th-order method from the last accepted node to the requested time. That step is shorter
 //! than the accepted one, so it is at least as accurate, and it never changes the grid of
 //! accepted nodes: results do not depend on where they are sampled.
 
-/// State vector [V, x]: velocity [m/s] and distance from line stretch [m].
+/// State vector [V, x]: velocity \[m/s\] and distance from line stretch \[m\].
 pub type Y = [f64; 2];
 
 const C2: f64 = 1.0 / 5.0;
@@ -107,9 +107,9 @@ pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, Y,
 /// One accepted point of the solution.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Node {
-    /// Time [s] since line stretch.
+    /// Time \[s\] since line stretch.
     pub t: f64,
-    /// State [V, x] at `t`.
+    /// State \[V, x\] at `t`.
     pub y: Y,
     /// Slope f(t, y) there.
     pub dy: Y,

@@ -11,27 +11,27 @@ use std::fmt;
 pub struct Inputs {
     /// Table 1 number of the canopy type, 1..=16.
     pub canopy: i32,
-    /// Total recovery mass m [kg].
+    /// Total recovery mass m \[kg\].
     pub m: f64,
-    /// Velocity at line stretch V0 [m/s] (Eq. 7).
+    /// Velocity at line stretch V0 \[m/s\] (Eq. 7).
     pub V0: f64,
-    /// Design steady descent velocity V_s [m/s], used by Eq. 8 to size D0.
+    /// Design steady descent velocity V_s \[m/s\], used by Eq. 8 to size D0.
     pub V_s: f64,
-    /// Air density rho [kg/m3].
+    /// Air density rho \[kg/m3\].
     pub rho: f64,
-    /// Gravity acceleration g [m/s2].
+    /// Gravity acceleration g \[m/s2\].
     pub g: f64,
-    /// Steady factor SF [1]: steady once |V/V_t - 1| <= SF - 1.
+    /// Steady factor SF \[1\]: steady once |V/V_t - 1| <= SF - 1.
     pub SF: f64,
-    /// Nominal diameter D0 [m] given by the user instead of Eq. 8.
+    /// Nominal diameter D0 \[m\] given by the user instead of Eq. 8.
     pub D0: Option<f64>,
-    /// Drag coefficient CD0 [1] instead of the middle of Table 1's range.
+    /// Drag coefficient CD0 \[1\] instead of the middle of Table 1's range.
     pub CD0: Option<f64>,
-    /// Filling parameter n [1] instead of Table 1's.
+    /// Filling parameter n \[1\] instead of Table 1's.
     pub n: Option<f64>,
-    /// Inflation exponent beta [1] instead of the class's 1 or 2 (0.5 reefed, 6 Doherr).
+    /// Inflation exponent beta \[1\] instead of the class's 1 or 2 (0.5 reefed, 6 Doherr).
     pub beta: Option<f64>,
-    /// Drag area present at line stretch (CDA)_i [m2] (vehicle, pilot chute); 0 in the paper.
+    /// Drag area present at line stretch (CDA)_i \[m2\] (vehicle, pilot chute); 0 in the paper.
     pub CDA_i: f64,
 }
 
@@ -118,7 +118,7 @@ pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
     }
 }
 
-/// r^e for the filling law (Eq. 3), r = t/t_f in [0, 1]. The exponents of Table 1 (beta = 1
+/// r^e for the filling law (Eq. 3), r = t/t_f in \[0, 1\]. The exponents of Table 1 (beta = 1
 /// or 2, and beta - 1) are done as products: `powf` is the costliest part of Eq. 6.
 #[inline]
 pub fn ratio_pow(r: f64, e: f64) -> f64 {
@@ -137,37 +137,37 @@ pub fn ratio_pow(r: f64, e: f64) -> f64 {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Parachute {
-    /// Total recovery mass m [kg].
+    /// Total recovery mass m \[kg\].
     pub m: f64,
-    /// Velocity at line stretch V0 [m/s].
+    /// Velocity at line stretch V0 \[m/s\].
     pub V0: f64,
-    /// Air density rho [kg/m3].
+    /// Air density rho \[kg/m3\].
     pub rho: f64,
-    /// Gravity acceleration g [m/s2].
+    /// Gravity acceleration g \[m/s2\].
     pub g: f64,
-    /// Steady factor SF [1].
+    /// Steady factor SF \[1\].
     pub SF: f64,
-    /// Effective nominal diameter D0 [m] (Eq. 8, or given).
+    /// Effective nominal diameter D0 \[m\] (Eq. 8, or given).
     pub D0: f64,
-    /// Effective drag coefficient CD0 [1].
+    /// Effective drag coefficient CD0 \[1\].
     pub CD0: f64,
-    /// Effective filling parameter n [1].
+    /// Effective filling parameter n \[1\].
     pub n: f64,
-    /// Effective inflation exponent beta [1] (Eq. 3).
+    /// Effective inflation exponent beta \[1\] (Eq. 3).
     pub beta: f64,
-    /// Full drag area (CDA)0 = CD0·pi·D0²/4 [m2].
+    /// Full drag area (CDA)0 = CD0·pi·D0²/4 \[m2\].
     pub CDA0: f64,
-    /// Drag area at line stretch (CDA)_i [m2].
+    /// Drag area at line stretch (CDA)_i \[m2\].
     pub CDA_i: f64,
-    /// Filling time t_f = n·D0/V0 [s] (Eq. 2).
+    /// Filling time t_f = n·D0/V0 \[s\] (Eq. 2).
     pub t_f: f64,
-    /// Terminal velocity V_t = sqrt(2·m·g/(rho·(CDA)0)) [m/s] with the full drag area.
+    /// Terminal velocity V_t = sqrt(2·m·g/(rho·(CDA)0)) \[m/s\] with the full drag area.
     pub V_t: f64,
-    /// Mass ratio R_m = rho·(CDA)0^1.5/m [1].
+    /// Mass ratio R_m = rho·(CDA)0^1.5/m \[1\].
     pub R_m: f64,
 }
 
-/// Eq. 8: the nominal diameter D0 [m] for which the full canopy descends steadily at `V_s`:
+/// Eq. 8: the nominal diameter D0 \[m\] for which the full canopy descends steadily at `V_s`:
 /// m·g = ½·rho·CD0·(pi·D0²/4)·V_s².
 #[allow(non_snake_case)]
 pub fn nominal_diameter(m: f64, g: f64, rho: f64, CD0: f64, V_s: f64) -> f64 {
@@ -223,7 +223,7 @@ impl Parachute {
         })
     }
 
-    /// Drag area (CDA)(t) [m2] at `t` [s] after line stretch (Eq. 3, with (CDA)_i):
+    /// Drag area (CDA)(t) \[m2\] at `t` \[s\] after line stretch (Eq. 3, with (CDA)_i):
     /// (CDA)_i + ((CDA)0 - (CDA)_i)·(t/t_f)^beta while filling, (CDA)0 afterwards.
     pub fn CDA(&self, t: f64) -> f64 {
         if t >= self.t_f {
@@ -233,7 +233,7 @@ impl Parachute {
         }
     }
 
-    /// Drag force F_D = ½·rho·CDA·V² [N] (Eq. 4).
+    /// Drag force F_D = ½·rho·CDA·V² \[N\] (Eq. 4).
     pub fn F_D(&self, CDA: f64, V: f64) -> f64 {
         0.5 * self.rho * CDA * V * V
     }
@@ -243,12 +243,12 @@ impl Parachute {
         self.steady_margin(V) >= 0.0
     }
 
-    /// (SF - 1) - |V/V_t - 1| [1]: >= 0 exactly when V is steady.
+    /// (SF - 1) - |V/V_t - 1| \[1\]: >= 0 exactly when V is steady.
     pub fn steady_margin(&self, V: f64) -> f64 {
         (self.SF - 1.0) - (V / self.V_t - 1.0).abs()
     }
 
-    /// Acceleration dV/dt = g - F_D/m [m/s2] (Eq. 5; positive downwards).
+    /// Acceleration dV/dt = g - F_D/m \[m/s2\] (Eq. 5; positive downwards).
     pub fn accel(&self, t: f64, V: f64) -> f64 {
         self.g - self.F_D(self.CDA(t), V) / self.m
     }

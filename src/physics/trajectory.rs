@@ -18,29 +18,29 @@ pub const MAX_STEPS: usize = 500_000;
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample {
-    /// Time since line stretch [s].
+    /// Time since line stretch \[s\].
     pub t: f64,
-    /// Velocity V [m/s] (positive downwards).
+    /// Velocity V \[m/s\] (positive downwards).
     pub V: f64,
-    /// Distance from line stretch x [m].
+    /// Distance from line stretch x \[m\].
     pub x: f64,
-    /// Drag area (CDA)(t) [m2] (Eq. 3).
+    /// Drag area (CDA)(t) \[m2\] (Eq. 3).
     pub CDA: f64,
-    /// Drag force F_D [N] (Eq. 4).
+    /// Drag force F_D \[N\] (Eq. 4).
     pub F_D: f64,
-    /// Acceleration dV/dt [m/s2] (Eq. 5).
+    /// Acceleration dV/dt \[m/s2\] (Eq. 5).
     pub a: f64,
 }
 
-/// The opening shock seen so far: the running maximum of F_D over [0, t].
+/// The opening shock seen so far: the running maximum of F_D over \[0, t\].
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Shock {
-    /// Largest drag force so far, F_max [N].
+    /// Largest drag force so far, F_max \[N\].
     pub F_max: f64,
-    /// Its instant t_O [s] since line stretch.
+    /// Its instant t_O \[s\] since line stretch.
     pub t_O: f64,
-    /// The deceleration at that instant in multiples of g: F_max/(m·g) - 1 [1].
+    /// The deceleration at that instant in multiples of g: F_max/(m·g) - 1 \[1\].
     pub a_max_g: f64,
 }
 
@@ -48,9 +48,9 @@ pub struct Shock {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Peak {
-    /// Instant [s].
+    /// Instant \[s\].
     pub t: f64,
-    /// F_D there [N].
+    /// F_D there \[N\].
     pub F_D: f64,
 }
 
@@ -70,9 +70,9 @@ pub struct Trajectory {
     /// latency in a step after inflation).
     inv_m: f64,
     post: ConstantDragDescent,
-    /// First instant t >= t_f with |V/V_t - 1| <= SF - 1 [s].
+    /// First instant t >= t_f with |V/V_t - 1| <= SF - 1 \[s\].
     pub t_steady: f64,
-    /// Distance travelled until t_steady (the paper's steady distance) [m].
+    /// Distance travelled until t_steady (the paper's steady distance) \[m\].
     pub x_steady: f64,
 }
 
@@ -139,7 +139,7 @@ impl Trajectory {
         }
     }
 
-    /// The state at `t` in [t_n, t_{n+1}] by one 5th-order step from node `n`.
+    /// The state at `t` in \[t_n, t_{n+1}\] by one 5th-order step from node `n`.
     fn dense(&self, n: usize, t: f64) -> Y {
         let node = &self.nodes[n];
         if t == node.t {
@@ -213,7 +213,7 @@ impl Trajectory {
         }
     }
 
-    /// The outputs at `t` [s] since line stretch (t >= 0). `cursor` caches the node interval
+    /// The outputs at `t` \[s\] since line stretch (t >= 0). `cursor` caches the node interval
     /// of the previous call, so a forward-marching caller pays no search.
     #[inline]
     pub fn sample(&self, t: f64, cursor: &mut usize) -> Sample {
@@ -249,7 +249,7 @@ impl Trajectory {
         }
     }
 
-    /// The running maximum of F_D over [0, s.t], exact: F_D is monotone between the located
+    /// The running maximum of F_D over \[0, s.t\], exact: F_D is monotone between the located
     /// interior peaks, the kink at t_f and the ends.
     pub fn shock(&self, s: &Sample) -> Shock {
         let mut F_max = self.F_D0;

@@ -16,17 +16,17 @@ use crate::physics::Parachute;
 pub struct FixedStepRun {
     /// Events sampled at the steps.
     pub events: Events,
-    /// Velocity [m/s] at the last step.
+    /// Velocity \[m/s\] at the last step.
     pub V: f64,
-    /// Distance [m] at the last step.
+    /// Distance \[m\] at the last step.
     pub x: f64,
-    /// Time of the last step [s].
+    /// Time of the last step \[s\].
     pub t: f64,
     /// Steps taken.
     pub steps: u64,
 }
 
-/// Forward Euler on Eq. 6 with step `dt` [s] from line stretch until `t_end` [s] (or until
+/// Forward Euler on Eq. 6 with step `dt` \[s\] from line stretch until `t_end` \[s\] (or until
 /// the steady instant, if `stop_at_steady`).
 #[allow(non_snake_case)]
 pub fn run(p: &Parachute, dt: f64, t_end: f64, stop_at_steady: bool) -> FixedStepRun {

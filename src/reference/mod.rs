@@ -17,19 +17,19 @@ use crate::physics::Parachute;
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Events {
-    /// Largest drag force F_max [N] over the run.
+    /// Largest drag force F_max \[N\] over the run.
     pub F_max: f64,
-    /// Its instant t_O [s] since line stretch.
+    /// Its instant t_O \[s\] since line stretch.
     pub t_O: f64,
-    /// F_max/(m·g) - 1 [1].
+    /// F_max/(m·g) - 1 \[1\].
     pub a_max_g: f64,
-    /// First instant t >= t_f with |V/V_t - 1| <= SF - 1 [s] (NaN if not reached).
+    /// First instant t >= t_f with |V/V_t - 1| <= SF - 1 \[s\] (NaN if not reached).
     pub t_steady: f64,
-    /// Distance travelled until t_steady [m] (NaN if not reached).
+    /// Distance travelled until t_steady \[m\] (NaN if not reached).
     pub x_steady: f64,
 }
 
-/// dV/dt of Eq. 6 [m/s2], written out again here from Eqs. 3-5 so that the references share
+/// dV/dt of Eq. 6 \[m/s2\], written out again here from Eqs. 3-5 so that the references share
 /// no code with the physics core but the parameters.
 #[allow(non_snake_case)]
 pub(crate) fn dV_dt(p: &Parachute, t: f64, V: f64) -> f64 {
@@ -41,7 +41,7 @@ pub(crate) fn dV_dt(p: &Parachute, t: f64, V: f64) -> f64 {
     p.g - 0.5 * p.rho * cda * V * V / p.m
 }
 
-/// Whether `V` [m/s] is steady by the factor SF: |V/V_t - 1| <= SF - 1.
+/// Whether `V` \[m/s\] is steady by the factor SF: |V/V_t - 1| <= SF - 1.
 #[allow(non_snake_case)]
 pub(crate) fn is_steady(p: &Parachute, V: f64) -> bool {
     (V / p.V_t - 1.0).abs() <= p.SF - 1.0

@@ -27,7 +27,7 @@ pub struct Reference {
 
 #[allow(non_snake_case)]
 impl Reference {
-    /// The reference from line stretch until `t_end` [s], extended if needed until the descent
+    /// The reference from line stretch until `t_end` \[s\], extended if needed until the descent
     /// is steady (at most `max_steps` steps).
     pub fn new(p: &Parachute, t_end: f64) -> Reference {
         const MAX_STEPS: usize = 50_000_000;
@@ -93,12 +93,12 @@ impl Reference {
         ]
     }
 
-    /// Last time covered [s].
+    /// Last time covered \[s\].
     pub fn t_end(&self) -> f64 {
         self.p.t_f + (self.post.len() - 1) as f64 * self.h2
     }
 
-    /// (V [m/s], x [m]) at `t` in [0, t_end] (panics beyond: a long partial step would not
+    /// (V \[m/s\], x \[m\]) at `t` in \[0, t_end\] (panics beyond: a long partial step would not
     /// be a reference).
     pub fn at(&self, t: f64) -> [f64; 2] {
         assert!(
@@ -129,7 +129,7 @@ impl Reference {
         }
     }
 
-    /// F_D [N] at `t`.
+    /// F_D \[N\] at `t`.
     pub fn F_D(&self, t: f64) -> f64 {
         let V = self.at(t)[0];
         0.5 * self.p.rho * self.cda(t) * V * V

@@ -61,7 +61,7 @@ pub struct Library {
 }
 
 impl Library {
-    /// Extracts binaries/linux64/<id>.so from `fmu` into `dir` and loads it.
+    /// Extracts `binaries/linux64/<id>.so` from `fmu` into `dir` and loads it.
     pub fn load(fmu: &Path, dir: &Path) -> Result<Library, String> {
         let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
         let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;

@@ -33,41 +33,45 @@ fn memcheck() -> Result<(), String> {
         .arg("20"))
 }
 
+/// Cargo of the nightly toolchain (through rustup: the CARGO this task runs under is the
+/// stable toolchain's binary, which knows no `+nightly`).
+fn nightly_cargo() -> Command {
+    let mut c = Command::new("rustup");
+    c.args(["run", "nightly", "cargo"]);
+    c
+}
+
 /// The in-process C-ABI tests (tests/integration/c_abi.rs: a logger that calls back into
 /// the FMU, FMU-state handles, crafted states) under Miri, with real variadic loggers.
 /// Strict provenance: FMU-state handles are numbers, never addresses. Deterministic floats:
 /// Miri otherwise perturbs exp and ln by a few ulps per call, and the bit-for-bit
 /// continuation test compares two computations of the same descent.
+/// Both aliasing models: Stacked Borrows (Miri's default), then Tree Borrows.
 fn miri() -> Result<(), String> {
-    sh(Command::new(crate::cargo())
-        .args([
-            "+nightly",
-            "miri",
-            "test",
-            "--test",
-            "integration",
-            "c_abi::",
-        ])
-        .env(
-            "MIRIFLAGS",
-            "-Zmiri-strict-provenance -Zmiri-deterministic-floats",
-        ))
+    for model in ["", " -Zmiri-tree-borrows"] {
+        let flags = format!("-Zmiri-strict-provenance -Zmiri-deterministic-floats{model}");
+        sh(nightly_cargo()
+            .args(["miri", "test", "--test", "integration", "c_abi::"])
+            .env("MIRIFLAGS", flags))?;
+    }
+    Ok(())
 }
 
 /// The same tests, and the fuzzers of the C ABI and of serialized states, on an
 /// AddressSanitizer build (nightly; its own target directory).
 fn asan() -> Result<(), String> {
-    sh(Command::new(crate::cargo())
+    let target = ["--target", "x86_64-unknown-linux-gnu"];
+    sh(nightly_cargo()
+        .arg("test")
+        .args(target)
         .args([
-            "+nightly",
-            "test",
-            "--target",
-            "x86_64-unknown-linux-gnu",
             "--test",
             "integration",
             "--",
+            "c_abi::",
+            "state_fuzz::",
+            "fuzz_api::",
         ])
-        .args(["c_abi::", "state_fuzz::", "fuzz_api::"])
         .env("RUSTFLAGS", "-Zsanitizer=address")
         .env("CARGO_TARGET_DIR", root().join("target/asan"))
         .env("PARACHUTE_FUZZ_SEQUENCES", "10000"))
