@@ -21,7 +21,7 @@ use parachute::physics::{Inputs, Parachute, CANOPIES};
 use parachute::reference::{fixed_step, rk4::Reference, Events};
 use std::fmt::Write as _;
 use std::hint::black_box;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// Median and quartiles of one measurement [ns per unit].
@@ -148,42 +148,96 @@ fn sci(v: f64) -> String {
 }
 
 #[allow(non_snake_case)]
-fn main() {
+/// The command line: `--out DIR`, `--quick`, `--lib PATH`.
+struct Args {
+    out_dir: PathBuf,
+    quick: bool,
+    lib: String,
+}
+
+fn args() -> Args {
     let mut args = std::env::args().skip(1);
-    let mut out_dir = PathBuf::from("target/bench");
-    let mut quick = false;
-    let mut lib = std::env::var("PARACHUTE_LIB")
-        .unwrap_or_else(|_| "target/release/libparachute_fmu.so".into());
-    while let Some(a) = args.next() {
-        match a.as_str() {
-            "--out" => out_dir = args.next().expect("--out DIR").into(),
-            "--quick" => quick = true,
-            "--lib" => lib = args.next().expect("--lib PATH"),
+    let mut a = Args {
+        out_dir: PathBuf::from("target/bench"),
+        quick: false,
+        lib: std::env::var("PARACHUTE_LIB")
+            .unwrap_or_else(|_| "target/release/libparachute_fmu.so".into()),
+    };
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--out" => a.out_dir = args.next().expect("--out DIR").into(),
+            "--quick" => a.quick = true,
+            "--lib" => a.lib = args.next().expect("--lib PATH"),
             _ => {} // cargo bench passes --bench
         }
     }
+    a
+}
+
+const HS: [f64; 5] = [1e-4, 1e-3, 1e-2, 0.1, 1.0];
+const DTS: [f64; 4] = [1e-2, 1e-3, 1e-4, 1e-5];
+const TOLS: [f64; 5] = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12];
+const SPANS: [f64; 5] = [10.0, 1e2, 1e3, 1e4, 1e5];
+
+/// What the sections share: the harness, the FMU, Table 2's first row, its reference
+/// events and the Markdown being written.
+struct Bench<'a> {
+    h: Harness,
+    api: &'a Api,
+    p: Parachute,
+    case: Inputs,
+    reference: Events,
+    md: String,
+}
+
+/// The headline figures, for summary.json.
+struct Summary {
+    cost_ratio: f64,
+    acc_F: f64,
+    acc_x: f64,
+    post_1e3: f64,
+    fmu_10s: f64,
+    euler_10s: f64,
+}
+
+fn main() {
+    let Args {
+        out_dir,
+        quick,
+        lib,
+    } = args();
     std::fs::create_dir_all(&out_dir).expect("create the output directory");
     // SAFETY: loading the FMU's own shared library runs no initialisers beyond Rust's std.
     let library = unsafe { libloading::Library::new(&lib) }
         .unwrap_or_else(|e| panic!("cannot load {lib}: {e} (run `cargo xtask fmu` first)"));
     let api = Api::load(&library);
-    let hs = [1e-4, 1e-3, 1e-2, 0.1, 1.0];
-    let dts = [1e-2, 1e-3, 1e-4, 1e-5];
-    let tols = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12];
-    let spans = [10.0, 1e2, 1e3, 1e4, 1e5];
-    let mut h = Harness {
-        budget: Duration::from_millis(if quick { 30 } else { 600 }),
-        progress: (
-            0,
-            2 * hs.len() + 2 + 2 * CANOPIES.len() + dts.len() + tols.len() + spans.len() + 2,
-        ),
-    };
     let case = Inputs::default(); // Table 2, first row
     let p = Parachute::new(&case).expect("Table 2 case");
-    let reference = Reference::new(&p, 10.0).events_until(10.0);
-    let mut md = String::new();
+    let steps = 2 * HS.len() + 2 + 2 * CANOPIES.len() + DTS.len() + TOLS.len() + SPANS.len() + 2;
+    let mut b = Bench {
+        h: Harness {
+            budget: Duration::from_millis(if quick { 30 } else { 600 }),
+            progress: (0, steps),
+        },
+        api: &api,
+        p,
+        case,
+        reference: Reference::new(&p, 10.0).events_until(10.0),
+        md: String::new(),
+    };
+    let post_1e3 = master_loop(&mut b);
+    let summary = target_run(&mut b, post_1e3);
+    full_runs(&mut b);
+    let csv = work_precision(&mut b);
+    span_cost(&mut b);
+    write_outputs(&out_dir, &b.md, &csv, &summary);
+}
 
-    // --- 1. the master loop, per step, while filling and after full inflation -------------
+/// Section 1: the master loop, per step, while filling and after full inflation; returns the cost
+/// of one step after inflation at h = 1e-3 \[ns\].
+fn master_loop(b: &mut Bench) -> f64 {
+    let Bench { h, api, p, md, .. } = b;
+    let hs = HS;
     let mut loop_rows = Vec::new();
     for &hh in &hs {
         // the steps that end strictly before t_f, and those from t_f to the end of the
@@ -192,19 +246,19 @@ fn main() {
         let n_post = ((10.0 - p.t_f) / hh).floor() as u64;
         let fill = (n_fill > 0).then(|| {
             h.measure(&format!("doStep+GetReal while filling, h = {hh:e}"), || {
-                phase(&api, 0.0, hh, n_fill)
+                phase(api, 0.0, hh, n_fill)
             })
         });
         let post = h.measure(
             &format!("doStep+GetReal after inflation, h = {hh:e}"),
-            || phase(&api, p.t_f, hh, n_post),
+            || phase(api, p.t_f, hh, n_post),
         );
         loop_rows.push((hh, fill, post));
     }
     let euler_step = h.measure(
         "paper's method, one Euler step (dt = 1e-4, 10 s run)",
         || {
-            let r = timed(|| fixed_step::run(&p, 1e-4, 10.0, false).steps);
+            let r = timed(|| fixed_step::run(p, 1e-4, 10.0, false).steps);
             black_box(r)
         },
     );
@@ -237,30 +291,41 @@ fn main() {
     }
     writeln!(md, "\nBaseline in the same run: the paper's method costs {:.1} ns per Euler step of Eq. 6 (averaged over a 10 s run at dt = 1e-4 s), that is {:.3e} ns per simulated second.\n", euler_step.median, euler_step.median / 1e-4).unwrap();
 
-    // --- 2. the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4 ------------------
+    loop_rows[1].2.median
+}
+
+/// Section 2, the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4.
+fn target_run(b: &mut Bench, post_1e3: f64) -> Summary {
+    let Bench {
+        h,
+        api,
+        p,
+        case,
+        reference,
+        md,
+    } = b;
     let fmu_10s = h.measure("FMU: full 10 s run, h = 1e-3 (instantiate to free)", || {
         timed(|| {
-            black_box(fmu_run(&api, &case, 1e-3, 10.0, None));
+            black_box(fmu_run(api, case, 1e-3, 10.0, None));
             1
         })
     });
     let euler_10s = h.measure("paper's method: full 10 s run, dt = 1e-4", || {
         timed(|| {
-            black_box(fixed_step::run(&p, 1e-4, 10.0, false));
+            black_box(fixed_step::run(p, 1e-4, 10.0, false));
             1
         })
     });
-    let (fmu_F, fmu_x) = fmu_run(&api, &case, 1e-3, 10.0, None);
-    let e_run = fixed_step::run(&p, 1e-4, 10.0, false).events;
-    let fmu_err = event_error(fmu_F, fmu_x, &reference);
-    let eul_err = event_error(e_run.F_max, e_run.x_steady, &reference);
+    let (fmu_F, fmu_x) = fmu_run(api, case, 1e-3, 10.0, None);
+    let e_run = fixed_step::run(p, 1e-4, 10.0, false).events;
+    let fmu_err = event_error(fmu_F, fmu_x, reference);
+    let eul_err = event_error(e_run.F_max, e_run.x_steady, reference);
     // the reference's own accuracy bounds how small a measured error can be
     let floor = 1e-13;
     let gain = |e: f64, f: f64| e / f.max(floor);
     let cost_ratio = fmu_10s.median / euler_10s.median;
     let acc_F = gain(eul_err.0, fmu_err.0);
     let acc_x = gain(eul_err.1, fmu_err.1);
-    let post_1e3 = loop_rows[1].2.median;
     writeln!(md, "### Target: a 10 s run of the master loop\n").unwrap();
     writeln!(
         md,
@@ -306,7 +371,21 @@ fn main() {
     )
     .unwrap();
 
-    // --- 3. full runs to the steady instant, all of Table 2 --------------------------------
+    Summary {
+        cost_ratio,
+        acc_F,
+        acc_x,
+        post_1e3,
+        fmu_10s: fmu_10s.median,
+        euler_10s: euler_10s.median,
+    }
+}
+
+/// Section 3: full runs to the steady instant, all of Table 2.
+fn full_runs(b: &mut Bench) {
+    let Bench {
+        h, api, case, md, ..
+    } = b;
     writeln!(
         md,
         "### Full runs to the steady instant, Table 2 (m = 100 kg, V0 = 100 m/s)\n"
@@ -319,11 +398,11 @@ fn main() {
     for c in &CANOPIES {
         let inp = Inputs {
             canopy: c.no,
-            ..case
+            ..*case
         };
         let pc = Parachute::new(&inp).expect("Table 2 case");
         let run = || {
-            let mut fmu = Fmu::new(&api);
+            let mut fmu = Fmu::new(api);
             fmu.set_integer(vr::canopy, c.no);
             fmu.initialize(None);
             let mut out = [0.0; 3];
@@ -371,8 +450,19 @@ fn main() {
         ratios[8], ratios[0], ratios[15]
     )
     .unwrap();
+}
 
-    // --- 4. work-precision ----------------------------------------------------------------
+/// Section 4, work and precision: Euler at four steps, the FMU at five tolerances; returns the CSV.
+fn work_precision(b: &mut Bench) -> String {
+    let Bench {
+        h,
+        api,
+        p,
+        case,
+        reference,
+        md,
+    } = b;
+    let (dts, tols) = (DTS, TOLS);
     let mut csv = String::from("method,setting,cost_ns,err_F_max,err_x_steady\n");
     writeln!(md, "### Work and precision (10 s run, Table 2 first row)\n").unwrap();
     writeln!(
@@ -384,12 +474,12 @@ fn main() {
     for &dt in &dts {
         let s = h.measure(&format!("paper's method, dt = {dt:e}"), || {
             timed(|| {
-                black_box(fixed_step::run(&p, dt, 10.0, false));
+                black_box(fixed_step::run(p, dt, 10.0, false));
                 1
             })
         });
-        let e = fixed_step::run(&p, dt, 10.0, false).events;
-        let (eF, ex) = event_error(e.F_max, e.x_steady, &reference);
+        let e = fixed_step::run(p, dt, 10.0, false).events;
+        let (eF, ex) = event_error(e.F_max, e.x_steady, reference);
         writeln!(
             md,
             "| paper's method (Euler) | dt = {dt:e} s | {} | {} | {} |",
@@ -403,12 +493,12 @@ fn main() {
     for &tol in &tols {
         let s = h.measure(&format!("FMU 10 s run, tolerance {tol:e}"), || {
             timed(|| {
-                black_box(fmu_run(&api, &case, 1e-3, 10.0, Some(tol)));
+                black_box(fmu_run(api, case, 1e-3, 10.0, Some(tol)));
                 1
             })
         });
-        let (F, x) = fmu_run(&api, &case, 1e-3, 10.0, Some(tol));
-        let (eF, ex) = event_error(F, x, &reference);
+        let (F, x) = fmu_run(api, case, 1e-3, 10.0, Some(tol));
+        let (eF, ex) = event_error(F, x, reference);
         writeln!(
             md,
             "| FMU (h = 1e-3 s) | tolerance = {tol:e} | {} | {} | {} |",
@@ -421,7 +511,13 @@ fn main() {
     }
     writeln!(md).unwrap();
 
-    // --- 5. cost against the simulated span ----------------------------------------------
+    csv
+}
+
+/// Section 5: cost against the simulated span, and instantiate + initialize + free.
+fn span_cost(b: &mut Bench) {
+    let Bench { h, api, p, md, .. } = b;
+    let spans = SPANS;
     writeln!(
         md,
         "### Cost against the simulated time span (h = 1 s after inflation)\n"
@@ -432,7 +528,7 @@ fn main() {
     for &span in &spans {
         let n = span as u64;
         let s = h.measure(&format!("after inflation to t = {span:e} s, h = 1"), || {
-            let mut fmu = Fmu::new(&api);
+            let mut fmu = Fmu::new(api);
             fmu.initialize(None);
             assert_eq!(fmu.do_step(0.0, p.t_f), 0);
             let mut out = [0.0; 3];
@@ -450,7 +546,7 @@ fn main() {
         "instantiate + initialize + free (the filling-phase integration)",
         || {
             timed(|| {
-                let mut fmu = Fmu::new(&api);
+                let mut fmu = Fmu::new(api);
                 fmu.initialize(None);
                 1
             })
@@ -462,14 +558,16 @@ fn main() {
         fmt_ns(init.median)
     )
     .unwrap();
+}
 
+fn write_outputs(out_dir: &Path, md: &str, csv: &str, s: &Summary) {
     std::fs::write(out_dir.join("tables.md"), md).expect("write tables.md");
     std::fs::write(out_dir.join("work_precision.csv"), csv).expect("write work_precision.csv");
     std::fs::write(
         out_dir.join("summary.json"),
         format!(
-            "{{\"cost_ratio\": {cost_ratio}, \"accuracy_gain_F_max\": {acc_F}, \"accuracy_gain_x_steady\": {acc_x}, \"post_step_ns\": {post_1e3}, \"fmu_10s_ns\": {}, \"euler_10s_ns\": {}}}\n",
-            fmu_10s.median, euler_10s.median
+            "{{\"cost_ratio\": {}, \"accuracy_gain_F_max\": {}, \"accuracy_gain_x_steady\": {}, \"post_step_ns\": {}, \"fmu_10s_ns\": {}, \"euler_10s_ns\": {}}}\n",
+            s.cost_ratio, s.acc_F, s.acc_x, s.post_1e3, s.fmu_10s, s.euler_10s
         ),
     )
     .expect("write summary.json");

@@ -48,15 +48,22 @@ impl<'a> Reader<'a> {
         self.data = tail;
         Ok(head)
     }
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], ReadError> {
+        let (head, tail) = self
+            .data
+            .split_first_chunk::<N>()
+            .ok_or("serialized FMU state is truncated")?;
+        self.data = tail;
+        Ok(*head)
+    }
     pub fn f64(&mut self) -> Result<f64, ReadError> {
-        let b = self.take(8)?;
-        Ok(f64::from_bits(u64::from_le_bytes(b.try_into().unwrap())))
+        Ok(f64::from_le_bytes(self.array()?))
     }
     pub fn u32(&mut self) -> Result<u32, ReadError> {
-        Ok(u32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+        Ok(u32::from_le_bytes(self.array()?))
     }
     pub fn i32(&mut self) -> Result<i32, ReadError> {
-        Ok(i32::from_le_bytes(self.take(4)?.try_into().unwrap()))
+        Ok(i32::from_le_bytes(self.array()?))
     }
     pub fn bool(&mut self) -> Result<bool, ReadError> {
         match self.take(1)?[0] {

@@ -4,7 +4,7 @@
 //! is the right-hand limit (the canopy is full from t_f on), which is the value a master needs
 //! to extrapolate over the next step.
 
-use super::params::{ratio_pow, Parachute};
+use super::params::{ratio_pow, Parachute, Side};
 
 /// d^k(CDA)/dt^k for k = 0, 1, 2 at `t` \[s\] since line stretch (right-hand limits), or `None`
 /// where a derivative is infinite (t = 0 with beta < 2, beta ≠ 1).
@@ -17,7 +17,7 @@ pub fn CDA_derivs(p: &Parachute, t: f64) -> Option<[f64; 3]> {
     let r = t / p.t_f;
     let dA = p.CDA0 - p.CDA_i;
     let b = p.beta;
-    let d1 = dA * b / p.t_f * ratio_pow(r, b - 1.0);
+    let d1 = p.dCDA_dt(t, Side::Right);
     let d2 = if b == 1.0 {
         0.0
     } else {
@@ -47,8 +47,8 @@ pub struct TimeDerivs {
 pub fn time_derivs(p: &Parachute, t: f64, V: f64, x: f64) -> Option<TimeDerivs> {
     let c = CDA_derivs(p, t)?;
     let q = 0.5 * p.rho;
-    let F = q * c[0] * V * V;
-    let a = p.g - F / p.m;
+    let F = p.F_D(c[0], V);
+    let a = p.accel_of(F);
     let dF = q * (c[1] * V * V + 2.0 * c[0] * V * a);
     let da = -dF / p.m;
     let d2F = q * (c[2] * V * V + 4.0 * c[1] * V * a + 2.0 * c[0] * (a * a + V * da));
@@ -101,12 +101,11 @@ pub fn dCDA_dparams(p: &Parachute, t: f64, sized: bool) -> (f64, f64) {
 #[allow(non_snake_case)]
 pub fn shock_indicator(p: &Parachute, t: f64, V: f64) -> f64 {
     let t = t.clamp(0.0, p.t_f);
-    let r = t / p.t_f;
-    let a = p.g - p.F_D(p.CDA(t), V) / p.m;
+    let a = p.accel(t, V);
     if p.CDA_i == 0.0 && p.beta > 1.0 {
         return (p.beta * V * V + 2.0 * t * V * a) / (p.V0 * p.V0);
     }
-    let dCDA = (p.CDA0 - p.CDA_i) * p.beta / p.t_f * ratio_pow(r, p.beta - 1.0);
+    let dCDA = p.dCDA_dt(t, Side::Left);
     let dF = 0.5 * p.rho * (dCDA * V * V + 2.0 * p.CDA(t) * V * a);
     let z = dF / (0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f);
     if z.is_finite() {

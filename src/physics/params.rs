@@ -133,6 +133,15 @@ pub fn ratio_pow(r: f64, e: f64) -> f64 {
     }
 }
 
+/// Which one-sided limit a quantity that jumps at t_f takes there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    /// From before t_f: the filling law.
+    Left,
+    /// From after t_f: the full canopy (what a master extrapolating over the next step needs).
+    Right,
+}
+
 /// One fully determined descent: the effective values the equations use.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -233,6 +242,21 @@ impl Parachute {
         }
     }
 
+    /// d(CDA)/dt \[m2/s\] of Eq. 3 at `t` \[s\], with its one-sided limit at t_f named: the
+    /// filling law's slope from the left, 0 (a full canopy) from the right.
+    pub fn dCDA_dt(&self, t: f64, side: Side) -> f64 {
+        let filled = match side {
+            Side::Left => t > self.t_f,
+            Side::Right => t >= self.t_f,
+        };
+        if filled {
+            0.0
+        } else {
+            let r = t.max(0.0) / self.t_f;
+            (self.CDA0 - self.CDA_i) * self.beta / self.t_f * ratio_pow(r, self.beta - 1.0)
+        }
+    }
+
     /// Drag force F_D = ½·rho·CDA·V² \[N\] (Eq. 4).
     pub fn F_D(&self, CDA: f64, V: f64) -> f64 {
         0.5 * self.rho * CDA * V * V
@@ -250,7 +274,18 @@ impl Parachute {
 
     /// Acceleration dV/dt = g - F_D/m \[m/s2\] (Eq. 5; positive downwards).
     pub fn accel(&self, t: f64, V: f64) -> f64 {
-        self.g - self.F_D(self.CDA(t), V) / self.m
+        self.accel_of(self.F_D(self.CDA(t), V))
+    }
+
+    /// Acceleration dV/dt = g - F_D/m \[m/s2\] for a drag force `F_D` \[N\] (Eq. 5).
+    pub fn accel_of(&self, F_D: f64) -> f64 {
+        self.g - F_D / self.m
+    }
+
+    /// The peak deceleration in multiples of g for a peak drag force `F_max` \[N\]:
+    /// F_max/(m·g) - 1 \[1\] (the paper's "maximum acceleration").
+    pub fn a_max_g(&self, F_max: f64) -> f64 {
+        F_max / (self.m * self.g) - 1.0
     }
 }
 

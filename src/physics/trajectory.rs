@@ -87,7 +87,10 @@ impl Trajectory {
             atol: [rtol * 1e-3 * v_scale, rtol * 1e-3 * v_scale * p.t_f],
         };
         let nodes = dopri::integrate(&rhs, 0.0, [p.V0, 0.0], p.t_f, &tol, MAX_STEPS)?;
-        let end = nodes.last().expect("integrate returns at least one node");
+        // integrate returns the initial node at least
+        let Some(end) = nodes.last() else {
+            return Err(SolverError::StepSizeUnderflow { t: 0.0 });
+        };
         let (V_f, x_f) = (end.y[0], end.y[1]);
         let post = ConstantDragDescent::new(p.t_f, V_f, x_f, p.V_t, p.g);
         let t_steady = post.steady_time(p.SF);
@@ -271,7 +274,7 @@ impl Trajectory {
         Shock {
             F_max,
             t_O,
-            a_max_g: F_max / (self.p.m * self.p.g) - 1.0,
+            a_max_g: self.p.a_max_g(F_max),
         }
     }
 

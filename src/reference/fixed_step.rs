@@ -28,8 +28,19 @@ pub struct FixedStepRun {
 
 /// Forward Euler on Eq. 6 with step `dt` \[s\] from line stretch until `t_end` \[s\] (or until
 /// the steady instant, if `stop_at_steady`).
-#[allow(non_snake_case)]
 pub fn run(p: &Parachute, dt: f64, t_end: f64, stop_at_steady: bool) -> FixedStepRun {
+    run_observed(p, dt, t_end, stop_at_steady, |_, _, _| {})
+}
+
+/// [`run`], calling `observe(t, V, x)` with the state after every step.
+#[allow(non_snake_case)]
+pub fn run_observed(
+    p: &Parachute,
+    dt: f64,
+    t_end: f64,
+    stop_at_steady: bool,
+    mut observe: impl FnMut(f64, f64, f64),
+) -> FixedStepRun {
     let (mut V, mut x) = (p.V0, 0.0);
     let mut F_max = f64::NEG_INFINITY;
     let mut t_O = 0.0;
@@ -56,6 +67,7 @@ pub fn run(p: &Parachute, dt: f64, t_end: f64, stop_at_steady: bool) -> FixedSte
         x += dt * V;
         V += dt * a;
         k += 1;
+        observe(k as f64 * dt, V, x);
     }
     FixedStepRun {
         events: Events {
