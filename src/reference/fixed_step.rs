@@ -7,7 +7,7 @@
 //! It exists as a baseline for benchmarks and reports, so it is written as plainly as the
 //! paper describes it, not tuned.
 
-use super::{dV_dt, is_steady, Events};
+use super::{dV_dt, is_steady, Events, Params};
 use crate::physics::Parachute;
 
 /// The result of one fixed-step run.
@@ -41,6 +41,7 @@ pub fn run_observed(
     stop_at_steady: bool,
     mut observe: impl FnMut(f64, f64, f64),
 ) -> FixedStepRun {
+    let q = Params::from(p);
     let (mut V, mut x) = (p.V0, 0.0);
     let mut F_max = f64::NEG_INFINITY;
     let mut t_O = 0.0;
@@ -48,13 +49,13 @@ pub fn run_observed(
     let mut k = 0u64;
     loop {
         let t = k as f64 * dt;
-        let a = dV_dt(p, t, V);
+        let a = dV_dt(&q, t, V);
         let F_D = p.m * (p.g - a);
         if F_D > F_max {
             F_max = F_D;
             t_O = t;
         }
-        if t_steady.is_nan() && t >= p.t_f && is_steady(p, V) {
+        if t_steady.is_nan() && t >= p.t_f && is_steady(&q, V) {
             t_steady = t;
             x_steady = x;
             if stop_at_steady {
@@ -90,20 +91,37 @@ mod tests {
     use crate::physics::Inputs;
     use crate::reference::rk4::Reference;
 
-    /// Forward Euler converges at first order: halving dt halves the error in x_steady and
-    /// F_max (to within 20 %, the grid's phase relative to the events varies).
+    /// Forward Euler converges at first order: the least-squares slope of log(error) against
+    /// log(dt) over dt = 1e-3 ... 6.25e-5 (five halvings) is 1 to within 0.1 for F_max and
+    /// x_steady. A single halving is not enough: x_steady is read at the first step past the
+    /// steady instant, whose offset from it varies with dt and bends a two-point order by up
+    /// to 0.3.
     #[test]
     fn converges_at_first_order_to_the_reference() {
         let p = Parachute::new(&Inputs::default()).unwrap();
         let r = Reference::new(&p, 0.0).events_until(f64::INFINITY);
-        let err = |dt: f64| {
-            let e = run(&p, dt, 100.0, true).events;
-            ((e.x_steady - r.x_steady).abs(), (e.F_max - r.F_max).abs())
+        let dts: Vec<f64> = (0..5).map(|k| 1e-3 / f64::from(1 << k)).collect();
+        let errs: Vec<(f64, f64)> = dts
+            .iter()
+            .map(|&dt| {
+                let e = run(&p, dt, 100.0, true).events;
+                ((e.x_steady - r.x_steady).abs(), (e.F_max - r.F_max).abs())
+            })
+            .collect();
+        let slope = |ys: Vec<f64>| {
+            let xs: Vec<f64> = dts.iter().map(|d| d.ln()).collect();
+            let ys: Vec<f64> = ys.iter().map(|y| y.ln()).collect();
+            let n = xs.len() as f64;
+            let (mx, my) = (xs.iter().sum::<f64>() / n, ys.iter().sum::<f64>() / n);
+            let sxy: f64 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+            let sxx: f64 = xs.iter().map(|x| (x - mx) * (x - mx)).sum();
+            sxy / sxx
         };
-        let (a, b) = (err(1e-4), err(0.5e-4));
-        for (ea, eb) in [(a.0, b.0), (a.1, b.1)] {
-            let order = (ea / eb).log2();
-            assert!((0.6..1.4).contains(&order), "observed order {order}");
+        for (what, order) in [
+            ("x_steady", slope(errs.iter().map(|e| e.0).collect())),
+            ("F_max", slope(errs.iter().map(|e| e.1).collect())),
+        ] {
+            assert!((order - 1.0).abs() < 0.1, "{what}: observed order {order}");
         }
     }
 }

@@ -6,7 +6,7 @@
 //! Between nodes, one partial RK4 step from the node before. Events by bisection (to the
 //! last bit) on the analytic dF_D/dt and on the steady criterion, on that solution.
 
-use super::{dV_dt, is_steady, Events};
+use super::{dV_dt, is_steady, Case, Events, Params};
 use crate::physics::Parachute;
 
 /// Least grid steps per filling time.
@@ -14,7 +14,7 @@ pub const STEPS_PER_T_F: f64 = 16384.0;
 
 /// The reference solution of one descent.
 pub struct Reference {
-    p: Parachute,
+    p: Params,
     /// Step of the filling phase.
     h: f64,
     /// (V, x) at t = k·h, k = 0..=2^14 (the last at t_f).
@@ -30,6 +30,16 @@ impl Reference {
     /// The reference from line stretch until `t_end` \[s\], extended if needed until the descent
     /// is steady (at most `max_steps` steps).
     pub fn new(p: &Parachute, t_end: f64) -> Reference {
+        Reference::with(&Params::from(p), t_end)
+    }
+
+    /// The independent reference for `case`: its parameters derived by [`Params::derive`].
+    pub fn independent(case: &Case, t_end: f64) -> Reference {
+        Reference::with(&Params::derive(case), t_end)
+    }
+
+    /// The reference for `p` until `t_end` \[s\] (extended until steady).
+    pub fn with(p: &Params, t_end: f64) -> Reference {
         const MAX_STEPS: usize = 50_000_000;
         // 2^14 steps per t_f, more (a power of 2, so that the grid still ends exactly at t_f)
         // while a step exceeds 1/2048 of the time scale V_t/g, or where beta < 1 makes the
@@ -72,7 +82,7 @@ impl Reference {
     }
 
     /// The parameters.
-    pub fn parachute(&self) -> &Parachute {
+    pub fn params(&self) -> &Params {
         &self.p
     }
 

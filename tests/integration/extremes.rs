@@ -56,8 +56,7 @@ fn check_at(f: &mut Fmu, r: &Reference, t: f64, rel: f64, what: &str) {
         assert_eq!(f.do_step(now, t - now), 0, "{what}: step to {t}");
     }
     let y = r.at(t);
-    let p = r.parachute();
-    let F = 0.5 * p.rho * p.CDA(t) * y[0] * y[0];
+    let F = r.F_D(t);
     assert!(all_finite(f), "{what}: a non-finite output at {t}");
     let (V, x, F_D) = (f.get_real(vr::V), f.get_real(vr::x), f.get_real(vr::F_D));
     assert!(close(V, y[0], rel), "{what} t {t}: V {V} vs {}", y[0]);

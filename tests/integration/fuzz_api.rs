@@ -187,6 +187,7 @@ fn random_call_sequences_never_crash_and_keep_the_invariants() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(100_000);
+    assert!(n > 0, "PARACHUTE_FUZZ_SEQUENCES = 0 tests nothing");
     let api = Api::in_process();
     let mut runner = TestRunner::new(Config {
         cases: n,
@@ -225,5 +226,25 @@ fn random_call_sequences_never_crash_and_keep_the_invariants() {
         CALLS.load(Relaxed),
         REFUSED.load(Relaxed),
         STEPS.load(Relaxed)
+    );
+    // the work that proves the run tested something: three in four sequences start from a
+    // valid initialization and half of those go on with legal calls, so a run makes about
+    // 19 calls and 2 successful steps a sequence (measured over 10^6); these floors are a
+    // quarter of that, so only a run that stopped stepping (or calling) fails them
+    let (calls, refused, steps) = (
+        CALLS.load(Relaxed),
+        REFUSED.load(Relaxed),
+        STEPS.load(Relaxed),
+    );
+    let n = u64::from(n);
+    assert!(calls >= 4 * n, "only {calls} calls in {n} sequences");
+    assert!(
+        steps >= n / 2,
+        "only {steps} successful steps in {n} sequences"
+    );
+    assert!(
+        calls - refused >= 2 * n,
+        "only {} successful calls",
+        calls - refused
     );
 }

@@ -13,6 +13,7 @@ mod derivatives;
 mod extremes;
 mod fmu_import;
 mod fuzz_api;
+mod independent;
 mod me_no_reinit;
 mod misuse;
 mod model_exchange;

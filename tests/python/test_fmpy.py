@@ -130,7 +130,9 @@ def test_table_2(fmu_path, row):
     assert abs(dt) <= 5e-3, dt
     assert abs(end["t_O"] - float(row["t_O_s"])) <= 0.01
     if canopy == 8:
-        # Flat circular: printed 23.48 g, accurate 23.01 g: the paper's own outlier, 2 % off.
-        assert -0.025 < da < -0.015, da
+        # Flat circular: printed 23.48 g against an accurate 23.01 g, the paper's own outlier:
+        # -2.00 %. The printed value's last digit is worth 0.02 %; the bound is 0.05 pp, as
+        # in tests/integration/paper_tables.rs.
+        assert abs(da - (-0.0200)) <= 5e-4, da
     else:
         assert abs(da) <= 1e-2, da
