@@ -80,640 +80,90 @@ macro_rules! __fmi2 {
         pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
             $crate::fmi2::abi::fmi2GetVersion()
         }
-
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::fmi2::abi::Component)  {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2FreeInstance::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetDebugLogging(c: $crate::fmi2::abi::Component, logging_on: $crate::fmi2::abi::Fmi2Boolean, n_categories: usize, categories: *const $crate::fmi2::abi::Fmi2String) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetDebugLogging::<$M>(c, logging_on, n_categories, categories) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetupExperiment(c: $crate::fmi2::abi::Component, tolerance_defined: $crate::fmi2::abi::Fmi2Boolean, tolerance: f64, start_time: f64, stop_time_defined: $crate::fmi2::abi::Fmi2Boolean, stop_time: f64) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetupExperiment::<$M>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterInitializationMode(c: $crate::fmi2::abi::Component) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2EnterInitializationMode::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2ExitInitializationMode(c: $crate::fmi2::abi::Component) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2ExitInitializationMode::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2Terminate(c: $crate::fmi2::abi::Component) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2Terminate::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2Reset(c: $crate::fmi2::abi::Component) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2Reset::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetReal(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *mut f64) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetReal::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetInteger(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *mut ::std::ffi::c_int) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetInteger::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetBoolean(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *mut $crate::fmi2::abi::Fmi2Boolean) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetBoolean::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetString(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *mut $crate::fmi2::abi::Fmi2String) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetString::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetReal(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *const f64) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetReal::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetInteger(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *const ::std::ffi::c_int) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetInteger::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetBoolean(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *const $crate::fmi2::abi::Fmi2Boolean) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetBoolean::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetString(c: $crate::fmi2::abi::Component, vr: *const $crate::fmi2::abi::ValueReference, nvr: usize, value: *const $crate::fmi2::abi::Fmi2String) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetString::<$M>(c, vr, nvr, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetFMUstate(c: $crate::fmi2::abi::Component, state: *mut $crate::fmi2::abi::FmuState) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetFMUstate::<$M>(c, state) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetFMUstate(c: $crate::fmi2::abi::Component, state: $crate::fmi2::abi::FmuState) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetFMUstate::<$M>(c, state) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2FreeFMUstate(c: $crate::fmi2::abi::Component, state: *mut $crate::fmi2::abi::FmuState) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2FreeFMUstate::<$M>(c, state) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: $crate::fmi2::abi::Component, state: $crate::fmi2::abi::FmuState, size: *mut usize) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SerializedFMUstateSize::<$M>(c, state, size) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SerializeFMUstate(c: $crate::fmi2::abi::Component, state: $crate::fmi2::abi::FmuState, serialized: *mut ::std::ffi::c_char, size: usize) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SerializeFMUstate::<$M>(c, state, serialized, size) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: $crate::fmi2::abi::Component, serialized: *const ::std::ffi::c_char, size: usize, state: *mut $crate::fmi2::abi::FmuState) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2DeSerializeFMUstate::<$M>(c, serialized, size, state) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: $crate::fmi2::abi::Component, v_unknown_ref: *const $crate::fmi2::abi::ValueReference, n_unknown: usize, v_known_ref: *const $crate::fmi2::abi::ValueReference, n_known: usize, dv_known: *const f64, dv_unknown: *mut f64) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetDirectionalDerivative::<$M>(c, v_unknown_ref, n_unknown, v_known_ref, n_known, dv_known, dv_unknown) }
-        }
-
-        $crate::__fmi2_cs!($cs [$a] $M);
-        $crate::__fmi2_me!($me [$a] $M);
+        // the C types of the signatures below, by their short names
+        #[allow(unused_imports)]
+        use $crate::fmi2::abi::{Component, EventInfoC, Fmi2Boolean, Fmi2Status, Fmi2String, FmuState, ValueReference};
+        #[allow(unused_imports)]
+        use ::std::ffi::{c_char, c_int};
+        $crate::__fmi2_fns!(yes [$a] $M;
+        FreeInstance => fmi2FreeInstance(c: Component) -> ();
+        SetDebugLogging => fmi2SetDebugLogging(c: Component, logging_on: Fmi2Boolean, n_categories: usize, categories: *const Fmi2String) -> Fmi2Status;
+        SetupExperiment => fmi2SetupExperiment(c: Component, tolerance_defined: Fmi2Boolean, tolerance: f64, start_time: f64, stop_time_defined: Fmi2Boolean, stop_time: f64) -> Fmi2Status;
+        EnterInitializationMode => fmi2EnterInitializationMode(c: Component) -> Fmi2Status;
+        ExitInitializationMode => fmi2ExitInitializationMode(c: Component) -> Fmi2Status;
+        Terminate => fmi2Terminate(c: Component) -> Fmi2Status;
+        Reset => fmi2Reset(c: Component) -> Fmi2Status;
+        GetReal => fmi2GetReal(c: Component, vr: *const ValueReference, nvr: usize, value: *mut f64) -> Fmi2Status;
+        GetInteger => fmi2GetInteger(c: Component, vr: *const ValueReference, nvr: usize, value: *mut c_int) -> Fmi2Status;
+        GetBoolean => fmi2GetBoolean(c: Component, vr: *const ValueReference, nvr: usize, value: *mut Fmi2Boolean) -> Fmi2Status;
+        GetString => fmi2GetString(c: Component, vr: *const ValueReference, nvr: usize, value: *mut Fmi2String) -> Fmi2Status;
+        SetReal => fmi2SetReal(c: Component, vr: *const ValueReference, nvr: usize, value: *const f64) -> Fmi2Status;
+        SetInteger => fmi2SetInteger(c: Component, vr: *const ValueReference, nvr: usize, value: *const c_int) -> Fmi2Status;
+        SetBoolean => fmi2SetBoolean(c: Component, vr: *const ValueReference, nvr: usize, value: *const Fmi2Boolean) -> Fmi2Status;
+        SetString => fmi2SetString(c: Component, vr: *const ValueReference, nvr: usize, value: *const Fmi2String) -> Fmi2Status;
+        GetFMUstate => fmi2GetFMUstate(c: Component, state: *mut FmuState) -> Fmi2Status;
+        SetFMUstate => fmi2SetFMUstate(c: Component, state: FmuState) -> Fmi2Status;
+        FreeFMUstate => fmi2FreeFMUstate(c: Component, state: *mut FmuState) -> Fmi2Status;
+        SerializedFMUstateSize => fmi2SerializedFMUstateSize(c: Component, state: FmuState, size: *mut usize) -> Fmi2Status;
+        SerializeFMUstate => fmi2SerializeFMUstate(c: Component, state: FmuState, serialized: *mut c_char, size: usize) -> Fmi2Status;
+        DeSerializeFMUstate => fmi2DeSerializeFMUstate(c: Component, serialized: *const c_char, size: usize, state: *mut FmuState) -> Fmi2Status;
+        GetDirectionalDerivative => fmi2GetDirectionalDerivative(c: Component, v_unknown_ref: *const ValueReference, n_unknown: usize, v_known_ref: *const ValueReference, n_known: usize, dv_known: *const f64, dv_unknown: *mut f64) -> Fmi2Status;
+        );
+        $crate::__fmi2_fns!($cs [$a] $M;
+        SetRealInputDerivatives => fmi2SetRealInputDerivatives(c: Component, vr: *const ValueReference, nvr: usize, order: *const c_int, value: *const f64) -> Fmi2Status;
+        GetRealOutputDerivatives => fmi2GetRealOutputDerivatives(c: Component, vr: *const ValueReference, nvr: usize, order: *const c_int, value: *mut f64) -> Fmi2Status;
+        DoStep => fmi2DoStep(c: Component, current_communication_point: f64, communication_step_size: f64, no_set_fmu_state_prior_to_current_point: Fmi2Boolean) -> Fmi2Status;
+        CancelStep => fmi2CancelStep(c: Component) -> Fmi2Status;
+        GetStatus => fmi2GetStatus(c: Component, kind: c_int, value: *mut Fmi2Status) -> Fmi2Status;
+        GetRealStatus => fmi2GetRealStatus(c: Component, kind: c_int, value: *mut f64) -> Fmi2Status;
+        GetIntegerStatus => fmi2GetIntegerStatus(c: Component, kind: c_int, value: *mut c_int) -> Fmi2Status;
+        GetBooleanStatus => fmi2GetBooleanStatus(c: Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status;
+        GetStringStatus => fmi2GetStringStatus(c: Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status;
+        );
+        $crate::__fmi2_fns!($me [$a] $M;
+        EnterEventMode => fmi2EnterEventMode(c: Component) -> Fmi2Status;
+        NewDiscreteStates => fmi2NewDiscreteStates(c: Component, event_info: *mut EventInfoC) -> Fmi2Status;
+        EnterContinuousTimeMode => fmi2EnterContinuousTimeMode(c: Component) -> Fmi2Status;
+        CompletedIntegratorStep => fmi2CompletedIntegratorStep(c: Component, no_set_fmu_state_prior_to_current_point: Fmi2Boolean, enter_event_mode: *mut Fmi2Boolean, terminate_simulation: *mut Fmi2Boolean) -> Fmi2Status;
+        SetTime => fmi2SetTime(c: Component, time: f64) -> Fmi2Status;
+        SetContinuousStates => fmi2SetContinuousStates(c: Component, x: *const f64, nx: usize) -> Fmi2Status;
+        GetDerivatives => fmi2GetDerivatives(c: Component, derivatives: *mut f64, nx: usize) -> Fmi2Status;
+        GetEventIndicators => fmi2GetEventIndicators(c: Component, event_indicators: *mut f64, ni: usize) -> Fmi2Status;
+        GetContinuousStates => fmi2GetContinuousStates(c: Component, x: *mut f64, nx: usize) -> Fmi2Status;
+        GetNominalsOfContinuousStates => fmi2GetNominalsOfContinuousStates(c: Component, x_nominal: *mut f64, nx: usize) -> Fmi2Status;
+        );
     };
 }
 
+/// Wrappers of one interface: each forwards to the generic function of its name, or, for an
+/// interface the model lacks (`no_cs`, `no_me`), refuses the call with fmi2Error.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __fmi2_cs {
-    (cs [$a:meta] $M:ty) => {
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-            c: $crate::fmi2::abi::Component,
-            vr: *const $crate::fmi2::abi::ValueReference,
-            nvr: usize,
-            order: *const ::std::ffi::c_int,
-            value: *const f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                $crate::fmi2::abi::fmi2SetRealInputDerivatives::<$M>(c, vr, nvr, order, value)
+macro_rules! __fmi2_fns {
+    ($mode:ident [$a:meta] $M:ty; $($func:ident => $name:ident($first:ident: $t0:ty $(, $arg:ident: $ty:ty)*) -> $ret:ty;)*) => {
+        $(
+            #[$a]
+            #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, unused_variables)]
+            pub unsafe extern "C" fn $name($first: $t0 $(, $arg: $ty)*) -> $ret {
+                // SAFETY: the host's arguments, passed on unchanged; the contract is the
+                // standard's.
+                unsafe { $crate::__fmi2_body!($mode $M, $func, $name($first $(, $arg)*)) }
             }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-            c: $crate::fmi2::abi::Component,
-            vr: *const $crate::fmi2::abi::ValueReference,
-            nvr: usize,
-            order: *const ::std::ffi::c_int,
-            value: *mut f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                $crate::fmi2::abi::fmi2GetRealOutputDerivatives::<$M>(c, vr, nvr, order, value)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2DoStep(
-            c: $crate::fmi2::abi::Component,
-            current_communication_point: f64,
-            communication_step_size: f64,
-            no_set_fmu_state_prior_to_current_point: $crate::fmi2::abi::Fmi2Boolean,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                $crate::fmi2::abi::fmi2DoStep::<$M>(
-                    c,
-                    current_communication_point,
-                    communication_step_size,
-                    no_set_fmu_state_prior_to_current_point,
-                )
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2CancelStep(
-            c: $crate::fmi2::abi::Component,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2CancelStep::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut $crate::fmi2::abi::Fmi2Status,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetStatus::<$M>(c, kind, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetRealStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetRealStatus::<$M>(c, kind, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetIntegerStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut ::std::ffi::c_int,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetIntegerStatus::<$M>(c, kind, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetBooleanStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut $crate::fmi2::abi::Fmi2Boolean,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetBooleanStatus::<$M>(c, kind, value) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetStringStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut $crate::fmi2::abi::Fmi2String,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetStringStatus::<$M>(c, kind, value) }
-        }
-    };
-    (no_cs [$a:meta] $M:ty) => {
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-            c: $crate::fmi2::abi::Component,
-            vr: *const $crate::fmi2::abi::ValueReference,
-            nvr: usize,
-            order: *const ::std::ffi::c_int,
-            value: *const f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = vr;
-                let _ = nvr;
-                let _ = order;
-                let _ = value;
-                $crate::fmi2::abi::refused::<$M>(
-                    c,
-                    $crate::fmi2::state::Func::SetRealInputDerivatives,
-                )
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-            c: $crate::fmi2::abi::Component,
-            vr: *const $crate::fmi2::abi::ValueReference,
-            nvr: usize,
-            order: *const ::std::ffi::c_int,
-            value: *mut f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = vr;
-                let _ = nvr;
-                let _ = order;
-                let _ = value;
-                $crate::fmi2::abi::refused::<$M>(
-                    c,
-                    $crate::fmi2::state::Func::GetRealOutputDerivatives,
-                )
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2DoStep(
-            c: $crate::fmi2::abi::Component,
-            current_communication_point: f64,
-            communication_step_size: f64,
-            no_set_fmu_state_prior_to_current_point: $crate::fmi2::abi::Fmi2Boolean,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = current_communication_point;
-                let _ = communication_step_size;
-                let _ = no_set_fmu_state_prior_to_current_point;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::DoStep)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2CancelStep(
-            c: $crate::fmi2::abi::Component,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::CancelStep) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut $crate::fmi2::abi::Fmi2Status,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = kind;
-                let _ = value;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetStatus)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetRealStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = kind;
-                let _ = value;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetRealStatus)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetIntegerStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut ::std::ffi::c_int,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = kind;
-                let _ = value;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetIntegerStatus)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetBooleanStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut $crate::fmi2::abi::Fmi2Boolean,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = kind;
-                let _ = value;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetBooleanStatus)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetStringStatus(
-            c: $crate::fmi2::abi::Component,
-            kind: ::std::ffi::c_int,
-            value: *mut $crate::fmi2::abi::Fmi2String,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = kind;
-                let _ = value;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetStringStatus)
-            }
-        }
+        )*
     };
 }
 
+/// The body of one wrapper: forward (`yes`, `cs`, `me`), or refuse (`no_cs`, `no_me`).
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __fmi2_me {
-    (me [$a:meta] $M:ty) => {
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterEventMode(
-            c: $crate::fmi2::abi::Component,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2EnterEventMode::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2NewDiscreteStates(
-            c: $crate::fmi2::abi::Component,
-            event_info: *mut $crate::fmi2::abi::EventInfoC,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2NewDiscreteStates::<$M>(c, event_info) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(
-            c: $crate::fmi2::abi::Component,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2EnterContinuousTimeMode::<$M>(c) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-            c: $crate::fmi2::abi::Component,
-            no_set_fmu_state_prior_to_current_point: $crate::fmi2::abi::Fmi2Boolean,
-            enter_event_mode: *mut $crate::fmi2::abi::Fmi2Boolean,
-            terminate_simulation: *mut $crate::fmi2::abi::Fmi2Boolean,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                $crate::fmi2::abi::fmi2CompletedIntegratorStep::<$M>(
-                    c,
-                    no_set_fmu_state_prior_to_current_point,
-                    enter_event_mode,
-                    terminate_simulation,
-                )
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetTime(
-            c: $crate::fmi2::abi::Component,
-            time: f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetTime::<$M>(c, time) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetContinuousStates(
-            c: $crate::fmi2::abi::Component,
-            x: *const f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2SetContinuousStates::<$M>(c, x, nx) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetDerivatives(
-            c: $crate::fmi2::abi::Component,
-            derivatives: *mut f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetDerivatives::<$M>(c, derivatives, nx) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetEventIndicators(
-            c: $crate::fmi2::abi::Component,
-            event_indicators: *mut f64,
-            ni: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetEventIndicators::<$M>(c, event_indicators, ni) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetContinuousStates(
-            c: $crate::fmi2::abi::Component,
-            x: *mut f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetContinuousStates::<$M>(c, x, nx) }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-            c: $crate::fmi2::abi::Component,
-            x_nominal: *mut f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe { $crate::fmi2::abi::fmi2GetNominalsOfContinuousStates::<$M>(c, x_nominal, nx) }
-        }
+macro_rules! __fmi2_body {
+    (no_cs $M:ty, $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
+        $crate::fmi2::abi::refused::<$M>($first, $crate::fmi2::state::Func::$func)
     };
-    (no_me [$a:meta] $M:ty) => {
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterEventMode(
-            c: $crate::fmi2::abi::Component,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::EnterEventMode)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2NewDiscreteStates(
-            c: $crate::fmi2::abi::Component,
-            event_info: *mut $crate::fmi2::abi::EventInfoC,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = event_info;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::NewDiscreteStates)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(
-            c: $crate::fmi2::abi::Component,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                $crate::fmi2::abi::refused::<$M>(
-                    c,
-                    $crate::fmi2::state::Func::EnterContinuousTimeMode,
-                )
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-            c: $crate::fmi2::abi::Component,
-            no_set_fmu_state_prior_to_current_point: $crate::fmi2::abi::Fmi2Boolean,
-            enter_event_mode: *mut $crate::fmi2::abi::Fmi2Boolean,
-            terminate_simulation: *mut $crate::fmi2::abi::Fmi2Boolean,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = no_set_fmu_state_prior_to_current_point;
-                let _ = enter_event_mode;
-                let _ = terminate_simulation;
-                $crate::fmi2::abi::refused::<$M>(
-                    c,
-                    $crate::fmi2::state::Func::CompletedIntegratorStep,
-                )
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetTime(
-            c: $crate::fmi2::abi::Component,
-            time: f64,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = time;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::SetTime)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetContinuousStates(
-            c: $crate::fmi2::abi::Component,
-            x: *const f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = x;
-                let _ = nx;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::SetContinuousStates)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetDerivatives(
-            c: $crate::fmi2::abi::Component,
-            derivatives: *mut f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = derivatives;
-                let _ = nx;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetDerivatives)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetEventIndicators(
-            c: $crate::fmi2::abi::Component,
-            event_indicators: *mut f64,
-            ni: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = event_indicators;
-                let _ = ni;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetEventIndicators)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetContinuousStates(
-            c: $crate::fmi2::abi::Component,
-            x: *mut f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = x;
-                let _ = nx;
-                $crate::fmi2::abi::refused::<$M>(c, $crate::fmi2::state::Func::GetContinuousStates)
-            }
-        }
-        #[$a]
-        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-            c: $crate::fmi2::abi::Component,
-            x_nominal: *mut f64,
-            nx: usize,
-        ) -> $crate::fmi2::abi::Fmi2Status {
-            // SAFETY: the host's arguments, passed on unchanged; the contract is the standard's.
-            unsafe {
-                let _ = x_nominal;
-                let _ = nx;
-                $crate::fmi2::abi::refused::<$M>(
-                    c,
-                    $crate::fmi2::state::Func::GetNominalsOfContinuousStates,
-                )
-            }
-        }
+    (no_me $M:ty, $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
+        $crate::fmi2::abi::refused::<$M>($first, $crate::fmi2::state::Func::$func)
+    };
+    ($mode:ident $M:ty, $func:ident, $name:ident($($arg:ident),*)) => {
+        $crate::fmi2::abi::$name::<$M>($($arg),*)
     };
 }

@@ -188,6 +188,17 @@ impl Func {
 mod tests {
     use super::*;
 
+    /// The masks rely on it: every state is one bit, and no two share one.
+    #[test]
+    fn every_state_is_a_bit_of_its_own() {
+        let mut seen = 0u32;
+        for s in State::ALL {
+            assert_eq!(s.bit().count_ones(), 1, "{s:?}");
+            assert_eq!(seen & s.bit(), 0, "{s:?}");
+            seen |= s.bit();
+        }
+    }
+
     #[test]
     fn codes_round_trip() {
         for s in State::ALL {

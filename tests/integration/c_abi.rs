@@ -8,6 +8,7 @@
 //! - serialized FMU states are untrusted input: a crafted one is refused with fmi2Error, a
 //!   real one continues bit for bit.
 
+use crate::common::calls::serialize;
 use crate::common::host::{logger_fn, message, take_log, Callbacks, CALLBACKS};
 use parachute::fmi::bytes;
 use parachute::model::fmi2 as e;
@@ -242,24 +243,6 @@ fn a_freed_fmu_state_handle_stays_invalid() {
         assert_eq!(e::fmi2Reset(c), OK);
         assert_eq!(e::fmi2FreeFMUstate(c, &mut s2), OK);
         e::fmi2FreeInstance(c);
-    }
-}
-
-/// The serialized state of `c`'s current state.
-fn serialize(c: *mut c_void) -> Vec<u8> {
-    let mut s: *mut c_void = ptr::null_mut();
-    let mut n = 0;
-    // SAFETY: `c` is live; `buf` has the size the FMU reported.
-    unsafe {
-        assert_eq!(e::fmi2GetFMUstate(c, &mut s), OK);
-        assert_eq!(e::fmi2SerializedFMUstateSize(c, s, &mut n), OK);
-        let mut buf = vec![0u8; n];
-        assert_eq!(
-            e::fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), n),
-            OK
-        );
-        assert_eq!(e::fmi2FreeFMUstate(c, &mut s), OK);
-        buf
     }
 }
 

@@ -178,20 +178,120 @@ struct Seen {
     t_steady: f64,
 }
 
+/// Whether an indicator changed sign (or reached 0) between `a` and `b`, as CVode tests.
+fn crossed(a: &[f64; 2], b: &[f64; 2]) -> bool {
+    (0..2).any(|i| b[i] == 0.0 || a[i] * b[i] < 0.0)
+}
+
+/// CVode's smallest time increment near `t` for a step `h`.
+fn smallh(t: f64, h: f64) -> f64 {
+    100.0 * f64::EPSILON * (t.abs() + h.abs())
+}
+
+/// The integrator's state between steps.
+struct Host<'a> {
+    me: &'a mut Me,
+    rtol: f64,
+    nominal: [f64; N],
+    t: f64,
+    x: [f64; N],
+    /// The stored indicator values (CVode's glo).
+    glo: [f64; 2],
+    h: f64,
+    next_time_event: Option<f64>,
+    seen: Seen,
+}
+
+impl Host<'_> {
+    /// One attempted step towards `stop`: None if rejected, else the accepted (t, x) and the
+    /// error norm.
+    fn attempt(&mut self, stop: f64) -> Option<(f64, [f64; N], f64, f64)> {
+        let h_try = self.h.min(stop - self.t);
+        let (y, err) = bs32(self.me, self.t, &self.x, h_try);
+        let e_norm = (0..N)
+            .map(|i| (err[i] / (self.rtol * (y[i].abs().max(self.nominal[i])))).abs())
+            .fold(0.0f64, f64::max);
+        if e_norm > 1.0 {
+            self.h = h_try * (0.9 * e_norm.powf(-1.0 / 3.0)).max(0.2);
+            return None;
+        }
+        let t_new = if h_try == stop - self.t {
+            stop
+        } else {
+            self.t + h_try
+        };
+        Some((t_new, y, e_norm, h_try))
+    }
+
+    /// The earliest root in (t, t_new] by bisection on the step length (to CVode's ttol),
+    /// then the event there and CVode's cvRcheck2: the indicators evaluated again at the root,
+    /// after the event; one that is 0 there and just after it is the error fmusim reported.
+    fn root(&mut self, t_new: f64) {
+        let (mut lo, mut hi) = (0.0, t_new - self.t);
+        let ttol = smallh(self.t, t_new - self.t);
+        while hi - lo > ttol {
+            let mid = 0.5 * (lo + hi);
+            let (ym, _) = bs32(self.me, self.t, &self.x, mid);
+            if crossed(&self.glo, &self.me.g(self.t + mid, &ym)) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let (yr, _) = bs32(self.me, self.t, &self.x, hi);
+        self.t += hi;
+        self.x = yr;
+        self.me.set(self.t, &self.x);
+        self.seen.state_events += 1;
+        self.next_time_event = self.me.event();
+        self.glo = self.me.g(self.t, &self.x);
+        if self.glo.contains(&0.0) {
+            let dt = smallh(self.t, self.h);
+            let (yp, _) = bs32(self.me, self.t, &self.x, dt);
+            let gp = self.me.g(self.t + dt, &yp);
+            for (i, (lo, near)) in self.glo.iter().zip(gp).enumerate() {
+                assert!(
+                    !(*lo == 0.0 && near == 0.0),
+                    "indicator {i}: root found at and very near t = {}",
+                    self.t
+                );
+            }
+        }
+    }
+
+    /// An accepted step without a root: the stored indicators become the step end's; a time
+    /// event at the step's end is handled without evaluating them again (a stop-time return).
+    fn accept(&mut self, t_new: f64, y: [f64; N], ghi: [f64; 2]) {
+        (self.t, self.x, self.glo) = (t_new, y, ghi);
+        self.me.set(self.t, &self.x);
+        let (mut enter, mut terminate) = (0, 0);
+        // SAFETY: live instance, two flags.
+        ok(
+            unsafe { e::fmi2CompletedIntegratorStep(self.me.c, 1, &mut enter, &mut terminate) },
+            "completed step",
+        );
+        assert_eq!((enter, terminate), (0, 0));
+        if self.seen.t_steady > 0.0 {
+            self.seen.min_after = self.seen.min_after.min(ghi[0].abs()).min(ghi[1].abs());
+        }
+        if Some(self.t) == self.next_time_event {
+            self.seen.time_events += 1;
+            self.next_time_event = self.me.event();
+        }
+        if self.me.real(vr::t_steady) > 0.0 && self.seen.t_steady == 0.0 {
+            self.seen.t_steady = self.me.real(vr::t_steady);
+        }
+    }
+}
+
 /// Integrates to `t_end` as described in the module documentation.
-#[allow(non_snake_case)]
 fn run(me: &mut Me, rtol: f64, t_end: f64) -> Seen {
-    let mut seen = Seen {
-        min_after: f64::INFINITY,
-        ..Seen::default()
-    };
-    let mut next_time_event = me.event_iteration();
-    // SAFETY: live instance.
-    unsafe { ok(e::fmi2EnterContinuousTimeMode(me.c), "enter CT mode") };
+    let next_time_event = me.event_iteration();
     let mut nominal = [0.0; N];
     let mut x = [0.0; N];
     // SAFETY: live instance, N values each.
     unsafe {
+        ok(e::fmi2EnterContinuousTimeMode(me.c), "enter CT mode");
         ok(
             e::fmi2GetNominalsOfContinuousStates(me.c, nominal.as_mut_ptr(), N),
             "nominals",
@@ -201,92 +301,43 @@ fn run(me: &mut Me, rtol: f64, t_end: f64) -> Seen {
             "states",
         );
     }
-    let mut t = 0.0;
-    let mut glo = me.g(t, &x);
-    let smallh = |t: f64, h: f64| 100.0 * f64::EPSILON * (t.abs() + h.abs());
+    let glo = me.g(0.0, &x);
     if glo.contains(&0.0) {
         // cvRcheck1: a zero at the start must not persist
-        let g = me.g(smallh(t, 1e-3), &x);
+        let g = me.g(smallh(0.0, 1e-3), &x);
         assert!(!g.contains(&0.0), "an indicator is zero at and near t0");
     }
-    let mut h: f64 = 1e-3;
-    while t < t_end {
-        let stop = next_time_event.unwrap_or(t_end).min(t_end);
-        let h_try = h.min(stop - t);
-        let (y, err) = bs32(me, t, &x, h_try);
-        let e_norm = (0..N)
-            .map(|i| (err[i] / (rtol * (y[i].abs().max(nominal[i])))).abs())
-            .fold(0.0f64, f64::max);
-        if e_norm > 1.0 {
-            h = h_try * (0.9 * e_norm.powf(-1.0 / 3.0)).max(0.2);
+    let seen = Seen {
+        min_after: f64::INFINITY,
+        ..Seen::default()
+    };
+    let mut host = Host {
+        me,
+        rtol,
+        nominal,
+        t: 0.0,
+        x,
+        glo,
+        h: 1e-3,
+        next_time_event,
+        seen,
+    };
+    while host.t < t_end {
+        let stop = host.next_time_event.unwrap_or(t_end).min(t_end);
+        let Some((t_new, y, e_norm, h_try)) = host.attempt(stop) else {
+            continue;
+        };
+        let ghi = host.me.g(t_new, &y);
+        if crossed(&host.glo, &ghi) {
+            host.root(t_new);
             continue;
         }
-        let t_new = if h_try == stop - t { stop } else { t + h_try };
-        let ghi = me.g(t_new, &y);
-        let crossed = |a: &[f64; 2], b: &[f64; 2]| (0..2).any(|i| b[i] == 0.0 || a[i] * b[i] < 0.0);
-        if crossed(&glo, &ghi) {
-            // locate the earliest root by bisection on the step length (CVode's ttol)
-            let (mut lo, mut hi) = (0.0, t_new - t);
-            let ttol = smallh(t, t_new - t);
-            while hi - lo > ttol {
-                let mid = 0.5 * (lo + hi);
-                let (ym, _) = bs32(me, t, &x, mid);
-                if crossed(&glo, &me.g(t + mid, &ym)) {
-                    hi = mid;
-                } else {
-                    lo = mid;
-                }
-            }
-            let (yr, _) = bs32(me, t, &x, hi);
-            t += hi;
-            x = yr;
-            me.set(t, &x);
-            seen.state_events += 1;
-            if let Some(next) = me.event() {
-                next_time_event = Some(next);
-            } else {
-                next_time_event = None;
-            }
-            // cvRcheck2: the indicators again, at the root, after the event
-            glo = me.g(t, &x);
-            if glo.contains(&0.0) {
-                let (yp, _) = bs32(me, t, &x, smallh(t, h));
-                let gp = me.g(t + smallh(t, h), &yp);
-                for i in 0..2 {
-                    assert!(
-                        !(glo[i] == 0.0 && gp[i] == 0.0),
-                        "indicator {i}: root found at and very near t = {t}"
-                    );
-                }
-            }
-            continue;
-        }
-        t = t_new;
-        x = y;
-        glo = ghi;
-        me.set(t, &x);
-        let (mut enter, mut terminate) = (0, 0);
-        // SAFETY: live instance, two flags.
-        ok(
-            unsafe { e::fmi2CompletedIntegratorStep(me.c, 1, &mut enter, &mut terminate) },
-            "completed step",
-        );
-        assert_eq!((enter, terminate), (0, 0));
-        if seen.t_steady > 0.0 {
-            seen.min_after = seen.min_after.min(glo[0].abs()).min(glo[1].abs());
-        }
-        if Some(t) == next_time_event {
-            seen.time_events += 1;
-            next_time_event = me.event();
-            // a stop-time return: CVode does not evaluate the indicators again
-        }
-        if me.real(vr::t_steady) > 0.0 && seen.t_steady == 0.0 {
-            seen.t_steady = me.real(vr::t_steady);
-        }
-        h = (h_try * (0.9 * e_norm.max(1e-10).powf(-1.0 / 3.0)).min(5.0)).min(0.05);
+        host.accept(t_new, y, ghi);
+        host.h = (h_try * (0.9 * e_norm.max(1e-10).powf(-1.0 / 3.0)).min(5.0)).min(0.05);
     }
-    seen.F_max = me.real(vr::F_max);
-    seen.t_O = me.real(vr::t_O);
+    let mut seen = host.seen;
+    seen.F_max = host.me.real(vr::F_max);
+    seen.t_O = host.me.real(vr::t_O);
     seen
 }
 

@@ -11,6 +11,7 @@
 //! exercised nothing fails. PARACHUTE_STATE_FUZZ_CASES sets the number of cases (default
 //! 20 000; the closing note of the session that wrote this gives a long run).
 
+use crate::common::calls::serialize;
 use crate::common::host::{take_log, CALLBACKS};
 use parachute::fmi::bytes;
 use parachute::fmi::vars::{Causality, VarType};
@@ -139,23 +140,6 @@ fn instantiate(kind: c_int) -> *mut c_void {
     };
     assert!(!c.is_null());
     c
-}
-
-fn serialize(c: *mut c_void) -> Vec<u8> {
-    let mut s: *mut c_void = ptr::null_mut();
-    let mut n = 0;
-    // SAFETY: `c` is live; `buf` has the reported size.
-    unsafe {
-        assert_eq!(e::fmi2GetFMUstate(c, &mut s), OK);
-        assert_eq!(e::fmi2SerializedFMUstateSize(c, s, &mut n), OK);
-        let mut buf = vec![0u8; n];
-        assert_eq!(
-            e::fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), n),
-            OK
-        );
-        assert_eq!(e::fmi2FreeFMUstate(c, &mut s), OK);
-        buf
-    }
 }
 
 /// Serialized states of every kind: CS Instantiated, InitializationMode, StepComplete at

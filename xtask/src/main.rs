@@ -9,6 +9,8 @@
 //! - `bench`: benchmarks and docs/performance.md (`--quick`: a short smoke run)
 //! - `cross-check`: the FMU, reference results and ReadMe in the FMI cross-check layout
 //!   (`--out DIR`, default target/cross-check)
+//! - `mutants`: mutation testing with cargo-mutants, written to docs/testing.md (`--in-diff
+//!   REV`: only the mutants of what changed since REV; `--file GLOB`: only those files)
 //!
 //! `fmu`, `demo` and `bench` need only a Rust toolchain (and a C linker). `report`,
 //! `cross-check` and `test` drive the FMU through the `fmi` crate's importer, whose bindgen
@@ -24,6 +26,7 @@ mod cross_check;
 mod demo;
 mod fmu;
 mod host;
+mod mutants;
 mod prereq;
 mod progress;
 #[cfg(feature = "importer")]
@@ -116,8 +119,9 @@ fn main() -> ExitCode {
         }),
         Some("report") | Some("cross-check") => importer_task(&args),
         Some("bench") => bench::run(flag("--quick")),
+        Some("mutants") => mutants::run(&args[1..]),
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR]>"
+            "usage: cargo xtask <fmu [--require-win64] | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV] [--file GLOB]>"
                 .into(),
         ),
     };

@@ -256,3 +256,21 @@ impl Call {
             .collect()
     }
 }
+
+/// The serialized bytes of a new FMU state of `c` (got, sized, serialized and freed).
+pub fn serialize(c: *mut c_void) -> Vec<u8> {
+    let mut s: *mut c_void = ptr::null_mut();
+    let mut n = 0;
+    // SAFETY: `c` is live; `buf` has the size the FMU reported.
+    unsafe {
+        assert_eq!(e::fmi2GetFMUstate(c, &mut s), 0);
+        assert_eq!(e::fmi2SerializedFMUstateSize(c, s, &mut n), 0);
+        let mut buf = vec![0u8; n];
+        assert_eq!(
+            e::fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), n),
+            0
+        );
+        assert_eq!(e::fmi2FreeFMUstate(c, &mut s), 0);
+        buf
+    }
+}
