@@ -67,14 +67,9 @@ fn listed(what: &str) -> Vec<String> {
         .collect()
 }
 
-/// The module of a mutant line "src/physics/params.rs:123:5: replace ...".
+/// The module (file) of a mutant line "src/physics/params.rs:123:5: replace ...".
 fn module(line: &str) -> String {
-    let file = line.split(':').next().unwrap_or("");
-    let file = file.trim_start_matches("src/");
-    match file.split_once('/') {
-        Some((dir, _)) => format!("src/{dir}"),
-        None => format!("src/{file}"),
-    }
+    line.split(':').next().unwrap_or("").to_string()
 }
 
 /// The surviving mutants shown equivalent: "file:line:column: description | reason" lines,
@@ -105,8 +100,16 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
         listed("unviable"),
     );
     let equivalent = equivalents();
-    let mut per: BTreeMap<String, [usize; 4]> = BTreeMap::new();
-    for (k, list) in [&caught, &missed, &timeout, &unviable].iter().enumerate() {
+    let is_equivalent = |l: &String| equivalent.iter().any(|(k, _)| *k == key(l));
+    // caught, missed (not equivalent), equivalent, timed out, unviable
+    let mut per: BTreeMap<String, [usize; 5]> = BTreeMap::new();
+    for l in &caught {
+        per.entry(module(l)).or_default()[0] += 1;
+    }
+    for l in &missed {
+        per.entry(module(l)).or_default()[if is_equivalent(l) { 2 } else { 1 }] += 1;
+    }
+    for (k, list) in [(3, &timeout), (4, &unviable)] {
         for l in list.iter() {
             per.entry(module(l)).or_default()[k] += 1;
         }
@@ -119,12 +122,12 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
         seconds / 60.0
     )
     .unwrap();
-    writeln!(md, "| module | caught | missed | timed out | unviable | score |\n|---|---:|---:|---:|---:|---:|").unwrap();
-    for (m, [c, mi, t, u]) in &per {
+    writeln!(md, "| module | caught | missed | equivalent | timed out | unviable | score |\n|---|---:|---:|---:|---:|---:|---:|").unwrap();
+    for (m, [c, mi, eq, t, u]) in &per {
         let score = 100.0 * (*c + *t) as f64 / ((*c + *mi + *t).max(1)) as f64;
-        writeln!(md, "| {m} | {c} | {mi} | {t} | {u} | {score:.1} % |").unwrap();
+        writeln!(md, "| {m} | {c} | {mi} | {eq} | {t} | {u} | {score:.1} % |").unwrap();
     }
-    writeln!(md, "\nA timed-out mutant counts as caught (it made the suite hang). Unviable mutants do not compile.\n\n## Surviving mutants\n").unwrap();
+    writeln!(md, "\nScore: caught and timed-out mutants (a hang counts as caught) over all but the equivalent and unviable ones (those do not compile).\n\n## Surviving mutants\n").unwrap();
     let mut unexplained = Vec::new();
     for l in &missed {
         match equivalent.iter().find(|(k, _)| *k == key(l)) {
@@ -137,6 +140,16 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     }
     if missed.is_empty() {
         writeln!(md, "None.").unwrap();
+    }
+    let files: Vec<&String> = args
+        .iter()
+        .skip_while(|a| *a != "--file")
+        .skip(1)
+        .step_by(2)
+        .collect();
+    if !files.is_empty() {
+        let files: Vec<String> = files.iter().map(|f| format!("`{f}`")).collect();
+        writeln!(md, "\n## What this record covers\n\nOnly {}: the modules above. `cargo xtask mutants` with no arguments runs the whole of src/ (but src/reference and src/paper.rs, the test oracles) and rewrites this page.", files.join(", ")).unwrap();
     }
     std::fs::write(root().join("docs/testing.md"), md).map_err(|e| e.to_string())?;
     if unexplained.is_empty() {
