@@ -211,3 +211,30 @@ fn parameters_outside_the_physical_range_are_refused() {
         );
     }
 }
+
+#[test]
+fn steps_to_a_state_that_is_not_finite_are_refused() {
+    let api = Api::in_process();
+    // x = V_t·t overflows long before t = 1e308, and so it does after a start of -1.7e308
+    for start in [0.0, -1.7e308] {
+        let mut f = Fmu::new(&api);
+        let setup = Call::SetupExperiment {
+            tol: None,
+            start,
+            stop: None,
+        };
+        assert_eq!(setup.run(f.c), 0);
+        assert_eq!(Call::EnterInitializationMode.run(f.c), 0);
+        assert_eq!(Call::ExitInitializationMode.run(f.c), 0);
+        take_log();
+        // SAFETY: a live instance; no pointers.
+        let status = unsafe { (api.do_step)(f.c, start, 1e308, 1) };
+        assert_eq!(status, 3, "start {start}");
+        let log = take_log();
+        assert!(log.iter().any(|(_, m)| m.contains("not finite")), "{log:?}");
+        // the time did not move (the getters still answer in the Error state), and a reset
+        // recovers
+        assert_eq!(f.get_real(vr::time), start);
+        assert_eq!(Call::Reset.run(f.c), 0);
+    }
+}
