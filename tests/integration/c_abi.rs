@@ -268,6 +268,22 @@ fn crafted(data: &[u8], f: impl FnOnce(&mut Vec<u8>)) -> Vec<u8> {
     bytes::frame(GUID, &payload)
 }
 
+/// Each (what, bytes, words) case is refused with an error whose message has `words`; a
+/// reset follows each.
+fn all_refused(c: *mut c_void, cases: Vec<(&str, Vec<u8>, &str)>) {
+    for (what, data, words) in cases {
+        take_log();
+        assert_eq!(restore(c, &data), ERROR, "{what}");
+        let log = take_log();
+        assert!(
+            log.iter().any(|(s, m)| *s == ERROR && m.contains(words)),
+            "{what}: {log:?}"
+        );
+        // SAFETY: `c` is live.
+        unsafe { assert_eq!(e::fmi2Reset(c), OK) };
+    }
+}
+
 /// Offsets in the payload (see ParachuteModel::save): interface, instance state, the
 /// parameters (2 i32, 6 f64, 4 × (bool, f64), f64), start time, tolerance, then the phase.
 const STATE: usize = 4;
@@ -331,17 +347,7 @@ fn crafted_states_are_refused() {
         ),
         ("trailing bytes", crafted(&cs, |p| p.push(0)), ""),
     ];
-    for (what, data, words) in cases {
-        take_log();
-        assert_eq!(restore(c, &data), ERROR, "{what}");
-        let log = take_log();
-        assert!(
-            log.iter().any(|(s, m)| *s == ERROR && m.contains(words)),
-            "{what}: {log:?}"
-        );
-        // SAFETY: `c` is live.
-        unsafe { assert_eq!(e::fmi2Reset(c), OK) };
-    }
+    all_refused(c, cases);
     // SAFETY: `c` is live.
     unsafe { e::fmi2FreeInstance(c) };
 }
@@ -416,17 +422,7 @@ fn crafted_model_exchange_states_are_refused() {
         ("t_O after t", crafted(&me, f64_at(36, 5.0)), "t_O"),
         ("a bool of 2", crafted(&me, bool_at(76, 2)), ""),
     ];
-    for (what, data, words) in cases {
-        take_log();
-        assert_eq!(restore(c, &data), ERROR, "{what}");
-        let log = take_log();
-        assert!(
-            log.iter().any(|(s, m)| *s == ERROR && m.contains(words)),
-            "{what}: {log:?}"
-        );
-        // SAFETY: `c` is live.
-        unsafe { assert_eq!(e::fmi2Reset(c), OK) };
-    }
+    all_refused(c, cases);
     // SAFETY: `c` is live.
     unsafe { e::fmi2FreeInstance(c) };
 }
