@@ -351,7 +351,11 @@ fn source_hash() -> String {
 }
 
 fn main() {
-    println!("cargo:rustc-env=PARACHUTE_SOURCE_HASH={}", source_hash());
+    // `cargo xtask mutants` names the hash itself: hashing src/ would rebuild the whole crate
+    // for every mutant, and a mutant's tree packages no FMU that could be stale.
+    println!("cargo:rerun-if-env-changed=PARACHUTE_SOURCE_HASH");
+    let hash = std::env::var("PARACHUTE_SOURCE_HASH").unwrap_or_else(|_| source_hash());
+    println!("cargo:rustc-env=PARACHUTE_SOURCE_HASH={hash}");
     let path = Path::new("modelDescription/modelDescription.xml");
     let md = parse(path);
     let id = model_identifier(&md);

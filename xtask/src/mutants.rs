@@ -45,6 +45,8 @@ fn mutate(args: &[String]) -> Result<(), String> {
         .args(args)
         .env("PARACHUTE_FUZZ_SEQUENCES", "2000")
         .env("PARACHUTE_STATE_FUZZ_CASES", "2000")
+        // build.rs then skips hashing src/, which would rebuild the crate for every mutant
+        .env("PARACHUTE_SOURCE_HASH", "mutant")
         .current_dir(root())
         .status()
         .map_err(|e| format!("cannot start cargo mutants: {e}"))?;
