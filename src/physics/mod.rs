@@ -5,6 +5,7 @@
 //! - [`dopri`]: the Dormand–Prince 5(4) integrator.
 //! - [`closed_form`]: the exact solution with constant drag area.
 //! - [`trajectory`]: one descent with its events.
+//! - [`force`]: the canopy as a force element on a vehicle (ParachuteForce).
 //! - [`derivatives`]: analytic time and parameter derivatives (output and directional
 //!   derivatives, event indicators).
 
@@ -12,6 +13,7 @@ pub mod canopy;
 pub mod closed_form;
 pub mod derivatives;
 pub mod dopri;
+pub mod force;
 pub mod params;
 pub mod trajectory;
 

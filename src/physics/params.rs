@@ -183,34 +183,140 @@ pub fn nominal_diameter(m: f64, g: f64, rho: f64, CD0: f64, V_s: f64) -> f64 {
     (8.0 * m * g / (PI * rho * CD0 * V_s * V_s)).sqrt()
 }
 
+/// The canopy chosen: a Table 1 row and the user's overrides of its values (`None` keeps
+/// Table 1; see [`Inputs`]).
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CanopyChoice {
+    /// Table 1 number of the canopy type, 1..=16.
+    pub canopy: i32,
+    /// Nominal diameter D0 \[m\] instead of Eq. 8.
+    pub D0: Option<f64>,
+    /// Drag coefficient CD0 \[1\] instead of the middle of Table 1's range.
+    pub CD0: Option<f64>,
+    /// Filling parameter n \[1\] instead of Table 1's.
+    pub n: Option<f64>,
+    /// Inflation exponent beta \[1\] instead of the class's.
+    pub beta: Option<f64>,
+    /// Drag area present at line stretch (CDA)_i \[m2\].
+    pub CDA_i: f64,
+}
+
+/// A sized canopy: the effective values of Table 1, the overrides and Eq. 8, which do not
+/// depend on the velocity at line stretch.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sizing {
+    /// Effective nominal diameter D0 \[m\] (Eq. 8, or given).
+    pub D0: f64,
+    /// Effective drag coefficient CD0 \[1\].
+    pub CD0: f64,
+    /// Effective filling parameter n \[1\] (Eq. 2).
+    pub n: f64,
+    /// Effective inflation exponent beta \[1\] (Eq. 3).
+    pub beta: f64,
+    /// Full drag area (CDA)0 = CD0·pi·D0²/4 \[m2\].
+    pub CDA0: f64,
+    /// Drag area at line stretch (CDA)_i \[m2\].
+    pub CDA_i: f64,
+}
+
+#[allow(non_snake_case)]
+impl Sizing {
+    /// Validates the choice and sizes the canopy by Eq. 8 for mass `m` \[kg\], gravity `g`
+    /// \[m/s2\], density `rho` \[kg/m3\] and design steady velocity `V_s` \[m/s\] (all
+    /// already checked > 0).
+    pub fn new(c: &CanopyChoice, m: f64, g: f64, rho: f64, V_s: f64) -> Result<Sizing, ParamError> {
+        let canopy = Canopy::by_no(c.canopy).ok_or(ParamError::UnknownCanopy(c.canopy))?;
+        let CD0 = positive("CD0", c.CD0.unwrap_or(canopy.CD0()))?;
+        let n = positive("n", c.n.unwrap_or(canopy.n))?;
+        let beta = positive("beta", c.beta.unwrap_or(canopy.beta()))?;
+        let D0 = match c.D0 {
+            Some(d) => positive("D0", d)?,
+            None => nominal_diameter(m, g, rho, CD0, V_s),
+        };
+        let CDA_i = non_negative("CDA_i", c.CDA_i)?;
+        let CDA0 = CD0 * PI * D0 * D0 / 4.0;
+        if CDA_i > CDA0 {
+            return Err(ParamError::InitialDragArea { CDA_i, CDA0 });
+        }
+        // finite inputs can still overflow or underflow here
+        positive("CDA0", CDA0)?;
+        Ok(Sizing {
+            D0,
+            CD0,
+            n,
+            beta,
+            CDA0,
+            CDA_i,
+        })
+    }
+
+    /// Filling time t_f = n·D0/V \[s\] for the airspeed `V` \[m/s\] at line stretch (Eq. 2).
+    pub fn t_f(&self, V: f64) -> f64 {
+        self.n * self.D0 / V
+    }
+
+    /// Drag area (CDA)(t) \[m2\] at `t` \[s\] after line stretch for the filling time `t_f`
+    /// \[s\] (Eq. 3, with (CDA)_i): (CDA)_i + ((CDA)0 - (CDA)_i)·(t/t_f)^beta while filling,
+    /// (CDA)0 afterwards.
+    pub fn CDA(&self, t: f64, t_f: f64) -> f64 {
+        if t >= t_f {
+            self.CDA0
+        } else {
+            self.CDA_i + (self.CDA0 - self.CDA_i) * ratio_pow(t.max(0.0) / t_f, self.beta)
+        }
+    }
+
+    /// d(CDA)/dt \[m2/s\] of Eq. 3 at `t` \[s\] for the filling time `t_f` \[s\], with its
+    /// one-sided limit at t_f named: the filling law's slope from the left, 0 (a full canopy)
+    /// from the right.
+    pub fn dCDA_dt(&self, t: f64, t_f: f64, side: Side) -> f64 {
+        let filled = match side {
+            Side::Left => t > t_f,
+            Side::Right => t >= t_f,
+        };
+        if filled {
+            0.0
+        } else {
+            let r = t.max(0.0) / t_f;
+            (self.CDA0 - self.CDA_i) * self.beta / t_f * ratio_pow(r, self.beta - 1.0)
+        }
+    }
+}
+
+impl Inputs {
+    /// The canopy part of the inputs.
+    pub fn choice(&self) -> CanopyChoice {
+        CanopyChoice {
+            canopy: self.canopy,
+            D0: self.D0,
+            CD0: self.CD0,
+            n: self.n,
+            beta: self.beta,
+            CDA_i: self.CDA_i,
+        }
+    }
+}
+
 #[allow(non_snake_case)]
 impl Parachute {
     /// Validates `inputs` and derives the effective descent.
     pub fn new(inputs: &Inputs) -> Result<Parachute, ParamError> {
-        let canopy =
-            Canopy::by_no(inputs.canopy).ok_or(ParamError::UnknownCanopy(inputs.canopy))?;
+        if Canopy::by_no(inputs.canopy).is_none() {
+            return Err(ParamError::UnknownCanopy(inputs.canopy));
+        }
         let m = positive("m", inputs.m)?;
         let V0 = positive("V0", inputs.V0)?;
         let V_s = positive("V_s", inputs.V_s)?;
         let rho = positive("rho", inputs.rho)?;
         let g = positive("g", inputs.g)?;
         let SF = steady_factor(inputs.SF)?;
-        let CD0 = positive("CD0", inputs.CD0.unwrap_or(canopy.CD0()))?;
-        let n = positive("n", inputs.n.unwrap_or(canopy.n))?;
-        let beta = positive("beta", inputs.beta.unwrap_or(canopy.beta()))?;
-        let D0 = match inputs.D0 {
-            Some(d) => positive("D0", d)?,
-            None => nominal_diameter(m, g, rho, CD0, V_s),
-        };
-        let CDA_i = non_negative("CDA_i", inputs.CDA_i)?;
-        let CDA0 = CD0 * PI * D0 * D0 / 4.0;
-        if CDA_i > CDA0 {
-            return Err(ParamError::InitialDragArea { CDA_i, CDA0 });
-        }
-        let t_f = n * D0 / V0;
-        let V_t = (2.0 * m * g / (rho * CDA0)).sqrt();
-        let R_m = rho * CDA0.powf(1.5) / m;
-        for (name, v) in [("t_f", t_f), ("V_t", V_t), ("CDA0", CDA0), ("R_m", R_m)] {
+        let s = Sizing::new(&inputs.choice(), m, g, rho, V_s)?;
+        let t_f = s.t_f(V0);
+        let V_t = (2.0 * m * g / (rho * s.CDA0)).sqrt();
+        let R_m = rho * s.CDA0.powf(1.5) / m;
+        for (name, v) in [("t_f", t_f), ("V_t", V_t), ("R_m", R_m)] {
             // Finite inputs can still overflow or underflow here.
             positive(name, v)?;
         }
@@ -220,41 +326,38 @@ impl Parachute {
             rho,
             g,
             SF,
-            D0,
-            CD0,
-            n,
-            beta,
-            CDA0,
-            CDA_i,
+            D0: s.D0,
+            CD0: s.CD0,
+            n: s.n,
+            beta: s.beta,
+            CDA0: s.CDA0,
+            CDA_i: s.CDA_i,
             t_f,
             V_t,
             R_m,
         })
     }
 
-    /// Drag area (CDA)(t) \[m2\] at `t` \[s\] after line stretch (Eq. 3, with (CDA)_i):
-    /// (CDA)_i + ((CDA)0 - (CDA)_i)·(t/t_f)^beta while filling, (CDA)0 afterwards.
-    pub fn CDA(&self, t: f64) -> f64 {
-        if t >= self.t_f {
-            self.CDA0
-        } else {
-            self.CDA_i + (self.CDA0 - self.CDA_i) * ratio_pow(t.max(0.0) / self.t_f, self.beta)
+    /// The sized canopy of this descent.
+    pub fn sizing(&self) -> Sizing {
+        Sizing {
+            D0: self.D0,
+            CD0: self.CD0,
+            n: self.n,
+            beta: self.beta,
+            CDA0: self.CDA0,
+            CDA_i: self.CDA_i,
         }
     }
 
-    /// d(CDA)/dt \[m2/s\] of Eq. 3 at `t` \[s\], with its one-sided limit at t_f named: the
-    /// filling law's slope from the left, 0 (a full canopy) from the right.
+    /// Drag area (CDA)(t) \[m2\] at `t` \[s\] after line stretch (Eq. 3, with (CDA)_i).
+    pub fn CDA(&self, t: f64) -> f64 {
+        self.sizing().CDA(t, self.t_f)
+    }
+
+    /// d(CDA)/dt \[m2/s\] of Eq. 3 at `t` \[s\], one-sided at t_f as `side` says.
     pub fn dCDA_dt(&self, t: f64, side: Side) -> f64 {
-        let filled = match side {
-            Side::Left => t > self.t_f,
-            Side::Right => t >= self.t_f,
-        };
-        if filled {
-            0.0
-        } else {
-            let r = t.max(0.0) / self.t_f;
-            (self.CDA0 - self.CDA_i) * self.beta / self.t_f * ratio_pow(r, self.beta - 1.0)
-        }
+        self.sizing().dCDA_dt(t, self.t_f, side)
     }
 
     /// Drag force F_D = ½·rho·CDA·V² \[N\] (Eq. 4).

@@ -1,0 +1,382 @@
+//! The canopy as a force element (ParachuteForce.fmu): the vehicle's air-relative velocity
+//! v and the air density rho go in, the drag force F = -½·rho·(CDA)(t)·|v|·v comes out
+//! (Eq. 4 with the direction of v), where (CDA)(t) follows Eq. 3 from line stretch on and
+//! t_f = n·D0/|v(t_ls)| (Eq. 2). Before line stretch the canopy is stowed and pulls nothing.
+//!
+//! The element never integrates anything: it is exact along the input path it is given.
+//! Over a communication step the inputs are held or follow straight lines
+//! ([`InputPath`]); the running maximum of the drag force over that path is found with the
+//! end of filling as a breakpoint and every interior peak located by bisection on
+//! dF_D/dt.
+
+use super::params::{positive, ParamError, Side, Sizing};
+use std::fmt;
+
+/// Bisection halvings that locate an interior peak: 2^-64 of a sub-interval is below the
+/// spacing of doubles, so the loop ends when the bracket stops shrinking.
+const MAX_HALVINGS: usize = 64;
+
+/// Sub-intervals whose ends bracket the sign changes of dF_D/dt over one step: two peaks
+/// closer than 1/16 of a step (a dip of F_D shallower than the inputs' curvature can make
+/// within it) would be taken as one.
+const BRACKETS: usize = 16;
+
+/// Why the element cannot go on.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ForceError {
+    /// Line stretch with zero airspeed: t_f = n·D0/|v| (Eq. 2) has no value.
+    ZeroAirspeed,
+    /// A derived value overflowed or underflowed.
+    Param(ParamError),
+    /// The density along the input path became negative.
+    NegativeDensity { t: f64, rho: f64 },
+}
+
+impl fmt::Display for ForceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ForceError::ZeroAirspeed => write!(
+                f,
+                "line stretch at zero airspeed: the filling time t_f = n*D0/|v| (Eq. 2) is undefined; set v before deploy becomes true"
+            ),
+            ForceError::Param(e) => e.fmt(f),
+            ForceError::NegativeDensity { t, rho } => write!(
+                f,
+                "the density input reaches rho = {rho} kg/m3 < 0 at t = {t} s along its derivative"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ForceError {}
+
+/// The inputs over one communication step from `t0`: v(t) = v + dv·(t - t0) \[m/s\] and
+/// rho(t) = rho + drho·(t - t0) \[kg/m3\] (first-order input derivatives; zero slopes hold
+/// the inputs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InputPath {
+    pub t0: f64,
+    pub v: [f64; 3],
+    pub dv: [f64; 3],
+    pub rho: f64,
+    pub drho: f64,
+}
+
+impl InputPath {
+    /// Inputs held at `v` and `rho` from `t0`.
+    pub fn held(t0: f64, v: [f64; 3], rho: f64) -> InputPath {
+        InputPath {
+            t0,
+            v,
+            dv: [0.0; 3],
+            rho,
+            drho: 0.0,
+        }
+    }
+
+    /// v \[m/s\] and rho \[kg/m3\] at `t` \[s\].
+    pub fn at(&self, t: f64) -> ([f64; 3], f64) {
+        let s = t - self.t0;
+        let v = [0, 1, 2].map(|i| self.v[i] + self.dv[i] * s);
+        (v, self.rho + self.drho * s)
+    }
+
+    /// Whether the inputs are held (no slope at all).
+    fn is_held(&self) -> bool {
+        self.dv == [0.0; 3] && self.drho == 0.0
+    }
+}
+
+/// |v|² \[m2/s2\].
+fn speed2(v: &[f64; 3]) -> f64 {
+    v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+}
+
+/// Line stretch and the filling time it fixed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineStretch {
+    /// Instant of line stretch t_ls \[s\].
+    pub t_ls: f64,
+    /// Filling time t_f = n·D0/|v(t_ls)| \[s\] (Eq. 2).
+    pub t_f: f64,
+}
+
+/// The state of the force element: the canopy, whether and when it deployed, and the
+/// opening shock so far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceElement {
+    pub sizing: Sizing,
+    /// None while stowed.
+    pub deployed: Option<LineStretch>,
+    /// Running maximum of F_D over the input path since line stretch \[N\] (0 while stowed).
+    pub F_max: f64,
+    /// Instant of F_max since line stretch \[s\].
+    pub t_O: f64,
+}
+
+/// Where the element is (the `phase` output).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(i32)]
+pub enum Stage {
+    Stowed = 0,
+    Filling = 1,
+    Inflated = 2,
+}
+
+impl ForceElement {
+    /// A stowed canopy.
+    pub fn new(sizing: Sizing) -> ForceElement {
+        ForceElement {
+            sizing,
+            deployed: None,
+            F_max: 0.0,
+            t_O: 0.0,
+        }
+    }
+
+    /// Line stretch at `t` \[s\] with air-relative velocity `v` \[m/s\] and density `rho`
+    /// \[kg/m3\]: fixes t_f (Eq. 2) and starts the running maximum. A deployed canopy stays
+    /// deployed: a second call changes nothing.
+    pub fn line_stretch(&mut self, t: f64, v: [f64; 3], rho: f64) -> Result<(), ForceError> {
+        if self.deployed.is_some() {
+            return Ok(());
+        }
+        let V = speed2(&v).sqrt();
+        if V == 0.0 {
+            return Err(ForceError::ZeroAirspeed);
+        }
+        let t_f = positive("t_f", self.sizing.t_f(V)).map_err(ForceError::Param)?;
+        self.deployed = Some(LineStretch { t_ls: t, t_f });
+        self.F_max = 0.0;
+        self.record(t, v, rho);
+        Ok(())
+    }
+
+    /// Drag area (CDA)(t) \[m2\] (Eq. 3); 0 while stowed.
+    pub fn CDA(&self, t: f64) -> f64 {
+        match self.deployed {
+            None => 0.0,
+            Some(ls) => self.sizing.CDA(t - ls.t_ls, ls.t_f),
+        }
+    }
+
+    /// The stage at `t` \[s\].
+    pub fn stage(&self, t: f64) -> Stage {
+        match self.deployed {
+            None => Stage::Stowed,
+            Some(ls) if t - ls.t_ls < ls.t_f => Stage::Filling,
+            Some(_) => Stage::Inflated,
+        }
+    }
+
+    /// Drag force magnitude F_D = ½·rho·(CDA)(t)·|v|² \[N\] (Eq. 4).
+    pub fn F_D(&self, t: f64, v: &[f64; 3], rho: f64) -> f64 {
+        0.5 * rho * self.CDA(t) * speed2(v)
+    }
+
+    /// Drag force on the vehicle F = -½·rho·(CDA)(t)·|v|·v \[N\], against v.
+    pub fn force(&self, t: f64, v: &[f64; 3], rho: f64) -> [f64; 3] {
+        let k = -0.5 * rho * self.CDA(t) * speed2(v).sqrt();
+        v.map(|c| k * c)
+    }
+
+    /// Takes F_D at one point of the input path into the running maximum.
+    pub fn record(&mut self, t: f64, v: [f64; 3], rho: f64) {
+        if let Some(ls) = self.deployed {
+            let F_D = self.F_D(t, &v, rho);
+            if F_D > self.F_max {
+                self.F_max = F_D;
+                self.t_O = t - ls.t_ls;
+            }
+        }
+    }
+
+    /// Follows `path` from its t0 to `t1` \[s\]: the running maximum of F_D over the path,
+    /// with the end of filling t_ls + t_f as a breakpoint and interior peaks located exactly.
+    pub fn advance(&mut self, path: &InputPath, t1: f64) -> Result<(), ForceError> {
+        let rho1 = path.at(t1).1;
+        if rho1 < 0.0 {
+            return Err(ForceError::NegativeDensity { t: t1, rho: rho1 });
+        }
+        let Some(ls) = self.deployed else {
+            return Ok(());
+        };
+        let t_e = ls.t_ls + ls.t_f;
+        let mut a = path.t0;
+        for b in [t_e, t1] {
+            if b > a && b <= t1 {
+                self.peaks(path, a, b);
+                let (v, rho) = path.at(b);
+                self.record(b, v, rho);
+                a = b;
+            }
+        }
+        Ok(())
+    }
+
+    /// dF_D/dt \[N/s\] along `path` at `t`, with the side of t_f given.
+    fn dF_D_dt(&self, path: &InputPath, t: f64, ls: LineStretch, side: Side) -> f64 {
+        let (v, rho) = path.at(t);
+        let tau = t - ls.t_ls;
+        let q = speed2(&v);
+        let dq = 2.0 * (v[0] * path.dv[0] + v[1] * path.dv[1] + v[2] * path.dv[2]);
+        let CDA = self.sizing.CDA(tau, ls.t_f);
+        let dCDA = self.sizing.dCDA_dt(tau, ls.t_f, side);
+        0.5 * (path.drho * CDA * q + rho * dCDA * q + rho * CDA * dq)
+    }
+
+    /// The interior maxima of F_D on (a, b), where F_D is smooth: each sign change of
+    /// dF_D/dt from + to - between bracket ends, refined by bisection.
+    fn peaks(&mut self, path: &InputPath, a: f64, b: f64) {
+        let Some(ls) = self.deployed else { return };
+        let filling = a < ls.t_ls + ls.t_f;
+        // held inputs: F_D follows (CDA)(t), which only grows; after filling with a held
+        // density F_D is |v(t)|² times a constant, a convex quadratic: no interior maximum
+        if path.is_held() || (!filling && path.drho == 0.0) {
+            return;
+        }
+        // the slope from the left on (a, b]: b may be the end of filling
+        let this = *self;
+        let d = |t: f64| this.dF_D_dt(path, t, ls, Side::Left);
+        let h = (b - a) / BRACKETS as f64;
+        let mut lo = a;
+        let mut d_lo = d(a);
+        for k in 1..=BRACKETS {
+            let hi = if k == BRACKETS { b } else { a + k as f64 * h };
+            let d_hi = d(hi);
+            if d_lo > 0.0 && d_hi < 0.0 {
+                let t = bisect(&d, lo, hi);
+                let (v, rho) = path.at(t);
+                self.record(t, v, rho);
+            }
+            (lo, d_lo) = (hi, d_hi);
+        }
+    }
+}
+
+/// The zero of `d` in (lo, hi), where d(lo) > 0 > d(hi), to the spacing of doubles.
+fn bisect(d: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    for _ in 0..MAX_HALVINGS {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if d(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::params::{CanopyChoice, Inputs, Parachute};
+
+    fn sizing() -> Sizing {
+        let c = CanopyChoice {
+            canopy: 3,
+            D0: None,
+            CD0: None,
+            n: None,
+            beta: None,
+            CDA_i: 0.0,
+        };
+        Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap()
+    }
+
+    #[test]
+    fn the_paper_case_has_the_paper_descents_drag_area_and_filling_time() {
+        let p = Parachute::new(&Inputs::default()).unwrap();
+        let mut f = ForceElement::new(sizing());
+        // line stretch at 0, so that t - t_ls is t to the bit
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        let ls = f.deployed.unwrap();
+        assert_eq!(ls.t_f, p.t_f);
+        for tau in [0.0, 0.1, 0.5, p.t_f, 3.0] {
+            assert_eq!(f.CDA(tau), p.CDA(tau));
+            let v = [0.0, 0.0, 80.0];
+            // the same product in another order: within two roundings
+            let F_D = p.F_D(p.CDA(tau), 80.0);
+            assert!((f.F_D(tau, &v, 1.2) - F_D).abs() <= 2.0 * f64::EPSILON * F_D);
+        }
+    }
+
+    #[test]
+    fn the_force_opposes_the_velocity_and_has_the_drag_magnitude() {
+        let mut f = ForceElement::new(sizing());
+        let v = [3.0, -4.0, 12.0];
+        f.line_stretch(0.0, v, 1.1).unwrap();
+        let t = 0.3;
+        let F = f.force(t, &v, 1.1);
+        let F_D = f.F_D(t, &v, 1.1);
+        assert!((speed2(&F).sqrt() / F_D - 1.0).abs() < 1e-15);
+        // antiparallel: F·v = -|F||v|
+        let dot = F[0] * v[0] + F[1] * v[1] + F[2] * v[2];
+        assert!((dot / (F_D * 13.0) + 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn zero_airspeed_at_line_stretch_is_an_error_and_a_second_line_stretch_changes_nothing() {
+        let mut f = ForceElement::new(sizing());
+        assert_eq!(f.line_stretch(0.0, [0.0; 3], 1.2), Err(ForceError::ZeroAirspeed));
+        assert_eq!(f.stage(0.0), Stage::Stowed);
+        f.line_stretch(1.0, [0.0, 50.0, 0.0], 1.2).unwrap();
+        let once = f;
+        f.line_stretch(2.0, [0.0, 10.0, 0.0], 1.2).unwrap();
+        assert_eq!(f, once);
+        assert_eq!(f.stage(1.0), Stage::Filling);
+        assert_eq!(f.stage(1.0 + once.deployed.unwrap().t_f), Stage::Inflated);
+    }
+
+    #[test]
+    fn an_interior_peak_on_a_decelerating_path_is_located_where_dF_D_dt_vanishes() {
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        let t_f = f.deployed.unwrap().t_f;
+        // the speed falls fast enough that F_D peaks before t_f
+        let path = InputPath {
+            dv: [0.0, 0.0, -60.0],
+            ..InputPath::held(0.0, [0.0, 0.0, 100.0], 1.2)
+        };
+        f.advance(&path, t_f).unwrap();
+        // beta = 1, CDA_i = 0: F_D ∝ t·(100 - 60 t)², whose maximum is at t = 100/180
+        let t_star = 100.0 / 180.0;
+        assert!(t_star < t_f);
+        assert!((f.t_O - t_star).abs() < 1e-12, "{} vs {t_star}", f.t_O);
+        let (v, rho) = path.at(t_star);
+        assert_eq!(f.F_max, f.F_D(t_star, &v, rho));
+    }
+
+    #[test]
+    fn held_inputs_peak_at_the_end_of_filling_however_the_step_is_cut() {
+        let v = [10.0, 0.0, 90.0];
+        let mut one = ForceElement::new(sizing());
+        one.line_stretch(0.0, v, 1.2).unwrap();
+        let mut many = one;
+        one.advance(&InputPath::held(0.0, v, 1.2), 5.0).unwrap();
+        for k in 0..7 {
+            let t0 = k as f64 * 0.7;
+            many.advance(&InputPath::held(t0, v, 1.2), t0 + 0.7).unwrap();
+        }
+        let t_f = one.deployed.unwrap().t_f;
+        assert_eq!((one.F_max, one.t_O), (many.F_max, many.t_O));
+        assert_eq!(one.t_O, t_f);
+    }
+
+    #[test]
+    fn a_density_path_that_turns_negative_is_an_error() {
+        let mut f = ForceElement::new(sizing());
+        let path = InputPath {
+            drho: -1.0,
+            ..InputPath::held(0.0, [0.0, 0.0, 50.0], 0.5)
+        };
+        assert!(matches!(
+            f.advance(&path, 1.0),
+            Err(ForceError::NegativeDensity { .. })
+        ));
+        assert!(f.advance(&path, 0.5).is_ok());
+    }
+}
