@@ -1,8 +1,9 @@
-//! Reads modelDescription/modelDescription.xml, the single source of truth for the FMU's
-//! variables, checks its ModelStructure, and generates `$OUT_DIR/model_description.rs`:
-//! the GUID, the model identifier, the log categories, the variable table, one value
-//! reference and one start value constant per variable, and the enumeration items. Code that
-//! names a variable the XML lacks fails to compile.
+//! Reads each model's modelDescription (the single source of truth for its variables; see
+//! `MODELS`), checks its ModelStructure and its Canopy items, and generates
+//! `$OUT_DIR/<module>.rs`: the GUID, the model identifier, the log categories, the variable
+//! table, one value reference and one start value constant per variable, the enumeration
+//! items and the `DESCRIPTION` the FMI layer reads. Code that names a variable the XML lacks
+//! fails to compile. Also generates `CANOPIES` (Table 1) from data/canopies.csv.
 
 use serde::Deserialize;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
@@ -308,8 +309,25 @@ fn bound(name: &str, what: &str, v: &Option<String>) -> String {
     }
 }
 
+/// The models: (modelDescription, generated module).
+const MODELS: [(&str, &str); 2] = [
+    (
+        "modelDescription/modelDescription.xml",
+        "model_description.rs",
+    ),
+    (
+        "modelDescription/ParachuteForce.xml",
+        "force_description.rs",
+    ),
+];
+
+thread_local! {
+    /// The modelDescription being read, for the messages of `fail`.
+    static XML: std::cell::Cell<&'static str> = const { std::cell::Cell::new("") };
+}
+
 fn fail(msg: String) -> ! {
-    panic!("modelDescription/modelDescription.xml: {msg}")
+    panic!("{}: {msg}", XML.get())
 }
 
 /// FNV-1a 64 over every file the FMU binary is built from, in path order: the binary's
@@ -356,20 +374,45 @@ fn main() {
     println!("cargo:rerun-if-env-changed=PARACHUTE_SOURCE_HASH");
     let hash = std::env::var("PARACHUTE_SOURCE_HASH").unwrap_or_else(|_| source_hash());
     println!("cargo:rustc-env=PARACHUTE_SOURCE_HASH={hash}");
-    let path = Path::new("modelDescription/modelDescription.xml");
+    let table1 = table1();
+    write_canopies(&table1);
+    for (xml, module) in MODELS {
+        describe(xml, module, &table1);
+    }
+}
+
+/// Checks one model's XML and writes its module.
+fn describe(xml: &'static str, module: &str, table1: &[CanopyRow]) {
+    XML.set(xml);
+    let path = Path::new(xml);
     let md = parse(path);
     let id = model_identifier(&md);
-    let table1 = table1();
-    check_canopy_items(&md, &table1);
-    write_canopies(&table1);
+    check_canopy_items(&md, table1);
     let vars = Variables::collect(&md);
     check_structure(&md, &vars);
     let mut out = header(path, &md, &id);
     out.push_str(&structure_items(&md));
     out.push_str(&vars.items());
-    let dest = Path::new(&std::env::var("OUT_DIR").unwrap()).join("model_description.rs");
+    out.push_str(DESCRIPTION);
+    let dest = Path::new(&std::env::var("OUT_DIR").unwrap()).join(module);
     std::fs::write(dest, out).unwrap();
 }
+
+/// What the generic FMI layer needs of a modelDescription, from the items above.
+const DESCRIPTION: &str = "
+/// What the generic FMI layer needs of the modelDescription.
+pub const DESCRIPTION: Description = Description {
+    model_identifier: MODEL_IDENTIFIER,
+    guid: GUID,
+    variables: &VARIABLES,
+    log_categories: &LOG_CATEGORIES,
+    lookup,
+    co_simulation: true, // build.rs requires the CoSimulation element
+    model_exchange: HAS_MODEL_EXCHANGE,
+    n_states: STATES.len(),
+    n_event_indicators: NUMBER_OF_EVENT_INDICATORS,
+};
+";
 
 /// Reads and deserializes the XML; the FMI version must be 2.0.
 fn parse(path: &Path) -> Md {

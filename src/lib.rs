@@ -13,6 +13,8 @@
 
 pub mod fmi;
 pub mod fmi2;
+pub mod force_description;
+pub mod force_model;
 pub mod model;
 pub mod model_description;
 pub mod paper;

@@ -291,10 +291,14 @@ impl<M: Model> Instance<M> {
             State::InitializationMode => {
                 v.initial == Initial::Exact || v.causality == Causality::Input
             }
-            State::StepComplete | State::EventMode | State::ContinuousTimeMode => {
+            State::StepComplete | State::EventMode => {
                 v.causality == Causality::Input
                     || (v.causality == Causality::Parameter
                         && v.variability == Variability::Tunable)
+            }
+            // discrete inputs change only at events (FMI 2.0 section 3.2.3)
+            State::ContinuousTimeMode => {
+                v.causality == Causality::Input && v.variability == Variability::Continuous
             }
             _ => false,
         };

@@ -99,6 +99,8 @@ pub struct LineStretch {
     pub t_ls: f64,
     /// Filling time t_f = n·D0/|v(t_ls)| \[s\] (Eq. 2).
     pub t_f: f64,
+    /// Airspeed at line stretch |v(t_ls)| \[m/s\].
+    pub V: f64,
 }
 
 /// The state of the force element: the canopy, whether and when it deployed, and the
@@ -146,7 +148,7 @@ impl ForceElement {
             return Err(ForceError::ZeroAirspeed);
         }
         let t_f = positive("t_f", self.sizing.t_f(V)).map_err(ForceError::Param)?;
-        self.deployed = Some(LineStretch { t_ls: t, t_f });
+        self.deployed = Some(LineStretch { t_ls: t, t_f, V });
         self.F_max = 0.0;
         self.record(t, v, rho);
         Ok(())
@@ -321,7 +323,10 @@ mod tests {
     #[test]
     fn zero_airspeed_at_line_stretch_is_an_error_and_a_second_line_stretch_changes_nothing() {
         let mut f = ForceElement::new(sizing());
-        assert_eq!(f.line_stretch(0.0, [0.0; 3], 1.2), Err(ForceError::ZeroAirspeed));
+        assert_eq!(
+            f.line_stretch(0.0, [0.0; 3], 1.2),
+            Err(ForceError::ZeroAirspeed)
+        );
         assert_eq!(f.stage(0.0), Stage::Stowed);
         f.line_stretch(1.0, [0.0, 50.0, 0.0], 1.2).unwrap();
         let once = f;
@@ -359,7 +364,8 @@ mod tests {
         one.advance(&InputPath::held(0.0, v, 1.2), 5.0).unwrap();
         for k in 0..7 {
             let t0 = k as f64 * 0.7;
-            many.advance(&InputPath::held(t0, v, 1.2), t0 + 0.7).unwrap();
+            many.advance(&InputPath::held(t0, v, 1.2), t0 + 0.7)
+                .unwrap();
         }
         let t_f = one.deployed.unwrap().t_f;
         assert_eq!((one.F_max, one.t_O), (many.F_max, many.t_O));

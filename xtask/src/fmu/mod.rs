@@ -1,21 +1,68 @@
 //! `cargo xtask fmu`: release builds for Linux and (cross-built with MinGW) Windows, then
-//! target/fmu/Parachute.fmu with modelDescription.xml, binaries/linux64/Parachute.so,
-//! binaries/win64/Parachute.dll and documentation/index.html.
+//! target/fmu/Parachute.fmu and target/fmu/ParachuteForce.fmu, each with its
+//! modelDescription.xml, binaries/linux64/<id>.so, binaries/win64/<id>.dll and
+//! documentation/index.html.
 
 use crate::{root, run};
 use parachute::fmi::vars::{Causality, VarInfo};
-use parachute::model_description::{MODEL_IDENTIFIER, VARIABLES};
 use parachute::physics::{CanopyClass, CANOPIES};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::Command;
 use zip::write::SimpleFileOptions;
 
-/// Path of the packaged FMU.
+/// One FMU the project builds.
+pub struct Product {
+    /// The modelIdentifier: the FMU's and its binaries' file name.
+    pub id: &'static str,
+    /// The workspace package whose cdylib is the FMU's binary.
+    pub package: &'static str,
+    /// That cdylib's file stem (lib<stem>.so, <stem>.dll).
+    pub library: &'static str,
+    /// Its modelDescription, from the workspace root.
+    pub xml: &'static str,
+    /// documentation/index.html.
+    pub documentation: fn() -> String,
+}
+
+/// Parachute.fmu: the paper's payload and canopy.
+pub const PARACHUTE: Product = Product {
+    id: parachute::model_description::MODEL_IDENTIFIER,
+    package: "parachute-fmu",
+    library: "parachute_fmu",
+    xml: "modelDescription/modelDescription.xml",
+    documentation,
+};
+
+/// ParachuteForce.fmu: the canopy as a force element.
+pub const FORCE: Product = Product {
+    id: parachute::force_description::MODEL_IDENTIFIER,
+    package: "parachute-force-fmu",
+    library: "parachute_force_fmu",
+    xml: "modelDescription/ParachuteForce.xml",
+    documentation: force_documentation,
+};
+
+/// Every FMU `cargo xtask fmu` writes.
+pub const PRODUCTS: [&Product; 2] = [&PARACHUTE, &FORCE];
+
+impl Product {
+    /// Path of the packaged FMU.
+    pub fn path(&self) -> PathBuf {
+        crate::target_dir()
+            .join("fmu")
+            .join(format!("{}.fmu", self.id))
+    }
+
+    /// The Linux release library.
+    pub fn linux_library(&self) -> PathBuf {
+        crate::target_dir().join(format!("release/lib{}.so", self.library))
+    }
+}
+
+/// Path of the packaged Parachute.fmu.
 pub fn fmu_path() -> PathBuf {
-    crate::target_dir()
-        .join("fmu")
-        .join(format!("{MODEL_IDENTIFIER}.fmu"))
+    PARACHUTE.path()
 }
 
 fn esc(s: &str) -> String {
@@ -39,12 +86,18 @@ fn rows(vars: &[&VarInfo]) -> String {
         .collect()
 }
 
-/// documentation/index.html: the model, its equations, the variables (from the XML via the
-/// generated table), the canopy table (from the physics core) and the limits.
-pub fn documentation() -> String {
-    let group =
-        |c: Causality| -> Vec<&VarInfo> { VARIABLES.iter().filter(|v| v.causality == c).collect() };
-    let canopies: String = CANOPIES
+/// The header row of a variable table.
+const HEAD: &str =
+    "<tr><th>name</th><th>unit</th><th>start</th><th>value reference</th><th>description</th></tr>";
+
+/// The variables of causality `c`.
+fn variables(table: &'static [VarInfo], c: Causality) -> Vec<&'static VarInfo> {
+    table.iter().filter(|v| v.causality == c).collect()
+}
+
+/// Table 1 as table rows, from the physics core.
+fn canopy_rows() -> String {
+    CANOPIES
         .iter()
         .map(|c| {
             format!(
@@ -62,8 +115,28 @@ pub fn documentation() -> String {
                 c.beta()
             )
         })
-        .collect();
-    let head = "<tr><th>name</th><th>unit</th><th>start</th><th>value reference</th><th>description</th></tr>";
+        .collect()
+}
+
+/// ParachuteForce's documentation/index.html: its template (ParachuteForce.html) with the
+/// variable tables (from the XML via the generated table) and Table 1 filled in.
+pub fn force_documentation() -> String {
+    let group = |c: Causality| rows(&variables(&parachute::force_description::VARIABLES, c));
+    include_str!("ParachuteForce.html")
+        .replace("{head}", HEAD)
+        .replace("{inputs}", &group(Causality::Input))
+        .replace("{parameters}", &group(Causality::Parameter))
+        .replace("{calculated}", &group(Causality::CalculatedParameter))
+        .replace("{outputs}", &group(Causality::Output))
+        .replace("{canopies}", &canopy_rows())
+}
+
+/// documentation/index.html: the model, its equations, the variables (from the XML via the
+/// generated table), the canopy table (from the physics core) and the limits.
+pub fn documentation() -> String {
+    let group = |c: Causality| variables(&parachute::model_description::VARIABLES, c);
+    let canopies = canopy_rows();
+    let head = HEAD;
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>Parachute FMU</title>
@@ -127,19 +200,16 @@ results to within a few units in the last place.</p>
     )
 }
 
-/// The Rust target of the Windows binary (linker and static CRT: .cargo/config.toml).
-/// The workspace package whose cdylib is the FMU's binary.
-pub const FMU_PACKAGE: &str = "parachute-fmu";
-
-/// The Linux release library of [`FMU_PACKAGE`].
+/// The Linux release library of Parachute.fmu.
 pub fn linux_library() -> PathBuf {
-    crate::target_dir().join("release/libparachute_fmu.so")
+    PARACHUTE.linux_library()
 }
 
 /// The FMU entry that names the sources its binaries were built from
 /// (`parachute::SOURCE_HASH`); the tests refuse an FMU whose entry differs from theirs.
 pub const SOURCE_HASH_ENTRY: &str = "resources/source-hash";
 
+/// The Rust target of the Windows binaries (linker and static CRT: .cargo/config.toml).
 pub const WINDOWS_TARGET: &str = "x86_64-pc-windows-gnu";
 
 /// What adds the Windows binary, for messages.
@@ -171,9 +241,22 @@ fn windows_missing() -> Option<&'static str> {
     None
 }
 
-/// Builds the Windows DLL, or None (with one line saying how to add it) where the cross
-/// toolchain is missing and win64 is not required.
-fn build_windows(cargo: &str) -> Result<Option<Vec<u8>>, String> {
+/// `cargo build --release` of every product's package, for `target` if given.
+fn build_packages(cargo: &str, target: Option<&str>) -> Result<(), String> {
+    let mut cmd = Command::new(cargo);
+    cmd.args(["build", "--release"]);
+    for p in PRODUCTS {
+        cmd.args(["--package", p.package]);
+    }
+    if let Some(t) = target {
+        cmd.args(["--target", t]);
+    }
+    run(&mut cmd)
+}
+
+/// Builds the Windows DLLs (in PRODUCTS order), or None (with one line saying how to add
+/// them) where the cross toolchain is missing and win64 is not required.
+fn build_windows(cargo: &str) -> Result<Option<Vec<Vec<u8>>>, String> {
     if let Some(what) = windows_missing() {
         if win64_required() {
             return Err(format!("the Windows binary needs {what}: {WINDOWS_SETUP}"));
@@ -183,37 +266,16 @@ fn build_windows(cargo: &str) -> Result<Option<Vec<u8>>, String> {
         );
         return Ok(None);
     }
-    let installed = Command::new("rustup")
-        .args(["target", "list", "--installed"])
-        .output()
-        .map(|o| String::from_utf8_lossy(&o.stdout).contains(WINDOWS_TARGET))
-        .unwrap_or(true); // no rustup: let cargo report what is missing
-    if !installed {
-        return Err(format!(
-            "the Windows binary needs the Rust target: rustup target add {WINDOWS_TARGET}"
-        ));
-    }
-    if Command::new("x86_64-w64-mingw32-gcc")
-        .arg("--version")
-        .output()
-        .is_err()
-    {
-        return Err(
-            "the Windows binary needs MinGW's linker: apt-get install gcc-mingw-w64-x86-64".into(),
-        );
-    }
-    run(Command::new(cargo).args([
-        "build",
-        "--release",
-        "--package",
-        FMU_PACKAGE,
-        "--target",
-        WINDOWS_TARGET,
-    ]))?;
-    let dll = crate::target_dir().join(format!("{WINDOWS_TARGET}/release/parachute_fmu.dll"));
-    std::fs::read(&dll)
+    build_packages(cargo, Some(WINDOWS_TARGET))?;
+    let dir = crate::target_dir().join(format!("{WINDOWS_TARGET}/release"));
+    PRODUCTS
+        .iter()
+        .map(|p| {
+            let dll = dir.join(format!("{}.dll", p.library));
+            std::fs::read(&dll).map_err(|e| format!("{}: {e}", dll.display()))
+        })
+        .collect::<Result<Vec<_>, _>>()
         .map(Some)
-        .map_err(|e| format!("{}: {e}", dll.display()))
 }
 
 /// The FMU's generationDateAndTime (xs:dateTime, UTC): SOURCE_DATE_EPOCH if set, else the
@@ -262,8 +324,8 @@ pub fn packaged_xml(src: &str, date: Option<&str>) -> Result<String, String> {
     ))
 }
 
-/// Builds and packages the FMU (once per xtask run: the demo, report, bench and test tasks
-/// all ask for it); returns its path.
+/// Builds and packages every FMU (once per xtask run: the demo, report, bench and test
+/// tasks all ask for it); returns the path of Parachute.fmu.
 pub fn build() -> Result<PathBuf, String> {
     static BUILT: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
     BUILT.get_or_init(build_and_package).clone()
@@ -272,35 +334,44 @@ pub fn build() -> Result<PathBuf, String> {
 fn build_and_package() -> Result<PathBuf, String> {
     let cargo = crate::cargo();
     eprintln!("[fmu 1/3] linux64 release build");
-    run(Command::new(&cargo).args(["build", "--release", "--package", FMU_PACKAGE]))?;
-    let lib = linux_library();
-    let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    build_packages(&cargo, None)?;
     eprintln!("[fmu 2/3] win64 release build ({WINDOWS_TARGET})");
-    let dll = build_windows(&cargo)?;
+    let dlls = build_windows(&cargo)?;
     eprintln!("[fmu 3/3] packaging");
-    let xml_path = root().join("modelDescription/modelDescription.xml");
+    let date = generation_date();
+    for (k, p) in PRODUCTS.iter().enumerate() {
+        package(p, date.as_deref(), dlls.as_ref().map(|d| &d[k][..]))?;
+    }
+    Ok(PARACHUTE.path())
+}
+
+/// Writes one product's FMU.
+fn package(p: &Product, date: Option<&str>, dll: Option<&[u8]>) -> Result<(), String> {
+    let lib = p.linux_library();
+    let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    let xml_path = root().join(p.xml);
     let src =
         std::fs::read_to_string(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
-    let xml = packaged_xml(&src, generation_date().as_deref())?.into_bytes();
-    let out = fmu_path();
+    let xml = packaged_xml(&src, date)?.into_bytes();
+    let out = p.path();
     std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let doc = documentation();
+    let doc = (p.documentation)();
     let mut entries: Vec<(String, &[u8])> = vec![
         (SOURCE_HASH_ENTRY.into(), parachute::SOURCE_HASH.as_bytes()),
         ("modelDescription.xml".into(), &xml),
-        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary),
+        (format!("binaries/linux64/{}.so", p.id), &binary),
         ("documentation/index.html".into(), doc.as_bytes()),
     ];
-    if let Some(dll) = &dll {
-        entries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), dll));
+    if let Some(dll) = dll {
+        entries.push((format!("binaries/win64/{}.dll", p.id), dll));
     }
     for (name, data) in entries {
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(data).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
-    Ok(out)
+    Ok(())
 }

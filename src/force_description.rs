@@ -1,0 +1,5 @@
+//! Generated from modelDescription/ParachuteForce.xml by build.rs: ParachuteForce's GUID,
+//! variable table, value references (`vr::v_x`, ...), start values, enumerations and
+//! the `DESCRIPTION` the FMI layer reads.
+use crate::fmi::vars::{Causality, Description, Initial, VarInfo, VarType, Variability};
+include!(concat!(env!("OUT_DIR"), "/force_description.rs"));

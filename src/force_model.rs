@@ -1,0 +1,625 @@
+//! The ParachuteForce model behind the generic FMI layer: the canopy as a force element that
+//! a vehicle model drives (physics::force). Value references are generated from
+//! modelDescription/ParachuteForce.xml.
+//!
+//! The element has no continuous state: its outputs are the drag force of the current
+//! inputs, and what it remembers is line stretch and the opening shock. `deploy` takes
+//! effect when the model next commits (the start of a doStep, an event update, a completed
+//! integrator step); until then the outputs already show the canopy as if line stretch were
+//! now, so that they are a direct feedthrough of the inputs at every instant.
+
+use crate::fmi::bytes::{ReadError, Reader, Writer};
+use crate::fmi::model::{CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange};
+use crate::fmi::vars::{Description, VarType};
+use crate::force_description::{start, vr, DESCRIPTION};
+use crate::physics::force::{ForceElement, InputPath, LineStretch};
+use crate::physics::params::{non_negative, positive, CanopyChoice, Sizing};
+use crate::physics::Canopy;
+
+/// The model's FMI 2.0 functions without C names, for hosts that link it in-process. The
+/// FMU binary (fmus/parachute_force) exports the same functions under their C names.
+pub mod fmi2 {
+    crate::export_fmi2!(in_process super::ParachuteForceModel: CoSimulation, ModelExchange);
+}
+
+/// The parameters as the user set them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Params {
+    canopy: i32,
+    /// The Integer view of the canopy (0: use `canopy`).
+    canopy_no: i32,
+    m: f64,
+    V_s: f64,
+    rho_s: f64,
+    g: f64,
+    use_D0: bool,
+    D0_user: f64,
+    use_CD0: bool,
+    CD0_user: f64,
+    use_n: bool,
+    n_user: f64,
+    use_beta: bool,
+    beta_user: f64,
+    CDA_i: f64,
+}
+
+impl Params {
+    /// The start values of ParachuteForce.xml.
+    fn start() -> Self {
+        Params {
+            canopy: start::canopy,
+            canopy_no: start::canopy_no,
+            m: start::m,
+            V_s: start::V_s,
+            rho_s: start::rho_s,
+            g: start::g,
+            use_D0: start::use_D0,
+            D0_user: start::D0_user,
+            use_CD0: start::use_CD0,
+            CD0_user: start::CD0_user,
+            use_n: start::use_n,
+            n_user: start::n_user,
+            use_beta: start::use_beta,
+            beta_user: start::beta_user,
+            CDA_i: start::CDA_i,
+        }
+    }
+
+    /// The sized canopy (Table 1, the overrides, Eq. 8).
+    fn sizing(&self) -> Result<Sizing, String> {
+        let c = CanopyChoice {
+            canopy: if self.canopy_no != 0 {
+                self.canopy_no
+            } else {
+                self.canopy
+            },
+            D0: self.use_D0.then_some(self.D0_user),
+            CD0: self.use_CD0.then_some(self.CD0_user),
+            n: self.use_n.then_some(self.n_user),
+            beta: self.use_beta.then_some(self.beta_user),
+            CDA_i: self.CDA_i,
+        };
+        Sizing::new(&c, self.m, self.g, self.rho_s, self.V_s).map_err(|e| e.to_string())
+    }
+}
+
+/// The inputs: air-relative velocity v \[m/s\], density rho \[kg/m3\], the trigger, and the
+/// first-order derivatives of v and rho for the next step (fmi2SetRealInputDerivatives).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Drive {
+    v: [f64; 3],
+    rho: f64,
+    deploy: bool,
+    dv: [f64; 3],
+    drho: f64,
+}
+
+impl Drive {
+    fn start() -> Self {
+        Drive {
+            v: [start::v_x, start::v_y, start::v_z],
+            rho: start::rho,
+            deploy: start::deploy,
+            dv: [0.0; 3],
+            drho: 0.0,
+        }
+    }
+
+    /// The input path of a step from `t0`.
+    fn path(&self, t0: f64) -> InputPath {
+        InputPath {
+            t0,
+            v: self.v,
+            dv: self.dv,
+            rho: self.rho,
+            drho: self.drho,
+        }
+    }
+}
+
+/// The FMU's model.
+#[derive(Clone, Debug)]
+pub struct ParachuteForceModel {
+    params: Params,
+    drive: Drive,
+    start_time: f64,
+    /// Current time \[s\].
+    t: f64,
+    /// After initialization: the interface and the element.
+    running: Option<(Interface, ForceElement)>,
+}
+
+/// The values at the current instant.
+struct Now {
+    el: ForceElement,
+    t: f64,
+    v: [f64; 3],
+    rho: f64,
+}
+
+impl Now {
+    fn output(&self, r: u32) -> Result<f64, String> {
+        let el = &self.el;
+        let ls = el.deployed.unwrap_or(LineStretch {
+            t_ls: 0.0,
+            t_f: 0.0,
+            V: 0.0,
+        });
+        let F = el.force(self.t, &self.v, self.rho);
+        Ok(match r {
+            vr::F_x => F[0],
+            vr::F_y => F[1],
+            vr::F_z => F[2],
+            vr::F_D => el.F_D(self.t, &self.v, self.rho),
+            vr::CDA => el.CDA(self.t),
+            vr::t_ls => ls.t_ls,
+            vr::t_f => ls.t_f,
+            vr::F_max => el.F_max,
+            vr::t_O => el.t_O,
+            vr::D0 => el.sizing.D0,
+            vr::CD0 => el.sizing.CD0,
+            vr::n => el.sizing.n,
+            vr::beta => el.sizing.beta,
+            vr::CDA0 => el.sizing.CDA0,
+            _ => return Err(format!("Real value reference {r} has no value")),
+        })
+    }
+}
+
+fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
+    events(format_args!(
+        "line stretch at t = {} s with airspeed {} m/s: filling time t_f = {} s",
+        ls.t_ls, ls.V, ls.t_f
+    ));
+}
+
+fn log_filled(events: EventSink<'_>, ls: &LineStretch) {
+    events(format_args!("canopy filled at t = {} s", ls.t_ls + ls.t_f));
+}
+
+impl ParachuteForceModel {
+    /// The element as it stands, with a pending line stretch (deploy true, still stowed)
+    /// applied at the current time, not committed.
+    fn now(&self) -> Result<Now, String> {
+        let mut el = match &self.running {
+            Some((_, el)) => *el,
+            None => ForceElement::new(self.params.sizing()?),
+        };
+        let d = &self.drive;
+        if d.deploy && el.deployed.is_none() {
+            el.line_stretch(self.t, d.v, d.rho)
+                .map_err(|e| e.to_string())?;
+        }
+        el.record(self.t, d.v, d.rho);
+        Ok(Now {
+            el,
+            t: self.t,
+            v: d.v,
+            rho: d.rho,
+        })
+    }
+
+    /// Commits the current instant: a pending line stretch and the current F_D.
+    fn commit(&mut self, events: EventSink<'_>) -> Result<(), String> {
+        let now = self.now()?;
+        let Some((_, el)) = &mut self.running else {
+            return Err("not initialized".into());
+        };
+        if let (None, Some(ls)) = (el.deployed, now.el.deployed) {
+            log_line_stretch(events, &ls);
+        }
+        *el = now.el;
+        Ok(())
+    }
+
+    fn set_canopy(&mut self, r: u32, v: i32) -> Result<(), String> {
+        match r {
+            vr::canopy => {
+                let c = Canopy::by_no(v)
+                    .ok_or_else(|| format!("canopy = {v} is not a Table 1 canopy (1..16)"))?;
+                self.params.canopy = c.no;
+            }
+            vr::canopy_no => {
+                if v != 0 && Canopy::by_no(v).is_none() {
+                    return Err(format!(
+                        "canopy_no = {v} is neither 0 (use canopy) nor a Table 1 canopy (1..16)"
+                    ));
+                }
+                self.params.canopy_no = v;
+            }
+            _ => return Err(format!("Integer value reference {r} is not settable")),
+        }
+        Ok(())
+    }
+
+    /// A Real from a serialized state: within the XML's min and max, then as fmi2SetReal.
+    fn load_real(&mut self, r: u32, v: f64) -> Result<(), ReadError> {
+        match (DESCRIPTION.lookup)(VarType::Real, r) {
+            Some(var) if var.in_range(v) => self.set_real(r, v),
+            Some(var) => Err(format!(
+                "serialized FMU state has {} = {v}, outside its range",
+                var.name
+            )),
+            None => Err(format!("value reference {r} is not a Real")),
+        }
+    }
+
+    /// Reads the element of a serialized state and checks it against the run that could
+    /// have written it.
+    fn load_element(&self, r: &mut Reader<'_>) -> Result<ForceElement, ReadError> {
+        let mut el = ForceElement::new(self.params.sizing()?);
+        let finite = |name: &str, v: f64| -> Result<f64, ReadError> {
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(format!("serialized FMU state has a non-finite {name}"))
+            }
+        };
+        let deployed = r.bool()?;
+        let t_ls = finite("t_ls", r.f64()?)?;
+        let V = finite("airspeed at line stretch", r.f64()?)?;
+        el.F_max = finite("F_max", r.f64()?)?;
+        el.t_O = finite("t_O", r.f64()?)?;
+        if deployed {
+            let mut fresh = ForceElement::new(el.sizing);
+            // the same airspeed along any axis gives the same t_f
+            fresh
+                .line_stretch(t_ls, [V, 0.0, 0.0], 0.0)
+                .map_err(|e| e.to_string())?;
+            el.deployed = fresh.deployed;
+        }
+        let checks = [
+            (
+                !deployed || (self.start_time <= t_ls && t_ls <= self.t),
+                "line stretch outside [start time, t]",
+            ),
+            (
+                !deployed || V > 0.0,
+                "a non-positive airspeed at line stretch",
+            ),
+            (el.F_max >= 0.0, "a negative F_max"),
+            (
+                (0.0..=(self.t - t_ls).max(0.0)).contains(&el.t_O),
+                "t_O outside [0, t - t_ls]",
+            ),
+            (
+                deployed || (el.F_max == 0.0 && el.t_O == 0.0),
+                "an opening shock before line stretch",
+            ),
+        ];
+        match checks.iter().find(|(ok, _)| !ok) {
+            None => Ok(el),
+            Some((_, what)) => Err(format!("serialized FMU state is inconsistent: {what}")),
+        }
+    }
+}
+
+/// Interface codes of the serialized state (0: not initialized).
+fn interface_code(i: Option<Interface>) -> u32 {
+    match i {
+        None => 0,
+        Some(Interface::ModelExchange) => 1,
+        Some(Interface::CoSimulation) => 2,
+    }
+}
+
+impl Model for ParachuteForceModel {
+    const DESCRIPTION: &'static Description = &DESCRIPTION;
+
+    fn new() -> Self {
+        ParachuteForceModel {
+            params: Params::start(),
+            drive: Drive::start(),
+            start_time: 0.0,
+            t: 0.0,
+            running: None,
+        }
+    }
+
+    fn get_real(&mut self, r: u32) -> Result<f64, String> {
+        let (p, d) = (&self.params, &self.drive);
+        Ok(match r {
+            vr::m => p.m,
+            vr::V_s => p.V_s,
+            vr::rho_s => p.rho_s,
+            vr::g => p.g,
+            vr::D0_user => p.D0_user,
+            vr::CD0_user => p.CD0_user,
+            vr::n_user => p.n_user,
+            vr::beta_user => p.beta_user,
+            vr::CDA_i => p.CDA_i,
+            vr::v_x => d.v[0],
+            vr::v_y => d.v[1],
+            vr::v_z => d.v[2],
+            vr::rho => d.rho,
+            _ => self.now()?.output(r)?,
+        })
+    }
+
+    fn get_integer(&mut self, r: u32) -> Result<i32, String> {
+        match r {
+            vr::canopy => Ok(self.params.canopy),
+            vr::canopy_no => Ok(self.params.canopy_no),
+            vr::phase => {
+                let now = self.now()?;
+                Ok(now.el.stage(now.t) as i32)
+            }
+            _ => Err(format!("Integer value reference {r} has no value")),
+        }
+    }
+
+    fn get_boolean(&mut self, r: u32) -> Result<bool, String> {
+        let p = &self.params;
+        match r {
+            vr::use_D0 => Ok(p.use_D0),
+            vr::use_CD0 => Ok(p.use_CD0),
+            vr::use_n => Ok(p.use_n),
+            vr::use_beta => Ok(p.use_beta),
+            vr::deploy => Ok(self.drive.deploy),
+            _ => Err(format!("Boolean value reference {r} has no value")),
+        }
+    }
+
+    fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
+        let e = |e: crate::physics::ParamError| e.to_string();
+        let (p, d) = (&mut self.params, &mut self.drive);
+        match r {
+            vr::m => p.m = positive("m", v).map_err(e)?,
+            vr::V_s => p.V_s = positive("V_s", v).map_err(e)?,
+            vr::rho_s => p.rho_s = positive("rho_s", v).map_err(e)?,
+            vr::g => p.g = positive("g", v).map_err(e)?,
+            vr::D0_user => p.D0_user = positive("D0_user", v).map_err(e)?,
+            vr::CD0_user => p.CD0_user = positive("CD0_user", v).map_err(e)?,
+            vr::n_user => p.n_user = positive("n_user", v).map_err(e)?,
+            vr::beta_user => p.beta_user = positive("beta_user", v).map_err(e)?,
+            vr::CDA_i => p.CDA_i = non_negative("CDA_i", v).map_err(e)?,
+            vr::v_x => d.v[0] = v,
+            vr::v_y => d.v[1] = v,
+            vr::v_z => d.v[2] = v,
+            vr::rho => d.rho = non_negative("rho", v).map_err(e)?,
+            _ => return Err(format!("Real value reference {r} is not settable")),
+        }
+        Ok(())
+    }
+
+    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
+        self.set_canopy(r, v)
+    }
+
+    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
+        let p = &mut self.params;
+        match r {
+            vr::use_D0 => p.use_D0 = v,
+            vr::use_CD0 => p.use_CD0 = v,
+            vr::use_n => p.use_n = v,
+            vr::use_beta => p.use_beta = v,
+            vr::deploy => self.drive.deploy = v,
+            _ => return Err(format!("Boolean value reference {r} is not settable")),
+        }
+        Ok(())
+    }
+
+    fn setup_experiment(&mut self, start_time: f64, _tolerance: Option<f64>) -> Result<(), String> {
+        // the element is exact along its input path: there is nothing for a tolerance to drive
+        if !start_time.is_finite() {
+            return Err(format!("startTime = {start_time} must be finite"));
+        }
+        self.start_time = start_time;
+        self.t = start_time;
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String> {
+        self.running = Some((interface, ForceElement::new(self.params.sizing()?)));
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+
+    fn initialized(&self) -> Option<Interface> {
+        self.running.map(|(i, _)| i)
+    }
+
+    fn save(&self, w: &mut Writer) {
+        let p = &self.params;
+        w.i32(p.canopy);
+        w.i32(p.canopy_no);
+        for v in [p.m, p.V_s, p.rho_s, p.g] {
+            w.f64(v);
+        }
+        for (b, v) in [
+            (p.use_D0, p.D0_user),
+            (p.use_CD0, p.CD0_user),
+            (p.use_n, p.n_user),
+            (p.use_beta, p.beta_user),
+        ] {
+            w.bool(b);
+            w.f64(v);
+        }
+        w.f64(p.CDA_i);
+        let d = &self.drive;
+        for v in d.v.iter().chain([&d.rho]).chain(&d.dv).chain([&d.drho]) {
+            w.f64(*v);
+        }
+        w.bool(d.deploy);
+        w.f64(self.start_time);
+        w.f64(self.t);
+        w.u32(interface_code(self.initialized()));
+        if let Some((_, el)) = &self.running {
+            let ls = el.deployed;
+            w.bool(ls.is_some());
+            let ls = ls.unwrap_or(LineStretch {
+                t_ls: 0.0,
+                t_f: 0.0,
+                V: 0.0,
+            });
+            for v in [ls.t_ls, ls.V, el.F_max, el.t_O] {
+                w.f64(v);
+            }
+        }
+    }
+
+    fn load(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
+        let mut m = ParachuteForceModel::new();
+        m.set_integer(vr::canopy, r.i32()?)?;
+        m.set_integer(vr::canopy_no, r.i32()?)?;
+        for v in [vr::m, vr::V_s, vr::rho_s, vr::g] {
+            m.load_real(v, r.f64()?)?;
+        }
+        for (b, v) in [
+            (vr::use_D0, vr::D0_user),
+            (vr::use_CD0, vr::CD0_user),
+            (vr::use_n, vr::n_user),
+            (vr::use_beta, vr::beta_user),
+        ] {
+            m.set_boolean(b, r.bool()?)?;
+            m.load_real(v, r.f64()?)?;
+        }
+        m.load_real(vr::CDA_i, r.f64()?)?;
+        for v in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
+            m.load_real(v, r.f64()?)?;
+        }
+        let mut slopes = [0.0; 4];
+        for s in &mut slopes {
+            *s = r.f64()?;
+            if !s.is_finite() {
+                return Err("serialized FMU state has a non-finite input derivative".into());
+            }
+        }
+        m.drive.dv = [slopes[0], slopes[1], slopes[2]];
+        m.drive.drho = slopes[3];
+        m.drive.deploy = r.bool()?;
+        m.setup_experiment(r.f64()?, None)?;
+        m.t = r.f64()?;
+        if !(m.t.is_finite() && m.t >= m.start_time) {
+            return Err(format!(
+                "serialized FMU state has time {} before its start time {}",
+                m.t, m.start_time
+            ));
+        }
+        match (r.u32()?, interface_code(Some(interface))) {
+            (0, _) => {}
+            (code, want) if code == want => {
+                let el = m.load_element(r)?;
+                m.running = Some((interface, el));
+            }
+            (code, _) => {
+                return Err(format!(
+                    "serialized FMU state has interface code {code}, which a {interface:?} instance cannot be in"
+                ))
+            }
+        }
+        Ok(m)
+    }
+}
+
+impl CoSimulation for ParachuteForceModel {
+    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
+        self.commit(events)?;
+        let Some((_, el)) = &self.running else {
+            return Err("not initialized".into());
+        };
+        let mut next = *el;
+        let path = self.drive.path(self.t);
+        next.advance(&path, t_end).map_err(|e| e.to_string())?;
+        let (v, rho) = path.at(t_end);
+        if let Some(ls) = next.deployed {
+            let t_e = ls.t_ls + ls.t_f;
+            if self.t < t_e && t_e <= t_end {
+                log_filled(events, &ls);
+            }
+        }
+        // the inputs at the end of the path they followed; the derivatives were for this step
+        self.drive.v = v;
+        self.drive.rho = rho;
+        self.drive.dv = [0.0; 3];
+        self.drive.drho = 0.0;
+        self.t = t_end;
+        self.running = self.running.map(|(i, _)| (i, next));
+        Ok(())
+    }
+
+    fn set_input_derivative(&mut self, r: u32, order: i32, value: f64) -> Result<(), String> {
+        if order != 1 {
+            return Err(format!(
+                "order {order} is not 1: the inputs follow straight lines over a step"
+            ));
+        }
+        let d = &mut self.drive;
+        match r {
+            vr::v_x => d.dv[0] = value,
+            vr::v_y => d.dv[1] = value,
+            vr::v_z => d.dv[2] = value,
+            vr::rho => d.drho = value,
+            _ => return Err(format!("value reference {r} is not a Real input")),
+        }
+        Ok(())
+    }
+}
+
+impl ModelExchange for ParachuteForceModel {
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        self.t = t;
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn nominals(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn event_indicators(&mut self, _z: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String> {
+        self.commit(events)?;
+        let next = match &self.running {
+            Some((_, el)) => el.deployed.map(|ls| ls.t_ls + ls.t_f),
+            None => None,
+        };
+        Ok(EventInfo {
+            next_event_time: next.filter(|t_e| *t_e > self.t),
+            ..EventInfo::default()
+        })
+    }
+
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, String> {
+        self.commit(events)?;
+        Ok(false)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::vars::lookup;
+    use crate::force_description::{lookup as generated, VARIABLES};
+
+    #[test]
+    fn the_generated_lookup_agrees_with_the_table() {
+        for ty in [
+            VarType::Real,
+            VarType::Integer,
+            VarType::Boolean,
+            VarType::String,
+        ] {
+            for r in 0..1000 {
+                assert_eq!(generated(ty, r), lookup(&VARIABLES, ty, r), "{ty:?} {r}");
+            }
+        }
+    }
+}
