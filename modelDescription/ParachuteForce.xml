@@ -234,7 +234,8 @@
 
   <ModelStructure>
     <!-- Exact dependencies on the inputs v_x = 22, v_y = 23, v_z = 24, rho = 25 and deploy = 26
-         (time is implicit): deploy acts through a pending line stretch, v through t_f. -->
+         (time is implicit): deploy acts through a pending line stretch, v through t_f; t_O is 0
+         at line stretch whether pending or not, so it does not depend on deploy. -->
     <Outputs>
       <Unknown index="27" dependencies="22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="28" dependencies="22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent"/>
@@ -245,7 +246,7 @@
       <Unknown index="33" dependencies="26" dependenciesKind="dependent"/>
       <Unknown index="34" dependencies="22 23 24 26" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="35" dependencies="22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17"/>

@@ -12,6 +12,7 @@ mod common;
 mod derivatives;
 mod extremes;
 mod fmu_import;
+mod force;
 mod fuzz_api;
 mod independent;
 mod me_no_reinit;

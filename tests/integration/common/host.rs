@@ -4,7 +4,6 @@
 //! Calling C function pointers is unsafe by nature; each call states why it is sound.
 #![allow(non_snake_case)]
 
-use parachute::model_description::GUID;
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
 use std::ptr;
 
@@ -139,6 +138,8 @@ type InstantiateFn =
 /// The fmi2 functions a Co-Simulation master calls.
 #[allow(dead_code)] // some are called only by benches/perf.rs and examples/memcheck.rs
 pub struct Api {
+    /// The GUID of the model the functions belong to.
+    pub guid: &'static str,
     pub instantiate: InstantiateFn,
     pub free_instance: unsafe extern "C" fn(Component),
     pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
@@ -147,6 +148,13 @@ pub struct Api {
     pub do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
     pub get_real: unsafe extern "C" fn(Component, VrPtr, usize, *mut f64) -> c_int,
     pub get_boolean: unsafe extern "C" fn(Component, VrPtr, usize, *mut c_int) -> c_int,
+    pub get_integer: unsafe extern "C" fn(Component, VrPtr, usize, *mut c_int) -> c_int,
+    pub set_boolean: unsafe extern "C" fn(Component, VrPtr, usize, *const c_int) -> c_int,
+    pub set_real_input_derivatives:
+        unsafe extern "C" fn(Component, VrPtr, usize, *const c_int, *const f64) -> c_int,
+    pub enter_event_mode: unsafe extern "C" fn(Component) -> c_int,
+    pub completed_integrator_step:
+        unsafe extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> c_int,
     pub set_real: unsafe extern "C" fn(Component, VrPtr, usize, *const f64) -> c_int,
     pub set_integer: unsafe extern "C" fn(Component, VrPtr, usize, *const c_int) -> c_int,
     pub get_directional_derivative:
@@ -174,8 +182,9 @@ pub struct Api {
 pub use parachute::fmi2::abi::EventInfoC as EventInfo;
 
 macro_rules! api_from {
-    ($get:ident, $instantiate:expr) => {
+    ($guid:expr, $get:ident, $instantiate:expr) => {
         Api {
+            guid: $guid,
             instantiate: $instantiate,
             free_instance: $get!(fmi2FreeInstance),
             setup_experiment: $get!(fmi2SetupExperiment),
@@ -184,6 +193,11 @@ macro_rules! api_from {
             do_step: $get!(fmi2DoStep),
             get_real: $get!(fmi2GetReal),
             get_boolean: $get!(fmi2GetBoolean),
+            get_integer: $get!(fmi2GetInteger),
+            set_boolean: $get!(fmi2SetBoolean),
+            set_real_input_derivatives: $get!(fmi2SetRealInputDerivatives),
+            enter_event_mode: $get!(fmi2EnterEventMode),
+            completed_integrator_step: $get!(fmi2CompletedIntegratorStep),
             set_real: $get!(fmi2SetReal),
             set_integer: $get!(fmi2SetInteger),
             get_directional_derivative: $get!(fmi2GetDirectionalDerivative),
@@ -213,7 +227,27 @@ impl Api {
                 e::$f as _
             };
         }
-        api_from!(direct, e::fmi2Instantiate)
+        api_from!(
+            parachute::model_description::GUID,
+            direct,
+            e::fmi2Instantiate
+        )
+    }
+
+    /// ParachuteForce's exports, linked into the test binary.
+    #[allow(dead_code)] // not used by benches/perf.rs and examples/memcheck.rs
+    pub fn force_in_process() -> Api {
+        use parachute::force_model::fmi2 as e;
+        macro_rules! direct {
+            ($f:ident) => {
+                e::$f as _
+            };
+        }
+        api_from!(
+            parachute::force_description::GUID,
+            direct,
+            e::fmi2Instantiate
+        )
     }
 
     /// The exports of a shared library (the FMU's binary). The library must outlive the Api.
@@ -227,7 +261,11 @@ impl Api {
                     .unwrap_or_else(|e| panic!("{}: {e}", stringify!($f)))
             };
         }
-        api_from!(sym, sym!(fmi2Instantiate))
+        api_from!(
+            parachute::model_description::GUID,
+            sym,
+            sym!(fmi2Instantiate)
+        )
     }
 }
 
@@ -254,7 +292,7 @@ impl<'a> Fmu<'a> {
 
     fn with_type(api: &'a Api, fmu_type: c_int) -> Fmu<'a> {
         let name = CString::new("host").unwrap();
-        let guid = CString::new(GUID).unwrap();
+        let guid = CString::new(api.guid).unwrap();
         // SAFETY: all strings are NUL-terminated and outlive the call; CALLBACKS is static.
         let c = unsafe {
             (api.instantiate)(
@@ -326,6 +364,44 @@ impl<'a> Fmu<'a> {
         let mut v = [0.0];
         ok(self.get_reals(&[vr], &mut v), "fmi2GetReal");
         v[0]
+    }
+
+    pub fn set_boolean(&mut self, vr: u32, v: bool) -> c_int {
+        let v = v as c_int;
+        // SAFETY: one value reference and one value, both live for the call.
+        unsafe { (self.api.set_boolean)(self.c, &vr, 1, &v) }
+    }
+
+    pub fn get_integer(&mut self, vr: u32) -> i32 {
+        let mut v: c_int = 0;
+        // SAFETY: one value reference and one output, both live for the call.
+        ok(
+            unsafe { (self.api.get_integer)(self.c, &vr, 1, &mut v) },
+            "fmi2GetInteger",
+        );
+        v
+    }
+
+    /// fmi2SetRealInputDerivatives of order 1 for `vrs`; returns the status.
+    pub fn set_input_slopes(&mut self, vrs: &[u32], slopes: &[f64]) -> c_int {
+        assert_eq!(vrs.len(), slopes.len());
+        let orders = vec![1 as c_int; vrs.len()];
+        // SAFETY: the three arrays have vrs.len() elements and live for the call.
+        unsafe {
+            (self.api.set_real_input_derivatives)(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                slopes.as_ptr(),
+            )
+        }
+    }
+
+    /// fmi2SetReal; returns the status.
+    pub fn try_set_real(&mut self, vr: u32, v: f64) -> c_int {
+        // SAFETY: one value reference and one value, both live for the call.
+        unsafe { (self.api.set_real)(self.c, &vr, 1, &v) }
     }
 
     pub fn get_boolean(&mut self, vr: u32) -> bool {

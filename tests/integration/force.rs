@@ -1,0 +1,450 @@
+//! ParachuteForce through its C ABI (in-process): the force law against an independent
+//! derivation (src/reference's own Eqs. 2, 3 and 8), the opening shock located exactly on a
+//! linear input path, line stretch and the deploy trigger, bad inputs, the declared
+//! dependencies against what the outputs really depend on, and Model Exchange: its time
+//! event, its F_max over accepted points, and the exact coupling with a vehicle ODE, which
+//! reproduces Parachute.fmu's descent.
+
+#![allow(non_snake_case)]
+
+use crate::common::host::{take_log, Api, EventInfo, Fmu};
+use parachute::force_description::{vr, DEPENDENCIES};
+use parachute::reference::{Case, Params};
+
+const RHO: f64 = 1.2;
+
+fn initialized(api: &Api) -> Fmu<'_> {
+    let mut f = Fmu::new(api);
+    f.initialize(None);
+    f
+}
+
+/// The paper's canopy (Ribbon, 100 kg, sized for 10 m/s), derived independently.
+fn paper() -> Params {
+    Params::derive(&Case::paper(3, 100.0, 100.0))
+}
+
+/// (CDA)(tau) of Eq. 3 with (CDA)_i = 0, written out here.
+fn CDA(p: &Params, tau: f64) -> f64 {
+    p.CDA0 * (tau / p.t_f).min(1.0).powf(p.beta)
+}
+
+/// Relative agreement to 1e-13: the FMU and the reference evaluate the same closed
+/// expressions in another order (a few roundings of 1.1e-16 each).
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-13 * b.abs().max(1e-300)
+}
+
+#[test]
+fn held_inputs_give_the_paper_canopys_drag_and_the_shock_at_the_end_of_filling() {
+    let api = Api::force_in_process();
+    let p = paper();
+    for h in [0.3, 0.01, 1.7] {
+        let mut f = initialized(&api);
+        assert!(close(f.get_real(vr::t_f), p.t_f), "t_f pending at t = 0");
+        let mut t = 0.0;
+        while t < 3.0 {
+            assert_eq!(f.do_step(t, h), 0);
+            t += h;
+            let F_D = 0.5 * RHO * CDA(&p, t) * 100.0 * 100.0;
+            assert!(close(f.get_real(vr::F_D), F_D), "h {h} t {t}");
+            assert!(close(-f.get_real(vr::F_z), F_D), "F_z opposes v_z");
+            assert_eq!([f.get_real(vr::F_x), f.get_real(vr::F_y)], [0.0, 0.0]);
+        }
+        assert_eq!(f.get_integer(vr::phase), 2);
+        // held inputs: F_D grows with (CDA)(t) to its end, t_f, whatever the steps
+        assert!(close(f.get_real(vr::t_O), p.t_f), "h {h}");
+        assert!(close(f.get_real(vr::F_max), 0.5 * RHO * p.CDA0 * 1e4));
+        assert!(close(f.get_real(vr::D0), p.D0) && close(f.get_real(vr::CDA0), p.CDA0));
+    }
+}
+
+/// The peak of F_D ∝ (t/t_f)·(V0 - k·t)² (beta = 1) on v_z = V0 - k·t, in closed form:
+/// dF_D/dt = 0 at t* = V0/(3k).
+#[test]
+fn the_shock_on_a_linear_input_path_is_the_exact_peak_for_any_step() {
+    let api = Api::force_in_process();
+    let p = paper();
+    let (V0, k) = (100.0, 60.0);
+    let t_star = V0 / (3.0 * k);
+    assert!(t_star < p.t_f);
+    let F_star = 0.5 * RHO * CDA(&p, t_star) * (V0 - k * t_star).powi(2);
+    for h in [1.0, 0.1, 0.037] {
+        let mut f = initialized(&api);
+        let mut t = 0.0;
+        while t < 1.0 - 1e-12 {
+            f.set_real(vr::v_z, V0 - k * t);
+            assert_eq!(f.set_input_slopes(&[vr::v_z], &[-k]), 0);
+            assert_eq!(f.do_step(t, h), 0);
+            t += h;
+        }
+        // bisection to the spacing of doubles in t: t_O to 1e-12 s, F_max to 1e-13
+        let (F_max, t_O) = (f.get_real(vr::F_max), f.get_real(vr::t_O));
+        assert!((t_O - t_star).abs() < 1e-12, "h {h}: t_O {t_O} vs {t_star}");
+        assert!(close(F_max, F_star), "h {h}: F_max {F_max} vs {F_star}");
+        // the inputs moved along their line to the end of the last step
+        assert!(close(f.get_real(vr::v_z), V0 - k * t));
+    }
+}
+
+#[test]
+fn line_stretch_is_the_first_instant_deploy_is_true_and_a_later_false_changes_nothing() {
+    let api = Api::force_in_process();
+    let p = Params::derive(&Case::paper(3, 100.0, 80.0));
+    let mut f = Fmu::new(&api);
+    assert_eq!(f.set_boolean(vr::deploy, false), 0);
+    f.initialize(None);
+    f.set_real(vr::v_z, 80.0);
+    for k in 0..4 {
+        assert_eq!(f.do_step(0.5 * k as f64, 0.5), 0);
+        assert_eq!(f.get_real(vr::F_D), 0.0, "stowed");
+        assert_eq!(f.get_integer(vr::phase), 0);
+    }
+    assert_eq!(f.set_boolean(vr::deploy, true), 0);
+    // pending: the outputs show line stretch now, at 80 m/s
+    assert_eq!(f.get_real(vr::t_ls), 2.0);
+    assert!(close(f.get_real(vr::t_f), p.t_f));
+    assert_eq!(f.do_step(2.0, 0.25), 0);
+    assert_eq!(f.get_integer(vr::phase), 1);
+    assert_eq!(f.set_boolean(vr::deploy, false), 0);
+    assert_eq!(f.do_step(2.25, 5.0), 0);
+    assert_eq!(
+        f.get_integer(vr::phase),
+        2,
+        "a later false does not stow the canopy"
+    );
+    assert_eq!(f.get_real(vr::t_ls), 2.0);
+    assert!(close(f.get_real(vr::F_D), 0.5 * RHO * p.CDA0 * 6400.0));
+}
+
+#[test]
+fn bad_inputs_and_zero_airspeed_at_line_stretch_are_errors_and_reset_recovers() {
+    let api = Api::force_in_process();
+    let mut f = initialized(&api);
+    take_log();
+    for (r, v) in [
+        (vr::v_x, f64::NAN),
+        (vr::v_y, f64::INFINITY),
+        (vr::v_z, 2e4),
+        (vr::rho, -1e-3),
+    ] {
+        assert_eq!(f.try_set_real(r, v), 3, "{r} = {v}");
+        f.reset();
+        f.initialize(None);
+    }
+    // rho = 0 pulls nothing
+    f.set_real(vr::rho, 0.0);
+    assert_eq!(f.do_step(0.0, 0.1), 0);
+    assert_eq!(f.get_real(vr::F_D), 0.0);
+    // a density slope that turns rho negative within the step
+    assert_eq!(f.set_input_slopes(&[vr::rho], &[-1.0]), 0);
+    assert_eq!(f.do_step(0.1, 0.1), 3);
+    assert!(take_log().iter().any(|(_, m)| m.contains("rho")));
+    f.reset();
+    f.initialize(None);
+    f.set_real(vr::v_z, 0.0);
+    assert_eq!(f.do_step(0.0, 0.1), 3);
+    let log = take_log();
+    assert!(
+        log.iter().any(|(_, m)| m.contains("zero airspeed")),
+        "{log:?}"
+    );
+    f.reset();
+    f.initialize(None);
+    assert_eq!(f.do_step(0.0, 0.1), 0);
+    assert!(f.get_real(vr::F_D) > 0.0);
+}
+
+const INPUTS: [u32; 4] = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
+
+/// The outputs (Real and `phase`) at the current instant.
+fn outputs(f: &mut Fmu) -> Vec<(u32, f64)> {
+    DEPENDENCIES
+        .iter()
+        .map(|(o, _, _)| {
+            let v = if *o == vr::phase {
+                f.get_integer(*o) as f64
+            } else {
+                f.get_real(*o)
+            };
+            (*o, v)
+        })
+        .collect()
+}
+
+/// (output, input) pairs whose output changes when the input is perturbed, at the
+/// current instant (deploy toggled, each Real input moved away from zero by 1 % + 0.5).
+fn observed(f: &mut Fmu) -> Vec<(u32, u32)> {
+    let base = outputs(f);
+    let mut pairs = Vec::new();
+    let mut note = |after: Vec<(u32, f64)>, input: u32| {
+        for ((o, a), (_, b)) in base.iter().zip(after) {
+            if *a != b {
+                pairs.push((*o, input));
+            }
+        }
+    };
+    for r in INPUTS {
+        let v = f.get_real(r);
+        // away from zero: a larger airspeed or density, so that the current instant can
+        // become the new maximum (t_O's dependency shows only then)
+        f.set_real(r, v * 1.01 + 0.5f64.copysign(v));
+        note(outputs(f), r);
+        f.set_real(r, v);
+    }
+    let d = f.get_boolean(vr::deploy);
+    assert_eq!(f.set_boolean(vr::deploy, !d), 0);
+    note(outputs(f), vr::deploy);
+    assert_eq!(f.set_boolean(vr::deploy, d), 0);
+    pairs
+}
+
+#[test]
+fn the_declared_dependencies_are_exactly_what_the_outputs_depend_on() {
+    let api = Api::force_in_process();
+    let declared: Vec<(u32, u32)> = DEPENDENCIES
+        .iter()
+        .flat_map(|(o, ins, _)| ins.iter().map(move |i| (*o, *i)))
+        .collect();
+    let mut seen = Vec::new();
+    // pending line stretch at t = 0, filling at 0.5 s, inflated at 3 s; with a pilot chute
+    // (CDA_i > 0), or the force at line stretch would be 0 whatever deploy says
+    let mut f = Fmu::new(&api);
+    f.set_real(vr::CDA_i, 1.0);
+    f.initialize(None);
+    let mut now = 0.0;
+    // every component non-zero, or F_y = k·v_y would not depend on v_x
+    f.set_real(vr::v_x, 3.0);
+    f.set_real(vr::v_y, -4.0);
+    for t in [0.0, 0.5, 3.0] {
+        if t > now {
+            assert_eq!(f.do_step(now, t - now), 0);
+            now = t;
+        }
+        seen.extend(observed(&mut f));
+    }
+    // stowed at t = 1 s (at t = 0 a pending line stretch has t_ls = 0, the stowed value)
+    let mut g = Fmu::new(&api);
+    assert_eq!(g.set_boolean(vr::deploy, false), 0);
+    g.initialize(None);
+    assert_eq!(g.do_step(0.0, 1.0), 0);
+    seen.extend(observed(&mut g));
+    for p in &seen {
+        assert!(declared.contains(p), "undeclared dependency {p:?}");
+    }
+    for p in &declared {
+        assert!(seen.contains(p), "declared but never observed: {p:?}");
+    }
+}
+
+/// An adaptive RK4 (step doubling, local error 1e-13 of the speed) for the vehicle:
+/// dV/dt = g + F_z(t, V)/m, dx/dt = V, with z downwards, F_z from the FMU.
+struct Vehicle<'a> {
+    f: Fmu<'a>,
+    m: f64,
+    g: f64,
+}
+
+impl Vehicle<'_> {
+    fn rhs(&mut self, t: f64, y: [f64; 2]) -> [f64; 2] {
+        set_time(&mut self.f, t);
+        self.f.set_real(vr::v_z, y[0]);
+        [self.g + self.f.get_real(vr::F_z) / self.m, y[0]]
+    }
+
+    fn rk4(&mut self, t: f64, y: [f64; 2], h: f64) -> [f64; 2] {
+        let add = |y: [f64; 2], k: [f64; 2], s: f64| [y[0] + s * k[0], y[1] + s * k[1]];
+        let k1 = self.rhs(t, y);
+        let k2 = self.rhs(t + h / 2.0, add(y, k1, h / 2.0));
+        let k3 = self.rhs(t + h / 2.0, add(y, k2, h / 2.0));
+        let k4 = self.rhs(t + h, add(y, k3, h));
+        [0, 1].map(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+    }
+
+    /// One accepted step from (t, y) of at most `h`, ending at `t_stop` at the latest;
+    /// returns (t, y, the step taken).
+    fn step(&mut self, t: f64, y: [f64; 2], mut h: f64, t_stop: f64) -> (f64, [f64; 2], f64) {
+        loop {
+            let h1 = h.min(t_stop - t);
+            let full = self.rk4(t, y, h1);
+            let half = self.rk4(t, y, h1 / 2.0);
+            let two = self.rk4(t + h1 / 2.0, half, h1 / 2.0);
+            if (two[0] - full[0]).abs() <= 1e-13 * two[0].abs() || h1 < 1e-9 {
+                let t1 = if h1 == t_stop - t { t_stop } else { t + h1 };
+                return (t1, two, h1);
+            }
+            h = h1 / 2.0;
+        }
+    }
+}
+
+fn set_time(f: &mut Fmu, t: f64) {
+    // SAFETY: a live instance; no pointers.
+    assert_eq!(unsafe { (f.api.set_time)(f.c, t) }, 0);
+}
+
+fn completed(f: &mut Fmu) {
+    let (mut enter, mut stop) = (0, 0);
+    // SAFETY: two live outputs.
+    let s = unsafe { (f.api.completed_integrator_step)(f.c, 1, &mut enter, &mut stop) };
+    assert_eq!((s, enter, stop), (0, 0, 0));
+}
+
+fn event_iteration(f: &mut Fmu) -> EventInfo {
+    let mut info = EventInfo::default();
+    // SAFETY: a live fmi2EventInfo.
+    assert_eq!(unsafe { (f.api.new_discrete_states)(f.c, &mut info) }, 0);
+    info
+}
+
+/// The coupled descent in Model Exchange: (F_max, t_O, t_steady, x_steady) located on the
+/// host's own solution (F_max where dF_D/dt vanishes next to the largest accepted F_D, t_steady by
+/// bisection on the steady criterion with SF = 1.01, V_t from the FMU's (CDA)0), and F_max
+/// as the FMU reports it over the accepted points.
+fn coupled_descent(api: &Api) -> ([f64; 4], f64) {
+    let (m, g) = (100.0, 9.81);
+    let mut f = Fmu::new_me(api);
+    f.initialize(None);
+    let info = event_iteration(&mut f);
+    let t_f = f.get_real(vr::t_f);
+    assert_eq!(info.next_event_time_defined, 1);
+    assert_eq!(info.next_event_time, t_f, "the time event is t_ls + t_f");
+    let V_t = (2.0 * m * g / (RHO * f.get_real(vr::CDA0))).sqrt();
+    f.enter_continuous_time();
+    // deploy is a discrete input: not in continuous-time mode
+    assert_eq!(f.set_boolean(vr::deploy, false), 3);
+    f.reset();
+    f.initialize(None);
+    event_iteration(&mut f);
+    f.enter_continuous_time();
+    let mut v = Vehicle { f, m, g };
+    let mut nodes = vec![(0.0, [100.0, 0.0])];
+    let mut h = 1e-4;
+    let mut F_at_points = 0.0f64;
+    while nodes.last().unwrap().0 < 8.0 {
+        let (t, y) = *nodes.last().unwrap();
+        let stop = if t < t_f { t_f } else { 8.0 };
+        let (t1, y1, h1) = v.step(t, y, 2.0 * h, stop);
+        h = h1;
+        nodes.push((t1, y1));
+        v.rhs(t1, y1);
+        completed(&mut v.f);
+        F_at_points = F_at_points.max(v.f.get_real(vr::F_D));
+        if t1 == t_f {
+            let mut ev = EventInfo::default();
+            // SAFETY: no pointers; then a live fmi2EventInfo
+            unsafe {
+                assert_eq!((v.f.api.enter_event_mode)(v.f.c), 0);
+                assert_eq!((v.f.api.new_discrete_states)(v.f.c, &mut ev), 0);
+                assert_eq!((v.f.api.enter_continuous_time_mode)(v.f.c), 0);
+            }
+            assert_eq!(ev.next_event_time_defined, 0, "no event after t_f");
+        }
+    }
+    // the FMU's F_max is the largest F_D over the accepted points
+    assert_eq!(v.f.get_real(vr::F_max), F_at_points);
+    let F: Vec<f64> = nodes.iter().map(|&(t, y)| F_D(&mut v, t, y)).collect();
+    let k = (0..F.len()).max_by(|&a, &b| F[a].total_cmp(&F[b])).unwrap();
+    let (mut F_max, mut t_O) = (F[k], nodes[k].0);
+    for j in [k.saturating_sub(1), k] {
+        if j + 1 < nodes.len() {
+            let (t, y) = nodes[j];
+            if let Some((tp, Fp)) = peak(&mut v, t, y, nodes[j + 1].0 - t) {
+                if Fp > F_max {
+                    (F_max, t_O) = (Fp, tp);
+                }
+            }
+        }
+    }
+    let steady = |y: [f64; 2]| (y[0] / V_t - 1.0).abs() <= 0.01;
+    let s = (1..nodes.len())
+        .find(|&j| nodes[j].0 >= t_f && steady(nodes[j].1))
+        .unwrap();
+    let (t, y) = nodes[s - 1];
+    let (mut lo, mut hi) = (t.max(t_f), nodes[s].0);
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if steady(v.rk4(t, y, mid - t)) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let x_steady = v.rk4(t, y, hi - t)[1];
+    ([F_max, t_O, hi, x_steady], F_at_points)
+}
+
+/// F_D at (t, y).
+fn F_D(v: &mut Vehicle, t: f64, y: [f64; 2]) -> f64 {
+    v.rhs(t, y);
+    v.f.get_real(vr::F_D)
+}
+
+/// dF_D/dt \[N/s\] at the RK4 substep `s` from (t, y): ½·rho·(CDA'·V² + 2·CDA·V·V'), with
+/// V' from the vehicle's equation and CDA' a central difference of the FMU's CDA output
+/// (a function of time alone; for beta = 1 linear while filling, so the difference is exact
+/// but for rounding, about 1e-16·CDA/DT relative).
+fn dF_D(v: &mut Vehicle, t: f64, y: [f64; 2], s: f64) -> f64 {
+    const DT: f64 = 1e-6;
+    let ys = v.rk4(t, y, s);
+    let mut CDA_at = |t: f64| {
+        set_time(&mut v.f, t);
+        v.f.get_real(vr::CDA)
+    };
+    let dCDA = (CDA_at(t + s + DT) - CDA_at(t + s - DT)) / (2.0 * DT);
+    let a = v.rhs(t + s, ys)[0];
+    let CDA = v.f.get_real(vr::CDA);
+    0.5 * RHO * (dCDA * ys[0] * ys[0] + 2.0 * CDA * ys[0] * a)
+}
+
+/// The peak of F_D in the RK4 substeps of (t, t + h), where dF_D/dt falls through zero,
+/// by bisection on dF_D/dt; None if it does not change sign there.
+fn peak(v: &mut Vehicle, t: f64, y: [f64; 2], h: f64) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (0.0, h);
+    if !(dF_D(v, t, y, lo) > 0.0 && dF_D(v, t, y, hi) < 0.0) {
+        return None;
+    }
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if dF_D(v, t, y, mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let s = 0.5 * (lo + hi);
+    let ys = v.rk4(t, y, s);
+    Some((t + s, F_D(v, t + s, ys)))
+}
+
+#[test]
+fn model_exchange_coupled_with_the_vehicle_is_parachutes_descent() {
+    let api = Api::force_in_process();
+    let ([F_max, t_O, t_steady, x_steady], F_points) = coupled_descent(&api);
+    let papi = Api::in_process();
+    let mut p = Fmu::new(&papi);
+    p.initialize(None);
+    assert_eq!(p.do_step(0.0, 8.0), 0);
+    use parachute::model_description::vr as pvr;
+    let want = [
+        p.get_real(pvr::F_max),
+        p.get_real(pvr::t_O),
+        p.get_real(pvr::t_steady),
+        p.get_real(pvr::x_steady),
+    ];
+    // both solve the same ODE to ~1e-12 (Parachute's rtol, the host's local 1e-13); the
+    // located events are as accurate as the solutions near them: 1e-8 leaves the peak's
+    // flatness room (F_max to second order, t_O to first order of the error)
+    for (name, got, want) in [
+        ("F_max", F_max, want[0]),
+        ("t_O", t_O, want[1]),
+        ("t_steady", t_steady, want[2]),
+        ("x_steady", x_steady, want[3]),
+    ] {
+        assert!(
+            (got - want).abs() <= 1e-8 * want.abs(),
+            "{name}: coupled {got} vs Parachute {want}"
+        );
+    }
+    assert!(F_points <= F_max && F_points > 0.99 * F_max);
+}
