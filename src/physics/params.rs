@@ -467,5 +467,24 @@ mod tests {
             ..d
         })
         .contains("rho"));
+        // CDA_i may be 0 but neither negative nor infinite
+        for CDA_i in [-1e-3, f64::INFINITY, f64::NAN] {
+            assert!(bad(Inputs { CDA_i, ..d }).contains("CDA_i"), "{CDA_i}");
+        }
+        assert!(Parachute::new(&Inputs { CDA_i: 0.0, ..d }).is_ok());
+    }
+
+    #[test]
+    fn the_slope_at_t_f_is_one_sided_as_named() {
+        let p = Parachute::new(&Inputs::default()).unwrap();
+        // beta = 1: the filling law's slope is (CDA)0/t_f up to t_f, from the left
+        let slope = p.CDA0 / p.t_f;
+        assert!((p.dCDA_dt(p.t_f, Side::Left) / slope - 1.0).abs() < 1e-15);
+        assert_eq!(p.dCDA_dt(p.t_f, Side::Right), 0.0);
+        let after = p.t_f * (1.0 + 1e-12);
+        assert_eq!(p.dCDA_dt(after, Side::Left), 0.0);
+        assert_eq!(p.dCDA_dt(after, Side::Right), 0.0);
+        let before = p.t_f * (1.0 - 1e-12);
+        assert!((p.dCDA_dt(before, Side::Right) / slope - 1.0).abs() < 1e-15);
     }
 }

@@ -33,6 +33,13 @@ fn mutate(args: &[String]) -> Result<(), String> {
             .arg(format!("^{VERSION}")))?;
     }
     let out = crate::target_dir().join("mutants");
+    // nextest stops a mutant's run at its first failing test: most mutants end in a second
+    let nextest = Command::new(crate::cargo())
+        .args(["nextest", "--version"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    let tool = if nextest { "nextest" } else { "cargo" };
+    eprintln!("xtask: cargo mutants with --test-tool {tool}");
     let status = Command::new(crate::cargo())
         .args([
             "mutants",
@@ -42,6 +49,7 @@ fn mutate(args: &[String]) -> Result<(), String> {
             "--output",
         ])
         .arg(&out)
+        .arg(format!("--test-tool={tool}"))
         .args(args)
         .env("PARACHUTE_FUZZ_SEQUENCES", "2000")
         .env("PARACHUTE_STATE_FUZZ_CASES", "2000")
