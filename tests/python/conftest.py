@@ -17,12 +17,36 @@ def fmu_path():
 
 
 @pytest.fixture(scope="session")
+def force_fmu():
+    p = pathlib.Path(os.environ.get("PARACHUTE_FORCE_FMU", ROOT / "target/fmu/ParachuteForce.fmu"))
+    assert p.exists(), f"{p} is missing: run `cargo xtask fmu`"
+    return str(p)
+
+
+@pytest.fixture(scope="session", params=["Parachute", "ParachuteForce"])
+def every_fmu(request, fmu_path, force_fmu):
+    """Each FMU the project builds, for the checks that apply to any FMU."""
+    return {"Parachute": fmu_path, "ParachuteForce": force_fmu}[request.param]
+
+
+def pythonfmu_build(tmp_path_factory, name):
+    """tests/python/fmus/<name>.py built by pythonfmu into <name>.fmu, checked by fmpy."""
+    dest = tmp_path_factory.mktemp(name)
+    subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f",
+                    str(ROOT / f"tests/python/fmus/{name}.py"), "-d", str(dest)], check=True)
+    fmu = str(dest / f"{name}.fmu")
+    assert validate_fmu(fmu) == []  # an FMU of ours' peers is a valid FMU too
+    return fmu
+
+
+@pytest.fixture(scope="session")
+def point_mass(tmp_path_factory):
+    """PointMass.fmu: the vehicle that ParachuteForce pulls on (z downwards)."""
+    return pythonfmu_build(tmp_path_factory, "PointMass")
+
+
+@pytest.fixture(scope="session")
 def load_cell(tmp_path_factory):
     """LoadCell.fmu, a second FMU with a Real input F (a payload load cell and g-load
     monitor), built from tests/python/fmus/LoadCell.py by pythonfmu."""
-    dest = tmp_path_factory.mktemp("loadcell")
-    subprocess.run([sys.executable, "-m", "pythonfmu", "build", "-f",
-                    str(ROOT / "tests/python/fmus/LoadCell.py"), "-d", str(dest)], check=True)
-    fmu = str(dest / "LoadCell.fmu")
-    assert validate_fmu(fmu) == []  # the second FMU is a valid FMU too
-    return fmu
+    return pythonfmu_build(tmp_path_factory, "LoadCell")

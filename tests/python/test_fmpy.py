@@ -28,16 +28,19 @@ def paper_rows(table):
     return [r for r in rows if int(r["table"]) == table]
 
 
-def test_fmpy_validation_reports_no_problems(fmu_path):
+def test_fmpy_validation_reports_no_problems(every_fmu):
+    fmu_path = every_fmu
     assert validate_fmu(fmu_path) == []
 
 
-def test_fmpy_cli_validate(fmu_path):
+def test_fmpy_cli_validate(every_fmu):
+    fmu_path = every_fmu
     r = subprocess.run([sys.executable, "-m", "fmpy", "validate", fmu_path], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
 
 
-def test_fmutool_check(fmu_path):
+def test_fmutool_check(every_fmu):
+    fmu_path = every_fmu
     exe = pathlib.Path(sys.executable).with_name("fmutool")
     r = subprocess.run([str(exe), "-input", fmu_path, "-check"], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

@@ -14,7 +14,8 @@ pub fn run_python_tests() -> Result<(), String> {
     let py = crate::venv::python()?;
     sh(Command::new(&py)
         .args(["-m", "pytest", "-q", "tests/python"])
-        .env("PARACHUTE_FMU", fmu::fmu_path()))
+        .env("PARACHUTE_FMU", fmu::PARACHUTE.path())
+        .env("PARACHUTE_FORCE_FMU", fmu::FORCE.path()))
 }
 
 /// valgrind memcheck over a host loop (examples/memcheck.rs) on the FMU's binary: any memory

@@ -60,10 +60,6 @@ impl Product {
     }
 }
 
-/// Path of the packaged Parachute.fmu.
-pub fn fmu_path() -> PathBuf {
-    PARACHUTE.path()
-}
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
