@@ -4,6 +4,7 @@ fmpy's validation and, simulated by fmpy, gives the nested FMU's own results; a 
 container connects Parachute's F_D to the pythonfmu load cell."""
 
 import copy
+import math
 import pathlib
 
 import pytest
@@ -139,3 +140,63 @@ def test_a_container_connects_parachute_to_a_load_cell(fmu_path, load_cell, tmp_
         # the container passes F_D after each step; the cell's doStep from t_k saw F_D(t_k)
         assert res["F_seen"][k] == res["F_D"][k - 1], k
         assert res["n_load"][k] == pytest.approx(res["F_D"][k - 1] / (m * g), rel=1e-15), k
+
+
+def loop_container(force_fmu, point_mass, h, path):
+    """The loop of test_force.py inside one container FMU: body::v -> chute::v,
+    chute::F -> body::F, with a fixed internal step h."""
+    from test_force import AXES, M
+
+    chute, cv = component("chute", force_fmu)
+    body, bv = component("body", point_mass)
+    variables, mappings, outputs = [time_variable()], {}, []
+    for name, comp, inner in [("v_z", body, bv["v_z"]), ("z", body, bv["z"]),
+                              ("F_max", chute, cv["F_max"]), ("t_O", chute, cv["t_O"])]:
+        v = ModelVariable(type="Real", variability="continuous", causality="output",
+                          initial="calculated", name=name)
+        variables.append(v)
+        outputs.append(v)
+        mappings[v] = [(comp, inner)]
+    for name, comp, inner in [("m_body", body, bv["m"]), ("m_chute", chute, cv["m"])]:
+        v = ModelVariable(type="Real", variability="tunable" if comp is body else "fixed",
+                          causality="parameter", start=str(M), name=name)
+        variables.append(v)
+        mappings[v] = [(comp, inner)]
+    connections = []
+    for a in AXES:
+        connections.append(Connection(body, [as_float64(bv[f"v_{a}"])], chute,
+                                      [as_float64(cv[f"v_{a}"])]))
+        connections.append(Connection(chute, [as_float64(cv[f"F_{a}"])], body,
+                                      [as_float64(bv[f"F_{a}"])]))
+    md = container_description("ChuteOnVehicle", variables, outputs)
+    md.coSimulation.fixedInternalStepSize = h
+    config = Configuration(parallelDoStep=False, modelDescription=md,
+                           components=[chute, body], connections=connections,
+                           variableMappings=mappings)
+    (path / "work").mkdir()
+    fmu = path / "ChuteOnVehicle.fmu"
+    create_container_fmu(config, path / "work", fmu)
+    assert validate_fmu(str(fmu)) == []
+    return str(fmu)
+
+
+def test_a_container_closes_the_loop_of_parachute_force_and_a_vehicle(
+        fmu_path, force_fmu, point_mass, tmp_path):
+    """The container runs its components one after the other (the canopy sees the
+    vehicle's current velocity), not as Ecos does (Jacobi): another first-order coupling.
+    Its F_max converges to Parachute's at order 1 too (measured 1.00), and its error at
+    h = 1e-3 is of the size of Ecos's (72 N against 51 N)."""
+    exact = simulate_fmu(fmu_path, stop_time=8.0, output_interval=0.5,
+                         output=["F_max"])["F_max"][-1]
+    err = []
+    for h in (1e-3, 1e-4):
+        d = tmp_path / f"h{h:g}"
+        d.mkdir()
+        res = simulate_fmu(loop_container(force_fmu, point_mass, h, d), stop_time=8.0,
+                           step_size=h, output_interval=0.5)
+        err.append(abs(res["F_max"][-1] - exact))
+        # the vehicle settles at the canopy's terminal velocity, 10 m/s by Eq. 8: at 8 s the
+        # descent's own approach (e^(-2t/tau), tau = V_t/g) leaves 1e-6, the coupling less
+        assert res["v_z"][-1] == pytest.approx(10.0, rel=1e-5)
+    order = math.log10(err[0] / err[1])
+    assert 0.8 <= order <= 1.2, (err, order)
