@@ -6,7 +6,7 @@
   fmiVersion="2.0"
   modelName="ParachuteForce"
   guid="{b3d7e0a2-5c41-4f8e-a6d9-2e7f1c3b9a54}"
-  description="The canopy of Mohaghegh and Jahannama as a force element for a vehicle model: the air-relative velocity v of the attachment point and the density rho in, the drag force F = -0.5*rho*(CDA)(t)*|v|*v out. Line stretch t_ls is the first instant at which deploy is true; t_f = n*D0/|v(t_ls)| (Eq. 2); (CDA)(t) = (CDA)_i + ((CDA)0 - (CDA)_i)*((t - t_ls)/t_f)^beta while filling (Eq. 3); D0 sized by Eq. 8 for m, g, rho_s and V_s."
+  description="The canopy of Mohaghegh and Jahannama as a force element for a vehicle model: the air-relative velocity v of the attachment point and the density rho in, the drag force F = -0.5*rho*(CDA)(t)*|v|*v out. Line stretch t_ls is the first instant at which deploy is true (and |v| &gt; 0); t_f = n*D0/|v(t_ls)| (Eq. 2); (CDA)(t) = (CDA)_i + ((CDA)0 - (CDA)_i)*((t - t_ls)/t_f)^beta while filling (Eq. 3); D0 sized by Eq. 8 for m, g, rho_s and V_s."
   author="Parachute FMU developers"
   version="0.1.0"
   license="MIT OR Apache-2.0"
@@ -187,7 +187,7 @@
       <Real unit="kg/m3" start="1.2" min="0" max="1e2"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="deploy" valueReference="220" causality="input" variability="discrete" description="Deployment trigger: line stretch is the first instant at which deploy is true (start true: line stretch at the start time); once deployed the canopy stays deployed and a later false changes nothing">
+    <ScalarVariable name="deploy" valueReference="220" causality="input" variability="discrete" description="Deployment trigger: line stretch is the first instant at which deploy is true and the airspeed |v| is not 0 (start true: line stretch at the start time); once deployed the canopy stays deployed and a later false changes nothing">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 27 -->

@@ -2,6 +2,9 @@
 //! v and the air density rho go in, the drag force F = -½·rho·(CDA)(t)·|v|·v comes out
 //! (Eq. 4 with the direction of v), where (CDA)(t) follows Eq. 3 from line stretch on and
 //! t_f = n·D0/|v(t_ls)| (Eq. 2). Before line stretch the canopy is stowed and pulls nothing.
+//! Line stretch needs airflow: while the airspeed is zero the canopy stays stowed (Eq. 2
+//! would give an infinite filling time), and it stretches at the first instant with
+//! airspeed.
 //!
 //! The element never integrates anything: it is exact along the input path it is given.
 //! Over a communication step the inputs are held or follow straight lines
@@ -24,8 +27,6 @@ const BRACKETS: usize = 16;
 /// Why the element cannot go on.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ForceError {
-    /// Line stretch with zero airspeed: t_f = n·D0/|v| (Eq. 2) has no value.
-    ZeroAirspeed,
     /// A derived value overflowed or underflowed.
     Param(ParamError),
     /// The density along the input path became negative.
@@ -35,10 +36,6 @@ pub enum ForceError {
 impl fmt::Display for ForceError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ForceError::ZeroAirspeed => write!(
-                f,
-                "line stretch at zero airspeed: the filling time t_f = n*D0/|v| (Eq. 2) is undefined; set v before deploy becomes true"
-            ),
             ForceError::Param(e) => e.fmt(f),
             ForceError::NegativeDensity { t, rho } => write!(
                 f,
@@ -138,14 +135,12 @@ impl ForceElement {
 
     /// Line stretch at `t` \[s\] with air-relative velocity `v` \[m/s\] and density `rho`
     /// \[kg/m3\]: fixes t_f (Eq. 2) and starts the running maximum. A deployed canopy stays
-    /// deployed: a second call changes nothing.
+    /// deployed: a second call changes nothing. At zero airspeed nothing happens: the canopy
+    /// stays stowed until a call with airspeed.
     pub fn line_stretch(&mut self, t: f64, v: [f64; 3], rho: f64) -> Result<(), ForceError> {
-        if self.deployed.is_some() {
-            return Ok(());
-        }
         let V = speed2(&v).sqrt();
-        if V == 0.0 {
-            return Err(ForceError::ZeroAirspeed);
+        if self.deployed.is_some() || V == 0.0 {
+            return Ok(());
         }
         let t_f = positive("t_f", self.sizing.t_f(V)).map_err(ForceError::Param)?;
         self.deployed = Some(LineStretch { t_ls: t, t_f, V });
@@ -321,13 +316,11 @@ mod tests {
     }
 
     #[test]
-    fn zero_airspeed_at_line_stretch_is_an_error_and_a_second_line_stretch_changes_nothing() {
+    fn line_stretch_waits_for_airspeed_and_a_second_line_stretch_changes_nothing() {
         let mut f = ForceElement::new(sizing());
-        assert_eq!(
-            f.line_stretch(0.0, [0.0; 3], 1.2),
-            Err(ForceError::ZeroAirspeed)
-        );
+        assert_eq!(f.line_stretch(0.0, [0.0; 3], 1.2), Ok(()));
         assert_eq!(f.stage(0.0), Stage::Stowed);
+        assert_eq!(f.F_D(0.5, &[0.0, 0.0, 10.0], 1.2), 0.0);
         f.line_stretch(1.0, [0.0, 50.0, 0.0], 1.2).unwrap();
         let once = f;
         f.line_stretch(2.0, [0.0, 10.0, 0.0], 1.2).unwrap();

@@ -118,7 +118,7 @@ fn line_stretch_is_the_first_instant_deploy_is_true_and_a_later_false_changes_no
 }
 
 #[test]
-fn bad_inputs_and_zero_airspeed_at_line_stretch_are_errors_and_reset_recovers() {
+fn bad_inputs_are_errors_reset_recovers_and_line_stretch_waits_for_airspeed() {
     let api = Api::force_in_process();
     let mut f = initialized(&api);
     take_log();
@@ -140,18 +140,16 @@ fn bad_inputs_and_zero_airspeed_at_line_stretch_are_errors_and_reset_recovers() 
     assert_eq!(f.set_input_slopes(&[vr::rho], &[-1.0]), 0);
     assert_eq!(f.do_step(0.1, 0.1), 3);
     assert!(take_log().iter().any(|(_, m)| m.contains("rho")));
+    // line stretch waits for airspeed: stowed while |v| = 0, then at the first step with it
     f.reset();
     f.initialize(None);
     f.set_real(vr::v_z, 0.0);
-    assert_eq!(f.do_step(0.0, 0.1), 3);
-    let log = take_log();
-    assert!(
-        log.iter().any(|(_, m)| m.contains("zero airspeed")),
-        "{log:?}"
-    );
-    f.reset();
-    f.initialize(None);
     assert_eq!(f.do_step(0.0, 0.1), 0);
+    assert_eq!(f.get_integer(vr::phase), 0);
+    assert_eq!(f.get_real(vr::F_D), 0.0);
+    f.set_real(vr::v_z, 50.0);
+    assert_eq!(f.do_step(0.1, 0.1), 0);
+    assert_eq!(f.get_real(vr::t_ls), 0.1);
     assert!(f.get_real(vr::F_D) > 0.0);
 }
 

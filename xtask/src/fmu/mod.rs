@@ -60,7 +60,6 @@ impl Product {
     }
 }
 
-
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
