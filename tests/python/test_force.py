@@ -161,3 +161,48 @@ def test_libcosim_runs_the_same_loop_as_ecos(force_fmu, point_mass):
     for n in ecos:
         assert osp[n] == pytest.approx(ecos[n], rel=1e-12), n
     np.testing.assert_allclose(osp_rows[:, 1:], ecos_rows[:, 1:], rtol=1e-12)
+
+
+@pytest.fixture(scope="module")
+def ssp(force_fmu, point_mass, tmp_path_factory):
+    from ssp import write_ssp
+
+    return str(write_ssp(force_fmu, point_mass, tmp_path_factory.mktemp("ssp") / "ChuteOnVehicle.ssp"))
+
+
+def test_the_ssp_archive_is_valid_ssp_1_0(ssp):
+    from fmpy.ssp.ssd import read_ssd, read_ssv
+
+    # fmpy validates against the SSP 1.0 schemas it bundles (SystemStructureDescription.xsd,
+    # SystemStructureParameterValues.xsd) and raises on any violation
+    ssd = read_ssd(ssp, validate=True)
+    assert [c.name for c in ssd.system.elements] == ["chute", "body"]
+    assert len(ssd.system.connections) == 6
+    ps = read_ssv(ssp, resource="resources/drop.ssv", validate=True)
+    assert {p.name: float(p.value) for p in ps.parameters} == {"chute.m": M, "body.m": M}
+
+
+def test_fmpy_and_ecos_simulate_the_ssp_and_converge_to_parachute(ssp, exact):
+    """fmpy's SSP master sets every connection to 0 for the first step, so the canopy sees
+    no airspeed then and stretches one step late (it waits for airflow): one more O(h)
+    term. Both masters converge to Parachute's F_max at order 1 (Ecos as in the structure
+    built by hand above)."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import read_ssv
+
+    ps = read_ssv(ssp, resource="resources/drop.ssv")
+    err = {"fmpy": [], "ecos": []}
+    for h in (1e-3, 1e-4):
+        r = simulate_ssp(ssp, stop_time=STOP, step_size=h, parameter_set=ps)
+        err["fmpy"].append(abs(r["chute.F_max"][-1] - exact["F_max"]))
+        sim = EcosSimulation(step_size=h, ssp_path=ssp)
+        assert sim.init(parameter_set="drop")
+        for _ in range(round(STOP / h)):
+            sim.step()
+        err["ecos"].append(abs(sim.get_real("chute::F_max") - exact["F_max"]))
+        assert sim.get_real("body::v_z") == pytest.approx(10.0, rel=1e-5)
+        sim.terminate()
+        sim.free()
+    for master, e in err.items():
+        order = math.log10(e[0] / e[1])
+        assert 0.8 <= order <= 1.2, (master, e, order)
