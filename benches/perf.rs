@@ -7,7 +7,8 @@
 //! and the quartiles of the per-unit time. Ratios are taken between medians of the same run.
 //!
 //! Arguments: `--out DIR` (default target/bench), `--quick` (short budgets, for CI smoke runs),
-//! `--lib PATH` (default $PARACHUTE_LIB or target/release/libparachute_fmu.so).
+//! `--lib PATH` (default $PARACHUTE_LIB or target/release/libparachute_fmu.so), `--force-lib
+//! PATH` (ParachuteForce's, default target/release/libparachute_force_fmu.so).
 
 #![allow(non_snake_case)] // the paper's nomenclature (F_max, ...)
 
@@ -153,6 +154,7 @@ struct Args {
     out_dir: PathBuf,
     quick: bool,
     lib: String,
+    force_lib: String,
 }
 
 fn args() -> Args {
@@ -162,12 +164,14 @@ fn args() -> Args {
         quick: false,
         lib: std::env::var("PARACHUTE_LIB")
             .unwrap_or_else(|_| "target/release/libparachute_fmu.so".into()),
+        force_lib: "target/release/libparachute_force_fmu.so".into(),
     };
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--out" => a.out_dir = args.next().expect("--out DIR").into(),
             "--quick" => a.quick = true,
             "--lib" => a.lib = args.next().expect("--lib PATH"),
+            "--force-lib" => a.force_lib = args.next().expect("--force-lib PATH"),
             _ => {} // cargo bench passes --bench
         }
     }
@@ -205,6 +209,7 @@ fn main() {
         out_dir,
         quick,
         lib,
+        force_lib,
     } = args();
     std::fs::create_dir_all(&out_dir).expect("create the output directory");
     // SAFETY: loading the FMU's own shared library runs no initialisers beyond Rust's std.
@@ -213,7 +218,12 @@ fn main() {
     let api = Api::load(&library);
     let case = Inputs::default(); // Table 2, first row
     let p = Parachute::new(&case).expect("Table 2 case");
-    let steps = 2 * HS.len() + 2 + 2 * CANOPIES.len() + DTS.len() + TOLS.len() + SPANS.len() + 2;
+    // SAFETY: as above, ParachuteForce's library.
+    let force_library = unsafe { libloading::Library::new(&force_lib) }
+        .unwrap_or_else(|e| panic!("cannot load {force_lib}: {e} (run `cargo xtask fmu` first)"));
+    let force_api = Api::load_model(&force_library, parachute::force_description::GUID);
+    let steps =
+        2 * HS.len() + 2 + 2 + 2 * CANOPIES.len() + DTS.len() + TOLS.len() + SPANS.len() + 2;
     let mut b = Bench {
         h: Harness {
             budget: Duration::from_millis(if quick { 30 } else { 600 }),
@@ -226,6 +236,7 @@ fn main() {
         md: String::new(),
     };
     let post_1e3 = master_loop(&mut b);
+    force_loop(&mut b, &force_api, post_1e3);
     let summary = target_run(&mut b, post_1e3);
     full_runs(&mut b);
     let csv = work_precision(&mut b);
@@ -292,6 +303,83 @@ fn master_loop(b: &mut Bench) -> f64 {
     writeln!(md, "\nBaseline in the same run: the paper's method costs {:.1} ns per Euler step of Eq. 6 (averaged over a 10 s run at dt = 1e-4 s), that is {:.3e} ns per simulated second.\n", euler_step.median, euler_step.median / 1e-4).unwrap();
 
     loop_rows[1].2.median
+}
+
+const FORCE_IN: [u32; 3] = [
+    parachute::force_description::vr::v_x,
+    parachute::force_description::vr::v_y,
+    parachute::force_description::vr::v_z,
+];
+const FORCE_OUT: [u32; 4] = [
+    parachute::force_description::vr::F_x,
+    parachute::force_description::vr::F_y,
+    parachute::force_description::vr::F_z,
+    parachute::force_description::vr::F_D,
+];
+
+/// Times `n` ParachuteForce master steps of size `h` from `t0`: fmi2SetReal of v (three
+/// values, slowly changing, as a vehicle gives them), fmi2DoStep, fmi2GetReal of F and F_D.
+fn force_phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
+    let batch = (2000 / n.max(1)).max(1) as usize;
+    let mut fmus: Vec<Fmu> = (0..batch)
+        .map(|_| {
+            let mut f = Fmu::new(api);
+            f.initialize(None);
+            if t0 > 0.0 {
+                assert_eq!(f.do_step(0.0, t0), 0);
+            }
+            f
+        })
+        .collect();
+    let mut out = [0.0; 4];
+    timed(|| {
+        for fmu in &mut fmus {
+            for k in 0..n {
+                let v = [1.0, 0.5, 100.0 - 1e-3 * k as f64];
+                // SAFETY: three value references and three values, live for the call.
+                let s = unsafe { (fmu.api.set_real)(fmu.c, FORCE_IN.as_ptr(), 3, v.as_ptr()) }
+                    | fmu.do_step(t0 + k as f64 * h, h)
+                    | fmu.get_reals(&FORCE_OUT, &mut out);
+                debug_assert_eq!(s, 0);
+                black_box(&out);
+            }
+        }
+        n * batch as u64
+    })
+}
+
+/// Section 1b: ParachuteForce's master step at h = 1e-3, while filling and after inflation.
+fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64) {
+    let Bench { h, p, md, .. } = b;
+    let hh = 1e-3;
+    let fill = h.measure("ParachuteForce: set v, doStep, get F while filling", || {
+        force_phase(api, 0.0, hh, (p.t_f / hh) as u64 - 1)
+    });
+    let post = h.measure(
+        "ParachuteForce: set v, doStep, get F after inflation",
+        || force_phase(api, 2.0 * p.t_f, hh, 2000),
+    );
+    writeln!(md, "### ParachuteForce: fmi2SetReal of v_x, v_y, v_z, fmi2DoStep, fmi2GetReal of F_x, F_y, F_z, F_D
+").unwrap();
+    writeln!(md, "The same canopy at h = 1e-3 s with held inputs (the master sets a new v before every step). Median [quartiles] per step, and the ratio to Parachute's master step after inflation measured above.
+").unwrap();
+    writeln!(
+        md,
+        "| phase | ns/step | / Parachute's step |\n|---|---:|---:|"
+    )
+    .unwrap();
+    for (what, s) in [("while filling", fill), ("after inflation", post)] {
+        writeln!(
+            md,
+            "| {what} | {:.1} [{:.1}, {:.1}] | {:.2} |",
+            s.median,
+            s.q1,
+            s.q3,
+            s.median / post_1e3
+        )
+        .unwrap();
+    }
+    writeln!(md).unwrap();
 }
 
 /// Section 2, the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4.

@@ -133,8 +133,9 @@ pub struct ParachuteForceModel {
 struct Now {
     el: ForceElement,
     t: f64,
-    v: [f64; 3],
-    rho: f64,
+    /// The drag force and its magnitude of the current inputs.
+    F: [f64; 3],
+    F_D: f64,
 }
 
 impl Now {
@@ -145,12 +146,11 @@ impl Now {
             t_f: 0.0,
             V: 0.0,
         });
-        let F = el.force(self.t, &self.v, self.rho);
         Ok(match r {
-            vr::F_x => F[0],
-            vr::F_y => F[1],
-            vr::F_z => F[2],
-            vr::F_D => el.F_D(self.t, &self.v, self.rho),
+            vr::F_x => self.F[0],
+            vr::F_y => self.F[1],
+            vr::F_z => self.F[2],
+            vr::F_D => self.F_D,
             vr::CDA => el.CDA(self.t),
             vr::t_ls => ls.t_ls,
             vr::t_f => ls.t_f,
@@ -194,8 +194,8 @@ impl ParachuteForceModel {
         Ok(Now {
             el,
             t: self.t,
-            v: d.v,
-            rho: d.rho,
+            F: el.force(self.t, &d.v, d.rho),
+            F_D: el.F_D(self.t, &d.v, d.rho),
         })
     }
 
@@ -210,6 +210,28 @@ impl ParachuteForceModel {
         }
         *el = now.el;
         Ok(())
+    }
+
+    /// A parameter or input as stored (None: an output or calculated parameter).
+    #[inline]
+    fn stored(&self, r: u32) -> Option<f64> {
+        let (p, d) = (&self.params, &self.drive);
+        Some(match r {
+            vr::m => p.m,
+            vr::V_s => p.V_s,
+            vr::rho_s => p.rho_s,
+            vr::g => p.g,
+            vr::D0_user => p.D0_user,
+            vr::CD0_user => p.CD0_user,
+            vr::n_user => p.n_user,
+            vr::beta_user => p.beta_user,
+            vr::CDA_i => p.CDA_i,
+            vr::v_x => d.v[0],
+            vr::v_y => d.v[1],
+            vr::v_z => d.v[2],
+            vr::rho => d.rho,
+            _ => return None,
+        })
     }
 
     fn set_canopy(&mut self, r: u32, v: i32) -> Result<(), String> {
@@ -317,23 +339,26 @@ impl Model for ParachuteForceModel {
     }
 
     fn get_real(&mut self, r: u32) -> Result<f64, String> {
-        let (p, d) = (&self.params, &self.drive);
-        Ok(match r {
-            vr::m => p.m,
-            vr::V_s => p.V_s,
-            vr::rho_s => p.rho_s,
-            vr::g => p.g,
-            vr::D0_user => p.D0_user,
-            vr::CD0_user => p.CD0_user,
-            vr::n_user => p.n_user,
-            vr::beta_user => p.beta_user,
-            vr::CDA_i => p.CDA_i,
-            vr::v_x => d.v[0],
-            vr::v_y => d.v[1],
-            vr::v_z => d.v[2],
-            vr::rho => d.rho,
-            _ => self.now()?.output(r)?,
-        })
+        match self.stored(r) {
+            Some(v) => Ok(v),
+            None => self.now()?.output(r),
+        }
+    }
+
+    #[inline]
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        // a master's hot path: the current instant once for all the outputs asked for
+        let mut now = None;
+        for (r, out) in vrs.iter().zip(values.iter_mut()) {
+            *out = match self.stored(*r) {
+                Some(v) => v,
+                None => match &now {
+                    Some(n) => Now::output(n, *r)?,
+                    None => now.insert(self.now()?).output(*r)?,
+                },
+            };
+        }
+        Ok(())
     }
 
     fn get_integer(&mut self, r: u32) -> Result<i32, String> {

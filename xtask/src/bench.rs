@@ -50,7 +50,9 @@ pub fn run(quick: bool) -> Result<(), String> {
         .args(["bench", "--bench", "perf", "--", "--out"])
         .arg(&out)
         .arg("--lib")
-        .arg(&lib);
+        .arg(&lib)
+        .arg("--force-lib")
+        .arg(crate::fmu::FORCE.linux_library());
     if quick {
         bench.arg("--quick");
     }

@@ -253,6 +253,12 @@ impl Api {
     /// The exports of a shared library (the FMU's binary). The library must outlive the Api.
     #[allow(dead_code)] // benches/perf.rs and examples/memcheck.rs load the .so
     pub fn load(lib: &libloading::Library) -> Api {
+        Api::load_model(lib, parachute::model_description::GUID)
+    }
+
+    /// The exports of the shared library of the model with `guid`.
+    #[allow(dead_code)] // benches/perf.rs loads ParachuteForce's .so
+    pub fn load_model(lib: &libloading::Library, guid: &'static str) -> Api {
         macro_rules! sym {
             ($f:ident) => {
                 // SAFETY: the symbol is the FMU's export of that name, whose C signature is the
@@ -261,11 +267,7 @@ impl Api {
                     .unwrap_or_else(|e| panic!("{}: {e}", stringify!($f)))
             };
         }
-        api_from!(
-            parachute::model_description::GUID,
-            sym,
-            sym!(fmi2Instantiate)
-        )
+        api_from!(guid, sym, sym!(fmi2Instantiate))
     }
 }
 
