@@ -366,6 +366,47 @@ mod tests {
     }
 
     #[test]
+    fn a_late_line_stretch_shifts_the_drag_area_law_and_the_stages() {
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(10.0, [0.0, 60.0, 0.0], 1.2).unwrap();
+        let t_f = f.deployed.unwrap().t_f;
+        for tau in [0.1, 0.5 * t_f, 0.9 * t_f] {
+            let want = f.sizing.CDA(tau, t_f);
+            assert!((f.CDA(10.0 + tau) / want - 1.0).abs() < 1e-13, "{tau}");
+            assert_eq!(f.stage(10.0 + tau), Stage::Filling);
+        }
+        assert_eq!(f.stage(10.0 + 1.5 * t_f), Stage::Inflated);
+        assert_eq!(f.CDA(10.0 + 1.5 * t_f), f.sizing.CDA0);
+    }
+
+    #[test]
+    fn a_falling_density_alone_makes_an_interior_peak_while_filling() {
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        let t_f = f.deployed.unwrap().t_f;
+        // beta = 1, CDA_i = 0, v held: F_D ∝ (1.2 - s)·s, largest at s = 0.6 < t_f
+        let path = InputPath {
+            drho: -1.0,
+            ..InputPath::held(0.0, [0.0, 0.0, 100.0], 1.2)
+        };
+        f.advance(&path, t_f).unwrap();
+        assert!((f.t_O - 0.6).abs() < 1e-12, "{}", f.t_O);
+        let F = 0.5 * 0.6 * f.sizing.CDA(0.6, t_f) * 1e4;
+        assert!((f.F_max / F - 1.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn errors_say_what_went_wrong() {
+        let e = ForceError::NegativeDensity { t: 2.5, rho: -0.5 };
+        assert_eq!(
+            e.to_string(),
+            "the density input reaches rho = -0.5 kg/m3 < 0 at t = 2.5 s along its derivative"
+        );
+        let p = ForceError::Param(ParamError::NotPositive("t_f", f64::INFINITY));
+        assert_eq!(p.to_string(), "t_f = inf must be finite and > 0");
+    }
+
+    #[test]
     fn a_density_path_that_turns_negative_is_an_error() {
         let mut f = ForceElement::new(sizing());
         let path = InputPath {

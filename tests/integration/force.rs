@@ -138,8 +138,13 @@ fn bad_inputs_are_errors_reset_recovers_and_line_stretch_waits_for_airspeed() {
     assert_eq!(f.get_real(vr::F_D), 0.0);
     // a density slope that turns rho negative within the step
     assert_eq!(f.set_input_slopes(&[vr::rho], &[-1.0]), 0);
+    take_log();
     assert_eq!(f.do_step(0.1, 0.1), 3);
-    assert!(take_log().iter().any(|(_, m)| m.contains("rho")));
+    let log = take_log();
+    assert!(
+        log.iter().any(|(_, m)| m.contains("reaches rho = -0.1")),
+        "{log:?}"
+    );
     // line stretch waits for airspeed: stowed while |v| = 0, then at the first step with it
     f.reset();
     f.initialize(None);
