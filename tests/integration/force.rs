@@ -451,3 +451,219 @@ fn model_exchange_coupled_with_the_vehicle_is_parachutes_descent() {
     }
     assert!(F_points <= F_max && F_points > 0.99 * F_max);
 }
+
+/// Run `i` of the thread test: its own mass, deploy time and input path, every step's F and
+/// the final F_max and t_O, as bits.
+fn threaded_run(api: &Api, i: usize) -> Vec<u64> {
+    let mut f = Fmu::new(api);
+    f.set_real(vr::m, 20.0 + 7.0 * i as f64);
+    assert_eq!(f.set_boolean(vr::deploy, false), 0);
+    f.initialize(None);
+    let h = 0.01;
+    let mut bits = Vec::with_capacity(1000);
+    let mut out = [0.0; 3];
+    for k in 0..300 {
+        let t = k as f64 * h;
+        if k == i % 50 {
+            assert_eq!(f.set_boolean(vr::deploy, true), 0);
+        }
+        f.set_real(vr::v_x, 5.0 + (i % 7) as f64);
+        f.set_real(vr::v_z, 100.0 - 20.0 * t);
+        assert_eq!(f.set_input_slopes(&[vr::v_z], &[-20.0]), 0);
+        assert_eq!(f.do_step(t, h), 0);
+        assert_eq!(f.get_reals(&[vr::F_x, vr::F_z, vr::F_D], &mut out), 0);
+        bits.extend(out.map(f64::to_bits));
+    }
+    bits.extend([f.get_real(vr::F_max), f.get_real(vr::t_O)].map(f64::to_bits));
+    bits
+}
+
+#[test]
+fn four_threads_of_fifty_instances_match_a_serial_run_bit_for_bit() {
+    let api = Api::force_in_process();
+    let serial: Vec<Vec<u64>> = (0..200).map(|i| threaded_run(&api, i)).collect();
+    let parallel: Vec<Vec<u64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..4)
+            .map(|t| {
+                let api = &api;
+                s.spawn(move || {
+                    (t * 50..(t + 1) * 50)
+                        .map(|i| threaded_run(api, i))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
+    });
+    assert_eq!(serial, parallel);
+    assert_ne!(serial[0], serial[1]);
+}
+
+/// A serialized FMU state of `f` (through its Api).
+fn serialized(f: &mut Fmu) -> Vec<u8> {
+    let (api, c) = (f.api, f.c);
+    let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
+    let mut n = 0;
+    // SAFETY: `c` is live; `buf` has the size the FMU reported.
+    unsafe {
+        assert_eq!((api.get_fmu_state)(c, &mut s), 0);
+        assert_eq!((api.serialized_fmu_state_size)(c, s, &mut n), 0);
+        let mut buf = vec![0u8; n];
+        assert_eq!(
+            (api.serialize_fmu_state)(c, s, buf.as_mut_ptr().cast(), n),
+            0
+        );
+        assert_eq!((api.free_fmu_state)(c, &mut s), 0);
+        buf
+    }
+}
+
+/// The payload's fields (the layer's header, then ParachuteForceModel::save).
+fn force_fields(payload: &[u8]) -> Vec<crate::state_fuzz::Field> {
+    use crate::state_fuzz::Field;
+    let mut f = vec![Field::U32(0), Field::U32(4), Field::I32(8), Field::I32(12)];
+    let mut at = 16;
+    let mut add = |f: &mut Vec<Field>, k: fn(usize) -> Field, n: usize| {
+        f.push(k(at));
+        at += n;
+        at
+    };
+    for _ in 0..4 {
+        add(&mut f, Field::F64, 8); // m, V_s, rho_s, g
+    }
+    for _ in 0..4 {
+        add(&mut f, Field::Bool, 1);
+        add(&mut f, Field::F64, 8);
+    }
+    for _ in 0..9 {
+        add(&mut f, Field::F64, 8); // CDA_i, v, rho, their slopes
+    }
+    add(&mut f, Field::Bool, 1); // deploy
+    add(&mut f, Field::F64, 8); // start time
+    add(&mut f, Field::F64, 8); // t
+    let mut end = add(&mut f, Field::U32, 4); // interface
+    if end < payload.len() {
+        add(&mut f, Field::Bool, 1);
+        for _ in 0..4 {
+            end = add(&mut f, Field::F64, 8); // t_ls, airspeed, F_max, t_O
+        }
+    }
+    assert_eq!(end, payload.len(), "the fuzzer's layout is the model's");
+    f
+}
+
+/// Seeds: states before initialization, stowed, filling (with input slopes), inflated, and
+/// Model Exchange after its event iteration.
+fn force_seeds(api: &Api) -> Vec<(Vec<u8>, bool)> {
+    let mut out = Vec::new();
+    let mut f = Fmu::new(api);
+    out.push((serialized(&mut f), false));
+    assert_eq!(f.set_boolean(vr::deploy, false), 0);
+    f.initialize(None);
+    assert_eq!(f.do_step(0.0, 0.5), 0);
+    out.push((serialized(&mut f), false));
+    assert_eq!(f.set_boolean(vr::deploy, true), 0);
+    f.set_real(vr::v_x, 4.0);
+    assert_eq!(f.set_input_slopes(&[vr::v_z, vr::rho], &[-5.0, -0.01]), 0);
+    assert_eq!(f.do_step(0.5, 0.3), 0);
+    assert_eq!(f.set_input_slopes(&[vr::v_z], &[-5.0]), 0);
+    out.push((serialized(&mut f), false));
+    assert_eq!(f.do_step(0.8, 3.0), 0);
+    out.push((serialized(&mut f), false));
+    let mut m = Fmu::new_me(api);
+    m.initialize(None);
+    event_iteration(&mut m);
+    out.push((serialized(&mut m), true));
+    out
+}
+
+/// Every Real of ParachuteForce through one instance: fmi2OK with finite values, or fmi2Error.
+fn all_reals_finite_or_refused(f: &mut Fmu) -> bool {
+    use parachute::fmi::vars::VarType;
+    let vrs: Vec<u32> = parachute::force_description::VARIABLES
+        .iter()
+        .filter(|v| v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let mut out = vec![0.0; vrs.len()];
+    match f.get_reals(&vrs, &mut out) {
+        0 => {
+            assert!(out.iter().all(|v| v.is_finite()), "non-finite with fmi2OK");
+            true
+        }
+        s => {
+            assert_eq!(s, 3);
+            false
+        }
+    }
+}
+
+/// The state fuzzer of state_fuzz.rs over ParachuteForce's states: one to three fields set to
+/// hostile or plausible values, the frame made anew; each case deserialized into an instance
+/// of its interface, and an accepted state set, read and (Co-Simulation) stepped.
+#[test]
+fn crafted_parachute_force_states_are_refused_or_run_finite() {
+    use crate::state_fuzz::{mutate, Rng};
+    use parachute::fmi::bytes;
+    use parachute::force_description::GUID;
+    let api = Api::force_in_process();
+    let seeds = force_seeds(&api);
+    let cases: usize = std::env::var("PARACHUTE_STATE_FUZZ_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20_000)
+        / 4;
+    assert!(cases > 0, "no cases");
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let (mut accepted, mut refused, mut stepped) = (0, 0, 0);
+    for k in 0..cases {
+        let (seed, me) = &seeds[k % seeds.len()];
+        let mut payload = bytes::unframe(GUID, seed).unwrap().to_vec();
+        let fields = force_fields(&payload);
+        for _ in 0..1 + rng.below(3) {
+            mutate(&mut payload, fields[rng.below(fields.len())], &mut rng);
+        }
+        let data = bytes::frame(GUID, &payload);
+        let mut f = if *me {
+            Fmu::new_me(&api)
+        } else {
+            Fmu::new(&api)
+        };
+        let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
+        take_log();
+        // SAFETY: a live instance and a live buffer of its length.
+        let status =
+            unsafe { (api.deserialize_fmu_state)(f.c, data.as_ptr().cast(), data.len(), &mut s) };
+        if status != 0 {
+            assert_eq!(status, 3);
+            refused += 1;
+            continue;
+        }
+        accepted += 1;
+        // SAFETY: `s` is the instance's state.
+        assert_eq!(unsafe { (api.set_fmu_state)(f.c, s) }, 0);
+        all_reals_finite_or_refused(&mut f);
+        if !*me {
+            // SAFETY: a live instance and an output.
+            let mut t = 0.0;
+            if unsafe { (api.get_real_status)(f.c, 2, &mut t) } == 0 {
+                let s = f.do_step(t, 0.25);
+                assert!(s == 0 || s == 3, "status {s}");
+                if s == 0 && all_reals_finite_or_refused(&mut f) {
+                    stepped += 1;
+                }
+            }
+        }
+        let log = take_log();
+        assert!(
+            !log.iter().any(|(_, m)| m.contains("internal error")),
+            "{log:?}"
+        );
+    }
+    eprintln!("ParachuteForce states: {cases} cases, {accepted} accepted, {refused} refused, {stepped} stepped");
+    // the fuzzer exercised both answers, and accepted states that ran
+    assert!(accepted >= cases / 10 && refused >= cases / 10 && stepped >= cases / 20);
+}

@@ -26,7 +26,7 @@ const ERROR: c_int = 3;
 
 /// A field of the payload (see ParachuteModel::save and Instance::serialize_fmu_state).
 #[derive(Clone, Copy, Debug)]
-enum Field {
+pub enum Field {
     U32(usize),
     I32(usize),
     F64(usize),
@@ -72,22 +72,22 @@ fn fields(payload: &[u8]) -> Vec<Field> {
 }
 
 /// xorshift64*: a small seeded generator (the cases repeat for a seed).
-struct Rng(u64);
+pub struct Rng(pub u64);
 
 impl Rng {
-    fn next(&mut self) -> u64 {
+    pub fn next(&mut self) -> u64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
         self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
     }
-    fn below(&mut self, n: usize) -> usize {
+    pub fn below(&mut self, n: usize) -> usize {
         (self.next() % n as u64) as usize
     }
 }
 
 /// Sets `field` of `p` to a value chosen for trouble (or its own value: a no-op).
-fn mutate(p: &mut [u8], field: Field, rng: &mut Rng) {
+pub fn mutate(p: &mut [u8], field: Field, rng: &mut Rng) {
     match field {
         Field::F64(at) => {
             let v = f64::from_le_bytes(p[at..at + 8].try_into().unwrap());

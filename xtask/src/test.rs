@@ -18,8 +18,8 @@ pub fn run_python_tests() -> Result<(), String> {
         .env("PARACHUTE_FORCE_FMU", fmu::FORCE.path()))
 }
 
-/// valgrind memcheck over a host loop (examples/memcheck.rs) on the FMU's binary: any memory
-/// error, or any definitely or indirectly lost byte, fails.
+/// valgrind memcheck over a host loop (examples/memcheck.rs) on both FMUs' binaries: any
+/// memory error, or any definitely or indirectly lost byte, fails.
 fn memcheck() -> Result<(), String> {
     sh(Command::new(crate::cargo()).args(["build", "--release", "--example", "memcheck"]))?;
     sh(Command::new("valgrind")
@@ -31,7 +31,8 @@ fn memcheck() -> Result<(), String> {
         ])
         .arg(root().join("target/release/examples/memcheck"))
         .arg(crate::fmu::linux_library())
-        .arg("20"))
+        .arg("20")
+        .arg(crate::fmu::FORCE.linux_library()))
 }
 
 /// Cargo of the nightly toolchain (through rustup: the CARGO this task runs under is the

@@ -153,6 +153,7 @@ pub struct Api {
     pub set_real_input_derivatives:
         unsafe extern "C" fn(Component, VrPtr, usize, *const c_int, *const f64) -> c_int,
     pub enter_event_mode: unsafe extern "C" fn(Component) -> c_int,
+    pub get_real_status: unsafe extern "C" fn(Component, c_int, *mut f64) -> c_int,
     pub completed_integrator_step:
         unsafe extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> c_int,
     pub set_real: unsafe extern "C" fn(Component, VrPtr, usize, *const f64) -> c_int,
@@ -197,6 +198,7 @@ macro_rules! api_from {
             set_boolean: $get!(fmi2SetBoolean),
             set_real_input_derivatives: $get!(fmi2SetRealInputDerivatives),
             enter_event_mode: $get!(fmi2EnterEventMode),
+            get_real_status: $get!(fmi2GetRealStatus),
             completed_integrator_step: $get!(fmi2CompletedIntegratorStep),
             set_real: $get!(fmi2SetReal),
             set_integer: $get!(fmi2SetInteger),
