@@ -153,6 +153,9 @@ impl ForceElement {
     pub fn CDA(&self, t: f64) -> f64 {
         match self.deployed {
             None => 0.0,
+            // full from the end of filling as an instant, t_ls + t_f (the breakpoint that
+            // `advance` steps to): t - t_ls can round to just below t_f there
+            Some(ls) if t >= ls.t_ls + ls.t_f => self.sizing.CDA0,
             Some(ls) => self.sizing.CDA(t - ls.t_ls, ls.t_f),
         }
     }
@@ -161,7 +164,7 @@ impl ForceElement {
     pub fn stage(&self, t: f64) -> Stage {
         match self.deployed {
             None => Stage::Stowed,
-            Some(ls) if t - ls.t_ls < ls.t_f => Stage::Filling,
+            Some(ls) if t < ls.t_ls + ls.t_f => Stage::Filling,
             Some(_) => Stage::Inflated,
         }
     }
@@ -377,6 +380,69 @@ mod tests {
         }
         assert_eq!(f.stage(10.0 + 1.5 * t_f), Stage::Inflated);
         assert_eq!(f.CDA(10.0 + 1.5 * t_f), f.sizing.CDA0);
+    }
+
+    /// The first positive root of A + 2B·s + 3C·s² = 0: where (s/t_f)·q(s) peaks for
+    /// q(s) = A + B·s + C·s² (beta = 1, CDA_i = 0).
+    fn peak_of(A: f64, B: f64, C: f64) -> f64 {
+        let (a, b, c) = (3.0 * C, 2.0 * B, A);
+        let d = (b * b - 4.0 * a * c).sqrt();
+        [(-b + d) / (2.0 * a), (-b - d) / (2.0 * a)]
+            .into_iter()
+            .filter(|s| *s > 0.0)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
+    fn a_peak_on_a_three_dimensional_path_after_a_late_line_stretch() {
+        let t_ls = 10.0;
+        let mut f = ForceElement::new(sizing());
+        let (v0, dv) = ([30.0, -20.0, 90.0], [-15.0, 10.0, -50.0]);
+        f.line_stretch(t_ls, v0, 1.2).unwrap();
+        let t_f = f.deployed.unwrap().t_f;
+        let path = InputPath {
+            dv,
+            ..InputPath::held(t_ls, v0, 1.2)
+        };
+        f.advance(&path, t_ls + t_f).unwrap();
+        // q(s) = |v0 + dv·s|²
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let s = peak_of(dot(v0, v0), 2.0 * dot(v0, dv), dot(dv, dv));
+        assert!(s < t_f);
+        assert!((f.t_O - s).abs() < 1e-12, "t_O {} vs {s}", f.t_O);
+        let (v, rho) = path.at(t_ls + s);
+        assert!((f.F_max / f.F_D(t_ls + s, &v, rho) - 1.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn held_inputs_after_a_late_line_stretch_peak_at_t_f_since_line_stretch() {
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(10.0, [0.0, 0.0, 80.0], 1.2).unwrap();
+        let t_f = f.deployed.unwrap().t_f;
+        f.advance(&InputPath::held(10.0, [0.0, 0.0, 80.0], 1.2), 10.0 + 2.0 * t_f)
+            .unwrap();
+        // at the end of filling, not at the end of the step: t_O = (t_ls + t_f) - t_ls, to
+        // the rounding of that difference (an ulp of t_ls)
+        assert!((f.t_O - t_f).abs() <= 2.0 * f64::EPSILON * 10.0, "{} vs {t_f}", f.t_O);
+    }
+
+    #[test]
+    fn a_step_after_the_end_of_filling_takes_no_point_from_before_its_start() {
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        let t_f = f.deployed.unwrap().t_f;
+        let t0 = 2.0 * t_f;
+        f.advance(&InputPath::held(0.0, [0.0, 0.0, 100.0], 1.2), t0)
+            .unwrap();
+        let before = (f.F_max, f.t_O);
+        // a fast deceleration from 50 m/s: extrapolated back to t_f it would exceed 100 m/s
+        let path = InputPath {
+            dv: [0.0, 0.0, -60.0],
+            ..InputPath::held(t0, [0.0, 0.0, 50.0], 1.2)
+        };
+        assert!(path.at(t_f).0[2] > 100.0);
+        f.advance(&path, t0 + 0.5).unwrap();
+        assert_eq!((f.F_max, f.t_O), before);
     }
 
     #[test]
