@@ -223,11 +223,11 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="F_max" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Opening shock: the running maximum of F_D since line stretch, located exactly on the input path in Co-Simulation; in Model Exchange over the accepted points (completed integrator steps and events); 0 while stowed">
+    <ScalarVariable name="F_max" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Opening shock: the running maximum of F_D since line stretch (a rise of less than 1e-12 of it is rounding, not a new maximum), located exactly on the input path in Co-Simulation; in Model Exchange over the accepted points (completed integrator steps and events); 0 while stowed">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="t_O" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Instant of F_max, measured from line stretch; 0 while stowed">
+    <ScalarVariable name="t_O" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Instant at which F_max was reached, measured from line stretch; 0 while stowed">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>

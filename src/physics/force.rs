@@ -24,6 +24,13 @@ const MAX_HALVINGS: usize = 64;
 /// within it) would be taken as one.
 const BRACKETS: usize = 16;
 
+/// The share by which F_D must exceed the recorded F_max to be a new maximum. F_D is computed
+/// to a few ulps, and a held input that a master reads back through its own interpolation
+/// (fmpy's of a constant CSV column) moves by an ulp: on the plateau of a full canopy such a
+/// rise would move t_O by seconds. F_max is the running maximum to this share, and t_O the
+/// instant it was reached.
+pub const RISE: f64 = 1e-12;
+
 /// Why the element cannot go on.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ForceError {
@@ -180,11 +187,12 @@ impl ForceElement {
         v.map(|c| k * c)
     }
 
-    /// Takes F_D at one point of the input path into the running maximum.
+    /// Takes F_D at one point of the input path into the running maximum: a new maximum
+    /// must exceed the recorded one by the share [`RISE`].
     pub fn record(&mut self, t: f64, v: [f64; 3], rho: f64) {
         if let Some(ls) = self.deployed {
             let F_D = self.F_D(t, &v, rho);
-            if F_D > self.F_max {
+            if F_D > self.F_max * (1.0 + RISE) {
                 self.F_max = F_D;
                 self.t_O = t - ls.t_ls;
             }
@@ -419,11 +427,18 @@ mod tests {
         let mut f = ForceElement::new(sizing());
         f.line_stretch(10.0, [0.0, 0.0, 80.0], 1.2).unwrap();
         let t_f = f.deployed.unwrap().t_f;
-        f.advance(&InputPath::held(10.0, [0.0, 0.0, 80.0], 1.2), 10.0 + 2.0 * t_f)
-            .unwrap();
+        f.advance(
+            &InputPath::held(10.0, [0.0, 0.0, 80.0], 1.2),
+            10.0 + 2.0 * t_f,
+        )
+        .unwrap();
         // at the end of filling, not at the end of the step: t_O = (t_ls + t_f) - t_ls, to
         // the rounding of that difference (an ulp of t_ls)
-        assert!((f.t_O - t_f).abs() <= 2.0 * f64::EPSILON * 10.0, "{} vs {t_f}", f.t_O);
+        assert!(
+            (f.t_O - t_f).abs() <= 2.0 * f64::EPSILON * 10.0,
+            "{} vs {t_f}",
+            f.t_O
+        );
     }
 
     #[test]
@@ -459,6 +474,24 @@ mod tests {
         assert!((f.t_O - 0.6).abs() < 1e-12, "{}", f.t_O);
         let F = 0.5 * 0.6 * f.sizing.CDA(0.6, t_f) * 1e4;
         assert!((f.F_max / F - 1.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn a_rise_by_rounding_on_the_plateau_is_no_new_maximum() {
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        let t_f = f.deployed.unwrap().t_f;
+        f.advance(&InputPath::held(0.0, [0.0, 0.0, 100.0], 1.2), 2.0 * t_f)
+            .unwrap();
+        let at_t_f = (f.F_max, f.t_O);
+        // the density one ulp up: the same plateau
+        let rho = f64::from_bits(1.2f64.to_bits() + 1);
+        f.record(3.0 * t_f, [0.0, 0.0, 100.0], rho);
+        assert_eq!((f.F_max, f.t_O), at_t_f);
+        // a rise above RISE is a new maximum
+        f.record(4.0 * t_f, [0.0, 0.0, 100.0], 1.2 * (1.0 + 1e-11));
+        assert_eq!(f.t_O, 4.0 * t_f);
+        assert!(f.F_max > at_t_f.0);
     }
 
     #[test]

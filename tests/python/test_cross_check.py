@@ -18,8 +18,13 @@ from fmpy.cross_check.validate_vendor_repo import validate_repo
 from fmpy.util import read_ref_opt_file, validate_result
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-MODEL = "Parachute"
+MODELS = ["Parachute", "ParachuteForce"]
 TOOL, VERSION = "parachute", "0.1.0"
+
+
+@pytest.fixture(params=MODELS)
+def MODEL(request):
+    return request.param
 
 
 @pytest.fixture(scope="module")
@@ -32,23 +37,24 @@ def repo(tmp_path_factory):
     return dst
 
 
-def model_dir(repo, fmi_type, platform="linux64"):
+def model_dir(repo, MODEL, fmi_type, platform="linux64"):
     return repo / "fmus" / "2.0" / fmi_type / platform / TOOL / VERSION / MODEL
 
 
-def test_the_layout_has_every_file(repo):
+def test_the_layout_has_every_file(repo, MODEL):
     for fmi_type in ("cs", "me"):
         for platform in ("linux64", "win64"):
-            d = model_dir(repo, fmi_type, platform)
+            d = model_dir(repo, MODEL, fmi_type, platform)
             names = sorted(p.name for p in d.iterdir())
+            inputs = [f"{MODEL}_in.csv"] if MODEL == "ParachuteForce" else []
             assert names == sorted([f"{MODEL}.fmu", f"{MODEL}_ref.csv", f"{MODEL}_ref.opt",
-                                    "ReadMe.md"]), d
+                                    "ReadMe.md"] + inputs), d
             readme = (d / "ReadMe.md").read_text()
             assert ("Co-Simulation" if fmi_type == "cs" else "Model Exchange") in readme
 
 
-def test_the_reference_lists_every_output(repo):
-    d = model_dir(repo, "cs")
+def test_the_reference_lists_every_output(repo, MODEL):
+    d = model_dir(repo, MODEL, "cs")
     md = read_model_description(str(d / f"{MODEL}.fmu"))
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
     ref = np.genfromtxt(d / f"{MODEL}_ref.csv", delimiter=",", names=True, deletechars="")
@@ -56,14 +62,18 @@ def test_the_reference_lists_every_output(repo):
     opt = read_ref_opt_file(str(d / f"{MODEL}_ref.opt"))
     assert ref["time"][0] == opt["StartTime"] and ref["time"][-1] == pytest.approx(opt["StopTime"])
     assert len(ref) <= 1000  # the rules' limit
-    # the experiment reaches steady descent, so every output moves
-    assert ref["steady"][-1] == 1 and ref["x_steady"][-1] > 0
+    # the experiment reaches steady descent (Parachute) or a full canopy (ParachuteForce), so
+    # every output moves
+    if MODEL == "Parachute":
+        assert ref["steady"][-1] == 1 and ref["x_steady"][-1] > 0
+    else:
+        assert ref["phase"][-1] == 2 and ref["F_max"][-1] > 0
 
 
 def test_the_vendor_validator_accepts_the_fmus(repo):
     fmus, results, problems = validate_repo(str(repo))
     assert problems == []
-    assert (fmus, results) == (4, 0)
+    assert (fmus, results) == (4 * len(MODELS), 0)
 
 
 def test_fmpy_cross_check_simulation_passes(repo):
@@ -75,23 +85,24 @@ def test_fmpy_cross_check_simulation_passes(repo):
                     "--result_dir", str(results), "--report", str(repo / "report.html"),
                     "--simulate", "--include", "linux64"], check=True, cwd=repo)
     import fmpy
-    for fmi_type in ("cs", "me"):
-        d = (results / "2.0" / fmi_type / "linux64" / "FMPy" / fmpy.__version__ / TOOL /
-             VERSION / MODEL)
-        assert (d / "passed").is_file(), sorted(p.name for p in d.iterdir())
-        assert not (d / "failed").exists()
-        assert (d / f"{MODEL}_out.csv").is_file() and (d / "result.png").is_file()
+    for MODEL in MODELS:
+        for fmi_type in ("cs", "me"):
+            d = (results / "2.0" / fmi_type / "linux64" / "FMPy" / fmpy.__version__ / TOOL /
+                 VERSION / MODEL)
+            assert (d / "passed").is_file(), sorted(p.name for p in d.iterdir())
+            assert not (d / "failed").exists()
+            assert (d / f"{MODEL}_out.csv").is_file() and (d / "result.png").is_file()
     # and the validator accepts the results beside the FMUs
     fmus, n_results, problems = validate_repo(str(repo))
     assert problems == []
-    assert (fmus, n_results) == (4, 2)
+    assert (fmus, n_results) == (4 * len(MODELS), 2 * len(MODELS))
 
 
-def test_model_exchange_against_the_reference(repo):
+def test_model_exchange_against_the_reference(repo, MODEL):
     """fmpy's cross-check simulation does not pick the interface (it runs Co-Simulation when
     an FMU has both), so the me/ reference is also checked here with fmpy's Model Exchange
     solver (CVode at the .opt's RelTol) and fmpy's cross-check criterion."""
-    d = model_dir(repo, "me")
+    d = model_dir(repo, MODEL, "me")
     opt = read_ref_opt_file(str(d / f"{MODEL}_ref.opt"))
     ref = np.genfromtxt(d / f"{MODEL}_ref.csv", delimiter=",", names=True, deletechars="")
     res = simulate_fmu(str(d / f"{MODEL}.fmu"), fmi_type="ModelExchange",

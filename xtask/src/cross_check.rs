@@ -2,9 +2,11 @@
 //! cross-check repository layout (fmi-cross-check, the format tool vendors exchange):
 //!
 //! ```text
-//! DIR/fmus/2.0/{cs,me}/{linux64,win64}/parachute/<version>/Parachute/
-//!     Parachute.fmu  Parachute_ref.csv  Parachute_ref.opt  ReadMe.md
+//! DIR/fmus/2.0/{cs,me}/{linux64,win64}/parachute/<version>/<model>/
+//!     <model>.fmu  <model>_ref.csv  <model>_ref.opt  ReadMe.md
 //! ```
+//!
+//! for both models, Parachute and ParachuteForce.
 //!
 //! DIR defaults to target/cross-check. The reference result is the packaged FMU's own
 //! Co-Simulation run through the `fmi` crate's importer (its outputs do not depend on the step,
@@ -15,8 +17,7 @@
 use crate::{fmu, root};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use parachute::fmi::vars::{Causality, VarType};
-use parachute::model_description::{MODEL_IDENTIFIER, VARIABLES};
+use parachute::fmi::vars::{Causality, VarInfo, VarType};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -32,17 +33,44 @@ const STEP: f64 = 0.02;
 /// fmpy's cross-check simulation uses RelTol for the ME solver; CS ignores it.
 const REL_TOL: f64 = 1e-6;
 
-/// The outputs the reference lists (every output of the FMU), with whether each is Boolean.
-fn outputs() -> Vec<(&'static str, u32, bool)> {
-    VARIABLES
+/// One model's entry: its product, variables and what its ReadMe says of it.
+struct Entry {
+    product: &'static fmu::Product,
+    variables: &'static [VarInfo],
+    /// The model, the experiment and the Model Exchange line of the ReadMe.
+    about: &'static str,
+    experiment: &'static str,
+    me: &'static str,
+}
+
+const ENTRIES: [Entry; 2] = [
+    Entry {
+        product: &fmu::PARACHUTE,
+        variables: &parachute::model_description::VARIABLES,
+        about: "Parachute inflation and descent after Mohaghegh and Jahannama, *Decisive Roll of Filling\nTime on Classification of Parachute Types*: filling time t_f = n*D0/V0, drag area\n(CDA)(t) = (CDA)0*(t/t_f)^beta while the canopy fills, m*dV/dt = m*g - 0.5*rho*(CDA)(t)*V^2.",
+        experiment: "the FMU's start values (canopy 3, Ribbon; m = 100 kg; V0 = 100 m/s;\n  V_s = 10 m/s); no inputs",
+        me: "Model Exchange: states V and x, a time event at t_f and state events at the opening-shock peak and the steady instant; solved by the importer (RelTol in the .opt file), so expect the solver's error, not the reference's.",
+    },
+    Entry {
+        product: &fmu::FORCE,
+        variables: &parachute::force_description::VARIABLES,
+        about: "The same canopy as a force element for a vehicle model: air-relative velocity v and density rho\nin, drag force F = -0.5*rho*(CDA)(t)*|v|*v out, line stretch when deploy is first true.",
+        experiment: "the FMU's start values (v = (0, 0, 100) m/s and rho = 1.2 kg/m3 held,\n  deploy true: line stretch at t = 0; canopy 3, Ribbon, sized for m = 100 kg)",
+        me: "Model Exchange: no continuous states, a time event at t_ls + t_f; with held inputs the outputs are those of Co-Simulation.",
+    },
+];
+
+/// The outputs the reference lists (every output of the FMU), with their types.
+fn outputs(variables: &'static [VarInfo]) -> Vec<(&'static str, u32, VarType)> {
+    variables
         .iter()
         .filter(|v| v.causality == Causality::Output)
-        .map(|v| (v.name, v.vr, v.ty == VarType::Boolean))
+        .map(|v| (v.name, v.vr, v.ty))
         .collect()
 }
 
 /// The reference CSV: the packaged FMU run in Co-Simulation at STEP.
-fn reference(fmu_path: &Path) -> Result<String, String> {
+fn reference(fmu_path: &Path, variables: &'static [VarInfo]) -> Result<String, String> {
     let e = |what: &'static str| move |err: fmi::fmi2::Fmi2Error| format!("{what}: {err:?}");
     let import: Fmi2Import = fmi::import::from_path(fmu_path)
         .map_err(|err| format!("import {}: {err}", fmu_path.display()))?;
@@ -52,7 +80,7 @@ fn reference(fmu_path: &Path) -> Result<String, String> {
     Common::setup_experiment(&mut inst, None, START, Some(STOP)).map_err(e("setup"))?;
     Common::enter_initialization_mode(&mut inst).map_err(e("enter init"))?;
     Common::exit_initialization_mode(&mut inst).map_err(e("exit init"))?;
-    let outs = outputs();
+    let outs = outputs(variables);
     let mut csv = String::from("\"time\"");
     for (name, _, _) in &outs {
         write!(csv, ",\"{name}\"").unwrap();
@@ -66,16 +94,24 @@ fn reference(fmu_path: &Path) -> Result<String, String> {
                 .map_err(e("do_step"))?;
         }
         write!(csv, "{t}").unwrap();
-        for &(_, r, boolean) in &outs {
-            if boolean {
-                let mut b = [0];
-                Common::get_boolean(&mut inst, &[r], &mut b).map_err(e("get"))?;
-                write!(csv, ",{}", b[0]).unwrap();
-            } else {
-                let mut v = [0.0];
-                Common::get_real(&mut inst, &[r], &mut v).map_err(e("get"))?;
-                // shortest repr that reads back to the same double
-                write!(csv, ",{:?}", v[0]).unwrap();
+        for &(_, r, ty) in &outs {
+            match ty {
+                VarType::Boolean => {
+                    let mut b = [0];
+                    Common::get_boolean(&mut inst, &[r], &mut b).map_err(e("get"))?;
+                    write!(csv, ",{}", b[0]).unwrap();
+                }
+                VarType::Integer => {
+                    let mut i = [0];
+                    Common::get_integer(&mut inst, &[r], &mut i).map_err(e("get"))?;
+                    write!(csv, ",{}", i[0]).unwrap();
+                }
+                _ => {
+                    let mut v = [0.0];
+                    Common::get_real(&mut inst, &[r], &mut v).map_err(e("get"))?;
+                    // shortest repr that reads back to the same double
+                    write!(csv, ",{:?}", v[0]).unwrap();
+                }
             }
         }
         csv.push('\n');
@@ -83,38 +119,35 @@ fn reference(fmu_path: &Path) -> Result<String, String> {
     Ok(csv)
 }
 
-fn readme(fmi_type: &str, platform: &str) -> String {
-    let outs: Vec<String> = outputs().iter().map(|(n, _, _)| format!("`{n}`")).collect();
+fn readme(m: &Entry, fmi_type: &str, platform: &str) -> String {
+    let id = m.product.id;
+    let outs: Vec<String> = outputs(m.variables)
+        .iter()
+        .map(|(n, _, _)| format!("`{n}`"))
+        .collect();
     format!(
-        "# {MODEL_IDENTIFIER} ({TOOL} {VERSION}), FMI 2.0 {kind}, {platform}\n\n\
-         Parachute inflation and descent after Mohaghegh and Jahannama, *Decisive Roll of Filling\n\
-         Time on Classification of Parachute Types*: filling time t_f = n*D0/V0, drag area\n\
-         (CDA)(t) = (CDA)0*(t/t_f)^beta while the canopy fills, m*dV/dt = m*g - 0.5*rho*(CDA)(t)*V^2.\n\n\
-         - Experiment: the FMU's start values (canopy 3, Ribbon; m = 100 kg; V0 = 100 m/s;\n\
-           V_s = 10 m/s), from t = {START} s to {STOP} s; no inputs.\n\
-         - Reference ({MODEL_IDENTIFIER}_ref.csv): the FMU's own Co-Simulation outputs every\n\
-           {STEP} s. They do not depend on the communication step: the filling phase is\n\
-           integrated at relative tolerance 1e-12 and ends exactly at t_f, the descent after it is\n\
-           the closed form. The FMU's tests hold them to an independent RK4 reference (1e-10) and\n\
-           to scipy's DOP853 (1e-9).\n\
-         - Outputs: {}. `steady` is a Boolean, written 0/1.\n\
-         - {me}\n\
+        "# {id} ({TOOL} {VERSION}), FMI 2.0 {kind}, {platform}\n\n{}\n\n\
+         - Experiment: {}, from t = {START} s to {STOP} s.\n\
+         - Reference ({id}_ref.csv): the FMU's own Co-Simulation outputs every {STEP} s. They\n\
+           do not depend on the communication step (exact events, closed forms where they\n\
+           exist); the FMU's tests hold them to independent references.\n\
+         - Outputs: {}. Booleans and Integers are written as integers.\n\
+         - {}\n\
          - The FMU holds both binaries (linux64 and win64) and both interfaces; the FMU, the\n\
            reference and the options are the same in all four directories.\n\n\
          Written by `cargo xtask cross-check`.\n",
+        m.about,
+        m.experiment,
         outs.join(", "),
+        if fmi_type == "me" {
+            m.me
+        } else {
+            "Co-Simulation: any communication step gives the same values at the communication points (the FMU integrates with exact events)."
+        },
         kind = if fmi_type == "cs" {
             "Co-Simulation"
         } else {
             "Model Exchange"
-        },
-        me = if fmi_type == "me" {
-            "Model Exchange: states V and x, a time event at t_f and state events at the \
-             opening-shock peak and the steady instant; solved by the importer (RelTol in \
-             the .opt file), so expect the solver's error, not the reference's."
-        } else {
-            "Co-Simulation: any communication step gives the same values at the communication \
-             points (the FMU integrates with exact events)."
         },
     )
 }
@@ -128,10 +161,50 @@ pub fn run(args: &[String]) -> Result<(), String> {
         ),
         None => root().join("target/cross-check"),
     };
-    eprintln!("[cross-check 1/3] building the FMU");
-    let fmu_path = fmu::build()?;
-    eprintln!("[cross-check 2/3] reference result ({STOP} s, step {STEP} s)");
-    let csv = reference(&fmu_path)?;
+    eprintln!("[cross-check 1/3] building the FMUs");
+    fmu::build()?;
+    for m in &ENTRIES {
+        publish(m, &out)?;
+    }
+    println!("wrote {}", out.join("fmus").display());
+    Ok(())
+}
+
+/// The input file the rules ask of a model with inputs (`<model>_in.csv`): every input held
+/// at its start value from START to STOP, which is what the reference was computed with.
+fn inputs_csv(variables: &'static [VarInfo]) -> Option<String> {
+    let ins: Vec<&VarInfo> = variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .collect();
+    if ins.is_empty() {
+        return None;
+    }
+    let mut csv = String::from("\"time\"");
+    for v in &ins {
+        write!(csv, ",\"{}\"", v.name).unwrap();
+    }
+    for t in [START, STOP] {
+        write!(csv, "\n{t}").unwrap();
+        for v in &ins {
+            let value = match v.start {
+                "true" => "1",
+                "false" => "0",
+                s => s,
+            };
+            write!(csv, ",{value}").unwrap();
+        }
+    }
+    csv.push('\n');
+    Some(csv)
+}
+
+/// One model's four directories.
+fn publish(m: &Entry, out: &Path) -> Result<(), String> {
+    let id = m.product.id;
+    let fmu_path = m.product.path();
+    eprintln!("[cross-check 2/3] {id}: reference result ({STOP} s, step {STEP} s)");
+    let csv = reference(&fmu_path, m.variables)?;
     let opt = format!("StepSize,{STEP}\nStartTime,{START}\nStopTime,{STOP}\nRelTol,{REL_TOL}\n");
     let dirs: Vec<(&str, &str)> = ["cs", "me"]
         .into_iter()
@@ -144,7 +217,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
             .join(platform)
             .join(TOOL)
             .join(VERSION)
-            .join(MODEL_IDENTIFIER);
+            .join(id);
         eprintln!(
             "[cross-check 3/3] ({}/{}) {}",
             i + 1,
@@ -156,12 +229,13 @@ pub fn run(args: &[String]) -> Result<(), String> {
             let p = dir.join(name);
             std::fs::write(&p, data).map_err(|e| format!("{}: {e}", p.display()))
         };
-        std::fs::copy(&fmu_path, dir.join(format!("{MODEL_IDENTIFIER}.fmu")))
-            .map_err(|e| e.to_string())?;
-        write(format!("{MODEL_IDENTIFIER}_ref.csv"), csv.as_bytes())?;
-        write(format!("{MODEL_IDENTIFIER}_ref.opt"), opt.as_bytes())?;
-        write("ReadMe.md".into(), readme(fmi_type, platform).as_bytes())?;
+        std::fs::copy(&fmu_path, dir.join(format!("{id}.fmu"))).map_err(|e| e.to_string())?;
+        write(format!("{id}_ref.csv"), csv.as_bytes())?;
+        write(format!("{id}_ref.opt"), opt.as_bytes())?;
+        if let Some(inputs) = inputs_csv(m.variables) {
+            write(format!("{id}_in.csv"), inputs.as_bytes())?;
+        }
+        write("ReadMe.md".into(), readme(m, fmi_type, platform).as_bytes())?;
     }
-    println!("wrote {}", out.join("fmus").display());
     Ok(())
 }
