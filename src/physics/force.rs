@@ -461,6 +461,25 @@ mod tests {
     }
 
     #[test]
+    fn a_rising_density_and_a_falling_speed_peak_after_filling() {
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        let t0 = 2.0 * f.deployed.unwrap().t_f;
+        f.advance(&InputPath::held(0.0, [0.0, 0.0, 100.0], 1.2), t0)
+            .unwrap();
+        // a fresh maximum to find: F_D ∝ (1 + 0.5 s)·(50 - 5 s)², largest where
+        // 0.5·(50 - 5 s) = 10·(1 + 0.5 s), at s = 2
+        f.F_max = 0.0;
+        let path = InputPath {
+            dv: [0.0, 0.0, -5.0],
+            drho: 0.5,
+            ..InputPath::held(t0, [0.0, 0.0, 50.0], 1.0)
+        };
+        f.advance(&path, t0 + 4.0).unwrap();
+        assert!((f.t_O - (t0 + 2.0)).abs() < 1e-12, "{} vs {}", f.t_O, t0 + 2.0);
+    }
+
+    #[test]
     fn a_falling_density_alone_makes_an_interior_peak_while_filling() {
         let mut f = ForceElement::new(sizing());
         f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
