@@ -270,6 +270,28 @@ fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
     Ok(v)
 }
 
+/// What `cargo xtask test` runs: the mutants of what the last commit changed in src/ (none
+/// if it changed nothing there), then a fixed shard, the state machine (src/fmi2/state.rs),
+/// whose record must hold again: no mutant survives that is not listed as equivalent.
+pub fn ci() -> Result<(), String> {
+    let changed = Command::new("git")
+        .args(["diff", "--quiet", "HEAD~1", "--", "src"])
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("git diff: {e}"))?;
+    if changed.success() {
+        eprintln!("xtask: the last commit changed nothing in src/: no mutants of the change");
+    } else {
+        run(&["--in-diff".into(), "HEAD~1".into(), "-j".into(), "2".into()])?;
+    }
+    run(&[
+        "--file".into(),
+        "src/fmi2/state.rs".into(),
+        "-j".into(),
+        "2".into(),
+    ])
+}
+
 pub fn run(args: &[String]) -> Result<(), String> {
     let started = std::time::Instant::now();
     if let Some(i) = args.iter().position(|a| a == "--no-run") {

@@ -144,7 +144,7 @@ fn bare_demo() -> Result<(), String> {
 }
 
 pub fn run() -> Result<(), String> {
-    let stages = 10;
+    let stages = 11;
     let stage = |k: u32, what: &str| eprintln!("[test {k}/{stages}] {what}");
     stage(1, "build and package the FMU (linux64 and win64)");
     let path = fmu::build()?;
@@ -177,5 +177,10 @@ pub fn run() -> Result<(), String> {
     stage(9, "bench --quick (smoke run)");
     crate::bench::run(true)?;
     stage(10, "the demo on a bare toolchain (no libclang, no MinGW)");
-    bare_demo()
+    bare_demo()?;
+    stage(
+        11,
+        "mutants of the last commit's change, and of the state machine (cargo-mutants)",
+    );
+    crate::mutants::ci()
 }
