@@ -9,8 +9,10 @@
 //! now, so that they are a direct feedthrough of the inputs at every instant.
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
-use crate::fmi::model::{CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange};
-use crate::fmi::vars::{Description, VarType};
+use crate::fmi::model::{
+    load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
+};
+use crate::fmi::vars::Description;
 use crate::force_description::{start, vr, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch};
 use crate::physics::params::{non_negative, positive, CanopyChoice, Sizing};
@@ -236,34 +238,11 @@ impl ParachuteForceModel {
 
     fn set_canopy(&mut self, r: u32, v: i32) -> Result<(), String> {
         match r {
-            vr::canopy => {
-                let c = Canopy::by_no(v)
-                    .ok_or_else(|| format!("canopy = {v} is not a Table 1 canopy (1..16)"))?;
-                self.params.canopy = c.no;
-            }
-            vr::canopy_no => {
-                if v != 0 && Canopy::by_no(v).is_none() {
-                    return Err(format!(
-                        "canopy_no = {v} is neither 0 (use canopy) nor a Table 1 canopy (1..16)"
-                    ));
-                }
-                self.params.canopy_no = v;
-            }
+            vr::canopy => self.params.canopy = Canopy::checked(v)?,
+            vr::canopy_no => self.params.canopy_no = Canopy::checked_no(v)?,
             _ => return Err(format!("Integer value reference {r} is not settable")),
         }
         Ok(())
-    }
-
-    /// A Real from a serialized state: within the XML's min and max, then as fmi2SetReal.
-    fn load_real(&mut self, r: u32, v: f64) -> Result<(), ReadError> {
-        match (DESCRIPTION.lookup)(VarType::Real, r) {
-            Some(var) if var.in_range(v) => self.set_real(r, v),
-            Some(var) => Err(format!(
-                "serialized FMU state has {} = {v}, outside its range",
-                var.name
-            )),
-            None => Err(format!("value reference {r} is not a Real")),
-        }
     }
 
     /// Reads the element of a serialized state and checks it against the run that could
@@ -491,7 +470,7 @@ impl Model for ParachuteForceModel {
         m.set_integer(vr::canopy, r.i32()?)?;
         m.set_integer(vr::canopy_no, r.i32()?)?;
         for v in [vr::m, vr::V_s, vr::rho_s, vr::g] {
-            m.load_real(v, r.f64()?)?;
+            load_real(&mut m, v, r.f64()?)?;
         }
         for (b, v) in [
             (vr::use_D0, vr::D0_user),
@@ -500,11 +479,11 @@ impl Model for ParachuteForceModel {
             (vr::use_beta, vr::beta_user),
         ] {
             m.set_boolean(b, r.bool()?)?;
-            m.load_real(v, r.f64()?)?;
+            load_real(&mut m, v, r.f64()?)?;
         }
-        m.load_real(vr::CDA_i, r.f64()?)?;
+        load_real(&mut m, vr::CDA_i, r.f64()?)?;
         for v in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
-            m.load_real(v, r.f64()?)?;
+            load_real(&mut m, v, r.f64()?)?;
         }
         let mut slopes = [0.0; 4];
         for s in &mut slopes {
@@ -630,8 +609,7 @@ impl ModelExchange for ParachuteForceModel {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-    use crate::fmi::vars::lookup;
+    use crate::fmi::vars::{lookup, VarType};
     use crate::force_description::{lookup as generated, VARIABLES};
 
     #[test]

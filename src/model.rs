@@ -8,8 +8,10 @@
 //! something exists, and a deserialized state can only be one of these.
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
-use crate::fmi::model::{CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange};
-use crate::fmi::vars::{Description, VarType};
+use crate::fmi::model::{
+    load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
+};
+use crate::fmi::vars::Description;
 use crate::model_description::{start, vr, DESCRIPTION};
 use crate::physics::derivatives::{partials, shock_indicator, time_derivs, At, Known, TimeDerivs};
 use crate::physics::params::{non_negative, positive, steady_factor};
@@ -442,35 +444,11 @@ impl ParachuteModel {
 
     fn set_canopy(&mut self, r: u32, v: i32) -> Result<(), String> {
         match r {
-            vr::canopy => {
-                let c = Canopy::by_no(v)
-                    .ok_or_else(|| format!("canopy = {v} is not a Table 1 canopy (1..16)"))?;
-                self.params.canopy = c.no;
-            }
-            vr::canopy_no => {
-                if v != 0 && Canopy::by_no(v).is_none() {
-                    return Err(format!(
-                        "canopy_no = {v} is neither 0 (use canopy) nor a Table 1 canopy (1..16)"
-                    ));
-                }
-                self.params.canopy_no = v;
-            }
+            vr::canopy => self.params.canopy = Canopy::checked(v)?,
+            vr::canopy_no => self.params.canopy_no = Canopy::checked_no(v)?,
             _ => return Err(format!("Integer value reference {r} is not settable")),
         }
         Ok(())
-    }
-
-    /// A parameter from a serialized state: within the XML's min and max, as fmi2SetReal
-    /// requires, then validated by the model.
-    fn load_real(&mut self, r: u32, v: f64) -> Result<(), ReadError> {
-        match (DESCRIPTION.lookup)(VarType::Real, r) {
-            Some(var) if var.in_range(v) => self.set_real(r, v),
-            Some(var) => Err(format!(
-                "serialized FMU state has {} = {v}, outside its range",
-                var.name
-            )),
-            None => Err(format!("value reference {r} is not a Real")),
-        }
     }
 
     /// Reads the Model Exchange block of a serialized state and checks it against the run
@@ -771,7 +749,7 @@ impl Model for ParachuteModel {
         m.set_integer(vr::canopy, r.i32()?)?;
         m.set_integer(vr::canopy_no, r.i32()?)?;
         for v in [vr::m, vr::V0, vr::V_s, vr::rho, vr::g, vr::SF] {
-            m.load_real(v, r.f64()?)?;
+            load_real(&mut m, v, r.f64()?)?;
         }
         for (b, v) in [
             (vr::use_D0, vr::D0_user),
@@ -780,9 +758,9 @@ impl Model for ParachuteModel {
             (vr::use_beta, vr::beta_user),
         ] {
             m.set_boolean(b, r.bool()?)?;
-            m.load_real(v, r.f64()?)?;
+            load_real(&mut m, v, r.f64()?)?;
         }
-        m.load_real(vr::CDA_i, r.f64()?)?;
+        load_real(&mut m, vr::CDA_i, r.f64()?)?;
         m.start_time = finite("startTime", r.f64()?)?;
         let rtol = r.f64()?;
         if !(1e-14..=1e-2).contains(&rtol) {

@@ -132,3 +132,16 @@ pub trait ModelExchange: Model {
 pub fn lookup<M: Model>(ty: VarType, vr: u32) -> Option<&'static super::vars::VarInfo> {
     (M::DESCRIPTION.lookup)(ty, vr)
 }
+
+/// A Real of a serialized state for model `M`: within the XML's min and max, as
+/// fmi2SetReal requires, then set (and validated) by the model.
+pub fn load_real<M: Model>(m: &mut M, vr: u32, v: f64) -> Result<(), ReadError> {
+    match lookup::<M>(VarType::Real, vr) {
+        Some(var) if var.in_range(v) => m.set_real(vr, v),
+        Some(var) => Err(format!(
+            "serialized FMU state has {} = {v}, outside its range",
+            var.name
+        )),
+        None => Err(format!("value reference {vr} is not a Real")),
+    }
+}

@@ -48,6 +48,24 @@ impl Canopy {
             .and_then(|i| i.checked_sub(1))
             .and_then(|i| CANOPIES.get(i))
     }
+
+    /// The value of the `canopy` parameter: a Table 1 number.
+    pub fn checked(v: i32) -> Result<i32, String> {
+        Canopy::by_no(v)
+            .map(|c| c.no)
+            .ok_or_else(|| format!("canopy = {v} is not a Table 1 canopy (1..16)"))
+    }
+
+    /// The value of the `canopy_no` parameter: 0 (use `canopy`) or a Table 1 number.
+    pub fn checked_no(v: i32) -> Result<i32, String> {
+        if v == 0 || Canopy::by_no(v).is_some() {
+            Ok(v)
+        } else {
+            Err(format!(
+                "canopy_no = {v} is neither 0 (use canopy) nor a Table 1 canopy (1..16)"
+            ))
+        }
+    }
 }
 
 const fn row(

@@ -476,7 +476,12 @@ mod tests {
             ..InputPath::held(t0, [0.0, 0.0, 50.0], 1.0)
         };
         f.advance(&path, t0 + 4.0).unwrap();
-        assert!((f.t_O - (t0 + 2.0)).abs() < 1e-12, "{} vs {}", f.t_O, t0 + 2.0);
+        assert!(
+            (f.t_O - (t0 + 2.0)).abs() < 1e-12,
+            "{} vs {}",
+            f.t_O,
+            t0 + 2.0
+        );
     }
 
     #[test]
