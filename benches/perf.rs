@@ -106,11 +106,11 @@ fn fmu_run(api: &Api, inputs: &Inputs, h: f64, t_end: f64, tol: Option<f64>) -> 
     (fmu.get_real(vr::F_max), fmu.get_real(vr::x_steady))
 }
 
-/// Times `n` master-loop steps of size `h` from `t0` (reached by one untimed step), over a
-/// batch of fresh instances so that even a few steps per instance make a long timed loop.
-fn phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
+/// Fresh instances at `t0` (reached by one untimed step), enough that `n` steps on each make
+/// a long timed loop; and how many.
+fn batch(api: &Api, t0: f64, n: u64) -> (Vec<Fmu<'_>>, usize) {
     let batch = (2000 / n.max(1)).max(1) as usize;
-    let mut fmus: Vec<Fmu> = (0..batch)
+    let fmus = (0..batch)
         .map(|_| {
             let mut f = Fmu::new(api);
             f.initialize(None);
@@ -120,6 +120,13 @@ fn phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
             f
         })
         .collect();
+    (fmus, batch)
+}
+
+/// Times `n` master-loop steps of size `h` from `t0` (reached by one untimed step), over a
+/// batch of fresh instances so that even a few steps per instance make a long timed loop.
+fn phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
+    let (mut fmus, batch) = batch(api, t0, n);
     let mut out = [0.0; 3];
     timed(|| {
         for fmu in &mut fmus {
@@ -320,17 +327,7 @@ const FORCE_OUT: [u32; 4] = [
 /// Times `n` ParachuteForce master steps of size `h` from `t0`: fmi2SetReal of v (three
 /// values, slowly changing, as a vehicle gives them), fmi2DoStep, fmi2GetReal of F and F_D.
 fn force_phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
-    let batch = (2000 / n.max(1)).max(1) as usize;
-    let mut fmus: Vec<Fmu> = (0..batch)
-        .map(|_| {
-            let mut f = Fmu::new(api);
-            f.initialize(None);
-            if t0 > 0.0 {
-                assert_eq!(f.do_step(0.0, t0), 0);
-            }
-            f
-        })
-        .collect();
+    let (mut fmus, batch) = batch(api, t0, n);
     let mut out = [0.0; 4];
     timed(|| {
         for fmu in &mut fmus {
