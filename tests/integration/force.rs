@@ -240,19 +240,87 @@ fn the_declared_dependencies_are_exactly_what_the_outputs_depend_on() {
     }
 }
 
+/// What the coupled descent asks of a Model Exchange instance of ParachuteForce in
+/// continuous-time mode: this crate's host over the C ABI, or the `fmi` crate's importer.
+trait MeHost {
+    fn set_time(&mut self, t: f64);
+    fn set_v_z(&mut self, v: f64);
+    fn get(&mut self, r: u32) -> f64;
+    /// fmi2CompletedIntegratorStep (asserting no event is asked for).
+    fn completed(&mut self);
+    /// The time event: event mode, the event iteration, continuous-time mode again; returns
+    /// whether a next time event is defined.
+    fn time_event(&mut self) -> bool;
+}
+
+impl MeHost for Fmu<'_> {
+    fn set_time(&mut self, t: f64) {
+        set_time(self, t);
+    }
+    fn set_v_z(&mut self, v: f64) {
+        self.set_real(vr::v_z, v);
+    }
+    fn get(&mut self, r: u32) -> f64 {
+        self.get_real(r)
+    }
+    fn completed(&mut self) {
+        completed(self);
+    }
+    fn time_event(&mut self) -> bool {
+        let mut ev = EventInfo::default();
+        // SAFETY: no pointers; then a live fmi2EventInfo
+        unsafe {
+            assert_eq!((self.api.enter_event_mode)(self.c), 0);
+            assert_eq!((self.api.new_discrete_states)(self.c, &mut ev), 0);
+            assert_eq!((self.api.enter_continuous_time_mode)(self.c), 0);
+        }
+        ev.next_event_time_defined != 0
+    }
+}
+
+impl MeHost for fmi::fmi2::instance::InstanceME {
+    fn set_time(&mut self, t: f64) {
+        fmi::fmi2::instance::ModelExchange::set_time(self, t).unwrap();
+    }
+    fn set_v_z(&mut self, v: f64) {
+        fmi::fmi2::instance::Common::set_real(self, &[vr::v_z], &[v]).unwrap();
+    }
+    fn get(&mut self, r: u32) -> f64 {
+        let mut v = [0.0];
+        fmi::fmi2::instance::Common::get_real(self, &[r], &mut v).unwrap();
+        v[0]
+    }
+    fn completed(&mut self) {
+        let (mut enter, mut stop) = (false, false);
+        fmi::fmi2::instance::ModelExchange::completed_integrator_step(
+            self, true, &mut enter, &mut stop,
+        )
+        .unwrap();
+        assert!(!enter && !stop);
+    }
+    fn time_event(&mut self) -> bool {
+        use fmi::fmi2::instance::ModelExchange;
+        self.enter_event_mode().unwrap();
+        let mut flags = fmi::EventFlags::default();
+        self.new_discrete_states(&mut flags).unwrap();
+        self.enter_continuous_time_mode().unwrap();
+        flags.next_event_time.is_some()
+    }
+}
+
 /// An adaptive RK4 (step doubling, local error 1e-13 of the speed) for the vehicle:
 /// dV/dt = g + F_z(t, V)/m, dx/dt = V, with z downwards, F_z from the FMU.
-struct Vehicle<'a> {
-    f: Fmu<'a>,
+struct Vehicle<H: MeHost> {
+    f: H,
     m: f64,
     g: f64,
 }
 
-impl Vehicle<'_> {
+impl<H: MeHost> Vehicle<H> {
     fn rhs(&mut self, t: f64, y: [f64; 2]) -> [f64; 2] {
-        set_time(&mut self.f, t);
-        self.f.set_real(vr::v_z, y[0]);
-        [self.g + self.f.get_real(vr::F_z) / self.m, y[0]]
+        self.f.set_time(t);
+        self.f.set_v_z(y[0]);
+        [self.g + self.f.get(vr::F_z) / self.m, y[0]]
     }
 
     fn rk4(&mut self, t: f64, y: [f64; 2], h: f64) -> [f64; 2] {
@@ -300,19 +368,19 @@ fn event_iteration(f: &mut Fmu) -> EventInfo {
     info
 }
 
-/// The coupled descent in Model Exchange: (F_max, t_O, t_steady, x_steady) located on the
-/// host's own solution (F_max where dF_D/dt vanishes next to the largest accepted F_D, t_steady by
-/// bisection on the steady criterion with SF = 1.01, V_t from the FMU's (CDA)0), and F_max
-/// as the FMU reports it over the accepted points.
-fn coupled_descent(api: &Api) -> ([f64; 4], f64) {
-    let (m, g) = (100.0, 9.81);
+/// A Model Exchange instance of this crate's in-process ParachuteForce, in continuous-time
+/// mode, after checking its first event iteration: the time event t_ls + t_f, and deploy
+/// refused in continuous-time mode.
+fn in_process_me(api: &Api) -> Fmu<'_> {
     let mut f = Fmu::new_me(api);
     f.initialize(None);
     let info = event_iteration(&mut f);
-    let t_f = f.get_real(vr::t_f);
     assert_eq!(info.next_event_time_defined, 1);
-    assert_eq!(info.next_event_time, t_f, "the time event is t_ls + t_f");
-    let V_t = (2.0 * m * g / (RHO * f.get_real(vr::CDA0))).sqrt();
+    assert_eq!(
+        info.next_event_time,
+        f.get_real(vr::t_f),
+        "the time event is t_ls + t_f"
+    );
     f.enter_continuous_time();
     // deploy is a discrete input: not in continuous-time mode
     assert_eq!(f.set_boolean(vr::deploy, false), 3);
@@ -320,7 +388,18 @@ fn coupled_descent(api: &Api) -> ([f64; 4], f64) {
     f.initialize(None);
     event_iteration(&mut f);
     f.enter_continuous_time();
+    f
+}
+
+/// The coupled descent in Model Exchange: (F_max, t_O, t_steady, x_steady) located on the
+/// host's own solution (F_max where dF_D/dt vanishes next to the largest accepted F_D,
+/// t_steady by bisection on the steady criterion with SF = 1.01, V_t from the FMU's (CDA)0),
+/// and F_max as the FMU reports it over the accepted points.
+fn coupled_descent<H: MeHost>(f: H) -> ([f64; 4], f64) {
+    let (m, g) = (100.0, 9.81);
     let mut v = Vehicle { f, m, g };
+    let t_f = v.f.get(vr::t_f);
+    let V_t = (2.0 * m * g / (RHO * v.f.get(vr::CDA0))).sqrt();
     let mut nodes = vec![(0.0, [100.0, 0.0])];
     let mut h = 1e-4;
     let mut F_at_points = 0.0f64;
@@ -331,21 +410,14 @@ fn coupled_descent(api: &Api) -> ([f64; 4], f64) {
         h = h1;
         nodes.push((t1, y1));
         v.rhs(t1, y1);
-        completed(&mut v.f);
-        F_at_points = F_at_points.max(v.f.get_real(vr::F_D));
+        v.f.completed();
+        F_at_points = F_at_points.max(v.f.get(vr::F_D));
         if t1 == t_f {
-            let mut ev = EventInfo::default();
-            // SAFETY: no pointers; then a live fmi2EventInfo
-            unsafe {
-                assert_eq!((v.f.api.enter_event_mode)(v.f.c), 0);
-                assert_eq!((v.f.api.new_discrete_states)(v.f.c, &mut ev), 0);
-                assert_eq!((v.f.api.enter_continuous_time_mode)(v.f.c), 0);
-            }
-            assert_eq!(ev.next_event_time_defined, 0, "no event after t_f");
+            assert!(!v.f.time_event(), "no event after t_f");
         }
     }
     // the FMU's F_max is the largest F_D over the accepted points
-    assert_eq!(v.f.get_real(vr::F_max), F_at_points);
+    assert_eq!(v.f.get(vr::F_max), F_at_points);
     let F: Vec<f64> = nodes.iter().map(|&(t, y)| F_D(&mut v, t, y)).collect();
     let k = (0..F.len()).max_by(|&a, &b| F[a].total_cmp(&F[b])).unwrap();
     let (mut F_max, mut t_O) = (F[k], nodes[k].0);
@@ -378,31 +450,31 @@ fn coupled_descent(api: &Api) -> ([f64; 4], f64) {
 }
 
 /// F_D at (t, y).
-fn F_D(v: &mut Vehicle, t: f64, y: [f64; 2]) -> f64 {
+fn F_D<H: MeHost>(v: &mut Vehicle<H>, t: f64, y: [f64; 2]) -> f64 {
     v.rhs(t, y);
-    v.f.get_real(vr::F_D)
+    v.f.get(vr::F_D)
 }
 
 /// dF_D/dt \[N/s\] at the RK4 substep `s` from (t, y): ½·rho·(CDA'·V² + 2·CDA·V·V'), with
 /// V' from the vehicle's equation and CDA' a central difference of the FMU's CDA output
 /// (a function of time alone; for beta = 1 linear while filling, so the difference is exact
 /// but for rounding, about 1e-16·CDA/DT relative).
-fn dF_D(v: &mut Vehicle, t: f64, y: [f64; 2], s: f64) -> f64 {
+fn dF_D<H: MeHost>(v: &mut Vehicle<H>, t: f64, y: [f64; 2], s: f64) -> f64 {
     const DT: f64 = 1e-6;
     let ys = v.rk4(t, y, s);
     let mut CDA_at = |t: f64| {
-        set_time(&mut v.f, t);
-        v.f.get_real(vr::CDA)
+        v.f.set_time(t);
+        v.f.get(vr::CDA)
     };
     let dCDA = (CDA_at(t + s + DT) - CDA_at(t + s - DT)) / (2.0 * DT);
     let a = v.rhs(t + s, ys)[0];
-    let CDA = v.f.get_real(vr::CDA);
+    let CDA = v.f.get(vr::CDA);
     0.5 * RHO * (dCDA * ys[0] * ys[0] + 2.0 * CDA * ys[0] * a)
 }
 
 /// The peak of F_D in the RK4 substeps of (t, t + h), where dF_D/dt falls through zero,
 /// by bisection on dF_D/dt; None if it does not change sign there.
-fn peak(v: &mut Vehicle, t: f64, y: [f64; 2], h: f64) -> Option<(f64, f64)> {
+fn peak<H: MeHost>(v: &mut Vehicle<H>, t: f64, y: [f64; 2], h: f64) -> Option<(f64, f64)> {
     let (mut lo, mut hi) = (0.0, h);
     if !(dF_D(v, t, y, lo) > 0.0 && dF_D(v, t, y, hi) < 0.0) {
         return None;
@@ -420,36 +492,55 @@ fn peak(v: &mut Vehicle, t: f64, y: [f64; 2], h: f64) -> Option<(f64, f64)> {
     Some((t + s, F_D(v, t + s, ys)))
 }
 
-#[test]
-fn model_exchange_coupled_with_the_vehicle_is_parachutes_descent() {
-    let api = Api::force_in_process();
-    let ([F_max, t_O, t_steady, x_steady], F_points) = coupled_descent(&api);
+/// Checks a coupled descent against Parachute.fmu's.
+fn is_parachutes_descent(([F_max, t_O, t_steady, x_steady], F_points): ([f64; 4], f64)) {
+    use parachute::model_description::vr as pvr;
     let papi = Api::in_process();
     let mut p = Fmu::new(&papi);
     p.initialize(None);
     assert_eq!(p.do_step(0.0, 8.0), 0);
-    use parachute::model_description::vr as pvr;
-    let want = [
-        p.get_real(pvr::F_max),
-        p.get_real(pvr::t_O),
-        p.get_real(pvr::t_steady),
-        p.get_real(pvr::x_steady),
-    ];
     // both solve the same ODE to ~1e-12 (Parachute's rtol, the host's local 1e-13); the
     // located events are as accurate as the solutions near them: 1e-8 leaves the peak's
     // flatness room (F_max to second order, t_O to first order of the error)
-    for (name, got, want) in [
-        ("F_max", F_max, want[0]),
-        ("t_O", t_O, want[1]),
-        ("t_steady", t_steady, want[2]),
-        ("x_steady", x_steady, want[3]),
+    for (name, got, r) in [
+        ("F_max", F_max, pvr::F_max),
+        ("t_O", t_O, pvr::t_O),
+        ("t_steady", t_steady, pvr::t_steady),
+        ("x_steady", x_steady, pvr::x_steady),
     ] {
+        let want = p.get_real(r);
         assert!(
             (got - want).abs() <= 1e-8 * want.abs(),
             "{name}: coupled {got} vs Parachute {want}"
         );
     }
     assert!(F_points <= F_max && F_points > 0.99 * F_max);
+}
+
+#[test]
+fn model_exchange_coupled_with_the_vehicle_is_parachutes_descent() {
+    let api = Api::force_in_process();
+    is_parachutes_descent(coupled_descent(in_process_me(&api)));
+}
+
+/// The same through the `fmi` crate's Model Exchange import of the packaged FMU.
+#[test]
+fn the_fmi_crates_import_coupled_with_the_vehicle_is_parachutes_descent() {
+    use fmi::fmi2::instance::{Common, ModelExchange};
+    let Some(path) = crate::common::artifact::packaged("ParachuteForce") else {
+        return;
+    };
+    let import: fmi::fmi2::import::Fmi2Import =
+        fmi::import::from_path(path).expect("import ParachuteForce.fmu");
+    let mut me = import.instantiate_me("me", false, false).unwrap();
+    Common::setup_experiment(&mut me, None, 0.0, None).unwrap();
+    Common::enter_initialization_mode(&mut me).unwrap();
+    Common::exit_initialization_mode(&mut me).unwrap();
+    let mut flags = fmi::EventFlags::default();
+    me.new_discrete_states(&mut flags).unwrap();
+    assert_eq!(flags.next_event_time, Some(MeHost::get(&mut me, vr::t_f)));
+    me.enter_continuous_time_mode().unwrap();
+    is_parachutes_descent(coupled_descent(me));
 }
 
 /// Run `i` of the thread test: its own mass, deploy time and input path, every step's F and

@@ -12,7 +12,12 @@ use std::path::PathBuf;
 /// - Built from other sources than this test binary (its resources/source-hash is not
 ///   `parachute::SOURCE_HASH`): the test fails, so a stale binary is never tested.
 pub fn fmu_path() -> Option<PathBuf> {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Parachute.fmu");
+    packaged("Parachute")
+}
+
+/// target/fmu/<id>.fmu, with the rules of [`fmu_path`].
+pub fn packaged(id: &str) -> Option<PathBuf> {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("target/fmu/{id}.fmu"));
     if !p.exists() {
         assert!(
             std::env::var_os("PARACHUTE_REQUIRE_FMU").is_none(),
