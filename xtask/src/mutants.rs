@@ -273,6 +273,7 @@ fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
 /// What `cargo xtask test` runs: the mutants of what the last commit changed in src/ (none
 /// if it changed nothing there), then a fixed shard, the state machine (src/fmi2/state.rs),
 /// whose record must hold again: no mutant survives that is not listed as equivalent.
+#[cfg(feature = "importer")] // the test task is built with the importer
 pub fn ci() -> Result<(), String> {
     let changed = Command::new("git")
         .args(["diff", "--quiet", "HEAD~1", "--", "src"])
