@@ -146,6 +146,19 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_shortest_frame_with_a_good_checksum_is_read_as_truncated() {
+        // the magic and the checksum of the magic, nothing between: the frame check passes,
+        // the reader finds no version
+        let mut data = MAGIC.to_vec();
+        data.extend_from_slice(&fnv1a64(MAGIC).to_le_bytes());
+        assert_eq!(
+            unframe("g", &data).unwrap_err(),
+            "serialized FMU state is truncated"
+        );
+        assert!(unframe("g", &data[..15]).unwrap_err().contains("bad magic"));
+    }
+
+    #[test]
     fn frames_round_trip_and_reject_damage() {
         let f = frame("{g}", b"hello");
         assert_eq!(unframe("{g}", &f).unwrap(), b"hello");
