@@ -438,7 +438,36 @@ mod tests {
             (f.t_O - t_f).abs() <= 2.0 * f64::EPSILON * 10.0,
             "{} vs {t_f}",
             f.t_O
-        );
+        );        // here (10 + t_f) - 10 rounds below t_f: full all the same at the instant t_ls + t_f
+        assert!((10.0 + t_f) - 10.0 < t_f);
+        assert_eq!(f.CDA(10.0 + t_f), f.sizing.CDA0);
+        assert_eq!(f.stage(10.0 + t_f), Stage::Inflated);
+    }
+
+    #[test]
+    fn a_peak_inside_a_step_that_ends_rising_is_found() {
+        // v_z = 100 - 150 s passes through 0 at s = 2/3: F_D ∝ s·(100 - 150 s)² (beta = 1)
+        // peaks at s = 100/450, falls to 0 and rises again to the step's end at 0.85, where
+        // it is still below the peak; dF_D/dt > 0 at both ends of the step
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        let path = InputPath {
+            dv: [0.0, 0.0, -150.0],
+            ..InputPath::held(0.0, [0.0, 0.0, 100.0], 1.2)
+        };
+        f.advance(&path, 0.85).unwrap();
+        let s = 100.0 / 450.0;
+        assert!((f.t_O - s).abs() < 1e-12, "t_O {} vs {s}", f.t_O);
+    }
+
+    #[test]
+    fn no_drag_is_no_new_maximum() {
+        // (CDA)_i = 0: F_D = 0 at line stretch, and in a vacuum after it
+        let mut f = ForceElement::new(sizing());
+        f.line_stretch(0.0, [0.0, 0.0, 100.0], 1.2).unwrap();
+        assert_eq!((f.F_max, f.t_O), (0.0, 0.0));
+        f.record(0.5, [0.0, 0.0, 100.0], 0.0);
+        assert_eq!((f.F_max, f.t_O), (0.0, 0.0));
     }
 
     #[test]

@@ -123,21 +123,36 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
         "cargo xtask mutants{}",
         args.iter().map(|a| format!(" {a}")).collect::<String>()
     );
+    // a run of some mutants (--re) replaces their lines; a run of whole files, the files'
+    let some = args.iter().any(|a| a == "--re");
+    let mutants: std::collections::BTreeSet<&str> =
+        fresh.iter().filter_map(|l| l.split_once(' ')).map(|x| x.1).collect();
     let mut lines: Vec<String> = old
         .lines()
         .filter(|l| !l.starts_with('#') && !l.is_empty())
-        .filter(|l| {
-            let m = match l.strip_prefix("run ") {
-                Some(r) => r.split(" | ").next().unwrap_or("").to_string(),
-                None => module(l.split_once(' ').map_or("", |x| x.1)),
-            };
-            !tested.contains(&m)
+        .filter(|l| match l.strip_prefix("run ") {
+            Some(r) => some || !tested.contains(r.split(" | ").next().unwrap_or("")),
+            None => {
+                let m = l.split_once(' ').map_or("", |x| x.1);
+                if some {
+                    !mutants.contains(m)
+                } else {
+                    !tested.contains(&module(m))
+                }
+            }
         })
         .map(str::to_string)
         .collect();
     lines.extend(fresh);
-    for m in &tested {
+    for m in tested.iter().filter(|_| !some) {
         lines.push(format!("run {m} | {command} | {:.0}", seconds / 60.0));
+    }
+    if some {
+        lines.push(format!(
+            "run {} | {command} | {:.0}",
+            tested.iter().cloned().collect::<Vec<_>>().join(", "),
+            seconds / 60.0
+        ));
     }
     lines.sort();
     let text = format!(
