@@ -438,7 +438,7 @@ mod tests {
             (f.t_O - t_f).abs() <= 2.0 * f64::EPSILON * 10.0,
             "{} vs {t_f}",
             f.t_O
-        );        // here (10 + t_f) - 10 rounds below t_f: full all the same at the instant t_ls + t_f
+        ); // here (10 + t_f) - 10 rounds below t_f: full all the same at the instant t_ls + t_f
         assert!((10.0 + t_f) - 10.0 < t_f);
         assert_eq!(f.CDA(10.0 + t_f), f.sizing.CDA0);
         assert_eq!(f.stage(10.0 + t_f), Stage::Inflated);

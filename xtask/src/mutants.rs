@@ -1,5 +1,5 @@
-//! `cargo xtask mutants [--in-diff REV | --file GLOB ...]` (or `--no-run MINUTES ARGS...`:
-//! the record of the last run, of those arguments and minutes): mutation testing with cargo-mutants
+//! `cargo xtask mutants [--in-diff REV | --file GLOB ... [--re REGEX]] [-j N]` (or `--no-run`:
+//! docs/testing.md again from the record, after docs/mutants-equivalent.txt changed): mutation testing with cargo-mutants
 //! (installed from the crates registry on first use) over the FMU crate's src/, and
 //! docs/testing.md written from its outcomes: the score per module and every surviving mutant,
 //! each either killed since or listed in docs/mutants-equivalent.txt with why it is
@@ -125,8 +125,11 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
     );
     // a run of some mutants (--re) replaces their lines; a run of whole files, the files'
     let some = args.iter().any(|a| a == "--re");
-    let mutants: std::collections::BTreeSet<&str> =
-        fresh.iter().filter_map(|l| l.split_once(' ')).map(|x| x.1).collect();
+    let mutants: std::collections::BTreeSet<&str> = fresh
+        .iter()
+        .filter_map(|l| l.split_once(' '))
+        .map(|x| x.1)
+        .collect();
     let mut lines: Vec<String> = old
         .lines()
         .filter(|l| !l.starts_with('#') && !l.is_empty())
@@ -185,7 +188,13 @@ fn sources() -> Vec<String> {
 /// docs/testing.md from the merged record; fails if a missed mutant is not a listed
 /// equivalent.
 fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
-    let record = merge(args, seconds)?;
+    let record = match args.first().map(String::as_str) {
+        // --no-run: only the page from the record as it stands
+        Some("--record") => {
+            std::fs::read_to_string(root().join(OUTCOMES)).map_err(|e| e.to_string())?
+        }
+        _ => merge(args, seconds)?,
+    };
     let of = |kind: &str| -> Vec<String> {
         record
             .lines()
@@ -195,13 +204,32 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     };
     let (caught, missed, timeout, unviable) =
         (of("caught"), of("missed"), of("timeout"), of("unviable"));
-    let runs: BTreeMap<String, (String, String)> = of("run")
-        .iter()
-        .filter_map(|r| {
-            let mut it = r.split(" | ");
-            Some((it.next()?.into(), (it.next()?.into(), it.next()?.into())))
-        })
-        .collect();
+    // module -> (the runs' commands, their minutes), a whole-file run first
+    let mut runs: BTreeMap<String, (String, String)> = BTreeMap::new();
+    for r in of("run") {
+        let mut it = r.split(" | ");
+        let (Some(m), Some(cmd), Some(min)) = (it.next(), it.next(), it.next()) else {
+            continue;
+        };
+        let e = runs.entry(m.to_string()).or_default();
+        let sep = if e.0.is_empty() { "" } else { "`, then `" };
+        let (cmd, min) = if cmd.contains("--re") {
+            (format!("{}{sep}{cmd}", e.0), format!("{} + {min}", e.1))
+        } else {
+            (
+                format!("{cmd}{sep}{}", e.0),
+                format!(
+                    "{min}{}",
+                    if e.1.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" + {}", e.1)
+                    }
+                ),
+            )
+        };
+        *e = (cmd, min);
+    }
     let equivalent = equivalents();
     let is_equivalent = |l: &String| equivalent.iter().any(|(k, _)| *k == key(l));
     // caught, missed (not equivalent), equivalent, timed out, unviable
@@ -222,6 +250,7 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     for (m, [c, mi, eq, t, u]) in &per {
         let score = 100.0 * (*c + *t) as f64 / ((*c + *mi + *t).max(1)) as f64;
         let (cmd, min) = runs.get(m).cloned().unwrap_or_default();
+        let cmd = cmd.replace('|', "\\|"); // a regex in a Markdown table
         writeln!(
             md,
             "| {m} | {c} | {mi} | {eq} | {t} | {u} | {score:.1} % | `{cmd}` | {min} |"
@@ -310,13 +339,9 @@ pub fn ci() -> Result<(), String> {
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let started = std::time::Instant::now();
-    if let Some(i) = args.iter().position(|a| a == "--no-run") {
-        // docs/testing.md from the outcomes of the last run (its command and minutes given)
-        let minutes: f64 = args
-            .get(i + 1)
-            .and_then(|m| m.parse().ok())
-            .ok_or("--no-run MINUTES")?;
-        return write_doc(&args[i + 2..], minutes * 60.0);
+    if args.iter().any(|a| a == "--no-run") {
+        // docs/testing.md from the record as it stands (after editing the equivalents)
+        return write_doc(&["--record".into()], 0.0);
     }
     mutate(&diff_args(args)?)?;
     if args.iter().any(|a| a == "--in-diff") {
