@@ -319,12 +319,17 @@ fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
 /// whose record must hold again: no mutant survives that is not listed as equivalent.
 #[cfg(feature = "importer")] // the test task is built with the importer
 pub fn ci() -> Result<(), String> {
-    let changed = Command::new("git")
-        .args(["diff", "--quiet", "HEAD~1", "--", "src"])
-        .current_dir(root())
-        .status()
-        .map_err(|e| format!("git diff: {e}"))?;
-    if changed.success() {
+    let git = |args: &[&str]| {
+        Command::new("git")
+            .args(args)
+            .current_dir(root())
+            .output()
+            .is_ok_and(|o| o.status.success())
+    };
+    if !git(&["rev-parse", "--verify", "--quiet", "HEAD~1"]) {
+        // a shallow clone: no previous commit to diff against
+        eprintln!("xtask: no previous commit here (a shallow clone?): no mutants of the change");
+    } else if git(&["diff", "--quiet", "HEAD~1", "--", "src"]) {
         eprintln!("xtask: the last commit changed nothing in src/: no mutants of the change");
     } else {
         run(&["--in-diff".into(), "HEAD~1".into(), "-j".into(), "2".into()])?;
