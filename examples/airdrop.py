@@ -65,7 +65,11 @@ def drop(force_fmu, vehicle_fmu, h=1e-3, delay=1.0, altitude=120.0, speed=25.0, 
         if rows[-1][2] <= 0.0:
             break
     sim.terminate()
-    sim.free()
+    # not sim.free(): freeing the pythonfmu vehicle's instance makes its binary finalize the
+    # embedded Python interpreter (valgrind shows finalizePythonInterpreter), which inside
+    # this Python process corrupts the heap ("free(): corrupted unsorted chunks" at exit).
+    # The process's exit frees the simulation; the structure is freed here (measured: without
+    # this too, the abort comes back).
     ss.free()
     return rows
 
@@ -116,3 +120,10 @@ def main():
 
 if __name__ == "__main__":
     main()
+    # Leave without the interpreter's teardown: the pythonfmu vehicle's binary finalizes the
+    # embedded Python interpreter when Ecos frees it at exit, which inside this Python
+    # process corrupts the heap ("free(): corrupted unsorted chunks", SIGABRT) after every
+    # output is written. Everything is flushed and closed by now.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
