@@ -3,13 +3,14 @@
 //! docs/reliability.md):
 //! - a logger that calls back into the instance it is logging for (GetReal, Reset,
 //!   FreeInstance from inside a call) gets fmi2Error, or for FreeInstance a deferred free,
-//!   and never a second `&mut` to the instance;
-//! - a freed FMU-state handle is refused, even if a new state was made since;
+//!   and never a second `&mut` to the instance (every model, [`Subject::all`]);
+//! - a freed FMU-state handle is refused, even if a new state was made since (every model);
 //! - serialized FMU states are untrusted input: a crafted one is refused with fmi2Error, a
 //!   real one continues bit for bit.
 
 use crate::common::calls::serialize;
-use crate::common::host::{logger_fn, message, take_log, Callbacks, CALLBACKS};
+use crate::common::host::{logger_fn, message, take_log, Api, Callbacks, CALLBACKS};
+use crate::common::subject::Subject;
 use parachute::fmi::bytes;
 use parachute::model::fmi2 as e;
 use parachute::model_description::{vr, GUID};
@@ -27,8 +28,9 @@ enum Reenter {
     Free,
 }
 
-/// The logger's environment: the instance, what to do, what happened.
-struct Ctx {
+/// The logger's environment: the model, the instance, what to do, what happened.
+struct Ctx<'a> {
+    s: &'a Subject,
     c: *mut c_void,
     action: Reenter,
     /// Statuses of the calls the logger made into the FMU.
@@ -42,10 +44,11 @@ fn reenter(env: *mut c_void, _status: c_int, fmt: *const c_char, msg: *const c_c
     // SAFETY: `env` is the Ctx the test put into the callback table, which the test does
     // not touch while the FMU runs. Every borrow here is short and none is held across the
     // call into the FMU, which may call this logger again.
-    let (c, action, freed) = unsafe {
+    let (s, c, action, freed) = unsafe {
         (*ctx).messages.extend(message(fmt, msg));
-        ((*ctx).c, (*ctx).action, (*ctx).freed)
+        ((*ctx).s, (*ctx).c, (*ctx).action, (*ctx).freed)
     };
+    let e = &s.api;
     if c.is_null() || freed {
         return;
     }
@@ -54,11 +57,11 @@ fn reenter(env: *mut c_void, _status: c_int, fmt: *const c_char, msg: *const c_c
         match action {
             Reenter::GetReal => {
                 let mut v = 0.0;
-                e::fmi2GetReal(c, &vr::V, 1, &mut v)
+                (e.get_real)(c, &s.progress, 1, &mut v)
             }
-            Reenter::Reset => e::fmi2Reset(c),
+            Reenter::Reset => (e.reset)(c),
             Reenter::Free => {
-                e::fmi2FreeInstance(c);
+                (e.free_instance)(c);
                 (*ctx).freed = true;
                 return;
             }
@@ -76,6 +79,8 @@ logger_fn! {
 /// logger runs for errors and events, not for every call). `ctx` is reached only through
 /// this pointer until the test takes it back with [`done`].
 fn instance(ctx: *mut Ctx) -> *mut c_void {
+    // SAFETY: `ctx` is the live box of [`ctx`]; the FMU is not running.
+    let e = unsafe { &(*ctx).s.api };
     let callbacks = Callbacks {
         logger: Some(REENTER),
         allocate_memory: None,
@@ -83,10 +88,10 @@ fn instance(ctx: *mut Ctx) -> *mut c_void {
         step_finished: None,
         component_environment: ctx as *mut c_void,
     };
-    let guid = CString::new(GUID).unwrap();
+    let guid = CString::new(e.guid).unwrap();
     // SAFETY: the strings and the table outlive the call (the FMU copies the table).
     let c = unsafe {
-        e::fmi2Instantiate(
+        (e.instantiate)(
             c"reentrant".as_ptr(),
             1,
             guid.as_ptr(),
@@ -99,15 +104,16 @@ fn instance(ctx: *mut Ctx) -> *mut c_void {
     assert!(!c.is_null());
     let events = c"logEvents".as_ptr();
     // SAFETY: `c` is live; one category name.
-    assert_eq!(unsafe { e::fmi2SetDebugLogging(c, 1, 1, &events) }, OK);
+    assert_eq!(unsafe { (e.set_debug_logging)(c, 1, 1, &events) }, OK);
     // SAFETY: `ctx` is the live box of [`ctx`]; the FMU is not running.
     unsafe { (*ctx).c = c };
     c
 }
 
 /// A logger environment on the heap, as a raw pointer (the FMU's logger reaches it too).
-fn ctx(action: Reenter) -> *mut Ctx {
+fn ctx(s: &Subject, action: Reenter) -> *mut Ctx<'_> {
     Box::into_raw(Box::new(Ctx {
+        s,
         c: ptr::null_mut(),
         action,
         statuses: Vec::new(),
@@ -117,7 +123,7 @@ fn ctx(action: Reenter) -> *mut Ctx {
 }
 
 /// The environment back, once no call into the FMU is running.
-fn done(ctx: *mut Ctx) -> Box<Ctx> {
+fn done<'a>(ctx: *mut Ctx<'a>) -> Box<Ctx<'a>> {
     // SAFETY: from Box::into_raw in [`ctx`]; the FMU no longer calls the logger.
     unsafe { Box::from_raw(ctx) }
 }
@@ -125,83 +131,120 @@ fn done(ctx: *mut Ctx) -> Box<Ctx> {
 /// Initializes a CS instance at the start values (line stretch at 0).
 ///
 /// # Safety
-/// `c` is a live CS instance in state Instantiated.
-unsafe fn initialize(c: *mut c_void) {
+/// `c` is a live CS instance of the model whose functions `e` are, in state Instantiated.
+unsafe fn initialize(e: &Api, c: *mut c_void) {
     // SAFETY: forwarded contract.
     unsafe {
-        assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(e::fmi2EnterInitializationMode(c), OK);
-        assert_eq!(e::fmi2ExitInitializationMode(c), OK);
+        assert_eq!((e.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!((e.enter_initialization_mode)(c), OK);
+        assert_eq!((e.exit_initialization_mode)(c), OK);
     }
 }
 
 #[test]
 fn a_logger_that_reads_the_instance_while_an_error_is_logged_is_refused() {
-    let env = ctx(Reenter::GetReal);
-    let c = instance(env);
-    // SAFETY: `c` is live; one value reference and one value.
-    let status = unsafe { e::fmi2SetReal(c, &vr::m, 1, &-1.0) };
-    assert_eq!(status, ERROR);
-    // SAFETY: the FMU is not running; read through the pointer the logger also uses
-    let ctx = unsafe { &*env };
-    // the logger's GetReal was refused while the SetReal ran, with a message of its own
-    assert!(!ctx.statuses.is_empty() && ctx.statuses.iter().all(|s| *s == ERROR));
-    assert!(
-        ctx.messages.iter().any(|m| m.contains("refused")),
-        "{:?}",
-        ctx.messages
-    );
-    // afterwards the instance answers again (Error allows getters), and Reset recovers
-    let mut v = 0.0;
-    // SAFETY: `c` is live.
-    unsafe {
-        assert_eq!(e::fmi2GetReal(c, &vr::m, 1, &mut v), OK);
-        assert_eq!(v, 100.0);
-        assert_eq!(e::fmi2Reset(c), OK);
-        e::fmi2FreeInstance(c);
+    for s in Subject::all() {
+        let (e, m) = (&s.api, s.vr("m"));
+        let env = ctx(&s, Reenter::GetReal);
+        let c = instance(env);
+        // SAFETY: `c` is live; one value reference and one value.
+        let status = unsafe { (e.set_real)(c, &m, 1, &-1.0) };
+        assert_eq!(status, ERROR);
+        // SAFETY: the FMU is not running; read through the pointer the logger also uses
+        let ctx = unsafe { &*env };
+        // the logger's GetReal was refused while the SetReal ran, with a message of its own
+        assert!(!ctx.statuses.is_empty() && ctx.statuses.iter().all(|s| *s == ERROR));
+        assert!(
+            ctx.messages.iter().any(|m| m.contains("refused")),
+            "{}: {:?}",
+            s.name,
+            ctx.messages
+        );
+        // afterwards the instance answers again (Error allows getters), and Reset recovers
+        let mut v = 0.0;
+        // SAFETY: `c` is live.
+        unsafe {
+            assert_eq!((e.get_real)(c, &m, 1, &mut v), OK);
+            assert_eq!(v, 100.0, "{}: m keeps its start value", s.name);
+            assert_eq!((e.reset)(c), OK);
+            (e.free_instance)(c);
+        }
+        done(env);
     }
-    done(env);
 }
 
 #[test]
 fn a_logger_that_resets_during_a_step_is_refused_and_the_step_completes() {
-    let env = ctx(Reenter::Reset);
-    let c = instance(env);
-    let mut x = [0.0; 2];
-    // SAFETY: `c` is live; two value references and two values.
-    unsafe {
-        initialize(c);
-        // the step passes the peak and t_f, which are logged as events
-        assert_eq!(e::fmi2DoStep(c, 0.0, 2.0, 1), OK);
-        assert_eq!(
-            e::fmi2GetReal(c, [vr::t_O, vr::t_f].as_ptr(), 2, x.as_mut_ptr()),
-            OK
-        );
-        e::fmi2FreeInstance(c);
+    for s in Subject::all() {
+        let e = &s.api;
+        let env = ctx(&s, Reenter::Reset);
+        let c = instance(env);
+        let mut x = [0.0; 2];
+        let vrs = [s.vr("t_O"), s.vr("t_f")];
+        // SAFETY: `c` is live; two value references and two values.
+        unsafe {
+            initialize(e, c);
+            // the step passes the peak and t_f, which are logged as events
+            assert_eq!((e.do_step)(c, 0.0, 2.0, 1), OK);
+            assert_eq!((e.get_real)(c, vrs.as_ptr(), 2, x.as_mut_ptr()), OK);
+            (e.free_instance)(c);
+        }
+        let ctx = done(env);
+        assert!(ctx.statuses.len() >= 2 && ctx.statuses.iter().all(|s| *s == ERROR));
+        // the step ran to its end: the peak (at t_f with ParachuteForce's held inputs) is known
+        assert!(0.0 < x[0] && x[0] <= x[1], "{}: {x:?}", s.name);
     }
-    let ctx = done(env);
-    assert!(ctx.statuses.len() >= 2 && ctx.statuses.iter().all(|s| *s == ERROR));
-    assert!(0.0 < x[0] && x[0] < x[1], "{x:?}");
 }
 
 #[test]
 fn a_logger_that_frees_the_instance_during_a_step_frees_it_afterwards() {
-    let env = ctx(Reenter::Free);
-    let c = instance(env);
-    // SAFETY: `c` is live until the logger frees it; it is not used after the step.
-    let status = unsafe {
-        initialize(c);
-        e::fmi2DoStep(c, 0.0, 2.0, 1)
-    };
-    assert_eq!(status, OK);
-    assert!(done(env).freed);
-    // Miri and ASan check that nothing touched the instance after the deferred free and that
-    // it was freed (no leak)
+    for s in Subject::all() {
+        let env = ctx(&s, Reenter::Free);
+        let c = instance(env);
+        // SAFETY: `c` is live until the logger frees it; it is not used after the step.
+        let status = unsafe {
+            initialize(&s.api, c);
+            (s.api.do_step)(c, 0.0, 2.0, 1)
+        };
+        assert_eq!(status, OK);
+        assert!(done(env).freed, "{}", s.name);
+        // Miri and ASan check that nothing touched the instance after the deferred free and
+        // that it was freed (no leak)
+    }
+}
+
+#[test]
+fn a_freed_fmu_state_handle_stays_invalid() {
+    for s in Subject::all() {
+        let e = &s.api;
+        let mut f = s.instance(false);
+        f.initialize(None);
+        assert_eq!(f.do_step(0.0, 0.5), OK);
+        let c = f.c;
+        let mut s1: *mut c_void = ptr::null_mut();
+        let mut s2: *mut c_void = ptr::null_mut();
+        // SAFETY: `c` is live; the handles are locals.
+        unsafe {
+            assert_eq!((e.get_fmu_state)(c, &mut s1), OK);
+            let stale = s1;
+            assert_eq!((e.free_fmu_state)(c, &mut s1), OK);
+            assert!(s1.is_null());
+            assert_eq!((e.get_fmu_state)(c, &mut s2), OK);
+            assert_ne!(s2, stale, "{}: a new state reuses a freed handle", s.name);
+            take_log();
+            assert_eq!((e.set_fmu_state)(c, stale), ERROR);
+            assert!(take_log()
+                .iter()
+                .any(|(_, m)| m.contains("does not belong")));
+            assert_eq!((e.reset)(c), OK);
+            assert_eq!((e.free_fmu_state)(c, &mut s2), OK);
+        }
+    }
 }
 
 /// A CS instance with the test host's logger, initialized and stepped to `t`.
 fn stepped(t: f64) -> *mut c_void {
-    let guid = CString::new(GUID).unwrap();
+    let (api, guid) = (Api::in_process(), CString::new(GUID).unwrap());
     // SAFETY: static callbacks, strings live for the call; then a live instance.
     unsafe {
         let c = e::fmi2Instantiate(
@@ -214,35 +257,11 @@ fn stepped(t: f64) -> *mut c_void {
             0,
         );
         assert!(!c.is_null());
-        initialize(c);
+        initialize(&api, c);
         if t > 0.0 {
             assert_eq!(e::fmi2DoStep(c, 0.0, t, 1), OK);
         }
         c
-    }
-}
-
-#[test]
-fn a_freed_fmu_state_handle_stays_invalid() {
-    let c = stepped(0.5);
-    let mut s1: *mut c_void = ptr::null_mut();
-    let mut s2: *mut c_void = ptr::null_mut();
-    // SAFETY: `c` is live; the handles are locals.
-    unsafe {
-        assert_eq!(e::fmi2GetFMUstate(c, &mut s1), OK);
-        let stale = s1;
-        assert_eq!(e::fmi2FreeFMUstate(c, &mut s1), OK);
-        assert!(s1.is_null());
-        assert_eq!(e::fmi2GetFMUstate(c, &mut s2), OK);
-        assert_ne!(s2, stale, "a new state reuses a freed handle");
-        take_log();
-        assert_eq!(e::fmi2SetFMUstate(c, stale), ERROR);
-        assert!(take_log()
-            .iter()
-            .any(|(_, m)| m.contains("does not belong")));
-        assert_eq!(e::fmi2Reset(c), OK);
-        assert_eq!(e::fmi2FreeFMUstate(c, &mut s2), OK);
-        e::fmi2FreeInstance(c);
     }
 }
 
@@ -292,7 +311,7 @@ const PHASE: usize = 4 + 4 + 8 + 48 + 36 + 8 + 8 + 8;
 #[test]
 fn a_real_state_continues_bit_for_bit() {
     let c = stepped(0.3);
-    let data = serialize(c);
+    let data = serialize(&Api::in_process(), c);
     let d = stepped(0.0);
     assert_eq!(restore(d, &data), OK);
     let mut a = [0.0; 3];
@@ -313,10 +332,10 @@ fn a_real_state_continues_bit_for_bit() {
 #[test]
 fn crafted_states_are_refused() {
     let c = stepped(0.3);
-    let cs = serialize(c);
+    let cs = serialize(&Api::in_process(), c);
     // SAFETY: `c` is live.
     unsafe { assert_eq!(e::fmi2Reset(c), OK) };
-    let fresh = serialize(c); // Instantiated, phase Setup
+    let fresh = serialize(&Api::in_process(), c); // Instantiated, phase Setup
     let step_complete = bytes::unframe(GUID, &cs).unwrap()[STATE..STATE + 4].to_vec();
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         (
@@ -369,7 +388,7 @@ fn me_past_t_f() -> *mut c_void {
             0,
         );
         assert!(!c.is_null());
-        initialize(c);
+        initialize(&Api::in_process(), c);
         assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
         assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
         assert_eq!(e::fmi2SetTime(c, 2.0), OK);
@@ -384,7 +403,7 @@ fn me_past_t_f() -> *mut c_void {
 #[test]
 fn crafted_model_exchange_states_are_refused() {
     let c = me_past_t_f();
-    let me = serialize(c);
+    let me = serialize(&Api::in_process(), c);
     assert_eq!(restore(c, &me), OK);
     let f64_at = |off: usize, v: f64| {
         move |p: &mut Vec<u8>| p[PHASE + off..PHASE + off + 8].copy_from_slice(&v.to_le_bytes())

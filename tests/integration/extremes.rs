@@ -8,6 +8,7 @@
 
 use crate::common::calls::{last_time, Call};
 use crate::common::host::{take_log, Api, Fmu};
+use crate::common::subject::Subject;
 use parachute::model_description::vr;
 use parachute::physics::{Inputs, Parachute};
 use parachute::reference::rk4::Reference;
@@ -23,7 +24,7 @@ fn fmu<'a>(api: &'a Api, i: &Inputs) -> Fmu<'a> {
     f.set_real(vr::V0, i.V0);
     f.set_real(vr::CDA_i, i.CDA_i);
     if let Some(b) = i.beta {
-        Call::SetBoolean(vr::use_beta, true).run(f.c);
+        Call::SetBoolean(vr::use_beta, true).run(&Subject::parachute(), f.c);
         f.set_real(vr::beta_user, b);
     }
     f.initialize(None);
@@ -51,7 +52,7 @@ fn all_finite(f: &mut Fmu) -> bool {
 
 /// Steps `f` from its time to `t` in one step and compares V, x, F_D with the reference.
 fn check_at(f: &mut Fmu, r: &Reference, t: f64, rel: f64, what: &str) {
-    let now = last_time(f.c);
+    let now = last_time(f.api, f.c);
     if t > now {
         assert_eq!(f.do_step(now, t - now), 0, "{what}: step to {t}");
     }
@@ -102,7 +103,7 @@ fn check_case(api: &Api, i: Inputs, rel: f64) {
         "{what}: x_steady"
     );
     // and on to t = 1e6 s: the terminal velocity, and x growing at V_t
-    let T = last_time(f.c);
+    let T = last_time(f.api, f.c);
     let x_T = f.get_real(vr::x);
     assert_eq!(f.do_step(T, 1e6 - T), 0);
     assert!(all_finite(&mut f), "{what}: at 1e6 s");
@@ -169,15 +170,18 @@ fn communication_steps_from_1e_9_to_1e4_s() {
         assert_eq!(f.do_step(t, 1e-9), 0);
         t += 1e-9;
     }
-    let now = last_time(f.c);
+    let now = last_time(f.api, f.c);
     check_at(&mut f, &r, now, REL, "1e-9 steps from 0");
     // across t_f in steps of 1e-9
     let start = p.t_f - 5e-9;
-    assert_eq!(f.do_step(last_time(f.c), start - last_time(f.c)), 0);
+    assert_eq!(
+        f.do_step(last_time(f.api, f.c), start - last_time(f.api, f.c)),
+        0
+    );
     for _ in 0..10 {
-        let now = last_time(f.c);
+        let now = last_time(f.api, f.c);
         assert_eq!(f.do_step(now, 1e-9), 0);
-        let now = last_time(f.c);
+        let now = last_time(f.api, f.c);
         check_at(&mut f, &r, now, REL, "1e-9 steps across t_f");
     }
     // steps of 1e4 s
@@ -203,7 +207,11 @@ fn parameters_outside_the_physical_range_are_refused() {
     ] {
         let f = Fmu::new(&api);
         take_log();
-        assert_eq!(Call::SetReal(r, v).run(f.c), 3, "{r} = {v}");
+        assert_eq!(
+            Call::SetReal(r, v).run(&Subject::parachute(), f.c),
+            3,
+            "{r} = {v}"
+        );
         let log = take_log();
         assert!(
             log.iter().any(|(_, m)| m.contains("is outside its range")),
@@ -223,9 +231,15 @@ fn steps_to_a_state_that_is_not_finite_are_refused() {
             start,
             stop: None,
         };
-        assert_eq!(setup.run(f.c), 0);
-        assert_eq!(Call::EnterInitializationMode.run(f.c), 0);
-        assert_eq!(Call::ExitInitializationMode.run(f.c), 0);
+        assert_eq!(setup.run(&Subject::parachute(), f.c), 0);
+        assert_eq!(
+            Call::EnterInitializationMode.run(&Subject::parachute(), f.c),
+            0
+        );
+        assert_eq!(
+            Call::ExitInitializationMode.run(&Subject::parachute(), f.c),
+            0
+        );
         take_log();
         // SAFETY: a live instance; no pointers.
         let status = unsafe { (api.do_step)(f.c, start, 1e308, 1) };
@@ -235,6 +249,6 @@ fn steps_to_a_state_that_is_not_finite_are_refused() {
         // the time did not move (the getters still answer in the Error state), and a reset
         // recovers
         assert_eq!(f.get_real(vr::time), start);
-        assert_eq!(Call::Reset.run(f.c), 0);
+        assert_eq!(Call::Reset.run(&Subject::parachute(), f.c), 0);
     }
 }

@@ -7,6 +7,7 @@
 
 #![allow(non_snake_case)]
 
+use crate::common::calls::serialize;
 use crate::common::host::{take_log, Api, EventInfo, Fmu};
 use parachute::force_description::{vr, DEPENDENCIES};
 use parachute::reference::{Case, Params};
@@ -593,25 +594,6 @@ fn four_threads_of_fifty_instances_match_a_serial_run_bit_for_bit() {
     assert_ne!(serial[0], serial[1]);
 }
 
-/// A serialized FMU state of `f` (through its Api).
-fn serialized(f: &mut Fmu) -> Vec<u8> {
-    let (api, c) = (f.api, f.c);
-    let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
-    let mut n = 0;
-    // SAFETY: `c` is live; `buf` has the size the FMU reported.
-    unsafe {
-        assert_eq!((api.get_fmu_state)(c, &mut s), 0);
-        assert_eq!((api.serialized_fmu_state_size)(c, s, &mut n), 0);
-        let mut buf = vec![0u8; n];
-        assert_eq!(
-            (api.serialize_fmu_state)(c, s, buf.as_mut_ptr().cast(), n),
-            0
-        );
-        assert_eq!((api.free_fmu_state)(c, &mut s), 0);
-        buf
-    }
-}
-
 /// The payload's fields (the layer's header, then ParachuteForceModel::save).
 fn force_fields(payload: &[u8]) -> Vec<crate::state_fuzz::Field> {
     use crate::state_fuzz::Field;
@@ -651,23 +633,23 @@ fn force_fields(payload: &[u8]) -> Vec<crate::state_fuzz::Field> {
 fn force_seeds(api: &Api) -> Vec<(Vec<u8>, bool)> {
     let mut out = Vec::new();
     let mut f = Fmu::new(api);
-    out.push((serialized(&mut f), false));
+    out.push((serialize(f.api, f.c), false));
     assert_eq!(f.set_boolean(vr::deploy, false), 0);
     f.initialize(None);
     assert_eq!(f.do_step(0.0, 0.5), 0);
-    out.push((serialized(&mut f), false));
+    out.push((serialize(f.api, f.c), false));
     assert_eq!(f.set_boolean(vr::deploy, true), 0);
     f.set_real(vr::v_x, 4.0);
     assert_eq!(f.set_input_slopes(&[vr::v_z, vr::rho], &[-5.0, -0.01]), 0);
     assert_eq!(f.do_step(0.5, 0.3), 0);
     assert_eq!(f.set_input_slopes(&[vr::v_z], &[-5.0]), 0);
-    out.push((serialized(&mut f), false));
+    out.push((serialize(f.api, f.c), false));
     assert_eq!(f.do_step(0.8, 3.0), 0);
-    out.push((serialized(&mut f), false));
+    out.push((serialize(f.api, f.c), false));
     let mut m = Fmu::new_me(api);
     m.initialize(None);
     event_iteration(&mut m);
-    out.push((serialized(&mut m), true));
+    out.push((serialize(m.api, m.c), true));
     out
 }
 

@@ -1,25 +1,31 @@
-//! Random call sequences over the whole C API (in-process), from proptest. Zero crashes and
-//! zero panics, caught or not (a caught panic would log "internal error"), and on every valid
-//! sequence: V and x finite, x non-decreasing while V > 0, F_D >= 0, F_max >= F_D and
-//! t_O <= the current time.
+//! Random call sequences over the whole C API (in-process), from proptest, for every model
+//! ([`Subject::all`]). Zero crashes and zero panics, caught or not (a caught panic would log
+//! "internal error"), and on every valid sequence the model's output invariants
+//! ([`Subject::invariants`]: for Parachute V and x finite, x non-decreasing while V > 0,
+//! 0 <= F_D <= F_max, t_O <= t; for ParachuteForce F finite with |F| = F_D, F_max never
+//! falling).
 //!
-//! PARACHUTE_FUZZ_SEQUENCES sets the number of sequences (default 100 000, about 20 s).
-
-#![allow(non_snake_case)]
+//! PARACHUTE_FUZZ_SEQUENCES sets the number of sequences per model (default 100 000, about
+//! 20 s each).
 
 use crate::common::calls::{last_time, Call};
-use crate::common::host::{take_log, Api, Fmu};
-use parachute::model_description::vr;
+use crate::common::host::{take_log, Fmu};
+use crate::common::subject::Subject;
+use parachute::fmi::vars::{Causality, VarType};
 use proptest::prelude::*;
+use proptest::strategy::Union;
 use proptest::test_runner::{Config, TestRunner};
 use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
 
 const OK: i32 = 0;
 
-/// Successful steps and calls refused, over all sequences (for the report).
-static STEPS: AtomicU64 = AtomicU64::new(0);
-static CALLS: AtomicU64 = AtomicU64::new(0);
-static REFUSED: AtomicU64 = AtomicU64::new(0);
+/// Calls made, calls refused and successful steps, over all sequences of one model.
+#[derive(Default)]
+struct Counts {
+    calls: AtomicU64,
+    refused: AtomicU64,
+    steps: AtomicU64,
+}
 
 fn value() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -31,29 +37,11 @@ fn value() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn real_vr() -> impl Strategy<Value = u32> {
-    prop_oneof![
-        Just(vr::m),
-        Just(vr::V0),
-        Just(vr::V_s),
-        Just(vr::rho),
-        Just(vr::g),
-        Just(vr::SF),
-        Just(vr::D0_user),
-        Just(vr::CD0_user),
-        Just(vr::n_user),
-        Just(vr::beta_user),
-        Just(vr::CDA_i),
-        Just(vr::V),
-        Just(vr::x),
-        Just(vr::F_D),
-        Just(vr::F_max),
-        Just(vr::t_f),
-        Just(vr::der_V),
-        Just(9999u32),
-        Just(vr::canopy),
-        Just(vr::steady),
-    ]
+/// Any value reference of `s`'s variables of type `ty`, or an unknown one.
+fn any_vr(s: &Subject, ty: VarType) -> impl Strategy<Value = u32> {
+    let mut vrs = s.vrs(ty);
+    vrs.extend([9999, s.first(VarType::Integer, Causality::Parameter)]);
+    prop::sample::select(vrs)
 }
 
 fn step() -> impl Strategy<Value = f64> {
@@ -65,7 +53,10 @@ fn step() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn call() -> impl Strategy<Value = Call> {
+fn call(s: &Subject) -> impl Strategy<Value = Call> {
+    let real_vr = || any_vr(s, VarType::Real);
+    let integers = prop::sample::select(s.vrs(VarType::Integer));
+    let booleans = prop::sample::select(s.vrs(VarType::Boolean));
     prop_oneof![
         1 => any::<bool>().prop_map(Call::SetDebugLogging),
         1 => (prop::option::of(value()), prop_oneof![Just(0.0), -10.0..10.0f64], prop::option::of(0.0..20.0f64))
@@ -78,12 +69,11 @@ fn call() -> impl Strategy<Value = Call> {
         1 => real_vr().prop_map(Call::GetInteger),
         1 => real_vr().prop_map(Call::GetBoolean),
         1 => (real_vr(), value()).prop_map(|(r, v)| Call::SetReal(r, v)),
-        1 => (prop_oneof![Just(vr::canopy), Just(vr::canopy_no)], -2..19i32)
-            .prop_map(|(r, v)| Call::SetInteger(r, v)),
-        1 => (prop_oneof![Just(vr::use_D0), Just(vr::use_n), Just(vr::steady)], any::<bool>())
-            .prop_map(|(r, v)| Call::SetBoolean(r, v)),
+        1 => (integers, -2..19i32).prop_map(|(r, v)| Call::SetInteger(r, v)),
+        1 => (booleans, any::<bool>()).prop_map(|(r, v)| Call::SetBoolean(r, v)),
         1 => Just(Call::FmuStateRoundTrip),
         1 => (real_vr(), real_vr()).prop_map(|(u, k)| Call::GetDirectionalDerivative(u, k)),
+        1 => (real_vr(), value()).prop_map(|(r, v)| Call::SetInputSlope(r, v)),
         1 => (real_vr(), -1..4i32).prop_map(|(r, o)| Call::GetRealOutputDerivatives(r, o)),
         12 => step().prop_map(Call::DoStep),
         1 => Just(Call::CancelStep),
@@ -101,94 +91,98 @@ fn call() -> impl Strategy<Value = Call> {
     ]
 }
 
-/// Calls that are legal after a Co-Simulation initialization, with an occasional arbitrary one.
-fn mostly_valid() -> impl Strategy<Value = Call> {
-    let out = prop_oneof![
-        Just(vr::V),
-        Just(vr::x),
-        Just(vr::F_D),
-        Just(vr::F_max),
-        Just(vr::a)
+/// Calls that are legal after a Co-Simulation initialization (with inputs, if the model has
+/// any, set to plausible values and slopes), with an occasional arbitrary one.
+fn mostly_valid(s: &Subject) -> impl Strategy<Value = Call> {
+    let out = prop::sample::select(s.outputs.to_vec());
+    let mut arms: Vec<(u32, BoxedStrategy<Call>)> = vec![
+        (
+            10,
+            (-9.0..3.0f64)
+                .prop_map(|e| Call::DoStep(10f64.powf(e)))
+                .boxed(),
+        ),
+        (2, out.clone().prop_map(Call::GetReal).boxed()),
+        (1, Just(Call::FmuStateRoundTrip).boxed()),
+        (1, Just(Call::GetRealStatus).boxed()),
+        (1, call(s).boxed()),
     ];
-    prop_oneof![
-        10 => (-9.0..3.0f64).prop_map(|e| Call::DoStep(10f64.powf(e))),
-        2 => out.clone().prop_map(Call::GetReal),
-        1 => Just(Call::FmuStateRoundTrip),
-        1 => (out.clone(), prop_oneof![Just(vr::V), Just(vr::m), Just(vr::V0)])
-            .prop_map(|(u, k)| Call::GetDirectionalDerivative(u, k)),
-        1 => (out, 0..3i32).prop_map(|(r, o)| Call::GetRealOutputDerivatives(r, o)),
-        1 => Just(Call::GetRealStatus),
-        1 => call(),
-    ]
+    if let Some((_, k)) = s.partial {
+        let known = prop::sample::select(vec![k, s.parameter.0]);
+        let dd = (out.clone(), known).prop_map(|(u, k)| Call::GetDirectionalDerivative(u, k));
+        arms.push((1, dd.boxed()));
+    }
+    if s.max_output_derivative_order > 0 {
+        let orders = 0..=s.max_output_derivative_order;
+        let derivative = (out, orders).prop_map(|(r, o)| Call::GetRealOutputDerivatives(r, o));
+        arms.push((1, derivative.boxed()));
+    }
+    for &(r, lo, hi) in s.inputs {
+        let set = (lo..hi).prop_map(move |v| Call::SetReal(r, v));
+        let slope = (-300.0..300.0f64).prop_map(move |v| Call::SetInputSlope(r, v));
+        arms.extend([(2, set.boxed()), (1, slope.boxed())]);
+    }
+    Union::new_weighted(arms)
 }
 
-/// Reads the outputs; None if the instance is not in a state that has them.
-fn outputs(f: &mut Fmu) -> Option<[f64; 5]> {
-    let vrs = [vr::V, vr::x, vr::F_D, vr::F_max, vr::t_O];
-    let mut v = [0.0; 5];
-    (f.get_reals(&vrs, &mut v) == OK).then_some(v)
+/// Reads `s`'s invariant outputs; None if the instance is not in a state that has them.
+fn outputs(s: &Subject, f: &mut Fmu) -> Option<Vec<f64>> {
+    let mut v = vec![0.0; s.outputs.len()];
+    (f.get_reals(s.outputs, &mut v) == OK).then_some(v)
 }
 
-fn sequence(api: &Api, me: bool, calls: &[Call]) -> Result<(), TestCaseError> {
-    let mut f = if me { Fmu::new_me(api) } else { Fmu::new(api) };
+fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call]) -> Result<(), TestCaseError> {
+    let mut f = s.instance(me);
     let mut start = 0.0;
-    // (x, V) after the last successful DoStep of an unbroken descent
-    let mut prev: Option<(f64, f64)> = None;
+    // the outputs after the last successful DoStep of an unbroken run
+    let mut prev: Option<Vec<f64>> = None;
     for c in calls {
-        let st = c.run(f.c);
-        CALLS.fetch_add(1, Relaxed);
+        let st = c.run(s, f.c);
+        n.calls.fetch_add(1, Relaxed);
         if st != OK {
-            REFUSED.fetch_add(1, Relaxed);
+            n.refused.fetch_add(1, Relaxed);
         }
         match c {
             Call::SetupExperiment { start: s, .. } if st == OK => start = *s,
             Call::Reset => start = 0.0,
             _ => {}
         }
-        if !matches!(c, Call::DoStep(_)) {
-            prev = None; // a reset, a restored state or new parameters start a new descent
-        }
         let log = take_log();
         prop_assert!(
             !log.iter().any(|(_, m)| m.contains("internal error")),
             "a panic: {log:?}"
         );
-        if let Call::DoStep(_) = c {
-            if st != OK {
-                prev = None;
-                continue;
-            }
-            STEPS.fetch_add(1, Relaxed);
-            let o = outputs(&mut f).ok_or_else(|| TestCaseError::fail("outputs after a step"))?;
-            let [V, x, F_D, F_max, t_O] = o;
-            let tau = last_time(f.c) - start;
-            prop_assert!(V.is_finite() && x.is_finite(), "V {V} x {x}");
-            prop_assert!(F_D >= 0.0 && F_max >= F_D, "F_D {F_D} F_max {F_max}");
-            prop_assert!(t_O <= tau * (1.0 + 1e-12) + 1e-12, "t_O {t_O} > t {tau}");
-            if let Some((x0, V0)) = prev {
-                if V0 > 0.0 && V > 0.0 {
-                    prop_assert!(x >= x0, "x fell from {x0} to {x}");
+        if !matches!(c, Call::DoStep(_)) {
+            // a reset, a restored state or new parameters start a new run
+            prev = None;
+            if st == OK && me {
+                if let Some(now) = outputs(s, &mut f) {
+                    (s.invariants)(&now, None, f64::INFINITY, false)
+                        .map_err(TestCaseError::fail)?;
                 }
             }
-            prev = Some((x, V));
-        } else if st == OK && me {
-            if let Some([V, x, F_D, F_max, _]) = outputs(&mut f) {
-                prop_assert!(V.is_finite() && x.is_finite() && F_D >= 0.0 && F_max >= F_D);
-            }
+        } else if st != OK {
+            prev = None;
+        } else {
+            n.steps.fetch_add(1, Relaxed);
+            let now =
+                outputs(s, &mut f).ok_or_else(|| TestCaseError::fail("outputs after a step"))?;
+            let tau = last_time(f.api, f.c) - start;
+            (s.invariants)(&now, prev.as_deref(), tau, true).map_err(TestCaseError::fail)?;
+            prev = Some(now);
         }
     }
     take_log();
     Ok(())
 }
 
-#[test]
-fn random_call_sequences_never_crash_and_keep_the_invariants() {
+/// Runs PARACHUTE_FUZZ_SEQUENCES random sequences on `s` and checks that they did work.
+fn fuzz(s: Subject) {
     let n: u32 = std::env::var("PARACHUTE_FUZZ_SEQUENCES")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(100_000);
     assert!(n > 0, "PARACHUTE_FUZZ_SEQUENCES = 0 tests nothing");
-    let api = Api::in_process();
     let mut runner = TestRunner::new(Config {
         cases: n,
         failure_persistence: None,
@@ -210,32 +204,33 @@ fn random_call_sequences_never_crash_and_keep_the_invariants() {
         v
     };
     let calls = prop_oneof![
-        2 => prop::collection::vec(mostly_valid(), 0..40).prop_map(init),
-        1 => prop::collection::vec(call(), 0..30).prop_map(init),
-        1 => prop::collection::vec(call(), 1..30),
+        2 => prop::collection::vec(mostly_valid(&s), 0..40).prop_map(init),
+        1 => prop::collection::vec(call(&s), 0..30).prop_map(init),
+        1 => prop::collection::vec(call(&s), 1..30),
     ];
+    let counts = Counts::default();
     let started = std::time::Instant::now();
     runner
         .run(&(any::<bool>(), calls), |(me, calls)| {
-            sequence(&api, me, &calls)
+            sequence(&s, &counts, me, &calls)
         })
         .unwrap();
+    let (calls, refused, steps) = (
+        counts.calls.load(Relaxed),
+        counts.refused.load(Relaxed),
+        counts.steps.load(Relaxed),
+    );
     eprintln!(
-        "{n} random call sequences in {:.1} s: {} calls, {} refused, {} successful steps",
+        "{}: {n} random call sequences in {:.1} s: {calls} calls, {refused} refused, {steps} successful steps",
+        s.name,
         started.elapsed().as_secs_f64(),
-        CALLS.load(Relaxed),
-        REFUSED.load(Relaxed),
-        STEPS.load(Relaxed)
     );
     // the work that proves the run tested something: three in four sequences start from a
     // valid initialization and half of those go on with legal calls, so a run makes about
-    // 19 calls and 2 successful steps a sequence (measured over 10^6); these floors are a
-    // quarter of that, so only a run that stopped stepping (or calling) fails them
-    let (calls, refused, steps) = (
-        CALLS.load(Relaxed),
-        REFUSED.load(Relaxed),
-        STEPS.load(Relaxed),
-    );
+    // 19 calls a sequence, and 2.0 successful steps for Parachute and 1.3 for ParachuteForce
+    // (measured over 10^5 each; ParachuteForce's inputs take some of the legal calls); the
+    // floors are a quarter to two fifths of that, so only a run that stopped stepping (or
+    // calling) fails them
     let n = u64::from(n);
     assert!(calls >= 4 * n, "only {calls} calls in {n} sequences");
     assert!(
@@ -247,4 +242,14 @@ fn random_call_sequences_never_crash_and_keep_the_invariants() {
         "only {} successful calls",
         calls - refused
     );
+}
+
+#[test]
+fn random_call_sequences_never_crash_parachute_and_keep_its_invariants() {
+    fuzz(Subject::parachute());
+}
+
+#[test]
+fn random_call_sequences_never_crash_parachute_force_and_keep_its_invariants() {
+    fuzz(Subject::force());
 }

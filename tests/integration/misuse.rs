@@ -1,14 +1,12 @@
 //! Every misuse of the C ABI gets a clean fmi2Error (or NULL from fmi2Instantiate) with a
-//! logged message, and the instance stays freeable and comes back with fmi2Reset. The cases
-//! and answers are tabulated in docs/reliability.md.
+//! logged message, and the instance stays freeable and comes back with fmi2Reset; for every
+//! model ([`Subject::all`]). The cases and answers are tabulated in docs/reliability.md.
 
-#![allow(non_snake_case)]
-
-use crate::common::calls::Call;
-use crate::common::host::{take_log, Api, Callbacks, Fmu, CALLBACKS};
-use parachute::model::fmi2 as e;
-use parachute::model_description::{vr, GUID};
-use std::ffi::{c_int, c_void, CString};
+use crate::common::calls::{last_time, serialize, Call};
+use crate::common::host::{take_log, Callbacks, Fmu, CALLBACKS};
+use crate::common::subject::Subject;
+use parachute::fmi::vars::{Causality, VarType};
+use std::ffi::{c_char, c_int, c_void, CString};
 use std::ptr;
 
 const OK: c_int = 0;
@@ -25,313 +23,262 @@ fn refused(status: c_int, words: &str, what: &str) {
 }
 
 /// After an error: fmi2Reset brings the instance back, and it runs.
-fn recovers(f: &mut Fmu, me: bool) {
-    assert_eq!(Call::Reset.run(f.c), OK);
+fn recovers(s: &Subject, f: &mut Fmu, me: bool) {
+    assert_eq!(Call::Reset.run(s, f.c), OK, "{}", s.name);
     f.initialize(None);
     if me {
         f.enter_continuous_time();
-        assert!(f.derivatives()[0].is_finite());
+        assert!(f.get_real(s.progress).is_finite(), "{}", s.name);
+        if s.description.n_states > 0 {
+            assert!(f.derivatives()[0].is_finite(), "{}", s.name);
+        }
     } else {
-        assert_eq!(f.do_step(0.0, 0.5), OK);
-        assert!(f.get_real(vr::x) > 0.0);
+        assert_eq!(f.do_step(0.0, 0.5), OK, "{}", s.name);
+        assert!(f.get_real(s.progress) > 0.0, "{}", s.name);
     }
     take_log();
+}
+
+/// Setup (start 0, stop time `stop` if given) and initialization, each expected to succeed.
+fn initialize(s: &Subject, f: &Fmu, stop: Option<f64>) {
+    let setup = Call::SetupExperiment {
+        tol: None,
+        start: 0.0,
+        stop,
+    };
+    for c in [
+        setup,
+        Call::EnterInitializationMode,
+        Call::ExitInitializationMode,
+    ] {
+        assert_eq!(c.run(s, f.c), OK, "{}: {c:?}", s.name);
+    }
 }
 
 #[test]
 fn bad_parameter_values_are_errors() {
-    let api = Api::in_process();
-    let physical = [
-        ("m", vr::m),
-        ("V0", vr::V0),
-        ("V_s", vr::V_s),
-        ("rho", vr::rho),
-        ("g", vr::g),
-        ("SF", vr::SF),
-        ("D0_user", vr::D0_user),
-        ("CD0_user", vr::CD0_user),
-        ("n_user", vr::n_user),
-        ("beta_user", vr::beta_user),
-        ("CDA_i", vr::CDA_i),
-    ];
-    for (name, r) in physical {
-        // CDA_i = 0 is the paper's case, valid; SF must exceed 1.
-        let mut bad = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -1e-300];
-        if name != "CDA_i" {
-            bad.push(0.0);
+    for s in Subject::all() {
+        for (name, r) in s.real_parameters() {
+            // CDA_i = 0 is the paper's case, valid; SF must exceed 1.
+            let mut bad = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -1e-300];
+            if name != "CDA_i" {
+                bad.push(0.0);
+            }
+            if name == "SF" {
+                bad.extend([1.0, 0.5]);
+            }
+            for v in bad {
+                let mut f = s.instance(false);
+                take_log();
+                let what = format!("{}: {name} = {v}", s.name);
+                refused(Call::SetReal(r, v).run(&s, f.c), name, &what);
+                recovers(&s, &mut f, false);
+            }
         }
-        if name == "SF" {
-            bad.extend([1.0, 0.5]);
-        }
-        for v in bad {
-            let mut f = Fmu::new(&api);
-            take_log();
-            refused(Call::SetReal(r, v).run(f.c), name, &format!("{name} = {v}"));
-            recovers(&mut f, false);
-        }
+        // an initial drag area larger than the full one is refused when the model is built
+        let mut f = s.instance(false);
+        f.set_real(s.vr("CDA_i"), 1e6);
+        let setup = Call::SetupExperiment {
+            tol: None,
+            start: 0.0,
+            stop: None,
+        };
+        assert_eq!(setup.run(&s, f.c), OK);
+        assert_eq!(Call::EnterInitializationMode.run(&s, f.c), OK);
+        let exit = Call::ExitInitializationMode.run(&s, f.c);
+        refused(exit, "CDA_i", &format!("{}: CDA_i > CDA0", s.name));
+        recovers(&s, &mut f, false);
     }
-    // an initial drag area larger than the full one is refused when the descent is built
-    let mut f = Fmu::new(&api);
-    f.set_real(vr::CDA_i, 1e6);
-    let st = Call::SetupExperiment {
-        tol: None,
-        start: 0.0,
-        stop: None,
-    }
-    .run(f.c);
-    assert_eq!(st, OK);
-    assert_eq!(Call::EnterInitializationMode.run(f.c), OK);
-    refused(
-        Call::ExitInitializationMode.run(f.c),
-        "CDA_i",
-        "CDA_i > CDA0",
-    );
-    recovers(&mut f, false);
 }
 
 #[test]
 fn unknown_canopies_and_fixed_parameters_after_initialization() {
-    let api = Api::in_process();
-    // canopy_no = 0 is valid (it means "use canopy")
-    let bad: [(u32, &str, &[i32]); 2] = [
-        (vr::canopy, "canopy", &[0, 17, -1, i32::MAX, i32::MIN]),
-        (vr::canopy_no, "canopy_no", &[17, -1, i32::MAX, i32::MIN]),
-    ];
-    for (r, name, values) in bad {
-        for &v in values {
-            let mut f = Fmu::new(&api);
+    for s in Subject::all() {
+        // canopy_no = 0 is valid (it means "use canopy")
+        let bad: [(&str, &[i32]); 2] = [
+            ("canopy", &[0, 17, -1, i32::MAX, i32::MIN]),
+            ("canopy_no", &[17, -1, i32::MAX, i32::MIN]),
+        ];
+        for (name, values) in bad {
+            for &v in values {
+                let mut f = s.instance(false);
+                let what = format!("{}: {name} {v}", s.name);
+                let st = Call::SetInteger(s.vr(name), v).run(&s, f.c);
+                refused(st, &format!("{name} = {v}"), &what);
+                recovers(&s, &mut f, false);
+            }
+        }
+        let mut f = s.instance(false);
+        f.initialize(None);
+        let fixed = [
+            Call::SetReal(s.vr("m"), 50.0),
+            Call::SetInteger(s.vr("canopy"), 4),
+            Call::SetInteger(s.vr("canopy_no"), 4),
+        ];
+        for c in fixed {
             refused(
-                Call::SetInteger(r, v).run(f.c),
-                &format!("{name} = {v}"),
-                &format!("{name} {v}"),
+                c.run(&s, f.c),
+                "cannot be set",
+                &format!("{}: {c:?} after init", s.name),
             );
-            recovers(&mut f, false);
+            recovers(&s, &mut f, false);
+        }
+        // a calculated parameter or an output is never settable
+        let calculated = s.first(VarType::Real, Causality::CalculatedParameter);
+        let output = s.first(VarType::Real, Causality::Output);
+        for r in [calculated, output] {
+            let mut f = s.instance(false);
+            let st = Call::SetReal(r, 1.0).run(&s, f.c);
+            refused(st, "cannot be set", &format!("{}: set {r}", s.name));
+            recovers(&s, &mut f, false);
         }
     }
-    let mut f = Fmu::new(&api);
-    f.initialize(None);
-    refused(
-        Call::SetReal(vr::m, 50.0).run(f.c),
-        "cannot be set",
-        "m after initialization",
-    );
-    recovers(&mut f, false);
-    refused(
-        Call::SetInteger(vr::canopy, 4).run(f.c),
-        "cannot be set",
-        "canopy after init",
-    );
-    recovers(&mut f, false);
-    refused(
-        Call::SetInteger(vr::canopy_no, 4).run(f.c),
-        "cannot be set",
-        "canopy_no after init",
-    );
-    // a calculated parameter or an output is never settable
-    let mut f = Fmu::new(&api);
-    refused(Call::SetReal(vr::t_f, 1.0).run(f.c), "cannot be set", "t_f");
-    assert_eq!(Call::Reset.run(f.c), OK);
-    refused(Call::SetReal(vr::V, 1.0).run(f.c), "cannot be set", "V");
-    recovers(&mut f, false);
 }
 
 #[test]
 fn bad_value_references_and_arrays() {
-    let api = Api::in_process();
-    let mut f = Fmu::new(&api);
-    f.initialize(None);
-    refused(
-        Call::GetReal(9999).run(f.c),
-        "unknown value reference",
-        "GetReal 9999",
-    );
-    recovers(&mut f, false);
-    refused(
-        Call::GetInteger(vr::V).run(f.c),
-        "not Integer",
-        "GetInteger of a Real",
-    );
-    recovers(&mut f, false);
-    refused(
-        Call::GetBoolean(vr::canopy).run(f.c),
-        "Boolean",
-        "GetBoolean of an Integer",
-    );
-    recovers(&mut f, false);
-    refused(
-        Call::GetReal(vr::steady).run(f.c),
-        "not Real",
-        "GetReal of a Boolean",
-    );
-    recovers(&mut f, false);
-    // nvr = 0 is a valid empty request, with or without arrays
-    // SAFETY: zero-length requests with NULL arrays, which the standard allows.
-    unsafe {
-        assert_eq!(e::fmi2GetReal(f.c, ptr::null(), 0, ptr::null_mut()), OK);
-        assert_eq!(e::fmi2SetReal(f.c, ptr::null(), 0, ptr::null()), OK);
-        assert_eq!(e::fmi2GetInteger(f.c, ptr::null(), 0, ptr::null_mut()), OK);
-        assert_eq!(e::fmi2GetBoolean(f.c, ptr::null(), 0, ptr::null_mut()), OK);
+    for s in Subject::all() {
+        let e = &s.api;
+        let mut f = s.instance(false);
+        f.initialize(None);
+        let integer = s.first(VarType::Integer, Causality::Parameter);
+        let boolean = s.first(VarType::Boolean, Causality::Parameter);
+        for (call, words) in [
+            (Call::GetReal(9999), "unknown value reference"),
+            (Call::GetInteger(s.progress), "not Integer"),
+            (Call::GetBoolean(integer), "Boolean"),
+            (Call::GetReal(boolean), "not Real"),
+        ] {
+            refused(call.run(&s, f.c), words, &format!("{}: {call:?}", s.name));
+            recovers(&s, &mut f, false);
+        }
+        // nvr = 0 is a valid empty request, with or without arrays
+        // SAFETY: zero-length requests with NULL arrays, which the standard allows.
+        unsafe {
+            assert_eq!((e.get_real)(f.c, ptr::null(), 0, ptr::null_mut()), OK);
+            assert_eq!((e.set_real)(f.c, ptr::null(), 0, ptr::null()), OK);
+            assert_eq!((e.get_integer)(f.c, ptr::null(), 0, ptr::null_mut()), OK);
+            assert_eq!((e.get_boolean)(f.c, ptr::null(), 0, ptr::null_mut()), OK);
+        }
+        // NULL arrays with nvr > 0, one call at a time (each is refused, then reset)
+        let r = s.progress;
+        let null_array = |k: usize, c: *mut c_void| {
+            let (mut v, mut d) = (0.0, [0.0; 2]);
+            // SAFETY: the FMU must check the NULL pointers before reading them; the others
+            // are live locals of the stated lengths.
+            unsafe {
+                match k {
+                    0 => (e.get_real)(c, ptr::null(), 1, &mut v),
+                    1 => (e.get_real)(c, &r, 1, ptr::null_mut()),
+                    2 => (e.set_real)(c, &r, 2, ptr::null()),
+                    3 => (e.get_boolean)(c, ptr::null(), 3, ptr::null_mut()),
+                    _ => (e.get_directional_derivative)(
+                        c,
+                        ptr::null(),
+                        1,
+                        &r,
+                        1,
+                        &1.0,
+                        d.as_mut_ptr(),
+                    ),
+                }
+            }
+        };
+        for k in 0..5 {
+            refused(
+                null_array(k, f.c),
+                "NULL",
+                &format!("{}: NULL array, case {k}", s.name),
+            );
+            recovers(&s, &mut f, false);
+        }
     }
-    // NULL arrays with nvr > 0
-    let r = vr::V;
-    let mut v = 0.0;
-    // SAFETY: the FMU must check the NULL pointers before reading them.
-    unsafe {
-        refused(
-            e::fmi2GetReal(f.c, ptr::null(), 1, &mut v),
-            "NULL",
-            "GetReal vr NULL",
-        );
-        recovers(&mut f, false);
-        refused(
-            e::fmi2GetReal(f.c, &r, 1, ptr::null_mut()),
-            "NULL",
-            "GetReal value NULL",
-        );
-        recovers(&mut f, false);
-        refused(
-            e::fmi2SetReal(f.c, &r, 2, ptr::null()),
-            "NULL",
-            "SetReal value NULL",
-        );
-        recovers(&mut f, false);
-        refused(
-            e::fmi2GetBoolean(f.c, ptr::null(), 3, ptr::null_mut()),
-            "NULL",
-            "GetBoolean NULL",
-        );
-        recovers(&mut f, false);
-        let mut d = [0.0; 2];
-        refused(
-            e::fmi2GetDirectionalDerivative(f.c, ptr::null(), 1, &r, 1, &1.0, d.as_mut_ptr()),
-            "NULL",
-            "dd NULL",
-        );
-    }
-    take_log();
 }
 
 #[test]
 fn null_instances_bad_guids_callbacks_and_types() {
-    // A NULL instance: fmi2Error from every function, nothing to log to (no instance).
-    for (name, call) in Call::every() {
-        assert_eq!(call.run(ptr::null_mut()), ERROR, "{name}(NULL)");
+    for s in Subject::all() {
+        let e = &s.api;
+        // A NULL instance: fmi2Error from every function, nothing to log to (no instance).
+        for (name, call) in Call::every(&s) {
+            assert_eq!(
+                call.run(&s, ptr::null_mut()),
+                ERROR,
+                "{}: {name}(NULL)",
+                s.name
+            );
+        }
+        // SAFETY: NULL is accepted by fmi2FreeInstance.
+        unsafe { (e.free_instance)(ptr::null_mut()) };
+        let name = CString::new("t").unwrap();
+        let guid = CString::new(e.guid).unwrap();
+        let bad_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+        let inst = |n: *const c_char, t: c_int, g: &CString, cb: *const Callbacks| {
+            // SAFETY: NUL-terminated strings or NULL; `cb` is NULL or a live callback table.
+            unsafe { (e.instantiate)(n, t, g.as_ptr(), c"".as_ptr(), cb, 0, 0) }
+        };
+        assert!(inst(name.as_ptr(), 1, &bad_guid, &*CALLBACKS).is_null());
+        refused(ERROR, "GUID", "wrong GUID");
+        assert!(
+            inst(name.as_ptr(), 1, &guid, ptr::null()).is_null(),
+            "NULL callbacks"
+        );
+        let no_logger = crate::common::host::without_logger();
+        assert!(
+            inst(name.as_ptr(), 1, &guid, &no_logger).is_null(),
+            "NULL logger"
+        );
+        assert!(inst(name.as_ptr(), 7, &guid, &*CALLBACKS).is_null());
+        refused(ERROR, "fmuType", "fmuType 7");
+        assert!(inst(ptr::null(), 1, &guid, &*CALLBACKS).is_null());
+        refused(ERROR, "instanceName", "NULL instance name");
     }
-    // SAFETY: NULL is accepted by fmi2FreeInstance.
-    unsafe { e::fmi2FreeInstance(ptr::null_mut()) };
-    let name = CString::new("t").unwrap();
-    let guid = CString::new(GUID).unwrap();
-    let bad_guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
-    let inst = |t: c_int, g: &CString, cb: *const Callbacks| {
-        // SAFETY: NUL-terminated strings; `cb` is NULL or a live callback table.
-        unsafe { e::fmi2Instantiate(name.as_ptr(), t, g.as_ptr(), c"".as_ptr(), cb.cast(), 0, 0) }
-    };
-    assert!(inst(1, &bad_guid, &*CALLBACKS).is_null());
-    refused(ERROR, "GUID", "wrong GUID");
-    assert!(inst(1, &guid, ptr::null()).is_null(), "NULL callbacks");
-    let no_logger = crate::common::host::without_logger();
-    assert!(inst(1, &guid, &no_logger).is_null(), "NULL logger");
-    assert!(inst(7, &guid, &*CALLBACKS).is_null());
-    refused(ERROR, "fmuType", "fmuType 7");
-    // SAFETY: a NULL instance name is checked.
-    let c = unsafe {
-        e::fmi2Instantiate(
-            ptr::null(),
-            1,
-            guid.as_ptr(),
-            ptr::null(),
-            &*CALLBACKS as *const Callbacks,
-            0,
-            0,
-        )
-    };
-    assert!(c.is_null());
-    refused(ERROR, "instanceName", "NULL instance name");
 }
 
 #[test]
 fn bad_steps() {
-    let api = Api::in_process();
-    let mut f = Fmu::new(&api);
-    // initialized with a stop time of 1 s
-    let init = |f: &Fmu| {
-        let setup = Call::SetupExperiment {
-            tol: None,
-            start: 0.0,
-            stop: Some(1.0),
-        };
-        for c in [
-            setup,
-            Call::EnterInitializationMode,
-            Call::ExitInitializationMode,
+    for s in Subject::all() {
+        let mut f = s.instance(false);
+        initialize(&s, &f, Some(1.0));
+        for (t, h, words) in [
+            (0.0, 0.0, "h > 0"),
+            (0.0, -0.1, "h > 0"),
+            (0.0, f64::NAN, "finite"),
+            (0.0, f64::INFINITY, "finite"),
+            (0.5, 0.1, "not the FMU's current time"),
+            (0.0, 1.5, "stopTime"),
         ] {
-            assert_eq!(c.run(f.c), OK);
+            // SAFETY: a live instance; no pointers.
+            let st = unsafe { (s.api.do_step)(f.c, t, h, 1) };
+            refused(st, words, &format!("{}: DoStep({t}, {h})", s.name));
+            assert_eq!(Call::Reset.run(&s, f.c), OK);
+            initialize(&s, &f, Some(1.0));
         }
-    };
-    init(&f);
-    for (t, h, words) in [
-        (0.0, 0.0, "h > 0"),
-        (0.0, -0.1, "h > 0"),
-        (0.0, f64::NAN, "finite"),
-        (0.0, f64::INFINITY, "finite"),
-        (0.5, 0.1, "not the FMU's current time"),
-        (0.0, 1.5, "stopTime"),
-    ] {
-        // SAFETY: a live instance; no pointers.
-        refused(
-            unsafe { e::fmi2DoStep(f.c, t, h, 1) },
-            words,
-            &format!("DoStep({t}, {h})"),
-        );
-        assert_eq!(Call::Reset.run(f.c), OK);
-        init(&f);
-    }
-    // the last step may end exactly at the stop time
-    assert_eq!(f.do_step(0.0, 1.0), OK);
-    take_log();
-}
-
-/// Serializes the FMU state of `f`.
-fn serialize(f: &Fmu) -> Vec<u8> {
-    let mut s: *mut c_void = ptr::null_mut();
-    let mut size = 0;
-    // SAFETY: a live instance, live outputs; the buffer has `size` bytes.
-    unsafe {
-        assert_eq!(e::fmi2GetFMUstate(f.c, &mut s), OK);
-        assert_eq!(e::fmi2SerializedFMUstateSize(f.c, s, &mut size), OK);
-        let mut buf = vec![0u8; size];
-        assert_eq!(
-            e::fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr().cast(), size),
-            OK
-        );
-        assert_eq!(e::fmi2FreeFMUstate(f.c, &mut s), OK);
-        buf
+        // the last step may end exactly at the stop time
+        assert_eq!(f.do_step(0.0, 1.0), OK);
+        take_log();
     }
 }
 
 /// Deserializes `bytes` into a new FMU state of `f` and sets it; returns the first non-OK
 /// status.
 fn restore(f: &Fmu, bytes: &[u8]) -> c_int {
-    let mut s: *mut c_void = ptr::null_mut();
+    let (e, mut s) = (f.api, ptr::null_mut());
     // SAFETY: a live instance; `bytes` has the stated length.
     unsafe {
-        let st = e::fmi2DeSerializeFMUstate(f.c, bytes.as_ptr().cast(), bytes.len(), &mut s);
+        let st = (e.deserialize_fmu_state)(f.c, bytes.as_ptr().cast(), bytes.len(), &mut s);
         if st != OK {
             return st;
         }
-        let st = e::fmi2SetFMUstate(f.c, s);
-        e::fmi2FreeFMUstate(f.c, &mut s);
+        let st = (e.set_fmu_state)(f.c, s);
+        (e.free_fmu_state)(f.c, &mut s);
         st
     }
 }
 
-#[test]
-fn corrupt_serialized_states_are_refused() {
-    let api = Api::in_process();
-    let mut f = Fmu::new(&api);
-    f.initialize(None);
-    assert_eq!(f.do_step(0.0, 0.3), OK);
-    let good = serialize(&f);
+/// Hostile byte strings made from a good serialized state, each with words its refusal
+/// must log.
+fn corruptions(good: &[u8]) -> Vec<(String, Vec<u8>, &'static str)> {
     let mut seed = 0x9e3779b97f4a7c15u64;
     let mut rnd = move || {
         seed ^= seed << 13;
@@ -339,93 +286,92 @@ fn corrupt_serialized_states_are_refused() {
         seed ^= seed << 17;
         seed
     };
+    let n = good.len();
     let mut cases: Vec<(String, Vec<u8>, &str)> = vec![
         ("empty".into(), vec![], "serialized"),
-        (
-            "truncated".into(),
-            good[..good.len() / 2].to_vec(),
-            "serialized",
-        ),
+        ("truncated".into(), good[..n / 2].to_vec(), "serialized"),
         (
             "one byte short".into(),
-            good[..good.len() - 1].to_vec(),
+            good[..n - 1].to_vec(),
             "serialized",
         ),
-        (
-            "oversized".into(),
-            [good.clone(), vec![0; 16]].concat(),
-            "serialized",
-        ),
+        ("oversized".into(), [good, &[0; 16]].concat(), "serialized"),
     ];
-    let mut wrong_version = good.clone();
+    let mut wrong_version = good.to_vec();
     wrong_version[8] ^= 0x7f; // the u32 after the 8-byte magic
     cases.push(("wrong version".into(), wrong_version, "version"));
-    let mut flipped = good.clone();
-    flipped[good.len() / 2] ^= 1;
+    let mut flipped = good.to_vec();
+    flipped[n / 2] ^= 1;
     cases.push(("one bit flipped".into(), flipped, "checksum"));
     for k in 0..200 {
-        let n = (rnd() % 300) as usize;
-        cases.push((
-            format!("random {k}"),
-            (0..n).map(|_| rnd() as u8).collect(),
-            "serialized",
-        ));
+        let len = (rnd() % 300) as usize;
+        let junk = (0..len).map(|_| rnd() as u8).collect();
+        cases.push((format!("random {k}"), junk, "serialized"));
     }
-    for (what, bytes, words) in &cases {
-        take_log();
-        let st = restore(&f, bytes);
-        let log = take_log();
-        assert_eq!(st, ERROR, "{what}");
-        assert!(
-            log.iter()
-                .any(|(_, m)| m.contains(words) || m.contains("FMU state")),
-            "{what}: {log:?} lacks {words}"
-        );
-        recovers(&mut f, false);
-    }
-    // the good bytes still restore
-    assert_eq!(restore(&f, &good), OK);
-    assert_eq!(last_time_of(&f), 0.3);
+    cases
 }
 
-fn last_time_of(f: &Fmu) -> f64 {
-    crate::common::calls::last_time(f.c)
+#[test]
+fn corrupt_serialized_states_are_refused() {
+    for s in Subject::all() {
+        let mut f = s.instance(false);
+        f.initialize(None);
+        assert_eq!(f.do_step(0.0, 0.3), OK);
+        let good = serialize(&s.api, f.c);
+        for (what, bytes, words) in &corruptions(&good) {
+            take_log();
+            let st = restore(&f, bytes);
+            let log = take_log();
+            assert_eq!(st, ERROR, "{}: {what}", s.name);
+            assert!(
+                log.iter()
+                    .any(|(_, m)| m.contains(words) || m.contains("FMU state")),
+                "{}: {what}: {log:?} lacks {words}",
+                s.name
+            );
+            recovers(&s, &mut f, false);
+        }
+        // the good bytes still restore
+        assert_eq!(restore(&f, &good), OK);
+        assert_eq!(last_time(&s.api, f.c), 0.3);
+    }
 }
 
 #[test]
 fn a_state_from_another_instance_brings_its_parameters() {
-    // Decided: a serialized state is the whole model (parameters, time, descent), so another
-    // instance of the same FMU (GUID checked) that restores it continues that descent.
-    let api = Api::in_process();
-    let mut a = Fmu::new(&api);
-    a.set_integer(vr::canopy, 8);
-    a.set_real(vr::m, 250.0);
-    a.initialize(None);
-    assert_eq!(a.do_step(0.0, 0.4), OK);
-    let bytes = serialize(&a);
-    let mut b = Fmu::new(&api);
-    b.initialize(None); // canopy 3, 100 kg
-    assert_eq!(restore(&b, &bytes), OK);
-    assert_eq!(a.do_step(0.4, 0.6), OK);
-    assert_eq!(b.do_step(0.4, 0.6), OK);
-    for r in [vr::V, vr::x, vr::F_max, vr::t_f, vr::m] {
-        assert_eq!(a.get_real(r).to_bits(), b.get_real(r).to_bits(), "vr {r}");
-    }
-    let mut cv = 0;
-    // SAFETY: live instance and output.
-    unsafe { e::fmi2GetInteger(b.c, &vr::canopy, 1, &mut cv) };
-    assert_eq!(cv, 8);
-    // an FMU state handle of another instance is refused
-    let mut s: *mut c_void = ptr::null_mut();
-    // SAFETY: live instances; `s` belongs to `a`.
-    unsafe {
-        assert_eq!(e::fmi2GetFMUstate(a.c, &mut s), OK);
-        refused(
-            e::fmi2SetFMUstate(b.c, s),
-            "does not belong",
-            "foreign handle",
-        );
-        e::fmi2FreeFMUstate(a.c, &mut s);
+    // Decided: a serialized state is the whole model (parameters, time, dynamics), so another
+    // instance of the same FMU (GUID checked) that restores it continues that run.
+    for s in Subject::all() {
+        let (p, value) = s.parameter;
+        let mut a = s.instance(false);
+        a.set_integer(s.vr("canopy"), 8);
+        a.set_real(p, value);
+        a.initialize(None);
+        assert_eq!(a.do_step(0.0, 0.4), OK);
+        let bytes = serialize(&s.api, a.c);
+        let mut b = s.instance(false);
+        b.initialize(None); // the start values
+        assert_eq!(restore(&b, &bytes), OK);
+        assert_eq!(a.do_step(0.4, 0.6), OK);
+        assert_eq!(b.do_step(0.4, 0.6), OK);
+        for &r in s.outputs.iter().chain(&[p]) {
+            let (x, y) = (a.get_real(r), b.get_real(r));
+            assert_eq!(x.to_bits(), y.to_bits(), "{}: vr {r}", s.name);
+        }
+        assert_eq!(b.get_integer(s.vr("canopy")), 8);
+        // an FMU state handle of another instance is refused
+        let mut h: *mut c_void = ptr::null_mut();
+        // SAFETY: live instances; `h` belongs to `a`.
+        unsafe {
+            assert_eq!((s.api.get_fmu_state)(a.c, &mut h), OK);
+            let st = (s.api.set_fmu_state)(b.c, h);
+            refused(
+                st,
+                "does not belong",
+                &format!("{}: foreign handle", s.name),
+            );
+            (s.api.free_fmu_state)(a.c, &mut h);
+        }
     }
 }
 
@@ -524,19 +470,19 @@ fn allowed(name: &str, me: bool, state: &str) -> bool {
     list.contains(&state)
 }
 
-/// A fresh instance driven into `state`.
-fn reach<'a>(api: &'a Api, me: bool, state: &str) -> Fmu<'a> {
-    let mut f = if me { Fmu::new_me(api) } else { Fmu::new(api) };
-    let setup = Call::SetupExperiment {
-        tol: None,
-        start: 0.0,
-        stop: None,
-    };
+/// A fresh instance of `s` driven into `state`.
+fn reach<'a>(s: &'a Subject, me: bool, state: &str) -> Fmu<'a> {
+    let mut f = s.instance(me);
     match state {
         "Instantiated" => {}
         "InitializationMode" => {
-            assert_eq!(setup.run(f.c), OK);
-            assert_eq!(Call::EnterInitializationMode.run(f.c), OK);
+            let setup = Call::SetupExperiment {
+                tol: None,
+                start: 0.0,
+                stop: None,
+            };
+            assert_eq!(setup.run(s, f.c), OK);
+            assert_eq!(Call::EnterInitializationMode.run(s, f.c), OK);
         }
         "StepComplete" | "EventMode" => f.initialize(None),
         "ContinuousTimeMode" => {
@@ -545,11 +491,11 @@ fn reach<'a>(api: &'a Api, me: bool, state: &str) -> Fmu<'a> {
         }
         "Terminated" => {
             f.initialize(None);
-            assert_eq!(Call::Terminate.run(f.c), OK);
+            assert_eq!(Call::Terminate.run(s, f.c), OK);
         }
         "Error" => {
             f.initialize(None);
-            assert_eq!(Call::GetReal(9999).run(f.c), ERROR);
+            assert_eq!(Call::GetReal(9999).run(s, f.c), ERROR);
         }
         _ => unreachable!(),
     }
@@ -557,49 +503,56 @@ fn reach<'a>(api: &'a Api, me: bool, state: &str) -> Fmu<'a> {
     f
 }
 
+/// The states of Co-Simulation (`me` false) or Model Exchange that an instance can reach.
+fn states(me: bool) -> &'static [&'static str] {
+    if me {
+        &[
+            "Instantiated",
+            "InitializationMode",
+            "EventMode",
+            "ContinuousTimeMode",
+            "Terminated",
+            "Error",
+        ]
+    } else {
+        &[
+            "Instantiated",
+            "InitializationMode",
+            "StepComplete",
+            "Terminated",
+            "Error",
+        ]
+    }
+}
+
 #[test]
 fn every_illegal_call_sequence_is_refused_and_reset_recovers() {
-    let api = Api::in_process();
-    let mut illegal = 0;
-    for me in [false, true] {
-        let states: &[&str] = if me {
-            &[
-                "Instantiated",
-                "InitializationMode",
-                "EventMode",
-                "ContinuousTimeMode",
-                "Terminated",
-                "Error",
-            ]
-        } else {
-            &[
-                "Instantiated",
-                "InitializationMode",
-                "StepComplete",
-                "Terminated",
-                "Error",
-            ]
-        };
-        for state in states {
-            for (name, call) in Call::every() {
-                let mut f = reach(&api, me, state);
-                let st = call.run(f.c);
-                let log = take_log();
-                let sequence_error = log.iter().any(|(_, m)| m.contains("illegal call sequence"));
-                if allowed(name, me, state) {
-                    assert!(
-                        !sequence_error,
-                        "{name} is legal in {state} (ME {me}): {log:?}"
-                    );
-                } else {
-                    illegal += 1;
-                    assert_eq!(st, ERROR, "{name} in {state} (ME {me})");
-                    assert!(sequence_error, "{name} in {state} (ME {me}): {log:?}");
-                    recovers(&mut f, me);
+    for s in Subject::all() {
+        let mut illegal = 0;
+        for me in [false, true] {
+            for state in states(me) {
+                for (name, call) in Call::every(&s) {
+                    let mut f = reach(&s, me, state);
+                    let st = call.run(&s, f.c);
+                    let log = take_log();
+                    let sequence_error =
+                        log.iter().any(|(_, m)| m.contains("illegal call sequence"));
+                    let what = format!("{}: {name} in {state} (ME {me})", s.name);
+                    if allowed(name, me, state) {
+                        assert!(!sequence_error, "{what} is legal: {log:?}");
+                    } else {
+                        illegal += 1;
+                        assert_eq!(st, ERROR, "{what}");
+                        assert!(sequence_error, "{what}: {log:?}");
+                        recovers(&s, &mut f, me);
+                    }
                 }
             }
         }
+        assert!(illegal > 200, "{}: {illegal} illegal pairs tried", s.name);
+        eprintln!(
+            "{}: {illegal} illegal (state, function) pairs refused",
+            s.name
+        );
     }
-    assert!(illegal > 200, "{illegal} illegal pairs tried");
-    eprintln!("{illegal} illegal (state, function) pairs refused");
 }

@@ -12,7 +12,7 @@
 //! 20 000; the closing note of the session that wrote this gives a long run).
 
 use crate::common::calls::serialize;
-use crate::common::host::{take_log, CALLBACKS};
+use crate::common::host::{take_log, Api, CALLBACKS};
 use parachute::fmi::bytes;
 use parachute::fmi::vars::{Causality, VarType};
 use parachute::fmi2::abi::EventInfoC;
@@ -146,6 +146,7 @@ fn instantiate(kind: c_int) -> *mut c_void {
 /// several times and canopies, Terminated, Error; ME EventMode, ContinuousTimeMode in
 /// filling and after it, Terminated.
 fn seeds() -> Vec<Vec<u8>> {
+    let api = Api::in_process();
     let mut out = Vec::new();
     // SAFETY (throughout): live instances, live locals of the lengths passed.
     unsafe {
@@ -153,31 +154,31 @@ fn seeds() -> Vec<Vec<u8>> {
             let c = instantiate(1);
             assert_eq!(e::fmi2SetInteger(c, &vr::canopy, 1, &canopy), OK);
             assert_eq!(e::fmi2SetReal(c, &vr::m, 1, &m), OK);
-            out.push(serialize(c));
+            out.push(serialize(&api, c));
             assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(e::fmi2EnterInitializationMode(c), OK);
-            out.push(serialize(c));
+            out.push(serialize(&api, c));
             assert_eq!(e::fmi2ExitInitializationMode(c), OK);
             let mut t = 0.0;
             for h in [0.1, 0.2, 0.7, 4.0] {
-                out.push(serialize(c));
+                out.push(serialize(&api, c));
                 assert_eq!(e::fmi2DoStep(c, t, h, 1), OK);
                 t += h;
             }
-            out.push(serialize(c));
+            out.push(serialize(&api, c));
             assert_eq!(e::fmi2Terminate(c), OK);
-            out.push(serialize(c));
+            out.push(serialize(&api, c));
             e::fmi2FreeInstance(c);
         }
         let c = instantiate(1);
         let _ = e::fmi2SetReal(c, &vr::m, 1, &-1.0); // -> Error
-        out.push(serialize(c));
+        out.push(serialize(&api, c));
         e::fmi2FreeInstance(c);
         let c = instantiate(0);
         assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(e::fmi2EnterInitializationMode(c), OK);
         assert_eq!(e::fmi2ExitInitializationMode(c), OK);
-        out.push(serialize(c));
+        out.push(serialize(&api, c));
         let mut info = EventInfoC::default();
         assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
         assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
@@ -190,12 +191,12 @@ fn seeds() -> Vec<Vec<u8>> {
             assert_eq!(e::fmi2SetContinuousStates(c, x.as_ptr(), 2), OK);
             assert_eq!(e::fmi2EnterEventMode(c), OK);
             assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
-            out.push(serialize(c));
+            out.push(serialize(&api, c));
             assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
-            out.push(serialize(c));
+            out.push(serialize(&api, c));
         }
         assert_eq!(e::fmi2Terminate(c), OK);
-        out.push(serialize(c));
+        out.push(serialize(&api, c));
         e::fmi2FreeInstance(c);
     }
     out

@@ -1,11 +1,12 @@
-//! Every fmi2 function that takes an instance, called with plausible arguments through the
-//! FMU's exports (in-process), for the state-table and fuzz tests. Unsafe by nature: each call
+//! Every fmi2 function that takes an instance, called with plausible arguments through a
+//! model's exports (in-process, any [`Subject`]), for the state-table, misuse and fuzz tests. Unsafe by nature: each call
 //! passes live buffers of the lengths it states.
 
+use crate::common::host::Api;
+use crate::common::subject::Subject;
+use parachute::fmi::vars::{Causality, VarType};
 use parachute::fmi2::abi::EventInfoC;
 use parachute::fmi2::state::Func;
-use parachute::model::fmi2 as e;
-use parachute::model_description::vr;
 use std::ffi::{c_char, c_int, c_void};
 use std::ptr;
 
@@ -35,6 +36,8 @@ pub enum Call {
     FmuStateRoundTrip,
     GetDirectionalDerivative(u32, u32),
     SetRealInputDerivatives,
+    /// fmi2SetRealInputDerivatives of order 1 for one value reference.
+    SetInputSlope(u32, f64),
     GetRealOutputDerivatives(u32, i32),
     DoStep(f64),
     CancelStep,
@@ -56,22 +59,59 @@ pub enum Call {
 }
 
 /// The FMU's current time, read back through GetRealStatus(fmi2LastSuccessfulTime); CS only.
-pub fn last_time(c: *mut c_void) -> f64 {
+pub fn last_time(e: &Api, c: *mut c_void) -> f64 {
     let mut t = f64::NAN;
-    // SAFETY: `c` is a live instance; one output.
-    unsafe { e::fmi2GetRealStatus(c, 2, &mut t) };
+    // SAFETY: `c` is a live instance of the model whose functions `e` are; one output.
+    unsafe { (e.get_real_status)(c, 2, &mut t) };
     t
 }
 
+/// Gets a new FMU state, sets it back, serializes it, deserializes it and frees both; -1 (no
+/// fmi2Status) if getting the state succeeded but a later step failed.
+///
+/// # Safety
+/// `c` is NULL or a live instance of the model whose functions `e` are.
+unsafe fn state_round_trip(e: &Api, c: *mut c_void) -> c_int {
+    let mut s: *mut c_void = ptr::null_mut();
+    // SAFETY: forwarded contract; the handles and `size` are live locals, `buf` has `size`
+    // bytes.
+    unsafe {
+        let st = (e.get_fmu_state)(c, &mut s);
+        if st != 0 {
+            return st;
+        }
+        let mut size = 0usize;
+        let mut st = (e.set_fmu_state)(c, s).max((e.serialized_fmu_state_size)(c, s, &mut size));
+        let mut buf = vec![0 as c_char; size];
+        st = st.max((e.serialize_fmu_state)(c, s, buf.as_mut_ptr(), size));
+        let mut s2: *mut c_void = ptr::null_mut();
+        st = st.max((e.deserialize_fmu_state)(c, buf.as_ptr(), size, &mut s2));
+        st = st.max((e.free_fmu_state)(c, &mut s));
+        if !s2.is_null() {
+            st = st.max((e.set_fmu_state)(c, s2));
+            st = st.max((e.free_fmu_state)(c, &mut s2));
+        }
+        if st == 0 {
+            0
+        } else {
+            -1
+        }
+    }
+}
+
 impl Call {
-    /// Calls the function on instance `c` (which may be NULL); returns the status.
-    pub fn run(self, c: *mut c_void) -> c_int {
+    /// Calls the function on instance `c` (which may be NULL) of `s`; returns the status.
+    /// The state arrays have the model's lengths.
+    pub fn run(self, s: &Subject, c: *mut c_void) -> c_int {
+        let e = &s.api;
+        let (nx, nz) = (s.description.n_states, s.description.n_event_indicators);
+        let mut buf = vec![0.0; nx.max(nz).max(1)];
         // SAFETY: every pointer passed is a live local of the stated length, or NULL with a
-        // length of 0; `c` is a live instance or NULL.
+        // length of 0; `c` is a live instance of `s` or NULL.
         unsafe {
             match self {
-                Call::SetDebugLogging(on) => e::fmi2SetDebugLogging(c, on as c_int, 0, ptr::null()),
-                Call::SetupExperiment { tol, start, stop } => e::fmi2SetupExperiment(
+                Call::SetDebugLogging(on) => (e.set_debug_logging)(c, on as c_int, 0, ptr::null()),
+                Call::SetupExperiment { tol, start, stop } => (e.setup_experiment)(
                     c,
                     tol.is_some() as c_int,
                     tol.unwrap_or(0.0),
@@ -79,116 +119,81 @@ impl Call {
                     stop.is_some() as c_int,
                     stop.unwrap_or(0.0),
                 ),
-                Call::EnterInitializationMode => e::fmi2EnterInitializationMode(c),
-                Call::ExitInitializationMode => e::fmi2ExitInitializationMode(c),
-                Call::Terminate => e::fmi2Terminate(c),
-                Call::Reset => e::fmi2Reset(c),
-                Call::GetReal(r) => {
-                    let mut v = 0.0;
-                    e::fmi2GetReal(c, &r, 1, &mut v)
-                }
+                Call::EnterInitializationMode => (e.enter_initialization_mode)(c),
+                Call::ExitInitializationMode => (e.exit_initialization_mode)(c),
+                Call::Terminate => (e.terminate)(c),
+                Call::Reset => (e.reset)(c),
+                Call::GetReal(r) => (e.get_real)(c, &r, 1, buf.as_mut_ptr().cast()),
                 Call::GetInteger(r) => {
                     let mut v = 0;
-                    e::fmi2GetInteger(c, &r, 1, &mut v)
+                    (e.get_integer)(c, &r, 1, &mut v)
                 }
                 Call::GetBoolean(r) => {
                     let mut v = 0;
-                    e::fmi2GetBoolean(c, &r, 1, &mut v)
+                    (e.get_boolean)(c, &r, 1, &mut v)
                 }
-                Call::GetString => e::fmi2GetString(c, ptr::null(), 0, ptr::null_mut()),
-                Call::SetReal(r, v) => e::fmi2SetReal(c, &r, 1, &v),
-                Call::SetInteger(r, v) => e::fmi2SetInteger(c, &r, 1, &v),
-                Call::SetBoolean(r, v) => e::fmi2SetBoolean(c, &r, 1, &(v as c_int)),
-                Call::SetString => e::fmi2SetString(c, ptr::null(), 0, ptr::null()),
-                Call::FmuStateRoundTrip => {
-                    let mut s: *mut c_void = ptr::null_mut();
-                    let st = e::fmi2GetFMUstate(c, &mut s);
-                    if st != 0 {
-                        return st;
-                    }
-                    let mut size = 0usize;
-                    let mut st = e::fmi2SetFMUstate(c, s)
-                        .max(e::fmi2SerializedFMUstateSize(c, s, &mut size));
-                    let mut buf = vec![0 as c_char; size];
-                    st = st.max(e::fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size));
-                    let mut s2: *mut c_void = ptr::null_mut();
-                    st = st.max(e::fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s2));
-                    st = st.max(e::fmi2FreeFMUstate(c, &mut s));
-                    if !s2.is_null() {
-                        st = st.max(e::fmi2SetFMUstate(c, s2));
-                        st = st.max(e::fmi2FreeFMUstate(c, &mut s2));
-                    }
-                    if st == 0 {
-                        0
-                    } else {
-                        -1
-                    }
-                }
+                Call::GetString => (e.get_string)(c, ptr::null(), 0, ptr::null_mut()),
+                Call::SetReal(r, v) => (e.set_real)(c, &r, 1, &v),
+                Call::SetInteger(r, v) => (e.set_integer)(c, &r, 1, &v),
+                Call::SetBoolean(r, v) => (e.set_boolean)(c, &r, 1, &(v as c_int)),
+                Call::SetString => (e.set_string)(c, ptr::null(), 0, ptr::null()),
+                Call::FmuStateRoundTrip => state_round_trip(e, c),
                 Call::GetDirectionalDerivative(u, k) => {
                     let mut out = 0.0;
-                    e::fmi2GetDirectionalDerivative(c, &u, 1, &k, 1, &1.0, &mut out)
+                    (e.get_directional_derivative)(c, &u, 1, &k, 1, &1.0, &mut out)
                 }
                 Call::SetRealInputDerivatives => {
-                    e::fmi2SetRealInputDerivatives(c, ptr::null(), 0, ptr::null(), ptr::null())
+                    (e.set_real_input_derivatives)(c, ptr::null(), 0, ptr::null(), ptr::null())
+                }
+                Call::SetInputSlope(r, slope) => {
+                    (e.set_real_input_derivatives)(c, &r, 1, &1, &slope)
                 }
                 Call::GetRealOutputDerivatives(r, order) => {
                     let mut v = 0.0;
-                    e::fmi2GetRealOutputDerivatives(c, &r, 1, &order, &mut v)
+                    (e.get_real_output_derivatives)(c, &r, 1, &order, &mut v)
                 }
                 Call::DoStep(h) => {
-                    let t = if c.is_null() { 0.0 } else { last_time(c) };
-                    e::fmi2DoStep(c, if t.is_nan() { 0.0 } else { t }, h, 1)
+                    let t = if c.is_null() { 0.0 } else { last_time(e, c) };
+                    (e.do_step)(c, if t.is_nan() { 0.0 } else { t }, h, 1)
                 }
-                Call::CancelStep => e::fmi2CancelStep(c),
+                Call::CancelStep => (e.cancel_step)(c),
                 Call::GetStatus => {
-                    let mut s = 0;
-                    e::fmi2GetStatus(c, 0, &mut s)
+                    let mut v = 0;
+                    (e.get_status)(c, 0, &mut v)
                 }
-                Call::GetRealStatus => {
-                    let mut v = 0.0;
-                    e::fmi2GetRealStatus(c, 2, &mut v)
-                }
+                Call::GetRealStatus => (e.get_real_status)(c, 2, buf.as_mut_ptr().cast()),
                 Call::GetIntegerStatus => {
                     let mut v = 0;
-                    e::fmi2GetIntegerStatus(c, 0, &mut v)
+                    (e.get_integer_status)(c, 0, &mut v)
                 }
                 Call::GetBooleanStatus => {
                     let mut v = 0;
-                    e::fmi2GetBooleanStatus(c, 3, &mut v)
+                    (e.get_boolean_status)(c, 3, &mut v)
                 }
                 Call::GetStringStatus => {
                     let mut v: *const c_char = ptr::null();
-                    e::fmi2GetStringStatus(c, 0, &mut v)
+                    (e.get_string_status)(c, 0, &mut v)
                 }
-                Call::EnterEventMode => e::fmi2EnterEventMode(c),
+                Call::EnterEventMode => (e.enter_event_mode)(c),
                 Call::NewDiscreteStates => {
                     let mut info = EventInfoC::default();
-                    e::fmi2NewDiscreteStates(c, &mut info)
+                    (e.new_discrete_states)(c, &mut info)
                 }
-                Call::EnterContinuousTimeMode => e::fmi2EnterContinuousTimeMode(c),
+                Call::EnterContinuousTimeMode => (e.enter_continuous_time_mode)(c),
                 Call::CompletedIntegratorStep => {
                     let (mut a, mut b) = (0, 0);
-                    e::fmi2CompletedIntegratorStep(c, 1, &mut a, &mut b)
+                    (e.completed_integrator_step)(c, 1, &mut a, &mut b)
                 }
-                Call::SetTime(t) => e::fmi2SetTime(c, t),
+                Call::SetTime(t) => (e.set_time)(c, t),
                 Call::SetContinuousStates(v, x) => {
-                    e::fmi2SetContinuousStates(c, [v, x].as_ptr(), 2)
+                    let states: Vec<f64> = [v, x].into_iter().cycle().take(nx).collect();
+                    (e.set_continuous_states)(c, states.as_ptr(), nx)
                 }
-                Call::GetDerivatives => {
-                    let mut d = [0.0; 2];
-                    e::fmi2GetDerivatives(c, d.as_mut_ptr(), 2)
-                }
-                Call::GetEventIndicators => {
-                    let mut z = [0.0; 2];
-                    e::fmi2GetEventIndicators(c, z.as_mut_ptr(), 2)
-                }
-                Call::GetContinuousStates => {
-                    let mut x = [0.0; 2];
-                    e::fmi2GetContinuousStates(c, x.as_mut_ptr(), 2)
-                }
+                Call::GetDerivatives => (e.get_derivatives)(c, buf.as_mut_ptr(), nx),
+                Call::GetEventIndicators => (e.get_event_indicators)(c, buf.as_mut_ptr(), nz),
+                Call::GetContinuousStates => (e.get_continuous_states)(c, buf.as_mut_ptr(), nx),
                 Call::GetNominalsOfContinuousStates => {
-                    let mut x = [0.0; 2];
-                    e::fmi2GetNominalsOfContinuousStates(c, x.as_mut_ptr(), 2)
+                    (e.get_nominals_of_continuous_states)(c, buf.as_mut_ptr(), nx)
                 }
             }
         }
@@ -198,7 +203,9 @@ impl Call {
     /// the functions those tables leave out (creation, destruction, logging, Reset and the
     /// FMU-state functions, which the round trip stands for). An exhaustive match over the
     /// layer's one table of functions, so a function added there must be answered here.
-    pub fn plausible(f: Func) -> Option<Call> {
+    pub fn plausible(f: Func, s: &Subject) -> Option<Call> {
+        let integer = s.first(VarType::Integer, Causality::Parameter);
+        let switch = s.first(VarType::Boolean, Causality::Parameter);
         Some(match f {
             Func::SetupExperiment => Call::SetupExperiment {
                 tol: None,
@@ -208,18 +215,21 @@ impl Call {
             Func::EnterInitializationMode => Call::EnterInitializationMode,
             Func::ExitInitializationMode => Call::ExitInitializationMode,
             Func::Terminate => Call::Terminate,
-            Func::GetReal => Call::GetReal(vr::V),
-            Func::GetInteger => Call::GetInteger(vr::canopy),
-            Func::GetBoolean => Call::GetBoolean(vr::steady),
+            Func::GetReal => Call::GetReal(s.progress),
+            Func::GetInteger => Call::GetInteger(integer),
+            Func::GetBoolean => Call::GetBoolean(switch),
             Func::GetString => Call::GetString,
-            Func::SetReal => Call::SetReal(vr::m, 100.0),
-            Func::SetInteger => Call::SetInteger(vr::canopy, 3),
-            Func::SetBoolean => Call::SetBoolean(vr::use_D0, false),
+            Func::SetReal => Call::SetReal(s.parameter.0, s.parameter.1),
+            Func::SetInteger => Call::SetInteger(integer, 3),
+            Func::SetBoolean => Call::SetBoolean(switch, false),
             Func::SetString => Call::SetString,
             Func::GetFMUstate => Call::FmuStateRoundTrip,
-            Func::GetDirectionalDerivative => Call::GetDirectionalDerivative(vr::F_D, vr::V),
+            Func::GetDirectionalDerivative => {
+                let (u, k) = s.partial.unwrap_or((s.progress, s.parameter.0));
+                Call::GetDirectionalDerivative(u, k)
+            }
             Func::SetRealInputDerivatives => Call::SetRealInputDerivatives,
-            Func::GetRealOutputDerivatives => Call::GetRealOutputDerivatives(vr::V, 1),
+            Func::GetRealOutputDerivatives => Call::GetRealOutputDerivatives(s.progress, 1),
             Func::DoStep => Call::DoStep(0.01),
             Func::CancelStep => Call::CancelStep,
             Func::GetStatus => Call::GetStatus,
@@ -249,28 +259,26 @@ impl Call {
     }
 
     /// [`Call::plausible`] of every function, with its C name.
-    pub fn every() -> Vec<(&'static str, Call)> {
+    pub fn every(s: &Subject) -> Vec<(&'static str, Call)> {
         Func::ALL
             .iter()
-            .filter_map(|f| Some((f.name(), Call::plausible(*f)?)))
+            .filter_map(|f| Some((f.name(), Call::plausible(*f, s)?)))
             .collect()
     }
 }
 
 /// The serialized bytes of a new FMU state of `c` (got, sized, serialized and freed).
-pub fn serialize(c: *mut c_void) -> Vec<u8> {
+pub fn serialize(e: &Api, c: *mut c_void) -> Vec<u8> {
     let mut s: *mut c_void = ptr::null_mut();
     let mut n = 0;
-    // SAFETY: `c` is live; `buf` has the size the FMU reported.
+    // SAFETY: `c` is a live instance of the model whose functions `e` are; `buf` has the
+    // size the FMU reported.
     unsafe {
-        assert_eq!(e::fmi2GetFMUstate(c, &mut s), 0);
-        assert_eq!(e::fmi2SerializedFMUstateSize(c, s, &mut n), 0);
+        assert_eq!((e.get_fmu_state)(c, &mut s), 0);
+        assert_eq!((e.serialized_fmu_state_size)(c, s, &mut n), 0);
         let mut buf = vec![0u8; n];
-        assert_eq!(
-            e::fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), n),
-            0
-        );
-        assert_eq!(e::fmi2FreeFMUstate(c, &mut s), 0);
+        assert_eq!((e.serialize_fmu_state)(c, s, buf.as_mut_ptr().cast(), n), 0);
+        assert_eq!((e.free_fmu_state)(c, &mut s), 0);
         buf
     }
 }

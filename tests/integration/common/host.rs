@@ -135,13 +135,26 @@ type VrPtr = *const c_uint;
 type InstantiateFn =
     unsafe extern "C" fn(Str, c_int, Str, Str, *const Callbacks, c_int, c_int) -> Component;
 
-/// The fmi2 functions a Co-Simulation master calls.
+/// Every fmi2 function that takes an instance, and fmi2Instantiate.
 #[allow(dead_code)] // some are called only by benches/perf.rs and examples/memcheck.rs
 pub struct Api {
     /// The GUID of the model the functions belong to.
     pub guid: &'static str,
     pub instantiate: InstantiateFn,
     pub free_instance: unsafe extern "C" fn(Component),
+    pub set_debug_logging: unsafe extern "C" fn(Component, c_int, usize, *const Str) -> c_int,
+    pub terminate: unsafe extern "C" fn(Component) -> c_int,
+    pub get_string: unsafe extern "C" fn(Component, VrPtr, usize, *mut Str) -> c_int,
+    pub set_string: unsafe extern "C" fn(Component, VrPtr, usize, *const Str) -> c_int,
+    pub cancel_step: unsafe extern "C" fn(Component) -> c_int,
+    pub get_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> c_int,
+    pub get_integer_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> c_int,
+    pub get_boolean_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> c_int,
+    pub get_string_status: unsafe extern "C" fn(Component, c_int, *mut Str) -> c_int,
+    pub get_event_indicators: unsafe extern "C" fn(Component, *mut f64, usize) -> c_int,
+    pub get_continuous_states: unsafe extern "C" fn(Component, *mut f64, usize) -> c_int,
+    pub get_nominals_of_continuous_states:
+        unsafe extern "C" fn(Component, *mut f64, usize) -> c_int,
     pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
     pub enter_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
     pub exit_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
@@ -188,6 +201,18 @@ macro_rules! api_from {
             guid: $guid,
             instantiate: $instantiate,
             free_instance: $get!(fmi2FreeInstance),
+            set_debug_logging: $get!(fmi2SetDebugLogging),
+            terminate: $get!(fmi2Terminate),
+            get_string: $get!(fmi2GetString),
+            set_string: $get!(fmi2SetString),
+            cancel_step: $get!(fmi2CancelStep),
+            get_status: $get!(fmi2GetStatus),
+            get_integer_status: $get!(fmi2GetIntegerStatus),
+            get_boolean_status: $get!(fmi2GetBooleanStatus),
+            get_string_status: $get!(fmi2GetStringStatus),
+            get_event_indicators: $get!(fmi2GetEventIndicators),
+            get_continuous_states: $get!(fmi2GetContinuousStates),
+            get_nominals_of_continuous_states: $get!(fmi2GetNominalsOfContinuousStates),
             setup_experiment: $get!(fmi2SetupExperiment),
             enter_initialization_mode: $get!(fmi2EnterInitializationMode),
             exit_initialization_mode: $get!(fmi2ExitInitializationMode),

@@ -1,3 +1,4 @@
 pub mod artifact;
 pub mod calls;
 pub mod host;
+pub mod subject;

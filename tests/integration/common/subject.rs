@@ -1,0 +1,178 @@
+//! The FMUs under test, for the tests that every model goes through from one machinery
+//! (the state tables, misuse, fuzzing, the reentrant logger): each model's in-process exports,
+//! its generated description, and the few facts those tests need that a description does not
+//! say (which output moves after a step, which invariants its outputs keep).
+
+#![allow(non_snake_case)]
+
+use crate::common::host::{Api, Fmu};
+use parachute::fmi::vars::{Causality, Description, VarInfo, VarType};
+use parachute::physics::force::RISE;
+use parachute::{force_description, model_description};
+
+/// The invariants of one model's [`Subject::outputs`] (values in that order): `tau` is the
+/// time since the start, `before` the values after the previous step of an unbroken run
+/// (None after anything else), `stepped` whether the values follow a successful doStep.
+pub type Invariants =
+    fn(now: &[f64], before: Option<&[f64]>, tau: f64, stepped: bool) -> Result<(), String>;
+
+/// One model's FMI 2.0 exports with what the generic tests need to drive it.
+pub struct Subject {
+    pub name: &'static str,
+    pub api: Api,
+    pub description: &'static Description,
+    /// An output that is positive and finite after 0.5 s of Co-Simulation from the start
+    /// values (how a test sees that an instance runs again after fmi2Reset).
+    pub progress: u32,
+    /// A Real parameter and a valid value of it other than its start.
+    pub parameter: (u32, f64),
+    /// (unknown, known) of a declared partial derivative, if the XML declares
+    /// providesDirectionalDerivative.
+    pub partial: Option<(u32, u32)>,
+    /// The XML's maxOutputDerivativeOrder (Co-Simulation).
+    pub max_output_derivative_order: i32,
+    /// The Real inputs, each with a range of plausible values (lo, hi).
+    pub inputs: &'static [(u32, f64, f64)],
+    /// The outputs whose [`Subject::invariants`] the fuzz test checks.
+    pub outputs: &'static [u32],
+    pub invariants: Invariants,
+}
+
+impl Subject {
+    /// Parachute.fmu: the payload and its canopy.
+    pub fn parachute() -> Subject {
+        use model_description::vr;
+        Subject {
+            name: "Parachute",
+            api: Api::in_process(),
+            description: &model_description::DESCRIPTION,
+            progress: vr::x,
+            parameter: (vr::m, 250.0),
+            partial: Some((vr::F_D, vr::V)),
+            max_output_derivative_order: 2,
+            inputs: &[],
+            outputs: &[vr::V, vr::x, vr::F_D, vr::F_max, vr::t_O],
+            invariants: descent,
+        }
+    }
+
+    /// ParachuteForce.fmu: the canopy as a force element.
+    pub fn force() -> Subject {
+        use force_description::vr;
+        Subject {
+            name: "ParachuteForce",
+            api: Api::force_in_process(),
+            description: &force_description::DESCRIPTION,
+            progress: vr::F_D,
+            parameter: (vr::m, 250.0),
+            partial: None,
+            max_output_derivative_order: 0,
+            inputs: &[
+                (vr::v_x, -150.0, 150.0),
+                (vr::v_y, -150.0, 150.0),
+                (vr::v_z, -150.0, 150.0),
+                (vr::rho, 0.05, 1.5),
+            ],
+            outputs: &[vr::F_x, vr::F_y, vr::F_z, vr::F_D, vr::F_max, vr::t_O],
+            invariants: drag,
+        }
+    }
+
+    /// Every model the project builds.
+    pub fn all() -> [Subject; 2] {
+        [Subject::parachute(), Subject::force()]
+    }
+
+    /// The value references of the variables of base type `ty`.
+    pub fn vrs(&self, ty: VarType) -> Vec<u32> {
+        self.of(|v| v.ty == ty)
+    }
+
+    /// The value reference of the variable called `name`.
+    pub fn vr(&self, name: &str) -> u32 {
+        let found = self.of(|v| v.name == name);
+        *found
+            .first()
+            .unwrap_or_else(|| panic!("{}: no {name}", self.name))
+    }
+
+    /// The Real parameters, with their names.
+    pub fn real_parameters(&self) -> Vec<(&'static str, u32)> {
+        let d = self.description;
+        d.variables
+            .iter()
+            .filter(|v| v.ty == VarType::Real && v.causality == Causality::Parameter)
+            .map(|v| (v.name, v.vr))
+            .collect()
+    }
+
+    /// The value references of the variables of base type `ty` and causality `c`.
+    pub fn of_causality(&self, ty: VarType, c: Causality) -> Vec<u32> {
+        self.of(|v| v.ty == ty && v.causality == c)
+    }
+
+    /// A variable of base type `ty` and causality `c` (the first in XML order).
+    pub fn first(&self, ty: VarType, c: Causality) -> u32 {
+        let found = self.of_causality(ty, c);
+        *found
+            .first()
+            .unwrap_or_else(|| panic!("{}: no {ty:?} {c:?}", self.name))
+    }
+
+    fn of(&self, keep: impl Fn(&VarInfo) -> bool) -> Vec<u32> {
+        let vars = self.description.variables.iter();
+        vars.filter(|v| keep(v)).map(|v| v.vr).collect()
+    }
+
+    /// Instantiates a Co-Simulation (`me` false) or Model Exchange instance.
+    pub fn instance(&self, me: bool) -> Fmu<'_> {
+        if me {
+            Fmu::new_me(&self.api)
+        } else {
+            Fmu::new(&self.api)
+        }
+    }
+}
+
+/// Parachute: V and x finite, x non-decreasing while V > 0, 0 <= F_D <= F_max, t_O <= t.
+fn descent(now: &[f64], before: Option<&[f64]>, tau: f64, _stepped: bool) -> Result<(), String> {
+    let &[V, x, F_D, F_max, t_O] = now else {
+        return Err(format!("{now:?}"));
+    };
+    let fine = V.is_finite() && x.is_finite() && F_D >= 0.0 && F_max >= F_D;
+    if !fine || t_O > tau * (1.0 + 1e-12) + 1e-12 {
+        return Err(format!(
+            "V {V} x {x} F_D {F_D} F_max {F_max} t_O {t_O} at {tau}"
+        ));
+    }
+    match before {
+        Some(&[V0, x0, ..]) if V0 > 0.0 && V > 0.0 && x < x0 => {
+            Err(format!("x fell from {x0} to {x}"))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// ParachuteForce: F finite with |F| = F_D >= 0 (to 1e-12 relative: one square root and
+/// three squares); after a step F_D <= F_max·(1 + RISE) (F_max is the running maximum to
+/// the documented share RISE) and F_max never falls; t_O <= t. In Model Exchange F_max is
+/// the largest F_D over accepted points, so F_D may exceed it between them.
+fn drag(now: &[f64], before: Option<&[f64]>, tau: f64, stepped: bool) -> Result<(), String> {
+    let &[F_x, F_y, F_z, F_D, F_max, t_O] = now else {
+        return Err(format!("{now:?}"));
+    };
+    let norm = (F_x * F_x + F_y * F_y + F_z * F_z).sqrt();
+    let fine = now.iter().all(|v| v.is_finite()) && F_D >= 0.0;
+    let peak = !stepped || F_max * (1.0 + RISE) >= F_D;
+    if !fine || !peak || (norm - F_D).abs() > 1e-12 * F_D || t_O > tau * (1.0 + 1e-12) + 1e-12 {
+        return Err(format!(
+            "F ({F_x}, {F_y}, {F_z}) F_D {F_D} F_max {F_max} t_O {t_O} at {tau}"
+        ));
+    }
+    match before {
+        Some(&[.., F_max0, _]) if F_max < F_max0 => {
+            Err(format!("F_max fell from {F_max0} to {F_max}"))
+        }
+        _ => Ok(()),
+    }
+}
