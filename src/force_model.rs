@@ -141,14 +141,15 @@ struct Now {
 }
 
 impl Now {
-    fn output(&self, r: u32) -> Result<f64, String> {
+    /// Output or calculated parameter `r` (None: `r` is neither).
+    fn output(&self, r: u32) -> Option<f64> {
         let el = &self.el;
         let ls = el.deployed.unwrap_or(LineStretch {
             t_ls: 0.0,
             t_f: 0.0,
             V: 0.0,
         });
-        Ok(match r {
+        Some(match r {
             vr::F_x => self.F[0],
             vr::F_y => self.F[1],
             vr::F_z => self.F[2],
@@ -163,9 +164,14 @@ impl Now {
             vr::n => el.sizing.n,
             vr::beta => el.sizing.beta,
             vr::CDA0 => el.sizing.CDA0,
-            _ => return Err(format!("Real value reference {r} has no value")),
+            _ => return None,
         })
     }
+}
+
+#[cold]
+fn no_value(r: u32) -> String {
+    format!("Real value reference {r} has no value")
 }
 
 fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
@@ -188,29 +194,42 @@ impl ParachuteForceModel {
             None => ForceElement::new(self.params.sizing()?),
         };
         let d = &self.drive;
-        if d.deploy && el.deployed.is_none() {
-            el.line_stretch(self.t, d.v, d.rho)
-                .map_err(|e| e.to_string())?;
-        }
-        el.record(self.t, d.v, d.rho);
+        Self::settle(&mut el, self.t, d, &mut |_| {})?;
+        let (F, F_D) = el.drag(self.t, &d.v, d.rho);
+        el.record_F_D(self.t, F_D);
         Ok(Now {
             el,
             t: self.t,
-            F: el.force(self.t, &d.v, d.rho),
-            F_D: el.F_D(self.t, &d.v, d.rho),
+            F,
+            F_D,
         })
+    }
+
+    /// Applies a pending line stretch (deploy true, still stowed) at `t` with the inputs
+    /// `d`, logged as an event.
+    fn settle(
+        el: &mut ForceElement,
+        t: f64,
+        d: &Drive,
+        events: EventSink<'_>,
+    ) -> Result<(), String> {
+        if d.deploy && el.deployed.is_none() {
+            el.line_stretch(t, d.v, d.rho).map_err(|e| e.to_string())?;
+            if let Some(ls) = &el.deployed {
+                log_line_stretch(events, ls);
+            }
+        }
+        Ok(())
     }
 
     /// Commits the current instant: a pending line stretch and the current F_D.
     fn commit(&mut self, events: EventSink<'_>) -> Result<(), String> {
-        let now = self.now()?;
+        let (t, d) = (self.t, &self.drive);
         let Some((_, el)) = &mut self.running else {
             return Err("not initialized".into());
         };
-        if let (None, Some(ls)) = (el.deployed, now.el.deployed) {
-            log_line_stretch(events, &ls);
-        }
-        *el = now.el;
+        Self::settle(el, t, d, events)?;
+        el.record(t, d.v, d.rho);
         Ok(())
     }
 
@@ -320,21 +339,22 @@ impl Model for ParachuteForceModel {
     fn get_real(&mut self, r: u32) -> Result<f64, String> {
         match self.stored(r) {
             Some(v) => Ok(v),
-            None => self.now()?.output(r),
+            None => self.now()?.output(r).ok_or_else(|| no_value(r)),
         }
     }
 
     #[inline]
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         // a master's hot path: the current instant once for all the outputs asked for
-        let mut now = None;
+        let mut now: Option<Now> = None;
         for (r, out) in vrs.iter().zip(values.iter_mut()) {
             *out = match self.stored(*r) {
                 Some(v) => v,
                 None => match &now {
-                    Some(n) => Now::output(n, *r)?,
-                    None => now.insert(self.now()?).output(*r)?,
-                },
+                    Some(n) => n.output(*r),
+                    None => now.insert(self.now()?).output(*r),
+                }
+                .ok_or_else(|| no_value(*r))?,
             };
         }
         Ok(())
@@ -522,26 +542,28 @@ impl Model for ParachuteForceModel {
 impl CoSimulation for ParachuteForceModel {
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
         self.commit(events)?;
-        let Some((_, el)) = &self.running else {
+        let (t, path) = (self.t, self.drive.path(self.t));
+        let Some((_, el)) = &mut self.running else {
             return Err("not initialized".into());
         };
-        let mut next = *el;
-        let path = self.drive.path(self.t);
-        next.advance(&path, t_end).map_err(|e| e.to_string())?;
-        let (v, rho) = path.at(t_end);
-        if let Some(ls) = next.deployed {
+        // advance refuses a path (a negative density) before it changes the element
+        el.advance(&path, t_end).map_err(|e| e.to_string())?;
+        if let Some(ls) = &el.deployed {
             let t_e = ls.t_ls + ls.t_f;
-            if self.t < t_e && t_e <= t_end {
-                log_filled(events, &ls);
+            if t < t_e && t_e <= t_end {
+                log_filled(events, ls);
             }
         }
         // the inputs at the end of the path they followed; the derivatives were for this step
-        self.drive.v = v;
-        self.drive.rho = rho;
-        self.drive.dv = [0.0; 3];
-        self.drive.drho = 0.0;
+        let (v, rho) = path.at(t_end);
+        self.drive = Drive {
+            v,
+            rho,
+            dv: [0.0; 3],
+            drho: 0.0,
+            ..self.drive
+        };
         self.t = t_end;
-        self.running = self.running.map(|(i, _)| (i, next));
         Ok(())
     }
 

@@ -181,17 +181,24 @@ impl ForceElement {
         0.5 * rho * self.CDA(t) * speed2(v)
     }
 
-    /// Drag force on the vehicle F = -½·rho·(CDA)(t)·|v|·v \[N\], against v.
-    pub fn force(&self, t: f64, v: &[f64; 3], rho: f64) -> [f64; 3] {
-        let k = -0.5 * rho * self.CDA(t) * speed2(v).sqrt();
-        v.map(|c| k * c)
+    /// Drag force on the vehicle F = -½·rho·(CDA)(t)·|v|·v \[N\], against v, and its
+    /// magnitude F_D (Eq. 4), from one evaluation of (CDA)(t).
+    pub fn drag(&self, t: f64, v: &[f64; 3], rho: f64) -> ([f64; 3], f64) {
+        let (CDA, q) = (self.CDA(t), speed2(v));
+        let k = -0.5 * rho * CDA * q.sqrt();
+        (v.map(|c| k * c), 0.5 * rho * CDA * q)
     }
 
     /// Takes F_D at one point of the input path into the running maximum: a new maximum
     /// must exceed the recorded one by the share [`RISE`].
     pub fn record(&mut self, t: f64, v: [f64; 3], rho: f64) {
+        let F_D = self.F_D(t, &v, rho);
+        self.record_F_D(t, F_D);
+    }
+
+    /// [`ForceElement::record`] of a drag force magnitude `F_D` \[N\] already known at `t`.
+    pub fn record_F_D(&mut self, t: f64, F_D: f64) {
         if let Some(ls) = self.deployed {
-            let F_D = self.F_D(t, &v, rho);
             if F_D > self.F_max * (1.0 + RISE) {
                 self.F_max = F_D;
                 self.t_O = t - ls.t_ls;
@@ -318,8 +325,8 @@ mod tests {
         let v = [3.0, -4.0, 12.0];
         f.line_stretch(0.0, v, 1.1).unwrap();
         let t = 0.3;
-        let F = f.force(t, &v, 1.1);
-        let F_D = f.F_D(t, &v, 1.1);
+        let (F, F_D) = f.drag(t, &v, 1.1);
+        assert_eq!(F_D, f.F_D(t, &v, 1.1));
         assert!((speed2(&F).sqrt() / F_D - 1.0).abs() < 1e-15);
         // antiparallel: F·v = -|F||v|
         let dot = F[0] * v[0] + F[1] * v[1] + F[2] * v[2];
