@@ -280,9 +280,19 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// Whether variable `v` may be set in the current state (FMI 2.0 section 4.2.4).
+    /// Ok if variable `v` may be set in the current state (FMI 2.0 section 4.2.4).
+    #[inline]
     fn check_settable(&self, v: &VarInfo) -> Result<(), String> {
-        let ok = match self.state {
+        if self.settable(v) {
+            Ok(())
+        } else {
+            Err(self.not_settable(v))
+        }
+    }
+
+    #[inline]
+    fn settable(&self, v: &VarInfo) -> bool {
+        match self.state {
             State::Instantiated => {
                 v.variability != Variability::Constant
                     && (matches!(v.initial, Initial::Exact | Initial::Approx)
@@ -301,15 +311,15 @@ impl<M: Model> Instance<M> {
                 v.causality == Causality::Input && v.variability == Variability::Continuous
             }
             _ => false,
-        };
-        if ok {
-            Ok(())
-        } else {
-            Err(format!(
-                "{} ({:?} {:?}, initial {:?}) cannot be set in state {:?}",
-                v.name, v.causality, v.variability, v.initial, self.state
-            ))
         }
+    }
+
+    #[cold]
+    fn not_settable(&self, v: &VarInfo) -> String {
+        format!(
+            "{} ({:?} {:?}, initial {:?}) cannot be set in state {:?}",
+            v.name, v.causality, v.variability, v.initial, self.state
+        )
     }
 
     /// fmi2GetReal. No value leaves non-finite: a model that computes one answers an error

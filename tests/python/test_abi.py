@@ -1,6 +1,6 @@
-"""Bad input through the raw C ABI (ctypes): every case gets fmi2Error (or NULL from
-fmi2Instantiate) and a message through the logger, the logger always gets "%s" as its
-format, and fmi2Reset makes the instance usable again."""
+"""Bad input through the raw C ABI (ctypes) of each packaged FMU's Linux binary: every case
+gets fmi2Error (or NULL from fmi2Instantiate) and a message through the logger, the logger
+always gets "%s" as its format, and fmi2Reset makes the instance usable again."""
 import ctypes as C
 import math
 import random
@@ -19,20 +19,20 @@ class Callbacks(C.Structure):
 
 
 @pytest.fixture(scope="module")
-def fmu(fmu_path, tmp_path_factory):
+def fmu(every_fmu, tmp_path_factory):
     d = tmp_path_factory.mktemp("fmu")
-    zipfile.ZipFile(fmu_path).extractall(d)
-    lib = C.CDLL(str(d / "binaries/linux64/Parachute.so"))
-    md = read_model_description(fmu_path)
+    zipfile.ZipFile(every_fmu).extractall(d)
+    md = read_model_description(every_fmu)
+    lib = C.CDLL(str(d / f"binaries/linux64/{md.coSimulation.modelIdentifier}.so"))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     for name in ("fmi2Instantiate",):
         getattr(lib, name).restype = C.c_void_p
-    return lib, md.guid, vr
+    return lib, md.guid, vr, md.coSimulation.modelIdentifier
 
 
 class Inst:
     def __init__(self, fmu, guid=None, fmu_type=1, callbacks=True):
-        self.lib, g, self.vr = fmu
+        self.lib, g, self.vr, _ = fmu
         self.log = []
 
         def logger(env, name, status, category, fmt, arg):
@@ -94,6 +94,8 @@ def test_null_instance_is_an_error_not_a_crash(fmu):
 ])
 def test_bad_parameter_values(fmu, name, value, words):
     i = Inst(fmu)
+    if name not in i.vr:
+        pytest.skip(f"this model has no parameter {name}")
     assert i.set_real(name, value) == ERROR
     assert words in i.last() and i.log[-1][0] == ERROR
     # the instance is in the Error state now; Reset brings it back
@@ -144,7 +146,7 @@ def test_calls_in_the_wrong_state(fmu):
     assert i.DoStep(C.c_double(0), C.c_double(0.1), 1) == ERROR
     assert "illegal call sequence" in i.last()
     assert i.Reset() == OK
-    assert i.get_real("V")[0] == ERROR  # no Get before initialization mode
+    assert i.get_real("F_D")[0] == ERROR  # no Get before initialization mode
     assert i.Reset() == OK
     i.init()
     assert i.SetupExperiment(0, C.c_double(0), C.c_double(0), 0, C.c_double(0)) == ERROR
@@ -219,8 +221,9 @@ def test_debug_logging_categories(fmu):
     i.init()
     assert i.DoStep(C.c_double(0), C.c_double(5.0), 1) == OK
     events = [m for _, c, _, m in i.log if c == "logEvents"]
-    assert any("canopy filled" in m for m in events)
-    assert any("steady descent" in m for m in events)
-    assert any("drag force peak" in m for m in events)
+    expected = {"Parachute": ["canopy filled", "steady descent", "drag force peak"],
+                "ParachuteForce": ["line stretch", "canopy filled"]}
+    for words in expected[fmu[3]]:
+        assert any(words in m for m in events), (words, events)
     assert not [c for _, c, _, _ in i.log if c == "logCalls"]
     i.FreeInstance()
