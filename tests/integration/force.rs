@@ -572,26 +572,7 @@ fn threaded_run(api: &Api, i: usize) -> Vec<u64> {
 
 #[test]
 fn four_threads_of_fifty_instances_match_a_serial_run_bit_for_bit() {
-    let api = Api::force_in_process();
-    let serial: Vec<Vec<u64>> = (0..200).map(|i| threaded_run(&api, i)).collect();
-    let parallel: Vec<Vec<u64>> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..4)
-            .map(|t| {
-                let api = &api;
-                s.spawn(move || {
-                    (t * 50..(t + 1) * 50)
-                        .map(|i| threaded_run(api, i))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| h.join().unwrap())
-            .collect()
-    });
-    assert_eq!(serial, parallel);
-    assert_ne!(serial[0], serial[1]);
+    crate::threads::threads_match_serial(&Api::force_in_process(), 4, 50, threaded_run);
 }
 
 /// The payload's fields (the layer's header, then ParachuteForceModel::save).

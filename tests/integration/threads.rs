@@ -1,5 +1,6 @@
 //! Independent instances: 8 threads × 100 instances, each with its own parameters, give
-//! results bit-identical to the same 800 runs done serially.
+//! results bit-identical to the same 800 runs done serially ([`threads_match_serial`], which
+//! tests/integration/force.rs runs for ParachuteForce too).
 
 use crate::common::host::{Api, Fmu};
 use parachute::model_description::vr;
@@ -27,24 +28,40 @@ fn run(api: &Api, i: usize) -> Vec<u64> {
     bits
 }
 
-#[test]
-fn eight_threads_of_a_hundred_instances_match_a_serial_run_bit_for_bit() {
-    let api = Api::in_process();
-    let serial: Vec<Vec<u64>> = (0..800).map(|i| run(&api, i)).collect();
-    let parallel: Vec<Vec<Vec<u64>>> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..8)
+/// Runs `run(api, i)` for i < threads·per serially and on `threads` threads of `per`
+/// instances each, and asserts that both give the same bits and that the runs differ.
+pub fn threads_match_serial(
+    api: &Api,
+    threads: usize,
+    per: usize,
+    run: fn(&Api, usize) -> Vec<u64>,
+) {
+    let n = threads * per;
+    let serial: Vec<Vec<u64>> = (0..n).map(|i| run(api, i)).collect();
+    let parallel: Vec<Vec<u64>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
             .map(|t| {
-                let api = &api;
-                s.spawn(move || (t * 100..(t + 1) * 100).map(|i| run(api, i)).collect())
+                s.spawn(move || {
+                    (t * per..(t + 1) * per)
+                        .map(|i| run(api, i))
+                        .collect::<Vec<_>>()
+                })
             })
             .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().unwrap())
+            .collect()
     });
-    let parallel: Vec<Vec<u64>> = parallel.into_iter().flatten().collect();
-    assert_eq!(parallel.len(), 800);
+    assert_eq!(parallel.len(), n);
     for (i, (a, b)) in serial.iter().zip(&parallel).enumerate() {
         assert_eq!(a, b, "run {i} differs between serial and threaded");
     }
     // and the runs really differ from each other
     assert_ne!(serial[0], serial[1]);
+}
+
+#[test]
+fn eight_threads_of_a_hundred_instances_match_a_serial_run_bit_for_bit() {
+    threads_match_serial(&Api::in_process(), 8, 100, run);
 }
