@@ -411,6 +411,7 @@ pub const DESCRIPTION: Description = Description {
     model_exchange: HAS_MODEL_EXCHANGE,
     n_states: STATES.len(),
     n_event_indicators: NUMBER_OF_EVENT_INDICATORS,
+    independent: INDEPENDENT,
 };
 ";
 
@@ -753,9 +754,15 @@ fn dependency_entry(md: &Md, u: &Unknown) -> String {
     )
 }
 
-/// STATES, NUMBER_OF_EVENT_INDICATORS and DEPENDENCIES.
+/// STATES, NUMBER_OF_EVENT_INDICATORS, INDEPENDENT and DEPENDENCIES.
 fn structure_items(md: &Md) -> String {
     let ms = &md.model_structure;
+    let independent = md
+        .model_variables
+        .variables
+        .iter()
+        .find(|v| v.causality.as_deref() == Some("independent"))
+        .map_or("None".into(), |v| format!("Some({})", v.value_reference));
     let deps: Vec<String> = ms
         .outputs
         .unknowns
@@ -783,6 +790,8 @@ fn structure_items(md: &Md) -> String {
 pub const STATES: [(u32, u32); {}] = [{}];
 /// numberOfEventIndicators.
 pub const NUMBER_OF_EVENT_INDICATORS: usize = {};
+/// The value reference of the independent variable (time), if there is one.
+pub const INDEPENDENT: Option<u32> = {};
 /// The declared dependencies of Outputs and Derivatives: (unknown, knowns, kinds) by
 /// value reference.
 #[allow(clippy::type_complexity)]
@@ -793,6 +802,7 @@ pub static DEPENDENCIES: &[(u32, &[u32], &[&str])] = &[
         states.len(),
         states.join(", "),
         md.number_of_event_indicators.unwrap_or(0),
+        independent,
         deps.join("\n")
     )
 }

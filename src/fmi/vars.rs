@@ -93,6 +93,8 @@ pub struct Description {
     pub n_states: usize,
     /// numberOfEventIndicators.
     pub n_event_indicators: usize,
+    /// The value reference of the independent variable (time), if there is one.
+    pub independent: Option<u32>,
 }
 
 impl Description {

@@ -327,15 +327,18 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
         // check every reference first, then let the model answer them in one go
-        let mut time = false;
+        let time = M::DESCRIPTION.independent;
+        let mut has_time = false;
         for vr in vrs {
-            time |= self.var(VarType::Real, *vr)?.causality == Causality::Independent;
+            self.var(VarType::Real, *vr)?;
+            has_time |= Some(*vr) == time;
         }
-        if time {
+        if has_time {
             for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-                *out = match lookup::<M>(VarType::Real, *vr) {
-                    Some(v) if v.causality == Causality::Independent => self.model.time(),
-                    _ => self.model.get_real(*vr)?,
+                *out = if Some(*vr) == time {
+                    self.model.time()
+                } else {
+                    self.model.get_real(*vr)?
                 };
             }
         } else {
