@@ -145,7 +145,12 @@ fn bare_demo() -> Result<(), String> {
 
 pub fn run() -> Result<(), String> {
     let stages = 11;
-    let stage = |k: u32, what: &str| eprintln!("[test {k}/{stages}] {what}");
+    let started = std::time::Instant::now();
+    // each stage's heading says how long the run has taken so far
+    let stage = |k: u32, what: &str| {
+        let m = started.elapsed().as_secs_f64() / 60.0;
+        eprintln!("[test {k}/{stages}] {what} (at {m:.1} min)")
+    };
     stage(1, "build and package the FMU (linux64 and win64)");
     let path = fmu::build()?;
     assert!(Path::new(&path).exists());
@@ -182,5 +187,8 @@ pub fn run() -> Result<(), String> {
         11,
         "mutants of the last commit's change, and of the state machine (cargo-mutants)",
     );
-    crate::mutants::ci()
+    crate::mutants::ci()?;
+    let m = started.elapsed().as_secs_f64() / 60.0;
+    eprintln!("[test] all {stages} stages passed in {m:.1} min");
+    Ok(())
 }
