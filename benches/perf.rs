@@ -242,8 +242,8 @@ fn main() {
         reference: Reference::new(&p, 10.0).events_until(10.0),
         md: String::new(),
     };
-    let post_1e3 = master_loop(&mut b);
-    force_loop(&mut b, &force_api, post_1e3);
+    let (post_1e3, euler) = master_loop(&mut b);
+    force_loop(&mut b, &force_api, post_1e3, euler);
     let summary = target_run(&mut b, post_1e3);
     full_runs(&mut b);
     let csv = work_precision(&mut b);
@@ -253,7 +253,9 @@ fn main() {
 
 /// Section 1: the master loop, per step, while filling and after full inflation; returns the cost
 /// of one step after inflation at h = 1e-3 \[ns\].
-fn master_loop(b: &mut Bench) -> f64 {
+/// Section 1: the master loop; returns Parachute's step after inflation at h = 1e-3 and
+/// the Euler step of the baseline, both in ns.
+fn master_loop(b: &mut Bench) -> (f64, f64) {
     let Bench { h, api, p, md, .. } = b;
     let hs = HS;
     let mut loop_rows = Vec::new();
@@ -309,7 +311,7 @@ fn master_loop(b: &mut Bench) -> f64 {
     }
     writeln!(md, "\nBaseline in the same run: the paper's method costs {:.1} ns per Euler step of Eq. 6 (averaged over a 10 s run at dt = 1e-4 s), that is {:.3e} ns per simulated second.\n", euler_step.median, euler_step.median / 1e-4).unwrap();
 
-    loop_rows[1].2.median
+    (loop_rows[1].2.median, euler_step.median)
 }
 
 const FORCE_IN: [u32; 3] = [
@@ -346,7 +348,7 @@ fn force_phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
 }
 
 /// Section 1b: ParachuteForce's master step at h = 1e-3, while filling and after inflation.
-fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64) {
+fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) {
     let Bench { h, p, md, .. } = b;
     let hh = 1e-3;
     let fill = h.measure("ParachuteForce: set v, doStep, get F while filling", || {
@@ -358,25 +360,33 @@ fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64) {
     );
     writeln!(md, "### ParachuteForce: fmi2SetReal of v_x, v_y, v_z, fmi2DoStep, fmi2GetReal of F_x, F_y, F_z, F_D
 ").unwrap();
-    writeln!(md, "The same canopy at h = 1e-3 s with held inputs (the master sets a new v before every step). Median [quartiles] per step, and the ratio to Parachute's master step after inflation measured above.
+    writeln!(md, "The same canopy at h = 1e-3 s with held inputs (the master sets a new v before every step). Median [quartiles] per step, the ratio to Parachute's master step after inflation and to the baseline's Euler step, both measured above in this run.
 ").unwrap();
     writeln!(
         md,
-        "| phase | ns/step | / Parachute's step |\n|---|---:|---:|"
+        "| phase | ns/step | / Parachute's step | Euler steps |\n|---|---:|---:|---:|"
     )
     .unwrap();
     for (what, s) in [("while filling", fill), ("after inflation", post)] {
         writeln!(
             md,
-            "| {what} | {:.1} [{:.1}, {:.1}] | {:.2} |",
+            "| {what} | {:.1} [{:.1}, {:.1}] | {:.2} | {:.1} |",
             s.median,
             s.q1,
             s.q3,
-            s.median / post_1e3
+            s.median / post_1e3,
+            s.median / euler
         )
         .unwrap();
     }
-    writeln!(md).unwrap();
+    // the ParachuteForce issue's target, 60 ns, was set where an Euler step took 4.9 ns
+    let target = 60.0 / 4.9;
+    let met = if post.median / euler <= target {
+        "**met**"
+    } else {
+        "**not met**"
+    };
+    writeln!(md, "\nTarget after inflation: at most {target:.1} Euler steps (60 ns where the Euler step took 4.9 ns, the machine the target was set on): {:.1}, {met}.\n", post.median / euler).unwrap();
 }
 
 /// Section 2, the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4.
