@@ -177,6 +177,39 @@ impl ConstantDragDescent {
 mod tests {
     use super::*;
 
+    #[test]
+    fn close_to_a_0_the_closed_form_keeps_its_digits() {
+        // V_f = 1e5·V_t: b = atanh(1e-5), and a short time later a = u + b ≈ 1.1e-5, where
+        // e^(-2a) - 1 taken as a difference would keep only 11 digits (errors of 5e-12).
+        // Against the textbook form with std's atanh, tanh, sinh and ln: V within a few
+        // roundings of 1.1e-16 each; x = scale·(u + ln(-E) - ln_b) subtracts two logarithms
+        // near -10.7 to get 0.095, so one ulp of theirs (1.8e-15) is 2e-14 of x.
+        let (V_t, g) = (10.0, 9.81);
+        let c = ConstantDragDescent::new(0.0, 1e5 * V_t, 0.0, V_t, g);
+        let tau = V_t / g;
+        for u in [1e-6, 3e-6] {
+            let (b, a) = ((1e-5f64).atanh(), u + (1e-5f64).atanh());
+            let got = c.at(u * tau);
+            let V = V_t / a.tanh();
+            let x = V_t * tau * (a.sinh() / b.sinh()).ln();
+            assert!((got.V / V - 1.0).abs() < 1e-14, "u {u}: V {} vs {V}", got.V);
+            assert!((got.x / x - 1.0).abs() < 1e-12, "u {u}: x {} vs {x}", got.x);
+        }
+    }
+
+    #[test]
+    fn atanh_split_keeps_the_digits_of_a_small_ratio() {
+        // atanh r = r + r³/3 + ..., so for r = 1e-10 it is r to 1e-20 relative; ln((1 + r)/(1 - r))
+        // would lose about 6 digits there (a logarithm of a number within 2e-10 of 1). The
+        // bound: two ln_1p and their difference, each within half an ulp of the result.
+        for r in [1e-10f64, 3e-7, 1e-3] {
+            let series = r + r * r * r / 3.0 + r.powi(5) / 5.0;
+            let got = atanh_split(r, 1.0 - r);
+            let bound = 2.0 * f64::EPSILON * series;
+            assert!((got - series).abs() <= bound, "r {r}: {got} vs {series}");
+        }
+    }
+
     fn check_ode(c: &ConstantDragDescent, g: f64, t: f64) {
         // dV/dt = g (1 - V²/V_t²) and dx/dt = V, by central differences.
         let h = 1e-5 * c.tau;
