@@ -313,6 +313,9 @@ fn a_real_state_continues_bit_for_bit() {
     let c = stepped(0.3);
     let data = serialize(&Api::in_process(), c);
     let d = stepped(0.0);
+    // a state at the start time itself restores too
+    let at_start = serialize(&Api::in_process(), d);
+    assert_eq!(restore(d, &at_start), OK);
     assert_eq!(restore(d, &data), OK);
     let mut a = [0.0; 3];
     let mut b = [0.0; 3];
@@ -371,9 +374,9 @@ fn crafted_states_are_refused() {
     unsafe { e::fmi2FreeInstance(c) };
 }
 
-/// An ME instance past the t_f event at t = 2 s (V = 12, x = 40), with the test host's
-/// logger.
-fn me_past_t_f() -> *mut c_void {
+/// An ME instance started at `start`, moved through event mode to each (t, [V, x]) of
+/// `points` in turn, with the test host's logger.
+fn me_at(start: f64, points: &[(f64, [f64; 2])]) -> *mut c_void {
     let guid = CString::new(GUID).unwrap();
     let mut info = parachute::fmi2::abi::EventInfoC::default();
     // SAFETY: static callbacks and live locals; then a live instance.
@@ -388,15 +391,75 @@ fn me_past_t_f() -> *mut c_void {
             0,
         );
         assert!(!c.is_null());
-        initialize(&Api::in_process(), c);
+        assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, start, 0, 0.0), OK);
+        assert_eq!(e::fmi2EnterInitializationMode(c), OK);
+        assert_eq!(e::fmi2ExitInitializationMode(c), OK);
         assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
         assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
-        assert_eq!(e::fmi2SetTime(c, 2.0), OK);
-        assert_eq!(e::fmi2SetContinuousStates(c, [12.0, 40.0].as_ptr(), 2), OK);
+        for (t, x) in points {
+            assert_eq!(e::fmi2SetTime(c, start + t), OK);
+            assert_eq!(e::fmi2SetContinuousStates(c, x.as_ptr(), 2), OK);
+            assert_eq!(e::fmi2EnterEventMode(c), OK);
+            assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
+            assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
+        }
         assert_eq!(e::fmi2EnterEventMode(c), OK);
-        assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
-        assert_eq!(info.next_event_time_defined, 0, "t_f is past");
         c
+    }
+}
+
+/// An ME instance past the t_f event at t = 2 s (V = 12, x = 40), in event mode.
+fn me_past_t_f() -> *mut c_void {
+    let c = me_at(0.0, &[(2.0, [12.0, 40.0])]);
+    let mut info = parachute::fmi2::abi::EventInfoC::default();
+    // SAFETY: a live instance in event mode; a live local.
+    unsafe { assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK) };
+    assert_eq!(info.next_event_time_defined, 0, "t_f is past");
+    c
+}
+
+/// Each rule of a serialized ME descent on its own, in the three parts of a descent: filling
+/// (before t_f, after a start at 10 s), inflated, steady. Each state as written restores.
+#[test]
+fn crafted_model_exchange_states_break_one_rule_each() {
+    let f64_at = |off: usize, v: f64| {
+        move |p: &mut Vec<u8>| p[PHASE + off..PHASE + off + 8].copy_from_slice(&v.to_le_bytes())
+    };
+    let filling = me_at(10.0, &[(0.2, [95.0, 19.0])]);
+    let early = serialize(&Api::in_process(), filling);
+    assert_eq!(restore(filling, &early), OK, "a state before t_f restores");
+    let steady = me_at(0.0, &[(2.0, [12.0, 40.0]), (4.0, [10.05, 90.0])]);
+    let late = serialize(&Api::in_process(), steady);
+    let payload = bytes::unframe(GUID, &late).unwrap();
+    assert_eq!(payload[PHASE + 78], 1, "the descent is steady at 4 s");
+    assert_eq!(restore(steady, &late), OK, "a steady state restores");
+    let early_cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "t_f passed at 0.2 s",
+            crafted(&early, |p| {
+                p[PHASE + 77] = 1;
+                f64_at(44, 1.0)(p);
+            }),
+            "t_f passed before t_f",
+        ),
+        // tau = t - start = 0.2 s, so t_O = 0.5 s lies after t (but before t + start)
+        (
+            "t_O after t - start",
+            crafted(&early, f64_at(36, 0.5)),
+            "t_O",
+        ),
+    ];
+    all_refused(filling, early_cases);
+    let late_cases: Vec<(&str, Vec<u8>, &str)> = vec![(
+        "t_steady after t",
+        crafted(&late, f64_at(52, 5.0)),
+        "t_steady outside",
+    )];
+    all_refused(steady, late_cases);
+    // SAFETY: live instances.
+    unsafe {
+        e::fmi2FreeInstance(filling);
+        e::fmi2FreeInstance(steady);
     }
 }
 

@@ -634,6 +634,102 @@ fn force_seeds(api: &Api) -> Vec<(Vec<u8>, bool)> {
     out
 }
 
+/// `seed` with the field `k` places from the end of its payload set to `v` (an f64 field,
+/// or a u32 one that takes `v` as an integer), framed anew.
+fn with_field_from_end(seed: &[u8], k: usize, v: f64) -> Vec<u8> {
+    use crate::state_fuzz::Field;
+    use parachute::fmi::bytes;
+    use parachute::force_description::GUID;
+    let mut payload = bytes::unframe(GUID, seed).unwrap().to_vec();
+    let fields = force_fields(&payload);
+    match fields[fields.len() - k] {
+        Field::F64(at) => payload[at..at + 8].copy_from_slice(&f64::to_le_bytes(v)),
+        Field::U32(at) => payload[at..at + 4].copy_from_slice(&(v as u32).to_le_bytes()),
+        _ => panic!("field {k} from the end is neither f64 nor u32"),
+    }
+    bytes::frame(GUID, &payload)
+}
+
+/// Deserializes `data` into a new Co-Simulation instance: the status and the log.
+fn deserialized(api: &Api, data: &[u8]) -> (i32, Vec<(i32, String)>) {
+    let f = Fmu::new(api);
+    let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
+    take_log();
+    // SAFETY: a live instance and a live buffer of its length.
+    let status =
+        unsafe { (api.deserialize_fmu_state)(f.c, data.as_ptr().cast(), data.len(), &mut s) };
+    if status == 0 {
+        // SAFETY: `s` is the instance's state.
+        unsafe { (api.free_fmu_state)(f.c, &mut s) };
+    }
+    (status, take_log())
+}
+
+/// The element's rules for a serialized state, each on its own: a line stretch lies within
+/// [start time, t] and has a positive airspeed, t_O lies within [0, t - t_ls], and a stowed
+/// element has no opening shock; a stowed element as written (no line stretch, airspeed,
+/// F_max and t_O 0) restores.
+#[test]
+fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
+    let api = Api::force_in_process();
+    let seeds = force_seeds(&api);
+    let (stowed, inflated) = (&seeds[1].0, &seeds[3].0); // inflated: line stretch at 0.5 s, now 3.8 s
+    assert_eq!(deserialized(&api, stowed).0, 0, "a stowed state restores");
+    // the fields from the end: t_ls (4), airspeed (3), F_max (2), t_O (1)
+    for (seed, k, v, words) in [
+        (inflated, 4, -1.0, "line stretch outside"),
+        (inflated, 4, 10.0, "line stretch outside"),
+        (inflated, 3, -100.0, "non-positive airspeed"),
+        (inflated, 3, 0.0, "non-positive airspeed"),
+        (inflated, 1, 3.5, "t_O outside"), // t - t_ls = 3.3
+        (stowed, 2, 5.0, "opening shock before line stretch"),
+        (stowed, 1, 0.1, "opening shock before line stretch"),
+        // the fields before the element: the interface code (6: 1 is Model Exchange), t (7)
+        (inflated, 6, 1.0, "cannot be in"),
+        (inflated, 7, -1.0, "before its start time"),
+    ] {
+        let (status, log) = deserialized(&api, &with_field_from_end(seed, k, v));
+        assert_eq!(status, 3, "field {k} = {v}");
+        assert!(log.iter().any(|(_, m)| m.contains(words)), "{v}: {log:?}");
+    }
+}
+
+/// Input derivatives hold for one step: after it the inputs stand at the end of their lines
+/// and the next step, with no new derivatives, holds them.
+#[test]
+fn input_slopes_last_one_step_and_leave_the_inputs_at_their_ends() {
+    let api = Api::force_in_process();
+    let mut f = initialized(&api);
+    f.set_real(vr::v_z, 100.0);
+    assert_eq!(
+        f.set_input_slopes(&[vr::v_x, vr::v_z, vr::rho], &[2.0, -10.0, -0.01]),
+        0
+    );
+    assert_eq!(f.do_step(0.0, 0.5), 0);
+    // 0 + 2·0.5, 100 - 10·0.5 and 1.2 - 0.01·0.5, each one rounding
+    let ends = [(vr::v_x, 1.0), (vr::v_z, 95.0), (vr::rho, 1.2 - 0.005)];
+    for (r, want) in ends {
+        assert!((f.get_real(r) - want).abs() <= 1e-15 * want, "vr {r}");
+    }
+    let F_D = f.get_real(vr::F_D);
+    assert_eq!(f.do_step(0.5, 0.5), 0);
+    for (r, want) in ends {
+        assert!(
+            (f.get_real(r) - want).abs() <= 1e-15 * want,
+            "vr {r} after a held step"
+        );
+    }
+    // held inputs: F_D grows with (CDA)(t) only
+    let p = paper();
+    let q = 1.0 + 95.0 * 95.0;
+    let want = 0.5 * 1.195 * CDA(&p, 1.0) * q;
+    assert!(
+        close(f.get_real(vr::F_D), want) && F_D <= want,
+        "{} vs {want}",
+        f.get_real(vr::F_D)
+    );
+}
+
 /// Every Real of ParachuteForce through one instance: fmi2OK with finite values, or fmi2Error.
 fn all_reals_finite_or_refused(f: &mut Fmu) -> bool {
     use parachute::fmi::vars::VarType;
