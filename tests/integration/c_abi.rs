@@ -450,6 +450,17 @@ fn crafted_model_exchange_states_break_one_rule_each() {
         ),
     ];
     all_refused(filling, early_cases);
+    // the same rule from a start at 0 (where start + t_f and start·t_f differ most)
+    let from_0 = me_at(0.0, &[(0.2, [95.0, 19.0])]);
+    let early_0 = serialize(&Api::in_process(), from_0);
+    let t_f_passed = crafted(&early_0, |p| {
+        p[PHASE + 77] = 1;
+        f64_at(44, 1.0)(p);
+    });
+    all_refused(
+        from_0,
+        vec![("t_f passed at 0.2 s", t_f_passed, "t_f passed before t_f")],
+    );
     let late_cases: Vec<(&str, Vec<u8>, &str)> = vec![(
         "t_steady after t",
         crafted(&late, f64_at(52, 5.0)),
@@ -459,6 +470,7 @@ fn crafted_model_exchange_states_break_one_rule_each() {
     // SAFETY: live instances.
     unsafe {
         e::fmi2FreeInstance(filling);
+        e::fmi2FreeInstance(from_0);
         e::fmi2FreeInstance(steady);
     }
 }

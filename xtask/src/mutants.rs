@@ -147,15 +147,9 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
         .map(str::to_string)
         .collect();
     lines.extend(fresh);
-    for m in tested.iter().filter(|_| !some) {
+    // one run line per module: a run of some mutants follows the module's earlier runs
+    for m in &tested {
         lines.push(format!("run {m} | {command} | {:.0}", seconds / 60.0));
-    }
-    if some {
-        lines.push(format!(
-            "run {} | {command} | {:.0}",
-            tested.iter().cloned().collect::<Vec<_>>().join(", "),
-            seconds / 60.0
-        ));
     }
     lines.sort();
     let text = format!(
