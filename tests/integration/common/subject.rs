@@ -176,3 +176,26 @@ fn drag(now: &[f64], before: Option<&[f64]>, tau: f64, stepped: bool) -> Result<
         _ => Ok(()),
     }
 }
+
+/// The capability facts a Subject repeats from its XML (the model's one source) agree with it.
+#[test]
+fn each_subject_states_its_xmls_capabilities() {
+    let xml = [
+        include_str!("../../../modelDescription/modelDescription.xml"),
+        include_str!("../../../modelDescription/ParachuteForce.xml"),
+    ];
+    for (s, xml) in Subject::all().iter().zip(xml) {
+        let partials = xml.contains(r#"providesDirectionalDerivative="true""#);
+        assert_eq!(s.partial.is_some(), partials, "{}", s.name);
+        let order = format!(
+            r#"maxOutputDerivativeOrder="{}""#,
+            s.max_output_derivative_order
+        );
+        assert!(xml.contains(&order), "{}: {order}", s.name);
+        assert!(
+            xml.contains(&format!(r#"modelIdentifier="{}""#, s.name)),
+            "{}",
+            s.name
+        );
+    }
+}
