@@ -230,7 +230,7 @@ fn main() {
         .unwrap_or_else(|e| panic!("cannot load {force_lib}: {e} (run `cargo xtask fmu` first)"));
     let force_api = Api::load_model(&force_library, parachute::force_description::GUID);
     let steps =
-        2 * HS.len() + 2 + 2 + 2 * CANOPIES.len() + DTS.len() + TOLS.len() + SPANS.len() + 2;
+        2 * HS.len() + 3 + 2 + 2 * CANOPIES.len() + DTS.len() + TOLS.len() + SPANS.len() + 2;
     let mut b = Bench {
         h: Harness {
             budget: Duration::from_millis(if quick { 30 } else { 600 }),
@@ -242,8 +242,8 @@ fn main() {
         reference: Reference::new(&p, 10.0).events_until(10.0),
         md: String::new(),
     };
-    let (post_1e3, euler) = master_loop(&mut b);
-    force_loop(&mut b, &force_api, post_1e3, euler);
+    let (post_1e3, _, plain) = master_loop(&mut b);
+    force_loop(&mut b, &force_api, post_1e3, plain);
     let summary = target_run(&mut b, post_1e3);
     full_runs(&mut b);
     let csv = work_precision(&mut b);
@@ -251,11 +251,29 @@ fn main() {
     write_outputs(&out_dir, &b.md, &csv, &summary);
 }
 
-/// Section 1: the master loop, per step, while filling and after full inflation; returns the cost
-/// of one step after inflation at h = 1e-3 \[ns\].
+/// The performance issue's unit of cost: `n` steps of plain forward Euler of Eq. 6 at
+/// dt \[s\] with beta = 1 ((CDA)(t) linear while filling, so no powf) and the running
+/// maximum of F_D as its only bookkeeping; returns F_max \[N\].
+fn plain_euler(p: &Parachute, dt: f64, n: u64) -> f64 {
+    let (mut V, mut F_max) = (black_box(p.V0), 0.0_f64);
+    let (half_rho, inv_m) = (0.5 * p.rho, 1.0 / p.m);
+    for i in 0..n {
+        let t = i as f64 * dt;
+        let CDA = if t < p.t_f {
+            p.CDA0 * t / p.t_f
+        } else {
+            p.CDA0
+        };
+        let F_D = half_rho * CDA * V * V;
+        F_max = F_max.max(F_D);
+        V += (p.g - F_D * inv_m) * dt;
+    }
+    F_max
+}
+
 /// Section 1: the master loop; returns Parachute's step after inflation at h = 1e-3 and
-/// the Euler step of the baseline, both in ns.
-fn master_loop(b: &mut Bench) -> (f64, f64) {
+/// the two baselines' Euler steps (the paper's method's, the plain one's), all in ns.
+fn master_loop(b: &mut Bench) -> (f64, f64, f64) {
     let Bench { h, api, p, md, .. } = b;
     let hs = HS;
     let mut loop_rows = Vec::new();
@@ -280,6 +298,15 @@ fn master_loop(b: &mut Bench) -> (f64, f64) {
         || {
             let r = timed(|| fixed_step::run(p, 1e-4, 10.0, false).steps);
             black_box(r)
+        },
+    );
+    let plain = h.measure(
+        "plain Euler step of Eq. 6, beta = 1 (10 s at dt = 1e-4)",
+        || {
+            timed(|| {
+                black_box(plain_euler(p, 1e-4, 100_000));
+                100_000
+            })
         },
     );
     writeln!(
@@ -310,8 +337,8 @@ fn master_loop(b: &mut Bench) -> (f64, f64) {
         .unwrap();
     }
     writeln!(md, "\nBaseline in the same run: the paper's method costs {:.1} ns per Euler step of Eq. 6 (averaged over a 10 s run at dt = 1e-4 s), that is {:.3e} ns per simulated second.\n", euler_step.median, euler_step.median / 1e-4).unwrap();
-
-    (loop_rows[1].2.median, euler_step.median)
+    writeln!(md, "The performance issue's unit, a plain forward Euler step of Eq. 6 at beta = 1 (no powf; the running maximum of F_D its only bookkeeping), costs {:.2} [{:.2}, {:.2}] ns in this run.\n", plain.median, plain.q1, plain.q3).unwrap();
+    (loop_rows[1].2.median, euler_step.median, plain.median)
 }
 
 const FORCE_IN: [u32; 3] = [
@@ -347,7 +374,8 @@ fn force_phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
     })
 }
 
-/// Section 1b: ParachuteForce's master step at h = 1e-3, while filling and after inflation.
+/// Section 1b: ParachuteForce's master step at h = 1e-3, while filling and after inflation,
+/// against Parachute's step (`post_1e3`) and the plain Euler step (`euler`) \[ns\].
 fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) {
     let Bench { h, p, md, .. } = b;
     let hh = 1e-3;
@@ -360,7 +388,7 @@ fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) {
     );
     writeln!(md, "### ParachuteForce: fmi2SetReal of v_x, v_y, v_z, fmi2DoStep, fmi2GetReal of F_x, F_y, F_z, F_D
 ").unwrap();
-    writeln!(md, "The same canopy at h = 1e-3 s with held inputs (the master sets a new v before every step). Median [quartiles] per step, the ratio to Parachute's master step after inflation and to the baseline's Euler step, both measured above in this run.
+    writeln!(md, "The same canopy at h = 1e-3 s with held inputs (the master sets a new v before every step). Median [quartiles] per step, the ratio to Parachute's master step after inflation and to the plain Euler step, both measured above in this run.
 ").unwrap();
     writeln!(
         md,
@@ -379,14 +407,14 @@ fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) {
         )
         .unwrap();
     }
-    // the ParachuteForce issue's target, 60 ns, was set where an Euler step took 4.9 ns
+    // the ParachuteForce issue's target, 60 ns, was set where a plain Euler step took 4.9 ns
     let target = 60.0 / 4.9;
     let met = if post.median / euler <= target {
         "**met**"
     } else {
         "**not met**"
     };
-    writeln!(md, "\nTarget after inflation: at most {target:.1} Euler steps (60 ns where the Euler step took 4.9 ns, the machine the target was set on): {:.1}, {met}.\n", post.median / euler).unwrap();
+    writeln!(md, "\nTarget after inflation: at most {target:.1} Euler steps (60 ns where the plain Euler step took 4.9 ns, the machine the target was set on): {:.1}, {met}.\n", post.median / euler).unwrap();
 }
 
 /// Section 2, the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4.

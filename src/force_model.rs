@@ -17,6 +17,7 @@ use crate::force_description::{start, vr, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch};
 use crate::physics::params::{non_negative, positive, CanopyChoice, Sizing};
 use crate::physics::Canopy;
+use std::borrow::Cow;
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process. The
 /// FMU binary (fmus/parachute_force) exports the same functions under their C names.
@@ -132,16 +133,36 @@ pub struct ParachuteForceModel {
 }
 
 /// The values at the current instant.
-struct Now {
-    el: ForceElement,
+struct Now<'a> {
+    /// The element, with a pending line stretch applied (then a copy).
+    el: Cow<'a, ForceElement>,
     t: f64,
     /// The drag force and its magnitude of the current inputs.
     F: [f64; 3],
     F_D: f64,
+    /// The opening shock with the current F_D taken in.
+    F_max: f64,
+    t_O: f64,
 }
 
-impl Now {
+impl<'a> Now<'a> {
+    /// The values of element `el` at `t` with the inputs `d`.
+    #[inline]
+    fn new(el: Cow<'a, ForceElement>, t: f64, d: &Drive) -> Self {
+        let (F, F_D) = el.drag(t, &d.v, d.rho);
+        let (F_max, t_O) = el.shock_with(t, F_D);
+        Now {
+            el,
+            t,
+            F,
+            F_D,
+            F_max,
+            t_O,
+        }
+    }
+
     /// Output or calculated parameter `r` (None: `r` is neither).
+    #[inline]
     fn output(&self, r: u32) -> Option<f64> {
         let el = &self.el;
         let ls = el.deployed.unwrap_or(LineStretch {
@@ -157,8 +178,8 @@ impl Now {
             vr::CDA => el.CDA(self.t),
             vr::t_ls => ls.t_ls,
             vr::t_f => ls.t_f,
-            vr::F_max => el.F_max,
-            vr::t_O => el.t_O,
+            vr::F_max => self.F_max,
+            vr::t_O => self.t_O,
             vr::D0 => el.sizing.D0,
             vr::CD0 => el.sizing.CD0,
             vr::n => el.sizing.n,
@@ -167,6 +188,11 @@ impl Now {
             _ => return None,
         })
     }
+}
+
+/// Whether a line stretch is pending: deploy is true and the canopy still stowed.
+fn pending(el: &ForceElement, d: &Drive) -> bool {
+    d.deploy && el.deployed.is_none()
 }
 
 #[cold]
@@ -186,43 +212,65 @@ fn log_filled(events: EventSink<'_>, ls: &LineStretch) {
 }
 
 impl ParachuteForceModel {
-    /// The element as it stands, with a pending line stretch (deploy true, still stowed)
-    /// applied at the current time, not committed.
-    fn now(&self) -> Result<Now, String> {
+    /// The values at the current time: the element as it stands, with a pending line
+    /// stretch (deploy true, still stowed) applied, not committed.
+    #[inline]
+    fn now(&self) -> Result<Now<'_>, String> {
+        Ok(Now::new(self.element()?, self.t, &self.drive))
+    }
+
+    /// The element with a pending line stretch applied.
+    #[inline]
+    fn element(&self) -> Result<Cow<'_, ForceElement>, String> {
+        match &self.running {
+            Some((_, el)) if !pending(el, &self.drive) => Ok(Cow::Borrowed(el)),
+            _ => Ok(Cow::Owned(self.pending_element()?)),
+        }
+    }
+
+    /// The element with a pending line stretch applied at the current time (before
+    /// initialization: sized from the parameters).
+    #[cold]
+    fn pending_element(&self) -> Result<ForceElement, String> {
         let mut el = match &self.running {
             Some((_, el)) => *el,
             None => ForceElement::new(self.params.sizing()?),
         };
-        let d = &self.drive;
-        Self::settle(&mut el, self.t, d, &mut |_| {})?;
-        let (F, F_D) = el.drag(self.t, &d.v, d.rho);
-        el.record_F_D(self.t, F_D);
-        Ok(Now {
-            el,
-            t: self.t,
-            F,
-            F_D,
-        })
+        Self::settle(&mut el, self.t, &self.drive, &mut |_| {})?;
+        Ok(el)
     }
 
-    /// Applies a pending line stretch (deploy true, still stowed) at `t` with the inputs
-    /// `d`, logged as an event.
+    /// Applies a pending line stretch at `t` with the inputs `d`, logged as an event.
+    #[inline]
     fn settle(
         el: &mut ForceElement,
         t: f64,
         d: &Drive,
         events: EventSink<'_>,
     ) -> Result<(), String> {
-        if d.deploy && el.deployed.is_none() {
-            el.line_stretch(t, d.v, d.rho).map_err(|e| e.to_string())?;
-            if let Some(ls) = &el.deployed {
-                log_line_stretch(events, ls);
-            }
+        if pending(el, d) {
+            Self::stretch(el, t, d, events)
+        } else {
+            Ok(())
+        }
+    }
+
+    #[cold]
+    fn stretch(
+        el: &mut ForceElement,
+        t: f64,
+        d: &Drive,
+        events: EventSink<'_>,
+    ) -> Result<(), String> {
+        el.line_stretch(t, d.v, d.rho).map_err(|e| e.to_string())?;
+        if let Some(ls) = &el.deployed {
+            log_line_stretch(events, ls);
         }
         Ok(())
     }
 
     /// Commits the current instant: a pending line stretch and the current F_D.
+    #[inline]
     fn commit(&mut self, events: EventSink<'_>) -> Result<(), String> {
         let (t, d) = (self.t, &self.drive);
         let Some((_, el)) = &mut self.running else {
@@ -384,6 +432,7 @@ impl Model for ParachuteForceModel {
         }
     }
 
+    #[inline]
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
         let e = |e: crate::physics::ParamError| e.to_string();
         let (p, d) = (&mut self.params, &mut self.drive);

@@ -144,10 +144,20 @@ unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
 
 fn check_len<T>(n: usize, what: &str) -> Result<(), String> {
     if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        Err(format!("{what} has an impossible length {n}"))
+        Err(impossible_length(what, n))
     } else {
         Ok(())
     }
+}
+
+#[cold]
+fn impossible_length(what: &str, n: usize) -> String {
+    format!("{what} has an impossible length {n}")
+}
+
+#[cold]
+fn null_array(what: &str, n: usize) -> String {
+    format!("{what} is NULL with {n} elements")
 }
 
 /// An input array of `n` elements.
@@ -159,7 +169,7 @@ unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], 
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(format!("{what} is NULL with {n} elements"));
+        return Err(null_array(what, n));
     }
     check_len::<T>(n, what)?;
     // SAFETY: non-NULL, n elements valid for 'a by this function's contract, and n·size
@@ -176,7 +186,7 @@ unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(format!("{what} is NULL with {n} elements"));
+        return Err(null_array(what, n));
     }
     check_len::<T>(n, what)?;
     // SAFETY: non-NULL, n writable elements with no other access for 'a by this function's

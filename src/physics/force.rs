@@ -198,11 +198,16 @@ impl ForceElement {
 
     /// [`ForceElement::record`] of a drag force magnitude `F_D` \[N\] already known at `t`.
     pub fn record_F_D(&mut self, t: f64, F_D: f64) {
-        if let Some(ls) = self.deployed {
-            if F_D > self.F_max * (1.0 + RISE) {
-                self.F_max = F_D;
-                self.t_O = t - ls.t_ls;
-            }
+        (self.F_max, self.t_O) = self.shock_with(t, F_D);
+    }
+
+    /// (F_max \[N\], t_O \[s\]) as [`ForceElement::record_F_D`] of `F_D` at `t` would leave
+    /// them, without changing the element.
+    #[inline]
+    pub fn shock_with(&self, t: f64, F_D: f64) -> (f64, f64) {
+        match self.deployed {
+            Some(ls) if F_D > self.F_max * (1.0 + RISE) => (F_D, t - ls.t_ls),
+            _ => (self.F_max, self.t_O),
         }
     }
 
@@ -220,7 +225,9 @@ impl ForceElement {
         let mut a = path.t0;
         for b in [t_e, t1] {
             if b > a && b <= t1 {
-                self.peaks(path, a, b);
+                if may_peak(path, a < t_e) {
+                    self.peaks(path, ls, a, b);
+                }
                 let (v, rho) = path.at(b);
                 self.record(b, v, rho);
                 a = b;
@@ -241,15 +248,10 @@ impl ForceElement {
     }
 
     /// The interior maxima of F_D on (a, b), where F_D is smooth: each sign change of
-    /// dF_D/dt from + to - between bracket ends, refined by bisection.
-    fn peaks(&mut self, path: &InputPath, a: f64, b: f64) {
-        let Some(ls) = self.deployed else { return };
-        let filling = a < ls.t_ls + ls.t_f;
-        // held inputs: F_D follows (CDA)(t), which only grows; after filling with a held
-        // density F_D is |v(t)|² times a constant, a convex quadratic: no interior maximum
-        if path.is_held() || (!filling && path.drho == 0.0) {
-            return;
-        }
+    /// dF_D/dt from + to - between bracket ends, refined by bisection. Out of line: a
+    /// master's step after filling with held inputs never needs it.
+    #[inline(never)]
+    fn peaks(&mut self, path: &InputPath, ls: LineStretch, a: f64, b: f64) {
         // the slope from the left on (a, b]: b may be the end of filling
         let this = *self;
         let d = |t: f64| this.dF_D_dt(path, t, ls, Side::Left);
@@ -267,6 +269,13 @@ impl ForceElement {
             (lo, d_lo) = (hi, d_hi);
         }
     }
+}
+
+/// Whether F_D can have an interior maximum on a piece of `path` that lies in filling
+/// (`filling`) or after it. With held inputs F_D follows (CDA)(t), which only grows; after
+/// filling with a held density F_D is |v(t)|² times a constant, a convex quadratic.
+fn may_peak(path: &InputPath, filling: bool) -> bool {
+    !(path.is_held() || (!filling && path.drho == 0.0))
 }
 
 /// The zero of `d` in (lo, hi), where d(lo) > 0 > d(hi), to the spacing of doubles.
