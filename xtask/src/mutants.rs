@@ -123,13 +123,20 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
         "cargo xtask mutants{}",
         args.iter().map(|a| format!(" {a}")).collect::<String>()
     );
-    // a run of some mutants (--re) replaces their lines; a run of whole files, the files'
+    // a run of some mutants (--re) replaces their lines, and drops the tested modules'
+    // lines of mutants the source no longer has (moved by an edit); a run of whole files
+    // replaces the files' lines
     let some = args.iter().any(|a| a == "--re");
     let mutants: std::collections::BTreeSet<&str> = fresh
         .iter()
         .filter_map(|l| l.split_once(' '))
         .map(|x| x.1)
         .collect();
+    let current = if some {
+        existing(&tested)?
+    } else {
+        Default::default()
+    };
     let mut lines: Vec<String> = old
         .lines()
         .filter(|l| !l.starts_with('#') && !l.is_empty())
@@ -138,7 +145,7 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
             None => {
                 let m = l.split_once(' ').map_or("", |x| x.1);
                 if some {
-                    !mutants.contains(m)
+                    !mutants.contains(m) && (!tested.contains(&module(m)) || current.contains(m))
                 } else {
                     !tested.contains(&module(m))
                 }
@@ -158,6 +165,28 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
     );
     std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(text)
+}
+
+/// Every mutant that cargo-mutants finds in `modules` as the source stands.
+fn existing(
+    modules: &std::collections::BTreeSet<String>,
+) -> Result<std::collections::BTreeSet<String>, String> {
+    let mut list = Command::new(crate::cargo());
+    list.args(["mutants", "--list", "--package", "parachute"])
+        .current_dir(root());
+    for m in modules {
+        list.args(["--file", m]);
+    }
+    let out = list
+        .output()
+        .map_err(|e| format!("cargo mutants --list: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("cargo mutants --list failed ({})", out.status));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(key)
+        .collect())
 }
 
 /// The mutated sources: src/**/*.rs but the test oracles (.cargo/mutants.toml).
