@@ -254,4 +254,162 @@ mod tests {
         assert!((last.y[0] - exact).abs() < 1e-11 * exact);
         assert!((last.y[1] - (1.0 - exact)).abs() < 1e-11);
     }
+
+    #[test]
+    fn fifth_order_on_a_problem_that_depends_on_t_and_y() {
+        // y' = t - y, y(0) = 1: y = t - 1 + 2 e^-t; the stages' times matter here
+        let f = |t: f64, y: &Y| [t - y[0], 0.0];
+        let exact = |h: f64| h - 1.0 + 2.0 * (-h).exp();
+        let err = |h: f64| {
+            let y0 = [1.0, 0.0];
+            (step(&f, 0.0, &y0, &f(0.0, &y0), h).0[0] - exact(h)).abs()
+        };
+        // local error O(h^6): halving h divides it by about 64
+        let ratio = err(0.1) / err(0.05);
+        assert!(ratio > 40.0 && ratio < 90.0, "ratio {ratio}");
+    }
+
+    /// The times at which `integrate` evaluates f on y' = `rhs`, from (`t0`, `y0`) to `t_end`.
+    fn calls(
+        rhs: impl Fn(f64, &Y) -> Y,
+        (t0, y0): (f64, Y),
+        t_end: f64,
+        tol: &Tolerance,
+    ) -> (Result<Vec<Node>, SolverError>, Vec<f64>) {
+        let times = std::cell::RefCell::new(Vec::new());
+        let f = |t: f64, y: &Y| {
+            times.borrow_mut().push(t);
+            rhs(t, y)
+        };
+        let r = integrate(&f, t0, y0, t_end, tol, 100_000);
+        (r, times.into_inner())
+    }
+
+    const TIGHT: Tolerance = Tolerance {
+        rtol: 1e-10,
+        atol: [1e-12, 1e-12],
+    };
+
+    #[test]
+    fn the_first_step_is_a_ten_thousandth_of_the_span() {
+        let (r, times) = calls(|_, y| [-y[0], 1.0], (2.0, [1.0, 0.0]), 2.7, &TIGHT);
+        assert!(r.is_ok());
+        // f at the start, then the first stage of the first step, at t0 + h/5
+        assert_eq!(times[0], 2.0);
+        let h = 0.7 * 1e-4;
+        assert!((times[1] - (2.0 + h / 5.0)).abs() < 1e-15, "{}", times[1]);
+    }
+
+    #[test]
+    fn max_steps_limits_the_accepted_steps() {
+        let f = |_t: f64, y: &Y| [-y[0], y[0]];
+        let run = |max| integrate(&f, 0.0, [1.0, 0.0], 3.0, &TIGHT, max);
+        let n = run(100_000).unwrap().len() - 1;
+        assert!(n > 2);
+        assert_eq!(run(n).unwrap().len(), n + 1);
+        assert!(matches!(
+            run(n - 1),
+            Err(SolverError::TooManySteps { steps, .. }) if steps == n - 1
+        ));
+    }
+
+    #[test]
+    fn a_non_finite_error_estimate_rejects_the_step_until_t_cannot_advance() {
+        // V stays 0 with no absolute tolerance for it: every estimate is 0/0, so each try
+        // is rejected and h shrinks tenfold, from 1e-4 of the span until t + h == t
+        let tol = Tolerance {
+            rtol: 1e-8,
+            atol: [0.0, 1e-8],
+        };
+        let (t0, span) = (4.0, 0.5);
+        let (r, times) = calls(|_, _| [0.0, 1.0], (t0, [0.0; 2]), t0 + span, &tol);
+        assert_eq!(r, Err(SolverError::StepSizeUnderflow { t: t0 }));
+        let (mut h, mut tries) = (span * 1e-4, 0);
+        while t0 + h != t0 {
+            h *= 0.1;
+            tries += 1;
+        }
+        // f at the start, then six evaluations per try (five stages and the new slope)
+        assert_eq!(times.len(), 1 + 6 * tries, "{tries} tries");
+    }
+
+    /// err of II.4 (4.11): the rms over the components of e / (atol + rtol max(|y|, |y_new|)).
+    fn error_norm(e: &Y, y: &Y, y_new: &Y, tol: &Tolerance) -> f64 {
+        let sum: f64 = (0..2)
+            .map(|i| {
+                let sc = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
+                (e[i] / sc).powi(2)
+            })
+            .sum();
+        (sum / 2.0).sqrt()
+    }
+
+    /// Step sizes equal as read off times t <= 5 (each rounded to half an ulp, 4.4e-16):
+    /// to 4 ulp of 1, and a relative 1e-10 for the prediction, whose err is a sum of stages
+    /// that cancels to about 1e-4 of their size, so that a relative 1e-15 change of h moves
+    /// it by up to about 1e-11.
+    fn same_step(h: f64, predicted: f64) -> bool {
+        (h - predicted).abs() <= 4.0 * f64::EPSILON + 1e-10 * h
+    }
+
+    #[test]
+    fn a_rejected_step_is_retried_with_the_controllers_smaller_step() {
+        // a jump of f at t = 0.5: the steps across it are rejected, each retried with
+        // h · clamp(0.9 err^(-1/5), 0.1, 0.9)
+        let rhs = |t: f64, _: &Y| [if t < 0.5 { 0.0 } else { 1.0 }, 1.0];
+        let (r, times) = calls(rhs, (0.0, [1.0, 0.0]), 1.0, &TIGHT);
+        let nodes = r.unwrap();
+        // each try evaluates f at t + h/5, 3h/10, 4h/5, 8h/9, h and h: (t, h) from the first
+        // and the fifth
+        let tries: Vec<(f64, f64)> = times[1..]
+            .chunks(6)
+            .map(|c| {
+                let h = (c[4] - c[0]) / 0.8;
+                (c[4] - h, h)
+            })
+            .collect();
+        let mut rejected = 0;
+        for w in tries.windows(2) {
+            let ((t, h), (t_next, h_next)) = (w[0], w[1]);
+            if (t_next - t).abs() > 1e-12 {
+                continue; // accepted
+            }
+            rejected += 1;
+            let node = nodes.iter().find(|n| (n.t - t).abs() <= 1e-12).unwrap();
+            let (y_new, e, _) = step(&rhs, node.t, &node.y, &node.dy, h);
+            let fac = (0.9 * error_norm(&e, &node.y, &y_new, &TIGHT).powf(-0.2)).clamp(0.1, 0.9);
+            assert!(
+                same_step(h_next, h * fac),
+                "at t = {t}: {h_next} against {}",
+                h * fac
+            );
+        }
+        assert!(rejected > 0);
+    }
+
+    #[test]
+    fn the_step_size_follows_the_controller_of_hairer_norsett_wanner() {
+        // II.4 (4.11)-(4.13): err = rms(e / (atol + rtol max(|y|, |y_new|))), h_new = h ·
+        // clamp(0.9 err^(-1/5), 0.2, 5) after an accepted step
+        let f = |_t: f64, y: &Y| [-y[0], 2.0 * y[0]];
+        let tol = Tolerance {
+            rtol: 1e-7,
+            atol: [1e-9, 1e-3],
+        };
+        let nodes = integrate(&f, 0.0, [1.0, 0.0], 5.0, &tol, 100_000).unwrap();
+        assert!(nodes.len() > 10);
+        for w in nodes.windows(3).take(nodes.len() - 3) {
+            let (a, b, c) = (w[0], w[1], w[2]);
+            let h = b.t - a.t;
+            let (y_new, e, _) = step(&f, a.t, &a.y, &a.dy, h);
+            let fac = (0.9 * error_norm(&e, &a.y, &y_new, &tol).powf(-0.2)).clamp(0.2, 5.0);
+            let h_next = c.t - b.t;
+            assert!(
+                same_step(h_next, h * fac),
+                "at t = {}: {h_next} against {}",
+                b.t,
+                h * fac
+            );
+        }
+    }
 }
