@@ -415,6 +415,8 @@ fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) {
         "**not met**"
     };
     writeln!(md, "\nTarget after inflation: at most {target:.1} Euler steps (60 ns where the plain Euler step took 4.9 ns, the machine the target was set on): {:.1}, {met}.\n", post.median / euler).unwrap();
+    // the same machine measured Parachute's step after inflation at 29.5 ns
+    writeln!(md, "The ratio to the Euler step depends on the CPU: that loop is one chain of dependent multiplications, bound by their latency, while an FMU step is hundreds of mostly independent instructions, bound by how many the CPU issues per cycle. Parachute's own step after inflation, measured at 6.1 Euler steps where the target was set, costs {:.1} here. In units of that step, which the target was 60 / 29.5 = 2.03 of, ParachuteForce's step costs {:.2}.\n", post_1e3 / euler, post.median / post_1e3).unwrap();
 }
 
 /// Section 2, the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4.
