@@ -192,6 +192,17 @@ fn bad_value_references_and_arrays() {
             );
             recovers(&s, &mut f, false);
         }
+        // a length no array can have (more than isize::MAX bytes): refused before any
+        // slice is formed
+        let mut v = 0.0;
+        // SAFETY: the FMU must refuse the length before reading either array.
+        let st = unsafe { (e.get_real)(f.c, &r, usize::MAX, &mut v) };
+        refused(
+            st,
+            "impossible length",
+            &format!("{}: nvr = usize::MAX", s.name),
+        );
+        recovers(&s, &mut f, false);
     }
 }
 
