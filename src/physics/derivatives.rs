@@ -206,9 +206,18 @@ mod tests {
 
     #[test]
     fn parameter_partials_match_differences() {
-        for sized in [true, false] {
+        // beta = 1 (canopy 3) hides a factor beta, and CDA_i = 0 the difference CDA0 - CDA_i;
+        // beta = 2.7 takes the general power
+        for (sized, beta, CDA_i) in [
+            (true, None, 0.0),
+            (false, None, 0.0),
+            (true, Some(2.7), 0.3),
+            (false, Some(2.7), 0.3),
+        ] {
             let base = Inputs {
                 D0: (!sized).then_some(7.4),
+                beta,
+                CDA_i,
                 ..Inputs::default()
             };
             let pp = p(base);
@@ -228,5 +237,102 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The second time derivatives are the first ones differentiated along the solution:
+    /// the central difference of the analytic dV/dt and dF_D/dt over ±h on the integrated
+    /// trajectory converges to them at order 2. The test asks for an observed order >= 1.7
+    /// between h = 1e-4·t_f and 1e-5·t_f: the errors are about 1e-7 and 1e-9 of the
+    /// derivative's scale there, so rounding (about 1e-11 at the small h: eps times the
+    /// terms, over h) and the h⁴ term move the observed order by less than 0.01. A wrong
+    /// second derivative leaves an error that does not shrink with h (order about 0).
+    #[test]
+    fn second_time_derivatives_are_the_first_ones_differentiated() {
+        use crate::physics::trajectory::{Trajectory, DEFAULT_RTOL};
+        for (beta, CDA_i) in [
+            (None, 0.0),
+            (Some(2.0), 0.0),
+            (Some(2.7), 0.3),
+            (Some(0.6), 0.2),
+        ] {
+            let p = p(Inputs {
+                beta,
+                CDA_i,
+                ..Inputs::default()
+            });
+            let tr = Trajectory::new(p, DEFAULT_RTOL).unwrap();
+            let d = |t: f64| {
+                let s = tr.sample(t, &mut 0);
+                time_derivs(&p, t, s.V, s.x).unwrap()
+            };
+            // |analytic second derivative - central difference of the first| of V and F_D
+            let errors = |t: f64, h: f64| {
+                let (lo, mid, hi) = (d(t - h), d(t), d(t + h));
+                let err = |lo: [f64; 3], mid: [f64; 3], hi: [f64; 3]| {
+                    (mid[2] - (hi[1] - lo[1]) / (2.0 * h)).abs()
+                };
+                [err(lo.V, mid.V, hi.V), err(lo.F_D, mid.F_D, hi.F_D)]
+            };
+            for t in [0.3 * p.t_f, 0.8 * p.t_f, 1.5 * p.t_f] {
+                let (big, small) = (errors(t, 1e-4 * p.t_f), errors(t, 1e-5 * p.t_f));
+                for k in 0..2 {
+                    let order = (big[k] / small[k]).log10();
+                    assert!(order >= 1.7, "{beta:?} t = {t}, output {k}: order {order}");
+                }
+                let mid = d(t);
+                assert_eq!(mid.x[1], mid.V[0]);
+                assert_eq!(mid.x[2], mid.V[1]);
+            }
+        }
+    }
+
+    /// The event indicator is what its doc says: dF_D/dt over ½·rho·(CDA)0·V0²/t_f, divided
+    /// by (t/t_f)^(beta-1) where (CDA)_i = 0 and beta > 1, and it starts at beta, 1 or +1,
+    /// never at 0. dF_D/dt comes from `time_derivs` (the left and right limits agree before
+    /// t_f). The two arrangements of one formula differ by rounding: a few ulps of the
+    /// O(1) terms, so 1e-12 absolute.
+    #[test]
+    fn the_shock_indicator_is_the_scaled_dfd_dt() {
+        for (beta, CDA_i) in [
+            (None, 0.0),
+            (Some(2.0), 0.0),
+            (Some(2.7), 0.3),
+            (Some(0.6), 0.2),
+        ] {
+            let p = p(Inputs {
+                beta,
+                CDA_i,
+                ..Inputs::default()
+            });
+            let divided = CDA_i == 0.0 && p.beta > 1.0;
+            for (t, V) in [
+                (0.3 * p.t_f, 80.0),
+                (0.7 * p.t_f, 40.0),
+                (0.7 * p.t_f, 15.0),
+            ] {
+                let dF = time_derivs(&p, t, V, 0.0).unwrap().F_D[1];
+                let mut z = dF / (0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f);
+                if divided {
+                    z /= (t / p.t_f).powf(p.beta - 1.0);
+                }
+                let got = shock_indicator(&p, t, V);
+                assert!(
+                    (got - z).abs() < 1e-12,
+                    "{beta:?} {CDA_i} {t} {V}: {got} vs {z}"
+                );
+            }
+        }
+        let at_zero = |beta: f64| {
+            let p = p(Inputs {
+                beta: Some(beta),
+                ..Inputs::default()
+            });
+            shock_indicator(&p, 0.0, p.V0)
+        };
+        // beta where dF_D/dt is 0 at t = 0, the scaled (CDA)0/t_f·V0² at beta = 1, +1 for +∞
+        assert_eq!(at_zero(2.0), 2.0);
+        assert_eq!(at_zero(2.7), 2.7);
+        assert!((at_zero(1.0) - 1.0).abs() <= 2.0 * f64::EPSILON); // through Eq. 3's general form
+        assert_eq!(at_zero(0.6), 1.0);
     }
 }

@@ -328,4 +328,140 @@ mod tests {
             assert_eq!(*s, tr.sample(i as f64 * 0.01, &mut c2));
         }
     }
+
+    /// `sample` steps from the last node at or before t, whatever the cursor held: forward,
+    /// backward, by jumps or from a stale cursor, the cursor ends on that node's interval and
+    /// the value is, bit for bit, one step from that node.
+    #[test]
+    fn sample_steps_from_the_last_node_at_or_before_t() {
+        let tr = traj(Inputs::default());
+        let nodes = tr.nodes();
+        assert!(nodes.len() > 8, "{} nodes", nodes.len());
+        let mut ts = Vec::new();
+        for w in nodes.windows(2) {
+            ts.extend([w[0].t, 0.5 * (w[0].t + w[1].t)]);
+        }
+        let back: Vec<f64> = ts.iter().rev().copied().collect();
+        let jumps: Vec<f64> = (0..ts.len()).map(|i| ts[(i * 7919) % ts.len()]).collect();
+        // every other node: each call lands exactly on the node after the next interval
+        let skips: Vec<f64> = ts.iter().step_by(4).copied().collect();
+        let orders = [
+            (&ts, 0),
+            (&back, 0),
+            (&jumps, 0),
+            (&skips, 0),
+            (&ts, usize::MAX),
+        ];
+        for (order, start) in orders {
+            let mut cursor = start;
+            for &t in order {
+                let n = nodes.iter().rposition(|nd| nd.t <= t).unwrap();
+                let s = tr.sample(t, &mut cursor);
+                assert_eq!(cursor, n, "t = {t}");
+                let y = tr.dense(n, t);
+                assert_eq!((s.V, s.x), (y[0], y[1]), "t = {t}");
+            }
+        }
+    }
+
+    /// Eq. 5 in the samples: a = g - F_D/m with F_D = ½·rho·(CDA)(t)·V² (Eq. 4), and a is
+    /// dV/dt: the central difference of V over ±1e-5·t_f agrees to 1e-6 (the truncation,
+    /// h²/6 of the third derivative, is about 3e-9 of the scale here, as measured for the
+    /// second derivatives in derivatives.rs).
+    #[test]
+    fn samples_obey_eqs_4_and_5() {
+        let tr = traj(Inputs::default());
+        let p = tr.p;
+        for t in [0.2 * p.t_f, 0.6 * p.t_f, 2.0 * p.t_f, 9.0 * p.t_f] {
+            let s = tr.sample(t, &mut 0);
+            let F = 0.5 * p.rho * p.CDA(t) * s.V * s.V;
+            assert!((s.F_D - F).abs() <= 4.0 * f64::EPSILON * F, "t = {t}");
+            let a = p.g - F / p.m;
+            assert!(
+                (s.a - a).abs() <= 4.0 * f64::EPSILON * (p.g + F / p.m),
+                "t = {t}"
+            );
+            let h = 1e-5 * p.t_f;
+            let dV = (tr.sample(t + h, &mut 0).V - tr.sample(t - h, &mut 0).V) / (2.0 * h);
+            let scale = s.a.abs().max(s.V / p.t_f);
+            assert!((s.a - dV).abs() < 1e-6 * scale, "t = {t}: {} vs {dV}", s.a);
+        }
+    }
+
+    /// Extreme overrides put the opening shock inside the first integration step:
+    /// beta = 0.7 with (CDA)_i at 80 % of (CDA)0 (F_D rises for about 2e-7 s), and a
+    /// canopy that only falls from line stretch (beta = 1, (CDA)_i at 50 %) has no peak.
+    #[test]
+    fn peaks_at_line_stretch_found_or_absent() {
+        let (CDA0, V0) = (traj(Inputs::default()).p.CDA0, 150.0);
+        let case = |beta: f64, share: f64| {
+            traj(Inputs {
+                beta: Some(beta),
+                CDA_i: share * CDA0,
+                V0,
+                ..Inputs::default()
+            })
+        };
+        let tr = case(0.7, 0.8);
+        assert_eq!(tr.peaks().len(), 1);
+        let pk = tr.peaks()[0];
+        assert!(pk.t > 0.0 && pk.t < tr.nodes()[1].t, "{pk:?}");
+        let f = |t: f64| tr.sample(t, &mut 0).F_D;
+        assert!(pk.F_D > f(0.0) && pk.F_D > f(2.0 * pk.t), "{pk:?}");
+        assert_eq!(tr.opening_shock().t_O, pk.t);
+
+        let tr = case(1.0, 0.5);
+        assert!(tr.shock_indicator_at_zero() < 0.0);
+        assert_eq!(tr.peaks(), &[]);
+        let shock = tr.opening_shock();
+        assert_eq!((shock.F_max, shock.t_O), (tr.F_D0, 0.0));
+        // F_D rises from 0 where (CDA)_i = 0, whatever beta
+        for beta in [0.5, 1.0, 2.0, 2.7] {
+            let tr = traj(Inputs {
+                beta: Some(beta),
+                ..Inputs::default()
+            });
+            assert!(tr.shock_indicator_at_zero() > 0.0, "beta = {beta}");
+        }
+    }
+
+    /// Illinois ends at the sign change of the shock indicator within the 4-ulp bracket it
+    /// stops at, from the true end values or from distorted ones (which make the secant
+    /// stall or leave the bracket, so the halving and the bisection fallback do the work).
+    /// 16·eps·t on either side is 12 ulps past any such bracket; the indicator's rounding
+    /// (a few eps of its O(1e4) terms) is a tenth of its change over that distance.
+    #[test]
+    fn the_peak_search_ends_at_the_sign_change_from_any_start() {
+        let CDA0 = traj(Inputs::default()).p.CDA0;
+        // the last case peaks at about 2e-7 s, inside the first step (see above)
+        for (beta, CDA_i, V0) in [
+            (1.0, 0.0, 100.0),
+            (2.0, 0.0, 100.0),
+            (2.7, 0.0, 100.0),
+            (0.7, 0.8 * CDA0, 150.0),
+        ] {
+            let tr = traj(Inputs {
+                beta: Some(beta),
+                CDA_i,
+                V0,
+                ..Inputs::default()
+            });
+            assert_eq!(tr.peaks().len(), 1, "beta = {beta}");
+            let t_pk = tr.peaks()[0].t;
+            let n = tr.nodes().iter().rposition(|nd| nd.t < t_pk).unwrap();
+            let e = |t: f64| tr.shock_indicator(t, tr.dense(n, t)[0]);
+            let (a, b) = (tr.nodes()[n].t, tr.nodes()[n + 1].t);
+            let starts = [(e(a), e(b)), (1e30, -1e-30), (1e-30, -1e30), (1.0, -1.0)];
+            for (k, (ea, eb)) in starts.into_iter().enumerate() {
+                let t = tr.locate_peak(n, ea, eb);
+                let d = 16.0 * f64::EPSILON * t;
+                assert!(
+                    e(t - d) > 0.0 && e(t + d) < 0.0,
+                    "beta {beta} start {k}: {t}"
+                );
+                // both within 4 ulps of the sign change
+                assert!((t - t_pk).abs() <= 8.0 * f64::EPSILON * t, "{t} vs {t_pk}");
+            }
+        }
+    }
 }
