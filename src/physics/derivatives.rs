@@ -186,6 +186,15 @@ mod tests {
         Parachute::new(&i).unwrap()
     }
 
+    /// (beta, (CDA)_i \[m2\]): Eq. 3's linear, quadratic and general powers (above and below
+    /// 1), with and without an initial drag area.
+    const CASES: [(Option<f64>, f64); 4] = [
+        (None, 0.0),
+        (Some(2.0), 0.0),
+        (Some(2.7), 0.3),
+        (Some(0.6), 0.2),
+    ];
+
     #[test]
     fn cda_derivatives_match_differences() {
         for beta in [1.0, 2.0, 2.7] {
@@ -249,12 +258,7 @@ mod tests {
     #[test]
     fn second_time_derivatives_are_the_first_ones_differentiated() {
         use crate::physics::trajectory::{Trajectory, DEFAULT_RTOL};
-        for (beta, CDA_i) in [
-            (None, 0.0),
-            (Some(2.0), 0.0),
-            (Some(2.7), 0.3),
-            (Some(0.6), 0.2),
-        ] {
+        for (beta, CDA_i) in CASES {
             let p = p(Inputs {
                 beta,
                 CDA_i,
@@ -293,12 +297,7 @@ mod tests {
     /// O(1) terms, so 1e-12 absolute.
     #[test]
     fn the_shock_indicator_is_the_scaled_dfd_dt() {
-        for (beta, CDA_i) in [
-            (None, 0.0),
-            (Some(2.0), 0.0),
-            (Some(2.7), 0.3),
-            (Some(0.6), 0.2),
-        ] {
+        for (beta, CDA_i) in CASES {
             let p = p(Inputs {
                 beta,
                 CDA_i,
