@@ -165,19 +165,19 @@ impl<'a> Now<'a> {
     #[inline]
     fn output(&self, r: u32) -> Option<f64> {
         let el = &self.el;
-        let ls = el.deployed.unwrap_or(LineStretch {
-            t_ls: 0.0,
-            t_f: 0.0,
-            V: 0.0,
-        });
+        // Only t_ls and t_f read the line stretch (zeros while stowed). Copying it out of its
+        // Option before the match, for every value asked for, cost the outputs of a master's
+        // hot path (F_x, F_y, F_z, F_D) about ten instructions each, a tenth of fmi2GetReal
+        // (callgrind).
+        let ls = |field: fn(&LineStretch) -> f64| el.deployed.as_ref().map_or(0.0, field);
         Some(match r {
             vr::F_x => self.F[0],
             vr::F_y => self.F[1],
             vr::F_z => self.F[2],
             vr::F_D => self.F_D,
             vr::CDA => el.CDA(self.t),
-            vr::t_ls => ls.t_ls,
-            vr::t_f => ls.t_f,
+            vr::t_ls => ls(|l| l.t_ls),
+            vr::t_f => ls(|l| l.t_f),
             vr::F_max => self.F_max,
             vr::t_O => self.t_O,
             vr::D0 => el.sizing.D0,

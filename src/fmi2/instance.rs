@@ -350,14 +350,18 @@ impl<M: Model> Instance<M> {
     /// Ok if every value is finite, else an error naming the first variable that is not.
     #[inline]
     fn all_finite(vrs: &[u32], values: &[f64]) -> CallResult {
-        match values.iter().position(|v| !v.is_finite()) {
-            None => Ok(Done::Ok),
-            Some(i) => Err(Self::non_finite(vrs[i], values[i])),
+        // one pass without a branch per value: the normal case is that all are finite
+        if values.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            Ok(Done::Ok)
+        } else {
+            Err(Self::non_finite(vrs, values))
         }
     }
 
     #[cold]
-    fn non_finite(vr: u32, v: f64) -> String {
+    fn non_finite(vrs: &[u32], values: &[f64]) -> String {
+        let i = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        let (vr, v) = (vrs[i], values[i]);
         let name = lookup::<M>(VarType::Real, vr).map_or("?", |v| v.name);
         format!("{name} = {v} is not finite (the parameters are outside the model's range)")
     }
@@ -616,7 +620,8 @@ impl<M: CoSimulation> Instance<M> {
             ));
         }
         let now = self.model.time();
-        if (t - now).abs() > time_slack(t, now) {
+        // a master that adds h as the FMU does passes the FMU's time exactly
+        if t != now && (t - now).abs() > time_slack(t, now) {
             return Err(format!(
                 "currentCommunicationPoint = {t} is not the FMU's current time {now}"
             ));
