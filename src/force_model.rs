@@ -696,4 +696,15 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn no_partial_or_output_derivatives_are_offered() {
+        // providesDirectionalDerivative="false", maxOutputDerivativeOrder="0": the layer's
+        // default answers
+        use crate::fmi::model::{CoSimulation, Model};
+        use crate::force_description::vr;
+        let mut m = super::ParachuteForceModel::new();
+        assert!(m.partial_derivative(vr::F_x, vr::v_x).is_err());
+        assert!(m.output_derivative(vr::F_x, 1).is_err());
+    }
 }

@@ -1172,8 +1172,8 @@ mod tests {
         // f/t_f^k; rounding adds eps f/h^k, below 1e-7 of it. 1e-4 leaves room for both.
         let h = 1e-4 * t_f;
         let read = |m: &mut ParachuteModel| OUTPUTS.map(|r| m.get_real(r).unwrap());
-        // while filling (F_D rising through new maxima) and after it
-        for t in [0.5 * t_f, 2.0 * t_f] {
+        // while filling, F_D rising through new maxima and falling after its peak, and after
+        for t in [0.05 * t_f, 0.5 * t_f, 2.0 * t_f] {
             m.do_step(t - h, &mut |_| {}).unwrap();
             let before = read(&mut m);
             m.do_step(t, &mut |_| {}).unwrap();
@@ -1227,5 +1227,13 @@ mod tests {
         assert!(F_B < F_A);
         assert_eq!(m.get_real(vr::F_max), Ok(F_A));
         assert_eq!(m.get_real(vr::t_O), Ok(0.5 * t_f));
+    }
+
+    #[test]
+    fn inputs_cannot_be_interpolated() {
+        // canInterpolateInputs="false": the layer's default answer
+        let mut m = ParachuteModel::new();
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        assert!(m.set_input_derivative(vr::m, 1, 1.0).is_err());
     }
 }

@@ -168,3 +168,43 @@ pub const fn check(d: &Description) {
         i += 1;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_description_declares_exactly_its_log_categories() {
+        let d = crate::model_description::DESCRIPTION;
+        for c in d.log_categories {
+            assert!(d.declares(c), "{c}");
+        }
+        // a prefix, an extension, another case, nothing
+        for c in ["logEvent", "logEventsX", "logevents", ""] {
+            assert!(!d.declares(c), "{c}");
+        }
+        assert!(const_eq("logCalls", "logCalls"));
+        assert!(!const_eq("logCalls", "logCallz") && !const_eq("logCalls", "logCall"));
+    }
+
+    #[test]
+    fn the_check_refuses_a_description_without_the_layers_categories() {
+        let d = crate::model_description::DESCRIPTION;
+        check(&d);
+        for missing in LogCategory::ALL {
+            let others: Vec<&'static str> = LogCategory::ALL
+                .iter()
+                .filter(|c| **c != missing)
+                .map(|c| c.name())
+                .collect();
+            let bad = Description {
+                log_categories: others.leak(),
+                ..d
+            };
+            assert!(
+                std::panic::catch_unwind(|| check(&bad)).is_err(),
+                "{missing:?}"
+            );
+        }
+    }
+}

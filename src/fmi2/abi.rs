@@ -1034,3 +1034,28 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates<M: ModelExchange>(
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_platform_and_version_are_the_standards_strings() {
+        // SAFETY: both return pointers to static NUL-terminated strings.
+        let (platform, version) = unsafe {
+            (
+                CStr::from_ptr(fmi2GetTypesPlatform()),
+                CStr::from_ptr(fmi2GetVersion()),
+            )
+        };
+        assert_eq!((platform, version), (c"default", c"2.0"));
+    }
+
+    #[test]
+    fn a_caught_panic_is_told_by_its_message() {
+        let text = |f: fn()| panic_text(&*catch_unwind(f).unwrap_err());
+        assert_eq!(text(|| panic!("a literal")), "a literal");
+        assert_eq!(text(|| panic!("formatted {}", 1)), "formatted 1");
+        assert_eq!(text(|| std::panic::panic_any(7_u8)), "unknown panic");
+    }
+}
