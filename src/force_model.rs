@@ -707,4 +707,93 @@ mod tests {
         assert!(m.partial_derivative(vr::F_x, vr::v_x).is_err());
         assert!(m.output_derivative(vr::F_x, 1).is_err());
     }
+
+    #[test]
+    fn line_stretch_and_the_end_of_filling_are_reported_as_events() {
+        use crate::fmi::model::{CoSimulation, Interface, Model};
+        use crate::force_description::vr;
+        let mut m = super::ParachuteForceModel::new();
+        m.setup_experiment(1.0, None).unwrap();
+        m.set_boolean(vr::deploy, false).unwrap();
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        assert_eq!(m.time(), 1.0, "the experiment's start time");
+        let mut seen = Vec::new();
+        m.do_step(1.5, &mut |a| seen.push(a.to_string())).unwrap();
+        assert!(seen.is_empty(), "stowed: {seen:?}");
+        m.set_boolean(vr::deploy, true).unwrap();
+        let t_f = m.get_real(vr::t_f).unwrap();
+        m.do_step(1.5 + t_f / 2.0, &mut |a| seen.push(a.to_string()))
+            .unwrap();
+        assert_eq!(seen.len(), 1, "{seen:?}");
+        assert!(seen[0].starts_with("line stretch at t = 1.5 s with airspeed "));
+        assert!(seen[0].ends_with(&format!(": filling time t_f = {t_f} s")));
+        // a step that ends exactly at the end of filling reports it, the next one does not
+        m.do_step(1.5 + t_f, &mut |a| seen.push(a.to_string()))
+            .unwrap();
+        assert_eq!(seen[1..], [format!("canopy filled at t = {} s", 1.5 + t_f)]);
+        m.do_step(1.5 + 2.0 * t_f, &mut |a| seen.push(a.to_string()))
+            .unwrap();
+        assert_eq!(seen.len(), 2, "{seen:?}");
+    }
+
+    #[test]
+    fn a_reference_without_a_value_is_named() {
+        use crate::fmi::model::Model;
+        let mut m = super::ParachuteForceModel::new();
+        let want = "Real value reference 9999 has no value";
+        assert_eq!(m.get_real(9999), Err(want.into()));
+        assert_eq!(m.get_reals(&[9999], &mut [0.0]), Err(want.into()));
+    }
+
+    #[test]
+    fn every_parameter_and_input_reads_back_what_was_set() {
+        crate::fmi::model::check_read_back::<super::ParachuteForceModel>();
+    }
+
+    #[test]
+    fn one_value_read_alone_equals_the_batch_read() {
+        // two code paths: the layer reads one value at a time when the time is asked for too
+        use crate::fmi::model::{CoSimulation, Interface, Model};
+        let mut m = super::ParachuteForceModel::new();
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        let t_f = m.get_real(crate::force_description::vr::t_f).unwrap();
+        m.do_step(t_f / 3.0, &mut |_| {}).unwrap();
+        let reals: Vec<u32> = VARIABLES
+            .iter()
+            .filter(|v| v.ty == VarType::Real)
+            .map(|v| v.vr)
+            .filter(|r| Some(*r) != super::DESCRIPTION.independent)
+            .collect();
+        let mut batch = vec![f64::NAN; reals.len()];
+        m.get_reals(&reals, &mut batch).unwrap();
+        for (r, b) in reals.iter().zip(&batch) {
+            assert_eq!(m.get_real(*r), Ok(*b), "vr {r}");
+        }
+    }
+
+    #[test]
+    fn each_input_follows_its_own_derivative_over_a_step() {
+        use crate::fmi::model::{CoSimulation, Interface, Model};
+        use crate::force_description::vr;
+        let mut m = super::ParachuteForceModel::new();
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        let inputs = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
+        let before = inputs.map(|r| m.get_real(r).unwrap());
+        // slopes that are exact in binary, over a step of 0.25 s
+        let slopes = [1.0, -2.0, 4.0, -0.5];
+        for (r, s) in inputs.iter().zip(slopes) {
+            m.set_input_derivative(*r, 1, s).unwrap();
+        }
+        m.do_step(0.25, &mut |_| {}).unwrap();
+        for ((r, b), s) in inputs.iter().zip(before).zip(slopes) {
+            assert_eq!(m.get_real(*r), Ok(b + 0.25 * s), "vr {r}");
+        }
+        // the derivatives held for that step only
+        m.do_step(0.5, &mut |_| {}).unwrap();
+        for ((r, b), s) in inputs.iter().zip(before).zip(slopes) {
+            assert_eq!(m.get_real(*r), Ok(b + 0.25 * s), "vr {r}");
+        }
+        assert!(m.set_input_derivative(vr::v_x, 2, 1.0).is_err());
+        assert!(m.set_input_derivative(vr::F_x, 1, 1.0).is_err());
+    }
 }

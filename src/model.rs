@@ -1052,33 +1052,7 @@ mod tests {
 
     #[test]
     fn every_parameter_reads_back_what_was_set() {
-        use crate::fmi::vars::Causality;
-        let mut m = ParachuteModel::new();
-        for v in VARIABLES
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter)
-        {
-            let r = v.vr;
-            match v.ty {
-                VarType::Real => {
-                    // a quarter above the start value (0.125 for a zero start) is valid for all
-                    let start: f64 = v.start.parse().unwrap();
-                    let x = if start == 0.0 { 0.125 } else { 1.25 * start };
-                    m.set_real(r, x).unwrap();
-                    assert_eq!(m.get_real(r), Ok(x), "{}", v.name);
-                }
-                VarType::Boolean => {
-                    let x = v.start != "true";
-                    m.set_boolean(r, x).unwrap();
-                    assert_eq!(m.get_boolean(r), Ok(x), "{}", v.name);
-                }
-                VarType::Integer => {
-                    m.set_integer(r, 7).unwrap();
-                    assert_eq!(m.get_integer(r), Ok(7), "{}", v.name);
-                }
-                VarType::String => unreachable!("{}", v.name),
-            }
-        }
+        crate::fmi::model::check_read_back::<super::ParachuteModel>();
     }
 
     /// The descent's t_f, t_steady and peak instants of a Co-Simulation instance \[s\].

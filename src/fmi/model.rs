@@ -145,3 +145,38 @@ pub fn load_real<M: Model>(m: &mut M, vr: u32, v: f64) -> Result<(), ReadError> 
         None => Err(format!("value reference {vr} is not a Real")),
     }
 }
+
+/// Test support for every model: sets each parameter and input of `M` to a valid value
+/// other than its start value and reads it back (Reals also through `get_reals`).
+#[cfg(test)]
+pub(crate) fn check_read_back<M: Model>() {
+    use super::vars::Causality;
+    let mut m = M::new();
+    let settable =
+        |v: &&super::vars::VarInfo| matches!(v.causality, Causality::Parameter | Causality::Input);
+    for v in M::DESCRIPTION.variables.iter().filter(settable) {
+        let r = v.vr;
+        match v.ty {
+            VarType::Real => {
+                // a quarter above the start value (0.125 for a zero start) is valid for all
+                let start: f64 = v.start.parse().unwrap();
+                let x = if start == 0.0 { 0.125 } else { 1.25 * start };
+                m.set_real(r, x).unwrap();
+                assert_eq!(m.get_real(r), Ok(x), "{}", v.name);
+                let mut one = [f64::NAN];
+                m.get_reals(&[r], &mut one).unwrap();
+                assert_eq!(one, [x], "{}", v.name);
+            }
+            VarType::Boolean => {
+                let x = v.start != "true";
+                m.set_boolean(r, x).unwrap();
+                assert_eq!(m.get_boolean(r), Ok(x), "{}", v.name);
+            }
+            VarType::Integer => {
+                m.set_integer(r, 7).unwrap();
+                assert_eq!(m.get_integer(r), Ok(7), "{}", v.name);
+            }
+            VarType::String => unreachable!("{}", v.name),
+        }
+    }
+}
