@@ -321,7 +321,20 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
             None => none.push(format!("`{f}`")),
         }
     }
-    writeln!(md, "\n## Not recorded yet\n\n{unrecorded} of the {} mutants that src/ has now: the rest of the partly recorded modules above, and {}. `cargo xtask mutants --file FILE` records a module; with no arguments it runs the whole of src/ (but src/reference and src/paper.rs, the test oracles).\n\nNo mutants at all (declarations only): {}.", now.len(), if missing.is_empty() { "no other module".to_string() } else { missing.join(", ") }, none.join(", ")).unwrap();
+    let where_ = if missing.is_empty() {
+        "no other module".to_string()
+    } else {
+        missing.join(", ")
+    };
+    let summary = if unrecorded == 0 {
+        format!(
+            "None: every one of the {} mutants that src/ has now is recorded.",
+            now.len()
+        )
+    } else {
+        format!("{unrecorded} of the {} mutants that src/ has now: the rest of the partly recorded modules above, and {where_}.", now.len())
+    };
+    writeln!(md, "\n## Not recorded yet\n\n{summary} `cargo xtask mutants --file FILE` records a module; with no arguments it runs the whole of src/ (but src/reference and src/paper.rs, the test oracles).\n\nNo mutants at all (declarations only): {}.", none.join(", ")).unwrap();
     std::fs::write(root().join("docs/testing.md"), md).map_err(|e| e.to_string())?;
     if unexplained.is_empty() {
         Ok(())
