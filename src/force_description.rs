@@ -2,4 +2,5 @@
 //! variable table, value references (`vr::v_x`, ...), start values, enumerations and
 //! the `DESCRIPTION` the FMI layer reads.
 use crate::fmi::vars::{Causality, Description, Initial, VarInfo, VarType, Variability};
+use crate::fmi2::state::settable_in;
 include!(concat!(env!("OUT_DIR"), "/force_description.rs"));

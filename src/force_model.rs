@@ -14,10 +14,9 @@ use crate::fmi::model::{
 };
 use crate::fmi::vars::Description;
 use crate::force_description::{start, vr, DESCRIPTION};
-use crate::physics::force::{ForceElement, InputPath, LineStretch};
+use crate::physics::force::{ForceElement, InputPath, LineStretch, Stage};
 use crate::physics::params::{non_negative, positive, CanopyChoice, Sizing};
 use crate::physics::Canopy;
-use std::borrow::Cow;
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process. The
 /// FMU binary (fmus/parachute_force) exports the same functions under their C names.
@@ -135,7 +134,7 @@ pub struct ParachuteForceModel {
 /// The values at the current instant.
 struct Now<'a> {
     /// The element, with a pending line stretch applied (then a copy).
-    el: Cow<'a, ForceElement>,
+    el: &'a ForceElement,
     t: f64,
     /// The drag force and its magnitude of the current inputs.
     F: [f64; 3],
@@ -148,7 +147,7 @@ struct Now<'a> {
 impl<'a> Now<'a> {
     /// The values of element `el` at `t` with the inputs `d`.
     #[inline]
-    fn new(el: Cow<'a, ForceElement>, t: f64, d: &Drive) -> Self {
+    fn new(el: &'a ForceElement, t: f64, d: &Drive) -> Self {
         let (F, F_D) = el.drag(t, &d.v, d.rho);
         let (F_max, t_O) = el.shock_with(t, F_D);
         Now {
@@ -164,7 +163,7 @@ impl<'a> Now<'a> {
     /// Output or calculated parameter `r` (None: `r` is neither).
     #[inline]
     fn output(&self, r: u32) -> Option<f64> {
-        let el = &self.el;
+        let el = self.el;
         // Only t_ls and t_f read the line stretch (zeros while stowed). Copying it out of its
         // Option before the match, for every value asked for, cost the outputs of a master's
         // hot path (F_x, F_y, F_z, F_D) about ten instructions each, a tenth of fmi2GetReal
@@ -213,19 +212,14 @@ fn log_filled(events: EventSink<'_>, ls: &LineStretch) {
 
 impl ParachuteForceModel {
     /// The values at the current time: the element as it stands, with a pending line
-    /// stretch (deploy true, still stowed) applied, not committed.
+    /// stretch (deploy true, still stowed) applied in a copy in `slot`, not committed.
     #[inline]
-    fn now(&self) -> Result<Now<'_>, String> {
-        Ok(Now::new(self.element()?, self.t, &self.drive))
-    }
-
-    /// The element with a pending line stretch applied.
-    #[inline]
-    fn element(&self) -> Result<Cow<'_, ForceElement>, String> {
-        match &self.running {
-            Some((_, el)) if !pending(el, &self.drive) => Ok(Cow::Borrowed(el)),
-            _ => Ok(Cow::Owned(self.pending_element()?)),
-        }
+    fn now<'a>(&'a self, slot: &'a mut Option<ForceElement>) -> Result<Now<'a>, String> {
+        let el = match &self.running {
+            Some((_, el)) if !pending(el, &self.drive) => el,
+            _ => slot.insert(self.pending_element()?),
+        };
+        Ok(Now::new(el, self.t, &self.drive))
     }
 
     /// The element with a pending line stretch applied at the current time (before
@@ -387,23 +381,27 @@ impl Model for ParachuteForceModel {
     fn get_real(&mut self, r: u32) -> Result<f64, String> {
         match self.stored(r) {
             Some(v) => Ok(v),
-            None => self.now()?.output(r).ok_or_else(|| no_value(r)),
+            None => self.now(&mut None)?.output(r).ok_or_else(|| no_value(r)),
         }
     }
 
     #[inline]
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        // a master's hot path: the current instant once for all the outputs asked for
-        let mut now: Option<Now> = None;
-        for (r, out) in vrs.iter().zip(values.iter_mut()) {
-            *out = match self.stored(*r) {
-                Some(v) => v,
-                None => match &now {
-                    Some(n) => n.output(*r),
-                    None => now.insert(self.now()?).output(*r),
+        match &self.running {
+            // a master's hot path: the current instant once for all the values asked for
+            Some((_, el)) if !pending(el, &self.drive) => {
+                let now = Now::new(el, self.t, &self.drive);
+                for (r, out) in vrs.iter().zip(values) {
+                    let v = now.output(*r).or_else(|| self.stored(*r));
+                    *out = v.ok_or_else(|| no_value(*r))?;
                 }
-                .ok_or_else(|| no_value(*r))?,
-            };
+            }
+            // before initialization or with a line stretch pending: one by one
+            _ => {
+                for (r, out) in vrs.iter().zip(values) {
+                    *out = self.get_real(*r)?;
+                }
+            }
         }
         Ok(())
     }
@@ -413,7 +411,8 @@ impl Model for ParachuteForceModel {
             vr::canopy => Ok(self.params.canopy),
             vr::canopy_no => Ok(self.params.canopy_no),
             vr::phase => {
-                let now = self.now()?;
+                let mut slot = None;
+                let now = self.now(&mut slot)?;
                 Ok(now.el.stage(now.t) as i32)
             }
             _ => Err(format!("Integer value reference {r} has no value")),
@@ -595,6 +594,12 @@ impl CoSimulation for ParachuteForceModel {
         let Some((_, el)) = &mut self.running else {
             return Err("not initialized".into());
         };
+        // after filling with held inputs F_D is constant over the step, and commit has just
+        // recorded it: nothing to follow (a master's usual step)
+        if path.is_held() && el.stage(t) == Stage::Inflated {
+            self.t = t_end;
+            return Ok(());
+        }
         // advance refuses a path (a negative density) before it changes the element
         el.advance(&path, t_end).map_err(|e| e.to_string())?;
         if let Some(ls) = &el.deployed {
@@ -727,10 +732,12 @@ mod tests {
         assert_eq!(seen.len(), 1, "{seen:?}");
         assert!(seen[0].starts_with("line stretch at t = 1.5 s with airspeed "));
         assert!(seen[0].ends_with(&format!(": filling time t_f = {t_f} s")));
-        // a step that ends exactly at the end of filling reports it, the next one does not
+        // a step that ends exactly at the end of filling reports it, the next one does not,
+        // also when it follows its inputs along a slope (a held one is not followed at all)
         m.do_step(1.5 + t_f, &mut |a| seen.push(a.to_string()))
             .unwrap();
         assert_eq!(seen[1..], [format!("canopy filled at t = {} s", 1.5 + t_f)]);
+        m.set_input_derivative(vr::v_z, 1, -1.0).unwrap();
         m.do_step(1.5 + 2.0 * t_f, &mut |a| seen.push(a.to_string()))
             .unwrap();
         assert_eq!(seen.len(), 2, "{seen:?}");
@@ -795,5 +802,23 @@ mod tests {
         }
         assert!(m.set_input_derivative(vr::v_x, 2, 1.0).is_err());
         assert!(m.set_input_derivative(vr::F_x, 1, 1.0).is_err());
+    }
+
+    #[test]
+    fn after_filling_a_slope_of_any_one_input_is_followed() {
+        // a step after filling with held inputs follows nothing: one slope must undo that
+        use crate::fmi::model::{CoSimulation, Interface, Model};
+        use crate::force_description::vr;
+        for r in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
+            let mut m = super::ParachuteForceModel::new();
+            m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+            m.do_step(10.0, &mut |_| {}).unwrap();
+            assert_eq!(m.get_integer(vr::phase), Ok(2), "inflated");
+            let before = m.get_real(r).unwrap();
+            // exact in binary over a step of 0.25 s
+            m.set_input_derivative(r, 1, -0.5).unwrap();
+            m.do_step(10.25, &mut |_| {}).unwrap();
+            assert_eq!(m.get_real(r), Ok(before - 0.125), "vr {r}");
+        }
     }
 }

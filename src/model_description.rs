@@ -2,4 +2,5 @@
 //! table, value references (`vr::m`, ...), start values (`start::m`, ...), enumerations and
 //! the `DESCRIPTION` the FMI layer reads.
 use crate::fmi::vars::{Causality, Description, Initial, VarInfo, VarType, Variability};
+use crate::fmi2::state::settable_in;
 include!(concat!(env!("OUT_DIR"), "/model_description.rs"));

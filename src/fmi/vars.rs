@@ -58,12 +58,17 @@ pub struct VarInfo {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: &'static str,
+    /// The FMI 2.0 states in which the variable may be set, a mask of
+    /// [`State`](crate::fmi2::state::State) bits: build.rs writes
+    /// [`settable_in`](crate::fmi2::state::settable_in) of the variable's causality,
+    /// variability and initial.
+    pub settable: u32,
 }
 
 impl VarInfo {
     /// Whether `v` lies within min and max (NaN never does).
     pub fn in_range(&self, v: f64) -> bool {
-        self.min.is_none_or(|lo| v >= lo) && self.max.is_none_or(|hi| v <= hi) && !v.is_nan()
+        v >= self.min.unwrap_or(f64::NEG_INFINITY) && v <= self.max.unwrap_or(f64::INFINITY)
     }
 }
 

@@ -5,7 +5,7 @@
 use super::state::{Func, Scope, State};
 use crate::fmi::bytes::{self, Reader, Writer};
 use crate::fmi::model::{lookup, CoSimulation, EventInfo, Interface, Model, ModelExchange};
-use crate::fmi::vars::{Causality, Initial, LogCategory, VarInfo, VarType, Variability};
+use crate::fmi::vars::{Causality, LogCategory, VarInfo, VarType};
 use std::fmt;
 
 /// fmi2Status.
@@ -292,26 +292,7 @@ impl<M: Model> Instance<M> {
 
     #[inline]
     fn settable(&self, v: &VarInfo) -> bool {
-        match self.state {
-            // never a constant, also not in InitializationMode (FMI 2.0 sections 3.2.3 and
-            // 4.2.4); initial approx only before initialization
-            State::Instantiated | State::InitializationMode => {
-                v.variability != Variability::Constant
-                    && (v.causality == Causality::Input
-                        || v.initial == Initial::Exact
-                        || (v.initial == Initial::Approx && self.state == State::Instantiated))
-            }
-            State::StepComplete | State::EventMode => {
-                v.causality == Causality::Input
-                    || (v.causality == Causality::Parameter
-                        && v.variability == Variability::Tunable)
-            }
-            // discrete inputs change only at events (FMI 2.0 section 3.2.3)
-            State::ContinuousTimeMode => {
-                v.causality == Causality::Input && v.variability == Variability::Continuous
-            }
-            _ => false,
-        }
+        v.settable & self.state.bit() != 0
     }
 
     #[cold]
@@ -350,8 +331,7 @@ impl<M: Model> Instance<M> {
     /// Ok if every value is finite, else an error naming the first variable that is not.
     #[inline]
     fn all_finite(vrs: &[u32], values: &[f64]) -> CallResult {
-        // one pass without a branch per value: the normal case is that all are finite
-        if values.iter().fold(true, |ok, v| ok & v.is_finite()) {
+        if values.iter().all(|v| v.is_finite()) {
             Ok(Done::Ok)
         } else {
             Err(Self::non_finite(vrs, values))
@@ -774,6 +754,7 @@ impl<M: ModelExchange> Instance<M> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::vars::{Initial, Variability};
     use crate::model::ParachuteModel;
 
     /// An instance of `M` with a silent logger, not initialized.
@@ -881,16 +862,13 @@ mod tests {
     /// What an instance logged: (status, category, message).
     type Logged = std::rc::Rc<std::cell::RefCell<Vec<(Status, String, String)>>>;
 
-    /// A Co-Simulation instance of the default parachute, instantiated with `logging_on`,
+    /// A Co-Simulation instance of the default parachute, instantiated with logging off,
     /// whose log lands in the returned list.
-    fn logging(logging_on: bool) -> (Instance<ParachuteModel>, Logged) {
+    fn logging() -> (Instance<ParachuteModel>, Logged) {
         let logged = Logged::default();
         let sink = logged.clone();
         let log: LogFn = Box::new(move |s, c, m| sink.borrow_mut().push((s, c.into(), m.into())));
-        (
-            Instance::new(Interface::CoSimulation, log, logging_on),
-            logged,
-        )
+        (Instance::new(Interface::CoSimulation, log, false), logged)
     }
 
     /// The categories logged since the last call, emptied.
@@ -900,13 +878,11 @@ mod tests {
 
     #[test]
     fn each_category_logs_only_while_it_is_switched_on() {
-        let (mut i, logged) = logging(false);
-        let setup = |i: &mut Instance<ParachuteModel>| {
-            i.call(Func::SetupExperiment, |i| {
-                i.setup_experiment(None, 0.0, None)
-            })
-        };
-        assert_eq!(setup(&mut i), Status::Ok);
+        let (mut i, logged) = logging();
+        let setup = i.call(Func::SetupExperiment, |i| {
+            i.setup_experiment(None, 0.0, None)
+        });
+        assert_eq!(setup, Status::Ok);
         assert!(categories(&logged).is_empty(), "logging off");
         // one category on: it logs, the others stay off although logging is now on
         i.set_debug_logging(true, &["logCalls"]).unwrap();
@@ -963,6 +939,7 @@ mod tests {
             min: None,
             max: None,
             description: "",
+            settable: crate::fmi2::state::settable_in(causality, variability, initial),
         }
     }
 

@@ -1,5 +1,8 @@
 //! The FMI 2.0 state machines (sections 3.2.3 and 4.2.4 of the standard) as one table: for
-//! every function, the bit mask of the states it may be called in.
+//! every function, the bit mask of the states it may be called in; for every kind of
+//! variable, the mask of the states it may be set in.
+
+use crate::fmi::vars::{Causality, Initial, Variability};
 
 /// An instance's state. Each is one bit so that a function's allowed states are a mask.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +56,33 @@ impl State {
 }
 
 use State::*;
+
+/// The states in which fmi2Set* may set a variable of this causality, variability and
+/// initial (FMI 2.0 sections 3.2.3 and 4.2.4), as a mask of [`State`] bits. build.rs puts it
+/// in every variable's [`VarInfo::settable`](crate::fmi::vars::VarInfo::settable), so that the
+/// check on a master's hot path is one AND.
+pub const fn settable_in(c: Causality, v: Variability, i: Initial) -> u32 {
+    let input = matches!(c, Causality::Input);
+    let constant = matches!(v, Variability::Constant);
+    let (exact, approx) = (matches!(i, Initial::Exact), matches!(i, Initial::Approx));
+    let tunable = matches!(c, Causality::Parameter) && matches!(v, Variability::Tunable);
+    let mut mask = 0;
+    // never a constant, also not in InitializationMode; initial approx only before it
+    if !constant && (input || exact || approx) {
+        mask |= Instantiated as u32;
+    }
+    if !constant && (input || exact) {
+        mask |= InitializationMode as u32;
+    }
+    if input || tunable {
+        mask |= StepComplete as u32 | EventMode as u32;
+    }
+    // discrete inputs change only at events
+    if input && matches!(v, Variability::Continuous) {
+        mask |= ContinuousTimeMode as u32;
+    }
+    mask
+}
 
 const fn m(states: &[State]) -> u32 {
     let mut mask = 0;
@@ -216,5 +246,18 @@ mod tests {
         assert!(!Func::Reset.allowed_in(Fatal));
         assert!(Func::FreeInstance.allowed_in(Terminated));
         assert!(!Func::Terminate.allowed_in(Instantiated));
+    }
+
+    /// build.rs writes each variable's mask from its own causality, variability and initial.
+    #[test]
+    fn every_generated_mask_is_the_rule_for_its_variable() {
+        let tables = [
+            crate::model_description::DESCRIPTION.variables,
+            crate::force_description::DESCRIPTION.variables,
+        ];
+        for v in tables.iter().flat_map(|t| t.iter()) {
+            let want = settable_in(v.causality, v.variability, v.initial);
+            assert_eq!(v.settable, want, "{}", v.name);
+        }
     }
 }

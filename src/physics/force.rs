@@ -86,8 +86,8 @@ impl InputPath {
     }
 
     /// Whether the inputs are held (no slope at all).
-    fn is_held(&self) -> bool {
-        self.dv == [0.0; 3] && self.drho == 0.0
+    pub fn is_held(&self) -> bool {
+        self.dv[0] == 0.0 && self.dv[1] == 0.0 && self.dv[2] == 0.0 && self.drho == 0.0
     }
 }
 
