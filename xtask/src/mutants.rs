@@ -83,14 +83,15 @@ fn module(line: &str) -> String {
 }
 
 /// The surviving mutants shown equivalent: "file:line:column: description | reason" lines,
-/// as cargo-mutants names them (a line moved by an edit must be recorded again).
+/// as cargo-mutants names them (a line moved by an edit must be recorded again). The last
+/// " | " ends the mutant: a description may hold one ("replace | with ^"), a reason may not.
 fn equivalents() -> Vec<(String, String)> {
     let text =
         std::fs::read_to_string(root().join("docs/mutants-equivalent.txt")).unwrap_or_default();
     text.lines()
         .filter(|l| !l.starts_with('#') && l.contains(" | "))
         .filter_map(|l| {
-            l.split_once(" | ")
+            l.rsplit_once(" | ")
                 .map(|(m, why)| (m.trim().to_string(), why.trim().to_string()))
         })
         .collect()
