@@ -298,12 +298,13 @@ fn write_canopies(rows: &[CanopyRow]) {
     std::fs::write(dest, out).unwrap();
 }
 
-/// A min or max attribute as Rust (`Some(1e-3)` or `None`); it must be a finite number.
-fn bound(name: &str, what: &str, v: &Option<String>) -> String {
+/// A min or max attribute as Rust (`1e-3`; none: the infinity `open`); it must be a finite
+/// number.
+fn bound(name: &str, what: &str, v: &Option<String>, open: &str) -> String {
     match v {
-        None => "None".into(),
+        None => open.into(),
         Some(s) => match s.parse::<f64>() {
-            Ok(x) if x.is_finite() => format!("Some({x:?})"),
+            Ok(x) if x.is_finite() => format!("{x:?}"),
             _ => fail(format!("{name}: {what} = {s:?} is not a finite number")),
         },
     }
@@ -623,8 +624,8 @@ impl Variables {
             camel(initial),
             el.unit.clone().unwrap_or_default(),
             el.start.clone().unwrap_or_default(),
-            bound(&v.name, "min", &el.min),
-            bound(&v.name, "max", &el.max),
+            bound(&v.name, "min", &el.min, "f64::NEG_INFINITY"),
+            bound(&v.name, "max", &el.max, "f64::INFINITY"),
             v.description.clone().unwrap_or_default()
         )
         .unwrap();
@@ -807,8 +808,8 @@ pub static DEPENDENCIES: &[(u32, &[u32], &[&str])] = &[
     )
 }
 
-/// Tables indexed by value reference (1 + the index in VARIABLES, 0 for none), one per
-/// base type, and the lookup function over them that fmi2GetReal calls for every value.
+/// Tables indexed by value reference (the variable in VARIABLES, or None), one per base
+/// type, and the lookup function over them that fmi2GetReal calls for every value.
 fn lookup_items(by_type: &BTreeMap<&'static str, Vec<(u32, usize)>>) -> String {
     let mut out = String::new();
     let mut arms = String::new();
@@ -820,27 +821,28 @@ fn lookup_items(by_type: &BTreeMap<&'static str, Vec<(u32, usize)>>) -> String {
                 "{ty} value references up to {len}: too sparse for a lookup table"
             ));
         }
-        let mut table = vec![0u16; len];
+        let mut table = vec!["None".to_string(); len];
         for (r, i) in entries {
-            table[r as usize] = (i + 1) as u16;
+            table[r as usize] = format!("Some(&VARIABLES[{i}])");
         }
         let name = ty.to_uppercase();
-        writeln!(out, "static LOOKUP_{name}: [u16; {len}] = {table:?};").unwrap();
+        let table = table.join(", ");
+        writeln!(
+            out,
+            "static LOOKUP_{name}: [Option<&VarInfo>; {len}] = [{table}];"
+        )
+        .unwrap();
         writeln!(arms, "        VarType::{ty} => &LOOKUP_{name},").unwrap();
     }
     writeln!(
         out,
         "/// The variable of base type `ty` with value reference `vr`, from a table indexed by the
-/// value reference (1 + its index in VARIABLES, 0 for none): fmi2GetReal calls it for
-/// every value.
+/// value reference: fmi2GetReal and fmi2SetReal call it for every value.
 #[inline]
 pub fn lookup(ty: VarType, vr: u32) -> Option<&'static VarInfo> {{
-    let table: &[u16] = match ty {{
+    let table: &[Option<&VarInfo>] = match ty {{
 {arms}    }};
-    match table.get(vr as usize) {{
-        Some(&i) if i > 0 => Some(&VARIABLES[i as usize - 1]),
-        _ => None,
-    }}
+    table.get(vr as usize).copied().flatten()
 }}"
     )
     .unwrap();

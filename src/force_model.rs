@@ -139,9 +139,6 @@ struct Now<'a> {
     /// The drag force and its magnitude of the current inputs.
     F: [f64; 3],
     F_D: f64,
-    /// The opening shock with the current F_D taken in.
-    F_max: f64,
-    t_O: f64,
 }
 
 impl<'a> Now<'a> {
@@ -149,15 +146,7 @@ impl<'a> Now<'a> {
     #[inline]
     fn new(el: &'a ForceElement, t: f64, d: &Drive) -> Self {
         let (F, F_D) = el.drag(t, &d.v, d.rho);
-        let (F_max, t_O) = el.shock_with(t, F_D);
-        Now {
-            el,
-            t,
-            F,
-            F_D,
-            F_max,
-            t_O,
-        }
+        Now { el, t, F, F_D }
     }
 
     /// Output or calculated parameter `r` (None: `r` is neither).
@@ -177,8 +166,9 @@ impl<'a> Now<'a> {
             vr::CDA => el.CDA(self.t),
             vr::t_ls => ls(|l| l.t_ls),
             vr::t_f => ls(|l| l.t_f),
-            vr::F_max => self.F_max,
-            vr::t_O => self.t_O,
+            // the opening shock with the current F_D taken in
+            vr::F_max => el.shock_with(self.t, self.F_D).0,
+            vr::t_O => el.shock_with(self.t, self.F_D).1,
             vr::D0 => el.sizing.D0,
             vr::CD0 => el.sizing.CD0,
             vr::n => el.sizing.n,
@@ -264,7 +254,7 @@ impl ParachuteForceModel {
     }
 
     /// Commits the current instant: a pending line stretch and the current F_D.
-    #[inline]
+    #[inline(always)]
     fn commit(&mut self, events: EventSink<'_>) -> Result<(), String> {
         let (t, d) = (self.t, &self.drive);
         let Some((_, el)) = &mut self.running else {
@@ -590,16 +580,17 @@ impl Model for ParachuteForceModel {
 impl CoSimulation for ParachuteForceModel {
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
         self.commit(events)?;
-        let (t, path) = (self.t, self.drive.path(self.t));
+        let t = self.t;
         let Some((_, el)) = &mut self.running else {
             return Err("not initialized".into());
         };
         // after filling with held inputs F_D is constant over the step, and commit has just
         // recorded it: nothing to follow (a master's usual step)
-        if path.is_held() && el.stage(t) == Stage::Inflated {
+        if self.drive.path(t).is_held() && el.stage(t) == Stage::Inflated {
             self.t = t_end;
             return Ok(());
         }
+        let path = self.drive.path(t);
         // advance refuses a path (a negative density) before it changes the element
         el.advance(&path, t_end).map_err(|e| e.to_string())?;
         if let Some(ls) = &el.deployed {

@@ -54,9 +54,10 @@ pub struct VarInfo {
     pub unit: &'static str,
     /// Start value as written in the XML ("" if none).
     pub start: &'static str,
-    /// The XML's min and max (Real variables): a value outside is refused by the layer.
-    pub min: Option<f64>,
-    pub max: Option<f64>,
+    /// The XML's min and max (Real variables; without one, -inf and +inf): a value outside
+    /// is refused by the layer.
+    pub min: f64,
+    pub max: f64,
     pub description: &'static str,
     /// The FMI 2.0 states in which the variable may be set, a mask of
     /// [`State`](crate::fmi2::state::State) bits: build.rs writes
@@ -68,7 +69,7 @@ pub struct VarInfo {
 impl VarInfo {
     /// Whether `v` lies within min and max (NaN never does).
     pub fn in_range(&self, v: f64) -> bool {
-        v >= self.min.unwrap_or(f64::NEG_INFINITY) && v <= self.max.unwrap_or(f64::INFINITY)
+        v >= self.min && v <= self.max
     }
 }
 

@@ -268,16 +268,18 @@ impl<M: Model> Instance<M> {
 
     #[inline]
     fn var(&self, ty: VarType, vr: u32) -> Result<&'static VarInfo, String> {
-        lookup::<M>(ty, vr).ok_or_else(|| {
-            let other = M::DESCRIPTION.variables.iter().find(|v| v.vr == vr);
-            match other {
-                Some(v) => format!(
-                    "value reference {vr} is {} of type {:?}, not {ty:?}",
-                    v.name, v.ty
-                ),
-                None => format!("unknown value reference {vr} of type {ty:?}"),
-            }
-        })
+        lookup::<M>(ty, vr).ok_or_else(|| Self::no_var(ty, vr))
+    }
+
+    #[cold]
+    fn no_var(ty: VarType, vr: u32) -> String {
+        match M::DESCRIPTION.variables.iter().find(|v| v.vr == vr) {
+            Some(v) => format!(
+                "value reference {vr} is {} of type {:?}, not {ty:?}",
+                v.name, v.ty
+            ),
+            None => format!("unknown value reference {vr} of type {ty:?}"),
+        }
     }
 
     /// Ok if variable `v` may be set in the current state (FMI 2.0 section 4.2.4).
@@ -391,7 +393,13 @@ impl<M: Model> Instance<M> {
 
     #[cold]
     fn out_of_range(v: &VarInfo, value: f64) -> String {
-        let show = |b: Option<f64>| b.map_or("-".into(), |b| b.to_string());
+        let show = |b: f64| {
+            if b.is_finite() {
+                b.to_string()
+            } else {
+                "-".into()
+            }
+        };
         format!(
             "{} = {value} is outside its range [{}, {}] (modelDescription.xml min and max)",
             v.name,
@@ -936,8 +944,8 @@ mod tests {
             declared_type: None,
             unit: "",
             start: "",
-            min: None,
-            max: None,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
             description: "",
             settable: crate::fmi2::state::settable_in(causality, variability, initial),
         }

@@ -10,7 +10,8 @@
 //! - `cross-check`: the FMU, reference results and ReadMe in the FMI cross-check layout
 //!   (`--out DIR`, default target/cross-check)
 //! - `mutants`: mutation testing with cargo-mutants, written to docs/testing.md (`--in-diff
-//!   REV`: only the mutants of what changed since REV; `--file GLOB`: only those files)
+//!   REV`: only the mutants of what changed since REV; `--since REV`: the same, recorded into
+//!   the record taken at REV; `--file GLOB`: only those files)
 //!
 //! `fmu`, `demo` and `bench` need only a Rust toolchain (and a C linker). `report`,
 //! `cross-check` and `test` drive the FMU through the `fmi` crate's importer, whose bindgen
@@ -121,7 +122,7 @@ fn main() -> ExitCode {
         Some("bench") => bench::run(flag("--quick")),
         Some("mutants") => mutants::run(&args[1..]),
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV] [--file GLOB]>"
+            "usage: cargo xtask <fmu [--require-win64] | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB]>"
                 .into(),
         ),
     };

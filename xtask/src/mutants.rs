@@ -1,10 +1,16 @@
-//! `cargo xtask mutants [--in-diff REV | --file GLOB ... [--re REGEX]] [-j N]` (or `--no-run`:
+//! `cargo xtask mutants [--in-diff REV | --since REV | --file GLOB ... [--re REGEX]] [-j N]` (or `--no-run`:
 //! docs/testing.md again from the record, after docs/mutants-equivalent.txt changed): mutation testing with cargo-mutants
 //! (installed from the crates registry on first use) over the FMU crate's src/, and
 //! docs/testing.md written from its outcomes: the score per module and every surviving mutant,
 //! each either killed since or listed in docs/mutants-equivalent.txt with why it is
 //! equivalent. `--in-diff REV` tests only the mutants of what changed since REV (what CI
 //! runs); without it the whole of src/ (the full run; docs/testing.md says how long it took).
+//! `--since REV` records an edit made after the record was taken at REV: the record and the
+//! equivalents are carried through `git diff REV` (a mutant of an unchanged line keeps its
+//! outcome under its new line number, one of a changed line is dropped), then the mutants of
+//! the changed lines run and are recorded. An unchanged line's outcome is carried on the
+//! assumption cargo-mutants' own `--in-diff` makes: that an edit elsewhere does not change
+//! whether the suite catches it; a whole-file run re-checks that.
 //!
 //! The suite each mutant runs is the crate's unit tests and the integration binary, with the
 //! two fuzzers shortened (PARACHUTE_FUZZ_SEQUENCES, PARACHUTE_STATE_FUZZ_CASES): a mutant
@@ -127,7 +133,7 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
     // a run of some mutants (--re) replaces their lines, and drops the tested modules'
     // lines of mutants the source no longer has (moved by an edit); a run of whole files
     // replaces the files' lines
-    let some = args.iter().any(|a| a == "--re");
+    let some = args.iter().any(|a| a == "--re" || a == "--since");
     let mutants: std::collections::BTreeSet<&str> = fresh
         .iter()
         .filter_map(|l| l.split_once(' '))
@@ -348,27 +354,109 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     }
 }
 
-/// `--in-diff REV` becomes cargo-mutants' `--in-diff FILE` with `git diff REV` of src/.
-fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
-    let Some(i) = args.iter().position(|a| a == "--in-diff") else {
-        return Ok(args.to_vec());
-    };
-    let rev = args.get(i + 1).ok_or("--in-diff needs a revision")?;
+/// `git diff REV` of src/ with `context` lines around each change.
+fn git_diff(rev: &str, context: &str) -> Result<String, String> {
     let out = Command::new("git")
-        .args(["diff", rev, "--", "src"])
+        .args(["diff", context, rev, "--", "src"])
         .current_dir(root())
         .output()
         .map_err(|e| format!("git diff: {e}"))?;
     if !out.status.success() {
         return Err(format!("git diff {rev} failed"));
     }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// `--in-diff REV` and `--since REV` become cargo-mutants' `--in-diff FILE` with
+/// `git diff REV` of src/.
+fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
+    let Some(i) = args.iter().position(|a| a == "--in-diff" || a == "--since") else {
+        return Ok(args.to_vec());
+    };
+    let rev = args
+        .get(i + 1)
+        .ok_or("--in-diff and --since need a revision")?;
     let dir = crate::target_dir().join("mutants");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let file = dir.join("change.diff");
-    std::fs::write(&file, &out.stdout).map_err(|e| e.to_string())?;
+    std::fs::write(&file, git_diff(rev, "-U3")?).map_err(|e| e.to_string())?;
     let mut v = args.to_vec();
+    v[i] = "--in-diff".into();
     v[i + 1] = file.display().to_string();
     Ok(v)
+}
+
+/// The hunks of a `git diff -U0`, per file: (old start, old length, new start, new length).
+type Hunks = BTreeMap<String, Vec<[u32; 4]>>;
+
+fn hunks(diff: &str) -> Hunks {
+    let mut out = Hunks::new();
+    let mut file = String::new();
+    // "-a,b" or "-a" (length 1)
+    let range = |r: &str| -> Option<[u32; 2]> {
+        let (a, b) = r.split_once(',').unwrap_or((r, "1"));
+        Some([a.parse().ok()?, b.parse().ok()?])
+    };
+    for l in diff.lines() {
+        if let Some(f) = l.strip_prefix("+++ b/") {
+            file = f.to_string();
+        } else if let Some(h) = l.strip_prefix("@@ -") {
+            let mut parts = h.split(' ');
+            let old = parts.next().and_then(range);
+            let new = parts
+                .next()
+                .and_then(|r| r.strip_prefix('+'))
+                .and_then(range);
+            if let (Some([a, b]), Some([c, d])) = (old, new) {
+                out.entry(file.clone()).or_default().push([a, b, c, d]);
+            }
+        }
+    }
+    out
+}
+
+/// Where old line `line` is after the change `hunks` (in order): None if it changed.
+fn carry_line(hunks: &[[u32; 4]], line: u32) -> Option<u32> {
+    let mut new = line;
+    for &[a, b, c, d] in hunks {
+        if b > 0 && (a..a + b).contains(&line) {
+            return None;
+        }
+        // the first old and new lines after the hunk (a length of 0 names the line before)
+        let old_end = if b > 0 { a + b } else { a + 1 };
+        let new_end = if d > 0 { c + d } else { c + 1 };
+        if line >= old_end {
+            new = line + new_end - old_end;
+        }
+    }
+    Some(new)
+}
+
+/// A record or equivalents line carried through the change: its mutant "file:line:col:"
+/// renumbered, or None if that line changed. Lines naming no mutant stay as they are.
+fn carry(hunks: &Hunks, l: &str) -> Option<String> {
+    let at = l.find("src/").unwrap_or(l.len());
+    let (head, rest) = l.split_at(at);
+    let mut it = rest.splitn(3, ':');
+    let (Some(file), Some(line), Some(tail)) = (it.next(), it.next(), it.next()) else {
+        return Some(l.to_string());
+    };
+    let (Some(h), Ok(n)) = (hunks.get(file), line.parse::<u32>()) else {
+        return Some(l.to_string());
+    };
+    carry_line(h, n).map(|n| format!("{head}{file}:{n}:{tail}"))
+}
+
+/// `--since REV`: the record and the equivalents carried from REV to the working tree.
+fn carry_record(rev: &str) -> Result<(), String> {
+    let h = hunks(&git_diff(rev, "-U0")?);
+    for f in [OUTCOMES, "docs/mutants-equivalent.txt"] {
+        let path = root().join(f);
+        let text = std::fs::read_to_string(&path).map_err(|e| format!("{f}: {e}"))?;
+        let kept: Vec<String> = text.lines().filter_map(|l| carry(&h, l)).collect();
+        std::fs::write(&path, kept.join("\n") + "\n").map_err(|e| format!("{f}: {e}"))?;
+    }
+    Ok(())
 }
 
 /// What `cargo xtask test` runs: the mutants of what the last commit changed in src/ (none
@@ -405,6 +493,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         // docs/testing.md from the record as it stands (after editing the equivalents)
         return write_doc(&["--record".into()], 0.0);
     }
+    if let Some(i) = args.iter().position(|a| a == "--since") {
+        carry_record(args.get(i + 1).ok_or("--since needs a revision")?)?;
+    }
     mutate(&diff_args(args)?)?;
     if args.iter().any(|a| a == "--in-diff") {
         // a partial run: only the verdict, no rewrite of the full run's record
@@ -432,4 +523,34 @@ pub fn run(args: &[String]) -> Result<(), String> {
         };
     }
     write_doc(args, started.elapsed().as_secs_f64())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_line_is_carried_past_insertions_deletions_and_changes() {
+        // old 3 replaced by two lines; after old 6, one line inserted; old 9-10 deleted
+        let diff = "+++ b/src/a.rs\n@@ -3 +3,2 @@\n@@ -6,0 +8 @@\n@@ -9,2 +10,0 @@\n";
+        let h = hunks(diff);
+        let a = &h["src/a.rs"];
+        let moved: Vec<Option<u32>> = (1..=12).map(|l| carry_line(a, l)).collect();
+        let want = [1, 2, 0, 5, 6, 7, 9, 10, 0, 0, 11, 12].map(|l| (l > 0).then_some(l));
+        assert_eq!(moved, want);
+        let kept = |l: &str| carry(&h, l);
+        assert_eq!(
+            kept("caught src/a.rs:7:5: replace f -> bool with true").as_deref(),
+            Some("caught src/a.rs:9:5: replace f -> bool with true")
+        );
+        assert_eq!(kept("missed src/a.rs:3:9: replace + with -"), None);
+        // another file, a run line and a comment are kept as they are
+        for l in [
+            "caught src/b.rs:3:1: x",
+            "run src/a.rs | cmd | 3",
+            "# src/a.rs:3",
+        ] {
+            assert_eq!(kept(l).as_deref(), Some(l));
+        }
+    }
 }
