@@ -1,4 +1,5 @@
-//! `cargo xtask mutants [--in-diff REV | --since REV | --file GLOB ... [--re REGEX]] [-j N]` (or `--no-run`:
+//! `cargo xtask mutants [--in-diff REV | --since REV | --file GLOB ... [--re REGEX]] [-j N]` (or `--ci`:
+//! what CI runs, see [`ci`]; or `--no-run`:
 //! docs/testing.md again from the record, after docs/mutants-equivalent.txt changed): mutation testing with cargo-mutants
 //! (installed from the crates registry on first use) over the FMU crate's src/, and
 //! docs/testing.md written from its outcomes: the score per module and every surviving mutant,
@@ -31,13 +32,19 @@ fn installed() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
+/// Installs cargo-mutants from the crates registry unless it is there.
+fn install() -> Result<(), String> {
+    if installed() {
+        return Ok(());
+    }
+    sh(Command::new(crate::cargo())
+        .args(["install", "--locked", "cargo-mutants", "--version"])
+        .arg(format!("^{VERSION}")))
+}
+
 /// Runs cargo-mutants with `args`; its outcomes land in target/mutants/mutants.out.
 fn mutate(args: &[String]) -> Result<(), String> {
-    if !installed() {
-        sh(Command::new(crate::cargo())
-            .args(["install", "--locked", "cargo-mutants", "--version"])
-            .arg(format!("^{VERSION}")))?;
-    }
+    install()?;
     let out = crate::target_dir().join("mutants");
     // nextest stops a mutant's run at its first failing test: most mutants end in a second
     let nextest = Command::new(crate::cargo())
@@ -459,36 +466,59 @@ fn carry_record(rev: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// What `cargo xtask test` runs: the mutants of what the last commit changed in src/ (none
-/// if it changed nothing there), then a fixed shard, the state machine (src/fmi2/state.rs),
-/// whose record must hold again: no mutant survives that is not listed as equivalent.
-#[cfg(feature = "importer")] // the test task is built with the importer
+/// At most this many mutants in CI's run: about 10 s each at -j 2 on the CI machine, after a
+/// 90 s baseline build.
+const CI_MUTANTS: usize = 30;
+
+/// What `cargo xtask test` runs: the mutants of the last change to src/ (the newest commit
+/// that changed src/, against its parent), the record of the newest code, which must hold
+/// again: no mutant survives that is not listed as equivalent. A change with more than
+/// [`CI_MUTANTS`] mutants runs its first shard of that size (cargo-mutants' `--shard`).
+/// `cargo xtask mutants --ci` runs the same.
 pub fn ci() -> Result<(), String> {
     let git = |args: &[&str]| {
         Command::new("git")
             .args(args)
             .current_dir(root())
             .output()
-            .is_ok_and(|o| o.status.success())
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
-    if !git(&["rev-parse", "--verify", "--quiet", "HEAD~1"]) {
+    let last = git(&["log", "-1", "--format=%H", "--", "src"]).unwrap_or_default();
+    let Some(parent) = git(&["rev-parse", "--verify", "--quiet", &format!("{last}~1")]) else {
         // a shallow clone: no previous commit to diff against
-        eprintln!("xtask: no previous commit here (a shallow clone?): no mutants of the change");
-    } else if git(&["diff", "--quiet", "HEAD~1", "--", "src"]) {
-        eprintln!("xtask: the last commit changed nothing in src/: no mutants of the change");
-    } else {
-        run(&["--in-diff".into(), "HEAD~1".into(), "-j".into(), "2".into()])?;
+        eprintln!(
+            "xtask: no parent of the last change to src/ here (a shallow clone?): no mutants"
+        );
+        return Ok(());
+    };
+    let mut args = vec!["--in-diff".to_string(), parent, "-j".into(), "2".into()];
+    install()?;
+    let listed = Command::new(crate::cargo())
+        .args(["mutants", "--list", "--package", "parachute"])
+        .args(diff_args(&args)?.iter().take(2))
+        .current_dir(root())
+        .output()
+        .map_err(|e| format!("cargo mutants --list: {e}"))?;
+    let n = String::from_utf8_lossy(&listed.stdout).lines().count();
+    let shards = n.div_ceil(CI_MUTANTS);
+    eprintln!("xtask: the last change to src/ ({last:.10}) has {n} mutants");
+    if n == 0 {
+        return Ok(());
     }
-    run(&[
-        "--file".into(),
-        "src/fmi2/state.rs".into(),
-        "-j".into(),
-        "2".into(),
-    ])
+    if shards > 1 {
+        eprintln!("xtask: running the first of {shards} shards");
+        args.extend(["--shard".into(), format!("0/{shards}")]);
+    }
+    run(&args)
 }
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let started = std::time::Instant::now();
+    if args.iter().any(|a| a == "--ci") {
+        return ci();
+    }
     if args.iter().any(|a| a == "--no-run") {
         // docs/testing.md from the record as it stands (after editing the equivalents)
         return write_doc(&["--record".into()], 0.0);
