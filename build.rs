@@ -616,7 +616,7 @@ impl Variables {
         };
         writeln!(
             self.table,
-            "    VarInfo {{ name: {:?}, vr: {}, ty: VarType::{ty}, causality: Causality::{}, variability: Variability::{}, initial: Initial::{}, declared_type: {declared}, unit: {:?}, start: {:?}, min: {}, max: {}, description: {:?}, settable: settable_in(Causality::{2}, Variability::{3}, Initial::{4}) }},",
+            "    VarInfo {{ name: {:?}, vr: {}, ty: VarType::{ty}, causality: Causality::{}, variability: Variability::{}, initial: Initial::{}, declared_type: {declared}, unit: {:?}, start: {:?}, min: {}, max: {}, description: {:?}, settable_fmi2: fmi2_settable(Causality::{2}, Variability::{3}, Initial::{4}), settable_fmi3: fmi3_settable(Causality::{2}, Variability::{3}, Initial::{4}) }},",
             v.name,
             v.value_reference,
             camel(causality),

@@ -3,7 +3,8 @@
 //!
 //! - [`physics`]: the paper's model, pure Rust.
 //! - [`fmi`], [`fmi2`]: the generic FMI layer; it names no model. [`fmi2::abi`] is the only
-//!   module with `unsafe`.
+//!   module with `unsafe`. [`fmi3`]: the FMI 3.0 layer, under construction (its state
+//!   machine so far).
 //! - [`model`]: the Parachute model behind that layer; the FMU binary (fmus/parachute) is
 //!   one [`export_fmi2!`] line.
 #![deny(unsafe_code)]
@@ -13,6 +14,7 @@
 
 pub mod fmi;
 pub mod fmi2;
+pub mod fmi3;
 pub mod force_description;
 pub mod force_model;
 pub mod model;

@@ -4,4 +4,5 @@
 
 pub mod bytes;
 pub mod model;
+pub(crate) mod table;
 pub mod vars;

@@ -60,10 +60,12 @@ pub struct VarInfo {
     pub max: f64,
     pub description: &'static str,
     /// The FMI 2.0 states in which the variable may be set, a mask of
-    /// [`State`](crate::fmi2::state::State) bits: build.rs writes
-    /// [`settable_in`](crate::fmi2::state::settable_in) of the variable's causality,
-    /// variability and initial.
-    pub settable: u32,
+    /// [`fmi2::state::State`](crate::fmi2::state::State) bits: build.rs writes
+    /// [`fmi2::state::settable_in`](crate::fmi2::state::settable_in) of the variable's
+    /// causality, variability and initial.
+    pub settable_fmi2: u32,
+    /// The same for FMI 3.0: [`fmi3::state::settable_in`](crate::fmi3::state::settable_in).
+    pub settable_fmi3: u32,
 }
 
 impl VarInfo {

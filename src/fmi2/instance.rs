@@ -294,7 +294,7 @@ impl<M: Model> Instance<M> {
 
     #[inline]
     fn settable(&self, v: &VarInfo) -> bool {
-        v.settable & self.state.bit() != 0
+        v.settable_fmi2 & self.state.bit() != 0
     }
 
     #[cold]
@@ -947,7 +947,8 @@ mod tests {
             min: f64::NEG_INFINITY,
             max: f64::INFINITY,
             description: "",
-            settable: crate::fmi2::state::settable_in(causality, variability, initial),
+            settable_fmi2: crate::fmi2::state::settable_in(causality, variability, initial),
+            settable_fmi3: crate::fmi3::state::settable_in(causality, variability, initial),
         }
     }
 

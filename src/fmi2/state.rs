@@ -55,11 +55,12 @@ impl State {
     }
 }
 
+use crate::fmi::table::mask;
 use State::*;
 
 /// The states in which fmi2Set* may set a variable of this causality, variability and
 /// initial (FMI 2.0 sections 3.2.3 and 4.2.4), as a mask of [`State`] bits. build.rs puts it
-/// in every variable's [`VarInfo::settable`](crate::fmi::vars::VarInfo::settable), so that the
+/// in every variable's [`VarInfo::settable_fmi2`](crate::fmi::vars::VarInfo::settable_fmi2), so that the
 /// check on a master's hot path is one AND.
 pub const fn settable_in(c: Causality, v: Variability, i: Initial) -> u32 {
     let input = matches!(c, Causality::Input);
@@ -84,17 +85,7 @@ pub const fn settable_in(c: Causality, v: Variability, i: Initial) -> u32 {
     mask
 }
 
-const fn m(states: &[State]) -> u32 {
-    let mut mask = 0;
-    let mut i = 0;
-    while i < states.len() {
-        mask |= states[i] as u32;
-        i += 1;
-    }
-    mask
-}
-
-const ANY_INSTANCE: u32 = m(&[
+const ANY_INSTANCE: u32 = mask![
     Instantiated,
     InitializationMode,
     EventMode,
@@ -104,7 +95,7 @@ const ANY_INSTANCE: u32 = m(&[
     StepCanceled,
     Terminated,
     Error,
-]);
+];
 /// Get* and the like: every instance state but Instantiated.
 const GETTERS: u32 = ANY_INSTANCE & !(Instantiated as u32);
 
@@ -117,65 +108,29 @@ pub enum Scope {
     ModelExchange,
 }
 
-/// The one table of fmi2 functions that take an instance: name, interface and the states
-/// each may be called in (the standard's state tables, sections 3.2.3 and 4.2.4). The enum,
-/// its list, the C names, the scopes and the masks are all generated from it.
-macro_rules! functions {
-    ($($f:ident: $scope:ident = $mask:expr;)*) => {
-        /// Every fmi2 function that takes an instance.
-        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-        pub enum Func {
-            $($f,)*
-        }
-
-        impl Func {
-            /// Every function, in the table's order.
-            pub const ALL: &'static [Func] = &[$(Func::$f,)*];
-
-            /// The states the function may be called in. These are the standard's tables,
-            /// as Reference-FMUs encode them, with one addition: the standard's "error"
-            /// state is a state of its own here (every function that reports an error
-            /// moves the instance there; Reset, FreeInstance, the getters and FMU states
-            /// stay allowed, as the standard allows them after fmi2Error).
-            pub const fn allowed(self) -> u32 {
-                match self {
-                    $(Func::$f => $mask,)*
-                }
-            }
-
-            /// The interface the function belongs to.
-            pub const fn scope(self) -> Scope {
-                match self {
-                    $(Func::$f => Scope::$scope,)*
-                }
-            }
-
-            /// The C name, for messages.
-            pub const fn name(self) -> &'static str {
-                match self {
-                    $(Func::$f => concat!("fmi2", stringify!($f)),)*
-                }
-            }
-        }
-    };
-}
-
-functions! {
+// The one table of fmi2 functions that take an instance: name, interface and the states each
+// may be called in. These are the standard's tables (sections 3.2.3 and 4.2.4), as
+// Reference-FMUs encode them, with one addition: the standard's "error" state is a state of
+// its own here (every function that reports an error moves the instance there; Reset,
+// FreeInstance, the getters and FMU states stay allowed, as the standard allows them after
+// fmi2Error).
+crate::fmi::table::function_table! {
+    "fmi2";
     SetDebugLogging: Common = ANY_INSTANCE | StepInProgress as u32;
     FreeInstance: Common = ANY_INSTANCE;
     SetupExperiment: Common = Instantiated as u32;
     EnterInitializationMode: Common = Instantiated as u32;
     ExitInitializationMode: Common = InitializationMode as u32;
-    Terminate: Common = m(&[EventMode, ContinuousTimeMode, StepComplete, StepFailed]);
+    Terminate: Common = mask![EventMode, ContinuousTimeMode, StepComplete, StepFailed];
     Reset: Common = ANY_INSTANCE;
     GetReal: Common = GETTERS;
     GetInteger: Common = GETTERS;
     GetBoolean: Common = GETTERS;
     GetString: Common = GETTERS;
-    SetReal: Common = m(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepComplete]);
-    SetInteger: Common = m(&[Instantiated, InitializationMode, EventMode, StepComplete]);
-    SetBoolean: Common = m(&[Instantiated, InitializationMode, EventMode, StepComplete]);
-    SetString: Common = m(&[Instantiated, InitializationMode, EventMode, StepComplete]);
+    SetReal: Common = mask![Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepComplete];
+    SetInteger: Common = mask![Instantiated, InitializationMode, EventMode, StepComplete];
+    SetBoolean: Common = mask![Instantiated, InitializationMode, EventMode, StepComplete];
+    SetString: Common = mask![Instantiated, InitializationMode, EventMode, StepComplete];
     GetFMUstate: Common = ANY_INSTANCE;
     SetFMUstate: Common = ANY_INSTANCE;
     FreeFMUstate: Common = ANY_INSTANCE;
@@ -183,8 +138,8 @@ functions! {
     SerializeFMUstate: Common = ANY_INSTANCE;
     DeSerializeFMUstate: Common = ANY_INSTANCE;
     GetDirectionalDerivative: Common = GETTERS;
-    SetRealInputDerivatives: CoSimulation = m(&[Instantiated, InitializationMode, StepComplete]);
-    GetRealOutputDerivatives: CoSimulation = m(&[StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    SetRealInputDerivatives: CoSimulation = mask![Instantiated, InitializationMode, StepComplete];
+    GetRealOutputDerivatives: CoSimulation = mask![StepComplete, StepFailed, StepCanceled, Terminated, Error];
     DoStep: CoSimulation = StepComplete as u32;
     CancelStep: CoSimulation = StepInProgress as u32;
     GetStatus: CoSimulation = STATUS;
@@ -192,20 +147,20 @@ functions! {
     GetIntegerStatus: CoSimulation = STATUS;
     GetBooleanStatus: CoSimulation = STATUS;
     GetStringStatus: CoSimulation = STATUS;
-    EnterEventMode: ModelExchange = m(&[EventMode, ContinuousTimeMode]);
+    EnterEventMode: ModelExchange = mask![EventMode, ContinuousTimeMode];
     NewDiscreteStates: ModelExchange = EventMode as u32;
     EnterContinuousTimeMode: ModelExchange = EventMode as u32;
     CompletedIntegratorStep: ModelExchange = ContinuousTimeMode as u32;
-    SetTime: ModelExchange = m(&[EventMode, ContinuousTimeMode]);
+    SetTime: ModelExchange = mask![EventMode, ContinuousTimeMode];
     SetContinuousStates: ModelExchange = ContinuousTimeMode as u32;
-    GetDerivatives: ModelExchange = m(&[EventMode, ContinuousTimeMode, Terminated, Error]);
-    GetEventIndicators: ModelExchange = m(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]);
-    GetContinuousStates: ModelExchange = m(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]);
-    GetNominalsOfContinuousStates: ModelExchange = m(&[Instantiated, EventMode, ContinuousTimeMode, Terminated, Error]);
+    GetDerivatives: ModelExchange = mask![EventMode, ContinuousTimeMode, Terminated, Error];
+    GetEventIndicators: ModelExchange = mask![InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error];
+    GetContinuousStates: ModelExchange = mask![InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error];
+    GetNominalsOfContinuousStates: ModelExchange = mask![Instantiated, EventMode, ContinuousTimeMode, Terminated, Error];
 }
 
 /// The CS status functions.
-const STATUS: u32 = m(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+const STATUS: u32 = mask![StepComplete, StepInProgress, StepFailed, Terminated];
 
 impl Func {
     /// Whether the function may be called in `state`.
@@ -257,7 +212,7 @@ mod tests {
         ];
         for v in tables.iter().flat_map(|t| t.iter()) {
             let want = settable_in(v.causality, v.variability, v.initial);
-            assert_eq!(v.settable, want, "{}", v.name);
+            assert_eq!(v.settable_fmi2, want, "{}", v.name);
         }
     }
 }
