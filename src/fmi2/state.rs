@@ -2,7 +2,9 @@
 //! every function, the bit mask of the states it may be called in; for every kind of
 //! variable, the mask of the states it may be set in.
 
-use crate::fmi::vars::{Causality, Initial, Variability};
+use crate::fmi::instance::Version;
+use crate::fmi::model::Interface;
+use crate::fmi::vars::{Causality, Initial, VarInfo, Variability};
 
 /// An instance's state. Each is one bit so that a function's allowed states are a mask.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -166,6 +168,79 @@ impl Func {
     /// Whether the function may be called in `state`.
     pub fn allowed_in(self, state: State) -> bool {
         self.allowed() & state.bit() != 0
+    }
+}
+
+/// FMI 2.0's state machine, for the shared [`Instance`](crate::fmi::instance::Instance).
+pub struct Fmi2;
+
+impl Version for Fmi2 {
+    type State = State;
+    type Func = Func;
+    const INSTANTIATED: State = Instantiated;
+    const INITIALIZATION_MODE: State = InitializationMode;
+    const EVENT_MODE: State = EventMode;
+    const CONTINUOUS_TIME_MODE: State = ContinuousTimeMode;
+    const TERMINATED: State = Terminated;
+
+    fn initialized(kind: Interface) -> State {
+        match kind {
+            Interface::ModelExchange => EventMode,
+            Interface::CoSimulation => StepComplete,
+        }
+    }
+
+    /// fmi2Error moves an instance to the Error state; Fatal stays Fatal.
+    fn failed(s: State) -> State {
+        if s == Fatal {
+            Fatal
+        } else {
+            Error
+        }
+    }
+
+    fn bit(s: State) -> u32 {
+        s.bit()
+    }
+
+    fn settable(v: &VarInfo) -> u32 {
+        v.settable_fmi2
+    }
+
+    fn name(f: Func) -> &'static str {
+        f.name()
+    }
+
+    fn of_interface(f: Func, kind: Interface) -> bool {
+        match f.scope() {
+            Scope::ModelExchange => kind == Interface::ModelExchange,
+            Scope::CoSimulation => kind == Interface::CoSimulation,
+            Scope::Common => true,
+        }
+    }
+
+    fn allowed_in(f: Func, s: State) -> bool {
+        f.allowed_in(s)
+    }
+
+    fn code(s: State) -> u32 {
+        s.code()
+    }
+
+    fn from_code(code: u32) -> Option<State> {
+        State::from_code(code)
+    }
+
+    fn consistent(s: State, kind: Interface, initialized: Option<Interface>) -> bool {
+        let running = initialized == Some(kind);
+        match s {
+            Instantiated | InitializationMode => initialized.is_none(),
+            StepComplete => kind == Interface::CoSimulation && running,
+            EventMode | ContinuousTimeMode => kind == Interface::ModelExchange && running,
+            Terminated => running,
+            Error => running || initialized.is_none(),
+            _ => false,
+        }
     }
 }
 

@@ -10,8 +10,10 @@
 //! instance in Terminated (section 2.3.1, "FMU State Settable"), from which fmi3Reset
 //! recovers.
 
+use crate::fmi::instance::Version;
+use crate::fmi::model::Interface;
 use crate::fmi::table::{function_table, mask};
-use crate::fmi::vars::{Causality, Initial, Variability};
+use crate::fmi::vars::{Causality, Initial, VarInfo, Variability};
 
 /// An instance's state. Each is one bit so that a function's allowed states are a mask.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -190,6 +192,80 @@ impl Func {
     /// Whether the function may be called in `state`.
     pub fn allowed_in(self, state: State) -> bool {
         self.allowed() & state.bit() != 0
+    }
+}
+
+/// The first state number in serialized FMU states: FMI 2.0's are 0 to 11, so a state
+/// serialized by the other version's FMU is refused.
+const CODE_BASE: u32 = 100;
+
+/// FMI 3.0's state machine, for the shared [`Instance`](crate::fmi::instance::Instance).
+pub struct Fmi3;
+
+impl Version for Fmi3 {
+    type State = State;
+    type Func = Func;
+    const INSTANTIATED: State = Instantiated;
+    const INITIALIZATION_MODE: State = InitializationMode;
+    const EVENT_MODE: State = EventMode;
+    const CONTINUOUS_TIME_MODE: State = ContinuousTimeMode;
+    const TERMINATED: State = Terminated;
+
+    /// Model Exchange starts in Event Mode, Co-Simulation (without event mode) in Step Mode.
+    fn initialized(kind: Interface) -> State {
+        match kind {
+            Interface::ModelExchange => EventMode,
+            Interface::CoSimulation => StepMode,
+        }
+    }
+
+    /// fmi3Error leaves every state for Terminated (section 2.3.1).
+    fn failed(_: State) -> State {
+        Terminated
+    }
+
+    fn bit(s: State) -> u32 {
+        s.bit()
+    }
+
+    fn settable(v: &VarInfo) -> u32 {
+        v.settable_fmi3
+    }
+
+    fn name(f: Func) -> &'static str {
+        f.name()
+    }
+
+    fn of_interface(f: Func, kind: Interface) -> bool {
+        match f.scope() {
+            Scope::ModelExchange => kind == Interface::ModelExchange,
+            Scope::CoSimulation => kind == Interface::CoSimulation,
+            Scope::ScheduledExecution => false,
+            Scope::Common => true,
+        }
+    }
+
+    fn allowed_in(f: Func, s: State) -> bool {
+        f.allowed_in(s)
+    }
+
+    fn code(s: State) -> u32 {
+        CODE_BASE + s.bit().trailing_zeros()
+    }
+
+    fn from_code(code: u32) -> Option<State> {
+        State::ALL.into_iter().find(|s| Self::code(*s) == code)
+    }
+
+    /// An error leaves an instance in Terminated whether or not it was initialized.
+    fn consistent(s: State, kind: Interface, initialized: Option<Interface>) -> bool {
+        let running = initialized == Some(kind);
+        match s {
+            Instantiated | InitializationMode => initialized.is_none(),
+            StepMode => kind == Interface::CoSimulation && running,
+            EventMode | ContinuousTimeMode => kind == Interface::ModelExchange && running,
+            Terminated => running || initialized.is_none(),
+        }
     }
 }
 
@@ -375,6 +451,66 @@ mod tests {
                     "{c}"
                 );
             }
+        }
+    }
+
+    /// State numbers round-trip and are none of FMI 2.0's.
+    #[test]
+    fn codes_round_trip_and_differ_from_fmi2s() {
+        for s in State::ALL {
+            assert_eq!(Fmi3::from_code(Fmi3::code(s)), Some(s));
+        }
+        for s in crate::fmi2::state::State::ALL {
+            assert_eq!(Fmi3::from_code(s.code()), None, "{s:?}");
+        }
+    }
+
+    /// The (interface, state, model initialized for) triples a run can reach: every other
+    /// is refused in a serialized state.
+    #[test]
+    fn a_serialized_state_must_be_one_a_run_can_reach() {
+        use Interface::{CoSimulation as Cs, ModelExchange as Me};
+        let reachable = [
+            (Cs, Instantiated, None),
+            (Cs, InitializationMode, None),
+            (Cs, StepMode, Some(Cs)),
+            (Cs, Terminated, Some(Cs)),
+            (Cs, Terminated, None),
+            (Me, Instantiated, None),
+            (Me, InitializationMode, None),
+            (Me, EventMode, Some(Me)),
+            (Me, ContinuousTimeMode, Some(Me)),
+            (Me, Terminated, Some(Me)),
+            (Me, Terminated, None),
+        ];
+        for kind in [Cs, Me] {
+            for s in State::ALL {
+                for init in [None, Some(Cs), Some(Me)] {
+                    let want = reachable.contains(&(kind, s, init));
+                    let got = Fmi3::consistent(s, kind, init);
+                    assert_eq!(got, want, "{kind:?} {s:?} {init:?}");
+                }
+            }
+        }
+    }
+
+    /// Initialization, an error, the interfaces.
+    #[test]
+    fn the_transitions_are_the_standards() {
+        assert_eq!(Fmi3::initialized(Interface::ModelExchange), EventMode);
+        assert_eq!(Fmi3::initialized(Interface::CoSimulation), StepMode);
+        for s in State::ALL {
+            assert_eq!(Fmi3::failed(s), Terminated);
+        }
+        let of = |f, k| Fmi3::of_interface(f, k);
+        assert!(of(Func::DoStep, Interface::CoSimulation));
+        assert!(!of(Func::DoStep, Interface::ModelExchange));
+        assert!(of(Func::SetTime, Interface::ModelExchange));
+        assert!(!of(Func::SetTime, Interface::CoSimulation));
+        assert!(of(Func::GetFloat64, Interface::ModelExchange));
+        assert!(of(Func::GetFloat64, Interface::CoSimulation));
+        for k in [Interface::ModelExchange, Interface::CoSimulation] {
+            assert!(!of(Func::ActivateModelPartition, k));
         }
     }
 

@@ -1,0 +1,725 @@
+//! One FMU instance of any FMI version: the state machine, value-reference checks, logging
+//! policy, the experiment's time and stop time, and FMU states. Safe Rust, generic over the
+//! model and over the FMI version ([`Version`]: its states and its table of functions); each
+//! version's C ABI turns pointers into the slices and strings this module takes.
+
+use super::bytes::{self, Reader, Writer};
+use super::model::{lookup, CoSimulation, EventInfo, Interface, Model, ModelExchange};
+use super::vars::{Causality, LogCategory, VarInfo, VarType};
+use std::fmt::{self, Debug};
+
+/// What an FMI version's layer tells the instance: its states and the table of its
+/// functions (each version's `state.rs`).
+pub trait Version: 'static {
+    /// An instance's state, one bit each.
+    type State: Copy + Debug + PartialEq;
+    /// A function that takes an instance.
+    type Func: Copy;
+    /// A new or reset instance.
+    const INSTANTIATED: Self::State;
+    const INITIALIZATION_MODE: Self::State;
+    const EVENT_MODE: Self::State;
+    const CONTINUOUS_TIME_MODE: Self::State;
+    const TERMINATED: Self::State;
+    /// The state initialization leaves an instance of interface `kind` in.
+    fn initialized(kind: Interface) -> Self::State;
+    /// The state a function that reports an error leaves an instance in `s` in.
+    fn failed(s: Self::State) -> Self::State;
+    fn bit(s: Self::State) -> u32;
+    /// The variable's mask of the states it may be set in.
+    fn settable(v: &VarInfo) -> u32;
+    /// The function's C name, for messages.
+    fn name(f: Self::Func) -> &'static str;
+    /// Whether the function belongs to interface `kind` (or to every interface).
+    fn of_interface(f: Self::Func, kind: Interface) -> bool;
+    /// Whether the function may be called in state `s`.
+    fn allowed_in(f: Self::Func, s: Self::State) -> bool;
+    /// The state's number in serialized FMU states, and back (None: no state's number).
+    fn code(s: Self::State) -> u32;
+    fn from_code(code: u32) -> Option<Self::State>;
+    /// Whether an instance of interface `kind` in state `s` can hold a model initialized
+    /// for `initialized` (the cross-field invariant a serialized state must satisfy).
+    fn consistent(s: Self::State, kind: Interface, initialized: Option<Interface>) -> bool;
+}
+
+/// fmi2Status and fmi3Status (FMI 3.0 has no Pending).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// What a call that did not fail answers (an error is the `Err` of [`CallResult`], so that
+/// no successful path can report fmi2Error without moving to the Error state).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Done {
+    Ok,
+    /// fmi2Discard: the information asked for is not available (status functions).
+    Discard,
+}
+
+impl From<Done> for Status {
+    fn from(d: Done) -> Status {
+        match d {
+            Done::Ok => Status::Ok,
+            Done::Discard => Status::Discard,
+        }
+    }
+}
+
+/// The result of an instance call: success, or an error message for the logger.
+pub type CallResult = Result<Done, String>;
+
+/// Where log messages go: (status, category, message). Built by the C layer around the
+/// importer's logger callback.
+pub type LogFn = Box<dyn Fn(Status, &str, &str)>;
+
+/// A saved FMU state: the model and the instance state it was in.
+#[derive(Clone, Debug)]
+pub struct Snapshot<M, S> {
+    pub model: M,
+    pub state: S,
+}
+
+/// Opaque handle of an FMU state, as the C layer hands it out: a number drawn from a
+/// per-instance counter (never an address), so a freed handle is never valid again.
+pub type Handle = usize;
+
+/// A model instance.
+pub struct Instance<M: Model, V: Version> {
+    kind: Interface,
+    log: LogFn,
+    logging_on: bool,
+    /// Whether each of the layer's [`LogCategory`]s is switched on.
+    categories: [bool; LogCategory::ALL.len()],
+    pub(crate) state: V::State,
+    pub(crate) model: M,
+    pub(crate) stop_time: Option<f64>,
+    snapshots: Vec<(Handle, Snapshot<M, V::State>)>,
+    /// The last handle handed out.
+    last_handle: Handle,
+}
+
+/// Time comparisons accept this many ulps of the larger magnitude (a master's t + h).
+fn time_slack(a: f64, b: f64) -> f64 {
+    1e3 * f64::EPSILON * a.abs().max(b.abs()).max(1.0)
+}
+
+impl<M: Model, V: Version> Instance<M, V> {
+    /// A new instance in state Instantiated with the model's start values.
+    pub fn new(kind: Interface, log: LogFn, logging_on: bool) -> Self {
+        Instance {
+            kind,
+            log,
+            logging_on,
+            categories: [logging_on; LogCategory::ALL.len()],
+            state: V::INSTANTIATED,
+            model: M::new(),
+            stop_time: None,
+            snapshots: Vec::new(),
+            last_handle: 0,
+        }
+    }
+
+    /// The current state.
+    pub fn state(&self) -> V::State {
+        self.state
+    }
+
+    #[inline]
+    pub(crate) fn category_on(&self, category: LogCategory) -> bool {
+        self.logging_on && self.categories[category as usize]
+    }
+
+    /// Logs `args` in `category` if it is switched on. Errors are always logged.
+    pub fn log(&self, status: Status, category: LogCategory, args: fmt::Arguments<'_>) {
+        if status >= Status::Error || self.category_on(category) {
+            (self.log)(status, category.name(), &args.to_string());
+        }
+    }
+
+    /// Logs an error and moves to the state the version prescribes after an error.
+    pub fn fail(&mut self, msg: &str) -> Status {
+        self.log(
+            Status::Error,
+            LogCategory::StatusError,
+            format_args!("{msg}"),
+        );
+        self.state = V::failed(self.state);
+        Status::Error
+    }
+
+    /// Runs `f` if `func` is allowed in the current state; any error is logged and moves
+    /// the instance to the state the standard prescribes after an error.
+    #[inline]
+    pub fn call(&mut self, func: V::Func, f: impl FnOnce(&mut Self) -> CallResult) -> Status {
+        // the name only on the paths that print it (it is a table lookup)
+        let name = || V::name(func);
+        if self.category_on(LogCategory::Calls) {
+            self.log(Status::Ok, LogCategory::Calls, format_args!("{}", name()));
+        }
+        if !V::of_interface(func, self.kind) {
+            let msg = format!(
+                "{}: illegal call sequence (not a function of {:?})",
+                name(),
+                self.kind
+            );
+            return self.fail(&msg);
+        }
+        if !V::allowed_in(func, self.state) {
+            let msg = format!(
+                "{}: illegal call sequence (not allowed in state {:?})",
+                name(),
+                self.state
+            );
+            return self.fail(&msg);
+        }
+        match f(self) {
+            Ok(done) => done.into(),
+            Err(msg) => self.fail(&format!("{}: {msg}", name())),
+        }
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
+        if categories.is_empty() {
+            self.logging_on = on;
+            self.categories = [on; LogCategory::ALL.len()];
+            return Ok(Done::Ok);
+        }
+        let declared = M::DESCRIPTION.log_categories;
+        for name in categories {
+            if !declared.contains(name) {
+                return Err(format!(
+                    "unknown log category {name:?} (declared: {})",
+                    declared.join(", ")
+                ));
+            }
+            // a declared category the layer never logs in is accepted and has no effect
+            if let Some(c) = LogCategory::ALL.iter().find(|c| c.name() == *name) {
+                self.categories[*c as usize] = on;
+            }
+        }
+        if on {
+            self.logging_on = true;
+        }
+        Ok(Done::Ok)
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult {
+        if !start.is_finite() {
+            return Err(format!("startTime = {start} must be finite"));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return Err(format!("tolerance = {tol} must be finite and > 0"));
+            }
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!(
+                    "stopTime = {stop} must be finite and >= startTime = {start}"
+                ));
+            }
+        }
+        self.model.setup_experiment(start, tolerance)?;
+        self.stop_time = stop;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.state = V::INITIALIZATION_MODE;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.model.exit_initialization_mode(self.kind)?;
+        self.state = V::initialized(self.kind);
+        Ok(Done::Ok)
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> CallResult {
+        self.state = V::TERMINATED;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2Reset: back to Instantiated with the start values. FMU states stay valid.
+    pub fn reset(&mut self) -> CallResult {
+        self.model = M::new();
+        self.stop_time = None;
+        self.state = V::INSTANTIATED;
+        Ok(Done::Ok)
+    }
+
+    #[inline]
+    fn var(&self, ty: VarType, vr: u32) -> Result<&'static VarInfo, String> {
+        lookup::<M>(ty, vr).ok_or_else(|| Self::no_var(ty, vr))
+    }
+
+    #[cold]
+    fn no_var(ty: VarType, vr: u32) -> String {
+        match M::DESCRIPTION.variables.iter().find(|v| v.vr == vr) {
+            Some(v) => format!(
+                "value reference {vr} is {} of type {:?}, not {ty:?}",
+                v.name, v.ty
+            ),
+            None => format!("unknown value reference {vr} of type {ty:?}"),
+        }
+    }
+
+    /// Ok if variable `v` may be set in the current state (FMI 2.0 section 4.2.4).
+    #[inline]
+    pub(crate) fn check_settable(&self, v: &VarInfo) -> Result<(), String> {
+        if self.settable(v) {
+            Ok(())
+        } else {
+            Err(self.not_settable(v))
+        }
+    }
+
+    #[inline]
+    pub(crate) fn settable(&self, v: &VarInfo) -> bool {
+        V::settable(v) & V::bit(self.state) != 0
+    }
+
+    #[cold]
+    fn not_settable(&self, v: &VarInfo) -> String {
+        format!(
+            "{} ({:?} {:?}, initial {:?}) cannot be set in state {:?}",
+            v.name, v.causality, v.variability, v.initial, self.state
+        )
+    }
+
+    /// fmi2GetReal. No value leaves non-finite: a model that computes one answers an error
+    /// that names the variable.
+    #[inline]
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        // check every reference first, then let the model answer them in one go
+        let time = M::DESCRIPTION.independent;
+        let mut has_time = false;
+        for vr in vrs {
+            self.var(VarType::Real, *vr)?;
+            has_time |= Some(*vr) == time;
+        }
+        if has_time {
+            for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+                *out = if Some(*vr) == time {
+                    self.model.time()
+                } else {
+                    self.model.get_real(*vr)?
+                };
+            }
+        } else {
+            self.model.get_reals(vrs, values)?;
+        }
+        Self::all_finite(vrs, values)
+    }
+
+    /// Ok if every value is finite, else an error naming the first variable that is not.
+    #[inline]
+    fn all_finite(vrs: &[u32], values: &[f64]) -> CallResult {
+        if values.iter().all(|v| v.is_finite()) {
+            Ok(Done::Ok)
+        } else {
+            Err(Self::non_finite(vrs, values))
+        }
+    }
+
+    #[cold]
+    fn non_finite(vrs: &[u32], values: &[f64]) -> String {
+        let i = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        let (vr, v) = (vrs[i], values[i]);
+        let name = lookup::<M>(VarType::Real, vr).map_or("?", |v| v.name);
+        format!("{name} = {v} is not finite (the parameters are outside the model's range)")
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            self.var(VarType::Integer, *vr)?;
+            *out = self.model.get_integer(*vr)?;
+        }
+        Ok(Done::Ok)
+    }
+
+    /// fmi2GetBoolean, into fmi2Boolean (C int) values.
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+            self.var(VarType::Boolean, *vr)?;
+            *out = self.model.get_boolean(*vr)? as i32;
+        }
+        Ok(Done::Ok)
+    }
+
+    /// fmi2GetString and fmi2SetString: this layer knows String variables only by their
+    /// table entry.
+    pub fn check_string_vrs(&self, vrs: &[u32]) -> CallResult {
+        if vrs.is_empty() {
+            return Ok(Done::Ok);
+        }
+        for vr in vrs {
+            self.var(VarType::String, *vr)?;
+        }
+        Err("String variables are not supported by this model".into())
+    }
+
+    /// fmi2SetReal.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.var(VarType::Real, *vr)?;
+            self.check_settable(v)?;
+            if !v.in_range(*value) {
+                return Err(Self::out_of_range(v, *value));
+            }
+            self.model.set_real(*vr, *value)?;
+        }
+        Ok(Done::Ok)
+    }
+
+    #[cold]
+    fn out_of_range(v: &VarInfo, value: f64) -> String {
+        let show = |b: f64| {
+            if b.is_finite() {
+                b.to_string()
+            } else {
+                "-".into()
+            }
+        };
+        format!(
+            "{} = {value} is outside its range [{}, {}] (modelDescription.xml min and max)",
+            v.name,
+            show(v.min),
+            show(v.max)
+        )
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.var(VarType::Integer, *vr)?;
+            self.check_settable(v)?;
+            self.model.set_integer(*vr, *value)?;
+        }
+        Ok(Done::Ok)
+    }
+
+    /// fmi2SetBoolean, from fmi2Boolean (C int) values: any non-zero value is true.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.var(VarType::Boolean, *vr)?;
+            self.check_settable(v)?;
+            self.model.set_boolean(*vr, *value != 0)?;
+        }
+        Ok(Done::Ok)
+    }
+
+    /// fmi2GetDirectionalDerivative: dv_unknown = J · dv_known, J\[i\]\[j\] = ∂unknown_i/∂known_j.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> CallResult {
+        for vr in unknowns.iter().chain(knowns) {
+            self.var(VarType::Real, *vr)?;
+        }
+        if let Some(v) = dv_known.iter().find(|v| !v.is_finite()) {
+            return Err(format!("dvKnown contains {v}"));
+        }
+        for (u, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
+            let mut sum = 0.0;
+            for (k, dv) in knowns.iter().zip(dv_known) {
+                sum += self.model.partial_derivative(*u, *k)? * dv;
+            }
+            *out = sum;
+        }
+        Self::all_finite(unknowns, dv_unknown)
+    }
+
+    /// The sink through which the model reports events: formatted and logged only when
+    /// logEvents is on.
+    fn with_events<R>(
+        &mut self,
+        f: impl FnOnce(&mut M, crate::fmi::model::EventSink<'_>) -> R,
+    ) -> R {
+        let on = self.category_on(LogCategory::Events);
+        let Instance { model, log, .. } = self;
+        let mut sink = |args: fmt::Arguments<'_>| {
+            if on {
+                log(Status::Ok, LogCategory::Events.name(), &args.to_string());
+            }
+        };
+        f(model, &mut sink)
+    }
+
+    fn find_snapshot(&self, h: Handle) -> Result<usize, String> {
+        self.snapshots
+            .iter()
+            .position(|(k, _)| *k == h)
+            .ok_or_else(|| {
+                format!("FMU state {h:#x} does not belong to this instance (or was freed)")
+            })
+    }
+
+    fn store_snapshot(
+        &mut self,
+        existing: Option<Handle>,
+        snap: Snapshot<M, V::State>,
+    ) -> Result<Handle, String> {
+        if let Some(h) = existing {
+            let i = self.find_snapshot(h)?;
+            self.snapshots[i].1 = snap;
+            return Ok(h);
+        }
+        // handles count up from 1 and are never reused; a wrap-around would take 2^64 calls
+        self.last_handle = self.last_handle.wrapping_add(1).max(1);
+        self.snapshots.push((self.last_handle, snap));
+        Ok(self.last_handle)
+    }
+
+    /// fmi2GetFMUstate: a new state, or `existing` overwritten.
+    pub fn get_fmu_state(&mut self, existing: Option<Handle>) -> Result<Handle, String> {
+        let snap = Snapshot {
+            model: self.model.clone(),
+            state: self.state,
+        };
+        self.store_snapshot(existing, snap)
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_fmu_state(&mut self, h: Handle) -> CallResult {
+        let i = self.find_snapshot(h)?;
+        let snap = &self.snapshots[i].1;
+        self.model = snap.model.clone();
+        self.state = snap.state;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2FreeFMUstate.
+    pub fn free_fmu_state(&mut self, h: Handle) -> CallResult {
+        let i = self.find_snapshot(h)?;
+        self.snapshots.swap_remove(i);
+        Ok(Done::Ok)
+    }
+
+    /// The bytes of a state (fmi2SerializedFMUstateSize and fmi2SerializeFMUstate).
+    pub fn serialize_fmu_state(&self, h: Handle) -> Result<Vec<u8>, String> {
+        let snap = &self.snapshots[self.find_snapshot(h)?].1;
+        let mut w = Writer::default();
+        w.u32(self.kind as u32);
+        w.u32(V::code(snap.state));
+        snap.model.save(&mut w);
+        Ok(bytes::frame(M::DESCRIPTION.guid, &w.buf))
+    }
+
+    /// fmi2DeSerializeFMUstate: a new state, or `existing` overwritten. The bytes are
+    /// untrusted: a state is accepted only if some run could have reached it.
+    pub fn deserialize_fmu_state(
+        &mut self,
+        data: &[u8],
+        existing: Option<Handle>,
+    ) -> Result<Handle, String> {
+        let payload = bytes::unframe(M::DESCRIPTION.guid, data)?;
+        let mut r = Reader::new(payload);
+        let kind = r.u32()?;
+        if kind != self.kind as u32 {
+            return Err(format!(
+                "serialized FMU state is of interface {kind}, this instance is {:?} ({})",
+                self.kind, self.kind as u32
+            ));
+        }
+        let code = r.u32()?;
+        let state = V::from_code(code)
+            .ok_or_else(|| format!("serialized FMU state has an invalid instance state {code}"))?;
+        let model = M::load(&mut r, self.kind)?;
+        r.finish()?;
+        if !V::consistent(state, self.kind, model.initialized()) {
+            return Err(format!(
+                "serialized FMU state is inconsistent: instance state {state:?} with a model {}",
+                match model.initialized() {
+                    Some(i) => format!("initialized for {i:?}"),
+                    None => "not initialized".into(),
+                }
+            ));
+        }
+        self.store_snapshot(existing, Snapshot { model, state })
+    }
+}
+
+impl<M: CoSimulation, V: Version> Instance<M, V> {
+    /// fmi2DoStep: the step must start at the FMU's time (to rounding), have h > 0, end at a
+    /// finite time and at or before a defined stop time.
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let t_end = t + h;
+        if !(t_end.is_finite() && h > 0.0) {
+            return Err(format!(
+                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, h > 0, and end at a finite time"
+            ));
+        }
+        let now = self.model.time();
+        // a master that adds h as the FMU does passes the FMU's time exactly
+        if t != now && (t - now).abs() > time_slack(t, now) {
+            return Err(format!(
+                "currentCommunicationPoint = {t} is not the FMU's current time {now}"
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t_end > stop + time_slack(t_end, stop) {
+                return Err(format!(
+                    "the step to {t_end} passes the defined stopTime = {stop}"
+                ));
+            }
+        }
+        self.with_events(|model, sink| model.do_step(t_end, sink))?;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2GetRealOutputDerivatives.
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> CallResult {
+        for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
+            let v = self.var(VarType::Real, *vr)?;
+            if v.causality != Causality::Output {
+                return Err(format!("{} is not an output", v.name));
+            }
+            *out = self.model.output_derivative(*vr, *order)?;
+        }
+        Self::all_finite(vrs, values)
+    }
+
+    /// fmi2SetRealInputDerivatives.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.var(VarType::Real, *vr)?;
+            if v.causality != Causality::Input {
+                return Err(format!("{} is not an input", v.name));
+            }
+            if !value.is_finite() {
+                return Err(format!(
+                    "the derivative of {} must be finite, not {value}",
+                    v.name
+                ));
+            }
+            self.model.set_input_derivative(*vr, *order, *value)?;
+        }
+        Ok(Done::Ok)
+    }
+}
+
+impl<M: ModelExchange, V: Version> Instance<M, V> {
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(format!("time = {t} must be finite"));
+        }
+        self.model.set_time(t)?;
+        Ok(Done::Ok)
+    }
+
+    fn check_nx(n: usize, want: usize, what: &str) -> Result<(), String> {
+        if n == want {
+            Ok(())
+        } else {
+            Err(format!("{what}: {n} elements given, the model has {want}"))
+        }
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        Self::check_nx(x.len(), M::DESCRIPTION.n_states, "nx")?;
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(format!("continuous state value {v} must be finite"));
+        }
+        self.model.set_continuous_states(x)?;
+        Ok(Done::Ok)
+    }
+
+    /// A model answer of `n` values, checked finite.
+    fn states_out(
+        &mut self,
+        x: &mut [f64],
+        n: usize,
+        what: &str,
+        f: fn(&mut M, &mut [f64]) -> Result<(), String>,
+    ) -> CallResult {
+        Self::check_nx(x.len(), n, what)?;
+        f(&mut self.model, x)?;
+        match x.iter().position(|v| !v.is_finite()) {
+            None => Ok(Done::Ok),
+            Some(i) => Err(format!("{what}: element {i} is {} (not finite)", x[i])),
+        }
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        self.states_out(x, M::DESCRIPTION.n_states, "nx", M::continuous_states)
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn nominals(&mut self, x: &mut [f64]) -> CallResult {
+        self.states_out(x, M::DESCRIPTION.n_states, "nx", M::nominals)
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        self.states_out(dx, M::DESCRIPTION.n_states, "nx", M::derivatives)
+    }
+
+    /// fmi2GetEventIndicators.
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> CallResult {
+        self.states_out(
+            z,
+            M::DESCRIPTION.n_event_indicators,
+            "ni",
+            M::event_indicators,
+        )
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.state = V::EVENT_MODE;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.state = V::CONTINUOUS_TIME_MODE;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2NewDiscreteStates.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, String> {
+        self.with_events(|model, sink| model.event_update(sink))
+    }
+
+    /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation).
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
+        let enter = self.with_events(|model, sink| model.completed_integrator_step(sink))?;
+        Ok((enter, false))
+    }
+}
