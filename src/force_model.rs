@@ -396,6 +396,54 @@ impl Model for ParachuteForceModel {
         Ok(())
     }
 
+    /// ∂unknown/∂known at the current instant (a pending line stretch applied) for the
+    /// Real inputs v_x, v_y, v_z and rho: Eq. 4 differentiated for F and F_D, F_D's for
+    /// F_max where the current F_D is the maximum (at the kink where it was just recorded,
+    /// the right derivative), and -t_f·v_j/|v|² for t_f where the
+    /// current v fixes it (a line stretch pending now; Eq. 2). (CDA)(t), t_ls, t_O and the
+    /// calculated parameters do not depend on the inputs.
+    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String> {
+        let j = match known {
+            vr::v_x => Some(0),
+            vr::v_y => Some(1),
+            vr::v_z => Some(2),
+            vr::rho => None,
+            _ => {
+                return Err(format!(
+                    "value reference {known} is not a known of the partial derivatives (v_x, v_y, v_z, rho)"
+                ))
+            }
+        };
+        let d = self.drive;
+        // before initialization or with a line stretch pending, the current v fixes t_f
+        let copied = self.running.as_ref().is_none_or(|(_, el)| pending(el, &d));
+        let mut slot = None;
+        let now = self.now(&mut slot)?;
+        let p = now.el.drag_partials(now.t, &d.v, d.rho);
+        let dF_D = j.map_or(p.dF_D_drho, |j| p.dF_D_dv[j]);
+        let dF = |i: usize| j.map_or(p.dF_drho[i], |j| p.dF_dv[i][j]);
+        let stretched_now = copied && now.el.deployed.is_some();
+        Ok(match unknown {
+            vr::F_x => dF(0),
+            vr::F_y => dF(1),
+            vr::F_z => dF(2),
+            vr::F_D => dF_D,
+            // at the maximum (a new one, or the one just recorded: a kink) F_max follows F_D
+            vr::F_max if now.el.deployed.is_some() && now.F_D >= now.el.F_max => dF_D,
+            vr::t_f if stretched_now => match (j, &now.el.deployed) {
+                (Some(j), Some(ls)) => -ls.t_f * d.v[j] / (ls.V * ls.V),
+                _ => 0.0,
+            },
+            vr::F_max | vr::t_f | vr::CDA | vr::t_ls | vr::t_O => 0.0,
+            vr::D0 | vr::CD0 | vr::n | vr::beta | vr::CDA0 => 0.0,
+            _ => {
+                return Err(format!(
+                    "value reference {unknown} is not an output or calculated parameter"
+                ))
+            }
+        })
+    }
+
     fn get_integer(&mut self, r: u32) -> Result<i32, String> {
         match r {
             vr::canopy => Ok(self.params.canopy),
@@ -694,14 +742,125 @@ mod tests {
     }
 
     #[test]
-    fn no_partial_or_output_derivatives_are_offered() {
-        // providesDirectionalDerivative="false", maxOutputDerivativeOrder="0": the layer's
-        // default answers
+    fn no_output_derivatives_are_offered() {
+        // maxOutputDerivativeOrder="0": the layer's default answer
         use crate::fmi::model::{CoSimulation, Model};
         use crate::force_description::vr;
         let mut m = super::ParachuteForceModel::new();
-        assert!(m.partial_derivative(vr::F_x, vr::v_x).is_err());
         assert!(m.output_derivative(vr::F_x, 1).is_err());
+    }
+
+    /// A model at `t` with inputs `v`, `rho`, initialized for Co-Simulation at 0 with a line
+    /// stretch at `t_ls` (None: deploy stays false; a later one is pending at `t_ls`).
+    fn at(t_ls: Option<f64>, t: f64, v: [f64; 3], rho: f64) -> super::ParachuteForceModel {
+        use crate::fmi::model::{CoSimulation, Interface, Model};
+        use crate::force_description::vr;
+        let mut m = super::ParachuteForceModel::new();
+        m.set_boolean(vr::deploy, t_ls == Some(0.0)).unwrap();
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        for (r, x) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(v) {
+            m.set_real(r, x).unwrap();
+        }
+        m.set_real(vr::rho, rho).unwrap();
+        if t > m.time() {
+            m.do_step(t, &mut |_| {}).unwrap();
+        }
+        if t_ls.is_some_and(|t| t > 0.0) {
+            m.set_boolean(vr::deploy, true).unwrap();
+        }
+        m
+    }
+
+    /// Every partial derivative against a central difference of the output, the inputs
+    /// changed at the current instant only (the run up to it is the same): while filling
+    /// above the recorded maximum of F_D (F_max follows F_D), inflated below it, with a line
+    /// stretch pending (t_f depends on v), stowed. Tolerance: the difference's truncation
+    /// error h²/6·|f‴| with h = 1e-6 of the input's scale, and its rounding, 1e-16/h of the
+    /// output: 1e-8 of the output's scale covers both with a margin of 100.
+    #[test]
+    fn partial_derivatives_are_central_differences() {
+        use crate::fmi::model::Model;
+        use crate::force_description::vr;
+        let knowns = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
+        let unknowns = [
+            vr::F_x,
+            vr::F_y,
+            vr::F_z,
+            vr::F_D,
+            vr::CDA,
+            vr::t_ls,
+            vr::t_f,
+            vr::F_max,
+            vr::t_O,
+            vr::D0,
+            vr::CDA0,
+        ];
+        let (v, rho) = ([12.0, -7.0, 60.0], 1.1);
+        // (what, line stretch, t, v at t)
+        let cases = [
+            (
+                "filling, above the maximum",
+                Some(0.0),
+                0.02,
+                [12.0, -7.0, 61.0],
+            ),
+            (
+                "inflated, below the maximum",
+                Some(0.0),
+                5.0,
+                [12.0, -7.0, 50.0],
+            ),
+            ("line stretch pending", Some(0.5), 0.5, v),
+            ("stowed", None, 0.3, v),
+        ];
+        for (what, t_ls, t, v_now) in cases {
+            let now = |known: u32, x: f64| {
+                let mut m = at(t_ls, t, v, rho);
+                for (r, c) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(v_now) {
+                    m.set_real(r, c).unwrap();
+                }
+                m.set_real(known, x).unwrap();
+                m
+            };
+            for (k, known) in knowns.iter().enumerate() {
+                let (scale, x0) = if k < 3 { (60.0, v_now[k]) } else { (rho, rho) };
+                let h = 1e-6 * scale;
+                let f = |u: u32, x: f64| now(*known, x).get_real(u).unwrap();
+                let mut m = now(*known, x0);
+                for u in unknowns {
+                    let d = m.partial_derivative(u, *known).unwrap();
+                    let fd = (f(u, x0 + h) - f(u, x0 - h)) / (2.0 * h);
+                    let tol = 1e-8 * (f(u, x0).abs() / scale).max(fd.abs()).max(1e-6);
+                    assert!(
+                        (d - fd).abs() <= tol,
+                        "{what}: d{u}/d{known} = {d}, difference {fd}"
+                    );
+                }
+            }
+        }
+        // at the recorded maximum (F_D rising, recorded at the step's end) F_max has a kink:
+        // its derivative is the right one, where the running maximum follows F_D
+        let mut m = at(Some(0.0), 0.02, v, rho);
+        let d = m.partial_derivative(vr::F_max, vr::v_z).unwrap();
+        assert_eq!(d, m.partial_derivative(vr::F_D, vr::v_z).unwrap());
+        assert!(d > 0.0);
+        // at zero airspeed the Jacobian of F is 0 (|v|·v is flat there), not 0/0
+        let mut m = at(Some(0.0), 5.0, v, rho);
+        for r in [vr::v_x, vr::v_y, vr::v_z] {
+            m.set_real(r, 0.0).unwrap();
+        }
+        for (u, k) in [vr::F_x, vr::F_y, vr::F_z].into_iter().zip(knowns) {
+            assert_eq!(
+                m.partial_derivative(u, k).unwrap(),
+                0.0,
+                "d{u}/d{k} at rest"
+            );
+        }
+        // inputs and parameters are not unknowns, outputs and parameters not knowns
+        let mut m = at(Some(0.0), 1.0, v, rho);
+        assert!(m.partial_derivative(vr::v_x, vr::v_y).is_err());
+        assert!(m.partial_derivative(vr::F_x, vr::F_D).is_err());
+        assert!(m.partial_derivative(vr::F_x, vr::m).is_err());
     }
 
     #[test]

@@ -75,6 +75,58 @@ impl VarInfo {
     }
 }
 
+/// When fmi2Set* and fmi3Set{VariableType} may set a variable, by the phases of a run: the
+/// same rule in FMI 2.0 (sections 3.2.3, 4.2.4) and FMI 3.0 (sections 2.3.2 to 2.3.5, 3.2.1,
+/// 4.2.1), which each version's state machine names with its own states.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SetPhases {
+    /// Before initialization: not constant, and initial exact or approx (an input counts
+    /// as exact; approx is a guess that only this phase takes).
+    pub instantiated: bool,
+    /// In Initialization Mode: not constant, and initial exact.
+    pub initialization: bool,
+    /// Between steps and in Event Mode: inputs and tunable parameters.
+    pub between_steps: bool,
+    /// In Continuous-Time Mode: continuous inputs (discrete ones change only at events).
+    pub continuous_time: bool,
+}
+
+impl SetPhases {
+    /// The phases of a variable of this causality, variability and initial.
+    pub const fn of(c: Causality, v: Variability, i: Initial) -> SetPhases {
+        let input = matches!(c, Causality::Input);
+        let constant = matches!(v, Variability::Constant);
+        let (exact, approx) = (matches!(i, Initial::Exact), matches!(i, Initial::Approx));
+        let tunable = matches!(c, Causality::Parameter) && matches!(v, Variability::Tunable);
+        SetPhases {
+            instantiated: !constant && (input || exact || approx),
+            initialization: !constant && (input || exact),
+            between_steps: input || tunable,
+            continuous_time: input && matches!(v, Variability::Continuous),
+        }
+    }
+
+    /// The mask of the states of the phases, given each phase's states in the order of the
+    /// fields.
+    pub const fn mask(self, states: [u32; 4]) -> u32 {
+        let on = [
+            self.instantiated,
+            self.initialization,
+            self.between_steps,
+            self.continuous_time,
+        ];
+        let mut mask = 0;
+        let mut k = 0;
+        while k < on.len() {
+            if on[k] {
+                mask |= states[k];
+            }
+            k += 1;
+        }
+        mask
+    }
+}
+
 /// Finds the variable with base type `ty` and value reference `vr`.
 pub fn lookup(table: &'static [VarInfo], ty: VarType, vr: u32) -> Option<&'static VarInfo> {
     table.iter().find(|v| v.ty == ty && v.vr == vr)

@@ -4,7 +4,7 @@
 
 use crate::fmi::instance::Version;
 use crate::fmi::model::Interface;
-use crate::fmi::vars::{Causality, Initial, VarInfo, Variability};
+use crate::fmi::vars::{Causality, Initial, SetPhases, VarInfo, Variability};
 
 /// An instance's state. Each is one bit so that a function's allowed states are a mask.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -65,26 +65,12 @@ use State::*;
 /// in every variable's [`VarInfo::settable_fmi2`](crate::fmi::vars::VarInfo::settable_fmi2), so that the
 /// check on a master's hot path is one AND.
 pub const fn settable_in(c: Causality, v: Variability, i: Initial) -> u32 {
-    let input = matches!(c, Causality::Input);
-    let constant = matches!(v, Variability::Constant);
-    let (exact, approx) = (matches!(i, Initial::Exact), matches!(i, Initial::Approx));
-    let tunable = matches!(c, Causality::Parameter) && matches!(v, Variability::Tunable);
-    let mut mask = 0;
-    // never a constant, also not in InitializationMode; initial approx only before it
-    if !constant && (input || exact || approx) {
-        mask |= Instantiated as u32;
-    }
-    if !constant && (input || exact) {
-        mask |= InitializationMode as u32;
-    }
-    if input || tunable {
-        mask |= StepComplete as u32 | EventMode as u32;
-    }
-    // discrete inputs change only at events
-    if input && matches!(v, Variability::Continuous) {
-        mask |= ContinuousTimeMode as u32;
-    }
-    mask
+    SetPhases::of(c, v, i).mask([
+        Instantiated as u32,
+        InitializationMode as u32,
+        mask![StepComplete, EventMode],
+        ContinuousTimeMode as u32,
+    ])
 }
 
 const ANY_INSTANCE: u32 = mask![

@@ -113,6 +113,27 @@ mod tests {
         assert_eq!(i.state(), State::Terminated);
     }
 
+    /// An error names the fmi3 function, its state and the model's reason.
+    #[test]
+    fn an_error_message_names_the_fmi3_function() {
+        use std::sync::{Arc, Mutex};
+        let logged = Arc::new(Mutex::new(Vec::new()));
+        let sink = Arc::clone(&logged);
+        let log = move |_: Status, _: &str, m: &str| sink.lock().unwrap().push(m.to_string());
+        let mut i =
+            Instance::<ParachuteForceModel>::new(Interface::CoSimulation, Box::new(log), false);
+        assert_eq!(i.call(Func::DoStep, |i| i.do_step(0.0, 1.0)), Status::Error);
+        assert_eq!(i.call(Func::Reset, |_| Err("why".into())), Status::Error);
+        let logged = logged.lock().unwrap();
+        assert_eq!(
+            *logged,
+            [
+                "fmi3DoStep: illegal call sequence (not allowed in state Instantiated)",
+                "fmi3Reset: why"
+            ]
+        );
+    }
+
     /// Model Exchange: Event Mode after initialization, Continuous-Time Mode, derivatives;
     /// a parameter cannot be set there, a continuous state only by SetContinuousStates.
     #[test]

@@ -13,7 +13,7 @@
 use crate::fmi::instance::Version;
 use crate::fmi::model::Interface;
 use crate::fmi::table::{function_table, mask};
-use crate::fmi::vars::{Causality, Initial, VarInfo, Variability};
+use crate::fmi::vars::{Causality, Initial, SetPhases, VarInfo, Variability};
 
 /// An instance's state. Each is one bit so that a function's allowed states are a mask.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -162,30 +162,16 @@ function_table! {
 
 /// The states in which fmi3Set{VariableType} may set a variable of this causality,
 /// variability and initial (sections 2.3.2, 2.3.3, 2.3.5, 3.2.1 and 4.2.1), as a mask of
-/// [`State`] bits: in Instantiated, what is not constant and has initial exact or approx (an
-/// input counts as exact); in Initialization Mode, what is not constant and has initial exact;
-/// in Event and Step Mode, inputs and tunable parameters; in Continuous-Time Mode,
-/// continuous inputs. Continuous-time states, which the standard also lets fmi3SetFloat64
-/// set in Event and Continuous-Time Mode, are set by fmi3SetContinuousStates only here.
+/// [`State`] bits: FMI 2.0's rule ([`SetPhases`]), between steps meaning Event and Step Mode.
+/// Continuous-time states, which the standard also lets fmi3SetFloat64 set in Event and
+/// Continuous-Time Mode, are set by fmi3SetContinuousStates only here.
 pub const fn settable_in(c: Causality, v: Variability, i: Initial) -> u32 {
-    let input = matches!(c, Causality::Input);
-    let constant = matches!(v, Variability::Constant);
-    let (exact, approx) = (matches!(i, Initial::Exact), matches!(i, Initial::Approx));
-    let tunable = matches!(c, Causality::Parameter) && matches!(v, Variability::Tunable);
-    let mut mask = 0;
-    if !constant && (input || exact || approx) {
-        mask |= Instantiated as u32;
-    }
-    if !constant && (input || exact) {
-        mask |= InitializationMode as u32;
-    }
-    if input || tunable {
-        mask |= EventMode as u32 | StepMode as u32;
-    }
-    if input && matches!(v, Variability::Continuous) {
-        mask |= ContinuousTimeMode as u32;
-    }
-    mask
+    SetPhases::of(c, v, i).mask([
+        Instantiated as u32,
+        InitializationMode as u32,
+        mask![EventMode, StepMode],
+        ContinuousTimeMode as u32,
+    ])
 }
 
 impl Func {
@@ -460,6 +446,8 @@ mod tests {
         for s in State::ALL {
             assert_eq!(Fmi3::from_code(Fmi3::code(s)), Some(s));
         }
+        // the numbers are part of the serialized format: states written before must load
+        assert_eq!(State::ALL.map(Fmi3::code), [100, 101, 102, 103, 104, 105]);
         for s in crate::fmi2::state::State::ALL {
             assert_eq!(Fmi3::from_code(s.code()), None, "{s:?}");
         }

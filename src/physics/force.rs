@@ -120,6 +120,19 @@ pub struct ForceElement {
     pub t_O: f64,
 }
 
+/// ∂F/∂v, ∂F/∂rho, ∂F_D/∂v and ∂F_D/∂rho at one instant ([`ForceElement::drag_partials`]);
+/// `dF_dv[i][j]` is ∂F_i/∂v_j \[kg/s\].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DragPartials {
+    pub dF_dv: [[f64; 3]; 3],
+    /// \[N·m3/kg\]
+    pub dF_drho: [f64; 3],
+    /// \[kg/s\]
+    pub dF_D_dv: [f64; 3],
+    /// \[N·m3/kg\]
+    pub dF_D_drho: f64,
+}
+
 /// Where the element is (the `phase` output).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(i32)]
@@ -189,6 +202,26 @@ impl ForceElement {
         (v.map(|c| k * c), 0.5 * rho * CDA * q)
     }
 
+    /// The partial derivatives of the drag force at `t` with respect to the air-relative
+    /// velocity `v` \[m/s\] and the density `rho` \[kg/m3\] (Eq. 4 differentiated; (CDA)(t)
+    /// does not depend on them).
+    pub fn drag_partials(&self, t: f64, v: &[f64; 3], rho: f64) -> DragPartials {
+        let (CDA, V) = (self.CDA(t), speed2(v).sqrt());
+        // ∂(|v|·v_i)/∂v_j = |v|·δij + v_i·v_j/|v|, which tends to 0 with |v|
+        let dF_dv = [0, 1, 2].map(|i| {
+            [0, 1, 2].map(|j| {
+                let vv = if V > 0.0 { v[i] * v[j] / V } else { 0.0 };
+                -0.5 * rho * CDA * (if i == j { V + vv } else { vv })
+            })
+        });
+        DragPartials {
+            dF_dv,
+            dF_drho: v.map(|c| -0.5 * CDA * V * c),
+            dF_D_dv: v.map(|c| rho * CDA * c),
+            dF_D_drho: 0.5 * CDA * V * V,
+        }
+    }
+
     /// Takes F_D at one point of the input path into the running maximum: a new maximum
     /// must exceed the recorded one by the share [`RISE`].
     pub fn record(&mut self, t: f64, v: [f64; 3], rho: f64) {
@@ -206,9 +239,16 @@ impl ForceElement {
     #[inline]
     pub fn shock_with(&self, t: f64, F_D: f64) -> (f64, f64) {
         match self.deployed {
-            Some(ls) if F_D > self.F_max * (1.0 + RISE) => (F_D, t - ls.t_ls),
+            Some(ls) if self.exceeds(F_D) => (F_D, t - ls.t_ls),
             _ => (self.F_max, self.t_O),
         }
+    }
+
+    /// Whether `F_D` \[N\] would be a new maximum: it exceeds the recorded one by the share
+    /// [`RISE`] (while stowed nothing is recorded).
+    #[inline]
+    pub fn exceeds(&self, F_D: f64) -> bool {
+        self.deployed.is_some() && F_D > self.F_max * (1.0 + RISE)
     }
 
     /// Follows `path` from its t0 to `t1` \[s\]: the running maximum of F_D over the path,

@@ -65,7 +65,7 @@ impl Subject {
             description: &force_description::DESCRIPTION,
             progress: vr::F_D,
             parameter: (vr::m, 250.0),
-            partial: None,
+            partial: Some((vr::F_D, vr::v_z)),
             max_output_derivative_order: 0,
             inputs: &[
                 (vr::v_x, -150.0, 150.0),
