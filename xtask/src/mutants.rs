@@ -224,6 +224,44 @@ fn sources() -> Vec<String> {
     out
 }
 
+/// The bytes a run's outcomes and their merge depend on: src/, tests/ and the record. A run
+/// refuses to merge if they changed while cargo-mutants ran (an edit, a stash), which would
+/// record outcomes of one tree under the line numbers of another.
+fn snapshot() -> Vec<u8> {
+    fn walk(dir: &std::path::Path, out: &mut Vec<u8>) {
+        let mut entries: Vec<_> = std::fs::read_dir(dir)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .map(|e| e.path())
+            .collect();
+        entries.sort();
+        for p in entries {
+            if p.is_dir() {
+                walk(&p, out);
+            } else {
+                out.extend(p.display().to_string().bytes());
+                out.extend(std::fs::read(&p).unwrap_or_default());
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for d in [
+        "src",
+        "tests",
+        "docs/mutants-outcomes.txt",
+        "docs/mutants-equivalent.txt",
+    ] {
+        let p = root().join(d);
+        if p.is_dir() {
+            walk(&p, &mut out);
+        } else {
+            out.extend(std::fs::read(&p).unwrap_or_default());
+        }
+    }
+    out
+}
+
 /// docs/testing.md from the merged record; fails if a missed mutant is not a listed
 /// equivalent.
 fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
@@ -522,7 +560,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if let Some(i) = args.iter().position(|a| a == "--since") {
         carry_record(args.get(i + 1).ok_or("--since needs a revision")?)?;
     }
+    let before = snapshot();
     mutate(&diff_args(args)?)?;
+    if snapshot() != before {
+        return Err("src/, tests/ or the record changed while cargo-mutants ran: nothing is recorded (run again on an unchanged tree)".into());
+    }
     if args.iter().any(|a| a == "--in-diff") {
         // a partial run: only the verdict, no rewrite of the full run's record
         let missed: Vec<String> = listed("missed").iter().map(|l| key(l)).collect();
