@@ -33,7 +33,7 @@
     needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="true"
-    maxOutputDerivativeOrder="0"
+    maxOutputDerivativeOrder="1"
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"

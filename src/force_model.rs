@@ -660,6 +660,34 @@ impl CoSimulation for ParachuteForceModel {
         Ok(())
     }
 
+    /// The first time derivative of an output at the current instant, from the right: along
+    /// the input slopes set for the next step (fmi2SetRealInputDerivatives; none: held) and
+    /// the filling law. F_max follows F_D where the current F_D is the maximum and rises
+    /// (and t_O then grows at 1); t_ls, t_f and the calculated parameters are constant.
+    fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, String> {
+        if order != 1 {
+            return Err(format!(
+                "order {order}: only first derivatives are provided (maxOutputDerivativeOrder = 1)"
+            ));
+        }
+        let d = self.drive;
+        let mut slot = None;
+        let now = self.now(&mut slot)?;
+        let (el, t) = (now.el, now.t);
+        let (dF, dF_D) = el.drag_rates(t, &d.v, d.rho, &d.dv, d.drho);
+        let rising_max = el.deployed.is_some() && now.F_D >= el.F_max && dF_D > 0.0;
+        Ok(match r {
+            vr::F_x => dF[0],
+            vr::F_y => dF[1],
+            vr::F_z => dF[2],
+            vr::F_D => dF_D,
+            vr::CDA => el.dCDA_dt(t),
+            vr::F_max if rising_max => dF_D,
+            vr::t_O if rising_max => 1.0,
+            _ => 0.0,
+        })
+    }
+
     fn set_input_derivative(&mut self, r: u32, order: i32, value: f64) -> Result<(), String> {
         if order != 1 {
             return Err(format!(
@@ -741,15 +769,6 @@ mod tests {
         }
     }
 
-    #[test]
-    fn no_output_derivatives_are_offered() {
-        // maxOutputDerivativeOrder="0": the layer's default answer
-        use crate::fmi::model::{CoSimulation, Model};
-        use crate::force_description::vr;
-        let mut m = super::ParachuteForceModel::new();
-        assert!(m.output_derivative(vr::F_x, 1).is_err());
-    }
-
     /// A model at `t` with inputs `v`, `rho`, initialized for Co-Simulation at 0 with a line
     /// stretch at `t_ls` (None: deploy stays false; a later one is pending at `t_ls`).
     fn at(t_ls: Option<f64>, t: f64, v: [f64; 3], rho: f64) -> super::ParachuteForceModel {
@@ -769,6 +788,61 @@ mod tests {
             m.set_boolean(vr::deploy, true).unwrap();
         }
         m
+    }
+
+    /// First time derivatives of the outputs against the outputs one step later along the
+    /// same input slopes, Richardson-extrapolated from steps of h = 1e-4 s and h/2
+    /// (error O(h²): |f‴|·h² is below 1e-7 of F/t_f here; rounding 1e-16·F/h is 1e-9 of it):
+    /// tolerance 1e-6 of the derivative's scale. While filling with rising inputs (F_max and
+    /// t_O follow), inflated and held, inflated and slowing (F_max stays), stowed.
+    #[test]
+    fn output_derivatives_are_the_outputs_rates() {
+        use crate::fmi::model::{CoSimulation, Model};
+        use crate::force_description::vr;
+        let (v, rho) = ([12.0, -7.0, 60.0], 1.1);
+        let outputs = [
+            vr::F_x,
+            vr::F_y,
+            vr::F_z,
+            vr::F_D,
+            vr::CDA,
+            vr::t_ls,
+            vr::t_f,
+            vr::F_max,
+            vr::t_O,
+        ];
+        // (what, line stretch, t, dv, drho)
+        let cases = [
+            ("filling, rising", Some(0.0), 0.02, [0.5, 0.0, 20.0], 0.01),
+            ("inflated, held", Some(0.0), 5.0, [0.0; 3], 0.0),
+            ("inflated, slowing", Some(0.0), 5.0, [0.0, 1.0, -3.0], -0.02),
+            ("stowed", None, 0.3, [1.0, 2.0, 3.0], 0.0),
+        ];
+        for (what, t_ls, t, dv, drho) in cases {
+            let mut m = at(t_ls, t, v, rho);
+            for (r, c) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(dv) {
+                m.set_input_derivative(r, 1, c).unwrap();
+            }
+            m.set_input_derivative(vr::rho, 1, drho).unwrap();
+            let start = m.clone();
+            let later = |u: u32, h: f64| {
+                let mut n = start.clone();
+                n.do_step(t + h, &mut |_| {}).unwrap();
+                n.get_real(u).unwrap()
+            };
+            for u in outputs {
+                let (y, h) = (m.get_real(u).unwrap(), 1e-4);
+                let rate = |h: f64| (later(u, h) - y) / h;
+                let fd = 2.0 * rate(h / 2.0) - rate(h);
+                let d = m.output_derivative(u, 1).unwrap();
+                let tol = 1e-6 * (fd.abs() + y.abs() / 0.3).max(1e-9);
+                assert!(
+                    (d - fd).abs() <= tol,
+                    "{what}: d{u}/dt = {d}, difference {fd}"
+                );
+            }
+            assert!(m.output_derivative(vr::F_x, 2).is_err(), "order 2");
+        }
     }
 
     /// Every partial derivative against a central difference of the output, the inputs

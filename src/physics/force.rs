@@ -222,6 +222,36 @@ impl ForceElement {
         }
     }
 
+    /// d(CDA)/dt \[m2/s\] at `t` \[s\] from the right, the side a step from `t` follows
+    /// (Eq. 3 differentiated): 0 while stowed and from the end of filling, t_ls + t_f, on.
+    pub fn dCDA_dt(&self, t: f64) -> f64 {
+        match self.deployed {
+            Some(ls) if t < ls.t_ls + ls.t_f => {
+                self.sizing.dCDA_dt(t - ls.t_ls, ls.t_f, Side::Right)
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// dF/dt \[N/s\] and dF_D/dt \[N/s\] at `t` from the right along inputs that change at
+    /// `dv` \[m/s2\] and `drho` \[kg/m3/s\]: the chain rule over Eq. 4, with (CDA)(t)'s own rate.
+    pub fn drag_rates(
+        &self,
+        t: f64,
+        v: &[f64; 3],
+        rho: f64,
+        dv: &[f64; 3],
+        drho: f64,
+    ) -> ([f64; 3], f64) {
+        let p = self.drag_partials(t, v, rho);
+        let (dCDA, V) = (self.dCDA_dt(t), speed2(v).sqrt());
+        let along = |row: &[f64; 3]| row[0] * dv[0] + row[1] * dv[1] + row[2] * dv[2];
+        let dF = [0, 1, 2]
+            .map(|i| along(&p.dF_dv[i]) + p.dF_drho[i] * drho - 0.5 * rho * V * v[i] * dCDA);
+        let dF_D = along(&p.dF_D_dv) + p.dF_D_drho * drho + 0.5 * rho * V * V * dCDA;
+        (dF, dF_D)
+    }
+
     /// Takes F_D at one point of the input path into the running maximum: a new maximum
     /// must exceed the recorded one by the share [`RISE`].
     pub fn record(&mut self, t: f64, v: [f64; 3], rho: f64) {
@@ -349,6 +379,46 @@ mod tests {
             CDA_i: 0.0,
         };
         Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap()
+    }
+
+    /// d(CDA)/dt is the filling law's slope at t - t_ls from the right, and 0 from the end of
+    /// filling as an instant on, also where t - t_ls rounds to just below t_f there.
+    #[test]
+    fn the_drag_areas_rate_is_the_filling_laws_from_the_right() {
+        // beta = 2: the slope changes along the filling, so a wrong instant shows
+        let c = CanopyChoice {
+            canopy: 3,
+            D0: None,
+            CD0: None,
+            n: None,
+            beta: Some(2.0),
+            CDA_i: 0.0,
+        };
+        let s = Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap();
+        let mut stowed = ForceElement::new(s);
+        assert_eq!(stowed.dCDA_dt(1.0), 0.0);
+        // a line stretch at t_ls > 0 whose end of filling, t_ls + t_f, gives back less than
+        // t_f when t_ls is taken off
+        let t_ls = (1..200)
+            .map(|k| k as f64 * 0.0137)
+            .find(|&t_ls| {
+                let mut f = ForceElement::new(s);
+                f.line_stretch(t_ls, [0.0, 0.0, 70.0], 1.2).unwrap();
+                let t_f = f.deployed.unwrap().t_f;
+                (t_ls + t_f) - t_ls < t_f
+            })
+            .expect("a t_ls that rounds below");
+        stowed.line_stretch(t_ls, [0.0, 0.0, 70.0], 1.2).unwrap();
+        let f = stowed;
+        let t_f = f.deployed.unwrap().t_f;
+        for tau in [0.1, 0.5, 0.9].map(|r| r * t_f) {
+            let want = s.dCDA_dt(tau, t_f, Side::Right);
+            assert!(want > 0.0);
+            let got = f.dCDA_dt(t_ls + tau);
+            assert!((got - want).abs() <= 1e-12 * want, "{tau}: {got} vs {want}");
+        }
+        assert_eq!(f.dCDA_dt(t_ls + t_f), 0.0, "from the end of filling on");
+        assert_eq!(f.dCDA_dt(t_ls + 2.0 * t_f), 0.0);
     }
 
     #[test]

@@ -66,7 +66,7 @@ impl Subject {
             progress: vr::F_D,
             parameter: (vr::m, 250.0),
             partial: Some((vr::F_D, vr::v_z)),
-            max_output_derivative_order: 0,
+            max_output_derivative_order: 1,
             inputs: &[
                 (vr::v_x, -150.0, 150.0),
                 (vr::v_y, -150.0, 150.0),
