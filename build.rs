@@ -5,6 +5,9 @@
 //! items and the `DESCRIPTION` the FMI layer reads. Code that names a variable the XML lacks
 //! fails to compile. Also generates `CANOPIES` (Table 1) from data/canopies.csv.
 
+#[path = "build/fmi3.rs"]
+mod fmi3;
+
 use serde::Deserialize;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 use std::fmt::Write as _;
@@ -310,15 +313,21 @@ fn bound(name: &str, what: &str, v: &Option<String>, open: &str) -> String {
     }
 }
 
-/// The models: (modelDescription, generated module).
-const MODELS: [(&str, &str); 2] = [
+/// The models: (modelDescription, generated module, the event-indicator variables in
+/// order). FMI 3.0 lists the event indicators as variables (ModelStructure/EventIndicator);
+/// FMI 2.0 only counts them and has no place to name them (an Annotations element inside a
+/// ScalarVariable is valid FMI 2.0, but the `fmi` crate's importer refuses it), so their
+/// names are here and the XML declares them as local variables.
+const MODELS: [(&str, &str, &[&str]); 2] = [
     (
         "modelDescription/modelDescription.xml",
         "model_description.rs",
+        &["z_shock", "z_steady"],
     ),
     (
         "modelDescription/ParachuteForce.xml",
         "force_description.rs",
+        &[],
     ),
 ];
 
@@ -353,7 +362,7 @@ fn source_hash() -> String {
         Path::new("build.rs").to_path_buf(),
         Path::new("Cargo.toml").to_path_buf(),
     ];
-    for dir in ["src", "modelDescription", "fmus"] {
+    for dir in ["src", "modelDescription", "fmus", "build"] {
         walk(Path::new(dir), &mut files);
     }
     files.retain(|p| !p.components().any(|c| c.as_os_str() == "target"));
@@ -377,13 +386,13 @@ fn main() {
     println!("cargo:rustc-env=PARACHUTE_SOURCE_HASH={hash}");
     let table1 = table1();
     write_canopies(&table1);
-    for (xml, module) in MODELS {
-        describe(xml, module, &table1);
+    for (xml, module, indicators) in MODELS {
+        describe(xml, module, indicators, &table1);
     }
 }
 
 /// Checks one model's XML and writes its module.
-fn describe(xml: &'static str, module: &str, table1: &[CanopyRow]) {
+fn describe(xml: &'static str, module: &str, indicators: &[&str], table1: &[CanopyRow]) {
     XML.set(xml);
     let path = Path::new(xml);
     let md = parse(path);
@@ -391,11 +400,120 @@ fn describe(xml: &'static str, module: &str, table1: &[CanopyRow]) {
     check_canopy_items(&md, table1);
     let vars = Variables::collect(&md);
     check_structure(&md, &vars);
+    let indicators = event_indicators(&md, indicators);
     let mut out = header(path, &md, &id);
     out.push_str(&structure_items(&md));
     out.push_str(&vars.items());
     out.push_str(DESCRIPTION);
-    let dest = Path::new(&std::env::var("OUT_DIR").unwrap()).join(module);
+    let out_dir = Path::new(&std::env::var("OUT_DIR").unwrap()).to_path_buf();
+    let fmi3_name = module.replace(".rs", ".fmi3.xml");
+    write_fmi3(&md, &indicators, xml, &out_dir.join(&fmi3_name));
+    writeln!(
+        out,
+        "/// The value references of the event indicators, in order.
+pub const EVENT_INDICATORS: [u32; {}] = {indicators:?};
+/// The FMI 3.0 modelDescription.xml, written by build.rs from this one (build/fmi3.rs).
+pub const FMI3_XML: &str = include_str!(concat!(env!(\"OUT_DIR\"), \"/{fmi3_name}\"));",
+        indicators.len()
+    )
+    .unwrap();
+    std::fs::write(out_dir.join(module), out).unwrap();
+}
+
+/// The value references of the event-indicator variables `names` (each a local continuous
+/// Real), as many as numberOfEventIndicators says.
+fn event_indicators(md: &Md, names: &[&str]) -> Vec<u32> {
+    let n = md.number_of_event_indicators.unwrap_or(0);
+    if names.len() != n {
+        fail(format!(
+            "numberOfEventIndicators = {n}, but build.rs's MODELS names {} event indicators",
+            names.len()
+        ));
+    }
+    let vars = &md.model_variables.variables;
+    names
+        .iter()
+        .map(|name| {
+            let Some(v) = vars.iter().find(|v| v.name == *name) else {
+                fail(format!("event indicator {name} is not a variable"));
+            };
+            let local = v.causality.as_deref().unwrap_or("local") == "local";
+            let continuous = v.variability.as_deref().unwrap_or("continuous") == "continuous";
+            if v.real.is_none() || !local || !continuous {
+                fail(format!(
+                    "{name}: an event indicator is a local continuous Real"
+                ));
+            }
+            v.value_reference
+        })
+        .collect()
+}
+
+/// Writes the FMI 3.0 modelDescription and checks what it lists against the FMI 2.0 one.
+fn write_fmi3(md: &Md, indicators: &[u32], xml: &str, dest: &Path) {
+    let src = std::fs::read_to_string(xml).unwrap_or_else(|e| fail(format!("cannot read: {e}")));
+    let vrs: Vec<u32> = md
+        .model_variables
+        .variables
+        .iter()
+        .map(|v| v.value_reference)
+        .collect();
+    let units: BTreeSet<String> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter_map(|v| v.real.as_ref()?.unit.clone())
+        .collect();
+    if md.type_definitions.is_none() && !units.is_empty() {
+        fail("FMI 3.0: the unit types need a TypeDefinitions element".into());
+    }
+    let units: Vec<String> = units.into_iter().collect();
+    let cx = fmi3::Context {
+        units: &units,
+        vrs: &vrs,
+        event_indicators: indicators,
+        source: xml,
+    };
+    let out = fmi3::convert(&src, &cx).unwrap_or_else(|e| fail(format!("FMI 3.0: {e}")));
+    let count = |s: &str, pat: &str| s.matches(pat).count();
+    let ms = &md.model_structure;
+    for (what, fmi2, fmi3) in [
+        (
+            "variables",
+            vrs.len(),
+            count(&out, " valueReference=")
+                - count(&out, "  <Output ")
+                - count(&out, "<ContinuousStateDerivative ")
+                - count(&out, "<InitialUnknown ")
+                - count(&out, "<EventIndicator "),
+        ),
+        (
+            "outputs",
+            ms.outputs.unknowns.len(),
+            count(&out, "<Output "),
+        ),
+        (
+            "derivatives",
+            ms.derivatives.unknowns.len(),
+            count(&out, "<ContinuousStateDerivative "),
+        ),
+        (
+            "initial unknowns",
+            ms.initial_unknowns.unknowns.len(),
+            count(&out, "<InitialUnknown "),
+        ),
+        (
+            "event indicators",
+            indicators.len(),
+            count(&out, "<EventIndicator "),
+        ),
+    ] {
+        if fmi2 != fmi3 {
+            fail(format!(
+                "FMI 3.0: {fmi3} {what}, the FMI 2.0 file has {fmi2}"
+            ));
+        }
+    }
     std::fs::write(dest, out).unwrap();
 }
 

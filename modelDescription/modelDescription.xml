@@ -240,6 +240,14 @@
     <ScalarVariable name="canopy_no" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Canopy type as a plain Integer (Table 1 row 1..16), for importers that do not show Enumerations (Ecos): when not 0 it overrides canopy; 0 = use canopy">
       <Integer start="0" min="0" max="16"/>
     </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="z_shock" valueReference="42" causality="local" variability="continuous" initial="calculated" description="Event indicator 1 (Model Exchange): dF_D/dt scaled, whose fall through 0 is the opening-shock peak; from t_f on -1 or 1, the sign it had there (nothing left to find). Co-Simulation gives the same function of its descent">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="z_steady" valueReference="43" causality="local" variability="continuous" initial="calculated" description="Event indicator 2 (Model Exchange): the steady criterion SF - 1 - |V/V_t - 1| from t_f on (-1 before), whose rise through 0 is the steady instant; once steady, -1 or 1 (nothing left to find)">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -24,6 +24,11 @@ pub mod fmi2 {
     crate::export_fmi2!(in_process super::ParachuteForceModel: CoSimulation, ModelExchange);
 }
 
+/// The same for FMI 3.0 (`export_fmi3!`).
+pub mod fmi3 {
+    crate::export_fmi3!(in_process super::ParachuteForceModel: CoSimulation, ModelExchange);
+}
+
 /// The parameters as the user set them.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Params {

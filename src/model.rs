@@ -25,6 +25,11 @@ pub mod fmi2 {
     crate::export_fmi2!(in_process super::ParachuteModel: CoSimulation, ModelExchange);
 }
 
+/// The same for FMI 3.0 (`export_fmi3!`).
+pub mod fmi3 {
+    crate::export_fmi3!(in_process super::ParachuteModel: CoSimulation, ModelExchange);
+}
+
 /// The parameter values as the user set them (before overrides are resolved).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Params {
@@ -198,6 +203,28 @@ fn point_of(tr: &Trajectory, s: &Sample) -> Point {
         t_steady: tr.t_steady,
         x_steady: tr.x_steady,
     }
+}
+
+/// The two event indicators at sample `s` of descent `tr`, as [`Me::indicators`] gives them
+/// on it: the shock indicator while filling, then the sign it had at t_f; the steady
+/// criterion from t_f, then -1 if the descent was steady at t_f and 1 if it became so later.
+fn indicators_on(tr: &Trajectory, s: &Sample) -> [f64; 2] {
+    let p = &tr.p;
+    if s.t < p.t_f {
+        return [shock_indicator(p, s.t, s.V), -1.0];
+    }
+    let V_f = tr.sample(p.t_f, &mut 0).V;
+    let z_shock = if shock_indicator(p, p.t_f, V_f) > 0.0 {
+        1.0
+    } else {
+        -1.0
+    };
+    let z_steady = match (s.t >= tr.t_steady, tr.t_steady <= p.t_f) {
+        (false, _) => p.steady_margin(s.V),
+        (true, true) => -1.0,
+        (true, false) => 1.0,
+    };
+    [z_shock, z_steady]
 }
 
 /// The texts of the events both interfaces report (logEvents).
@@ -430,6 +457,21 @@ impl ParachuteModel {
         }
     }
 
+    /// The event indicator `r` (z_shock or z_steady): in Model Exchange the importer's,
+    /// else the values Model Exchange has on the exact descent (see [`indicators_on`]).
+    fn indicator(&mut self, r: u32) -> Result<f64, String> {
+        let start = self.start_time;
+        let z = match &self.phase {
+            Phase::Me(me) => me.indicators(start),
+            Phase::Cs(cs) => indicators_on(&cs.traj, &cs.s),
+            Phase::Setup(_) => {
+                let tr = self.setup_trajectory()?;
+                indicators_on(tr, &tr.sample(0.0, &mut 0))
+            }
+        };
+        Ok(z[usize::from(r == vr::z_steady)])
+    }
+
     fn me(&mut self) -> Result<&mut Me, String> {
         match &mut self.phase {
             Phase::Me(me) => Ok(me),
@@ -540,6 +582,7 @@ impl Model for ParachuteModel {
                 let found = calculated(&p).into_iter().find(|(v, _)| *v == r);
                 found.map_or_else(|| Err(format!("{r} is not calculated")), |(_, v)| Ok(v))?
             }
+            vr::z_shock | vr::z_steady => self.indicator(r)?,
             _ => output(&self.point()?, r)?,
         })
     }

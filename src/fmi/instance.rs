@@ -131,6 +131,11 @@ impl<M: Model, V: Version> Instance<M, V> {
         self.state
     }
 
+    /// The interface the instance was instantiated for.
+    pub fn interface(&self) -> Interface {
+        self.kind
+    }
+
     #[inline]
     pub(crate) fn category_on(&self, category: LogCategory) -> bool {
         self.logging_on && self.categories[category as usize]
@@ -347,20 +352,44 @@ impl<M: Model, V: Version> Instance<M, V> {
         format!("{name} = {v} is not finite (the parameters are outside the model's range)")
     }
 
-    /// fmi2GetInteger.
+    /// fmi2GetInteger (Integer and Enumeration variables alike).
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+        self.get_int(vrs, values, None)
+    }
+
+    /// The values of Integer variables (`enumeration` Some(false)), Enumerations (Some(true))
+    /// or both (None): FMI 3.0 reads Integer as Int32 and Enumeration as Int64.
+    pub fn get_int<T: From<i32>>(
+        &mut self,
+        vrs: &[u32],
+        values: &mut [T],
+        enumeration: Option<bool>,
+    ) -> CallResult {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            self.var(VarType::Integer, *vr)?;
-            *out = self.model.get_integer(*vr)?;
+            self.int_var(*vr, enumeration)?;
+            *out = self.model.get_integer(*vr)?.into();
         }
         Ok(Done::Ok)
     }
 
-    /// fmi2GetBoolean, into fmi2Boolean (C int) values.
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+    /// An Integer variable, an Enumeration or either (see [`Self::get_int`]).
+    fn int_var(&self, vr: u32, enumeration: Option<bool>) -> Result<&'static VarInfo, String> {
+        let v = self.var(VarType::Integer, vr)?;
+        match enumeration {
+            Some(e) if e != v.declared_type.is_some() => Err(format!(
+                "value reference {vr} is {}, not of type {}",
+                v.name,
+                if e { "Enumeration" } else { "Integer" }
+            )),
+            _ => Ok(v),
+        }
+    }
+
+    /// fmi2GetBoolean and fmi3GetBoolean, into C int or C bool values.
+    pub fn get_boolean<T: From<bool>>(&mut self, vrs: &[u32], values: &mut [T]) -> CallResult {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             self.var(VarType::Boolean, *vr)?;
-            *out = self.model.get_boolean(*vr)? as i32;
+            *out = self.model.get_boolean(*vr)?.into();
         }
         Ok(Done::Ok)
     }
@@ -375,6 +404,17 @@ impl<M: Model, V: Version> Instance<M, V> {
             self.var(VarType::String, *vr)?;
         }
         Err("String variables are not supported by this model".into())
+    }
+
+    /// A getter or setter of a type (`what`) the model has no variable of: nothing to do
+    /// for no value references, else an error that names the first.
+    pub fn no_variables(&self, what: &str, vrs: &[u32]) -> CallResult {
+        match vrs.first() {
+            None => Ok(Done::Ok),
+            Some(vr) => Err(format!(
+                "value reference {vr}: this model has no {what} variables"
+            )),
+        }
     }
 
     /// fmi2SetReal.
@@ -407,27 +447,43 @@ impl<M: Model, V: Version> Instance<M, V> {
         )
     }
 
-    /// fmi2SetInteger.
+    /// fmi2SetInteger (Integer and Enumeration variables alike).
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set_int(vrs, values, None)
+    }
+
+    /// Sets Integer variables, Enumerations or both (see [`Self::get_int`]); a value beyond
+    /// the 32 bits the models hold is refused.
+    pub fn set_int<T: Copy + TryInto<i32> + fmt::Display>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        enumeration: Option<bool>,
+    ) -> CallResult {
         for (vr, value) in vrs.iter().zip(values) {
-            let v = self.var(VarType::Integer, *vr)?;
+            let v = self.int_var(*vr, enumeration)?;
             self.check_settable(v)?;
-            self.model.set_integer(*vr, *value)?;
+            let Ok(x) = (*value).try_into() else {
+                return Err(format!("{} = {value} is not one of its values", v.name));
+            };
+            self.model.set_integer(*vr, x)?;
         }
         Ok(Done::Ok)
     }
 
-    /// fmi2SetBoolean, from fmi2Boolean (C int) values: any non-zero value is true.
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+    /// fmi2SetBoolean and fmi3SetBoolean, from C int or C bool values read as bytes: any
+    /// non-zero value is true.
+    pub fn set_boolean<T: Copy + Into<i32>>(&mut self, vrs: &[u32], values: &[T]) -> CallResult {
         for (vr, value) in vrs.iter().zip(values) {
             let v = self.var(VarType::Boolean, *vr)?;
             self.check_settable(v)?;
-            self.model.set_boolean(*vr, *value != 0)?;
+            self.model.set_boolean(*vr, (*value).into() != 0)?;
         }
         Ok(Done::Ok)
     }
 
-    /// fmi2GetDirectionalDerivative: dv_unknown = J · dv_known, J\[i\]\[j\] = ∂unknown_i/∂known_j.
+    /// fmi2GetDirectionalDerivative and fmi3GetDirectionalDerivative:
+    /// dv_unknown = J · dv_known, J\[i\]\[j\] = ∂unknown_i/∂known_j.
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -435,12 +491,7 @@ impl<M: Model, V: Version> Instance<M, V> {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> CallResult {
-        for vr in unknowns.iter().chain(knowns) {
-            self.var(VarType::Real, *vr)?;
-        }
-        if let Some(v) = dv_known.iter().find(|v| !v.is_finite()) {
-            return Err(format!("dvKnown contains {v}"));
-        }
+        self.check_partials(unknowns, knowns, dv_known)?;
         for (u, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
             let mut sum = 0.0;
             for (k, dv) in knowns.iter().zip(dv_known) {
@@ -449,6 +500,38 @@ impl<M: Model, V: Version> Instance<M, V> {
             *out = sum;
         }
         Self::all_finite(unknowns, dv_unknown)
+    }
+
+    /// fmi3GetAdjointDerivative: sensitivity = seedᵀ · J, the transpose of
+    /// [`Self::directional_derivative`]'s product (`seed` has one value per unknown,
+    /// `sensitivity` one per known).
+    pub fn adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> CallResult {
+        self.check_partials(unknowns, knowns, seed)?;
+        for (k, out) in knowns.iter().zip(sensitivity.iter_mut()) {
+            let mut sum = 0.0;
+            for (u, s) in unknowns.iter().zip(seed) {
+                sum += s * self.model.partial_derivative(*u, *k)?;
+            }
+            *out = sum;
+        }
+        Self::all_finite(knowns, sensitivity)
+    }
+
+    /// The references of a partial-derivative call are Real variables; the seed is finite.
+    fn check_partials(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> CallResult {
+        for vr in unknowns.iter().chain(knowns) {
+            self.var(VarType::Real, *vr)?;
+        }
+        match seed.iter().find(|v| !v.is_finite()) {
+            Some(v) => Err(format!("the seed contains {v}")),
+            None => Ok(Done::Ok),
+        }
     }
 
     /// The sink through which the model reports events: formatted and logged only when

@@ -4,6 +4,9 @@
 //! the serialized FMU-state format ([`bytes`]). Nothing here names a model or a C type.
 
 pub mod bytes;
+mod export;
+#[allow(unsafe_code)]
+pub mod ffi;
 pub mod instance;
 pub mod model;
 pub(crate) mod table;

@@ -8,12 +8,14 @@
 //!   to an instance can exist; it catches every panic; errors go to the logger with "%s".
 //! - fmi2FreeInstance from inside a call is deferred until that call returns.
 
-use super::instance::{CallResult, Done, Handle, Instance, LogFn, Status};
-use super::state::Func;
+use super::instance::{CallResult, Done, Instance, LogFn, Status};
+use super::state::{Fmi2, Func};
+use crate::fmi::ffi::{
+    self, c_str, c_string, existing, handle_ptr, in_slice, out_slice, write_out, Shell,
+};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
-use std::cell::{Cell, UnsafeCell};
-use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ffi::{c_char, c_int, c_uint, c_void, CString};
+use std::panic::catch_unwind;
 use std::ptr;
 
 pub type Component = *mut c_void;
@@ -21,7 +23,7 @@ pub type Fmi2Status = c_int;
 pub type Fmi2String = *const c_char;
 pub type Fmi2Boolean = c_int;
 pub type ValueReference = c_uint;
-pub type FmuState = *mut c_void;
+pub use crate::fmi::ffi::FmuState;
 
 /// fmi2CallbackLogger: (componentEnvironment, instanceName, status, category, message, ...).
 pub type LoggerFn =
@@ -66,10 +68,6 @@ impl From<EventInfo> for EventInfoC {
 const FMI2_MODEL_EXCHANGE: c_int = 0;
 const FMI2_CO_SIMULATION: c_int = 1;
 
-fn c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', "\u{fffd}")).unwrap_or_default()
-}
-
 /// The host's logger and what it needs, kept by the instance.
 #[derive(Clone)]
 struct Logger {
@@ -98,143 +96,14 @@ impl Logger {
             )
         }
     }
-}
 
-/// What an `fmi2Component` points to: the instance, and what guards it.
-struct Shell<M: Model> {
-    /// Inside a call on this instance.
-    busy: Cell<bool>,
-    /// Inside the logging of a refused reentrant call (so a logger that keeps calling in
-    /// cannot recurse without end).
-    refusing: Cell<bool>,
-    /// fmi2FreeInstance was called from inside a call; free when that call returns.
-    free_pending: Cell<bool>,
-    logger: Logger,
-    instance: UnsafeCell<Instance<M>>,
-}
-
-impl<M: Model> Shell<M> {
-    #[cold]
-    fn refuse_reentrant(&self, func: Func) -> Fmi2Status {
-        if !self.refusing.replace(true) {
-            let msg = format!(
-                "{}: refused: called while another call on this instance is running (from its logger?)",
-                func.name()
-            );
-            self.logger.log(Status::Error, "logStatusError", &msg);
-            self.refusing.set(false);
-        }
-        Status::Error as Fmi2Status
+    fn boxed(&self) -> LogFn {
+        let me = self.clone();
+        Box::new(move |status, category, msg| me.log(status, category, msg))
     }
 }
 
-/// Reads a C string argument.
-///
-/// # Safety
-/// `p` is NULL or points to a NUL-terminated string that stays valid for `'a`.
-unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
-    if p.is_null() {
-        return Err(format!("{what} is NULL"));
-    }
-    // SAFETY: non-NULL, and NUL-terminated and valid for 'a by this function's contract.
-    unsafe { CStr::from_ptr(p) }
-        .to_str()
-        .map_err(|_| format!("{what} is not UTF-8"))
-}
-
-fn check_len<T>(n: usize, what: &str) -> Result<(), String> {
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        Err(impossible_length(what, n))
-    } else {
-        Ok(())
-    }
-}
-
-#[cold]
-fn impossible_length(what: &str, n: usize) -> String {
-    format!("{what} has an impossible length {n}")
-}
-
-#[cold]
-fn null_array(what: &str, n: usize) -> String {
-    format!("{what} is NULL with {n} elements")
-}
-
-/// An input array of `n` elements.
-///
-/// # Safety
-/// `p` is NULL or points to `n` initialized elements that stay valid and unmodified for `'a`.
-unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(null_array(what, n));
-    }
-    check_len::<T>(n, what)?;
-    // SAFETY: non-NULL, n elements valid for 'a by this function's contract, and n·size
-    // fits in isize (checked).
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// An output array of `n` elements.
-///
-/// # Safety
-/// `p` is NULL or points to `n` writable elements that nothing else accesses for `'a`.
-unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(null_array(what, n));
-    }
-    check_len::<T>(n, what)?;
-    // SAFETY: non-NULL, n writable elements with no other access for 'a by this function's
-    // contract, and n·size fits in isize (checked).
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// Writes one value through an output pointer.
-///
-/// # Safety
-/// `p` is NULL or points to writable storage for a `T`.
-unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), String> {
-    if p.is_null() {
-        return Err(format!("{what} is NULL"));
-    }
-    // SAFETY: non-NULL and writable by this function's contract.
-    unsafe { p.write(v) };
-    Ok(())
-}
-
-/// Reads the fmi2FMUstate variable a host passes by pointer (NULL handle: none yet).
-///
-/// # Safety
-/// `state` is NULL or points to a readable fmi2FMUstate.
-unsafe fn existing(state: *mut FmuState) -> Result<Option<Handle>, String> {
-    if state.is_null() {
-        return Err("FMUstate pointer is NULL".into());
-    }
-    // SAFETY: non-NULL and readable by this function's contract.
-    let h = unsafe { state.read() }.addr();
-    Ok((h != 0).then_some(h))
-}
-
-/// An FMU-state handle as the fmi2FMUstate the host keeps: a number, never dereferenced
-/// (so it carries no provenance).
-fn handle_ptr(h: Handle) -> FmuState {
-    ptr::without_provenance_mut(h)
-}
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
-}
-
-/// The guard every instance function goes through: NULL and reentrancy checks, the state
-/// machine (in [`Instance::call`]), panics caught, a deferred free.
+/// [`ffi::guard`] with FMI 2.0's state machine, its status as the C value.
 ///
 /// # Safety
 /// `c` is NULL or a component returned by [`fmi2Instantiate`] for this `M` and not yet
@@ -244,33 +113,8 @@ unsafe fn guard<M: Model>(
     func: Func,
     f: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> Fmi2Status {
-    if c.is_null() {
-        return Status::Error as Fmi2Status;
-    }
-    let shell_ptr = c as *mut Shell<M>;
-    // SAFETY: a live component by this function's contract. Only a shared reference is
-    // made; the instance itself is reached through the UnsafeCell below.
-    let shell = unsafe { &*shell_ptr };
-    if shell.busy.replace(true) {
-        return shell.refuse_reentrant(func);
-    }
-    // SAFETY: `busy` was false, so no reference to the instance exists (reentrant calls are
-    // refused above and calls are not concurrent); this is the only one until busy is reset.
-    let inst = unsafe { &mut *shell.instance.get() };
-    let status = match catch_unwind(AssertUnwindSafe(|| inst.call(func, f))) {
-        Ok(s) => s,
-        Err(p) => {
-            let msg = format!("{}: internal error: {}", func.name(), panic_text(&*p));
-            catch_unwind(AssertUnwindSafe(|| inst.fail(&msg))).unwrap_or(Status::Error)
-        }
-    };
-    shell.busy.set(false);
-    if shell.free_pending.get() {
-        // SAFETY: the host freed the instance during this call; no reference to it is used
-        // after this point, and it came from Box::into_raw in fmi2Instantiate.
-        drop(unsafe { Box::from_raw(shell_ptr) });
-    }
-    status as Fmi2Status
+    // SAFETY: forwarded contract.
+    unsafe { ffi::guard::<M, Fmi2>(c, func, f) as Fmi2Status }
 }
 
 /// A function of an interface the model does not have.
@@ -366,16 +210,8 @@ unsafe fn instantiate<M: Model>(
         }
         t => return fail(&format!("unknown fmuType {t}")),
     };
-    let for_instance = logger.clone();
-    let log: LogFn = Box::new(move |status, category, msg| for_instance.log(status, category, msg));
-    let shell = Shell {
-        busy: Cell::new(false),
-        refusing: Cell::new(false),
-        free_pending: Cell::new(false),
-        logger,
-        instance: UnsafeCell::new(Instance::<M>::new(kind, log, logging_on)),
-    };
-    Box::into_raw(Box::new(shell)) as Component
+    let instance = Instance::<M>::new(kind, logger.boxed(), logging_on);
+    Shell::into_raw(logger.boxed(), instance)
 }
 
 /// # Safety
@@ -407,22 +243,8 @@ pub unsafe extern "C" fn fmi2Instantiate<M: Model>(
 /// # Safety
 /// `c` is NULL or a live component of this `M`; it is not used after this call.
 pub unsafe extern "C" fn fmi2FreeInstance<M: Model>(c: Component) {
-    if c.is_null() {
-        return;
-    }
-    let shell_ptr = c as *mut Shell<M>;
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: a live component by this function's contract (shared reference only).
-        let shell = unsafe { &*shell_ptr };
-        if shell.busy.get() {
-            // called from inside a call on this instance: free when that call returns
-            shell.free_pending.set(true);
-            return;
-        }
-        // SAFETY: not busy, so no reference to the shell is live; it came from
-        // Box::into_raw in fmi2Instantiate and the host gives it up here.
-        drop(unsafe { Box::from_raw(shell_ptr) });
-    }));
+    // SAFETY: forwarded contract.
+    unsafe { ffi::free::<M, Fmi2>(c) }
 }
 
 /// # Safety
@@ -1041,6 +863,7 @@ mod tests {
 
     #[test]
     fn the_platform_and_version_are_the_standards_strings() {
+        use std::ffi::CStr;
         // SAFETY: both return pointers to static NUL-terminated strings.
         let (platform, version) = unsafe {
             (
@@ -1049,13 +872,5 @@ mod tests {
             )
         };
         assert_eq!((platform, version), (c"default", c"2.0"));
-    }
-
-    #[test]
-    fn a_caught_panic_is_told_by_its_message() {
-        let text = |f: fn()| panic_text(&*catch_unwind(f).unwrap_err());
-        assert_eq!(text(|| panic!("a literal")), "a literal");
-        assert_eq!(text(|| panic!("formatted {}", 1)), "formatted 1");
-        assert_eq!(text(|| std::panic::panic_any(7_u8)), "unknown panic");
     }
 }

@@ -24,29 +24,12 @@ macro_rules! export_fmi2 {
 
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __fmi2_flag {
-    (cs) => {
-        true
-    };
-    (me) => {
-        true
-    };
-    (no_cs) => {
-        false
-    };
-    (no_me) => {
-        false
-    };
-}
-
-#[doc(hidden)]
-#[macro_export]
 macro_rules! __fmi2 {
     ([$a:meta] $M:ty, $cs:ident, $me:ident) => {
         const _: () = $crate::fmi::vars::check(<$M as $crate::fmi::model::Model>::DESCRIPTION);
         const _: () = assert!(
-            <$M as $crate::fmi::model::Model>::DESCRIPTION.co_simulation == $crate::__fmi2_flag!($cs)
-                && <$M as $crate::fmi::model::Model>::DESCRIPTION.model_exchange == $crate::__fmi2_flag!($me),
+            <$M as $crate::fmi::model::Model>::DESCRIPTION.co_simulation == $crate::__fmi_flag!($cs)
+                && <$M as $crate::fmi::model::Model>::DESCRIPTION.model_exchange == $crate::__fmi_flag!($me),
             "the interfaces given to export_fmi2! differ from those modelDescription.xml declares"
         );
         #[$a]
@@ -85,7 +68,7 @@ macro_rules! __fmi2 {
         use $crate::fmi2::abi::{Component, EventInfoC, Fmi2Boolean, Fmi2Status, Fmi2String, FmuState, ValueReference};
         #[allow(unused_imports)]
         use ::std::ffi::{c_char, c_int};
-        $crate::__fmi2_fns!(yes [$a] $M;
+        $crate::__fmi_fns!(fmi2 yes [$a] $M;
         FreeInstance => fmi2FreeInstance(c: Component) -> ();
         SetDebugLogging => fmi2SetDebugLogging(c: Component, logging_on: Fmi2Boolean, n_categories: usize, categories: *const Fmi2String) -> Fmi2Status;
         SetupExperiment => fmi2SetupExperiment(c: Component, tolerance_defined: Fmi2Boolean, tolerance: f64, start_time: f64, stop_time_defined: Fmi2Boolean, stop_time: f64) -> Fmi2Status;
@@ -109,7 +92,7 @@ macro_rules! __fmi2 {
         DeSerializeFMUstate => fmi2DeSerializeFMUstate(c: Component, serialized: *const c_char, size: usize, state: *mut FmuState) -> Fmi2Status;
         GetDirectionalDerivative => fmi2GetDirectionalDerivative(c: Component, v_unknown_ref: *const ValueReference, n_unknown: usize, v_known_ref: *const ValueReference, n_known: usize, dv_known: *const f64, dv_unknown: *mut f64) -> Fmi2Status;
         );
-        $crate::__fmi2_fns!($cs [$a] $M;
+        $crate::__fmi_fns!(fmi2 $cs [$a] $M;
         SetRealInputDerivatives => fmi2SetRealInputDerivatives(c: Component, vr: *const ValueReference, nvr: usize, order: *const c_int, value: *const f64) -> Fmi2Status;
         GetRealOutputDerivatives => fmi2GetRealOutputDerivatives(c: Component, vr: *const ValueReference, nvr: usize, order: *const c_int, value: *mut f64) -> Fmi2Status;
         DoStep => fmi2DoStep(c: Component, current_communication_point: f64, communication_step_size: f64, no_set_fmu_state_prior_to_current_point: Fmi2Boolean) -> Fmi2Status;
@@ -120,7 +103,7 @@ macro_rules! __fmi2 {
         GetBooleanStatus => fmi2GetBooleanStatus(c: Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status;
         GetStringStatus => fmi2GetStringStatus(c: Component, kind: c_int, value: *mut Fmi2String) -> Fmi2Status;
         );
-        $crate::__fmi2_fns!($me [$a] $M;
+        $crate::__fmi_fns!(fmi2 $me [$a] $M;
         EnterEventMode => fmi2EnterEventMode(c: Component) -> Fmi2Status;
         NewDiscreteStates => fmi2NewDiscreteStates(c: Component, event_info: *mut EventInfoC) -> Fmi2Status;
         EnterContinuousTimeMode => fmi2EnterContinuousTimeMode(c: Component) -> Fmi2Status;
@@ -132,38 +115,5 @@ macro_rules! __fmi2 {
         GetContinuousStates => fmi2GetContinuousStates(c: Component, x: *mut f64, nx: usize) -> Fmi2Status;
         GetNominalsOfContinuousStates => fmi2GetNominalsOfContinuousStates(c: Component, x_nominal: *mut f64, nx: usize) -> Fmi2Status;
         );
-    };
-}
-
-/// Wrappers of one interface: each forwards to the generic function of its name, or, for an
-/// interface the model lacks (`no_cs`, `no_me`), refuses the call with fmi2Error.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi2_fns {
-    ($mode:ident [$a:meta] $M:ty; $($func:ident => $name:ident($first:ident: $t0:ty $(, $arg:ident: $ty:ty)*) -> $ret:ty;)*) => {
-        $(
-            #[$a]
-            #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, unused_variables)]
-            pub unsafe extern "C" fn $name($first: $t0 $(, $arg: $ty)*) -> $ret {
-                // SAFETY: the host's arguments, passed on unchanged; the contract is the
-                // standard's.
-                unsafe { $crate::__fmi2_body!($mode $M, $func, $name($first $(, $arg)*)) }
-            }
-        )*
-    };
-}
-
-/// The body of one wrapper: forward (`yes`, `cs`, `me`), or refuse (`no_cs`, `no_me`).
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi2_body {
-    (no_cs $M:ty, $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
-        $crate::fmi2::abi::refused::<$M>($first, $crate::fmi2::state::Func::$func)
-    };
-    (no_me $M:ty, $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
-        $crate::fmi2::abi::refused::<$M>($first, $crate::fmi2::state::Func::$func)
-    };
-    ($mode:ident $M:ty, $func:ident, $name:ident($($arg:ident),*)) => {
-        $crate::fmi2::abi::$name::<$M>($($arg),*)
     };
 }

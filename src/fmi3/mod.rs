@@ -1,7 +1,13 @@
-//! The generic FMI 3.0 layer, under construction: its state machine ([`state`]) and the
-//! shared [`Instance`](crate::fmi::instance::Instance) it drives. The C functions, the
-//! export macro and the FMI 3.0 modelDescription come next.
+//! The generic FMI 3.0 layer: thin, and it names no model.
+//!
+//! - [`state`]: the standard's "Allowed Function Calls" as one table of masks.
+//! - the shared [`Instance`](crate::fmi::instance::Instance) with this state machine.
+//! - [`abi`]: the `extern "C"` functions, generic over the model, and the
+//!   [`export_fmi3!`](crate::export_fmi3) macro that gives them their C names for one model.
 
+#[allow(unsafe_code)]
+pub mod abi;
+mod export;
 pub mod state;
 
 /// An FMI 3.0 instance of model `M`.

@@ -229,11 +229,11 @@ fn the_packaged_model_description_is_the_source_xml() {
 }
 
 #[test]
-fn the_binary_exports_exactly_the_fmi2_functions() {
+fn the_binary_exports_exactly_the_fmi2_and_fmi3_functions() {
     let Some(so) = crate::common::artifact::fmu_file("binaries/linux64/Parachute.so") else {
         return;
     };
-    crate::common::artifact::assert_exports_exactly_fmi2(&so);
+    crate::common::artifact::assert_exports_exactly_fmi2_and_fmi3(&so);
 }
 
 #[test]

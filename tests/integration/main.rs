@@ -11,6 +11,7 @@ mod c_abi;
 mod common;
 mod derivatives;
 mod extremes;
+mod fmi3_import;
 mod fmu_import;
 mod force;
 mod fuzz_api;

@@ -1,6 +1,6 @@
 //! The Windows binary of the packaged FMU (binaries/win64/Parachute.dll, cross-built with
 //! MinGW; issue 6):
-//! - it exports exactly the 44 fmi2 functions and imports only Windows system DLLs (it is
+//! - it exports exactly the 44 fmi2 and 75 fmi3 functions and imports only Windows system DLLs (it is
 //!   linked statically: no libgcc_s, libwinpthread or libstdc++ DLL has to travel with it);
 //! - under wine, a small C master (tests/windows/host.c, compiled here with MinGW) loads it
 //!   with LoadLibrary and runs all 16 canopies, a refused parameter with fmi2Reset, and an FMU
@@ -37,9 +37,9 @@ fn is_system_dll(name: &str) -> bool {
 }
 
 #[test]
-fn the_dll_exports_exactly_the_fmi2_functions() {
+fn the_dll_exports_exactly_the_fmi2_and_fmi3_functions() {
     let Some(dll) = dll() else { return };
-    crate::common::artifact::assert_exports_exactly_fmi2(&dll);
+    crate::common::artifact::assert_exports_exactly_fmi2_and_fmi3(&dll);
 }
 
 #[test]

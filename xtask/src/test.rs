@@ -15,7 +15,9 @@ pub fn run_python_tests() -> Result<(), String> {
     sh(Command::new(&py)
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("PARACHUTE_FMU", fmu::PARACHUTE.path())
-        .env("PARACHUTE_FORCE_FMU", fmu::FORCE.path()))
+        .env("PARACHUTE_FORCE_FMU", fmu::FORCE.path())
+        .env("PARACHUTE_FMU3", fmu::PARACHUTE.fmi3_path())
+        .env("PARACHUTE_FORCE_FMU3", fmu::FORCE.fmi3_path()))
 }
 
 /// valgrind memcheck over a host loop (examples/memcheck.rs) on both FMUs' binaries: any

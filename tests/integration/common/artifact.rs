@@ -17,7 +17,16 @@ pub fn fmu_path() -> Option<PathBuf> {
 
 /// target/fmu/<id>.fmu, with the rules of [`fmu_path`].
 pub fn packaged(id: &str) -> Option<PathBuf> {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("target/fmu/{id}.fmu"));
+    at(&format!("target/fmu/{id}.fmu"))
+}
+
+/// target/fmu/3.0/<id>.fmu, the FMI 3.0 FMU, with the rules of [`fmu_path`].
+pub fn packaged3(id: &str) -> Option<PathBuf> {
+    at(&format!("target/fmu/3.0/{id}.fmu"))
+}
+
+fn at(path: &str) -> Option<PathBuf> {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(path);
     if !p.exists() {
         assert!(
             std::env::var_os("PARACHUTE_REQUIRE_FMU").is_none(),
@@ -40,7 +49,8 @@ pub fn packaged(id: &str) -> Option<PathBuf> {
     Some(p)
 }
 
-fn entry(fmu: &std::path::Path, name: &str) -> Vec<u8> {
+/// The bytes of entry `name` of an FMU.
+pub fn entry(fmu: &std::path::Path, name: &str) -> Vec<u8> {
     let f = std::fs::File::open(fmu).unwrap();
     let mut z = zip::ZipArchive::new(f).unwrap();
     let mut entry = z
@@ -66,11 +76,16 @@ pub fn exports(binary: &[u8]) -> Vec<String> {
         .collect()
 }
 
-/// Asserts that a binary exports the 44 fmi2 functions and nothing else.
-pub fn assert_exports_exactly_fmi2(binary: &[u8]) {
+/// Asserts that a binary exports the 44 fmi2 and the 75 fmi3 functions and nothing else
+/// (one binary serves a model's FMI 2.0 and FMI 3.0 FMUs).
+pub fn assert_exports_exactly_fmi2_and_fmi3(binary: &[u8]) {
     let mut got = exports(binary);
     got.sort();
-    let mut want: Vec<String> = FMI2_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    let mut want: Vec<String> = FMI2_FUNCTIONS
+        .iter()
+        .chain(&FMI3_FUNCTIONS)
+        .map(|s| s.to_string())
+        .collect();
     want.sort();
     assert_eq!(got, want);
 }
@@ -136,4 +151,83 @@ pub const FMI2_FUNCTIONS: [&str; 44] = [
     "fmi2GetEventIndicators",
     "fmi2GetContinuousStates",
     "fmi2GetNominalsOfContinuousStates",
+];
+
+/// The 75 functions of FMI 3.0, in fmi3FunctionTypes.h's order.
+pub const FMI3_FUNCTIONS: [&str; 75] = [
+    "fmi3GetVersion",
+    "fmi3SetDebugLogging",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3FreeInstance",
+    "fmi3EnterInitializationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3EnterEventMode",
+    "fmi3Terminate",
+    "fmi3Reset",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt8",
+    "fmi3GetUInt8",
+    "fmi3GetInt16",
+    "fmi3GetUInt16",
+    "fmi3GetInt32",
+    "fmi3GetUInt32",
+    "fmi3GetInt64",
+    "fmi3GetUInt64",
+    "fmi3GetBoolean",
+    "fmi3GetString",
+    "fmi3GetBinary",
+    "fmi3GetClock",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt8",
+    "fmi3SetUInt8",
+    "fmi3SetInt16",
+    "fmi3SetUInt16",
+    "fmi3SetInt32",
+    "fmi3SetUInt32",
+    "fmi3SetInt64",
+    "fmi3SetUInt64",
+    "fmi3SetBoolean",
+    "fmi3SetString",
+    "fmi3SetBinary",
+    "fmi3SetClock",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetVariableDependencies",
+    "fmi3GetFMUState",
+    "fmi3SetFMUState",
+    "fmi3FreeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SerializeFMUState",
+    "fmi3DeserializeFMUState",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetAdjointDerivative",
+    "fmi3EnterConfigurationMode",
+    "fmi3ExitConfigurationMode",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3UpdateDiscreteStates",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3EnterStepMode",
+    "fmi3GetOutputDerivatives",
+    "fmi3DoStep",
+    "fmi3ActivateModelPartition",
 ];

@@ -1,7 +1,9 @@
 //! `cargo xtask fmu`: release builds for Linux and (cross-built with MinGW) Windows, then
 //! target/fmu/Parachute.fmu and target/fmu/ParachuteForce.fmu, each with its
 //! modelDescription.xml, binaries/linux64/<id>.so, binaries/win64/<id>.dll and
-//! documentation/index.html.
+//! documentation/index.html; and their FMI 3.0 twins, target/fmu/3.0/Parachute.fmu and
+//! target/fmu/3.0/ParachuteForce.fmu (binaries/x86_64-linux, binaries/x86_64-windows, the
+//! modelDescription build.rs writes from the FMI 2.0 one; the same binaries).
 
 use crate::{root, run};
 use parachute::fmi::vars::{Causality, VarInfo};
@@ -21,6 +23,8 @@ pub struct Product {
     pub library: &'static str,
     /// Its modelDescription, from the workspace root.
     pub xml: &'static str,
+    /// Its FMI 3.0 modelDescription, which build.rs writes from `xml`.
+    pub fmi3_xml: &'static str,
     /// documentation/index.html.
     pub documentation: fn() -> String,
 }
@@ -31,6 +35,7 @@ pub const PARACHUTE: Product = Product {
     package: "parachute-fmu",
     library: "parachute_fmu",
     xml: "modelDescription/modelDescription.xml",
+    fmi3_xml: parachute::model_description::FMI3_XML,
     documentation,
 };
 
@@ -40,6 +45,7 @@ pub const FORCE: Product = Product {
     package: "parachute-force-fmu",
     library: "parachute_force_fmu",
     xml: "modelDescription/ParachuteForce.xml",
+    fmi3_xml: parachute::force_description::FMI3_XML,
     documentation: force_documentation,
 };
 
@@ -47,10 +53,18 @@ pub const FORCE: Product = Product {
 pub const PRODUCTS: [&Product; 2] = [&PARACHUTE, &FORCE];
 
 impl Product {
-    /// Path of the packaged FMU.
+    /// Path of the packaged FMI 2.0 FMU.
     pub fn path(&self) -> PathBuf {
         crate::target_dir()
             .join("fmu")
+            .join(format!("{}.fmu", self.id))
+    }
+
+    /// Path of the packaged FMI 3.0 FMU: the same file name in target/fmu/3.0/, as the
+    /// Modelica Reference-FMUs lay out their FMI versions.
+    pub fn fmi3_path(&self) -> PathBuf {
+        crate::target_dir()
+            .join("fmu/3.0")
             .join(format!("{}.fmu", self.id))
     }
 
@@ -335,20 +349,39 @@ fn build_and_package() -> Result<PathBuf, String> {
     eprintln!("[fmu 3/3] packaging");
     let date = generation_date();
     for (k, p) in PRODUCTS.iter().enumerate() {
-        package(p, date.as_deref(), dlls.as_ref().map(|d| &d[k][..]))?;
+        let dll = dlls.as_ref().map(|d| &d[k][..]);
+        package(p, Fmi::V2, date.as_deref(), dll)?;
+        package(p, Fmi::V3, date.as_deref(), dll)?;
     }
     Ok(PARACHUTE.path())
 }
 
-/// Writes one product's FMU.
-fn package(p: &Product, date: Option<&str>, dll: Option<&[u8]>) -> Result<(), String> {
+/// The FMI version of a package: its modelDescription, file and binary directories.
+#[derive(Clone, Copy)]
+enum Fmi {
+    V2,
+    V3,
+}
+
+/// Writes one product's FMU of one FMI version (one binary serves both: it exports the
+/// fmi2 and the fmi3 functions).
+fn package(p: &Product, v: Fmi, date: Option<&str>, dll: Option<&[u8]>) -> Result<(), String> {
     let lib = p.linux_library();
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
-    let xml_path = root().join(p.xml);
-    let src =
-        std::fs::read_to_string(&xml_path).map_err(|e| format!("{}: {e}", xml_path.display()))?;
+    let (src, out, [linux, windows]) = match v {
+        Fmi::V2 => {
+            let xml_path = root().join(p.xml);
+            let src = std::fs::read_to_string(&xml_path)
+                .map_err(|e| format!("{}: {e}", xml_path.display()))?;
+            (src, p.path(), ["linux64", "win64"])
+        }
+        Fmi::V3 => (
+            p.fmi3_xml.to_string(),
+            p.fmi3_path(),
+            ["x86_64-linux", "x86_64-windows"],
+        ),
+    };
     let xml = packaged_xml(&src, date)?.into_bytes();
-    let out = p.path();
     std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
@@ -357,11 +390,11 @@ fn package(p: &Product, date: Option<&str>, dll: Option<&[u8]>) -> Result<(), St
     let mut entries: Vec<(String, &[u8])> = vec![
         (SOURCE_HASH_ENTRY.into(), parachute::SOURCE_HASH.as_bytes()),
         ("modelDescription.xml".into(), &xml),
-        (format!("binaries/linux64/{}.so", p.id), &binary),
+        (format!("binaries/{linux}/{}.so", p.id), &binary),
         ("documentation/index.html".into(), doc.as_bytes()),
     ];
     if let Some(dll) = dll {
-        entries.push((format!("binaries/win64/{}.dll", p.id), dll));
+        entries.push((format!("binaries/{windows}/{}.dll", p.id), dll));
     }
     for (name, data) in entries {
         zip.start_file(name, opts).map_err(|e| e.to_string())?;

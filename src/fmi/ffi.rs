@@ -1,0 +1,254 @@
+//! What every version's C functions share: turning the host's pointers into references,
+//! slices and strings (each an `unsafe fn` whose `# Safety` section says what the standard
+//! guarantees), and the shell around an instance (the reentrancy guard, panics caught, a
+//! deferred free). With `fmi2::abi` and `fmi3::abi`, the only modules with `unsafe`.
+//!
+//! - Every instance function runs inside [`guard`]: it refuses a call on an instance that
+//!   is already inside a call (a logger that calls back into the FMU), so no second `&mut`
+//!   to an instance can exist; it catches every panic; errors go to the logger.
+//! - Freeing an instance from inside a call on it is deferred until that call returns.
+
+use super::instance::{CallResult, Handle, Instance, LogFn, Status, Version};
+use super::model::Model;
+use std::cell::{Cell, UnsafeCell};
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+/// A text as a C string (a NUL inside becomes U+FFFD, so nothing is cut short).
+pub fn c_string(s: &str) -> CString {
+    CString::new(s.replace('\0', "\u{fffd}")).unwrap_or_default()
+}
+
+/// Reads a C string argument.
+///
+/// # Safety
+/// `p` is NULL or points to a NUL-terminated string that stays valid for `'a`.
+pub unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL, and NUL-terminated and valid for 'a by this function's contract.
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map_err(|_| format!("{what} is not UTF-8"))
+}
+
+fn check_len<T>(n: usize, what: &str) -> Result<(), String> {
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        Err(impossible_length(what, n))
+    } else {
+        Ok(())
+    }
+}
+
+#[cold]
+fn impossible_length(what: &str, n: usize) -> String {
+    format!("{what} has an impossible length {n}")
+}
+
+#[cold]
+fn null_array(what: &str, n: usize) -> String {
+    format!("{what} is NULL with {n} elements")
+}
+
+/// An input array of `n` elements.
+///
+/// # Safety
+/// `p` is NULL or points to `n` initialized elements that stay valid and unmodified for `'a`.
+pub unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(null_array(what, n));
+    }
+    check_len::<T>(n, what)?;
+    // SAFETY: non-NULL, n elements valid for 'a by this function's contract, and n·size
+    // fits in isize (checked).
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// An output array of `n` elements.
+///
+/// # Safety
+/// `p` is NULL or points to `n` writable elements that nothing else accesses for `'a`.
+pub unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(null_array(what, n));
+    }
+    check_len::<T>(n, what)?;
+    // SAFETY: non-NULL, n writable elements with no other access for 'a by this function's
+    // contract, and n·size fits in isize (checked).
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// Writes one value through an output pointer.
+///
+/// # Safety
+/// `p` is NULL or points to writable storage for a `T`.
+pub unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL and writable by this function's contract.
+    unsafe { p.write(v) };
+    Ok(())
+}
+
+/// An FMU state as the host passes it: an opaque pointer (fmi2FMUstate, fmi3FMUState).
+pub type FmuState = *mut c_void;
+
+/// Reads the FMU-state variable a host passes by pointer (NULL handle: none yet).
+///
+/// # Safety
+/// `state` is NULL or points to a readable FMU-state pointer.
+pub unsafe fn existing(state: *mut FmuState) -> Result<Option<Handle>, String> {
+    if state.is_null() {
+        return Err("FMUstate pointer is NULL".into());
+    }
+    // SAFETY: non-NULL and readable by this function's contract.
+    let h = unsafe { state.read() }.addr();
+    Ok((h != 0).then_some(h))
+}
+
+/// An FMU-state handle as the pointer the host keeps: a number, never dereferenced (so it
+/// carries no provenance).
+pub fn handle_ptr(h: Handle) -> FmuState {
+    ptr::without_provenance_mut(h)
+}
+
+/// The message of a caught panic.
+pub fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// What an instance pointer (fmi2Component, fmi3Instance) points to: the instance, and what
+/// guards it.
+pub struct Shell<M: Model, V: Version> {
+    /// Inside a call on this instance.
+    busy: Cell<bool>,
+    /// Inside the logging of a refused reentrant call (so a logger that keeps calling in
+    /// cannot recurse without end).
+    refusing: Cell<bool>,
+    /// The host freed the instance during a call; free when that call returns.
+    free_pending: Cell<bool>,
+    /// The host's logger, for what is logged while the instance is busy.
+    log: LogFn,
+    instance: UnsafeCell<Instance<M, V>>,
+}
+
+impl<M: Model, V: Version> Shell<M, V> {
+    /// A new instance behind its shell, as the pointer the host keeps (freed by [`free`]).
+    pub fn into_raw(log: LogFn, instance: Instance<M, V>) -> *mut c_void {
+        let shell = Shell {
+            busy: Cell::new(false),
+            refusing: Cell::new(false),
+            free_pending: Cell::new(false),
+            log,
+            instance: UnsafeCell::new(instance),
+        };
+        Box::into_raw(Box::new(shell)) as *mut c_void
+    }
+
+    #[cold]
+    fn refuse_reentrant(&self, func: V::Func) -> Status {
+        if !self.refusing.replace(true) {
+            let msg = format!(
+                "{}: refused: called while another call on this instance is running (from its logger?)",
+                V::name(func)
+            );
+            (self.log)(Status::Error, "logStatusError", &msg);
+            self.refusing.set(false);
+        }
+        Status::Error
+    }
+}
+
+/// The guard every instance function goes through: NULL and reentrancy checks, the state
+/// machine (in [`Instance::call`]), panics caught, a deferred free.
+///
+/// # Safety
+/// `c` is NULL or a pointer returned by [`Shell::into_raw`] for this `M` and `V` and not
+/// yet freed; calls on one instance are not concurrent (FMI 2.0 §2.1.5, FMI 3.0 §2.2.1).
+pub unsafe fn guard<M: Model, V: Version>(
+    c: *mut c_void,
+    func: V::Func,
+    f: impl FnOnce(&mut Instance<M, V>) -> CallResult,
+) -> Status {
+    if c.is_null() {
+        return Status::Error;
+    }
+    let shell_ptr = c as *mut Shell<M, V>;
+    // SAFETY: a live shell by this function's contract. Only a shared reference is made;
+    // the instance itself is reached through the UnsafeCell below.
+    let shell = unsafe { &*shell_ptr };
+    if shell.busy.replace(true) {
+        return shell.refuse_reentrant(func);
+    }
+    // SAFETY: `busy` was false, so no reference to the instance exists (reentrant calls are
+    // refused above and calls are not concurrent); this is the only one until busy is reset.
+    let inst = unsafe { &mut *shell.instance.get() };
+    let status = match catch_unwind(AssertUnwindSafe(|| inst.call(func, f))) {
+        Ok(s) => s,
+        Err(p) => {
+            let msg = format!("{}: internal error: {}", V::name(func), panic_text(&*p));
+            catch_unwind(AssertUnwindSafe(|| inst.fail(&msg))).unwrap_or(Status::Error)
+        }
+    };
+    shell.busy.set(false);
+    if shell.free_pending.get() {
+        // SAFETY: the host freed the instance during this call; no reference to it is used
+        // after this point, and it came from Box::into_raw in Shell::into_raw.
+        drop(unsafe { Box::from_raw(shell_ptr) });
+    }
+    status
+}
+
+/// Frees an instance (fmi2FreeInstance, fmi3FreeInstance); from inside a call on it, when
+/// that call returns.
+///
+/// # Safety
+/// `c` is NULL or a live pointer from [`Shell::into_raw`] for this `M` and `V`; the host
+/// does not use it after this call.
+pub unsafe fn free<M: Model, V: Version>(c: *mut c_void) {
+    if c.is_null() {
+        return;
+    }
+    let shell_ptr = c as *mut Shell<M, V>;
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a live shell by this function's contract (shared reference only).
+        let shell = unsafe { &*shell_ptr };
+        if shell.busy.get() {
+            shell.free_pending.set(true);
+            return;
+        }
+        // SAFETY: not busy, so no reference to the shell is live; it came from
+        // Box::into_raw in Shell::into_raw and the host gives it up here.
+        drop(unsafe { Box::from_raw(shell_ptr) });
+    }));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_caught_panic_is_told_by_its_message() {
+        let text = |f: fn()| panic_text(&*catch_unwind(f).unwrap_err());
+        assert_eq!(text(|| panic!("a literal")), "a literal");
+        assert_eq!(text(|| panic!("formatted {}", 1)), "formatted 1");
+        assert_eq!(text(|| std::panic::panic_any(7_u8)), "unknown panic");
+    }
+
+    #[test]
+    fn a_nul_inside_a_text_does_not_cut_it_short() {
+        assert_eq!(c_string("a\0b").to_str().unwrap(), "a\u{fffd}b");
+    }
+}

@@ -1,0 +1,1025 @@
+//! The C ABI of FMI 3.0: the `fmi3*` functions, generic over the model, which
+//! [`export_fmi3!`](crate::export_fmi3) gives their C names for one model. Pointers become
+//! references, slices and strings through [`crate::fmi::ffi`], and every instance function
+//! runs inside its guard (reentrancy refused, panics caught, a deferred free).
+//!
+//! What the models have: Float64 (Real), Int32 (Integer), Int64 (Enumeration, section
+//! 2.4.7.3 of the standard) and Boolean variables, all scalars. The functions of the other
+//! types answer fmi3OK for no value references and fmi3Error naming the first one
+//! otherwise; those of what the FMUs do not declare (clocks, Configuration Mode,
+//! Scheduled Execution, intermediate update) are refused with fmi3Error.
+
+use super::state::{Fmi3, Func};
+use super::Instance;
+use crate::fmi::ffi::{
+    self, c_str, c_string, existing, handle_ptr, in_slice, out_slice, write_out,
+};
+use crate::fmi::ffi::{FmuState, Shell};
+use crate::fmi::instance::{CallResult, Done, LogFn, Status};
+use crate::fmi::model::{CoSimulation, Interface, Model, ModelExchange};
+use std::ffi::{c_char, c_int, c_void};
+use std::panic::catch_unwind;
+use std::ptr;
+
+pub type Fmi3Instance = *mut c_void;
+pub type Fmi3Status = c_int;
+pub type Fmi3String = *const c_char;
+/// fmi3Boolean (C's bool), read as a byte: a host's byte other than 0 or 1 means true
+/// rather than undefined behaviour.
+pub type Fmi3Boolean = u8;
+pub type ValueReference = u32;
+pub use crate::fmi::ffi::FmuState as Fmi3FmuState;
+
+/// fmi3LogMessageCallback: (instanceEnvironment, status, category, message).
+pub type LogMessageFn = unsafe extern "C" fn(*mut c_void, Fmi3Status, Fmi3String, Fmi3String);
+
+/// The host's logger and its environment, kept by the instance.
+#[derive(Clone)]
+struct Logger {
+    log_message: LogMessageFn,
+    env: *mut c_void,
+}
+
+impl Logger {
+    /// Calls the host's logger (FMI 3.0 passes the message itself; there is no format).
+    fn log(&self, status: Status, category: &str, msg: &str) {
+        let (category, msg) = (c_string(category), c_string(msg));
+        // SAFETY: `log_message` is the host's fmi3LogMessageCallback (non-NULL, checked at
+        // instantiation); both strings are NUL-terminated and outlive the call.
+        unsafe {
+            (self.log_message)(
+                self.env,
+                status as Fmi3Status,
+                category.as_ptr(),
+                msg.as_ptr(),
+            )
+        }
+    }
+
+    fn boxed(&self) -> LogFn {
+        let me = self.clone();
+        Box::new(move |status, category, msg| me.log(status, category, msg))
+    }
+}
+
+/// [`ffi::guard`] with FMI 3.0's state machine, its status as the C value.
+///
+/// # Safety
+/// `c` is NULL or an instance returned by this module's instantiate functions for this
+/// `M` and not yet freed; calls on one instance are not concurrent (FMI 3.0 §2.2.1).
+unsafe fn guard<M: Model>(
+    c: Fmi3Instance,
+    func: Func,
+    f: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> Fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe { ffi::guard::<M, Fmi3>(c, func, f) as Fmi3Status }
+}
+
+/// A function of what the model or this layer does not provide.
+///
+/// # Safety
+/// As for `guard`.
+pub unsafe fn refused<M: Model>(c: Fmi3Instance, func: Func) -> Fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, func, |_| {
+            Err("not provided by this FMU (see its modelDescription.xml)".into())
+        })
+    }
+}
+
+pub extern "C" fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// What fmi3InstantiateCoSimulation asks for beyond the common arguments.
+struct CsOptions {
+    event_mode_used: bool,
+    n_required_intermediate: usize,
+}
+
+/// fmi3InstantiateModelExchange and fmi3InstantiateCoSimulation.
+///
+/// # Safety
+/// The pointers are NULL or as FMI 3.0 §2.3.1 specifies.
+unsafe fn instantiate<M: Model>(
+    kind: Interface,
+    instance_name: Fmi3String,
+    token: Fmi3String,
+    logging_on: bool,
+    env: *mut c_void,
+    log_message: Option<LogMessageFn>,
+    cs: Option<CsOptions>,
+) -> Fmi3Instance {
+    let Some(log_message) = log_message else {
+        return ptr::null_mut();
+    };
+    let logger = Logger { log_message, env };
+    let fail = |msg: &str| {
+        let msg = format!("fmi3Instantiate: {msg}");
+        logger.log(Status::Error, "logStatusError", &msg);
+        ptr::null_mut()
+    };
+    let d = M::DESCRIPTION;
+    // SAFETY: instanceName and instantiationToken are C strings by the standard.
+    if let Err(e) = unsafe { c_str(instance_name, "instanceName") } {
+        return fail(&e);
+    }
+    // SAFETY: as above.
+    match unsafe { c_str(token, "instantiationToken") } {
+        Ok(t) if t == d.guid => {}
+        Ok(t) => {
+            return fail(&format!(
+                "instantiationToken {t} does not match this FMU's {}",
+                d.guid
+            ))
+        }
+        Err(e) => return fail(&e),
+    }
+    let declared = match kind {
+        Interface::CoSimulation => d.co_simulation,
+        Interface::ModelExchange => d.model_exchange,
+    };
+    if !declared {
+        return fail(&format!("this FMU does not provide {kind:?}"));
+    }
+    if let Some(cs) = cs {
+        if cs.event_mode_used {
+            return fail(
+                "eventModeUsed = true, but this FMU has no event mode (hasEventMode = false)",
+            );
+        }
+        if cs.n_required_intermediate > 0 {
+            return fail(
+                "requiredIntermediateVariables given, but this FMU provides no intermediate update",
+            );
+        }
+    }
+    let instance = Instance::<M>::new(kind, logger.boxed(), logging_on);
+    Shell::into_raw(logger.boxed(), instance)
+}
+
+/// # Safety
+/// The pointers are NULL or as FMI 3.0 §2.3.1 specifies.
+pub unsafe extern "C" fn fmi3InstantiateModelExchange<M: Model>(
+    instance_name: Fmi3String,
+    instantiation_token: Fmi3String,
+    _resource_path: Fmi3String,
+    _visible: Fmi3Boolean,
+    logging_on: Fmi3Boolean,
+    instance_environment: *mut c_void,
+    log_message: Option<LogMessageFn>,
+) -> Fmi3Instance {
+    catch_unwind(|| {
+        // SAFETY: forwarded contract.
+        unsafe {
+            instantiate::<M>(
+                Interface::ModelExchange,
+                instance_name,
+                instantiation_token,
+                logging_on != 0,
+                instance_environment,
+                log_message,
+                None,
+            )
+        }
+    })
+    .unwrap_or(ptr::null_mut())
+}
+
+/// # Safety
+/// The pointers are NULL or as FMI 3.0 §2.3.1 specifies.
+pub unsafe extern "C" fn fmi3InstantiateCoSimulation<M: Model>(
+    instance_name: Fmi3String,
+    instantiation_token: Fmi3String,
+    _resource_path: Fmi3String,
+    _visible: Fmi3Boolean,
+    logging_on: Fmi3Boolean,
+    event_mode_used: Fmi3Boolean,
+    _early_return_allowed: Fmi3Boolean,
+    _required_intermediate_variables: *const ValueReference,
+    n_required_intermediate_variables: usize,
+    instance_environment: *mut c_void,
+    log_message: Option<LogMessageFn>,
+    _intermediate_update: *const c_void,
+) -> Fmi3Instance {
+    let cs = CsOptions {
+        event_mode_used: event_mode_used != 0,
+        n_required_intermediate: n_required_intermediate_variables,
+    };
+    catch_unwind(|| {
+        // SAFETY: forwarded contract.
+        unsafe {
+            instantiate::<M>(
+                Interface::CoSimulation,
+                instance_name,
+                instantiation_token,
+                logging_on != 0,
+                instance_environment,
+                log_message,
+                Some(cs),
+            )
+        }
+    })
+    .unwrap_or(ptr::null_mut())
+}
+
+/// Scheduled Execution is not provided: no instance (the standard's answer is NULL).
+pub extern "C" fn fmi3InstantiateScheduledExecution<M: Model>(
+    _instance_name: Fmi3String,
+    _instantiation_token: Fmi3String,
+    _resource_path: Fmi3String,
+    _visible: Fmi3Boolean,
+    _logging_on: Fmi3Boolean,
+    _instance_environment: *mut c_void,
+    _log_message: Option<LogMessageFn>,
+    _clock_update: *const c_void,
+    _lock_preemption: *const c_void,
+    _unlock_preemption: *const c_void,
+) -> Fmi3Instance {
+    ptr::null_mut()
+}
+
+/// # Safety
+/// `c` is NULL or a live instance of this `M`; it is not used after this call.
+pub unsafe extern "C" fn fmi3FreeInstance<M: Model>(c: Fmi3Instance) {
+    // SAFETY: forwarded contract.
+    unsafe { ffi::free::<M, Fmi3>(c) }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1 (as for every function below).
+pub unsafe extern "C" fn fmi3SetDebugLogging<M: Model>(
+    c: Fmi3Instance,
+    logging_on: Fmi3Boolean,
+    n_categories: usize,
+    categories: *const Fmi3String,
+) -> Fmi3Status {
+    // SAFETY (every guard call in this module): `c` is the host's instance, as the standard
+    // requires, and the closure's pointers are the host's arguments of the stated lengths.
+    unsafe {
+        guard::<M>(c, Func::SetDebugLogging, |i| {
+            let ptrs = in_slice(categories, n_categories, "categories[]")?;
+            let names = ptrs
+                .iter()
+                .map(|p| c_str(*p, "category"))
+                .collect::<Result<Vec<_>, _>>()?;
+            i.set_debug_logging(logging_on != 0, &names)
+        })
+    }
+}
+
+/// fmi3EnterInitializationMode: the experiment (FMI 2.0's fmi2SetupExperiment) and the mode.
+///
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3EnterInitializationMode<M: Model>(
+    c: Fmi3Instance,
+    tolerance_defined: Fmi3Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Fmi3Boolean,
+    stop_time: f64,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::EnterInitializationMode, |i| {
+            i.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )?;
+            i.enter_initialization_mode()
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3ExitInitializationMode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::ExitInitializationMode, |i| {
+            i.exit_initialization_mode()
+        })
+    }
+}
+
+/// Event Mode: Model Exchange's (a Co-Simulation instance has none: eventModeUsed is false).
+///
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3EnterEventMode<M: ModelExchange>(c: Fmi3Instance) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::EnterEventMode, |i| {
+            if i.interface() == Interface::CoSimulation {
+                return Err(
+                    "this Co-Simulation instance has no event mode (eventModeUsed = false)".into(),
+                );
+            }
+            i.enter_event_mode()
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3Terminate<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    unsafe { guard::<M>(c, Func::Terminate, |i| i.terminate()) }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3Reset<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
+}
+
+/// Every variable is a scalar: nValues must be nValueReferences.
+fn scalars(nvr: usize, n_values: usize) -> Result<usize, String> {
+    if n_values == nvr {
+        Ok(nvr)
+    } else {
+        Err(format!(
+            "nValues = {n_values}, but the {nvr} variables are scalars ({nvr} values)"
+        ))
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetFloat64<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut f64,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetFloat64, |i| {
+            let n = scalars(nvr, n_values)?;
+            i.get_real(
+                in_slice(vr, nvr, "valueReferences[]")?,
+                out_slice(values, n, "values[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetFloat64<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const f64,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SetFloat64, |i| {
+            let n = scalars(nvr, n_values)?;
+            i.set_real(
+                in_slice(vr, nvr, "valueReferences[]")?,
+                in_slice(values, n, "values[]")?,
+            )
+        })
+    }
+}
+
+/// Int32: the Integer variables.
+///
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetInt32<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut i32,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetInt32, |i| {
+            let n = scalars(nvr, n_values)?;
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            i.get_int(vrs, out_slice(values, n, "values[]")?, Some(false))
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetInt32<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const i32,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SetInt32, |i| {
+            let n = scalars(nvr, n_values)?;
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            i.set_int(vrs, in_slice(values, n, "values[]")?, Some(false))
+        })
+    }
+}
+
+/// Int64: the Enumerations (section 2.4.7.3).
+///
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetInt64<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut i64,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetInt64, |i| {
+            let n = scalars(nvr, n_values)?;
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            i.get_int(vrs, out_slice(values, n, "values[]")?, Some(true))
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetInt64<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const i64,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SetInt64, |i| {
+            let n = scalars(nvr, n_values)?;
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            i.set_int(vrs, in_slice(values, n, "values[]")?, Some(true))
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetBoolean<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *mut Fmi3Boolean,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetBoolean, |i| {
+            let n = scalars(nvr, n_values)?;
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            i.get_boolean(vrs, out_slice(values, n, "values[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetBoolean<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    values: *const Fmi3Boolean,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SetBoolean, |i| {
+            let n = scalars(nvr, n_values)?;
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            i.set_boolean(vrs, in_slice(values, n, "values[]")?)
+        })
+    }
+}
+
+/// Getters and setters of the types the models have no variable of (String included):
+/// fmi3OK for no value references, else fmi3Error naming the first.
+macro_rules! no_variables {
+    ($($name:ident, $func:ident, $what:literal: $values:ty;)*) => {
+        $(
+            /// # Safety
+            /// FMI 3.0 §2.2.1.
+            pub unsafe extern "C" fn $name<M: Model>(
+                c: Fmi3Instance,
+                vr: *const ValueReference,
+                nvr: usize,
+                values: $values,
+                n_values: usize,
+            ) -> Fmi3Status {
+                let _ = values;
+                unsafe {
+                    guard::<M>(c, Func::$func, |i| {
+                        scalars(nvr, n_values)?;
+                        i.no_variables($what, in_slice(vr, nvr, "valueReferences[]")?)
+                    })
+                }
+            }
+        )*
+    };
+}
+
+no_variables! {
+    fmi3GetFloat32, GetFloat32, "Float32": *mut f32;
+    fmi3GetInt8, GetInt8, "Int8": *mut i8;
+    fmi3GetUInt8, GetUInt8, "UInt8": *mut u8;
+    fmi3GetInt16, GetInt16, "Int16": *mut i16;
+    fmi3GetUInt16, GetUInt16, "UInt16": *mut u16;
+    fmi3GetUInt32, GetUInt32, "UInt32": *mut u32;
+    fmi3GetUInt64, GetUInt64, "UInt64": *mut u64;
+    fmi3GetString, GetString, "String": *mut Fmi3String;
+    fmi3SetFloat32, SetFloat32, "Float32": *const f32;
+    fmi3SetInt8, SetInt8, "Int8": *const i8;
+    fmi3SetUInt8, SetUInt8, "UInt8": *const u8;
+    fmi3SetInt16, SetInt16, "Int16": *const i16;
+    fmi3SetUInt16, SetUInt16, "UInt16": *const u16;
+    fmi3SetUInt32, SetUInt32, "UInt32": *const u32;
+    fmi3SetUInt64, SetUInt64, "UInt64": *const u64;
+    fmi3SetString, SetString, "String": *const Fmi3String;
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetBinary<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    _value_sizes: *mut usize,
+    _values: *mut *const u8,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetBinary, |i| {
+            scalars(nvr, n_values)?;
+            i.no_variables("Binary", in_slice(vr, nvr, "valueReferences[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetBinary<M: Model>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    _value_sizes: *const usize,
+    _values: *const *const u8,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SetBinary, |i| {
+            scalars(nvr, n_values)?;
+            i.no_variables("Binary", in_slice(vr, nvr, "valueReferences[]")?)
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// FMU states and derivatives
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetFMUState<M: Model>(
+    c: Fmi3Instance,
+    state: *mut FmuState,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetFMUState, |i| {
+            let h = i.get_fmu_state(existing(state)?)?;
+            write_out(state, handle_ptr(h), "FMUState")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetFMUState<M: Model>(c: Fmi3Instance, state: FmuState) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SetFMUState, |i| {
+            if state.is_null() {
+                return Err("FMUState is NULL".into());
+            }
+            i.set_fmu_state(state.addr())
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3FreeFMUState<M: Model>(
+    c: Fmi3Instance,
+    state: *mut FmuState,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::FreeFMUState, |i| {
+            let Some(h) = existing(state)? else {
+                return Ok(Done::Ok); // freeing NULL is a no-op
+            };
+            i.free_fmu_state(h)?;
+            write_out(state, ptr::null_mut(), "FMUState")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SerializedFMUStateSize<M: Model>(
+    c: Fmi3Instance,
+    state: FmuState,
+    size: *mut usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SerializedFMUStateSize, |i| {
+            let bytes = i.serialize_fmu_state(state.addr())?;
+            write_out(size, bytes.len(), "size")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SerializeFMUState<M: Model>(
+    c: Fmi3Instance,
+    state: FmuState,
+    serialized: *mut u8,
+    size: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SerializeFMUState, |i| {
+            let bytes = i.serialize_fmu_state(state.addr())?;
+            if size < bytes.len() {
+                return Err(format!(
+                    "size = {size} is smaller than the state's {} bytes",
+                    bytes.len()
+                ));
+            }
+            out_slice(serialized, bytes.len(), "serializedState[]")?.copy_from_slice(&bytes);
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3DeserializeFMUState<M: Model>(
+    c: Fmi3Instance,
+    serialized: *const u8,
+    size: usize,
+    state: *mut FmuState,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::DeserializeFMUState, |i| {
+            let data = in_slice(serialized, size, "serializedState[]")?;
+            let h = i.deserialize_fmu_state(data, existing(state)?)?;
+            write_out(state, handle_ptr(h), "FMUState")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// The lengths of a partial-derivative call: the seed and the sensitivity have one value
+/// per known and per unknown (directional) or the other way round (adjoint).
+fn partial_lengths(n_seed: usize, want_seed: usize, n_sens: usize, want_sens: usize) -> CallResult {
+    if n_seed == want_seed && n_sens == want_sens {
+        Ok(Done::Ok)
+    } else {
+        Err(format!(
+            "nSeed = {n_seed} and nSensitivity = {n_sens} must be {want_seed} and {want_sens}"
+        ))
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
+    c: Fmi3Instance,
+    unknowns: *const ValueReference,
+    n_unknowns: usize,
+    knowns: *const ValueReference,
+    n_knowns: usize,
+    seed: *const f64,
+    n_seed: usize,
+    sensitivity: *mut f64,
+    n_sensitivity: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetDirectionalDerivative, |i| {
+            partial_lengths(n_seed, n_knowns, n_sensitivity, n_unknowns)?;
+            i.directional_derivative(
+                in_slice(unknowns, n_unknowns, "unknowns[]")?,
+                in_slice(knowns, n_knowns, "knowns[]")?,
+                in_slice(seed, n_seed, "seed[]")?,
+                out_slice(sensitivity, n_sensitivity, "sensitivity[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
+    c: Fmi3Instance,
+    unknowns: *const ValueReference,
+    n_unknowns: usize,
+    knowns: *const ValueReference,
+    n_knowns: usize,
+    seed: *const f64,
+    n_seed: usize,
+    sensitivity: *mut f64,
+    n_sensitivity: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetAdjointDerivative, |i| {
+            partial_lengths(n_seed, n_unknowns, n_sensitivity, n_knowns)?;
+            i.adjoint_derivative(
+                in_slice(unknowns, n_unknowns, "unknowns[]")?,
+                in_slice(knowns, n_knowns, "knowns[]")?,
+                in_slice(seed, n_seed, "seed[]")?,
+                out_slice(sensitivity, n_sensitivity, "sensitivity[]")?,
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
+    c: Fmi3Instance,
+    discrete_states_need_update: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+    nominals_changed: *mut Fmi3Boolean,
+    values_changed: *mut Fmi3Boolean,
+    next_event_time_defined: *mut Fmi3Boolean,
+    next_event_time: *mut f64,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::UpdateDiscreteStates, |i| {
+            let e = i.new_discrete_states()?;
+            let flags = [
+                (
+                    discrete_states_need_update,
+                    e.new_discrete_states_needed,
+                    "discreteStatesNeedUpdate",
+                ),
+                (
+                    terminate_simulation,
+                    e.terminate_simulation,
+                    "terminateSimulation",
+                ),
+                (
+                    nominals_changed,
+                    e.nominals_of_continuous_states_changed,
+                    "nominalsOfContinuousStatesChanged",
+                ),
+                (
+                    values_changed,
+                    e.values_of_continuous_states_changed,
+                    "valuesOfContinuousStatesChanged",
+                ),
+                (
+                    next_event_time_defined,
+                    e.next_event_time.is_some(),
+                    "nextEventTimeDefined",
+                ),
+            ];
+            for (p, v, what) in flags {
+                write_out(p, v.into(), what)?;
+            }
+            write_out(
+                next_event_time,
+                e.next_event_time.unwrap_or(0.0),
+                "nextEventTime",
+            )?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// Co-Simulation
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3EnterStepMode<M: CoSimulation>(c: Fmi3Instance) -> Fmi3Status {
+    // only from Event Mode, which a Co-Simulation instance without event mode never enters
+    unsafe { guard::<M>(c, Func::EnterStepMode, |_| Ok(Done::Ok)) }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    orders: *const i32,
+    values: *mut f64,
+    n_values: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetOutputDerivatives, |i| {
+            let n = scalars(nvr, n_values)?;
+            i.output_derivatives(
+                in_slice(vr, nvr, "valueReferences[]")?,
+                in_slice(orders, nvr, "orders[]")?,
+                out_slice(values, n, "values[]")?,
+            )
+        })
+    }
+}
+
+/// fmi3DoStep: the whole step, never an event to handle or an early return.
+///
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
+    c: Fmi3Instance,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+    event_handling_needed: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+    early_return: *mut Fmi3Boolean,
+    last_successful_time: *mut f64,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::DoStep, |i| {
+            i.do_step(current_communication_point, communication_step_size)?;
+            write_out(event_handling_needed, 0, "eventHandlingNeeded")?;
+            write_out(terminate_simulation, 0, "terminateSimulation")?;
+            write_out(early_return, 0, "earlyReturn")?;
+            write_out(last_successful_time, i.model.time(), "lastSuccessfulTime")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+// ------------------------------------------------------------------------------------------
+// Model Exchange
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode<M: ModelExchange>(
+    c: Fmi3Instance,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::EnterContinuousTimeMode, |i| {
+            i.enter_continuous_time_mode()
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep<M: ModelExchange>(
+    c: Fmi3Instance,
+    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+    enter_event_mode: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::CompletedIntegratorStep, |i| {
+            let (enter, terminate) = i.completed_integrator_step()?;
+            write_out(enter_event_mode, enter.into(), "enterEventMode")?;
+            write_out(
+                terminate_simulation,
+                terminate.into(),
+                "terminateSimulation",
+            )?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetTime<M: ModelExchange>(c: Fmi3Instance, time: f64) -> Fmi3Status {
+    unsafe { guard::<M>(c, Func::SetTime, |i| i.set_time(time)) }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3SetContinuousStates<M: ModelExchange>(
+    c: Fmi3Instance,
+    x: *const f64,
+    nx: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::SetContinuousStates, |i| {
+            i.set_continuous_states(in_slice(x, nx, "continuousStates[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives<M: ModelExchange>(
+    c: Fmi3Instance,
+    derivatives: *mut f64,
+    nx: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetContinuousStateDerivatives, |i| {
+            i.derivatives(out_slice(derivatives, nx, "derivatives[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetEventIndicators<M: ModelExchange>(
+    c: Fmi3Instance,
+    event_indicators: *mut f64,
+    ni: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetEventIndicators, |i| {
+            i.event_indicators(out_slice(event_indicators, ni, "eventIndicators[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetContinuousStates<M: ModelExchange>(
+    c: Fmi3Instance,
+    x: *mut f64,
+    nx: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetContinuousStates, |i| {
+            i.continuous_states(out_slice(x, nx, "continuousStates[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates<M: ModelExchange>(
+    c: Fmi3Instance,
+    nominals: *mut f64,
+    nx: usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetNominalsOfContinuousStates, |i| {
+            i.nominals(out_slice(nominals, nx, "nominals[]")?)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators<M: ModelExchange>(
+    c: Fmi3Instance,
+    n: *mut usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetNumberOfEventIndicators, |_| {
+            write_out(n, M::DESCRIPTION.n_event_indicators, "nEventIndicators")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 §2.2.1.
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates<M: ModelExchange>(
+    c: Fmi3Instance,
+    n: *mut usize,
+) -> Fmi3Status {
+    unsafe {
+        guard::<M>(c, Func::GetNumberOfContinuousStates, |_| {
+            write_out(n, M::DESCRIPTION.n_states, "nContinuousStates")?;
+            Ok(Done::Ok)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_version_is_the_standards_string() {
+        // SAFETY: a pointer to a static NUL-terminated string.
+        let v = unsafe { std::ffi::CStr::from_ptr(fmi3GetVersion()) };
+        assert_eq!(v, c"3.0");
+    }
+
+    #[test]
+    fn lengths_are_checked_before_any_pointer_is_read() {
+        assert_eq!(scalars(3, 3), Ok(3));
+        assert!(scalars(3, 2).unwrap_err().contains("nValues = 2"));
+        assert!(partial_lengths(2, 2, 1, 1).is_ok());
+        assert!(partial_lengths(2, 1, 1, 1).is_err());
+        assert!(partial_lengths(1, 1, 2, 1).is_err());
+    }
+}
