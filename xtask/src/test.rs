@@ -10,14 +10,35 @@ use crate::{fmu, root, run as sh};
 use std::path::Path;
 use std::process::Command;
 
+/// The release of fmi-sim (rust-fmi's simulator) the FMI 3.0 FMUs are checked with.
+const FMI_SIM_VERSION: &str = "0.7.0";
+
+/// fmi-sim, installed from the crates registry into target/tools unless it is there.
+pub fn fmi_sim() -> Result<std::path::PathBuf, String> {
+    let root = crate::target_dir().join("tools");
+    let exe = root.join("bin/fmi-sim");
+    let version = Command::new(&exe).arg("--version").output();
+    if version.is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(FMI_SIM_VERSION)) {
+        return Ok(exe);
+    }
+    eprintln!("xtask: installing fmi-sim {FMI_SIM_VERSION} into {}", root.display());
+    sh(Command::new(crate::cargo())
+        .args(["install", "--locked", "--force", "fmi-sim", "--version", FMI_SIM_VERSION])
+        .arg("--root")
+        .arg(&root))?;
+    Ok(exe)
+}
+
 pub fn run_python_tests() -> Result<(), String> {
     let py = crate::venv::python()?;
+    let fmi_sim = fmi_sim()?;
     sh(Command::new(&py)
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("PARACHUTE_FMU", fmu::PARACHUTE.path())
         .env("PARACHUTE_FORCE_FMU", fmu::FORCE.path())
         .env("PARACHUTE_FMU3", fmu::PARACHUTE.fmi3_path())
-        .env("PARACHUTE_FORCE_FMU3", fmu::FORCE.fmi3_path()))
+        .env("PARACHUTE_FORCE_FMU3", fmu::FORCE.fmi3_path())
+        .env("PARACHUTE_FMI_SIM", fmi_sim))
 }
 
 /// valgrind memcheck over a host loop (examples/memcheck.rs) on both FMUs' binaries: any
@@ -172,7 +193,7 @@ pub fn run() -> Result<(), String> {
     crate::cross_check::run(&[])?;
     stage(
         6,
-        "Python tests (fmpy, fmutool, Ecos, container, cross-check, Dask)",
+        "Python tests (fmpy, fmutool, Ecos, container, cross-check, Dask; FMI 3.0: fmpy, fmi-sim)",
     );
     run_python_tests()?;
     stage(7, "valgrind memcheck");
