@@ -6,11 +6,17 @@
 //! The same for ParachuteForce's library when it is given: steps along input paths (held and
 //! with input derivatives), FMU states, a refused call and reset, Model Exchange events.
 //!
+//! Then both libraries' FMI 3.0 functions (each binary exports both versions): Co-Simulation
+//! steps, directional and adjoint derivatives, FMU states, a refused call and reset, Model
+//! Exchange.
+//!
 //! usage: memcheck LIBRARY [ROUNDS [FORCE_LIBRARY]]
 
 #[path = "../tests/integration/common/host.rs"]
 #[allow(dead_code)] // a host for every test; this program uses part of it
 mod host;
+#[path = "../tests/integration/common/host3.rs"]
+mod host3;
 
 use host::{Api, Fmu};
 use parachute::model_description::vr;
@@ -51,10 +57,18 @@ fn main() {
         checksum += m.derivatives()[0] + m.partial(vr::der_V, vr::m);
         m.fmu_state_round_trip();
     }
-    if let Some(force) = args.next() {
-        checksum += force_rounds(&force, rounds);
+    let force = args.next();
+    if let Some(force) = &force {
+        checksum += force_rounds(force, rounds);
+    }
+    checksum += fmi3_rounds(&library, parachute::model_description::GUID, rounds, true);
+    if let Some(force) = &force {
+        // SAFETY: as for the first library.
+        let library = unsafe { libloading::Library::new(force) }.expect("load the library");
+        checksum += fmi3_rounds(&library, parachute::force_description::GUID, rounds, false);
     }
     host::take_log();
+    host3::take_log();
     println!("{rounds} rounds, checksum {checksum:.6}");
 }
 
@@ -93,6 +107,47 @@ fn force_rounds(lib: &str, rounds: usize) -> f64 {
         m.enter_continuous_time();
         checksum += m.get_real(vr::t_f);
         m.fmu_state_round_trip();
+    }
+    checksum
+}
+
+/// The FMI 3.0 functions of the library with instantiation token `token`, `rounds` times;
+/// `payload`: the model is Parachute (states, its variables), else ParachuteForce.
+fn fmi3_rounds(
+    library: &libloading::Library,
+    token: &'static str,
+    rounds: usize,
+    payload: bool,
+) -> f64 {
+    use host3::{Api3, Fmu3};
+    let api = Api3::load(library, token);
+    let (m, out, known) = if payload {
+        (vr::m, parachute::model_description::vr::F_D, vr::V)
+    } else {
+        use parachute::force_description::vr as f;
+        (f::m, f::F_D, f::v_z)
+    };
+    let mut checksum = 0.0;
+    for k in 0..rounds {
+        let mut f = Fmu3::new(&api, false);
+        assert_eq!(f.set_float64(m, 50.0 + k as f64), 0);
+        f.initialize(false);
+        for s in 0..200 {
+            assert_eq!(f.do_step(s as f64 * 0.02, 0.02), 0);
+        }
+        let (d, a) = f.partials(out, known);
+        checksum += f.get_float64(out) + d + a;
+        f.fmu_state_round_trip();
+        let mut v = [0.0];
+        assert_eq!(f.get_float64s(&[9999], &mut v), 3);
+        assert_eq!(f.reset(), 0);
+        f.initialize(false);
+        assert_eq!(f.do_step(0.0, 1.0), 0);
+        drop(f);
+        let mut me = Fmu3::new(&api, true);
+        me.initialize(true);
+        checksum += me.get_float64(out);
+        me.fmu_state_round_trip();
     }
     checksum
 }

@@ -520,3 +520,270 @@ fn crafted_model_exchange_states_are_refused() {
     // SAFETY: `c` is live.
     unsafe { e::fmi2FreeInstance(c) };
 }
+
+// ------------------------------------------------------------------------------------------
+// FMI 3.0: the same rules through the fmi3 functions (one shell and guard serve both)
+// ------------------------------------------------------------------------------------------
+
+/// What an FMI 3.0 logger that calls back into its instance saw.
+struct Ctx3<'a> {
+    s: &'a Subject,
+    c: *mut c_void,
+    action: Reenter,
+    statuses: Vec<c_int>,
+    messages: Vec<String>,
+    freed: bool,
+}
+
+/// fmi3LogMessageCallback that calls back into the instance as `ctx.action` says.
+unsafe extern "C" fn reenter3(
+    env: *mut c_void,
+    _status: c_int,
+    _cat: *const c_char,
+    msg: *const c_char,
+) {
+    let ctx = env as *mut Ctx3;
+    // SAFETY: `env` is the Ctx3 the test made, untouched by it while the FMU runs; the
+    // message is a NUL-terminated string valid for the call; no borrow is held across the
+    // call into the FMU, which may call this logger again.
+    let (s, c, action, freed) = unsafe {
+        let text = std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned();
+        (*ctx).messages.push(text);
+        ((*ctx).s, (*ctx).c, (*ctx).action, (*ctx).freed)
+    };
+    let e = &s.api3;
+    if c.is_null() || freed {
+        return;
+    }
+    // SAFETY: the instance is live (not yet freed by this logger); one value each.
+    let status = unsafe {
+        match action {
+            Reenter::GetReal => {
+                let mut v = 0.0;
+                (e.get_float64)(c, &s.progress, 1, &mut v, 1)
+            }
+            Reenter::Reset => (e.reset)(c),
+            Reenter::Free => {
+                (e.free_instance)(c);
+                (*ctx).freed = true;
+                return;
+            }
+        }
+    };
+    // SAFETY: as above.
+    unsafe { (*ctx).statuses.push(status) };
+}
+
+/// An FMI 3.0 CS instance whose logger calls back as `action` says, logEvents on, with its
+/// environment (reached by the test only through the returned pointer until it takes it
+/// back with Box::from_raw).
+fn instance3<'a>(s: &'a Subject, action: Reenter) -> (*mut c_void, *mut Ctx3<'a>) {
+    let env = Box::into_raw(Box::new(Ctx3 {
+        s,
+        c: ptr::null_mut(),
+        action,
+        statuses: Vec::new(),
+        messages: Vec::new(),
+        freed: false,
+    }));
+    let e = &s.api3;
+    let token = CString::new(e.token).unwrap();
+    // SAFETY: NUL-terminated strings that outlive the call; `env` is live until the test
+    // takes it back; the logger is a static function.
+    let c = unsafe {
+        (e.instantiate_cs)(
+            c"reentrant".as_ptr(),
+            token.as_ptr(),
+            c"".as_ptr(),
+            0,
+            0,
+            0,
+            0,
+            ptr::null(),
+            0,
+            env as *mut c_void,
+            Some(reenter3),
+            ptr::null(),
+        )
+    };
+    assert!(!c.is_null());
+    let events = c"logEvents".as_ptr();
+    // SAFETY: `c` is live; one category; `env` is not in use by the FMU now.
+    unsafe {
+        assert_eq!((e.set_debug_logging)(c, 1, 1, &events), OK);
+        (*env).c = c;
+    }
+    (c, env)
+}
+
+/// fmi3EnterInitializationMode at 0 and out of it.
+///
+/// # Safety
+/// `c` is a live FMI 3.0 instance of `s`, in state Instantiated.
+unsafe fn initialize3(s: &Subject, c: *mut c_void) {
+    // SAFETY: forwarded contract; no pointers.
+    unsafe {
+        assert_eq!(
+            (s.api3.enter_initialization_mode)(c, 0, 0.0, 0.0, 0, 0.0),
+            OK
+        );
+        assert_eq!((s.api3.exit_initialization_mode)(c), OK);
+    }
+}
+
+/// fmi3DoStep from `t` by `h`.
+///
+/// # Safety
+/// `c` is a live FMI 3.0 CS instance of `s`.
+unsafe fn step3(s: &Subject, c: *mut c_void, t: f64, h: f64) -> c_int {
+    let (mut a, mut b, mut d, mut last) = (0, 0, 0, 0.0);
+    // SAFETY: forwarded contract; four live outputs.
+    unsafe { (s.api3.do_step)(c, t, h, 1, &mut a, &mut b, &mut d, &mut last) }
+}
+
+#[test]
+fn fmi3_a_logger_that_reads_the_instance_while_an_error_is_logged_is_refused() {
+    for s in Subject::all() {
+        let (c, env) = instance3(&s, Reenter::GetReal);
+        let m = s.vr("m");
+        // SAFETY: `c` is live; one value reference and one value.
+        let status = unsafe { (s.api3.set_float64)(c, &m, 1, &-1.0, 1) };
+        assert_eq!(status, ERROR);
+        // the error left the instance in Terminated; Reset recovers
+        // SAFETY: `c` is live; then freed and not used.
+        unsafe {
+            assert_eq!((s.api3.reset)(c), OK);
+            (s.api3.free_instance)(c);
+        }
+        // SAFETY: the instance is freed; `env` came from Box::into_raw.
+        let ctx = unsafe { Box::from_raw(env) };
+        assert!(!ctx.statuses.is_empty() && ctx.statuses.iter().all(|s| *s == ERROR));
+        assert!(
+            ctx.messages.iter().any(|m| m.contains("refused")),
+            "{:?}",
+            ctx.messages
+        );
+    }
+}
+
+#[test]
+fn fmi3_a_logger_that_resets_during_a_step_is_refused_and_the_step_completes() {
+    for s in Subject::all() {
+        let (c, env) = instance3(&s, Reenter::Reset);
+        let vrs = [s.vr("t_O"), s.vr("t_f")];
+        let mut x = [0.0; 2];
+        // SAFETY: `c` is live; two value references and two values.
+        unsafe {
+            initialize3(&s, c);
+            assert_eq!(step3(&s, c, 0.0, 2.0), OK);
+            assert_eq!(
+                (s.api3.get_float64)(c, vrs.as_ptr(), 2, x.as_mut_ptr(), 2),
+                OK
+            );
+            (s.api3.free_instance)(c);
+        }
+        // SAFETY: the instance is freed; `env` came from Box::into_raw.
+        let ctx = unsafe { Box::from_raw(env) };
+        assert!(ctx.statuses.len() >= 2 && ctx.statuses.iter().all(|s| *s == ERROR));
+        assert!(0.0 < x[0] && x[0] <= x[1], "{}: {x:?}", s.name);
+    }
+}
+
+#[test]
+fn fmi3_a_logger_that_frees_the_instance_during_a_step_frees_it_afterwards() {
+    for s in Subject::all() {
+        let (c, env) = instance3(&s, Reenter::Free);
+        // SAFETY: `c` is live until the logger frees it; not used after the step.
+        let status = unsafe {
+            initialize3(&s, c);
+            step3(&s, c, 0.0, 2.0)
+        };
+        assert_eq!(status, OK);
+        // SAFETY: the instance is freed; `env` came from Box::into_raw.
+        assert!(unsafe { Box::from_raw(env) }.freed, "{}", s.name);
+    }
+}
+
+/// The serialized bytes of a new FMU state of FMI 3.0 instance `c` of `s`.
+fn serialize3(s: &Subject, c: *mut c_void) -> Vec<u8> {
+    let e = &s.api3;
+    let (mut h, mut n): (*mut c_void, usize) = (ptr::null_mut(), 0);
+    // SAFETY: `c` is live; `buf` has the size the FMU reported.
+    unsafe {
+        assert_eq!((e.get_fmu_state)(c, &mut h), OK);
+        assert_eq!((e.serialized_fmu_state_size)(c, h, &mut n), OK);
+        let mut buf = vec![0u8; n];
+        assert_eq!((e.serialize_fmu_state)(c, h, buf.as_mut_ptr(), n), OK);
+        assert_eq!((e.free_fmu_state)(c, &mut h), OK);
+        buf
+    }
+}
+
+/// Deserializes `data` into FMI 3.0 instance `c` of `s` and sets it; the deserialization's
+/// status.
+fn restore3(s: &Subject, c: *mut c_void, data: &[u8]) -> c_int {
+    let e = &s.api3;
+    let mut h: *mut c_void = ptr::null_mut();
+    // SAFETY: `c` is live; `data` is a live buffer of its length.
+    unsafe {
+        let status = (e.deserialize_fmu_state)(c, data.as_ptr(), data.len(), &mut h);
+        if status == OK {
+            assert_eq!((e.set_fmu_state)(c, h), OK);
+            assert_eq!((e.free_fmu_state)(c, &mut h), OK);
+        }
+        status
+    }
+}
+
+#[test]
+fn fmi3_states_continue_bit_for_bit_and_crafted_ones_are_refused() {
+    let s = Subject::parachute();
+    let mut a = s.instance3(false);
+    a.initialize(false);
+    assert_eq!(a.do_step(0.0, 0.3), OK);
+    let data = serialize3(&s, a.c);
+    let mut b = s.instance3(false);
+    b.initialize(false);
+    assert_eq!(restore3(&s, b.c, &data), OK);
+    assert_eq!((a.do_step(0.3, 0.4), b.do_step(0.3, 0.4)), (OK, OK));
+    let vrs = [vr::V, vr::x, vr::F_max];
+    let (mut x, mut y) = ([0.0; 3], [0.0; 3]);
+    assert_eq!(
+        (a.get_float64s(&vrs, &mut x), b.get_float64s(&vrs, &mut y)),
+        (OK, OK)
+    );
+    assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits));
+    // an FMI 2.0 state of the same model: its instance-state code is not FMI 3.0's
+    let c2 = stepped(0.3);
+    let fmi2_state = serialize(&Api::in_process(), c2);
+    // SAFETY: `c2` is live and not used after.
+    unsafe { e::fmi2FreeInstance(c2) };
+    // a fresh instance's state claiming Step Mode, a flipped byte, trailing bytes
+    let mut fresh = s.instance3(false);
+    let new = serialize3(&s, fresh.c);
+    let step_mode = bytes::unframe(GUID, &data).unwrap()[STATE..STATE + 4].to_vec();
+    let mut flipped = data.clone();
+    let mid = flipped.len() / 2;
+    flipped[mid] ^= 1;
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        ("an FMI 2.0 state", fmi2_state, "state"),
+        (
+            "Step Mode never initialized",
+            crafted(&new, |p| p[STATE..STATE + 4].copy_from_slice(&step_mode)),
+            "inconsistent",
+        ),
+        ("a flipped byte", flipped, "checksum"),
+        ("trailing bytes", crafted(&data, |p| p.push(0)), ""),
+    ];
+    for (what, bytes, words) in cases {
+        take_log();
+        crate::common::host3::take_log();
+        assert_eq!(restore3(&s, fresh.c, &bytes), ERROR, "{what}");
+        let log = crate::common::host3::take_log();
+        assert!(
+            log.iter().any(|(st, m)| *st == ERROR && m.contains(words)),
+            "{what}: {log:?}"
+        );
+        assert_eq!(fresh.reset(), OK);
+    }
+}

@@ -253,3 +253,180 @@ fn random_call_sequences_never_crash_parachute_and_keep_its_invariants() {
 fn random_call_sequences_never_crash_parachute_force_and_keep_its_invariants() {
     fuzz(Subject::force());
 }
+
+// ------------------------------------------------------------------------------------------
+// FMI 3.0: random sequences of every fmi3 function (crate::common::calls3), the same rules
+// ------------------------------------------------------------------------------------------
+
+mod fmi3 {
+    use super::{step, value, Counts, OK};
+    use crate::common::calls3::{time_of, Call3};
+    use crate::common::host3::{take_log, Fmu3};
+    use crate::common::subject::Subject;
+    use parachute::fmi3::state::Func;
+    use proptest::prelude::*;
+    use proptest::test_runner::{Config, TestRunner};
+    use std::sync::atomic::Ordering::Relaxed;
+
+    /// Any function with any of `s`'s value references (or an unknown one) and any value;
+    /// steps and the state round trip more often than the rest.
+    fn call(s: &Subject) -> impl Strategy<Value = Call3> {
+        let mut vrs: Vec<u32> = s.description.variables.iter().map(|v| v.vr).collect();
+        vrs.push(9999);
+        let any = (
+            prop::sample::select(Func::ALL.to_vec()),
+            prop::sample::select(vrs),
+            value(),
+        )
+            .prop_map(|(func, vr, x)| Call3 { func, vr, x });
+        let plausible: Vec<Call3> = Call3::every(s);
+        prop_oneof![
+            4 => any,
+            2 => prop::sample::select(plausible),
+            6 => step().prop_map(|h| Call3 { func: Func::DoStep, vr: 0, x: h }),
+        ]
+    }
+
+    /// Calls that are legal after a Co-Simulation initialization (plausible inputs, the
+    /// outputs, derivatives, the state round trip), with an occasional arbitrary one.
+    fn mostly_valid(s: &Subject) -> impl Strategy<Value = Call3> {
+        let out = prop::sample::select(s.outputs.to_vec());
+        let with = |func: Func| move |(vr, x): (u32, f64)| Call3 { func, vr, x };
+        let known = s.partial.map_or(s.parameter.0, |(_, k)| k) as f64;
+        let orders = 0..=s.max_output_derivative_order;
+        let mut arms: Vec<(u32, BoxedStrategy<Call3>)> = vec![
+            (
+                10,
+                (-9.0..3.0f64)
+                    .prop_map(|e| Call3 {
+                        func: Func::DoStep,
+                        vr: 0,
+                        x: 10f64.powf(e),
+                    })
+                    .boxed(),
+            ),
+            (
+                2,
+                (out.clone(), Just(0.0))
+                    .prop_map(with(Func::GetFloat64))
+                    .boxed(),
+            ),
+            (
+                1,
+                (out.clone(), Just(known))
+                    .prop_map(with(Func::GetDirectionalDerivative))
+                    .boxed(),
+            ),
+            (
+                1,
+                (out.clone(), Just(known))
+                    .prop_map(with(Func::GetAdjointDerivative))
+                    .boxed(),
+            ),
+            (
+                1,
+                (out, orders.prop_map(f64::from))
+                    .prop_map(with(Func::GetOutputDerivatives))
+                    .boxed(),
+            ),
+            (1, Just(Call3::plausible(Func::GetFMUState, s)).boxed()),
+            (1, call(s).boxed()),
+        ];
+        for &(r, lo, hi) in s.inputs {
+            arms.push((
+                2,
+                (Just(r), lo..hi).prop_map(with(Func::SetFloat64)).boxed(),
+            ));
+        }
+        proptest::strategy::Union::new_weighted(arms)
+    }
+
+    fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call3]) -> Result<(), TestCaseError> {
+        let mut f = Fmu3::new(&s.api3, me);
+        let mut prev: Option<Vec<f64>> = None;
+        for c in calls {
+            let st = c.run(s, f.c);
+            n.calls.fetch_add(1, Relaxed);
+            if st != OK {
+                n.refused.fetch_add(1, Relaxed);
+            }
+            let log = take_log();
+            prop_assert!(
+                !log.iter().any(|(_, m)| m.contains("internal error")),
+                "a panic: {log:?}"
+            );
+            prop_assert!(
+                st == OK || !log.is_empty(),
+                "{c:?}: status {st} and nothing logged"
+            );
+            let mut now = vec![0.0; s.outputs.len()];
+            let read = f.get_float64s(s.outputs, &mut now) == OK;
+            take_log();
+            if c.func != Func::DoStep || st != OK {
+                prev = None;
+                continue;
+            }
+            n.steps.fetch_add(1, Relaxed);
+            prop_assert!(read, "outputs after a step");
+            let tau = time_of(s, f.c);
+            (s.invariants)(&now, prev.as_deref(), tau, true).map_err(TestCaseError::fail)?;
+            prev = Some(now);
+        }
+        Ok(())
+    }
+
+    /// PARACHUTE_FUZZ_SEQUENCES random sequences of fmi3 calls on `s`: three in four
+    /// after a valid initialization, half of those with legal calls.
+    fn fuzz(s: Subject) {
+        let n: u32 = std::env::var("PARACHUTE_FUZZ_SEQUENCES")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(100_000);
+        assert!(n > 0);
+        let mut runner = TestRunner::new(Config {
+            cases: n,
+            failure_persistence: None,
+            ..Config::default()
+        });
+        let head = [
+            Call3::plausible(Func::EnterInitializationMode, &s),
+            Call3::plausible(Func::ExitInitializationMode, &s),
+        ];
+        let init = move |tail: Vec<Call3>| head.iter().copied().chain(tail).collect::<Vec<_>>();
+        let calls = prop_oneof![
+            2 => prop::collection::vec(mostly_valid(&s), 0..40).prop_map(init),
+            1 => prop::collection::vec(call(&s), 0..30).prop_map(init),
+            1 => prop::collection::vec(call(&s), 1..30),
+        ];
+        let counts = Counts::default();
+        runner
+            .run(&(any::<bool>(), calls), |(me, calls)| {
+                sequence(&s, &counts, me, &calls)
+            })
+            .unwrap();
+        let (calls, steps) = (counts.calls.load(Relaxed), counts.steps.load(Relaxed));
+        eprintln!(
+            "{} (FMI 3.0): {n} random call sequences: {calls} calls, {steps} successful steps",
+            s.name
+        );
+        // about 18.5 calls and 2.4 (Parachute) or 1.5 (ParachuteForce) successful steps a
+        // sequence (measured over 25 000 each); a run that stopped calling or stepping
+        // fails these floors
+        let n = u64::from(n);
+        assert!(calls >= 4 * n, "only {calls} calls in {n} sequences");
+        assert!(
+            steps >= n / 2,
+            "only {steps} successful steps in {n} sequences"
+        );
+    }
+
+    #[test]
+    fn fmi3_random_call_sequences_never_crash_parachute_and_keep_its_invariants() {
+        fuzz(Subject::parachute());
+    }
+
+    #[test]
+    fn fmi3_random_call_sequences_never_crash_parachute_force_and_keep_its_invariants() {
+        fuzz(Subject::force());
+    }
+}

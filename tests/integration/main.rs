@@ -18,6 +18,7 @@ mod fuzz_api;
 mod independent;
 mod me_no_reinit;
 mod misuse;
+mod misuse3;
 mod model_exchange;
 mod no_alloc;
 mod paper_tables;

@@ -3,6 +3,7 @@
 //! tests/integration/force.rs runs for ParachuteForce too).
 
 use crate::common::host::{Api, Fmu};
+use crate::common::host3::{Api3, Fmu3};
 use parachute::model_description::vr;
 
 /// The outputs of run `i` (its own canopy, mass and velocity): every step's V, x, F_D and the
@@ -30,11 +31,11 @@ fn run(api: &Api, i: usize) -> Vec<u64> {
 
 /// Runs `run(api, i)` for i < threads·per serially and on `threads` threads of `per`
 /// instances each, and asserts that both give the same bits and that the runs differ.
-pub fn threads_match_serial(
-    api: &Api,
+pub fn threads_match_serial<A: Sync>(
+    api: &A,
     threads: usize,
     per: usize,
-    run: fn(&Api, usize) -> Vec<u64>,
+    run: fn(&A, usize) -> Vec<u64>,
 ) {
     let n = threads * per;
     let serial: Vec<Vec<u64>> = (0..n).map(|i| run(api, i)).collect();
@@ -64,4 +65,46 @@ pub fn threads_match_serial(
 #[test]
 fn eight_threads_of_a_hundred_instances_match_a_serial_run_bit_for_bit() {
     threads_match_serial(&Api::in_process(), 8, 100, run);
+}
+
+/// [`run`] through the FMI 3.0 functions (the canopy as an Int64 Enumeration).
+fn run3(api: &Api3, i: usize) -> Vec<u64> {
+    let mut f = Fmu3::new(api, false);
+    let canopy = 1 + (i % 16) as i64;
+    // SAFETY: one value reference and one value, both live for the call.
+    assert_eq!(
+        unsafe { (api.set_int64)(f.c, &vr::canopy, 1, &canopy, 1) },
+        0
+    );
+    assert_eq!(f.set_float64(vr::m, 20.0 + 7.0 * i as f64), 0);
+    assert_eq!(f.set_float64(vr::V0, 40.0 + (i % 13) as f64 * 9.0), 0);
+    f.initialize(false);
+    let vrs = [vr::V, vr::x, vr::F_D];
+    let mut out = [0.0; 3];
+    let mut bits = Vec::with_capacity(1300);
+    let h = 0.02;
+    for k in 0..300 {
+        assert_eq!(f.do_step(k as f64 * h, h), 0);
+        assert_eq!(f.get_float64s(&vrs, &mut out), 0);
+        bits.extend(out.map(f64::to_bits));
+    }
+    for r in [vr::F_max, vr::t_O, vr::t_steady, vr::x_steady] {
+        bits.push(f.get_float64(r).to_bits());
+    }
+    bits
+}
+
+/// FMI 3.0 instances on 4 threads match their serial runs, and each run is FMI 2.0's.
+#[test]
+fn fmi3_instances_on_four_threads_match_serial_and_fmi2_bit_for_bit() {
+    let api3 = Api3::in_process();
+    threads_match_serial(&api3, 4, 50, run3);
+    let api = Api::in_process();
+    for i in [0, 7, 33, 199] {
+        assert_eq!(
+            run3(&api3, i),
+            run(&api, i),
+            "run {i}: FMI 3.0 differs from FMI 2.0"
+        );
+    }
 }

@@ -21,9 +21,19 @@ pub fn fmi_sim() -> Result<std::path::PathBuf, String> {
     if version.is_ok_and(|o| String::from_utf8_lossy(&o.stdout).contains(FMI_SIM_VERSION)) {
         return Ok(exe);
     }
-    eprintln!("xtask: installing fmi-sim {FMI_SIM_VERSION} into {}", root.display());
+    eprintln!(
+        "xtask: installing fmi-sim {FMI_SIM_VERSION} into {}",
+        root.display()
+    );
     sh(Command::new(crate::cargo())
-        .args(["install", "--locked", "--force", "fmi-sim", "--version", FMI_SIM_VERSION])
+        .args([
+            "install",
+            "--locked",
+            "--force",
+            "fmi-sim",
+            "--version",
+            FMI_SIM_VERSION,
+        ])
         .arg("--root")
         .arg(&root))?;
     Ok(exe)

@@ -6,6 +6,7 @@
 #![allow(non_snake_case)]
 
 use crate::common::host::{Api, Fmu};
+use crate::common::host3::{Api3, Fmu3};
 use parachute::fmi::vars::{Causality, Description, VarInfo, VarType};
 use parachute::physics::force::RISE;
 use parachute::{force_description, model_description};
@@ -16,10 +17,11 @@ use parachute::{force_description, model_description};
 pub type Invariants =
     fn(now: &[f64], before: Option<&[f64]>, tau: f64, stepped: bool) -> Result<(), String>;
 
-/// One model's FMI 2.0 exports with what the generic tests need to drive it.
+/// One model's FMI 2.0 and FMI 3.0 exports with what the generic tests need to drive it.
 pub struct Subject {
     pub name: &'static str,
     pub api: Api,
+    pub api3: Api3,
     pub description: &'static Description,
     /// An output that is positive and finite after 0.5 s of Co-Simulation from the start
     /// values (how a test sees that an instance runs again after fmi2Reset).
@@ -45,6 +47,7 @@ impl Subject {
         Subject {
             name: "Parachute",
             api: Api::in_process(),
+            api3: Api3::in_process(),
             description: &model_description::DESCRIPTION,
             progress: vr::x,
             parameter: (vr::m, 250.0),
@@ -62,6 +65,7 @@ impl Subject {
         Subject {
             name: "ParachuteForce",
             api: Api::force_in_process(),
+            api3: Api3::force_in_process(),
             description: &force_description::DESCRIPTION,
             progress: vr::F_D,
             parameter: (vr::m, 250.0),
@@ -122,6 +126,11 @@ impl Subject {
     fn of(&self, keep: impl Fn(&VarInfo) -> bool) -> Vec<u32> {
         let vars = self.description.variables.iter();
         vars.filter(|v| keep(v)).map(|v| v.vr).collect()
+    }
+
+    /// An FMI 3.0 Co-Simulation (`me` false) or Model Exchange instance.
+    pub fn instance3(&self, me: bool) -> Fmu3<'_> {
+        Fmu3::new(&self.api3, me)
     }
 
     /// Instantiates a Co-Simulation (`me` false) or Model Exchange instance.

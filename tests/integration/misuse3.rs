@@ -1,0 +1,379 @@
+//! Every misuse of the FMI 3.0 C ABI gets a clean fmi3Error (or NULL from an instantiate
+//! function) with a logged message; an error leaves the instance in Terminated (FMI 3.0 has
+//! no error state), where it stays freeable and fmi3Reset brings it back; for every model
+//! ([`Subject::all`]), from the same machinery as FMI 2.0's misuse tests.
+//!
+//! The oracle of the state-table walk is the layer's table itself, which
+//! src/fmi3/state.rs tests pair by pair against a transcription of the standard's "Allowed
+//! Function Calls": here it checks that every C function goes through the guard with its
+//! own entry and that every refused pair ends in Terminated and recovers.
+
+use crate::common::calls3::{time_of, Call3};
+use crate::common::host3::{take_log, Fmu3, LOGGER};
+use crate::common::subject::Subject;
+use parachute::fmi3::state::{Func, Scope, State};
+use std::ffi::{c_int, CString};
+use std::ptr;
+
+const OK: c_int = 0;
+const ERROR: c_int = 3;
+
+/// Asserts `status` is fmi3Error and that a message containing `words` was logged.
+fn refused(status: c_int, words: &str, what: &str) {
+    let log = take_log();
+    assert_eq!(status, ERROR, "{what}: status {status}, log {log:?}");
+    assert!(
+        log.iter().any(|(s, m)| *s == ERROR && m.contains(words)),
+        "{what}: no logged error containing {words:?} in {log:?}"
+    );
+}
+
+/// After an error: the instance is in Terminated (getters answer, a step does not), and
+/// fmi3Reset brings it back to a run.
+fn recovers(s: &Subject, f: &mut Fmu3, me: bool) {
+    let mut v = [0.0];
+    let m = s.parameter.0;
+    assert_eq!(
+        f.get_float64s(&[m], &mut v),
+        OK,
+        "{}: a getter in Terminated",
+        s.name
+    );
+    assert_eq!(
+        Call3::plausible(Func::ExitInitializationMode, s).run(s, f.c),
+        ERROR
+    );
+    assert_eq!(f.reset(), OK, "{}", s.name);
+    f.initialize(me);
+    if !me {
+        assert_eq!(f.do_step(0.0, 0.5), OK, "{}: {:?}", s.name, take_log());
+        assert!(f.get_float64(s.progress) > 0.0, "{}", s.name);
+    } else {
+        assert!(f.get_float64(s.progress).is_finite(), "{}", s.name);
+    }
+    take_log();
+}
+
+/// The states an instance of Co-Simulation (`me` false) or Model Exchange can be in.
+fn states(me: bool) -> &'static [State] {
+    use State::*;
+    if me {
+        &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+        ]
+    } else {
+        &[Instantiated, InitializationMode, StepMode, Terminated]
+    }
+}
+
+/// A fresh instance of `s` driven into `state`.
+fn reach<'a>(s: &'a Subject, me: bool, state: State) -> Fmu3<'a> {
+    let mut f = s.instance3(me);
+    let exit = Call3::plausible(Func::ExitInitializationMode, s);
+    match state {
+        State::Instantiated => {}
+        State::InitializationMode => f.enter_initialization(),
+        State::EventMode | State::StepMode => {
+            f.enter_initialization();
+            assert_eq!(exit.run(s, f.c), OK);
+        }
+        State::ContinuousTimeMode => f.initialize(true),
+        State::Terminated => {
+            f.initialize(me);
+            assert_eq!(Call3::plausible(Func::Terminate, s).run(s, f.c), OK);
+        }
+    }
+    take_log();
+    f
+}
+
+/// Whether the table allows `func` in `state` for this interface.
+fn allowed(func: Func, me: bool, state: State) -> bool {
+    let of_interface = match func.scope() {
+        Scope::Common => true,
+        Scope::ModelExchange => me,
+        Scope::CoSimulation => !me,
+        Scope::ScheduledExecution => false,
+    };
+    of_interface && func.allowed_in(state)
+}
+
+#[test]
+fn every_illegal_call_sequence_is_refused_and_reset_recovers() {
+    for s in Subject::all() {
+        let mut illegal = 0;
+        for me in [false, true] {
+            for &state in states(me) {
+                for call in Call3::every(&s) {
+                    if matches!(call.func, Func::FreeInstance | Func::Reset) {
+                        continue; // allowed everywhere; recovers() calls Reset
+                    }
+                    let mut f = reach(&s, me, state);
+                    let st = call.run(&s, f.c);
+                    let log = take_log();
+                    let sequence = log.iter().any(|(_, m)| m.contains("illegal call sequence"));
+                    let what = format!("{}: {:?} in {state:?} (ME {me})", s.name, call.func);
+                    if allowed(call.func, me, state) {
+                        assert!(!sequence, "{what} is legal: {log:?}");
+                    } else {
+                        illegal += 1;
+                        assert_eq!(st, ERROR, "{what}");
+                        assert!(sequence, "{what}: {log:?}");
+                        // the message names the function called (each its own guard entry)
+                        let named = log.iter().any(|(_, m)| m.starts_with(call.func.name()));
+                        assert!(named, "{what}: {log:?}");
+                        recovers(&s, &mut f, me);
+                    }
+                }
+            }
+        }
+        assert!(illegal > 250, "{}: {illegal} illegal pairs tried", s.name);
+        eprintln!(
+            "{}: {illegal} illegal FMI 3.0 (state, function) pairs refused",
+            s.name
+        );
+    }
+}
+
+#[test]
+fn a_null_instance_and_bad_instantiations_are_refused() {
+    for s in Subject::all() {
+        let e = &s.api3;
+        for call in Call3::every(&s) {
+            if call.func != Func::FreeInstance {
+                let st = call.run(&s, ptr::null_mut());
+                assert_eq!(st, ERROR, "{}: {:?}(NULL)", s.name, call.func);
+            }
+        }
+        // SAFETY: NULL is accepted by fmi3FreeInstance.
+        unsafe { (e.free_instance)(ptr::null_mut()) };
+        let token = CString::new(e.token).unwrap();
+        let bad = c"{00000000-0000-0000-0000-000000000000}";
+        let (name, path, env) = (c"t".as_ptr(), c"".as_ptr(), ptr::null_mut());
+        // SAFETY (every instantiation below): NUL-terminated strings or NULL, a static
+        // logger or none; nothing is kept but the returned instance, freed if not NULL.
+        let cs = |n, t, event_mode: u8, required: &[u32], log| unsafe {
+            let (r, nr) = (required.as_ptr(), required.len());
+            (e.instantiate_cs)(
+                n,
+                t,
+                path,
+                0,
+                0,
+                event_mode,
+                0,
+                r,
+                nr,
+                env,
+                log,
+                ptr::null(),
+            )
+        };
+        type Args<'a> = (
+            *const std::ffi::c_char,
+            *const std::ffi::c_char,
+            u8,
+            &'a [u32],
+        );
+        let cases: [(&str, Args, &str); 5] = [
+            (
+                "a wrong token",
+                (name, bad.as_ptr(), 0, &[]),
+                "instantiationToken",
+            ),
+            (
+                "a NULL token",
+                (name, ptr::null(), 0, &[]),
+                "instantiationToken",
+            ),
+            (
+                "a NULL name",
+                (ptr::null(), token.as_ptr(), 0, &[]),
+                "instanceName",
+            ),
+            (
+                "eventModeUsed",
+                (name, token.as_ptr(), 1, &[]),
+                "eventModeUsed",
+            ),
+            (
+                "intermediate variables",
+                (name, token.as_ptr(), 0, &[1]),
+                "intermediate",
+            ),
+        ];
+        for (what, (n, t, event_mode, required), words) in cases {
+            let c = cs(n, t, event_mode, required, Some(LOGGER));
+            assert!(c.is_null(), "{}: {what}", s.name);
+            refused(ERROR, words, &format!("{}: {what}", s.name));
+        }
+        assert!(
+            cs(name, token.as_ptr(), 0, &[], None).is_null(),
+            "no logger"
+        );
+        // SAFETY: as above.
+        let me = unsafe { (e.instantiate_me)(name, bad.as_ptr(), path, 0, 0, env, Some(LOGGER)) };
+        assert!(me.is_null());
+        refused(ERROR, "instantiationToken", "ME: a wrong token");
+        let se = (e.instantiate_se)(
+            name,
+            token.as_ptr(),
+            path,
+            0,
+            0,
+            env,
+            Some(LOGGER),
+            ptr::null(),
+            ptr::null(),
+            ptr::null(),
+        );
+        assert!(
+            se.is_null(),
+            "{}: Scheduled Execution is not provided",
+            s.name
+        );
+    }
+}
+
+#[test]
+fn bad_arrays_types_and_values_are_errors_and_reset_recovers() {
+    for s in Subject::all() {
+        let e = &s.api3;
+        let m = s.parameter.0;
+        let enumeration = s.vr("canopy");
+        let integer = s.vr("canopy_no");
+        type Case<'a> = (&'a str, &'a str, Box<dyn Fn(&Fmu3) -> c_int + 'a>);
+        // SAFETY (every closure): live locals of the stated lengths, or NULL where the case
+        // is a NULL array; `f.c` is a live instance.
+        let cases: Vec<Case> = vec![
+            (
+                "nValues != nValueReferences",
+                "nValues = 2",
+                Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &m, 1, [1.0, 2.0].as_ptr(), 2) }),
+            ),
+            (
+                "a NULL value array",
+                "NULL",
+                Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &m, 1, ptr::null(), 1) }),
+            ),
+            (
+                "a NULL reference array",
+                "NULL",
+                Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, ptr::null(), 1, &1.0, 1) }),
+            ),
+            (
+                "an impossible length",
+                "impossible length",
+                Box::new(|f: &Fmu3| unsafe {
+                    (e.set_float64)(f.c, &m, usize::MAX, &1.0, usize::MAX)
+                }),
+            ),
+            (
+                "an unknown value reference",
+                "9999",
+                Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &9999, 1, &1.0, 1) }),
+            ),
+            (
+                "NaN",
+                "NaN",
+                Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &m, 1, &f64::NAN, 1) }),
+            ),
+            (
+                "an Enumeration as Int32",
+                "not of type Integer",
+                Box::new(|f: &Fmu3| unsafe { (e.set_int32)(f.c, &enumeration, 1, &3, 1) }),
+            ),
+            (
+                "an Integer as Int64",
+                "not of type Enumeration",
+                Box::new(|f: &Fmu3| unsafe { (e.set_int64)(f.c, &integer, 1, &3, 1) }),
+            ),
+            (
+                "an Enumeration beyond 32 bits",
+                "not one of its values",
+                Box::new(|f: &Fmu3| unsafe { (e.set_int64)(f.c, &enumeration, 1, &(1 << 40), 1) }),
+            ),
+            (
+                "a Float32 reference",
+                "no Float32 variables",
+                Box::new(|f: &Fmu3| unsafe { (e.set_float32)(f.c, &m, 1, &1.0, 1) }),
+            ),
+            (
+                "a seed of the wrong length",
+                "nSeed = 2",
+                Box::new(|f: &Fmu3| unsafe {
+                    let mut out = 0.0;
+                    (e.get_directional_derivative)(
+                        f.c,
+                        &m,
+                        1,
+                        &m,
+                        1,
+                        [1.0, 1.0].as_ptr(),
+                        2,
+                        &mut out,
+                        1,
+                    )
+                }),
+            ),
+        ];
+        for (what, words, case) in &cases {
+            let mut f = s.instance3(false);
+            if what.starts_with("a seed") {
+                f.enter_initialization();
+            }
+            take_log();
+            refused(case(&f), words, &format!("{}: {what}", s.name));
+            recovers(&s, &mut f, false);
+        }
+        // a boolean byte other than 0 or 1 is true, not undefined behaviour
+        let switch = s.vr("use_D0");
+        let mut f = s.instance3(false);
+        // SAFETY: one value reference and one byte.
+        assert_eq!(unsafe { (e.set_boolean)(f.c, &switch, 1, &7, 1) }, OK);
+        f.enter_initialization();
+        let mut b = [0u8];
+        // SAFETY: one value reference and one output.
+        assert_eq!(
+            unsafe { (e.get_boolean)(f.c, &switch, 1, b.as_mut_ptr(), 1) },
+            OK
+        );
+        assert_eq!(b, [1]);
+    }
+}
+
+/// A step must start at the FMU's time, and after a refused one the instance is
+/// Terminated; nothing non-finite ever leaves with fmi3OK.
+#[test]
+fn a_bad_step_is_refused_and_outputs_stay_finite() {
+    for s in Subject::all() {
+        for (t, h, words) in [
+            (1.0, 0.1, "not the FMU's current time"),
+            (0.0, 0.0, "h > 0"),
+            (0.0, f64::NAN, "h > 0"),
+            (0.0, f64::INFINITY, "finite"),
+        ] {
+            let mut f = s.instance3(false);
+            f.initialize(false);
+            refused(
+                f.do_step(t, h),
+                words,
+                &format!("{}: doStep({t}, {h})", s.name),
+            );
+            recovers(&s, &mut f, false);
+        }
+        let mut f = s.instance3(false);
+        f.initialize(false);
+        for k in 0..200 {
+            assert_eq!(f.do_step(k as f64 * 0.05, 0.05), OK);
+            assert_eq!(time_of(&s, f.c), k as f64 * 0.05 + 0.05, "t + h");
+            let mut v = vec![0.0; s.outputs.len()];
+            assert_eq!(f.get_float64s(s.outputs, &mut v), OK);
+            assert!(v.iter().all(|x| x.is_finite()), "{}: {v:?}", s.name);
+        }
+    }
+}
