@@ -314,22 +314,135 @@ fn bound(name: &str, what: &str, v: &Option<String>, open: &str) -> String {
 }
 
 /// The models: (modelDescription, generated module, the event-indicator variables in
-/// order). FMI 3.0 lists the event indicators as variables (ModelStructure/EventIndicator);
+/// order, what only the FMI 3.0 modelDescription has if anything: array views of scalar
+/// variables). FMI 3.0 lists the event indicators as variables (ModelStructure/EventIndicator);
 /// FMI 2.0 only counts them and has no place to name them (an Annotations element inside a
 /// ScalarVariable is valid FMI 2.0, but the `fmi` crate's importer refuses it), so their
 /// names are here and the XML declares them as local variables.
-const MODELS: [(&str, &str, &[&str]); 2] = [
+const MODELS: [(&str, &str, &[&str], Option<&str>); 2] = [
     (
         "modelDescription/modelDescription.xml",
         "model_description.rs",
         &["z_shock", "z_steady"],
+        None,
     ),
     (
         "modelDescription/ParachuteForce.xml",
         "force_description.rs",
         &[],
+        Some("modelDescription/ParachuteForce.fmi3.xml"),
     ),
 ];
+
+/// modelDescription/<model>.fmi3.xml.
+#[derive(Deserialize, Default)]
+struct Fmi3Extensions {
+    #[serde(rename = "ArrayView", default)]
+    arrays: Vec<ArrayViewXml>,
+}
+
+#[derive(Deserialize)]
+struct ArrayViewXml {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@elements")]
+    elements: String,
+    #[serde(rename = "@description")]
+    description: String,
+}
+
+/// The array views of `path`, checked: each a new name and value reference, its elements
+/// Real variables of the model that agree on causality, variability, unit, min and max.
+fn array_views(md: &Md, path: Option<&str>) -> Vec<fmi3::Array> {
+    let Some(path) = path else {
+        return Vec::new();
+    };
+    println!("cargo:rerun-if-changed={path}");
+    let xml = std::fs::read_to_string(path).unwrap_or_else(|e| fail(format!("{path}: {e}")));
+    let ext: Fmi3Extensions =
+        quick_xml::de::from_str(&xml).unwrap_or_else(|e| fail(format!("{path}: {e}")));
+    let vars = &md.model_variables.variables;
+    let mut taken: HashSet<u32> = vars.iter().map(|v| v.value_reference).collect();
+    ext.arrays
+        .into_iter()
+        .map(|a| {
+            let elements: Vec<&ScalarVariable> = a
+                .elements
+                .split_whitespace()
+                .map(|n| {
+                    vars.iter()
+                        .find(|v| v.name == n && v.real.is_some())
+                        .unwrap_or_else(|| fail(format!("{}: {n} is not a Real variable", a.name)))
+                })
+                .collect();
+            let key = |v: &ScalarVariable| {
+                let r = v.real.as_ref().unwrap();
+                (
+                    v.causality.clone(),
+                    v.variability.clone(),
+                    r.unit.clone(),
+                    r.min.clone(),
+                    r.max.clone(),
+                )
+            };
+            if elements.is_empty() || elements.iter().any(|e| key(e) != key(elements[0])) {
+                fail(format!(
+                    "{}: the elements must agree on causality, variability, unit, min and max",
+                    a.name
+                ));
+            }
+            if elements[0].causality.as_deref() != Some("input") {
+                fail(format!(
+                    "{}: only inputs are arrays (see the file's comment)",
+                    a.name
+                ));
+            }
+            if !taken.insert(a.value_reference) || vars.iter().any(|v| v.name == a.name) {
+                fail(format!("{}: its name or value reference is taken", a.name));
+            }
+            fmi3::Array {
+                name: a.name,
+                vr: a.value_reference,
+                description: a.description,
+                elements: elements.iter().map(|e| e.value_reference).collect(),
+            }
+        })
+        .collect()
+}
+
+/// ARRAYS.
+fn array_items(arrays: &[fmi3::Array]) -> String {
+    let entries: Vec<String> = arrays
+        .iter()
+        .map(|a| {
+            format!(
+                "    ArrayView {{ name: {:?}, vr: {}, elements: &{:?} }},",
+                a.name, a.vr, a.elements
+            )
+        })
+        .collect();
+    format!(
+        "/// FMI 3.0's array variables (views of scalar variables).\npub static ARRAYS: [ArrayView; {}] = [\n{}\n];\n",
+        arrays.len(),
+        entries.join("\n")
+    )
+}
+
+/// The arrays' value-reference constants, for the `vr` module.
+fn array_vrs(arrays: &[fmi3::Array]) -> String {
+    arrays
+        .iter()
+        .map(|a| {
+            let id = ident(&a.name);
+            format!(
+                "    /// `{}` (FMI 3.0 only): {}\n    pub const {id}: u32 = {};\n",
+                a.name, a.description, a.vr
+            )
+        })
+        .collect()
+}
 
 thread_local! {
     /// The modelDescription being read, for the messages of `fail`.
@@ -386,28 +499,37 @@ fn main() {
     println!("cargo:rustc-env=PARACHUTE_SOURCE_HASH={hash}");
     let table1 = table1();
     write_canopies(&table1);
-    for (xml, module, indicators) in MODELS {
-        describe(xml, module, indicators, &table1);
+    for (xml, module, indicators, fmi3_extensions) in MODELS {
+        describe(xml, module, indicators, fmi3_extensions, &table1);
     }
 }
 
 /// Checks one model's XML and writes its module.
-fn describe(xml: &'static str, module: &str, indicators: &[&str], table1: &[CanopyRow]) {
+fn describe(
+    xml: &'static str,
+    module: &str,
+    indicators: &[&str],
+    fmi3_extensions: Option<&str>,
+    table1: &[CanopyRow],
+) {
     XML.set(xml);
     let path = Path::new(xml);
     let md = parse(path);
     let id = model_identifier(&md);
     check_canopy_items(&md, table1);
-    let vars = Variables::collect(&md);
+    let mut vars = Variables::collect(&md);
     check_structure(&md, &vars);
     let indicators = event_indicators(&md, indicators);
+    let arrays = array_views(&md, fmi3_extensions);
+    vars.vrs.push_str(&array_vrs(&arrays));
     let mut out = header(path, &md, &id);
     out.push_str(&structure_items(&md));
     out.push_str(&vars.items());
+    out.push_str(&array_items(&arrays));
     out.push_str(DESCRIPTION);
     let out_dir = Path::new(&std::env::var("OUT_DIR").unwrap()).to_path_buf();
     let fmi3_name = module.replace(".rs", ".fmi3.xml");
-    write_fmi3(&md, &indicators, xml, &out_dir.join(&fmi3_name));
+    write_fmi3(&md, &indicators, &arrays, xml, &out_dir.join(&fmi3_name));
     writeln!(
         out,
         "/// The value references of the event indicators, in order.
@@ -450,7 +572,7 @@ fn event_indicators(md: &Md, names: &[&str]) -> Vec<u32> {
 }
 
 /// Writes the FMI 3.0 modelDescription and checks what it lists against the FMI 2.0 one.
-fn write_fmi3(md: &Md, indicators: &[u32], xml: &str, dest: &Path) {
+fn write_fmi3(md: &Md, indicators: &[u32], arrays: &[fmi3::Array], xml: &str, dest: &Path) {
     let src = std::fs::read_to_string(xml).unwrap_or_else(|e| fail(format!("cannot read: {e}")));
     let vrs: Vec<u32> = md
         .model_variables
@@ -469,6 +591,7 @@ fn write_fmi3(md: &Md, indicators: &[u32], xml: &str, dest: &Path) {
     }
     let units: Vec<String> = units.into_iter().collect();
     let cx = fmi3::Context {
+        arrays,
         units: &units,
         vrs: &vrs,
         event_indicators: indicators,
@@ -480,7 +603,7 @@ fn write_fmi3(md: &Md, indicators: &[u32], xml: &str, dest: &Path) {
     for (what, fmi2, fmi3) in [
         (
             "variables",
-            vrs.len(),
+            vrs.len() + arrays.len(),
             count(&out, " valueReference=")
                 - count(&out, "  <Output ")
                 - count(&out, "<ContinuousStateDerivative ")
@@ -510,7 +633,7 @@ fn write_fmi3(md: &Md, indicators: &[u32], xml: &str, dest: &Path) {
     ] {
         if fmi2 != fmi3 {
             fail(format!(
-                "FMI 3.0: {fmi3} {what}, the FMI 2.0 file has {fmi2}"
+                "FMI 3.0: {fmi3} {what}, not the {fmi2} that the FMI 2.0 file and the arrays give"
             ));
         }
     }
@@ -531,6 +654,7 @@ pub const DESCRIPTION: Description = Description {
     n_states: STATES.len(),
     n_event_indicators: NUMBER_OF_EVENT_INDICATORS,
     independent: INDEPENDENT,
+    arrays: &ARRAYS,
 };
 ";
 

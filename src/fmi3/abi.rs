@@ -4,7 +4,8 @@
 //! runs inside its guard (reentrancy refused, panics caught, a deferred free).
 //!
 //! What the models have: Float64 (Real), Int32 (Integer), Int64 (Enumeration, section
-//! 2.4.7.3 of the standard) and Boolean variables, all scalars. The functions of the other
+//! 2.4.7.3 of the standard) and Boolean variables, scalars, and Float64 arrays that are
+//! views of scalars (an array's values are its elements', in order). The functions of the other
 //! types answer fmi3OK for no value references and fmi3Error naming the first one
 //! otherwise; those of what the FMUs do not declare (clocks, Configuration Mode,
 //! Scheduled Execution, intermediate update) are refused with fmi3Error.
@@ -17,6 +18,7 @@ use crate::fmi::ffi::{
 use crate::fmi::ffi::{FmuState, Shell};
 use crate::fmi::instance::{CallResult, Done, LogFn, Status};
 use crate::fmi::model::{CoSimulation, Interface, Model, ModelExchange};
+use std::borrow::Cow;
 use std::ffi::{c_char, c_int, c_void};
 use std::panic::catch_unwind;
 use std::ptr;
@@ -333,15 +335,26 @@ pub unsafe extern "C" fn fmi3Reset<M: Model>(c: Fmi3Instance) -> Fmi3Status {
     unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
 }
 
-/// Every variable is a scalar: nValues must be nValueReferences.
+/// Every variable of these types is a scalar: nValues must be nValueReferences.
 fn scalars(nvr: usize, n_values: usize) -> Result<usize, String> {
-    if n_values == nvr {
-        Ok(nvr)
+    values_of(nvr, nvr, n_values)
+}
+
+/// nValues must be the number of values of the variables (`want`: arrays counted by their
+/// elements).
+fn values_of(nvr: usize, want: usize, n_values: usize) -> Result<usize, String> {
+    if n_values == want {
+        Ok(want)
     } else {
         Err(format!(
-            "nValues = {n_values}, but the {nvr} variables are scalars ({nvr} values)"
+            "nValues = {n_values}, but the {nvr} variables have {want} values"
         ))
     }
+}
+
+/// The value references with every array replaced by its elements (Float64 only).
+fn elements<M: Model>(vrs: &[u32]) -> Cow<'_, [u32]> {
+    M::DESCRIPTION.expand(vrs)
 }
 
 /// # Safety
@@ -355,11 +368,9 @@ pub unsafe extern "C" fn fmi3GetFloat64<M: Model>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::GetFloat64, |i| {
-            let n = scalars(nvr, n_values)?;
-            i.get_real(
-                in_slice(vr, nvr, "valueReferences[]")?,
-                out_slice(values, n, "values[]")?,
-            )
+            let vrs = elements::<M>(in_slice(vr, nvr, "valueReferences[]")?);
+            let n = values_of(nvr, vrs.len(), n_values)?;
+            i.get_real(&vrs, out_slice(values, n, "values[]")?)
         })
     }
 }
@@ -375,11 +386,9 @@ pub unsafe extern "C" fn fmi3SetFloat64<M: Model>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::SetFloat64, |i| {
-            let n = scalars(nvr, n_values)?;
-            i.set_real(
-                in_slice(vr, nvr, "valueReferences[]")?,
-                in_slice(values, n, "values[]")?,
-            )
+            let vrs = elements::<M>(in_slice(vr, nvr, "valueReferences[]")?);
+            let n = values_of(nvr, vrs.len(), n_values)?;
+            i.set_real(&vrs, in_slice(values, n, "values[]")?)
         })
     }
 }
@@ -685,7 +694,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState<M: Model>(
 }
 
 /// The lengths of a partial-derivative call: the seed and the sensitivity have one value
-/// per known and per unknown (directional) or the other way round (adjoint).
+/// per known and per unknown element (directional) or the other way round (adjoint).
 fn partial_lengths(n_seed: usize, want_seed: usize, n_sens: usize, want_sens: usize) -> CallResult {
     if n_seed == want_seed && n_sens == want_sens {
         Ok(Done::Ok)
@@ -711,10 +720,12 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::GetDirectionalDerivative, |i| {
-            partial_lengths(n_seed, n_knowns, n_sensitivity, n_unknowns)?;
+            let unknowns = elements::<M>(in_slice(unknowns, n_unknowns, "unknowns[]")?);
+            let knowns = elements::<M>(in_slice(knowns, n_knowns, "knowns[]")?);
+            partial_lengths(n_seed, knowns.len(), n_sensitivity, unknowns.len())?;
             i.directional_derivative(
-                in_slice(unknowns, n_unknowns, "unknowns[]")?,
-                in_slice(knowns, n_knowns, "knowns[]")?,
+                &unknowns,
+                &knowns,
                 in_slice(seed, n_seed, "seed[]")?,
                 out_slice(sensitivity, n_sensitivity, "sensitivity[]")?,
             )
@@ -737,10 +748,12 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::GetAdjointDerivative, |i| {
-            partial_lengths(n_seed, n_unknowns, n_sensitivity, n_knowns)?;
+            let unknowns = elements::<M>(in_slice(unknowns, n_unknowns, "unknowns[]")?);
+            let knowns = elements::<M>(in_slice(knowns, n_knowns, "knowns[]")?);
+            partial_lengths(n_seed, unknowns.len(), n_sensitivity, knowns.len())?;
             i.adjoint_derivative(
-                in_slice(unknowns, n_unknowns, "unknowns[]")?,
-                in_slice(knowns, n_knowns, "knowns[]")?,
+                &unknowns,
+                &knowns,
                 in_slice(seed, n_seed, "seed[]")?,
                 out_slice(sensitivity, n_sensitivity, "sensitivity[]")?,
             )
@@ -825,12 +838,24 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::GetOutputDerivatives, |i| {
-            let n = scalars(nvr, n_values)?;
-            i.output_derivatives(
-                in_slice(vr, nvr, "valueReferences[]")?,
-                in_slice(orders, nvr, "orders[]")?,
-                out_slice(values, n, "values[]")?,
-            )
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            let orders = in_slice(orders, nvr, "orders[]")?;
+            if let Cow::Borrowed(_) = elements::<M>(vrs) {
+                let n = scalars(nvr, n_values)?;
+                return i.output_derivatives(vrs, orders, out_slice(values, n, "values[]")?);
+            }
+            // an array's order applies to each of its elements
+            let mut each = Vec::with_capacity(nvr);
+            for (vr, order) in vrs.iter().zip(orders) {
+                each.extend(
+                    elements::<M>(std::slice::from_ref(vr))
+                        .iter()
+                        .map(|e| (*e, *order)),
+                );
+            }
+            let (vrs, orders): (Vec<u32>, Vec<i32>) = each.into_iter().unzip();
+            let n = values_of(nvr, vrs.len(), n_values)?;
+            i.output_derivatives(&vrs, &orders, out_slice(values, n, "values[]")?)
         })
     }
 }
