@@ -102,7 +102,9 @@ fn header_attrs(
         }
     }
     if element == "CoSimulation" {
-        out.push(("hasEventMode".into(), "false".into()));
+        // the layer's Event Mode and early return at the model's events (fmi3/mod.rs)
+        out.push(("hasEventMode".into(), "true".into()));
+        out.push(("mightReturnEarlyFromDoStep".into(), "true".into()));
     }
     Ok(out)
 }

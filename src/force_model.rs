@@ -631,6 +631,19 @@ impl Model for ParachuteForceModel {
 }
 
 impl CoSimulation for ParachuteForceModel {
+    /// The end of filling t_ls + t_f (with a pending line stretch at the current time): with
+    /// held inputs F_D rises while the canopy fills, so this is also the opening shock.
+    fn next_event(&mut self, after: f64, t_end: f64) -> Option<f64> {
+        let el = match &self.running {
+            Some((_, el)) if !pending(el, &self.drive) => *el,
+            Some(_) => self.pending_element().ok()?,
+            None => return None,
+        };
+        let ls = el.deployed?;
+        let t_e = ls.t_ls + ls.t_f;
+        (after < t_e && t_e <= t_end).then_some(t_e)
+    }
+
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
         self.commit(events)?;
         let t = self.t;

@@ -836,6 +836,21 @@ impl Model for ParachuteModel {
 }
 
 impl CoSimulation for ParachuteModel {
+    /// The peaks of F_D, the end of filling t_f and the steady instant.
+    fn next_event(&mut self, after: f64, t_end: f64) -> Option<f64> {
+        let start = self.start_time;
+        let Phase::Cs(cs) = &self.phase else {
+            return None;
+        };
+        let tr = &cs.traj;
+        let peaks = tr.peaks().iter().map(|pk| pk.t);
+        peaks
+            .chain([tr.p.t_f, tr.t_steady])
+            .map(|tau| start + tau)
+            .filter(|te| after < *te && *te <= t_end)
+            .min_by(f64::total_cmp)
+    }
+
     #[inline]
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
         let start = self.start_time;

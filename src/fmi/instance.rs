@@ -103,10 +103,20 @@ pub struct Instance<M: Model, V: Version> {
     snapshots: Vec<(Handle, Snapshot<M, V::State>)>,
     /// The last handle handed out.
     last_handle: Handle,
+    /// FMI 3.0 Co-Simulation's instantiation options (FMI 2.0 has neither).
+    pub(crate) cs_options: CsOptions,
+}
+
+/// What an FMI 3.0 Co-Simulation master asks for at instantiation: Event Mode around the
+/// model's events (eventModeUsed), and steps that end at them (earlyReturnAllowed).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CsOptions {
+    pub event_mode_used: bool,
+    pub early_return_allowed: bool,
 }
 
 /// Time comparisons accept this many ulps of the larger magnitude (a master's t + h).
-fn time_slack(a: f64, b: f64) -> f64 {
+pub(crate) fn time_slack(a: f64, b: f64) -> f64 {
     1e3 * f64::EPSILON * a.abs().max(b.abs()).max(1.0)
 }
 
@@ -123,6 +133,7 @@ impl<M: Model, V: Version> Instance<M, V> {
             stop_time: None,
             snapshots: Vec::new(),
             last_handle: 0,
+            cs_options: CsOptions::default(),
         }
     }
 

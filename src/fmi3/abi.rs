@@ -8,7 +8,8 @@
 //! views of scalars (an array's values are its elements', in order). The functions of the other
 //! types answer fmi3OK for no value references and fmi3Error naming the first one
 //! otherwise; those of what the FMUs do not declare (clocks, Configuration Mode,
-//! Scheduled Execution, intermediate update) are refused with fmi3Error.
+//! Scheduled Execution, intermediate update) are refused with fmi3Error. Co-Simulation has
+//! Event Mode (eventModeUsed) and early return at the model's events.
 
 use super::state::{Fmi3, Func};
 use super::Instance;
@@ -16,8 +17,8 @@ use crate::fmi::ffi::{
     self, c_str, c_string, existing, handle_ptr, in_slice, out_slice, write_out,
 };
 use crate::fmi::ffi::{FmuState, Shell};
-use crate::fmi::instance::{CallResult, Done, LogFn, Status};
-use crate::fmi::model::{CoSimulation, Interface, Model, ModelExchange};
+use crate::fmi::instance::{CallResult, CsOptions, Done, LogFn, Status};
+use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
 use std::borrow::Cow;
 use std::ffi::{c_char, c_int, c_void};
 use std::panic::catch_unwind;
@@ -96,8 +97,9 @@ pub extern "C" fn fmi3GetVersion() -> *const c_char {
 }
 
 /// What fmi3InstantiateCoSimulation asks for beyond the common arguments.
-struct CsOptions {
-    event_mode_used: bool,
+#[derive(Clone, Copy)]
+struct CsArgs {
+    options: CsOptions,
     n_required_intermediate: usize,
 }
 
@@ -112,7 +114,7 @@ unsafe fn instantiate<M: Model>(
     logging_on: bool,
     env: *mut c_void,
     log_message: Option<LogMessageFn>,
-    cs: Option<CsOptions>,
+    cs: Option<CsArgs>,
 ) -> Fmi3Instance {
     let Some(log_message) = log_message else {
         return ptr::null_mut();
@@ -146,19 +148,15 @@ unsafe fn instantiate<M: Model>(
     if !declared {
         return fail(&format!("this FMU does not provide {kind:?}"));
     }
-    if let Some(cs) = cs {
-        if cs.event_mode_used {
-            return fail(
-                "eventModeUsed = true, but this FMU has no event mode (hasEventMode = false)",
-            );
-        }
-        if cs.n_required_intermediate > 0 {
-            return fail(
-                "requiredIntermediateVariables given, but this FMU provides no intermediate update",
-            );
-        }
+    if cs.is_some_and(|cs| cs.n_required_intermediate > 0) {
+        return fail(
+            "requiredIntermediateVariables given, but this FMU provides no intermediate update",
+        );
     }
-    let instance = Instance::<M>::new(kind, logger.boxed(), logging_on);
+    let mut instance = Instance::<M>::new(kind, logger.boxed(), logging_on);
+    if let Some(cs) = cs {
+        instance.cs_options = cs.options;
+    }
     Shell::into_raw(logger.boxed(), instance)
 }
 
@@ -199,15 +197,18 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation<M: Model>(
     _visible: Fmi3Boolean,
     logging_on: Fmi3Boolean,
     event_mode_used: Fmi3Boolean,
-    _early_return_allowed: Fmi3Boolean,
+    early_return_allowed: Fmi3Boolean,
     _required_intermediate_variables: *const ValueReference,
     n_required_intermediate_variables: usize,
     instance_environment: *mut c_void,
     log_message: Option<LogMessageFn>,
     _intermediate_update: *const c_void,
 ) -> Fmi3Instance {
-    let cs = CsOptions {
-        event_mode_used: event_mode_used != 0,
+    let cs = CsArgs {
+        options: CsOptions {
+            event_mode_used: event_mode_used != 0,
+            early_return_allowed: early_return_allowed != 0,
+        },
         n_required_intermediate: n_required_intermediate_variables,
     };
     catch_unwind(|| {
@@ -301,26 +302,17 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode<M: Model>(
 pub unsafe extern "C" fn fmi3ExitInitializationMode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::ExitInitializationMode, |i| {
-            i.exit_initialization_mode()
+            i.exit_initialization_mode3()
         })
     }
 }
 
-/// Event Mode: Model Exchange's (a Co-Simulation instance has none: eventModeUsed is false).
+/// Event Mode: Model Exchange's, and Co-Simulation's with eventModeUsed.
 ///
 /// # Safety
 /// FMI 3.0 §2.2.1.
-pub unsafe extern "C" fn fmi3EnterEventMode<M: ModelExchange>(c: Fmi3Instance) -> Fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::EnterEventMode, |i| {
-            if i.interface() == Interface::CoSimulation {
-                return Err(
-                    "this Co-Simulation instance has no event mode (eventModeUsed = false)".into(),
-                );
-            }
-            i.enter_event_mode()
-        })
-    }
+pub unsafe extern "C" fn fmi3EnterEventMode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    unsafe { guard::<M>(c, Func::EnterEventMode, |i| i.enter_event_mode3()) }
 }
 
 /// # Safety
@@ -774,7 +766,12 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::UpdateDiscreteStates, |i| {
-            let e = i.new_discrete_states()?;
+            // Co-Simulation's events are instants the model passes: no discrete state to
+            // update there
+            let e = match i.interface() {
+                Interface::CoSimulation => EventInfo::default(),
+                Interface::ModelExchange => i.new_discrete_states()?,
+            };
             let flags = [
                 (
                     discrete_states_need_update,
@@ -822,8 +819,8 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
 /// # Safety
 /// FMI 3.0 §2.2.1.
 pub unsafe extern "C" fn fmi3EnterStepMode<M: CoSimulation>(c: Fmi3Instance) -> Fmi3Status {
-    // only from Event Mode, which a Co-Simulation instance without event mode never enters
-    unsafe { guard::<M>(c, Func::EnterStepMode, |_| Ok(Done::Ok)) }
+    // only from Event Mode (the table), which Co-Simulation has with eventModeUsed
+    unsafe { guard::<M>(c, Func::EnterStepMode, |i| i.enter_step_mode()) }
 }
 
 /// # Safety
@@ -860,7 +857,8 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
     }
 }
 
-/// fmi3DoStep: the whole step, never an event to handle or an early return.
+/// fmi3DoStep: the whole step, or with earlyReturnAllowed up to the model's next event
+/// (see [`Instance::do_step3`]).
 ///
 /// # Safety
 /// FMI 3.0 §2.2.1.
@@ -876,11 +874,16 @@ pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::DoStep, |i| {
-            i.do_step(current_communication_point, communication_step_size)?;
-            write_out(event_handling_needed, 0, "eventHandlingNeeded")?;
+            let end = i.do_step3(current_communication_point, communication_step_size)?;
+            let event = end.event_handling_needed.into();
+            write_out(event_handling_needed, event, "eventHandlingNeeded")?;
             write_out(terminate_simulation, 0, "terminateSimulation")?;
-            write_out(early_return, 0, "earlyReturn")?;
-            write_out(last_successful_time, i.model.time(), "lastSuccessfulTime")?;
+            write_out(early_return, end.early_return.into(), "earlyReturn")?;
+            write_out(
+                last_successful_time,
+                end.last_successful_time,
+                "lastSuccessfulTime",
+            )?;
             Ok(Done::Ok)
         })
     }

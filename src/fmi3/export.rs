@@ -121,6 +121,7 @@ macro_rules! __fmi3 {
         SetDebugLogging => fmi3SetDebugLogging(c: Fmi3Instance, logging_on: Fmi3Boolean, n_categories: usize, categories: *const Fmi3String) -> Fmi3Status;
         EnterInitializationMode => fmi3EnterInitializationMode(c: Fmi3Instance, tolerance_defined: Fmi3Boolean, tolerance: f64, start_time: f64, stop_time_defined: Fmi3Boolean, stop_time: f64) -> Fmi3Status;
         ExitInitializationMode => fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Status;
+        EnterEventMode => fmi3EnterEventMode(c: Fmi3Instance) -> Fmi3Status;
         Terminate => fmi3Terminate(c: Fmi3Instance) -> Fmi3Status;
         Reset => fmi3Reset(c: Fmi3Instance) -> Fmi3Status;
         GetFloat32 => fmi3GetFloat32(c: Fmi3Instance, vr: *const u32, nvr: usize, values: *mut f32, n_values: usize) -> Fmi3Status;
@@ -182,7 +183,6 @@ macro_rules! __fmi3 {
         DoStep => fmi3DoStep(c: Fmi3Instance, current_communication_point: f64, communication_step_size: f64, no_set_fmu_state_prior_to_current_point: Fmi3Boolean, event_handling_needed: *mut Fmi3Boolean, terminate_simulation: *mut Fmi3Boolean, early_return: *mut Fmi3Boolean, last_successful_time: *mut f64) -> Fmi3Status;
         );
         $crate::__fmi_fns!(fmi3 $me [$a] $M;
-        EnterEventMode => fmi3EnterEventMode(c: Fmi3Instance) -> Fmi3Status;
         UpdateDiscreteStates => fmi3UpdateDiscreteStates(c: Fmi3Instance, discrete_states_need_update: *mut Fmi3Boolean, terminate_simulation: *mut Fmi3Boolean, nominals_changed: *mut Fmi3Boolean, values_changed: *mut Fmi3Boolean, next_event_time_defined: *mut Fmi3Boolean, next_event_time: *mut f64) -> Fmi3Status;
         EnterContinuousTimeMode => fmi3EnterContinuousTimeMode(c: Fmi3Instance) -> Fmi3Status;
         CompletedIntegratorStep => fmi3CompletedIntegratorStep(c: Fmi3Instance, no_set_fmu_state_prior_to_current_point: Fmi3Boolean, enter_event_mode: *mut Fmi3Boolean, terminate_simulation: *mut Fmi3Boolean) -> Fmi3Status;

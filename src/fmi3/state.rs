@@ -249,7 +249,9 @@ impl Version for Fmi3 {
         match s {
             Instantiated | InitializationMode => initialized.is_none(),
             StepMode => kind == Interface::CoSimulation && running,
-            EventMode | ContinuousTimeMode => kind == Interface::ModelExchange && running,
+            // Co-Simulation with eventModeUsed has an Event Mode too
+            EventMode => running,
+            ContinuousTimeMode => kind == Interface::ModelExchange && running,
             Terminated => running || initialized.is_none(),
         }
     }
@@ -462,6 +464,7 @@ mod tests {
             (Cs, Instantiated, None),
             (Cs, InitializationMode, None),
             (Cs, StepMode, Some(Cs)),
+            (Cs, EventMode, Some(Cs)), // with eventModeUsed
             (Cs, Terminated, Some(Cs)),
             (Cs, Terminated, None),
             (Me, Instantiated, None),

@@ -307,16 +307,12 @@ fn the_enumeration_is_int64_and_the_integer_int32() {
 }
 
 /// What the FMUs do not provide answers fmi3Error (and a Co-Simulation instance without
-/// event mode cannot enter one); instantiation refuses eventModeUsed, which the XML does
-/// not offer.
+/// event mode cannot enter one).
 #[test]
 fn what_is_not_provided_is_refused() {
     let Some((_, three)) = imports("ParachuteForce") else {
         return;
     };
-    assert!(three
-        .instantiate_cs("ev", false, false, true, false, &[])
-        .is_err());
     let mut i = three
         .instantiate_cs("cs", false, false, false, false, &[])
         .unwrap();
@@ -347,7 +343,9 @@ fn the_velocity_array_is_its_three_scalars() {
     };
     let outs = [vr::F_x, vr::F_y, vr::F_z, vr::F_D];
     let run = |as_array: bool| {
-        let mut i = three.instantiate_cs("v", false, false, false, false, &[]).unwrap();
+        let mut i = three
+            .instantiate_cs("v", false, false, false, false, &[])
+            .unwrap();
         initialize(&mut i);
         let mut got = Vec::new();
         for k in 0..150 {
@@ -358,8 +356,16 @@ fn the_velocity_array_is_its_three_scalars() {
                 i.set_float64(&[vr::v_x, vr::v_y, vr::v_z], &v).unwrap();
             }
             let (mut e, mut s, mut r, mut last) = (false, false, false, 0.0);
-            i.do_step(k as f64 * 0.01, 0.01, true, &mut e, &mut s, &mut r, &mut last)
-                .unwrap();
+            i.do_step(
+                k as f64 * 0.01,
+                0.01,
+                true,
+                &mut e,
+                &mut s,
+                &mut r,
+                &mut last,
+            )
+            .unwrap();
             let mut f = [0.0; 4];
             i.get_float64(&outs, &mut f).unwrap();
             got.extend(f.map(f64::to_bits));
@@ -367,8 +373,150 @@ fn the_velocity_array_is_its_three_scalars() {
         let mut v = [0.0; 3];
         i.get_float64(&[vr::v], &mut v).unwrap();
         assert_eq!(v, [3.0, -4.0, 95.0 - 0.3 * 149.0]);
-        assert!(i.get_float64(&[vr::v], &mut [0.0]).is_err(), "nValues 1 for 3 values");
+        assert!(
+            i.get_float64(&[vr::v], &mut [0.0]).is_err(),
+            "nValues 1 for 3 values"
+        );
         got
     };
     assert_eq!(run(true), run(false));
+}
+
+/// A Co-Simulation run with event mode: steps of `h` to `t_end`; with `early`, each step
+/// that passes an event ends there. Returns (the event instants, with `out` there; `out` at
+/// every step's end).
+#[allow(clippy::type_complexity)]
+fn run_with_events(
+    three: &Fmi3Import,
+    early: bool,
+    h: f64,
+    t_end: f64,
+    out: &[u32],
+    set: impl Fn(&mut fmi::fmi3::instance::InstanceCS, f64),
+) -> (Vec<(f64, Vec<f64>)>, Vec<(f64, Vec<f64>)>) {
+    use fmi::fmi3::Common;
+    let mut i = three
+        .instantiate_cs("ev", false, false, true, early, &[])
+        .unwrap();
+    let event_iteration = |i: &mut fmi::fmi3::instance::InstanceCS| {
+        let mut flags = EventFlags::default();
+        Common::update_discrete_states(i, &mut flags).unwrap();
+        assert!(!flags.discrete_states_need_update && !flags.terminate_simulation);
+        i.enter_step_mode().unwrap();
+    };
+    initialize(&mut i); // to Event Mode, as eventModeUsed asks
+    event_iteration(&mut i);
+    let (mut t, mut events, mut ends) = (0.0, Vec::new(), Vec::new());
+    let read = |i: &mut fmi::fmi3::instance::InstanceCS| {
+        let mut v = vec![0.0; out.len()];
+        i.get_float64(out, &mut v).unwrap();
+        v
+    };
+    while t < t_end - 1e-9 {
+        set(&mut i, t);
+        let next = ((t / h + 1e-9).floor() + 1.0) * h;
+        let (mut event, mut stop, mut returned, mut last) = (false, false, false, 0.0);
+        i.do_step(
+            t,
+            next - t,
+            true,
+            &mut event,
+            &mut stop,
+            &mut returned,
+            &mut last,
+        )
+        .unwrap();
+        assert!(!stop);
+        assert_eq!(
+            returned,
+            early && last < next,
+            "early return iff it ended before {next}"
+        );
+        t = last;
+        if event {
+            events.push((t, read(&mut i)));
+            Common::enter_event_mode(&mut i).unwrap();
+            event_iteration(&mut i);
+        }
+        ends.push((t, read(&mut i)));
+    }
+    (events, ends)
+}
+
+/// Parachute with event mode and early return: the steps end at the peak of F_D, at t_f and
+/// at the steady instant, where F_D is F_max, (CDA) is (CDA)0 and the descent becomes
+/// steady; at the regular points the outputs are those of a run without events, bit for
+/// bit (Co-Simulation samples one precomputed descent). Without early return each of those
+/// steps reports the event at its end.
+#[test]
+fn parachute_co_simulation_events_end_the_steps_at_the_shock_t_f_and_steady() {
+    use model_description::vr;
+    let Some((_, three)) = imports("Parachute") else {
+        return;
+    };
+    let out = [
+        vr::V,
+        vr::x,
+        vr::F_D,
+        vr::F_max,
+        vr::CDA,
+        vr::CDA0,
+        vr::t_O,
+        vr::t_f,
+        vr::t_steady,
+    ];
+    let (events, ends) = run_with_events(&three, true, 0.5, 10.0, &out, |_, _| {});
+    let last = &ends.last().unwrap().1;
+    let (t_O, t_f, t_steady) = (last[6], last[7], last[8]);
+    let times: Vec<f64> = events.iter().map(|e| e.0).collect();
+    let want = [t_O, t_f, t_steady];
+    assert_eq!(times.len(), 3, "{times:?}");
+    for (got, want) in times.iter().zip(want) {
+        assert!(
+            (got - want).abs() <= 4.0 * f64::EPSILON * want,
+            "{got} vs {want}"
+        );
+    }
+    let at = |k: usize| &events[k].1;
+    assert_eq!(at(0)[2], at(0)[3], "F_D is F_max at the peak");
+    assert_eq!(at(1)[4], at(1)[5], "(CDA) is (CDA)0 at t_f");
+    assert!(at(2)[0] > 0.0 && at(2)[8] > 0.0);
+    let (_, plain) = run_with_events(&three, false, 0.5, 10.0, &out, |_, _| {});
+    let regular: Vec<&(f64, Vec<f64>)> = ends.iter().filter(|e| !times.contains(&e.0)).collect();
+    assert_eq!(regular.len(), plain.len());
+    for (a, b) in regular.iter().zip(&plain) {
+        assert_eq!(a.0, b.0);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a.1), bits(&b.1), "t = {}", a.0);
+    }
+    // without early return: the steps that contain the events report them at their end
+    let (late, _) = run_with_events(&three, false, 0.5, 10.0, &out, |_, _| {});
+    let late: Vec<f64> = late.iter().map(|e| e.0).collect();
+    let ceil = |t: f64| (t / 0.5).ceil() * 0.5;
+    let mut want: Vec<f64> = want.iter().map(|t| ceil(*t)).collect();
+    want.dedup();
+    assert_eq!(late, want);
+}
+
+/// ParachuteForce with event mode and early return, inputs held over each step: the step
+/// ends at the end of filling, where F_D is the opening shock F_max.
+#[test]
+fn parachute_force_co_simulation_events_end_a_step_at_the_end_of_filling() {
+    use force_description::vr;
+    let Some((_, three)) = imports("ParachuteForce") else {
+        return;
+    };
+    let out = [vr::F_D, vr::F_max, vr::t_ls, vr::t_f];
+    let set = |i: &mut fmi::fmi3::instance::InstanceCS, t: f64| {
+        i.set_float64(&[vr::v_z], &[100.0 - 5.0 * t]).unwrap();
+    };
+    let (events, ends) = run_with_events(&three, true, 0.25, 3.0, &out, set);
+    assert_eq!(events.len(), 1, "{events:?}");
+    let (te, v) = &events[0];
+    assert!(
+        (te - (v[2] + v[3])).abs() <= 4.0 * f64::EPSILON * te,
+        "{te} vs {v:?}"
+    );
+    assert_eq!(v[0], v[1], "F_D is F_max at the end of filling");
+    assert!(ends.last().unwrap().1[1] >= v[1]);
 }

@@ -44,7 +44,7 @@ fn recovers(s: &Subject, f: &mut Fmu3, me: bool) {
         ERROR
     );
     assert_eq!(f.reset(), OK, "{}", s.name);
-    f.initialize(me);
+    f.initialize(me); // with event mode, through Event Mode to Step Mode
     if !me {
         assert_eq!(f.do_step(0.0, 0.5), OK, "{}: {:?}", s.name, take_log());
         assert!(f.get_float64(s.progress) > 0.0, "{}", s.name);
@@ -54,7 +54,8 @@ fn recovers(s: &Subject, f: &mut Fmu3, me: bool) {
     take_log();
 }
 
-/// The states an instance of Co-Simulation (`me` false) or Model Exchange can be in.
+/// The states an instance of Co-Simulation (`me` false) or Model Exchange can be in (for
+/// Co-Simulation, Event Mode with eventModeUsed).
 fn states(me: bool) -> &'static [State] {
     use State::*;
     if me {
@@ -66,13 +67,24 @@ fn states(me: bool) -> &'static [State] {
             Terminated,
         ]
     } else {
-        &[Instantiated, InitializationMode, StepMode, Terminated]
+        &[
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            StepMode,
+            Terminated,
+        ]
     }
 }
 
-/// A fresh instance of `s` driven into `state`.
+/// A fresh instance of `s` driven into `state` (Co-Simulation's Event Mode: an instance with
+/// eventModeUsed after its initialization).
 fn reach<'a>(s: &'a Subject, me: bool, state: State) -> Fmu3<'a> {
-    let mut f = s.instance3(me);
+    let mut f = if !me && state == State::EventMode {
+        Fmu3::with_events(&s.api3)
+    } else {
+        s.instance3(me)
+    };
     let exit = Call3::plausible(Func::ExitInitializationMode, s);
     match state {
         State::Instantiated => {}
@@ -179,7 +191,7 @@ fn a_null_instance_and_bad_instantiations_are_refused() {
             u8,
             &'a [u32],
         );
-        let cases: [(&str, Args, &str); 5] = [
+        let cases: [(&str, Args, &str); 4] = [
             (
                 "a wrong token",
                 (name, bad.as_ptr(), 0, &[]),
@@ -194,11 +206,6 @@ fn a_null_instance_and_bad_instantiations_are_refused() {
                 "a NULL name",
                 (ptr::null(), token.as_ptr(), 0, &[]),
                 "instanceName",
-            ),
-            (
-                "eventModeUsed",
-                (name, token.as_ptr(), 1, &[]),
-                "eventModeUsed",
             ),
             (
                 "intermediate variables",

@@ -73,7 +73,8 @@ def test_the_fmi3_description_is_the_fmi2_one_under_fmi3_names(pair):
         e = root.find(interface)
         assert e.get("providesDirectionalDerivatives") == "true", interface
         assert e.get("providesAdjointDerivatives") == "true", interface
-    assert root.find("CoSimulation").get("hasEventMode") == "false"
+    assert root.find("CoSimulation").get("hasEventMode") == "true"
+    assert root.find("CoSimulation").get("mightReturnEarlyFromDoStep") == "true"
     platforms = {"x86_64-linux"}
     if os.environ.get("PARACHUTE_REQUIRE_WIN64"):
         platforms.add("x86_64-windows")
@@ -97,6 +98,22 @@ def test_fmpy_simulates_fmi3_bit_for_bit_as_fmi2(pair, fmi_type):
     fmu2, fmu3 = pair
     kw = dict(fmi_type=fmi_type, stop_time=10.0, output_interval=0.01)
     same_bits(simulate_fmu(fmu2, **kw), simulate_fmu(fmu3, **kw))
+
+
+def test_fmpy_with_event_mode_and_early_return_records_the_events(fmu_path, fmu3):
+    plain = simulate_fmu(fmu3, stop_time=10.0, output_interval=0.5)
+    ev = simulate_fmu(fmu3, stop_time=10.0, output_interval=0.5, use_event_mode=True,
+                      early_return_allowed=True)
+    t_f = simulate_fmu(fmu_path, stop_time=0.1, output=["t_f"])["t_f"][0]
+    t_O, t_steady = ev["t_O"][-1], ev["t_steady"][-1]
+    extra = sorted(set(ev["time"]) - set(plain["time"]))
+    assert np.allclose(extra, [t_O, t_f, t_steady], rtol=4e-16, atol=0.0), (extra, t_O, t_f, t_steady)
+    # at the regular points the same bits as without events
+    on_grid = np.isin(ev["time"], plain["time"])
+    grid = ev[on_grid]
+    _, first = np.unique(grid["time"], return_index=True)
+    for name in ("V", "x", "F_D", "F_max"):
+        assert np.array_equal(grid[name][first], plain[name]), name
 
 
 @pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
@@ -272,6 +289,23 @@ def test_fmi_sim_co_simulation_equals_fmpys(pair, tmp_path):
     for name in ref.dtype.names:
         want = ref[name][:n].astype(float)
         assert np.array_equal(got[name][:n], want), name
+
+
+def test_fmi_sim_with_event_mode_ends_steps_where_fmpy_does(pair, tmp_path):
+    # both hosts step to the FMU's events (early return) and record there; one row per
+    # instant (each tool repeats a row at an event), the same bits
+    fmu2, fmu3 = pair
+    got = fmi_sim_run(fmu3, "co-simulation", tmp_path, "--output-interval", "0.5", "-n", "0",
+                      "--event-mode-used", "--early-return-allowed")
+    ref = simulate_fmu(fmu3, fmi_type="CoSimulation", stop_time=10.0, output_interval=0.5,
+                       use_event_mode=True, early_return_allowed=True)
+    t_got, k_got = np.unique(got["time"], return_index=True)
+    t_ref, k_ref = np.unique(ref["time"], return_index=True)
+    assert np.array_equal(t_got, t_ref)
+    assert len(t_ref) > 21, "events between the regular points"
+    for name in ref.dtype.names:
+        if ref[name].ndim == 1:
+            assert np.array_equal(got[name][k_got], ref[name][k_ref].astype(float)), name
 
 
 def test_fmi_sim_model_exchange_converges_to_fmpys_at_order_one(fmu3, tmp_path):

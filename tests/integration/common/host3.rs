@@ -203,12 +203,23 @@ fn ok(status: c_int, what: &str) {
 pub struct Fmu3<'a> {
     pub api: &'a Api3,
     pub c: I,
+    /// A Co-Simulation instance with eventModeUsed (and earlyReturnAllowed).
+    pub event_mode: bool,
 }
 
 impl<'a> Fmu3<'a> {
     /// A Co-Simulation (`me` false) or Model Exchange instance, logging off, with this
     /// module's logger.
     pub fn new(api: &'a Api3, me: bool) -> Fmu3<'a> {
+        Fmu3::instantiate(api, me, false)
+    }
+
+    /// A Co-Simulation instance with eventModeUsed and earlyReturnAllowed.
+    pub fn with_events(api: &'a Api3) -> Fmu3<'a> {
+        Fmu3::instantiate(api, false, true)
+    }
+
+    fn instantiate(api: &'a Api3, me: bool, events: bool) -> Fmu3<'a> {
         let token = CString::new(api.token).unwrap();
         let (name, path) = (c"host3".as_ptr(), c"".as_ptr());
         let env = std::ptr::null_mut();
@@ -217,15 +228,15 @@ impl<'a> Fmu3<'a> {
             if me {
                 (api.instantiate_me)(name, token.as_ptr(), path, 0, 0, env, Some(LOGGER))
             } else {
-                let no_vrs = std::ptr::null();
+                let (no_vrs, ev) = (std::ptr::null(), u8::from(events));
                 (api.instantiate_cs)(
                     name,
                     token.as_ptr(),
                     path,
                     0,
                     0,
-                    0,
-                    0,
+                    ev,
+                    ev,
                     no_vrs,
                     0,
                     env,
@@ -235,7 +246,11 @@ impl<'a> Fmu3<'a> {
             }
         };
         assert!(!c.is_null(), "fmi3Instantiate failed: {:?}", take_log());
-        Fmu3 { api, c }
+        Fmu3 {
+            api,
+            c,
+            event_mode: events,
+        }
     }
 
     /// fmi3EnterInitializationMode (start 0, no tolerance, no stop time).
@@ -245,7 +260,8 @@ impl<'a> Fmu3<'a> {
         ok(st, "fmi3EnterInitializationMode");
     }
 
-    /// Initialization, and for Model Exchange the event iteration and Continuous-Time Mode.
+    /// Initialization, and for Model Exchange the event iteration and Continuous-Time Mode
+    /// (for Co-Simulation with event mode, the event iteration and Step Mode).
     pub fn initialize(&mut self, me: bool) {
         self.enter_initialization();
         // SAFETY: a live instance; no pointers.
@@ -258,6 +274,13 @@ impl<'a> Fmu3<'a> {
             // SAFETY: as above.
             let st = unsafe { (self.api.enter_continuous_time_mode)(self.c) };
             ok(st, "fmi3EnterContinuousTimeMode");
+        } else if self.event_mode {
+            self.update_discrete_states();
+            // SAFETY: as above.
+            ok(
+                unsafe { (self.api.enter_step_mode)(self.c) },
+                "fmi3EnterStepMode",
+            );
         }
     }
 
