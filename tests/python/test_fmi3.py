@@ -308,6 +308,24 @@ def test_fmi_sim_with_event_mode_ends_steps_where_fmpy_does(pair, tmp_path):
             assert np.array_equal(got[name][k_got], ref[name][k_ref].astype(float)), name
 
 
+def last_rows(times):
+    """The distinct instants and, for each, the index of its last row (after its events)."""
+    t, k = np.unique(times[::-1], return_index=True)
+    return t, len(times) - 1 - k
+
+
+def test_fmi_sim_model_exchange_of_the_force_element_equals_fmpys(force_fmu3, tmp_path):
+    # ParachuteForce has no continuous states: both hosts only step time onto the time
+    # event t_ls + t_f and the output points, so their outputs are the same bits
+    got = fmi_sim_run(force_fmu3, "model-exchange", tmp_path, "--output-interval", "0.01", "-n", "0")
+    ref = simulate_fmu(force_fmu3, fmi_type="ModelExchange", stop_time=10.0, output_interval=0.01)
+    t_got, k_got = last_rows(got["time"])
+    t_ref, k_ref = last_rows(ref["time"])
+    assert np.array_equal(t_got, t_ref) and len(t_ref) > 1000
+    for name in ref.dtype.names:
+        assert np.array_equal(got[name][k_got], ref[name][k_ref].astype(float)), name
+
+
 def test_fmi_sim_model_exchange_converges_to_fmpys_at_order_one(fmu3, tmp_path):
     # fmi-sim integrates Model Exchange by forward Euler with its output interval as the
     # step (stepping onto time events): its error at the output points against fmpy's CVode
@@ -332,3 +350,34 @@ def test_fmi_sim_model_exchange_converges_to_fmpys_at_order_one(fmu3, tmp_path):
     print("fmi-sim Euler errors in V [m/s]:", errors, "ratios", ratios)
     assert all(1.8 < r < 2.2 for r in ratios), (errors, ratios)
     assert errors[-1] < 0.1, errors
+
+
+def test_the_readmes_fmi3_examples_run(fmu3, force_fmu3, monkeypatch, capsys):
+    # the README's FMI 3.0 section, as a user would paste it (its paths from the root)
+    text = (ROOT / "README.md").read_text()
+    section = text.split("## FMI 3.0 (target/fmu/3.0/)")[1].split("\n## ")[0]
+    blocks = section.split("```python\n")[1:]
+    assert blocks, "the section shows how to use the FMI 3.0 FMUs from fmpy"
+    monkeypatch.chdir(ROOT)
+    for block in blocks:
+        code = block.split("```")[0]
+        code = code.replace("target/fmu/3.0/Parachute.fmu", fmu3)
+        code = code.replace("target/fmu/3.0/ParachuteForce.fmu", force_fmu3)
+        exec(compile(code, "README.md", "exec"), {})
+    printed = capsys.readouterr().out.splitlines()
+    events = eval(printed[1])
+    assert len(events) == 3 and all(0 < t < 10 for t in events), printed
+    assert float(printed[0].split()[0]) > 0, "F_max of the first example"
+
+
+def test_the_fmi3_documentation_says_what_fmi3_changes(pair):
+    fmu2, fmu3 = pair
+    with zipfile.ZipFile(fmu3) as z:
+        page = z.read("documentation/index.html").decode("utf-8")
+    with zipfile.ZipFile(fmu2) as z:
+        page2 = z.read("documentation/index.html").decode("utf-8")
+    assert "This is the FMI 3.0 FMU" in page and "This is the FMI 3.0 FMU" not in page2
+    for words in ("Int64", "eventModeUsed", "fmi3GetAdjointDerivative", "Terminated"):
+        assert words in page, words
+    if "Force" in fmu3:
+        assert "<code>v</code> (dimension 3) is v_x, v_y, v_z" in page

@@ -25,6 +25,8 @@ pub struct Product {
     pub xml: &'static str,
     /// Its FMI 3.0 modelDescription, which build.rs writes from `xml`.
     pub fmi3_xml: &'static str,
+    /// What the FMI layer knows of it (generated from `xml`).
+    pub description: &'static parachute::fmi::vars::Description,
     /// documentation/index.html.
     pub documentation: fn() -> String,
 }
@@ -36,6 +38,7 @@ pub const PARACHUTE: Product = Product {
     library: "parachute_fmu",
     xml: "modelDescription/modelDescription.xml",
     fmi3_xml: parachute::model_description::FMI3_XML,
+    description: &parachute::model_description::DESCRIPTION,
     documentation,
 };
 
@@ -46,6 +49,7 @@ pub const FORCE: Product = Product {
     library: "parachute_force_fmu",
     xml: "modelDescription/ParachuteForce.xml",
     fmi3_xml: parachute::force_description::FMI3_XML,
+    description: &parachute::force_description::DESCRIPTION,
     documentation: force_documentation,
 };
 
@@ -356,6 +360,37 @@ fn build_and_package() -> Result<PathBuf, String> {
     Ok(PARACHUTE.path())
 }
 
+/// The FMI 3.0 package's documentation/index.html: the model's, with what FMI 3.0 changes
+/// (fmi3.html) after its title, and the model's array variables.
+fn fmi3_documentation(p: &Product) -> String {
+    let d = p.description;
+    let name = |vr: &u32| {
+        d.variables
+            .iter()
+            .find(|v| v.vr == *vr)
+            .map_or("?", |v| v.name)
+    };
+    let arrays: String = d
+        .arrays
+        .iter()
+        .map(|a| {
+            let elements: Vec<&str> = a.elements.iter().map(name).collect();
+            format!(
+                "<li>The input array <code>{}</code> (dimension {}) is {}: setting either sets the same input.</li>\n",
+                a.name,
+                elements.len(),
+                elements.join(", ")
+            )
+        })
+        .collect();
+    let fmi3 = include_str!("fmi3.html").replace("{arrays}", &arrays);
+    let doc = (p.documentation)();
+    match doc.find("</h1>") {
+        Some(at) => format!("{}{fmi3}{}", &doc[..at + 5], &doc[at + 5..]),
+        None => doc + &fmi3,
+    }
+}
+
 /// The FMI version of a package: its modelDescription, file and binary directories.
 #[derive(Clone, Copy)]
 enum Fmi {
@@ -386,7 +421,10 @@ fn package(p: &Product, v: Fmi, date: Option<&str>, dll: Option<&[u8]>) -> Resul
     let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let doc = (p.documentation)();
+    let doc = match v {
+        Fmi::V2 => (p.documentation)(),
+        Fmi::V3 => fmi3_documentation(p),
+    };
     let mut entries: Vec<(String, &[u8])> = vec![
         (SOURCE_HASH_ENTRY.into(), parachute::SOURCE_HASH.as_bytes()),
         ("modelDescription.xml".into(), &xml),
