@@ -1,12 +1,11 @@
-//! Parachute inflation and descent (Mohaghegh & Jahannama) as FMI 2.0 FMUs.
+//! Parachute inflation and descent (Mohaghegh & Jahannama) as FMI 2.0 and FMI 3.0 FMUs.
 //! See ARCHITECTURE.md for the code map.
 //!
 //! - [`physics`]: the paper's model, pure Rust.
-//! - [`fmi`], [`fmi2`]: the generic FMI layer; it names no model. [`fmi2::abi`] is the only
-//!   module with `unsafe`. [`fmi3`]: the FMI 3.0 layer, under construction (its state
-//!   machine so far).
-//! - [`model`]: the Parachute model behind that layer; the FMU binary (fmus/parachute) is
-//!   one [`export_fmi2!`] line.
+//! - [`fmi`], [`fmi2`], [`fmi3`]: the generic FMI layers; they name no model.
+//!   [`fmi::ffi`], [`fmi2::abi`] and [`fmi3::abi`] are the only modules with `unsafe`.
+//! - [`model`], [`force_model`]: the models behind those layers; each FMU binary (fmus/) is
+//!   one [`export_fmi2!`] and one [`export_fmi3!`] line.
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 // Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).

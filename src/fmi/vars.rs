@@ -161,7 +161,7 @@ pub struct Description {
     pub arrays: &'static [ArrayView],
 }
 
-/// An FMI 3.0 array variable that is its scalar elements (modelDescription/<model>.fmi3.xml):
+/// An FMI 3.0 array variable that is its scalar elements (`modelDescription/<model>.fmi3.xml`):
 /// getting or setting it gets or sets them, in order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ArrayView {

@@ -1,5 +1,6 @@
 //! The C ABI: the 44 `fmi2*` functions, generic over the model, and [`export_fmi2!`](crate::export_fmi2), which
-//! gives them their C names for one model. This is the only module with `unsafe`.
+//! gives them their C names for one model. With `fmi::ffi` (which the helpers and the shell
+//! below come from) and `fmi3::abi`, the only modules with `unsafe`.
 //!
 //! - Every pointer from the host is turned into a reference, slice or string once, by an
 //!   `unsafe fn` whose `# Safety` section says what the standard guarantees.

@@ -5,7 +5,7 @@
 //!   value references, logging, time, FMU states; safe Rust) with this state machine.
 //! - [`abi`]: the 44 `extern "C"` functions, generic over the model, and the
 //!   [`export_fmi2!`](crate::export_fmi2) macro that gives them their C names for one model;
-//!   the only module with `unsafe`.
+//!   with `fmi::ffi` and `fmi3::abi` the only modules with `unsafe`.
 
 #[allow(unsafe_code)]
 pub mod abi;
