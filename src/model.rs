@@ -986,6 +986,55 @@ mod tests {
         }
     }
 
+    /// Co-Simulation (and the instance before initialization) gives the event indicators
+    /// Model Exchange has on the same descent: the shock indicator while filling and the
+    /// sign it had at t_f afterwards, the steady criterion from t_f and then the sign it had
+    /// when the descent became steady.
+    #[test]
+    fn co_simulation_gives_the_event_indicators_model_exchange_has_on_its_descent() {
+        let z = |m: &mut ParachuteModel| {
+            [
+                m.get_real(vr::z_shock).unwrap(),
+                m.get_real(vr::z_steady).unwrap(),
+            ]
+        };
+        let sink = &mut |_: std::fmt::Arguments<'_>| {};
+        let mut cs = ParachuteModel::new();
+        let before = z(&mut cs);
+        cs.setup_experiment(0.0, None).unwrap();
+        cs.exit_initialization_mode(Interface::CoSimulation)
+            .unwrap();
+        let mut me = ParachuteModel::new();
+        me.setup_experiment(0.0, None).unwrap();
+        me.exit_initialization_mode(Interface::ModelExchange)
+            .unwrap();
+        me.event_update(sink).unwrap();
+        assert_eq!(before, z(&mut me), "at line stretch");
+        assert_eq!(before, z(&mut cs));
+        let t_f = cs.get_real(vr::t_f).unwrap();
+        let (mut filling, mut inflated, mut steady) = (0, 0, 0);
+        for k in 1..=800 {
+            let t = k as f64 * 0.01;
+            cs.do_step(t, sink).unwrap();
+            let x = [cs.get_real(vr::V).unwrap(), cs.get_real(vr::x).unwrap()];
+            me.set_time(t).unwrap();
+            me.set_continuous_states(&x).unwrap();
+            me.event_update(sink).unwrap();
+            let (a, b) = (z(&mut cs), z(&mut me));
+            assert_eq!(a, b, "t = {t}");
+            match (t < t_f, a[1].abs() == 1.0) {
+                (true, _) => filling += 1,
+                (false, false) => inflated += 1,
+                (false, true) => steady += 1,
+            }
+        }
+        assert_eq!(before[1], -1.0);
+        assert!(
+            filling > 50 && inflated > 50 && steady > 50,
+            "{filling} {inflated} {steady}"
+        );
+    }
+
     #[test]
     fn a_failed_descent_is_built_once_and_remembered() {
         let mut m = ParachuteModel::new();

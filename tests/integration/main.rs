@@ -10,6 +10,7 @@
 mod c_abi;
 mod common;
 mod derivatives;
+mod events3;
 mod extremes;
 mod fmi3_import;
 mod fmu_import;

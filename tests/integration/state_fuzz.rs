@@ -385,3 +385,191 @@ fn crafted_states_are_refused_or_continue_as_their_run() {
     assert!(n.compared >= cases / 50, "{n:?}");
     assert!(n.driven_me >= cases / 50, "{n:?}");
 }
+
+/// The same fuzzer through the FMI 3.0 functions: seeds from FMI 3.0 instances of every
+/// state (Co-Simulation with and without Event Mode, Model Exchange), each case
+/// deserialized into an FMI 3.0 CS and ME instance; an accepted Co-Simulation state in Step
+/// Mode continues bit for bit as a fresh FMI 2.0 run with the decoded parameters does (the
+/// two versions give the same bits, tests/integration/fmi3_import.rs).
+mod fmi3 {
+    use super::{fields, fresh_run, mutate, reals, step_and_read, Rng, ERROR, OK};
+    use crate::common::host3::{take_log, Api3, Fmu3};
+    use parachute::fmi::bytes;
+    use parachute::model_description::{vr, GUID};
+    use std::ffi::{c_int, c_void};
+    use std::ptr;
+
+    fn serialize(f: &Fmu3) -> Vec<u8> {
+        let e = f.api;
+        let (mut h, mut n): (*mut c_void, usize) = (ptr::null_mut(), 0);
+        // SAFETY: a live instance; `buf` has the size the FMU reported.
+        unsafe {
+            assert_eq!((e.get_fmu_state)(f.c, &mut h), OK);
+            assert_eq!((e.serialized_fmu_state_size)(f.c, h, &mut n), OK);
+            let mut buf = vec![0u8; n];
+            assert_eq!((e.serialize_fmu_state)(f.c, h, buf.as_mut_ptr(), n), OK);
+            assert_eq!((e.free_fmu_state)(f.c, &mut h), OK);
+            buf
+        }
+    }
+
+    /// Serialized FMI 3.0 states: CS Instantiated, Initialization Mode, Step Mode at several
+    /// times, Event Mode (eventModeUsed), Terminated (after a run and after an error); ME
+    /// Event Mode and Continuous-Time Mode in filling and after it.
+    fn seeds(api: &Api3) -> Vec<Vec<u8>> {
+        let mut out = Vec::new();
+        for (canopy, m) in [(3_i64, 100.0), (8, 150.0), (16, 1500.0)] {
+            let mut f = Fmu3::new(api, false);
+            // SAFETY: one value reference and one value.
+            assert_eq!(
+                unsafe { (api.set_int64)(f.c, &vr::canopy, 1, &canopy, 1) },
+                OK
+            );
+            assert_eq!(f.set_float64(vr::m, m), OK);
+            out.push(serialize(&f));
+            f.enter_initialization();
+            out.push(serialize(&f));
+            // SAFETY: a live instance.
+            assert_eq!(unsafe { (api.exit_initialization_mode)(f.c) }, OK);
+            let mut t = 0.0;
+            for h in [0.1, 0.2, 0.7, 4.0] {
+                out.push(serialize(&f));
+                assert_eq!(f.do_step(t, h), OK);
+                t += h;
+            }
+            // SAFETY: a live instance.
+            assert_eq!(unsafe { (api.terminate)(f.c) }, OK);
+            out.push(serialize(&f));
+        }
+        let mut f = Fmu3::with_events(api);
+        f.enter_initialization();
+        // SAFETY: a live instance.
+        assert_eq!(unsafe { (api.exit_initialization_mode)(f.c) }, OK);
+        out.push(serialize(&f)); // CS Event Mode
+        let mut f = Fmu3::new(api, false);
+        assert_ne!(f.set_float64(vr::m, -1.0), OK); // -> Terminated
+        out.push(serialize(&f));
+        let mut f = Fmu3::new(api, true);
+        f.initialize(true);
+        for (t, x) in [
+            (0.2, [95.0, 19.0]),
+            (1.5, [14.0, 60.0]),
+            (4.0, [10.05, 90.0]),
+        ] {
+            // SAFETY: a live instance; two states.
+            unsafe {
+                assert_eq!((api.set_time)(f.c, t), OK);
+                assert_eq!((api.set_continuous_states)(f.c, x.as_ptr(), 2), OK);
+                assert_eq!((api.enter_event_mode)(f.c), OK);
+            }
+            f.update_discrete_states();
+            out.push(serialize(&f));
+            // SAFETY: a live instance.
+            assert_eq!(unsafe { (api.enter_continuous_time_mode)(f.c) }, OK);
+            out.push(serialize(&f));
+        }
+        take_log();
+        out
+    }
+
+    /// Every Real; OK must come with finite values.
+    fn read_all(f: &mut Fmu3, vrs: &[u32]) -> bool {
+        let mut v = vec![0.0; vrs.len()];
+        let s = f.get_float64s(vrs, &mut v);
+        assert!(s == OK || s == ERROR, "GetFloat64 status {s}");
+        assert!(
+            s != OK || v.iter().all(|x| x.is_finite()),
+            "non-finite with fmi3OK: {v:?}"
+        );
+        s == OK
+    }
+
+    #[derive(Debug, Default)]
+    struct Counts {
+        cases: usize,
+        accepted: usize,
+        refused: usize,
+        compared: usize,
+    }
+
+    /// One case into a fresh FMI 3.0 instance (`me` or CS), driven if accepted.
+    fn run_case(api: &Api3, data: &[u8], me: bool, vrs: &[u32], n: &mut Counts) {
+        let mut f = Fmu3::new(api, me);
+        let mut h: *mut c_void = ptr::null_mut();
+        take_log();
+        // SAFETY: a live instance; `data` is a live buffer of its length.
+        let status: c_int =
+            unsafe { (api.deserialize_fmu_state)(f.c, data.as_ptr(), data.len(), &mut h) };
+        assert!(status == OK || status == ERROR, "status {status}");
+        if status == ERROR {
+            n.refused += 1;
+        } else {
+            n.accepted += 1;
+            // SAFETY: a live instance and its state.
+            assert_eq!(unsafe { (api.set_fmu_state)(f.c, h) }, OK);
+            read_all(&mut f, vrs);
+            if !me {
+                compare(&mut f, data, vrs, n);
+            }
+        }
+        let log = take_log();
+        assert!(
+            !log.iter().any(|(_, m)| m.contains("internal error")),
+            "a panic: {log:?}"
+        );
+    }
+
+    /// An accepted CS state in Step Mode from start time 0: two steps equal a fresh run's.
+    fn compare(f: &mut Fmu3, data: &[u8], vrs: &[u32], n: &mut Counts) {
+        let payload = bytes::unframe(GUID, data).unwrap();
+        let t = crate::common::calls3::time_of(&crate::common::subject::Subject::parachute(), f.c);
+        let start = f64::from_le_bytes(payload[108..116].try_into().unwrap());
+        let stepped = t.is_finite() && f.do_step(t, 0.05) == OK && f.do_step(t + 0.05, 0.7) == OK;
+        if !(stepped && start == 0.0) {
+            return;
+        }
+        let mut mine = vec![0.0; vrs.len()];
+        assert_eq!(f.get_float64s(vrs, &mut mine), OK);
+        let fresh = fresh_run(payload, t);
+        let theirs = step_and_read(fresh, t, vrs).expect("the fresh run steps");
+        // SAFETY: live; freed once.
+        unsafe { parachute::model::fmi2::fmi2FreeInstance(fresh) };
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(
+            bits(&mine),
+            bits(&theirs),
+            "an accepted state does not continue as its run"
+        );
+        n.compared += 1;
+    }
+
+    #[test]
+    fn fmi3_crafted_states_are_refused_or_continue_as_their_run() {
+        let cases: usize = std::env::var("PARACHUTE_STATE_FUZZ_CASES")
+            .map(|v| v.parse().expect("a number"))
+            .unwrap_or(20_000);
+        let api = Api3::in_process();
+        let seeds = seeds(&api);
+        let vrs = reals();
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let mut n = Counts::default();
+        for _ in 0..cases {
+            let seed = &seeds[rng.below(seeds.len())];
+            let mut payload = bytes::unframe(GUID, seed).unwrap().to_vec();
+            let f = fields(&payload);
+            for _ in 0..1 + rng.below(3) {
+                mutate(&mut payload, f[rng.below(f.len())], &mut rng);
+            }
+            let data = bytes::frame(GUID, &payload);
+            n.cases += 1;
+            for me in [true, false] {
+                run_case(&api, &data, me, &vrs, &mut n);
+            }
+        }
+        eprintln!("FMI 3.0 state fuzz: {n:?}");
+        assert_eq!(n.accepted + n.refused, 2 * cases);
+        assert!(n.refused >= cases, "{n:?}");
+        assert!(n.accepted >= cases / 10, "{n:?}");
+        assert!(n.compared >= cases / 50, "{n:?}");
+    }
+}

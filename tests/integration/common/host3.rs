@@ -211,15 +211,20 @@ impl<'a> Fmu3<'a> {
     /// A Co-Simulation (`me` false) or Model Exchange instance, logging off, with this
     /// module's logger.
     pub fn new(api: &'a Api3, me: bool) -> Fmu3<'a> {
-        Fmu3::instantiate(api, me, false)
+        Fmu3::instantiate(api, me, false, false)
     }
 
     /// A Co-Simulation instance with eventModeUsed and earlyReturnAllowed.
     pub fn with_events(api: &'a Api3) -> Fmu3<'a> {
-        Fmu3::instantiate(api, false, true)
+        Fmu3::instantiate(api, false, true, true)
     }
 
-    fn instantiate(api: &'a Api3, me: bool, events: bool) -> Fmu3<'a> {
+    /// A Co-Simulation instance with eventModeUsed, and earlyReturnAllowed if `early`.
+    pub fn with_event_mode(api: &'a Api3, early: bool) -> Fmu3<'a> {
+        Fmu3::instantiate(api, false, true, early)
+    }
+
+    fn instantiate(api: &'a Api3, me: bool, events: bool, early: bool) -> Fmu3<'a> {
         let token = CString::new(api.token).unwrap();
         let (name, path) = (c"host3".as_ptr(), c"".as_ptr());
         let env = std::ptr::null_mut();
@@ -228,7 +233,7 @@ impl<'a> Fmu3<'a> {
             if me {
                 (api.instantiate_me)(name, token.as_ptr(), path, 0, 0, env, Some(LOGGER))
             } else {
-                let (no_vrs, ev) = (std::ptr::null(), u8::from(events));
+                let (no_vrs, ev, er) = (std::ptr::null(), u8::from(events), u8::from(early));
                 (api.instantiate_cs)(
                     name,
                     token.as_ptr(),
@@ -236,7 +241,7 @@ impl<'a> Fmu3<'a> {
                     0,
                     0,
                     ev,
-                    ev,
+                    er,
                     no_vrs,
                     0,
                     env,
@@ -299,9 +304,21 @@ impl<'a> Fmu3<'a> {
 
     /// fmi3DoStep from `t` by `h`; returns the status.
     pub fn do_step(&mut self, t: f64, h: f64) -> c_int {
-        let (mut a, mut b, mut c, mut last) = (0, 0, 0, 0.0);
+        self.do_step_flags(t, h).0
+    }
+
+    /// fmi3DoStep from `t` by `h`: (status, eventHandlingNeeded, earlyReturn,
+    /// lastSuccessfulTime); terminateSimulation must be false.
+    pub fn do_step_flags(&mut self, t: f64, h: f64) -> (c_int, bool, bool, f64) {
+        let (mut event, mut stop, mut early, mut last) = (0, 0, 0, f64::NAN);
         // SAFETY: four live outputs.
-        unsafe { (self.api.do_step)(self.c, t, h, 1, &mut a, &mut b, &mut c, &mut last) }
+        let st = unsafe {
+            (self.api.do_step)(
+                self.c, t, h, 1, &mut event, &mut stop, &mut early, &mut last,
+            )
+        };
+        assert_eq!(stop, 0, "terminateSimulation");
+        (st, event != 0, early != 0, last)
     }
 
     /// fmi3GetFloat64 into `out`; returns the status.

@@ -1,0 +1,189 @@
+//! FMI 3.0 Co-Simulation's Event Mode and early return through the in-process exports of
+//! every model (the same runs as tests/integration/fmi3_import.rs gives the packaged FMUs
+//! through the `fmi` crate, here where a change to the layer or a model is seen at once):
+//! the steps end at the model's events, exactly there, never twice, and a step that ends at
+//! an event anyway is not an early return.
+
+use crate::common::host3::{take_log, Fmu3};
+use crate::common::subject::Subject;
+use parachute::{force_description, model_description};
+
+const OK: i32 = 0;
+const ERROR: i32 = 3;
+
+/// Instant and outputs.
+type Row = (f64, Vec<f64>);
+
+/// A run of `f` (initialized, in Step Mode) with steps to the multiples of `h` up to
+/// `t_end`, `set` before each step; (the rows at the steps that reported an event, the rows
+/// at every step's end).
+fn run(
+    f: &mut Fmu3,
+    h: f64,
+    t_end: f64,
+    out: &[u32],
+    set: &dyn Fn(&mut Fmu3, f64),
+) -> (Vec<Row>, Vec<Row>) {
+    let (mut t, mut events, mut ends) = (0.0, Vec::new(), Vec::new());
+    while t < t_end - 1e-9 {
+        set(f, t);
+        let next = ((t / h + 1e-9).floor() + 1.0) * h;
+        let (st, event, early, last) = f.do_step_flags(t, next - t);
+        assert_eq!(st, OK, "{:?}", take_log());
+        assert_eq!(
+            early,
+            last < next,
+            "early return iff the step ended before {next}"
+        );
+        assert!(
+            last > t,
+            "a step that returned early went forward ({t} -> {last})"
+        );
+        t = last;
+        let mut v = vec![0.0; out.len()];
+        assert_eq!(f.get_float64s(out, &mut v), OK);
+        if event {
+            events.push((t, v.clone()));
+            // SAFETY: a live instance; no pointers.
+            assert_eq!(
+                unsafe { (f.api.enter_event_mode)(f.c) },
+                OK,
+                "{:?}",
+                take_log()
+            );
+            f.update_discrete_states();
+            // SAFETY: as above.
+            assert_eq!(unsafe { (f.api.enter_step_mode)(f.c) }, OK);
+        }
+        ends.push((t, v));
+    }
+    (events, ends)
+}
+
+fn close(got: f64, want: f64) -> bool {
+    (got - want).abs() <= 4.0 * f64::EPSILON * want.abs()
+}
+
+#[test]
+fn parachutes_steps_end_at_the_shock_t_f_and_steady_and_nowhere_else() {
+    use model_description::vr;
+    let s = Subject::parachute();
+    let out = [
+        vr::V,
+        vr::F_D,
+        vr::F_max,
+        vr::CDA,
+        vr::CDA0,
+        vr::t_O,
+        vr::t_f,
+        vr::t_steady,
+    ];
+    let none = |_: &mut Fmu3, _: f64| {};
+    let mut f = Fmu3::with_event_mode(&s.api3, true);
+    f.initialize(false);
+    let (events, ends) = run(&mut f, 0.5, 10.0, &out, &none);
+    let last = &ends.last().unwrap().1;
+    let want = [last[5], last[6], last[7]]; // t_O, t_f, t_steady
+    let times: Vec<f64> = events.iter().map(|e| e.0).collect();
+    assert_eq!(times.len(), 3, "{times:?}");
+    assert!(
+        times.iter().zip(want).all(|(g, w)| close(*g, w)),
+        "{times:?} vs {want:?}"
+    );
+    assert_eq!(events[0].1[1], events[0].1[2], "F_D is F_max at the peak");
+    assert_eq!(events[1].1[3], events[1].1[4], "(CDA) is (CDA)0 at t_f");
+    // at the regular points, the run without events bit for bit
+    let mut plain = s.instance3(false);
+    plain.initialize(false);
+    let (no_events, regular) = run(&mut plain, 0.5, 10.0, &out, &none);
+    assert!(no_events.is_empty(), "no events without eventModeUsed");
+    let grid: Vec<&Row> = ends.iter().filter(|e| !times.contains(&e.0)).collect();
+    assert_eq!(grid.len(), regular.len());
+    for (a, b) in grid.iter().zip(&regular) {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!((a.0, bits(&a.1)), (b.0, bits(&b.1)));
+    }
+    // without early return, each event is reported at the end of its step
+    let mut late = Fmu3::with_event_mode(&s.api3, false);
+    late.initialize(false);
+    let (reported, _) = run(&mut late, 0.5, 10.0, &out, &none);
+    let at: Vec<f64> = reported.iter().map(|e| e.0).collect();
+    let mut ceil: Vec<f64> = want.iter().map(|t| (t / 0.5).ceil() * 0.5).collect();
+    ceil.dedup();
+    assert_eq!(at, ceil);
+}
+
+#[test]
+fn a_step_that_ends_at_an_event_is_not_an_early_return() {
+    use model_description::vr;
+    let s = Subject::parachute();
+    let mut f = Fmu3::with_event_mode(&s.api3, true);
+    f.initialize(false);
+    let t_f = f.get_float64(vr::t_f);
+    // the first event is the peak, before t_f: a step to it returns early
+    let (st, event, early, t_O) = f.do_step_flags(0.0, t_f);
+    assert_eq!((st, event, early), (OK, true, true));
+    assert!(t_O < t_f);
+    // from the peak a step of exactly t_f - t_O ends at t_f, the next event: not early
+    let (st, event, early, last) = f.do_step_flags(t_O, t_f - t_O);
+    assert_eq!((st, event, early), (OK, true, false), "{last} vs {t_f}");
+    assert_eq!(last, t_O + (t_f - t_O));
+}
+
+#[test]
+fn the_force_elements_step_ends_at_the_end_of_filling_of_a_line_stretch_just_set() {
+    use force_description::vr;
+    let s = Subject::force();
+    let out = [vr::F_D, vr::F_max, vr::t_ls, vr::t_f];
+    let mut f = Fmu3::with_event_mode(&s.api3, true);
+    // SAFETY: one value reference and one byte.
+    assert_eq!(
+        unsafe { (s.api3.set_boolean)(f.c, &vr::deploy, 1, &0, 1) },
+        OK
+    );
+    f.initialize(false);
+    // deploy at 0.5 s: the line stretch is pending when the next step asks for events
+    let set = |f: &mut Fmu3, t: f64| {
+        assert_eq!(f.set_float64(vr::v_z, 100.0 - 5.0 * t), OK);
+        if t == 0.5 {
+            // SAFETY: as above.
+            assert_eq!(
+                unsafe { (f.api.set_boolean)(f.c, &vr::deploy, 1, &1, 1) },
+                OK
+            );
+        }
+    };
+    let (events, ends) = run(&mut f, 0.5, 3.0, &out, &set);
+    assert_eq!(events.len(), 1, "{events:?}");
+    let (te, v) = &events[0];
+    assert_eq!(v[2], 0.5, "line stretch at 0.5 s");
+    assert!(close(*te, v[2] + v[3]), "{te} vs {v:?}");
+    assert_eq!(v[0], v[1], "F_D is F_max at the end of filling");
+    assert!(ends.last().unwrap().1[1] >= v[1]);
+}
+
+#[test]
+fn event_mode_is_entered_where_it_exists_only() {
+    for s in Subject::all() {
+        // Model Exchange, from Continuous-Time Mode
+        let mut me = s.instance3(true);
+        me.initialize(true);
+        // SAFETY: a live instance; no pointers.
+        assert_eq!(unsafe { (s.api3.enter_event_mode)(me.c) }, OK, "{}", s.name);
+        // Co-Simulation with eventModeUsed: Event Mode after initialization, and from a step
+        let mut cs = Fmu3::with_event_mode(&s.api3, false);
+        cs.initialize(false);
+        assert_eq!(cs.do_step(0.0, 0.01), OK);
+        // SAFETY: as above.
+        assert_eq!(unsafe { (s.api3.enter_event_mode)(cs.c) }, OK, "{}", s.name);
+        // without it, fmi3EnterEventMode is an error that says why
+        let mut plain = s.instance3(false);
+        plain.initialize(false);
+        take_log();
+        // SAFETY: as above.
+        assert_eq!(unsafe { (s.api3.enter_event_mode)(plain.c) }, ERROR);
+        assert!(take_log()
+            .iter()
+            .any(|(_, m)| m.contains("eventModeUsed = false")));
+    }
+}
