@@ -989,9 +989,30 @@ mod tests {
     /// Co-Simulation (and the instance before initialization) gives the event indicators
     /// Model Exchange has on the same descent: the shock indicator while filling and the
     /// sign it had at t_f afterwards, the steady criterion from t_f and then the sign it had
-    /// when the descent became steady.
+    /// when the descent became steady. Three descents: the paper's default (F_D falling at
+    /// t_f, steady later), a small canopy (D0 = 2 m: F_D still rising at t_f) and a slow one
+    /// (V0 = 10 m/s, SF = 2: steady at t_f itself); at t_f exactly and on a grid.
     #[test]
     fn co_simulation_gives_the_event_indicators_model_exchange_has_on_its_descent() {
+        let cases: [&[(u32, f64)]; 3] = [
+            &[],
+            &[(vr::use_D0, 1.0), (vr::D0_user, 2.0)],
+            &[(vr::V0, 10.0), (vr::SF, 2.0)],
+        ];
+        let mut after = Vec::new();
+        for set in cases {
+            after.push(indicators_along_a_descent(set));
+        }
+        // (z_shock, z_steady) after t_f and at the end: the signs each case is chosen for
+        assert_eq!(after[0], [-1.0, 1.0]);
+        assert_eq!(after[1][0], 1.0, "F_D rises at t_f with a small canopy");
+        assert_eq!(after[2][1], -1.0, "steady at t_f");
+    }
+
+    /// Runs a CS and an ME model with parameters `set` (Booleans as 0/1) side by side, the
+    /// ME states taken from the CS run at t_f and at 10 ms steps to 8 s, and asserts that
+    /// the indicators agree; returns them at the end.
+    fn indicators_along_a_descent(set: &[(u32, f64)]) -> [f64; 2] {
         let z = |m: &mut ParachuteModel| {
             [
                 m.get_real(vr::z_shock).unwrap(),
@@ -999,40 +1020,37 @@ mod tests {
             ]
         };
         let sink = &mut |_: std::fmt::Arguments<'_>| {};
-        let mut cs = ParachuteModel::new();
-        let before = z(&mut cs);
-        cs.setup_experiment(0.0, None).unwrap();
-        cs.exit_initialization_mode(Interface::CoSimulation)
-            .unwrap();
-        let mut me = ParachuteModel::new();
-        me.setup_experiment(0.0, None).unwrap();
-        me.exit_initialization_mode(Interface::ModelExchange)
-            .unwrap();
+        let model = |kind| {
+            let mut m = ParachuteModel::new();
+            for &(r, v) in set {
+                match r {
+                    vr::use_D0 => m.set_boolean(r, v != 0.0).unwrap(),
+                    _ => m.set_real(r, v).unwrap(),
+                }
+            }
+            m.setup_experiment(0.0, None).unwrap();
+            let before = z(&mut m);
+            m.exit_initialization_mode(kind).unwrap();
+            (m, before)
+        };
+        let (mut cs, before) = model(Interface::CoSimulation);
+        let (mut me, _) = model(Interface::ModelExchange);
         me.event_update(sink).unwrap();
-        assert_eq!(before, z(&mut me), "at line stretch");
-        assert_eq!(before, z(&mut cs));
+        assert_eq!(before, z(&mut me), "at line stretch, before initialization");
+        assert_eq!(before[1], -1.0);
         let t_f = cs.get_real(vr::t_f).unwrap();
-        let (mut filling, mut inflated, mut steady) = (0, 0, 0);
-        for k in 1..=800 {
-            let t = k as f64 * 0.01;
+        let mut times: Vec<f64> = (1..=800).map(|k| k as f64 * 0.01).collect();
+        times.push(t_f);
+        times.sort_by(f64::total_cmp);
+        for t in times {
             cs.do_step(t, sink).unwrap();
             let x = [cs.get_real(vr::V).unwrap(), cs.get_real(vr::x).unwrap()];
             me.set_time(t).unwrap();
             me.set_continuous_states(&x).unwrap();
             me.event_update(sink).unwrap();
-            let (a, b) = (z(&mut cs), z(&mut me));
-            assert_eq!(a, b, "t = {t}");
-            match (t < t_f, a[1].abs() == 1.0) {
-                (true, _) => filling += 1,
-                (false, false) => inflated += 1,
-                (false, true) => steady += 1,
-            }
+            assert_eq!(z(&mut cs), z(&mut me), "t = {t}");
         }
-        assert_eq!(before[1], -1.0);
-        assert!(
-            filling > 50 && inflated > 50 && steady > 50,
-            "{filling} {inflated} {steady}"
-        );
+        z(&mut cs)
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //!   to an instance can exist; it catches every panic; errors go to the logger.
 //! - Freeing an instance from inside a call on it is deferred until that call returns.
 
-use super::instance::{CallResult, Handle, Instance, LogFn, Status, Version};
+use super::instance::{CallResult, Done, Handle, Instance, LogFn, Status, Version};
 use super::model::Model;
 use std::cell::{Cell, UnsafeCell};
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -233,6 +233,111 @@ pub unsafe fn free<M: Model, V: Version>(c: *mut c_void) {
         // Box::into_raw in Shell::into_raw and the host gives it up here.
         drop(unsafe { Box::from_raw(shell_ptr) });
     }));
+}
+
+// ------------------------------------------------------------------------------------------
+// The FMU-state functions, the same in both versions (fmi2…FMUstate, fmi3…FMUState)
+// ------------------------------------------------------------------------------------------
+
+/// GetFMUstate: a new state of the instance, or the one `*state` names overwritten.
+///
+/// # Safety
+/// `state` is NULL or points to a readable and writable FMU-state pointer.
+pub unsafe fn get_fmu_state<M: Model, V: Version>(
+    i: &mut Instance<M, V>,
+    state: *mut FmuState,
+) -> CallResult {
+    // SAFETY: forwarded contract.
+    unsafe {
+        let h = i.get_fmu_state(existing(state)?)?;
+        write_out(state, handle_ptr(h), "FMU state")?;
+    }
+    Ok(Done::Ok)
+}
+
+/// SetFMUstate.
+pub fn set_fmu_state<M: Model, V: Version>(i: &mut Instance<M, V>, state: FmuState) -> CallResult {
+    if state.is_null() {
+        return Err("the FMU state is NULL".into());
+    }
+    i.set_fmu_state(state.addr())
+}
+
+/// FreeFMUstate: freeing NULL is a no-op; the host's pointer is set to NULL.
+///
+/// # Safety
+/// `state` is NULL or points to a readable and writable FMU-state pointer.
+pub unsafe fn free_fmu_state<M: Model, V: Version>(
+    i: &mut Instance<M, V>,
+    state: *mut FmuState,
+) -> CallResult {
+    // SAFETY: forwarded contract.
+    unsafe {
+        let Some(h) = existing(state)? else {
+            return Ok(Done::Ok);
+        };
+        i.free_fmu_state(h)?;
+        write_out(state, ptr::null_mut(), "FMU state")?;
+    }
+    Ok(Done::Ok)
+}
+
+/// SerializedFMUstateSize.
+///
+/// # Safety
+/// `size` is NULL or points to a writable `usize`.
+pub unsafe fn serialized_size<M: Model, V: Version>(
+    i: &mut Instance<M, V>,
+    state: FmuState,
+    size: *mut usize,
+) -> CallResult {
+    let bytes = i.serialize_fmu_state(state.addr())?;
+    // SAFETY: forwarded contract.
+    unsafe { write_out(size, bytes.len(), "size")? };
+    Ok(Done::Ok)
+}
+
+/// SerializeFMUstate into the host's `size` bytes at `out`.
+///
+/// # Safety
+/// `out` is NULL or points to `size` writable bytes that nothing else accesses.
+pub unsafe fn serialize<M: Model, V: Version>(
+    i: &mut Instance<M, V>,
+    state: FmuState,
+    out: *mut u8,
+    size: usize,
+) -> CallResult {
+    let bytes = i.serialize_fmu_state(state.addr())?;
+    if size < bytes.len() {
+        return Err(format!(
+            "size = {size} is smaller than the state's {} bytes",
+            bytes.len()
+        ));
+    }
+    // SAFETY: forwarded contract; bytes.len() <= size.
+    unsafe { out_slice(out, bytes.len(), "serializedState[]")? }.copy_from_slice(&bytes);
+    Ok(Done::Ok)
+}
+
+/// DeSerializeFMUstate: the host's `size` bytes at `data`, untrusted, into a new state or
+/// the one `*state` names.
+///
+/// # Safety
+/// `data` is NULL or points to `size` readable bytes; `state` is NULL or points to a
+/// readable and writable FMU-state pointer.
+pub unsafe fn deserialize<M: Model, V: Version>(
+    i: &mut Instance<M, V>,
+    data: *const u8,
+    size: usize,
+    state: *mut FmuState,
+) -> CallResult {
+    // SAFETY: forwarded contract.
+    unsafe {
+        let data = in_slice(data, size, "serializedState[]")?;
+        let h = i.deserialize_fmu_state(data, existing(state)?)?;
+        write_out(state, handle_ptr(h), "FMU state")?;
+    }
+    Ok(Done::Ok)
 }
 
 #[cfg(test)]

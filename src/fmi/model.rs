@@ -106,11 +106,9 @@ pub trait CoSimulation: Model {
     }
     /// The first instant `te` with `after < te <= t_end` \[s\] at which the model passes
     /// an event a master may want to handle (FMI 3.0 Co-Simulation's event mode), with the
-    /// inputs held from the current time; None: there is none.
-    fn next_event(&mut self, after: f64, t_end: f64) -> Option<f64> {
-        let _ = (after, t_end);
-        None
-    }
+    /// inputs held from the current time; None: there is none. (No default: a model says
+    /// what its events are, or that it has none.)
+    fn next_event(&mut self, after: f64, t_end: f64) -> Option<f64>;
 }
 
 /// A model whose continuous states the importer integrates.

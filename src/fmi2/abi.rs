@@ -11,9 +11,7 @@
 
 use super::instance::{CallResult, Done, Instance, LogFn, Status};
 use super::state::{Fmi2, Func};
-use crate::fmi::ffi::{
-    self, c_str, c_string, existing, handle_ptr, in_slice, out_slice, write_out, Shell,
-};
+use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, write_out, Shell};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
 use std::panic::catch_unwind;
@@ -472,26 +470,13 @@ pub unsafe extern "C" fn fmi2GetFMUstate<M: Model>(
     c: Component,
     state: *mut FmuState,
 ) -> Fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::GetFMUstate, |i| {
-            let h = i.get_fmu_state(existing(state)?)?;
-            write_out(state, handle_ptr(h), "FMUstate")?;
-            Ok(Done::Ok)
-        })
-    }
+    unsafe { guard::<M>(c, Func::GetFMUstate, |i| ffi::get_fmu_state(i, state)) }
 }
 
 /// # Safety
 /// FMI 2.0 §2.1.5.
 pub unsafe extern "C" fn fmi2SetFMUstate<M: Model>(c: Component, state: FmuState) -> Fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::SetFMUstate, |i| {
-            if state.is_null() {
-                return Err("FMUstate is NULL".into());
-            }
-            i.set_fmu_state(state.addr())
-        })
-    }
+    unsafe { guard::<M>(c, Func::SetFMUstate, |i| ffi::set_fmu_state(i, state)) }
 }
 
 /// # Safety
@@ -500,16 +485,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate<M: Model>(
     c: Component,
     state: *mut FmuState,
 ) -> Fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::FreeFMUstate, |i| {
-            let Some(h) = existing(state)? else {
-                return Ok(Done::Ok); // freeing NULL is a no-op
-            };
-            i.free_fmu_state(h)?;
-            write_out(state, ptr::null_mut(), "FMUstate")?;
-            Ok(Done::Ok)
-        })
-    }
+    unsafe { guard::<M>(c, Func::FreeFMUstate, |i| ffi::free_fmu_state(i, state)) }
 }
 
 /// # Safety
@@ -521,9 +497,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: Model>(
 ) -> Fmi2Status {
     unsafe {
         guard::<M>(c, Func::SerializedFMUstateSize, |i| {
-            let bytes = i.serialize_fmu_state(state.addr())?;
-            write_out(size, bytes.len(), "size")?;
-            Ok(Done::Ok)
+            ffi::serialized_size(i, state, size)
         })
     }
 }
@@ -538,16 +512,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: Model>(
 ) -> Fmi2Status {
     unsafe {
         guard::<M>(c, Func::SerializeFMUstate, |i| {
-            let bytes = i.serialize_fmu_state(state.addr())?;
-            if size < bytes.len() {
-                return Err(format!(
-                    "size = {size} is smaller than the state's {} bytes",
-                    bytes.len()
-                ));
-            }
-            out_slice(serialized as *mut u8, bytes.len(), "serializedState[]")?
-                .copy_from_slice(&bytes);
-            Ok(Done::Ok)
+            ffi::serialize(i, state, serialized as *mut u8, size)
         })
     }
 }
@@ -562,10 +527,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: Model>(
 ) -> Fmi2Status {
     unsafe {
         guard::<M>(c, Func::DeSerializeFMUstate, |i| {
-            let data = in_slice(serialized as *const u8, size, "serializedState[]")?;
-            let h = i.deserialize_fmu_state(data, existing(state)?)?;
-            write_out(state, handle_ptr(h), "FMUstate")?;
-            Ok(Done::Ok)
+            ffi::deserialize(i, serialized as *const u8, size, state)
         })
     }
 }

@@ -13,9 +13,7 @@
 
 use super::state::{Fmi3, Func};
 use super::Instance;
-use crate::fmi::ffi::{
-    self, c_str, c_string, existing, handle_ptr, in_slice, out_slice, write_out,
-};
+use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, write_out};
 use crate::fmi::ffi::{FmuState, Shell};
 use crate::fmi::instance::{CallResult, CsOptions, Done, LogFn, Status};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
@@ -588,26 +586,13 @@ pub unsafe extern "C" fn fmi3GetFMUState<M: Model>(
     c: Fmi3Instance,
     state: *mut FmuState,
 ) -> Fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::GetFMUState, |i| {
-            let h = i.get_fmu_state(existing(state)?)?;
-            write_out(state, handle_ptr(h), "FMUState")?;
-            Ok(Done::Ok)
-        })
-    }
+    unsafe { guard::<M>(c, Func::GetFMUState, |i| ffi::get_fmu_state(i, state)) }
 }
 
 /// # Safety
 /// FMI 3.0 §2.2.1.
 pub unsafe extern "C" fn fmi3SetFMUState<M: Model>(c: Fmi3Instance, state: FmuState) -> Fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::SetFMUState, |i| {
-            if state.is_null() {
-                return Err("FMUState is NULL".into());
-            }
-            i.set_fmu_state(state.addr())
-        })
-    }
+    unsafe { guard::<M>(c, Func::SetFMUState, |i| ffi::set_fmu_state(i, state)) }
 }
 
 /// # Safety
@@ -616,16 +601,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState<M: Model>(
     c: Fmi3Instance,
     state: *mut FmuState,
 ) -> Fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::FreeFMUState, |i| {
-            let Some(h) = existing(state)? else {
-                return Ok(Done::Ok); // freeing NULL is a no-op
-            };
-            i.free_fmu_state(h)?;
-            write_out(state, ptr::null_mut(), "FMUState")?;
-            Ok(Done::Ok)
-        })
-    }
+    unsafe { guard::<M>(c, Func::FreeFMUState, |i| ffi::free_fmu_state(i, state)) }
 }
 
 /// # Safety
@@ -637,9 +613,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize<M: Model>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::SerializedFMUStateSize, |i| {
-            let bytes = i.serialize_fmu_state(state.addr())?;
-            write_out(size, bytes.len(), "size")?;
-            Ok(Done::Ok)
+            ffi::serialized_size(i, state, size)
         })
     }
 }
@@ -654,15 +628,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState<M: Model>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::SerializeFMUState, |i| {
-            let bytes = i.serialize_fmu_state(state.addr())?;
-            if size < bytes.len() {
-                return Err(format!(
-                    "size = {size} is smaller than the state's {} bytes",
-                    bytes.len()
-                ));
-            }
-            out_slice(serialized, bytes.len(), "serializedState[]")?.copy_from_slice(&bytes);
-            Ok(Done::Ok)
+            ffi::serialize(i, state, serialized, size)
         })
     }
 }
@@ -677,10 +643,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState<M: Model>(
 ) -> Fmi3Status {
     unsafe {
         guard::<M>(c, Func::DeserializeFMUState, |i| {
-            let data = in_slice(serialized, size, "serializedState[]")?;
-            let h = i.deserialize_fmu_state(data, existing(state)?)?;
-            write_out(state, handle_ptr(h), "FMUState")?;
-            Ok(Done::Ok)
+            ffi::deserialize(i, serialized, size, state)
         })
     }
 }

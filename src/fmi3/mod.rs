@@ -167,6 +167,48 @@ mod tests {
         assert!(a[3] > 0.0, "an opening shock was recorded");
     }
 
+    /// fmi3GetAdjointDerivative is the transpose's product of the Jacobian the directional
+    /// derivative gives, summed in the same order (so the same bits).
+    #[test]
+    fn the_adjoint_is_the_transposed_jacobians_product() {
+        use crate::force_description::vr;
+        let mut i = fresh::<ParachuteForceModel>(Interface::CoSimulation);
+        initialize(&mut i);
+        assert_eq!(i.set_real(&[vr::v_x, vr::v_z], &[4.0, 90.0]), Ok(Done::Ok));
+        assert_eq!(i.do_step(0.0, 0.4), Ok(Done::Ok));
+        let unknowns = [vr::F_x, vr::F_z, vr::F_D];
+        let knowns = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
+        let mut jac = [[0.0; 4]; 3];
+        for (k, known) in knowns.iter().enumerate() {
+            let mut col = [0.0; 3];
+            i.directional_derivative(&unknowns, &[*known], &[1.0], &mut col)
+                .unwrap();
+            for (row, c) in jac.iter_mut().zip(col) {
+                row[k] = c;
+            }
+        }
+        let seed = [0.3, -1.7, 2.5];
+        let mut got = [0.0; 4];
+        i.adjoint_derivative(&unknowns, &knowns, &seed, &mut got)
+            .unwrap();
+        let mut want = [0.0; 4];
+        for (k, w) in want.iter_mut().enumerate() {
+            for (row, s) in jac.iter().zip(seed) {
+                *w += s * row[k];
+            }
+        }
+        assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits));
+        assert!(
+            got[0] != 0.0 && got[2] != 0.0,
+            "the v_x and v_z columns: {got:?}"
+        );
+        // a non-finite seed is refused
+        let nan = [f64::NAN, 0.0, 0.0];
+        assert!(i
+            .adjoint_derivative(&unknowns, &knowns, &nan, &mut got)
+            .is_err());
+    }
+
     /// An illegal call answers fmi3Error and leaves the instance in Terminated, where the
     /// getters still answer; fmi3Reset recovers.
     #[test]

@@ -187,3 +187,30 @@ fn event_mode_is_entered_where_it_exists_only() {
             .any(|(_, m)| m.contains("eventModeUsed = false")));
     }
 }
+
+/// A line stretch set just before a step that is long enough to hold the whole filling: the
+/// step ends at its end (the model finds the pending line stretch's filling time).
+#[test]
+fn a_step_after_a_line_stretch_just_set_ends_at_its_end_of_filling() {
+    use force_description::vr;
+    let s = Subject::force();
+    let mut f = Fmu3::with_event_mode(&s.api3, true);
+    // SAFETY: one value reference and one byte, then the same on a live instance.
+    assert_eq!(
+        unsafe { (s.api3.set_boolean)(f.c, &vr::deploy, 1, &0, 1) },
+        OK
+    );
+    f.initialize(false);
+    assert_eq!(f.do_step(0.0, 0.5), OK);
+    // SAFETY: as above.
+    assert_eq!(
+        unsafe { (s.api3.set_boolean)(f.c, &vr::deploy, 1, &1, 1) },
+        OK
+    );
+    let (st, event, early, last) = f.do_step_flags(0.5, 3.0);
+    assert_eq!((st, event, early), (OK, true, true), "{:?}", take_log());
+    let t_f = f.get_float64(vr::t_f);
+    assert_eq!(f.get_float64(vr::t_ls), 0.5);
+    assert!(close(last, 0.5 + t_f), "{last} vs {}", 0.5 + t_f);
+    assert_eq!(f.get_float64(vr::F_D), f.get_float64(vr::F_max));
+}
