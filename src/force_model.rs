@@ -155,7 +155,7 @@ impl<'a> Now<'a> {
     }
 
     /// Output or calculated parameter `r` (None: `r` is neither).
-    #[inline]
+    #[inline(always)]
     fn output(&self, r: u32) -> Option<f64> {
         let el = self.el;
         // Only t_ls and t_f read the line stretch (zeros while stowed). Copying it out of its
@@ -380,7 +380,9 @@ impl Model for ParachuteForceModel {
         }
     }
 
-    #[inline]
+    // always: with an FMI 2.0 and an FMI 3.0 caller the optimizer would keep it out of line
+    // (and then evaluate the filling law's pow ahead of the branch that needs it)
+    #[inline(always)]
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         match &self.running {
             // a master's hot path: the current instant once for all the values asked for
@@ -474,7 +476,7 @@ impl Model for ParachuteForceModel {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
         let e = |e: crate::physics::ParamError| e.to_string();
         let (p, d) = (&mut self.params, &mut self.drive);
@@ -644,6 +646,7 @@ impl CoSimulation for ParachuteForceModel {
         (after < t_e && t_e <= t_end).then_some(t_e)
     }
 
+    #[inline(always)]
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
         self.commit(events)?;
         let t = self.t;

@@ -851,7 +851,8 @@ impl CoSimulation for ParachuteModel {
             .min_by(f64::total_cmp)
     }
 
-    #[inline]
+    // always: with an FMI 2.0 and an FMI 3.0 caller the optimizer would keep it out of line
+    #[inline(always)]
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
         let start = self.start_time;
         let Phase::Cs(cs) = &mut self.phase else {

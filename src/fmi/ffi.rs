@@ -177,6 +177,7 @@ impl<M: Model, V: Version> Shell<M, V> {
 /// # Safety
 /// `c` is NULL or a pointer returned by [`Shell::into_raw`] for this `M` and `V` and not
 /// yet freed; calls on one instance are not concurrent (FMI 2.0 §2.1.5, FMI 3.0 §2.2.1).
+#[inline(always)]
 pub unsafe fn guard<M: Model, V: Version>(
     c: *mut c_void,
     func: V::Func,

@@ -107,6 +107,7 @@ impl Logger {
 /// # Safety
 /// `c` is NULL or a component returned by [`fmi2Instantiate`] for this `M` and not yet
 /// freed; calls on one instance are not concurrent (FMI 2.0 §2.1.5).
+#[inline(always)]
 unsafe fn guard<M: Model>(
     c: Component,
     func: Func,

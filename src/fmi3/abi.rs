@@ -68,6 +68,7 @@ impl Logger {
 /// # Safety
 /// `c` is NULL or an instance returned by this module's instantiate functions for this
 /// `M` and not yet freed; calls on one instance are not concurrent (FMI 3.0 §2.2.1).
+#[inline(always)]
 unsafe fn guard<M: Model>(
     c: Fmi3Instance,
     func: Func,
