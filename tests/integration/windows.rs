@@ -4,7 +4,9 @@
 //!   linked statically: no libgcc_s, libwinpthread or libstdc++ DLL has to travel with it);
 //! - under wine, a small C master (tests/windows/host.c, compiled here with MinGW) loads it
 //!   with LoadLibrary and runs all 16 canopies, a refused parameter with fmi2Reset, and an FMU
-//!   state round trip. Its values must equal the Linux binary's, run here in-process.
+//!   state round trip. Its values must equal the Linux binary's, run here in-process; then
+//!   the same through its fmi3 functions, equal to its fmi2 rows bit for bit (the FMI 3.0
+//!   FMU's binaries/x86_64-windows/Parachute.dll is the same file).
 //!
 //! Needs Debian's gcc-mingw-w64-x86-64 and wine64 (`.ci/run` installs them).
 
@@ -34,6 +36,27 @@ fn is_system_dll(name: &str) -> bool {
         "shell32.dll",
     ];
     SYSTEM.contains(&n.as_str()) || n.starts_with("api-ms-win-")
+}
+
+#[test]
+fn the_fmi3_fmus_binaries_are_the_fmi2_fmus() {
+    use crate::common::artifact::{entry, packaged, packaged3};
+    for id in ["Parachute", "ParachuteForce"] {
+        let (Some(two), Some(three)) = (packaged(id), packaged3(id)) else {
+            return;
+        };
+        for (a, b) in [("linux64", "x86_64-linux"), ("win64", "x86_64-windows")] {
+            let ext = if a == "linux64" { "so" } else { "dll" };
+            let (x, y) = (
+                format!("binaries/{a}/{id}.{ext}"),
+                format!("binaries/{b}/{id}.{ext}"),
+            );
+            assert!(
+                entry(&two, &x) == entry(&three, &y),
+                "{id}: {x} and {y} differ"
+            );
+        }
+    }
 }
 
 #[test]
@@ -92,6 +115,7 @@ fn linux_rows() -> Vec<(i32, usize, [f64; 6])> {
 
 #[test]
 fn the_dll_runs_under_wine_and_equals_the_linux_binary() {
+    // (fmi2 and fmi3 rows: the DLL is the binary of both FMUs)
     let dir = target_dir();
     std::fs::create_dir_all(&dir).unwrap();
     let dll_path = dir.join("Parachute.dll");
@@ -158,6 +182,24 @@ fn the_dll_runs_under_wine_and_equals_the_linux_binary() {
         lines.iter().rev().take(4).collect::<Vec<_>>()
     );
     assert!(lines.iter().any(|l| l.starts_with("state ok ")));
+    // the same DLL through its fmi3 functions: the fmi2 rows' bits, and a refused canopy
+    assert!(lines.contains(&"version3 3.0"));
+    let rows3: Vec<&str> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("row3 "))
+        .collect();
+    let rows2: Vec<&str> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("row "))
+        .collect();
+    assert_eq!(rows3, rows2, "fmi3 and fmi2 rows of the same DLL differ");
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("error3 ") && l.contains("canopy = 17")),
+        "{:?}",
+        lines.iter().rev().take(4).collect::<Vec<_>>()
+    );
 
     let win: Vec<(i32, usize, [f64; 6])> = lines
         .iter()

@@ -1,4 +1,5 @@
-/* A small FMI 2.0 Co-Simulation master for Windows, run under wine by tests/windows.rs.
+/* A small FMI 2.0 and FMI 3.0 Co-Simulation master for Windows, run under wine by
+ * tests/windows.rs.
  *
  * It loads binaries/win64/Parachute.dll with LoadLibrary, as a Windows importer does, and
  * drives it through the standard's C functions only:
@@ -6,13 +7,18 @@
  *     values with 17 significant digits (the test compares them with the Linux binary);
  *   - a bad parameter (canopy 17): fmi2Error with a message through the variadic logger, then
  *     fmi2Reset and a good run;
- *   - an FMU state round trip (get at t = 1, step, set, step again: the same values).
+ *   - an FMU state round trip (get at t = 1, step, set, step again: the same values);
+ *   - the same DLL's fmi3 functions (it is also the FMI 3.0 FMU's binary): every canopy again
+ *     (the Enumeration through fmi3SetInt64), printed as "row3" lines that the test compares
+ *     with the fmi2 rows bit for bit, and a bad canopy with fmi3Reset after it.
  *
  * Usage: host.exe DLL GUID VR_canopy VR_V VR_x VR_F_D VR_F_max VR_t_O VR_x_steady
  * (the value references come from the test, which takes them from modelDescription.xml).
  * Exit code 0 only if every call behaved as the standard says.
  */
 #include <stdarg.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -57,6 +63,22 @@ static void logger(void *env, const char *name, fmi2Status status, const char *c
     va_end(ap);
     last_status = status;
 }
+
+/* fmi3LogMessageCallback: no format, the message itself. */
+static void logger3(void *env, int status, const char *category, const char *message) {
+    (void)env;
+    (void)category;
+    snprintf(last_message, sizeof last_message, "%s", message);
+    last_status = status;
+}
+
+typedef void *(*Instantiate3)(const char *, const char *, const char *, bool, bool, bool, bool,
+                              const unsigned int *, size_t, void *,
+                              void (*)(void *, int, const char *, const char *), void *);
+typedef int (*EnterInit3)(void *, bool, double, double, bool, double);
+typedef int (*DoStep3)(void *, double, double, bool, bool *, bool *, bool *, double *);
+typedef int (*GetFloat64)(void *, const unsigned int *, size_t, double *, size_t);
+typedef int (*SetInt64)(void *, const unsigned int *, size_t, const int64_t *, size_t);
 
 static HMODULE dll;
 static void *get(const char *name) {
@@ -167,6 +189,53 @@ int main(int argc, char **argv) {
     printf("state ok %.17g %.17g\n", first[0], first[1]);
     CHECK(terminate(c), 0);
     free_instance(c);
+
+    /* the same model through the fmi3 functions */
+    Instantiate3 instantiate3 = (Instantiate3)get("fmi3InstantiateCoSimulation");
+    void (*free3)(void *) = (void (*)(void *))get("fmi3FreeInstance");
+    EnterInit3 enter_init3 = (EnterInit3)get("fmi3EnterInitializationMode");
+    Simple exit_init3 = (Simple)get("fmi3ExitInitializationMode");
+    Simple reset3 = (Simple)get("fmi3Reset");
+    DoStep3 do_step3 = (DoStep3)get("fmi3DoStep");
+    GetFloat64 get_float64 = (GetFloat64)get("fmi3GetFloat64");
+    SetInt64 set_int64 = (SetInt64)get("fmi3SetInt64");
+    printf("version3 %s\n", ((const char *(*)(void))get("fmi3GetVersion"))());
+    for (int canopy = 1; canopy <= 16; canopy++) {
+        void *c3 = instantiate3("win3", guid, "", false, false, false, false, NULL, 0, NULL,
+                                logger3, NULL);
+        if (!c3) {
+            fprintf(stderr, "fmi3InstantiateCoSimulation failed: %s\n", last_message);
+            return 1;
+        }
+        int64_t which = canopy;
+        CHECK(set_int64(c3, &vr_canopy, 1, &which, 1), 0);
+        CHECK(enter_init3(c3, false, 0.0, 0.0, false, 0.0), 0);
+        CHECK(exit_init3(c3), 0);
+        for (int k = 0; k < 200; k++) {
+            bool event = true, stop = true, early = true;
+            double last = -1.0;
+            CHECK(do_step3(c3, k * h, h, true, &event, &stop, &early, &last), 0);
+            if (event || stop || early || last != k * h + h) {
+                fprintf(stderr, "fmi3DoStep flags %d %d %d, last %g\n", event, stop, early, last);
+                return 1;
+            }
+            CHECK(get_float64(c3, out, 6, v, 6), 0);
+            printf("row3 %d %d %.17g %.17g %.17g %.17g %.17g %.17g\n", canopy, k + 1, v[0],
+                   v[1], v[2], v[3], v[4], v[5]);
+        }
+        free3(c3);
+    }
+    /* bad input: fmi3Error and a message; fmi3Reset makes the instance usable again */
+    void *c3 = instantiate3("win3", guid, "", false, false, false, false, NULL, 0, NULL, logger3,
+                            NULL);
+    int64_t bad3 = 17, good3 = 5;
+    CHECK(set_int64(c3, &vr_canopy, 1, &bad3, 1), 3);
+    printf("error3 %s\n", last_message);
+    CHECK(reset3(c3), 0);
+    CHECK(set_int64(c3, &vr_canopy, 1, &good3, 1), 0);
+    CHECK(enter_init3(c3, false, 0.0, 0.0, false, 0.0), 0);
+    CHECK(exit_init3(c3), 0);
+    free3(c3);
     FreeLibrary(dll);
     printf("done\n");
     return 0;
