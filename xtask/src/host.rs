@@ -49,6 +49,7 @@ struct Functions {
     do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
     set_real: unsafe extern "C" fn(Component, Vr, usize, *const f64) -> c_int,
     set_integer: unsafe extern "C" fn(Component, Vr, usize, *const c_int) -> c_int,
+    set_boolean: unsafe extern "C" fn(Component, Vr, usize, *const c_int) -> c_int,
     get_real: unsafe extern "C" fn(Component, Vr, usize, *mut f64) -> c_int,
     get_boolean: unsafe extern "C" fn(Component, Vr, usize, *mut c_int) -> c_int,
 }
@@ -75,9 +76,15 @@ impl Library {
         std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
         let so = dir.join(format!("{}.so", d.model_identifier));
         std::fs::write(&so, bytes).map_err(|e| format!("{}: {e}", so.display()))?;
+        Library::open(&so)
+    }
+
+    /// Loads a Parachute shared library (`binaries/linux64/Parachute.so`, or a cdylib).
+    pub fn open(so: &Path) -> Result<Library, String> {
+        let d = parachute::model_description::DESCRIPTION;
         // SAFETY: the library is this project's FMU binary; loading runs no initializers
         // beyond Rust's std.
-        let lib = unsafe { libloading::Library::new(&so) }.map_err(|e| e.to_string())?;
+        let lib = unsafe { libloading::Library::new(so) }.map_err(|e| e.to_string())?;
         macro_rules! sym {
             ($name:literal) => {
                 // SAFETY: the FMU exports the symbol with the standard's signature, which
@@ -95,6 +102,7 @@ impl Library {
             do_step: sym!("fmi2DoStep"),
             set_real: sym!("fmi2SetReal"),
             set_integer: sym!("fmi2SetInteger"),
+            set_boolean: sym!("fmi2SetBoolean"),
             get_real: sym!("fmi2GetReal"),
             get_boolean: sym!("fmi2GetBoolean"),
         };
@@ -163,6 +171,14 @@ impl Instance<'_> {
         check(
             unsafe { (self.lib.f.set_integer)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) },
             "fmi2SetInteger",
+        )
+    }
+
+    pub fn set_boolean(&mut self, vr: u32, v: bool) -> Result<(), String> {
+        let v = c_int::from(v);
+        check(
+            unsafe { (self.lib.f.set_boolean)(self.c, &vr, 1, &v) },
+            "fmi2SetBoolean",
         )
     }
 

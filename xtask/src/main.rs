@@ -12,6 +12,8 @@
 //! - `mutants`: mutation testing with cargo-mutants, written to docs/testing.md (`--in-diff
 //!   REV`: only the mutants of what changed since REV; `--since REV`: the same, recorded into
 //!   the record taken at REV; `--file GLOB`: only those files)
+//! - `drift REV`: how far Parachute's outputs moved since commit REV (largest relative change
+//!   over the 16 canopies and the extreme cases; fails above 1e-13)
 //!
 //! `fmu`, `demo` and `bench` need only a Rust toolchain (and a C linker). `report`,
 //! `cross-check` and `test` drive the FMU through the `fmi` crate's importer, whose bindgen
@@ -25,6 +27,7 @@ mod bench;
 #[cfg(feature = "importer")]
 mod cross_check;
 mod demo;
+mod drift;
 mod fmu;
 mod host;
 mod mutants;
@@ -121,8 +124,12 @@ fn main() -> ExitCode {
         Some("report") | Some("cross-check") => importer_task(&args),
         Some("bench") => bench::run(flag("--quick")),
         Some("mutants") => mutants::run(&args[1..]),
+        Some("drift") => match args.get(1) {
+            Some(rev) => drift::run_task(rev),
+            None => Err("usage: cargo xtask drift REV".into()),
+        },
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB]>"
+            "usage: cargo xtask <fmu [--require-win64] | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB] | drift REV>"
                 .into(),
         ),
     };
