@@ -400,6 +400,26 @@ fn is_calculated(r: u32) -> bool {
 }
 
 /// An output (or a state derivative) at a point.
+/// The outputs a co-simulation step leaves ready, in value-reference order: a master's
+/// reads of them take no lookup ([`Model::cached_reals`]).
+const CACHED: [u32; 5] = [vr::V, vr::x, vr::F_D, vr::a, vr::CDA];
+const _: () = {
+    let mut k = 0;
+    while k < CACHED.len() {
+        assert!(
+            CACHED[k] == CACHED[0] + k as u32,
+            "CACHED must be consecutive"
+        );
+        k += 1;
+    }
+};
+
+/// The values of [`CACHED`] in a sample.
+#[inline]
+fn cached(s: &Sample) -> [f64; 5] {
+    [s.V, s.x, s.F_D, s.a, s.CDA]
+}
+
 fn output(pt: &Point, r: u32) -> Result<f64, String> {
     Ok(match r {
         vr::V | vr::der_x => pt.V,
@@ -432,6 +452,19 @@ impl ParachuteModel {
             .get_or_insert_with(|| params.trajectory(rtol))
             .as_ref()
             .map_err(Clone::clone)
+    }
+
+    /// The descent set up, moved out of the setup phase (which is left empty): initialization
+    /// ends with it, and copying its nodes would cost as much as a tenth of building them.
+    fn take_trajectory(&mut self) -> Result<Trajectory, String> {
+        self.setup_trajectory()?;
+        match std::mem::replace(&mut self.phase, Phase::Setup(None)) {
+            Phase::Setup(Some(Ok(traj))) => Ok(traj),
+            other => {
+                self.phase = other;
+                Err("initialization has ended".into())
+            }
+        }
     }
 
     /// The values at the current instant.
@@ -588,28 +621,18 @@ impl Model for ParachuteModel {
     }
 
     #[inline]
-    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
-        // a co-simulation master's hot path: outputs of the cached sample, read in place
-        let hot = |r: &u32| matches!(*r, vr::V | vr::x | vr::F_D | vr::a | vr::CDA);
-        if let Phase::Cs(cs) = &self.phase {
-            if vrs.iter().all(hot) {
-                let s = &cs.s;
-                for (r, out) in vrs.iter().zip(values.iter_mut()) {
-                    *out = match *r {
-                        vr::V => s.V,
-                        vr::x => s.x,
-                        vr::F_D => s.F_D,
-                        vr::CDA => s.CDA,
-                        _ => s.a,
-                    };
-                }
-                return Ok(());
+    fn cached_reals(&self, vrs: &[u32], values: &mut [f64]) -> bool {
+        let Phase::Cs(cs) = &self.phase else {
+            return false;
+        };
+        let row = cached(&cs.s);
+        for (r, out) in vrs.iter().zip(values.iter_mut()) {
+            match row.get(r.wrapping_sub(CACHED[0]) as usize) {
+                Some(v) => *out = *v,
+                None => return false,
             }
         }
-        for (r, out) in vrs.iter().zip(values.iter_mut()) {
-            *out = self.get_real(*r)?;
-        }
-        Ok(())
+        true
     }
 
     fn get_integer(&mut self, r: u32) -> Result<i32, String> {
@@ -684,10 +707,7 @@ impl Model for ParachuteModel {
     fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String> {
         let start = self.start_time;
         self.phase = match interface {
-            Interface::CoSimulation => {
-                let traj = self.setup_trajectory()?.clone();
-                Phase::Cs(Cs::new(traj, start, start))
-            }
+            Interface::CoSimulation => Phase::Cs(Cs::new(self.take_trajectory()?, start, start)),
             Interface::ModelExchange => Phase::Me(Me::new(self.params.parachute()?, start)),
         };
         Ok(())
@@ -1147,14 +1167,19 @@ mod tests {
             unreachable!()
         };
         let (t_steady, x_steady) = (cs.traj.t_steady, cs.traj.x_steady);
-        let hot = [vr::V, vr::x, vr::F_D, vr::a, vr::CDA];
+        // every cached value, in another order and repeated
+        let hot = [vr::CDA, vr::V, vr::x, vr::F_D, vr::a, vr::V];
         for t in [0.0, 0.5 * t_steady, 2.0 * t_steady] {
             if t > 0.0 {
                 m.do_step(t, &mut |_| {}).unwrap();
             }
-            let mut values = [0.0; 5];
-            m.get_reals(&hot, &mut values).unwrap();
+            let mut values = [0.0; 6];
+            assert!(m.cached_reals(&hot, &mut values));
             assert_eq!(values, hot.map(|r| m.get_real(r).unwrap()), "t = {t}");
+            // one value it does not keep (either side of the range) and it answers none
+            for other in [vr::V - 1, vr::CDA + 1] {
+                assert!(!m.cached_reals(&[vr::V, other], &mut [0.0; 2]), "{other}");
+            }
             // t_steady and x_steady are 0 until the descent is steady
             let steady = t > t_steady;
             assert_eq!(m.get_boolean(vr::steady), Ok(steady));
@@ -1165,6 +1190,22 @@ mod tests {
             };
             let read = (m.get_real(vr::t_steady), m.get_real(vr::x_steady));
             assert_eq!(read, (Ok(expected.0), Ok(expected.1)), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn only_a_co_simulation_instance_keeps_values_ready() {
+        let mut m = ParachuteModel::new();
+        assert!(!m.cached_reals(&[vr::V], &mut [0.0]));
+        m.exit_initialization_mode(Interface::ModelExchange)
+            .unwrap();
+        assert!(!m.cached_reals(&[vr::V], &mut [0.0]));
+        // what a co-simulation instance keeps ready are Reals of the model
+        for r in CACHED {
+            assert!(
+                crate::model_description::lookup(VarType::Real, r).is_some(),
+                "{r}"
+            );
         }
     }
 

@@ -324,6 +324,10 @@ impl<M: Model, V: Version> Instance<M, V> {
     /// that names the variable.
     #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        // a co-simulation master's hot path
+        if self.model.cached_reals(vrs, values) {
+            return Self::all_finite(vrs, values);
+        }
         // check every reference first, then let the model answer them in one go
         let time = M::DESCRIPTION.independent;
         let mut has_time = false;

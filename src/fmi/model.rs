@@ -51,6 +51,15 @@ pub trait Model: Clone + Sized + 'static {
         }
         Ok(())
     }
+    /// The values of `vrs` if the model keeps them all ready (a co-simulation step's
+    /// outputs), read without the layer's lookup: true if it wrote every one. It answers
+    /// only for Real variables of its own, never for the independent variable; the layer
+    /// still checks that the values are finite.
+    #[inline]
+    fn cached_reals(&self, vrs: &[u32], values: &mut [f64]) -> bool {
+        let _ = (vrs, values);
+        false
+    }
     /// Value of an Integer or Enumeration variable.
     fn get_integer(&mut self, vr: u32) -> Result<i32, String>;
     /// Value of a Boolean variable.

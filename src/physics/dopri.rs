@@ -43,13 +43,16 @@ const E7: f64 = -1.0 / 40.0;
 
 #[inline]
 fn comb(y: &Y, h: f64, terms: &[(f64, &Y)]) -> Y {
+    let Some(((a_last, k_last), earlier)) = terms.split_last() else {
+        return *y;
+    };
     let mut out = *y;
     for (i, o) in out.iter_mut().enumerate() {
         let mut s = 0.0;
-        for (a, k) in terms {
+        for (a, k) in earlier {
             s += a * k[i];
         }
-        *o += h * s;
+        *o = (*o + h * s) + (h * a_last) * k_last[i];
     }
     out
 }
@@ -102,6 +105,29 @@ pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, Y,
         *e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
     }
     (y5, err, k7)
+}
+
+/// The step-size factor 0.9·err^(-1/5) of the standard controller (Hairer, Nørsett & Wanner
+/// I, II.4, Eq. 4.13) for an error norm `err` >= 0, clamped to \[`lo`, `hi`\].
+///
+/// The fifth root is an estimate from the bit pattern refined by three Newton steps (within
+/// 3e-6 of the exact root): glibc's `pow` took 13 % of building a descent, on the step's
+/// critical path, and a step size needs no more digits (the nodes' accuracy does not depend
+/// on them). Errors beyond those the clamp decides are cut off, so the root sees normal numbers.
+#[inline]
+pub fn step_factor(err: f64, lo: f64, hi: f64) -> f64 {
+    // (with a margin of 2^(1/5), so that the clamp decides at the ends)
+    let x = err.clamp(0.5 * (0.9 / hi).powi(5), 2.0 * (0.9 / lo).powi(5));
+    // x^(-1/5) from its exponent: bits ≈ 2^52·(1023 + log2), so the root's bits are
+    // 2^52·1023·6/5 - bits(x)/5, within 7.4 %.
+    const ONE_POINT_TWO_BIAS: i64 = (1.2 * 1023.0 * (1u64 << 52) as f64) as i64;
+    let mut y = f64::from_bits((ONE_POINT_TWO_BIAS - x.to_bits() as i64 / 5) as u64);
+    for _ in 0..3 {
+        // Newton on y^-5 = x: the relative error e becomes about -3e²
+        let y2 = y * y;
+        y *= (6.0 - x * y * (y2 * y2)) * 0.2;
+    }
+    (0.9 * y).clamp(lo, hi)
 }
 
 /// One accepted point of the solution.
@@ -204,18 +230,14 @@ pub fn integrate<F: Fn(f64, &Y) -> Y>(
             y = y_new;
             dy = dy_new;
             nodes.push(Node { t, y, dy });
-            let mut fac = if err == 0.0 {
-                5.0
-            } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-            };
+            let mut fac = step_factor(err, 0.2, 5.0);
             if rejected_last {
                 fac = fac.min(1.0);
             }
             rejected_last = false;
             h *= fac;
         } else {
-            h *= (0.9 * err.powf(-0.2)).clamp(0.1, 0.9);
+            h *= step_factor(err, 0.1, 0.9);
             rejected_last = true;
         }
     }
@@ -225,6 +247,24 @@ pub fn integrate<F: Fn(f64, &Y) -> Y>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn step_factor_is_the_clamped_fifth_root() {
+        // every error from 1e-300 to 1e300, 20 per decade
+        for k in -6000..=6000 {
+            let err = 10f64.powf(k as f64 / 20.0);
+            for (lo, hi) in [(0.2, 5.0), (0.1, 0.9)] {
+                let exact = (0.9 * err.powf(-0.2)).clamp(lo, hi);
+                let got = step_factor(err, lo, hi);
+                assert!(
+                    (got / exact - 1.0).abs() < 3e-6,
+                    "err {err:e}: {got} vs {exact}"
+                );
+            }
+        }
+        assert_eq!(step_factor(0.0, 0.2, 5.0), 5.0);
+        assert_eq!(step_factor(f64::MAX, 0.1, 0.9), 0.1);
+    }
 
     #[test]
     fn fifth_order_on_a_known_solution() {
@@ -345,11 +385,12 @@ mod tests {
     }
 
     /// Step sizes equal as read off times t <= 5 (each rounded to half an ulp, 4.4e-16):
-    /// to 4 ulp of 1, and a relative 1e-10 for the prediction, whose err is a sum of stages
-    /// that cancels to about 1e-4 of their size, so that a relative 1e-15 change of h moves
-    /// it by up to about 1e-11.
+    /// to 4 ulp of 1, and a relative 3e-6 for the prediction: step_factor's fifth root is
+    /// within 3e-6 (its test), which covers the prediction's own 1e-10 (its err is a sum of
+    /// stages that cancels to about 1e-4 of their size, so that a relative 1e-15 change of
+    /// h moves it by up to about 1e-11).
     fn same_step(h: f64, predicted: f64) -> bool {
-        (h - predicted).abs() <= 4.0 * f64::EPSILON + 1e-10 * h
+        (h - predicted).abs() <= 4.0 * f64::EPSILON + 3e-6 * h
     }
 
     #[test]

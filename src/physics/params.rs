@@ -133,6 +133,50 @@ pub fn ratio_pow(r: f64, e: f64) -> f64 {
     }
 }
 
+/// Drag area while filling, Eq. 3 with (CDA)_i: (CDA)_i + ((CDA)0 - (CDA)_i)·r^beta \[m2\] at
+/// the fraction `r` = t/t_f of the filling time.
+#[allow(non_snake_case)]
+#[inline]
+fn filling_CDA(CDA_i: f64, CDA0: f64, r: f64, beta: f64) -> f64 {
+    CDA_i + (CDA0 - CDA_i) * ratio_pow(r, beta)
+}
+
+/// Eq. 6 divided by m, dV/dt = g - (½·rho/m)·(CDA)(t)·V² \[m/s2\], with its constants folded:
+/// the integrator's inner loop evaluates it six times per step, and the two divisions of
+/// the plain form (t/t_f and F_D/m) were the longest latencies on its critical path.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motion {
+    g: f64,
+    /// ½·rho/m \[1/m\].
+    half_rho_over_m: f64,
+    CDA_i: f64,
+    CDA0: f64,
+    beta: f64,
+    t_f: f64,
+    /// 1/t_f \[1/s\].
+    inv_t_f: f64,
+}
+
+#[allow(non_snake_case)]
+impl Motion {
+    /// (CDA)(t) \[m2\] at `t` \[s\] after line stretch (Eq. 3; (CDA)0 from t_f on).
+    #[inline]
+    pub fn CDA(&self, t: f64) -> f64 {
+        if t >= self.t_f {
+            self.CDA0
+        } else {
+            filling_CDA(self.CDA_i, self.CDA0, t.max(0.0) * self.inv_t_f, self.beta)
+        }
+    }
+
+    /// dV/dt \[m/s2\] at `t` \[s\] and velocity `V` \[m/s\] (Eq. 5 with Eq. 3 and 4).
+    #[inline]
+    pub fn accel(&self, t: f64, V: f64) -> f64 {
+        self.g - self.half_rho_over_m * self.CDA(t) * V * V
+    }
+}
+
 /// Which one-sided limit a quantity that jumps at t_f takes there.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {
@@ -264,7 +308,7 @@ impl Sizing {
         if t >= t_f {
             self.CDA0
         } else {
-            self.CDA_i + (self.CDA0 - self.CDA_i) * ratio_pow(t.max(0.0) / t_f, self.beta)
+            filling_CDA(self.CDA_i, self.CDA0, t.max(0.0) / t_f, self.beta)
         }
     }
 
@@ -377,7 +421,20 @@ impl Parachute {
 
     /// Acceleration dV/dt = g - F_D/m \[m/s2\] (Eq. 5; positive downwards).
     pub fn accel(&self, t: f64, V: f64) -> f64 {
-        self.accel_of(self.F_D(self.CDA(t), V))
+        self.motion().accel(t, V)
+    }
+
+    /// Eq. 6 with its constants folded, for evaluating it many times.
+    pub fn motion(&self) -> Motion {
+        Motion {
+            g: self.g,
+            half_rho_over_m: 0.5 * self.rho / self.m,
+            CDA_i: self.CDA_i,
+            CDA0: self.CDA0,
+            beta: self.beta,
+            t_f: self.t_f,
+            inv_t_f: 1.0 / self.t_f,
+        }
     }
 
     /// Acceleration dV/dt = g - F_D/m \[m/s2\] for a drag force `F_D` \[N\] (Eq. 5).

@@ -7,7 +7,7 @@
 
 use super::closed_form::{ConstantDragDescent, VX};
 use super::dopri::{self, Node, SolverError, Tolerance, Y};
-use super::params::{ratio_pow, Parachute};
+use super::params::{ratio_pow, Motion, Parachute};
 
 /// Default relative tolerance of the filling-phase integration.
 pub const DEFAULT_RTOL: f64 = 1e-12;
@@ -69,6 +69,8 @@ pub struct Trajectory {
     /// 1/m [1/kg]: sampling multiplies instead of dividing (a division is the longest
     /// latency in a step after inflation).
     inv_m: f64,
+    /// Eq. 6 as the integrator evaluated it (dense output evaluates it the same way).
+    motion: Motion,
     post: ConstantDragDescent,
     /// First instant t >= t_f with |V/V_t - 1| <= SF - 1 \[s\].
     pub t_steady: f64,
@@ -80,7 +82,8 @@ pub struct Trajectory {
 impl Trajectory {
     /// Integrates the filling phase of `p` at relative tolerance `rtol` and locates the events.
     pub fn new(p: Parachute, rtol: f64) -> Result<Trajectory, SolverError> {
-        let rhs = |t: f64, y: &Y| [p.accel(t, y[0]), y[0]];
+        let motion = p.motion();
+        let rhs = |t: f64, y: &Y| [motion.accel(t, y[0]), y[0]];
         let v_scale = p.V0.max(p.V_t);
         let tol = Tolerance {
             rtol,
@@ -102,6 +105,7 @@ impl Trajectory {
             F_D0: p.F_D(p.CDA_i, p.V0),
             F_Df: p.F_D(p.CDA0, V_f),
             inv_m: 1.0 / p.m,
+            motion,
             nodes,
             post,
             t_steady,
@@ -148,8 +152,8 @@ impl Trajectory {
         if t == node.t {
             return node.y;
         }
-        let p = &self.p;
-        let rhs = |t: f64, y: &Y| [p.accel(t, y[0]), y[0]];
+        let motion = &self.motion;
+        let rhs = |t: f64, y: &Y| [motion.accel(t, y[0]), y[0]];
         dopri::advance(&rhs, node.t, &node.y, &node.dy, t - node.t)
     }
 
@@ -217,8 +221,11 @@ impl Trajectory {
     }
 
     /// The outputs at `t` \[s\] since line stretch (t >= 0). `cursor` caches the node interval
-    /// of the previous call, so a forward-marching caller pays no search.
-    #[inline]
+    /// of the previous call, so a forward-marching caller pays no search. Inlined: a caller
+    /// that stores the sample then writes its fields as they are computed (a sample returned
+    /// through memory and copied on was read back in pieces that the stores could not
+    /// forward, a stall of about a tenth of a step).
+    #[inline(always)]
     pub fn sample(&self, t: f64, cursor: &mut usize) -> Sample {
         let p = &self.p;
         let t = t.max(0.0);
@@ -226,18 +233,7 @@ impl Trajectory {
             let VX { V, x } = self.post.at(t);
             (V, x)
         } else {
-            let last = self.nodes.len() - 1;
-            let mut n = (*cursor).min(last - 1);
-            if self.nodes[n].t > t || self.nodes[n + 1].t <= t {
-                if self.nodes[n + 2.min(last - n)].t > t && self.nodes[n].t <= t {
-                    n += 1; // the next interval: the usual forward march
-                } else {
-                    // a jump: the last node at or before t, by bisection
-                    n = self.nodes[..last].partition_point(|nd| nd.t <= t).max(1) - 1;
-                }
-            }
-            *cursor = n;
-            let y = self.dense(n, t);
+            let y = self.filling(t, cursor);
             (y[0], y[1])
         };
         let CDA = p.CDA(t);
@@ -250,6 +246,23 @@ impl Trajectory {
             F_D,
             a: p.g - F_D * self.inv_m,
         }
+    }
+
+    /// The state at `t` in \[0, t_f) (see [`Trajectory::sample`]).
+    #[inline(never)]
+    fn filling(&self, t: f64, cursor: &mut usize) -> Y {
+        let last = self.nodes.len() - 1;
+        let mut n = (*cursor).min(last - 1);
+        if self.nodes[n].t > t || self.nodes[n + 1].t <= t {
+            if self.nodes[n + 2.min(last - n)].t > t && self.nodes[n].t <= t {
+                n += 1; // the next interval: the usual forward march
+            } else {
+                // a jump: the last node at or before t, by bisection
+                n = self.nodes[..last].partition_point(|nd| nd.t <= t).max(1) - 1;
+            }
+        }
+        *cursor = n;
+        self.dense(n, t)
     }
 
     /// The running maximum of F_D over \[0, s.t\], exact: F_D is monotone between the located
