@@ -437,6 +437,17 @@ fn output(pt: &Point, r: u32) -> Result<f64, String> {
     })
 }
 
+/// The error of a step whose descent is not finite. Out of line and by value: formatting
+/// the sample's fields in place kept the sample in memory on the normal path, where the
+/// step's copy into the instance read it back in pieces the stores could not forward.
+#[cold]
+#[inline(never)]
+fn not_finite(t: f64, V: f64, x: f64) -> String {
+    format!(
+        "the descent at t = {t} s is not finite (V = {V}, x = {x}): the step leaves the model's range"
+    )
+}
+
 fn not_me() -> String {
     "not in Model Exchange".into()
 }
@@ -881,10 +892,7 @@ impl CoSimulation for ParachuteModel {
         let tau0 = cs.t - start;
         let s = cs.traj.sample(t_end - start, &mut cs.cursor);
         if ![s.t, s.V, s.x, s.F_D].iter().all(|v| v.is_finite()) {
-            return Err(format!(
-                "the descent at t = {t_end} s is not finite (V = {}, x = {}): the step leaves the model's range",
-                s.V, s.x
-            ));
+            return Err(not_finite(t_end, s.V, s.x));
         }
         cs.t = t_end;
         cs.s = s;
@@ -1191,6 +1199,15 @@ mod tests {
             let read = (m.get_real(vr::t_steady), m.get_real(vr::x_steady));
             assert_eq!(read, (Ok(expected.0), Ok(expected.1)), "t = {t}");
         }
+    }
+
+    #[test]
+    fn a_descent_that_is_not_finite_is_named_with_its_time_and_values() {
+        let e = not_finite(2.5, f64::INFINITY, f64::NAN);
+        assert_eq!(
+            e,
+            "the descent at t = 2.5 s is not finite (V = inf, x = NaN): the step leaves the model's range"
+        );
     }
 
     #[test]
