@@ -242,12 +242,20 @@ fn main() {
         reference: Reference::new(&p, 10.0).events_until(10.0),
         md: String::new(),
     };
-    let (post_1e3, _, plain) = master_loop(&mut b);
-    force_loop(&mut b, &force_api, post_1e3, plain);
+    let (post_1e3, fill_1e3, _, plain) = master_loop(&mut b);
+    let force_post = force_loop(&mut b, &force_api, post_1e3, plain);
     let summary = target_run(&mut b, post_1e3);
     full_runs(&mut b);
     let csv = work_precision(&mut b);
-    span_cost(&mut b);
+    let init = span_cost(&mut b);
+    let g = Goals {
+        plain,
+        post_1e3,
+        fill_1e3,
+        force_post,
+        init,
+    };
+    goals(&mut b.md, &g, &summary);
     write_outputs(&out_dir, &b.md, &csv, &summary);
 }
 
@@ -273,7 +281,7 @@ fn plain_euler(p: &Parachute, dt: f64, n: u64) -> f64 {
 
 /// Section 1: the master loop; returns Parachute's step after inflation at h = 1e-3 and
 /// the two baselines' Euler steps (the paper's method's, the plain one's), all in ns.
-fn master_loop(b: &mut Bench) -> (f64, f64, f64) {
+fn master_loop(b: &mut Bench) -> (f64, f64, f64, f64) {
     let Bench { h, api, p, md, .. } = b;
     let hs = HS;
     let mut loop_rows = Vec::new();
@@ -338,7 +346,13 @@ fn master_loop(b: &mut Bench) -> (f64, f64, f64) {
     }
     writeln!(md, "\nBaseline in the same run: the paper's method costs {:.1} ns per Euler step of Eq. 6 (averaged over a 10 s run at dt = 1e-4 s), that is {:.3e} ns per simulated second.\n", euler_step.median, euler_step.median / 1e-4).unwrap();
     writeln!(md, "The performance issue's unit, a plain forward Euler step of Eq. 6 at beta = 1 (no powf; the running maximum of F_D its only bookkeeping), costs {:.2} [{:.2}, {:.2}] ns in this run.\n", plain.median, plain.q1, plain.q3).unwrap();
-    (loop_rows[1].2.median, euler_step.median, plain.median)
+    let fill_1e3 = loop_rows[1].1.map_or(f64::NAN, |s| s.median);
+    (
+        loop_rows[1].2.median,
+        fill_1e3,
+        euler_step.median,
+        plain.median,
+    )
 }
 
 const FORCE_IN: [u32; 3] = [
@@ -376,7 +390,7 @@ fn force_phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
 
 /// Section 1b: ParachuteForce's master step at h = 1e-3, while filling and after inflation,
 /// against Parachute's step (`post_1e3`) and the plain Euler step (`euler`) \[ns\].
-fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) {
+fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) -> f64 {
     let Bench { h, p, md, .. } = b;
     let hh = 1e-3;
     let fill = h.measure("ParachuteForce: set v, doStep, get F while filling", || {
@@ -417,6 +431,7 @@ fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) {
     writeln!(md, "\nTarget after inflation: at most {target:.1} Euler steps (60 ns where the plain Euler step took 4.9 ns, the machine the target was set on): {:.1}, {met}.\n", post.median / euler).unwrap();
     // the same machine measured Parachute's step after inflation at 29.5 ns
     writeln!(md, "The ratio to the Euler step depends on the CPU: that loop is one chain of dependent multiplications, bound by their latency, while an FMU step is hundreds of mostly independent instructions, bound by how many the CPU issues per cycle. Parachute's own step after inflation, measured at 6.1 Euler steps where the target was set, costs {:.1} here. In units of that step, which the target was 60 / 29.5 = 2.03 of, ParachuteForce's step costs {:.2}.\n", post_1e3 / euler, post.median / post_1e3).unwrap();
+    post.median
 }
 
 /// Section 2, the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4.
@@ -640,7 +655,7 @@ fn work_precision(b: &mut Bench) -> String {
 }
 
 /// Section 5: cost against the simulated span, and instantiate + initialize + free.
-fn span_cost(b: &mut Bench) {
+fn span_cost(b: &mut Bench) -> f64 {
     let Bench { h, api, p, md, .. } = b;
     let spans = SPANS;
     writeln!(
@@ -683,6 +698,67 @@ fn span_cost(b: &mut Bench) {
         fmt_ns(init.median)
     )
     .unwrap();
+    init.median
+}
+
+/// What the performance issue's goals are measured by, in this run \[ns\].
+struct Goals {
+    /// The plain Euler step, the issue's unit.
+    plain: f64,
+    post_1e3: f64,
+    fill_1e3: f64,
+    force_post: f64,
+    init: f64,
+}
+
+/// The performance issue's goals against this run, as a section put first in the results.
+fn goals(md: &mut String, g: &Goals, s: &Summary) {
+    let verdict = |ok: bool| if ok { "**met**" } else { "**missed**" };
+    let steps = |ns: f64| ns / g.plain;
+    let rows = [
+        (
+            "Parachute's master step after inflation (h = 1e-3 s) <= 4.0 Euler steps",
+            format!("{:.1} ({:.1} ns)", steps(g.post_1e3), g.post_1e3),
+            steps(g.post_1e3) <= 4.0,
+        ),
+        (
+            "Parachute's master step while filling (h = 1e-3 s) <= 4.0 Euler steps",
+            format!("{:.1} ({:.1} ns)", steps(g.fill_1e3), g.fill_1e3),
+            steps(g.fill_1e3) <= 4.0,
+        ),
+        (
+            "10 s at h = 1e-3 s <= 0.45 x the Euler run at dt = 1e-4 s",
+            format!("{:.2}", s.cost_ratio),
+            s.cost_ratio <= 0.45,
+        ),
+        (
+            "... with the error advantage >= 1e5 (F_max, x_steady)",
+            format!("{:.1e}, {:.1e}", s.acc_F, s.acc_x),
+            s.acc_F.min(s.acc_x) >= 1e5,
+        ),
+        (
+            "ParachuteForce's master step after inflation <= 4.0 Euler steps",
+            format!("{:.1} ({:.1} ns)", steps(g.force_post), g.force_post),
+            steps(g.force_post) <= 4.0,
+        ),
+        (
+            "instantiate + initialize + free <= 20 µs",
+            fmt_ns(g.init),
+            g.init <= 20e3,
+        ),
+    ];
+    let mut t = String::from(include_str!("performance-goals.md"));
+    writeln!(t, "| goal | measured | |\n|---|---:|---|").unwrap();
+    for (what, measured, ok) in rows {
+        writeln!(t, "| {what} | {measured} | {} |", verdict(ok)).unwrap();
+    }
+    writeln!(
+        t,
+        "\nThe unit, a plain forward Euler step of Eq. 6, cost {:.2} ns in this run.\n",
+        g.plain
+    )
+    .unwrap();
+    md.insert_str(0, &t);
 }
 
 fn write_outputs(out_dir: &Path, md: &str, csv: &str, s: &Summary) {
