@@ -505,6 +505,38 @@ mod tests {
         assert_eq!(p.CDA(2.0 * p.t_f), p.CDA0);
     }
 
+    /// Motion, Eq. 6 with its constants folded, is Eq. 3 to 5 evaluated directly, to the
+    /// rounding of the folding (1/t_f and rho/(2m) each rounded once: a few ulp), and (CDA)0
+    /// exactly from t_f on, for every canopy with and without an initial drag area.
+    #[test]
+    fn motion_is_eq_3_to_5_with_the_constants_folded() {
+        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 8.0 * f64::EPSILON * scale;
+        for canopy in 1..=16 {
+            for CDA_i in [0.0, 1.0] {
+                let p = Parachute::new(&Inputs {
+                    canopy,
+                    CDA_i,
+                    ..Inputs::default()
+                })
+                .unwrap();
+                let m = p.motion();
+                for k in 0..=20 {
+                    let t = p.t_f * k as f64 / 20.0;
+                    let V = p.V0 * (1.0 - 0.04 * k as f64);
+                    assert!(close(m.CDA(t), p.CDA(t), p.CDA0), "{canopy} {t}");
+                    let direct = p.g - p.F_D(p.CDA(t), V) / p.m;
+                    assert!(
+                        close(m.accel(t, V), direct, p.g.max(direct.abs())),
+                        "{canopy} {t}"
+                    );
+                }
+                assert_eq!(m.CDA(-1.0), p.CDA_i);
+                assert_eq!(m.CDA(p.t_f), p.CDA0, "{canopy}");
+                assert_eq!(m.CDA(2.0 * p.t_f), p.CDA0);
+            }
+        }
+    }
+
     #[test]
     fn bad_inputs_are_named() {
         let bad = |i: Inputs| Parachute::new(&i).unwrap_err().to_string();
