@@ -399,20 +399,14 @@ fn is_calculated(r: u32) -> bool {
     )
 }
 
-/// An output (or a state derivative) at a point.
 /// The outputs a co-simulation step leaves ready, in value-reference order: a master's
 /// reads of them take no lookup ([`Model::cached_reals`]).
 const CACHED: [u32; 5] = [vr::V, vr::x, vr::F_D, vr::a, vr::CDA];
-const _: () = {
-    let mut k = 0;
-    while k < CACHED.len() {
-        assert!(
-            CACHED[k] == CACHED[0] + k as u32,
-            "CACHED must be consecutive"
-        );
-        k += 1;
-    }
-};
+// consecutive, as the XML numbers them (checked at compile time)
+const _: () = assert!(CACHED[1] == CACHED[0] + 1);
+const _: () = assert!(CACHED[2] == CACHED[0] + 2);
+const _: () = assert!(CACHED[3] == CACHED[0] + 3);
+const _: () = assert!(CACHED[4] == CACHED[0] + 4);
 
 /// The values of [`CACHED`] in a sample.
 #[inline]
@@ -420,6 +414,7 @@ fn cached(s: &Sample) -> [f64; 5] {
     [s.V, s.x, s.F_D, s.a, s.CDA]
 }
 
+/// An output (or a state derivative) at a point.
 fn output(pt: &Point, r: u32) -> Result<f64, String> {
     Ok(match r {
         vr::V | vr::der_x => pt.V,
