@@ -110,19 +110,20 @@ pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, Y,
 /// The step-size factor 0.9·err^(-1/5) of the standard controller (Hairer, Nørsett & Wanner
 /// I, II.4, Eq. 4.13) for an error norm `err` >= 0, clamped to \[`lo`, `hi`\].
 ///
-/// The fifth root is an estimate from the bit pattern refined by three Newton steps (within
-/// 3e-6 of the exact root): glibc's `pow` took 13 % of building a descent, on the step's
+/// The fifth root is an estimate from the bit pattern refined by two Newton steps (within
+/// 3e-5 of the exact root): glibc's `pow` took 13 % of building a descent, on the step's
 /// critical path, and a step size needs no more digits (the nodes' accuracy does not depend
 /// on them). Errors beyond those the clamp decides are cut off, so the root sees normal numbers.
 #[inline]
 pub fn step_factor(err: f64, lo: f64, hi: f64) -> f64 {
     // (with a margin of 2^(1/5), so that the clamp decides at the ends)
     let x = err.clamp(0.5 * (0.9 / hi).powi(5), 2.0 * (0.9 / lo).powi(5));
-    // x^(-1/5) from its exponent: bits ≈ 2^52·(1023 + log2), so the root's bits are
-    // 2^52·1023·6/5 - bits(x)/5, within 7.4 %.
-    const ONE_POINT_TWO_BIAS: i64 = (1.2 * 1023.0 * (1u64 << 52) as f64) as i64;
-    let mut y = f64::from_bits((ONE_POINT_TWO_BIAS - x.to_bits() as i64 / 5) as u64);
-    for _ in 0..3 {
+    // x^(-1/5) from its exponent: bits ≈ 2^52·(1023 + log2), so the root's bits are about
+    // 2^52·1023·6/5 - bits(x)/5. That constant lowered by 61·2^42 halves the estimate's worst
+    // error over the five octaves its error repeats with, to 3.3 %.
+    const SEED: i64 = (1.2 * 1023.0 * (1u64 << 52) as f64) as i64 - 61 * (1 << 42);
+    let mut y = f64::from_bits((SEED - x.to_bits() as i64 / 5) as u64);
+    for _ in 0..2 {
         // Newton on y^-5 = x: the relative error e becomes about -3e²
         let y2 = y * y;
         y *= (6.0 - x * y * (y2 * y2)) * 0.2;
@@ -257,7 +258,7 @@ mod tests {
                 let exact = (0.9 * err.powf(-0.2)).clamp(lo, hi);
                 let got = step_factor(err, lo, hi);
                 assert!(
-                    (got / exact - 1.0).abs() < 3e-6,
+                    (got / exact - 1.0).abs() < 3e-5,
                     "err {err:e}: {got} vs {exact}"
                 );
             }
@@ -385,12 +386,12 @@ mod tests {
     }
 
     /// Step sizes equal as read off times t <= 5 (each rounded to half an ulp, 4.4e-16):
-    /// to 4 ulp of 1, and a relative 3e-6 for the prediction: step_factor's fifth root is
-    /// within 3e-6 (its test), which covers the prediction's own 1e-10 (its err is a sum of
+    /// to 4 ulp of 1, and a relative 3e-5 for the prediction: step_factor's fifth root is
+    /// within 3e-5 (its test), which covers the prediction's own 1e-10 (its err is a sum of
     /// stages that cancels to about 1e-4 of their size, so that a relative 1e-15 change of
     /// h moves it by up to about 1e-11).
     fn same_step(h: f64, predicted: f64) -> bool {
-        (h - predicted).abs() <= 4.0 * f64::EPSILON + 3e-6 * h
+        (h - predicted).abs() <= 4.0 * f64::EPSILON + 3e-5 * h
     }
 
     #[test]
