@@ -817,3 +817,112 @@ fn crafted_parachute_force_states_are_refused_or_run_finite() {
     // the fuzzer exercised both answers, and accepted states that ran
     assert!(accepted >= cases / 10 && refused >= cases / 10 && stepped >= cases / 20);
 }
+
+/// ParachuteForce's FMI 3.0 states of every kind: Co-Simulation instantiated, stowed in Step
+/// Mode, deployed while filling (with input slopes), inflated, in Event Mode (eventModeUsed),
+/// and Model Exchange after its event iteration; each with whether it is Model Exchange.
+fn fmi3_force_seeds(api: &crate::common::host3::Api3) -> Vec<(Vec<u8>, bool)> {
+    use crate::common::host3::Fmu3;
+    use crate::state_fuzz::fmi3::serialize;
+    let mut out = Vec::new();
+    let mut f = Fmu3::new(api, false);
+    out.push((serialize(&f), false));
+    // SAFETY: a live instance, one value reference and one value.
+    assert_eq!(unsafe { (api.set_boolean)(f.c, &vr::deploy, 1, &0, 1) }, 0);
+    f.initialize(false);
+    assert_eq!(f.do_step(0.0, 0.5), 0);
+    out.push((serialize(&f), false));
+    // SAFETY: as above.
+    assert_eq!(unsafe { (api.set_boolean)(f.c, &vr::deploy, 1, &1, 1) }, 0);
+    assert_eq!(f.set_float64(vr::v_x, 4.0), 0);
+    assert_eq!(f.do_step(0.5, 0.3), 0);
+    out.push((serialize(&f), false));
+    assert_eq!(f.do_step(0.8, 3.0), 0);
+    out.push((serialize(&f), false));
+    let mut e = Fmu3::with_events(api);
+    e.enter_initialization();
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { (api.exit_initialization_mode)(e.c) }, 0);
+    out.push((serialize(&e), false)); // Event Mode
+    let mut m = Fmu3::new(api, true);
+    m.initialize(true);
+    out.push((serialize(&m), true));
+    out
+}
+
+/// The state fuzzer through FMI 3.0's functions: ParachuteForce's FMI 3.0 states with one to
+/// three fields set to hostile or plausible values, the frame made anew; each case
+/// deserialized into an FMI 3.0 instance of its interface, and an accepted state set, read
+/// (fmi3OK with finite values, or fmi3Error) and, in Co-Simulation, stepped.
+#[test]
+fn fmi3_crafted_parachute_force_states_are_refused_or_run_finite() {
+    use crate::common::host3::{take_log, Api3, Fmu3};
+    use crate::state_fuzz::{mutate, Rng};
+    use parachute::fmi::bytes;
+    use parachute::fmi::vars::VarType;
+    use parachute::force_description::{GUID, VARIABLES};
+    let api = Api3::force_in_process();
+    let seeds = fmi3_force_seeds(&api);
+    let cases: usize = std::env::var("PARACHUTE_STATE_FUZZ_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20_000)
+        / 4;
+    assert!(cases > 0, "no cases");
+    let vrs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
+    let read_all = |f: &mut Fmu3| {
+        let mut out = vec![0.0; vrs.len()];
+        let s = f.get_float64s(&vrs, &mut out);
+        assert!(s == 0 || s == 3, "status {s}");
+        assert!(
+            s != 0 || out.iter().all(|v| v.is_finite()),
+            "non-finite with fmi3OK"
+        );
+        s == 0
+    };
+    let mut rng = Rng(0x94d0_49bb_1331_11eb);
+    let (mut accepted, mut refused, mut stepped) = (0, 0, 0);
+    for k in 0..cases {
+        let (seed, me) = &seeds[k % seeds.len()];
+        let mut payload = bytes::unframe(GUID, seed).unwrap().to_vec();
+        let fields = force_fields(&payload);
+        for _ in 0..1 + rng.below(3) {
+            mutate(&mut payload, fields[rng.below(fields.len())], &mut rng);
+        }
+        let data = bytes::frame(GUID, &payload);
+        let mut f = Fmu3::new(&api, *me);
+        let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
+        take_log();
+        // SAFETY: a live instance and a live buffer of its length.
+        let status = unsafe { (api.deserialize_fmu_state)(f.c, data.as_ptr(), data.len(), &mut s) };
+        if status != 0 {
+            assert_eq!(status, 3);
+            refused += 1;
+            continue;
+        }
+        accepted += 1;
+        // SAFETY: `s` is the instance's state.
+        assert_eq!(unsafe { (api.set_fmu_state)(f.c, s) }, 0);
+        read_all(&mut f);
+        let t = crate::common::calls3::time_of(&crate::common::subject::Subject::force(), f.c);
+        if !*me && t.is_finite() {
+            let st = f.do_step(t, 0.25);
+            assert!(st == 0 || st == 3, "status {st}");
+            if st == 0 && read_all(&mut f) {
+                stepped += 1;
+            }
+        }
+        let log = take_log();
+        assert!(
+            !log.iter().any(|(_, m)| m.contains("internal error")),
+            "{log:?}"
+        );
+    }
+    eprintln!("ParachuteForce FMI 3.0 states: {cases} cases, {accepted} accepted, {refused} refused, {stepped} stepped");
+    // the fuzzer exercised both answers, and accepted states that ran
+    assert!(accepted >= cases / 10 && refused >= cases / 10 && stepped >= cases / 20);
+}

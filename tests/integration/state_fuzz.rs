@@ -391,7 +391,7 @@ fn crafted_states_are_refused_or_continue_as_their_run() {
 /// deserialized into an FMI 3.0 CS and ME instance; an accepted Co-Simulation state in Step
 /// Mode continues bit for bit as a fresh FMI 2.0 run with the decoded parameters does (the
 /// two versions give the same bits, tests/integration/fmi3_import.rs).
-mod fmi3 {
+pub(crate) mod fmi3 {
     use super::{fields, fresh_run, mutate, reals, step_and_read, Rng, ERROR, OK};
     use crate::common::host3::{take_log, Api3, Fmu3};
     use parachute::fmi::bytes;
@@ -399,7 +399,8 @@ mod fmi3 {
     use std::ffi::{c_int, c_void};
     use std::ptr;
 
-    fn serialize(f: &Fmu3) -> Vec<u8> {
+    /// The serialized current state of `f`.
+    pub(crate) fn serialize(f: &Fmu3) -> Vec<u8> {
         let e = f.api;
         let (mut h, mut n): (*mut c_void, usize) = (ptr::null_mut(), 0);
         // SAFETY: a live instance; `buf` has the size the FMU reported.
