@@ -92,8 +92,8 @@ fn miri() -> Result<(), String> {
     Ok(())
 }
 
-/// The same tests, and the fuzzers of the C ABI and of serialized states, on an
-/// AddressSanitizer build (nightly; its own target directory).
+/// The same tests, and the fuzzers of the C ABI and of serialized states (both models', FMI
+/// 2.0 and 3.0), on an AddressSanitizer build (nightly; its own target directory).
 fn asan() -> Result<(), String> {
     let target = ["--target", "x86_64-unknown-linux-gnu"];
     sh(nightly_cargo()
@@ -106,6 +106,7 @@ fn asan() -> Result<(), String> {
             "c_abi::",
             "state_fuzz::",
             "fuzz_api::",
+            "crafted_parachute_force_states",
         ])
         .env("RUSTFLAGS", "-Zsanitizer=address")
         .env("CARGO_TARGET_DIR", root().join("target/asan"))
