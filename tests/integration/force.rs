@@ -756,18 +756,104 @@ fn all_reals_finite_or_refused(f: &mut Fmu) -> bool {
 /// of its interface, and an accepted state set, read and (Co-Simulation) stepped.
 #[test]
 fn crafted_parachute_force_states_are_refused_or_run_finite() {
+    let api = Api::force_in_process();
+    let seeds = force_seeds(&api);
+    fuzz_force_states(
+        "ParachuteForce states",
+        &seeds,
+        0x9e37_79b9_7f4a_7c15,
+        |data, me| {
+            let mut f = if me {
+                Fmu::new_me(&api)
+            } else {
+                Fmu::new(&api)
+            };
+            let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
+            take_log();
+            // SAFETY: a live instance and a live buffer of its length.
+            let status = unsafe {
+                (api.deserialize_fmu_state)(f.c, data.as_ptr().cast(), data.len(), &mut s)
+            };
+            let case = if status != 0 {
+                assert_eq!(status, 3);
+                Outcome::Refused
+            } else {
+                // SAFETY: `s` is the instance's state.
+                assert_eq!(unsafe { (api.set_fmu_state)(f.c, s) }, 0);
+                all_reals_finite_or_refused(&mut f);
+                let mut t = f64::NAN;
+                // SAFETY: a live instance and an output.
+                if !me && unsafe { (api.get_real_status)(f.c, 2, &mut t) } != 0 {
+                    t = f64::NAN; // not StepComplete
+                }
+                step_once(
+                    &mut f,
+                    t,
+                    |f, t| f.do_step(t, 0.25),
+                    all_reals_finite_or_refused,
+                )
+            };
+            no_panic(&take_log());
+            case
+        },
+    );
+}
+
+/// What one fuzz case came to: its state refused, accepted, or accepted and stepped.
+enum Outcome {
+    Refused,
+    Accepted,
+    Stepped,
+}
+
+/// Instance `f` of an accepted state at time `t` (NaN: not one to step), stepped once by
+/// `step` (its status) and read by `read` (whether fmi2OK or fmi3OK, with finite values).
+fn step_once<F>(
+    f: &mut F,
+    t: f64,
+    step: impl FnOnce(&mut F, f64) -> i32,
+    read: impl FnOnce(&mut F) -> bool,
+) -> Outcome {
+    if t.is_nan() {
+        return Outcome::Accepted;
+    }
+    let s = step(f, t);
+    assert!(s == 0 || s == 3, "status {s}");
+    if s == 0 && read(f) {
+        Outcome::Stepped
+    } else {
+        Outcome::Accepted
+    }
+}
+
+fn no_panic(log: &[(i32, String)]) {
+    assert!(
+        !log.iter().any(|(_, m)| m.contains("internal error")),
+        "{log:?}"
+    );
+}
+
+/// The state fuzzer of state_fuzz.rs over ParachuteForce's states, for either FMI version:
+/// each case a seed (with whether it is Model Exchange) with one to three fields set to
+/// hostile or plausible values and the frame made anew, which `run` deserializes into an
+/// instance of its interface and, if accepted, sets, reads and (Co-Simulation) steps.
+/// Both answers must occur, and accepted states that ran.
+fn fuzz_force_states(
+    what: &str,
+    seeds: &[(Vec<u8>, bool)],
+    rng: u64,
+    mut run: impl FnMut(&[u8], bool) -> Outcome,
+) {
     use crate::state_fuzz::{mutate, Rng};
     use parachute::fmi::bytes;
     use parachute::force_description::GUID;
-    let api = Api::force_in_process();
-    let seeds = force_seeds(&api);
     let cases: usize = std::env::var("PARACHUTE_STATE_FUZZ_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(20_000)
         / 4;
     assert!(cases > 0, "no cases");
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng(rng);
     let (mut accepted, mut refused, mut stepped) = (0, 0, 0);
     for k in 0..cases {
         let (seed, me) = &seeds[k % seeds.len()];
@@ -776,45 +862,16 @@ fn crafted_parachute_force_states_are_refused_or_run_finite() {
         for _ in 0..1 + rng.below(3) {
             mutate(&mut payload, fields[rng.below(fields.len())], &mut rng);
         }
-        let data = bytes::frame(GUID, &payload);
-        let mut f = if *me {
-            Fmu::new_me(&api)
-        } else {
-            Fmu::new(&api)
-        };
-        let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
-        take_log();
-        // SAFETY: a live instance and a live buffer of its length.
-        let status =
-            unsafe { (api.deserialize_fmu_state)(f.c, data.as_ptr().cast(), data.len(), &mut s) };
-        if status != 0 {
-            assert_eq!(status, 3);
-            refused += 1;
-            continue;
-        }
-        accepted += 1;
-        // SAFETY: `s` is the instance's state.
-        assert_eq!(unsafe { (api.set_fmu_state)(f.c, s) }, 0);
-        all_reals_finite_or_refused(&mut f);
-        if !*me {
-            // SAFETY: a live instance and an output.
-            let mut t = 0.0;
-            if unsafe { (api.get_real_status)(f.c, 2, &mut t) } == 0 {
-                let s = f.do_step(t, 0.25);
-                assert!(s == 0 || s == 3, "status {s}");
-                if s == 0 && all_reals_finite_or_refused(&mut f) {
-                    stepped += 1;
-                }
+        match run(&bytes::frame(GUID, &payload), *me) {
+            Outcome::Refused => refused += 1,
+            Outcome::Accepted => accepted += 1,
+            Outcome::Stepped => {
+                accepted += 1;
+                stepped += 1;
             }
         }
-        let log = take_log();
-        assert!(
-            !log.iter().any(|(_, m)| m.contains("internal error")),
-            "{log:?}"
-        );
     }
-    eprintln!("ParachuteForce states: {cases} cases, {accepted} accepted, {refused} refused, {stepped} stepped");
-    // the fuzzer exercised both answers, and accepted states that ran
+    eprintln!("{what}: {cases} cases, {accepted} accepted, {refused} refused, {stepped} stepped");
     assert!(accepted >= cases / 10 && refused >= cases / 10 && stepped >= cases / 20);
 }
 
@@ -857,18 +914,10 @@ fn fmi3_force_seeds(api: &crate::common::host3::Api3) -> Vec<(Vec<u8>, bool)> {
 #[test]
 fn fmi3_crafted_parachute_force_states_are_refused_or_run_finite() {
     use crate::common::host3::{take_log, Api3, Fmu3};
-    use crate::state_fuzz::{mutate, Rng};
-    use parachute::fmi::bytes;
     use parachute::fmi::vars::VarType;
-    use parachute::force_description::{GUID, VARIABLES};
+    use parachute::force_description::VARIABLES;
     let api = Api3::force_in_process();
     let seeds = fmi3_force_seeds(&api);
-    let cases: usize = std::env::var("PARACHUTE_STATE_FUZZ_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(20_000)
-        / 4;
-    assert!(cases > 0, "no cases");
     let vrs: Vec<u32> = VARIABLES
         .iter()
         .filter(|v| v.ty == VarType::Real)
@@ -884,45 +933,29 @@ fn fmi3_crafted_parachute_force_states_are_refused_or_run_finite() {
         );
         s == 0
     };
-    let mut rng = Rng(0x94d0_49bb_1331_11eb);
-    let (mut accepted, mut refused, mut stepped) = (0, 0, 0);
-    for k in 0..cases {
-        let (seed, me) = &seeds[k % seeds.len()];
-        let mut payload = bytes::unframe(GUID, seed).unwrap().to_vec();
-        let fields = force_fields(&payload);
-        for _ in 0..1 + rng.below(3) {
-            mutate(&mut payload, fields[rng.below(fields.len())], &mut rng);
-        }
-        let data = bytes::frame(GUID, &payload);
-        let mut f = Fmu3::new(&api, *me);
+    let force = crate::common::subject::Subject::force();
+    let what = "ParachuteForce FMI 3.0 states";
+    fuzz_force_states(what, &seeds, 0x94d0_49bb_1331_11eb, |data, me| {
+        let mut f = Fmu3::new(&api, me);
         let mut s: *mut std::ffi::c_void = std::ptr::null_mut();
         take_log();
         // SAFETY: a live instance and a live buffer of its length.
         let status = unsafe { (api.deserialize_fmu_state)(f.c, data.as_ptr(), data.len(), &mut s) };
-        if status != 0 {
+        let case = if status != 0 {
             assert_eq!(status, 3);
-            refused += 1;
-            continue;
-        }
-        accepted += 1;
-        // SAFETY: `s` is the instance's state.
-        assert_eq!(unsafe { (api.set_fmu_state)(f.c, s) }, 0);
-        read_all(&mut f);
-        let t = crate::common::calls3::time_of(&crate::common::subject::Subject::force(), f.c);
-        if !*me && t.is_finite() {
-            let st = f.do_step(t, 0.25);
-            assert!(st == 0 || st == 3, "status {st}");
-            if st == 0 && read_all(&mut f) {
-                stepped += 1;
-            }
-        }
-        let log = take_log();
-        assert!(
-            !log.iter().any(|(_, m)| m.contains("internal error")),
-            "{log:?}"
-        );
-    }
-    eprintln!("ParachuteForce FMI 3.0 states: {cases} cases, {accepted} accepted, {refused} refused, {stepped} stepped");
-    // the fuzzer exercised both answers, and accepted states that ran
-    assert!(accepted >= cases / 10 && refused >= cases / 10 && stepped >= cases / 20);
+            Outcome::Refused
+        } else {
+            // SAFETY: `s` is the instance's state.
+            assert_eq!(unsafe { (api.set_fmu_state)(f.c, s) }, 0);
+            read_all(&mut f);
+            let t = if me {
+                f64::NAN
+            } else {
+                crate::common::calls3::time_of(&force, f.c)
+            };
+            step_once(&mut f, t, |f, t| f.do_step(t, 0.25), read_all)
+        };
+        no_panic(&take_log());
+        case
+    });
 }
