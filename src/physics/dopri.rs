@@ -108,25 +108,29 @@ pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, Y,
 }
 
 /// The step-size factor 0.9·err^(-1/5) of the standard controller (Hairer, Nørsett & Wanner
-/// I, II.4, Eq. 4.13) for an error norm `err` >= 0, clamped to \[`lo`, `hi`\].
+/// I, II.4, Eq. 4.13) from the squared error norm `err2` = err² >= 0, clamped to \[`lo`,
+/// `hi`\].
 ///
-/// The fifth root is an estimate from the bit pattern refined by two Newton steps (within
-/// 3e-5 of the exact root): glibc's `pow` took 13 % of building a descent, on the step's
-/// critical path, and a step size needs no more digits (the nodes' accuracy does not depend
-/// on them). Errors beyond those the clamp decides are cut off, so the root sees normal numbers.
+/// The root err2^(-1/10) is an estimate from the bit pattern refined by two Newton steps
+/// (within 1.5e-4 of the exact root): glibc's `pow`, and then the square root of the error
+/// norm, sat on the step's critical path (they took 13 % and 5 % of building a descent), and
+/// a step size needs no more digits (the nodes' accuracy does not depend on them: `cargo
+/// xtask drift` measured the outputs move by 1e-14). Errors beyond those the clamp decides
+/// are cut off, so the root sees normal numbers.
 #[inline]
-pub fn step_factor(err: f64, lo: f64, hi: f64) -> f64 {
-    // (with a margin of 2^(1/5), so that the clamp decides at the ends)
-    let x = err.clamp(0.5 * (0.9 / hi).powi(5), 2.0 * (0.9 / lo).powi(5));
-    // x^(-1/5) from its exponent: bits ≈ 2^52·(1023 + log2), so the root's bits are about
-    // 2^52·1023·6/5 - bits(x)/5. That constant lowered by 61·2^42 halves the estimate's worst
-    // error over the five octaves its error repeats with, to 3.3 %.
-    const SEED: i64 = (1.2 * 1023.0 * (1u64 << 52) as f64) as i64 - 61 * (1 << 42);
-    let mut y = f64::from_bits((SEED - x.to_bits() as i64 / 5) as u64);
+pub fn step_factor(err2: f64, lo: f64, hi: f64) -> f64 {
+    // (with a margin of 2^(1/5) in the factor, so that the clamp decides at the ends)
+    let x = err2.clamp(0.25 * (0.9 / hi).powi(10), 4.0 * (0.9 / lo).powi(10));
+    // x^(-1/10) from its exponent: bits ≈ 2^52·(1023 + log2), so the root's bits are about
+    // 2^52·1023·11/10 - bits(x)/10. That constant lowered by 54·2^42 halves the estimate's
+    // worst error over the ten octaves its error repeats with, to 3.0 %.
+    const SEED: i64 = (1.1 * 1023.0 * (1u64 << 52) as f64) as i64 - 54 * (1 << 42);
+    let mut y = f64::from_bits((SEED - x.to_bits() as i64 / 10) as u64);
     for _ in 0..2 {
-        // Newton on y^-5 = x: the relative error e becomes about -3e²
+        // Newton on y^-10 = x: the relative error e becomes about -5.5e²
         let y2 = y * y;
-        y *= (6.0 - x * y * (y2 * y2)) * 0.2;
+        let y4 = y2 * y2;
+        y *= (11.0 - (x * y2) * (y4 * y4)) * 0.1;
     }
     (0.9 * y).clamp(lo, hi)
 }
@@ -217,28 +221,29 @@ pub fn integrate<F: Fn(f64, &Y) -> Y>(
         let (y_new, e, dy_new) = step(f, t, &y, &dy, h);
         let mut sum = 0.0;
         for i in 0..2 {
-            let sc = tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs());
-            sum += (e[i] / sc).powi(2);
+            let inv_sc = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs()));
+            sum += (e[i] * inv_sc).powi(2);
         }
-        let err = (sum / 2.0).sqrt();
-        if !err.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
+        // err² of II.4 (4.11), the mean of the squares: its root is taken by step_factor
+        let err2 = sum / 2.0;
+        if !err2.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
             h *= 0.1;
             rejected_last = true;
             continue;
         }
-        if err <= 1.0 {
+        if err2 <= 1.0 {
             t = if last { t_end } else { t + h };
             y = y_new;
             dy = dy_new;
             nodes.push(Node { t, y, dy });
-            let mut fac = step_factor(err, 0.2, 5.0);
+            let mut fac = step_factor(err2, 0.2, 5.0);
             if rejected_last {
                 fac = fac.min(1.0);
             }
             rejected_last = false;
             h *= fac;
         } else {
-            h *= step_factor(err, 0.1, 0.9);
+            h *= step_factor(err2, 0.1, 0.9);
             rejected_last = true;
         }
     }
@@ -256,9 +261,9 @@ mod tests {
             let err = 10f64.powf(k as f64 / 20.0);
             for (lo, hi) in [(0.2, 5.0), (0.1, 0.9)] {
                 let exact = (0.9 * err.powf(-0.2)).clamp(lo, hi);
-                let got = step_factor(err, lo, hi);
+                let got = step_factor(err * err, lo, hi);
                 assert!(
-                    (got / exact - 1.0).abs() < 3e-5,
+                    (got / exact - 1.0).abs() < 1.5e-4,
                     "err {err:e}: {got} vs {exact}"
                 );
             }
@@ -386,12 +391,12 @@ mod tests {
     }
 
     /// Step sizes equal as read off times t <= 5 (each rounded to half an ulp, 4.4e-16):
-    /// to 4 ulp of 1, and a relative 3e-5 for the prediction: step_factor's fifth root is
-    /// within 3e-5 (its test), which covers the prediction's own 1e-10 (its err is a sum of
+    /// to 4 ulp of 1, and a relative 1.5e-4 for the prediction: step_factor's root is
+    /// within 1.5e-4 (its test), which covers the prediction's own 1e-10 (its err is a sum of
     /// stages that cancels to about 1e-4 of their size, so that a relative 1e-15 change of
     /// h moves it by up to about 1e-11).
     fn same_step(h: f64, predicted: f64) -> bool {
-        (h - predicted).abs() <= 4.0 * f64::EPSILON + 3e-5 * h
+        (h - predicted).abs() <= 4.0 * f64::EPSILON + 1.5e-4 * h
     }
 
     #[test]
