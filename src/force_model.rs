@@ -380,12 +380,33 @@ impl Model for ParachuteForceModel {
         }
     }
 
+    /// The outputs and calculated parameters at the current instant, without the layer's
+    /// lookup (their match is the check), once the element runs and no line stretch is
+    /// pending; anything else (a parameter or input among `vrs`) goes the general way.
+    #[inline(always)]
+    fn cached_reals(&self, vrs: &[u32], values: &mut [f64]) -> bool {
+        match &self.running {
+            Some((_, el)) if !pending(el, &self.drive) => {
+                let now = Now::new(el, self.t, &self.drive);
+                for (r, out) in vrs.iter().zip(values) {
+                    match now.output(*r) {
+                        Some(v) => *out = v,
+                        None => return false,
+                    }
+                }
+                true
+            }
+            _ => false,
+        }
+    }
+
     // always: with an FMI 2.0 and an FMI 3.0 caller the optimizer would keep it out of line
     // (and then evaluate the filling law's pow ahead of the branch that needs it)
     #[inline(always)]
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
         match &self.running {
-            // a master's hot path: the current instant once for all the values asked for
+            // the current instant once for all the values asked for (outputs among
+            // parameters and inputs: outputs alone come through cached_reals)
             Some((_, el)) if !pending(el, &self.drive) => {
                 let now = Now::new(el, self.t, &self.drive);
                 for (r, out) in vrs.iter().zip(values) {
@@ -1020,6 +1041,55 @@ mod tests {
         m.get_reals(&reals, &mut batch).unwrap();
         for (r, b) in reals.iter().zip(&batch) {
             assert_eq!(m.get_real(*r), Ok(*b), "vr {r}");
+        }
+    }
+
+    #[test]
+    fn the_outputs_are_read_without_the_lookup_once_the_element_runs() {
+        use crate::fmi::model::{Interface, Model};
+        use crate::force_description::vr;
+        let outputs = [
+            vr::F_z,
+            vr::F_x,
+            vr::F_y,
+            vr::F_D,
+            vr::CDA,
+            vr::F_max,
+            vr::t_O,
+        ];
+        let calculated = [
+            vr::t_ls,
+            vr::t_f,
+            vr::D0,
+            vr::CD0,
+            vr::n,
+            vr::beta,
+            vr::CDA0,
+        ];
+        let hot: Vec<u32> = outputs
+            .iter()
+            .chain(&calculated)
+            .chain(&[vr::F_z])
+            .copied()
+            .collect();
+        let mut values = vec![f64::NAN; hot.len()];
+        // before initialization, and with a line stretch pending: the general way
+        let mut m = super::ParachuteForceModel::new();
+        assert!(!m.cached_reals(&hot, &mut values));
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        m.set_boolean(vr::deploy, true).unwrap();
+        assert!(!m.cached_reals(&hot, &mut values));
+        // while filling and inflated: every one, in any order, as get_real reads it
+        for t in [0.3, 5.0] {
+            let mut m = at(Some(0.0), t, [3.0, -2.0, 40.0], 1.1);
+            assert!(m.cached_reals(&hot, &mut values), "t = {t}");
+            for (r, v) in hot.iter().zip(&values) {
+                assert_eq!(m.get_real(*r), Ok(*v), "vr {r} at t = {t}");
+            }
+            // a parameter, an input or the time among them: the general way
+            for other in [vr::m, vr::v_x, vr::rho, 0] {
+                assert!(!m.cached_reals(&[vr::F_x, other], &mut [0.0; 2]), "{other}");
+            }
         }
     }
 

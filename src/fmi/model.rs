@@ -51,10 +51,11 @@ pub trait Model: Clone + Sized + 'static {
         }
         Ok(())
     }
-    /// The values of `vrs` if the model keeps them all ready (a co-simulation step's
-    /// outputs), read without the layer's lookup: true if it wrote every one. It answers
-    /// only for Real variables of its own, never for the independent variable; the layer
-    /// still checks that the values are finite.
+    /// The values of `vrs` if the model has them all at hand (a master's reads after a
+    /// step: the outputs a step left ready, or those of the current instant), read without
+    /// the layer's lookup: true if it wrote every one. It answers only for Real variables
+    /// of its own, never for the independent variable; the layer still checks that the
+    /// values are finite.
     #[inline]
     fn cached_reals(&self, vrs: &[u32], values: &mut [f64]) -> bool {
         let _ = (vrs, values);
