@@ -1,10 +1,13 @@
-//! `cargo xtask drift REV`: how far Parachute's outputs moved since commit REV. It builds the
-//! FMU binary of REV (from `git archive`, in target/drift) and of the work tree, runs both
+//! `cargo xtask drift REV`: how far both FMUs' outputs moved since commit REV. It builds the
+//! FMU binaries of REV (from `git archive`, in target/drift) and of the work tree, runs both
 //! through the same Co-Simulation master loops, and prints the largest relative change of
-//! every output over the 16 canopies and the extreme cases. A change that should not move
-//! the results (the performance issue asks for 1e-13 at most) fails above that bound.
+//! every output: Parachute's over the 16 canopies and the extreme cases, ParachuteForce's
+//! over the 16 canopies and its own extreme cases along one input path. A change that should
+//! not move the results (the performance issue asks for 1e-13 at most) fails above that
+//! bound.
 
 use crate::host::{Instance, Library};
+use parachute::force_description as force;
 use parachute::model_description::vr;
 use parachute::physics::CANOPIES;
 use std::path::{Path, PathBuf};
@@ -16,7 +19,7 @@ const BOUND: f64 = 1e-13;
 /// Gravity in every case: the start value of g \[m/s2\].
 const G: f64 = parachute::model_description::start::g;
 
-/// The outputs compared, by name.
+/// Parachute's outputs compared, by name.
 const OUTPUTS: [(&str, u32); 11] = [
     ("V", vr::V),
     ("x", vr::x),
@@ -31,6 +34,19 @@ const OUTPUTS: [(&str, u32); 11] = [
     ("t_f", vr::t_f),
 ];
 
+/// ParachuteForce's outputs compared, by name (F_D, the scale of F's components, first).
+const FORCE_OUTPUTS: [(&str, u32); 9] = [
+    ("F_D", force::vr::F_D),
+    ("F_x", force::vr::F_x),
+    ("F_y", force::vr::F_y),
+    ("F_z", force::vr::F_z),
+    ("CDA", force::vr::CDA),
+    ("F_max", force::vr::F_max),
+    ("t_O", force::vr::t_O),
+    ("t_ls", force::vr::t_ls),
+    ("t_f", force::vr::t_f),
+];
+
 /// One case: its name, the canopy, and Real parameters set before initialization (with
 /// beta_user, use_beta is set too).
 struct Case {
@@ -39,20 +55,23 @@ struct Case {
     reals: Vec<(u32, f64)>,
 }
 
-fn cases() -> Vec<Case> {
-    let mut out: Vec<Case> = (1..=CANOPIES.len() as i32)
-        .map(|c| Case {
-            name: format!("canopy {c}"),
-            canopy: c,
-            reals: vec![],
-        })
-        .collect();
-    // the extreme but valid inputs of tests/integration/extremes.rs
-    let case = |name: &str, canopy, reals: &[(u32, f64)]| Case {
+fn case(name: &str, canopy: i32, reals: &[(u32, f64)]) -> Case {
+    Case {
         name: name.into(),
         canopy,
         reals: reals.to_vec(),
-    };
+    }
+}
+
+/// The 16 canopies with every other parameter at its start value.
+fn canopies() -> impl Iterator<Item = Case> {
+    (1..=CANOPIES.len() as i32).map(|c| case(&format!("canopy {c}"), c, &[]))
+}
+
+/// Parachute's cases: the canopies, then the extreme but valid inputs of
+/// tests/integration/extremes.rs.
+fn cases() -> Vec<Case> {
+    let mut out: Vec<Case> = canopies().collect();
     out.extend([
         case("m = 0.01 kg", 1, &[(vr::m, 0.01)]),
         case("m = 1e5 kg", 1, &[(vr::m, 1e5)]),
@@ -69,17 +88,47 @@ fn cases() -> Vec<Case> {
     out
 }
 
-fn start<'a>(lib: &'a Library, case: &Case) -> Result<Instance<'a>, String> {
+/// ParachuteForce's cases: the canopies, then sizing extremes (Eq. 8), the inflation
+/// exponents of the reefed and of Doherr's canopies, and a pilot chute's (CDA)_i.
+fn force_cases() -> Vec<Case> {
+    let mut out: Vec<Case> = canopies().collect();
+    let r = force::vr::m;
+    out.extend([
+        case("m = 0.01 kg", 1, &[(r, 0.01)]),
+        case("m = 1e5 kg", 1, &[(r, 1e5)]),
+        case("V_s = 1 m/s", 3, &[(force::vr::V_s, 1.0)]),
+        case("beta = 0.5", 5, &[(force::vr::beta_user, 0.5)]),
+        case("beta = 6", 9, &[(force::vr::beta_user, 6.0)]),
+        case("CDA_i = 0.05 m2", 3, &[(force::vr::CDA_i, 0.05)]),
+    ]);
+    out
+}
+
+/// An instance of `lib` with `case`'s parameters (`use_beta` is the Boolean that goes
+/// with `beta_user`), initialized; `before` sets what else the model needs first.
+fn start<'a>(
+    lib: &'a Library,
+    case: &Case,
+    (canopy, beta_user, use_beta): (u32, u32, u32),
+    before: impl FnOnce(&mut Instance<'a>) -> Result<(), String>,
+) -> Result<Instance<'a>, String> {
     let mut f = lib.instantiate()?;
-    f.set_integer(&[vr::canopy], &[case.canopy])?;
+    f.set_integer(&[canopy], &[case.canopy])?;
     for (r, v) in &case.reals {
-        if *r == vr::beta_user {
-            f.set_boolean(vr::use_beta, true)?;
+        if *r == beta_user {
+            f.set_boolean(use_beta, true)?;
         }
         f.set_real(&[*r], &[*v])?;
     }
+    before(&mut f)?;
     f.initialize(1e12)?;
     Ok(f)
+}
+
+fn start_parachute<'a>(lib: &'a Library, case: &Case) -> Result<Instance<'a>, String> {
+    start(lib, case, (vr::canopy, vr::beta_user, vr::use_beta), |_| {
+        Ok(())
+    })
 }
 
 /// The communication points of a case: 24 odd-sized steps through filling, then 150 to
@@ -92,31 +141,60 @@ fn grid(t_f: f64, t_steady: f64) -> Vec<f64> {
     filling.chain(after).collect()
 }
 
-/// Every output of every case at every communication point.
-fn run(lib: &Library, case: &Case, points: &[f64]) -> Result<Vec<[f64; 11]>, String> {
+/// Every output of a Parachute case at every communication point.
+fn run(lib: &Library, case: &Case, points: &[f64]) -> Result<Vec<Vec<f64>>, String> {
     let vrs = OUTPUTS.map(|o| o.1);
-    let mut f = start(lib, case)?;
+    let mut f = start_parachute(lib, case)?;
     let mut t = 0.0;
     let mut rows = Vec::new();
     for &te in points {
         f.do_step(t, te - t)?;
         t = te;
-        let mut row = [0.0; 11];
+        let mut row = vec![0.0; vrs.len()];
         f.get_real(&vrs, &mut row)?;
         rows.push(row);
     }
     Ok(rows)
 }
 
-/// The relative change from `b` to `a` of output `k`. a = g - F_D/m and a_max_g =
-/// F_max/(m·g) - 1 are differences that pass through zero (at the steady descent, for a
-/// shock of 1 g): their change is relative to the larger of their two terms.
-fn rel(k: usize, a: f64, b: f64) -> f64 {
-    let scale = match OUTPUTS[k].0 {
-        "a" => b.abs().max((b - G).abs()),
-        "a_max_g" => b.abs().max((b + 1.0).abs()),
-        _ => b.abs(),
-    };
+/// The air-relative velocity of ParachuteForce's input path at `t` \[m/s\]: a drop at
+/// 100 m/s slowing towards 6 m/s, with a side wind.
+fn force_v(t: f64) -> [f64; 3] {
+    [3.0, -2.0, 6.0 + 94.0 * (-t / 2.0).exp()]
+}
+
+/// Every output of a ParachuteForce case along the input path: deployed at 0.5 s, then
+/// held inputs over 800 steps of 0.0123 s (about 10 s: filling, its peaks, the inflated
+/// canopy), the density falling from 1.225 to 1.1 kg/m3.
+fn run_force(lib: &Library, case: &Case) -> Result<Vec<Vec<f64>>, String> {
+    let ids = (force::vr::canopy, force::vr::beta_user, force::vr::use_beta);
+    let mut f = start(lib, case, ids, |f| f.set_boolean(force::vr::deploy, false))?;
+    let vrs = FORCE_OUTPUTS.map(|o| o.1);
+    let inputs = [
+        force::vr::v_x,
+        force::vr::v_y,
+        force::vr::v_z,
+        force::vr::rho,
+    ];
+    let h = 0.0123;
+    let mut rows = Vec::new();
+    for k in 0..800 {
+        let t = k as f64 * h;
+        let [v_x, v_y, v_z] = force_v(t);
+        f.set_real(&inputs, &[v_x, v_y, v_z, 1.225 - 0.0125 * t])?;
+        if t >= 0.5 {
+            f.set_boolean(force::vr::deploy, true)?;
+        }
+        f.do_step(t, h)?;
+        let mut row = vec![0.0; vrs.len()];
+        f.get_real(&vrs, &mut row)?;
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+/// The relative change from `b` to `a` of an output whose scale is `scale`.
+fn rel(a: f64, b: f64, scale: f64) -> f64 {
     if a == b {
         0.0
     } else {
@@ -124,82 +202,162 @@ fn rel(k: usize, a: f64, b: f64) -> f64 {
     }
 }
 
-/// Builds Parachute's cdylib of `rev` in target/drift and returns its path.
-fn build_base(rev: &str) -> Result<PathBuf, String> {
+/// The scale of Parachute's output `k` with value `b`. a = g - F_D/m and a_max_g =
+/// F_max/(m·g) - 1 are differences that pass through zero (at the steady descent, for a
+/// shock of 1 g): their change is relative to the larger of their two terms.
+fn scale(k: usize, b: f64) -> f64 {
+    match OUTPUTS[k].0 {
+        "a" => b.abs().max((b - G).abs()),
+        "a_max_g" => b.abs().max((b + 1.0).abs()),
+        _ => b.abs(),
+    }
+}
+
+/// The scale of ParachuteForce's output `k` in `row`: F's components pass through zero
+/// with the velocity's, so their change is relative to the force's magnitude F_D.
+fn force_scale(k: usize, row: &[f64]) -> f64 {
+    match FORCE_OUTPUTS[k].0 {
+        "F_x" | "F_y" | "F_z" => row[0].abs(),
+        _ => row[k].abs(),
+    }
+}
+
+/// The largest change of each output so far and the case it was seen in.
+struct Worst {
+    names: Vec<&'static str>,
+    worst: Vec<(f64, String)>,
+}
+
+impl Worst {
+    fn new(outputs: &[(&'static str, u32)]) -> Worst {
+        Worst {
+            names: outputs.iter().map(|o| o.0).collect(),
+            worst: vec![(0.0, String::new()); outputs.len()],
+        }
+    }
+
+    /// Takes in one case's rows, `a` against `b`, each value's change relative to
+    /// `scale(k, row of b)`; prints the case's largest.
+    fn add(
+        &mut self,
+        name: &str,
+        a: &[Vec<f64>],
+        b: &[Vec<f64>],
+        scale: impl Fn(usize, &[f64]) -> f64,
+    ) {
+        let mut case_worst = 0.0_f64;
+        for (ra, rb) in a.iter().zip(b) {
+            for (k, (x, y)) in ra.iter().zip(rb).enumerate() {
+                let r = rel(*x, *y, scale(k, rb));
+                case_worst = case_worst.max(r);
+                if r > self.worst[k].0 {
+                    self.worst[k] = (r, name.to_string());
+                }
+            }
+        }
+        println!("{name:<28} largest relative change {case_worst:.1e}");
+    }
+
+    /// Prints each output's largest change; returns the largest of all.
+    fn report(&self, model: &str, rev: &str) -> f64 {
+        println!("\n{model}: per output, the largest relative change since {rev} and its case:");
+        for (name, (r, case)) in self.names.iter().zip(&self.worst) {
+            println!("  {name:<9} {r:.1e}  {case}");
+        }
+        self.worst.iter().map(|w| w.0).fold(0.0, f64::max)
+    }
+}
+
+/// The cdylibs compared: Parachute's and ParachuteForce's (package, library file).
+const PACKAGES: [(&str, &str); 2] = [
+    ("parachute-fmu", "libparachute_fmu.so"),
+    ("parachute-force-fmu", "libparachute_force_fmu.so"),
+];
+
+/// Builds both cdylibs of `rev` in target/drift and returns their paths.
+fn build_base(rev: &str) -> Result<[PathBuf; 2], String> {
     let dir = crate::target_dir().join("drift");
     let src = dir.join("src");
     let _ = std::fs::remove_dir_all(&src);
     std::fs::create_dir_all(&src).map_err(|e| e.to_string())?;
+    // -m: the files get the time of extraction, not REV's commit time, so that cargo
+    // rebuilds what an earlier, later REV left in target/drift (it compares times)
     let archive = format!(
-        "git archive --format=tar {rev} | tar -x -C '{}'",
+        "git archive --format=tar {rev} | tar -x -m -C '{}'",
         src.display()
     );
     crate::run(Command::new("sh").args(["-c", &archive]))?;
+    let mut build = Command::new(crate::cargo());
+    build.args(["build", "--quiet", "--release"]);
+    for (package, _) in PACKAGES {
+        build.args(["-p", package]);
+    }
     crate::run(
-        Command::new(crate::cargo())
-            .args(["build", "--quiet", "--release", "-p", "parachute-fmu"])
+        build
             .arg("--manifest-path")
             .arg(src.join("Cargo.toml"))
             .env("CARGO_TARGET_DIR", dir.join("target")),
     )?;
-    copy(
-        &dir.join("target/release/libparachute_fmu.so"),
-        &dir.join("base.so"),
-    )
+    copies(&dir.join("target/release"), &dir, "base")
 }
 
-/// A copy under another name: two libraries of the same file name would be one to dlopen.
-fn copy(from: &Path, to: &Path) -> Result<PathBuf, String> {
-    std::fs::copy(from, to).map_err(|e| format!("{}: {e}", from.display()))?;
-    Ok(to.to_path_buf())
+/// Copies of both libraries in `to`, under names with `tag`: two libraries of the same file
+/// name would be one to dlopen.
+fn copies(from: &Path, to: &Path, tag: &str) -> Result<[PathBuf; 2], String> {
+    let copy = |file: &str| {
+        let (src, dst) = (from.join(file), to.join(format!("{tag}-{file}")));
+        std::fs::copy(&src, &dst).map_err(|e| format!("{}: {e}", src.display()))?;
+        Ok::<_, String>(dst)
+    };
+    Ok([copy(PACKAGES[0].1)?, copy(PACKAGES[1].1)?])
 }
 
-fn build_head() -> Result<PathBuf, String> {
-    crate::run(Command::new(crate::cargo()).args([
-        "build",
-        "--quiet",
-        "--release",
-        "-p",
-        "parachute-fmu",
-    ]))?;
+fn build_head() -> Result<[PathBuf; 2], String> {
+    let mut build = Command::new(crate::cargo());
+    build.args(["build", "--quiet", "--release"]);
+    for (package, _) in PACKAGES {
+        build.args(["-p", package]);
+    }
+    crate::run(&mut build)?;
     let t = crate::target_dir();
-    copy(
-        &t.join("release/libparachute_fmu.so"),
-        &t.join("drift/head.so"),
-    )
+    copies(&t.join("release"), &t.join("drift"), "head")
 }
 
-/// The task: compare the work tree's outputs with those of `rev`.
-pub fn run_task(rev: &str) -> Result<(), String> {
-    let base = Library::open(&build_base(rev)?)?;
-    let head = Library::open(&build_head()?)?;
-    let mut worst: [(f64, String); 11] = Default::default();
+/// Parachute: every case on the grid of its own filling time and steady instant.
+fn compare_parachute(base: &Library, head: &Library, rev: &str) -> Result<f64, String> {
+    let mut w = Worst::new(&OUTPUTS);
     for case in cases() {
-        let mut f = start(&base, &case)?;
+        let mut f = start_parachute(base, &case)?;
         let mut tv = [0.0; 2];
         f.get_real(&[vr::t_f, vr::t_steady], &mut tv)?;
         drop(f);
         let points = grid(tv[0], tv[1]);
-        let (a, b) = (run(&head, &case, &points)?, run(&base, &case, &points)?);
-        let mut case_worst = 0.0_f64;
-        for (ra, rb) in a.iter().zip(&b) {
-            for (k, (x, y)) in ra.iter().zip(rb).enumerate() {
-                let r = rel(k, *x, *y);
-                case_worst = case_worst.max(r);
-                if r > worst[k].0 {
-                    worst[k] = (r, case.name.clone());
-                }
-            }
-        }
-        println!("{:<28} largest relative change {case_worst:.1e}", case.name);
+        let (a, b) = (run(head, &case, &points)?, run(base, &case, &points)?);
+        w.add(&case.name, &a, &b, |k, row| scale(k, row[k]));
     }
-    println!("\nper output, the largest relative change since {rev} and its case:");
-    for ((name, _), (r, case)) in OUTPUTS.iter().zip(&worst) {
-        println!("  {name:<9} {r:.1e}  {case}");
+    Ok(w.report("Parachute", rev))
+}
+
+/// ParachuteForce: every case along the same input path.
+fn compare_force(base: &Library, head: &Library, rev: &str) -> Result<f64, String> {
+    let mut w = Worst::new(&FORCE_OUTPUTS);
+    for case in force_cases() {
+        let (a, b) = (run_force(head, &case)?, run_force(base, &case)?);
+        w.add(&case.name, &a, &b, force_scale);
     }
-    let max = worst.iter().map(|w| w.0).fold(0.0, f64::max);
+    Ok(w.report("ParachuteForce", rev))
+}
+
+/// The task: compare the work tree's outputs with those of `rev`.
+pub fn run_task(rev: &str) -> Result<(), String> {
+    let ([base_p, base_f], [head_p, head_f]) = (build_base(rev)?, build_head()?);
+    let max_p = compare_parachute(&Library::open(&base_p)?, &Library::open(&head_p)?, rev)?;
+    println!();
+    let open_force = |so: &Path| Library::open_model(so, force::GUID);
+    let max_f = compare_force(&open_force(&base_f)?, &open_force(&head_f)?, rev)?;
+    let max = max_p.max(max_f);
     if max <= BOUND {
-        println!("largest {max:.1e} <= {BOUND:e}");
+        println!("\nlargest {max:.1e} <= {BOUND:e}");
         Ok(())
     } else {
         Err(format!(

@@ -81,7 +81,11 @@ impl Library {
 
     /// Loads a Parachute shared library (`binaries/linux64/Parachute.so`, or a cdylib).
     pub fn open(so: &Path) -> Result<Library, String> {
-        let d = parachute::model_description::DESCRIPTION;
+        Library::open_model(so, parachute::model_description::DESCRIPTION.guid)
+    }
+
+    /// Loads the shared library of the model whose GUID is `guid` (either FMU's cdylib).
+    pub fn open_model(so: &Path, guid: &str) -> Result<Library, String> {
         // SAFETY: the library is this project's FMU binary; loading runs no initializers
         // beyond Rust's std.
         let lib = unsafe { libloading::Library::new(so) }.map_err(|e| e.to_string())?;
@@ -106,7 +110,7 @@ impl Library {
             get_real: sym!("fmi2GetReal"),
             get_boolean: sym!("fmi2GetBoolean"),
         };
-        let guid = CString::new(d.guid).map_err(|e| e.to_string())?;
+        let guid = CString::new(guid).map_err(|e| e.to_string())?;
         Ok(Library { lib, f, guid })
     }
 

@@ -12,7 +12,7 @@
 //! - `mutants`: mutation testing with cargo-mutants, written to docs/testing.md (`--in-diff
 //!   REV`: only the mutants of what changed since REV; `--since REV`: the same, recorded into
 //!   the record taken at REV; `--file GLOB`: only those files)
-//! - `drift REV`: how far Parachute's outputs moved since commit REV (largest relative change
+//! - `drift REV`: how far both FMUs' outputs moved since commit REV (largest relative change
 //!   over the 16 canopies and the extreme cases; fails above 1e-13)
 //!
 //! `fmu`, `demo` and `bench` need only a Rust toolchain (and a C linker). `report`,
