@@ -85,7 +85,13 @@ const OUT_VRS: [u32; 3] = [vr::V, vr::x, vr::F_D];
 /// One master-loop step: doStep, then the three reads.
 #[inline]
 fn master_step(fmu: &mut Fmu, t: f64, h: f64, out: &mut [f64; 3]) {
-    let s = fmu.do_step(t, h) | fmu.get_reals(&OUT_VRS, out);
+    step_and_read(fmu, t, h, &OUT_VRS, out);
+}
+
+/// doStep, then fmi2GetReal of the three values `vrs`.
+#[inline]
+fn step_and_read(fmu: &mut Fmu, t: f64, h: f64, vrs: &[u32; 3], out: &mut [f64; 3]) {
+    let s = fmu.do_step(t, h) | fmu.get_reals(vrs, out);
     debug_assert_eq!(s, 0);
     black_box(out);
 }
@@ -126,12 +132,17 @@ fn batch(api: &Api, t0: f64, n: u64) -> (Vec<Fmu<'_>>, usize) {
 /// Times `n` master-loop steps of size `h` from `t0` (reached by one untimed step), over a
 /// batch of fresh instances so that even a few steps per instance make a long timed loop.
 fn phase(api: &Api, t0: f64, h: f64, n: u64) -> (Duration, u64) {
+    phase_reading(api, t0, h, n, &OUT_VRS)
+}
+
+/// [`phase`] for any FMU, reading the three values `vrs` after each step.
+fn phase_reading(api: &Api, t0: f64, h: f64, n: u64, vrs: &[u32; 3]) -> (Duration, u64) {
     let (mut fmus, batch) = batch(api, t0, n);
     let mut out = [0.0; 3];
     timed(|| {
         for fmu in &mut fmus {
             for k in 0..n {
-                master_step(fmu, t0 + k as f64 * h, h, &mut out);
+                step_and_read(fmu, t0 + k as f64 * h, h, vrs, &mut out);
             }
         }
         n * batch as u64
@@ -229,8 +240,16 @@ fn main() {
     let force_library = unsafe { libloading::Library::new(&force_lib) }
         .unwrap_or_else(|e| panic!("cannot load {force_lib}: {e} (run `cargo xtask fmu` first)"));
     let force_api = Api::load_model(&force_library, parachute::force_description::GUID);
-    let steps =
-        2 * HS.len() + 3 + 2 + 2 * CANOPIES.len() + DTS.len() + TOLS.len() + SPANS.len() + 2;
+    let reference_dir = std::env::var_os("REFERENCE_FMUS").map(PathBuf::from);
+    let steps = 2 * HS.len()
+        + 3
+        + 2
+        + 2 * CANOPIES.len()
+        + DTS.len()
+        + TOLS.len()
+        + SPANS.len()
+        + 2
+        + reference_dir.as_ref().map_or(0, |_| REFERENCE_FMUS.len());
     let mut b = Bench {
         h: Harness {
             budget: Duration::from_millis(if quick { 30 } else { 600 }),
@@ -244,6 +263,9 @@ fn main() {
     };
     let (post_1e3, fill_1e3, _, plain) = master_loop(&mut b);
     let force_post = force_loop(&mut b, &force_api, post_1e3, plain);
+    let reference = reference_dir.map_or_else(Vec::new, |dir| {
+        reference_loop(&mut b, &dir, plain, post_1e3)
+    });
     let summary = target_run(&mut b, post_1e3);
     full_runs(&mut b);
     let csv = work_precision(&mut b);
@@ -254,6 +276,7 @@ fn main() {
         fill_1e3,
         force_post,
         init,
+        reference,
     };
     goals(&mut b.md, &g, &summary);
     write_outputs(&out_dir, &b.md, &csv, &summary);
@@ -432,6 +455,66 @@ fn force_loop(b: &mut Bench, api: &Api, post_1e3: f64, euler: f64) -> f64 {
     // the same machine measured Parachute's step after inflation at 29.5 ns
     writeln!(md, "The ratio to the Euler step depends on the CPU: that loop is one chain of dependent multiplications, bound by their latency, while an FMU step is hundreds of mostly independent instructions, bound by how many the CPU issues per cycle. Parachute's own step after inflation, measured at 6.1 Euler steps where the target was set, costs {:.1} here. In units of that step, which the target was 60 / 29.5 = 2.03 of, ParachuteForce's step costs {:.2}.\n", post_1e3 / euler, post.median / post_1e3).unwrap();
     post.median
+}
+
+/// Modelica's Reference-FMUs (C), the performance issue's point of comparison: name (file
+/// stem), instantiation token, the three values read after each step (Dahlquist: time, x,
+/// der_x; BouncingBall: h, der_h, v), and the cost in plain Euler steps the issue measured
+/// where it was filed.
+const REFERENCE_FMUS: [(&str, &str, [u32; 3], f64); 2] = [
+    (
+        "Dahlquist",
+        "{221063D2-EF4A-45FE-B954-B5BFEEA9A59B}",
+        [0, 1, 2],
+        4.9,
+    ),
+    (
+        "BouncingBall",
+        "{1AE5E10D-9521-4DE3-80B9-D0EAAA7D5AF1}",
+        [1, 2, 3],
+        5.3,
+    ),
+];
+
+/// Section 1c, only when `dir` ($REFERENCE_FMUS) holds the Reference-FMUs built as FMI 2.0
+/// shared libraries with one Euler step per doStep (benches/build_reference_fmus.sh): their
+/// master step at h = 1e-3 s from t = 0, 2000 steps, against the plain Euler step and
+/// Parachute's step after inflation (`post_1e3`), both \[ns\]. Returns each one's median.
+fn reference_loop(
+    b: &mut Bench,
+    dir: &Path,
+    plain: f64,
+    post_1e3: f64,
+) -> Vec<(&'static str, f64)> {
+    let Bench { h, md, .. } = b;
+    writeln!(md, "### Modelica's Reference-FMUs (C), built here\n").unwrap();
+    writeln!(md, "Built by benches/build_reference_fmus.sh (FMI 2.0, gcc -O2, one internal Euler step per doStep at h = 1e-3 s) and measured in this run by the same loop: fmi2DoStep, then fmi2GetReal of three values (Dahlquist: time, x, der_x; BouncingBall: h, der_h, v), 2000 steps from t = 0. Median [quartiles] per step.\n").unwrap();
+    writeln!(md, "| model | ns/step | Euler steps | Parachute's step after inflation / this |\n|---|---:|---:|---:|").unwrap();
+    let mut measured = Vec::new();
+    for (name, guid, vrs, _) in REFERENCE_FMUS {
+        let path = dir.join(format!("{name}.so"));
+        // SAFETY: a Reference-FMU's shared library is plain C with no initialisers.
+        let lib = unsafe { libloading::Library::new(&path) }
+            .unwrap_or_else(|e| panic!("cannot load {}: {e}", path.display()));
+        let api = Api::load_model(&lib, guid);
+        let s = h.measure(
+            &format!("Reference-FMUs {name}: doStep+GetReal, h = 1e-3"),
+            || phase_reading(&api, 0.0, 1e-3, 2000, &vrs),
+        );
+        writeln!(
+            md,
+            "| {name} | {:.1} [{:.1}, {:.1}] | {:.1} | {:.2} |",
+            s.median,
+            s.q1,
+            s.q3,
+            s.median / plain,
+            post_1e3 / s.median
+        )
+        .unwrap();
+        measured.push((name, s.median));
+    }
+    md.push('\n');
+    measured
 }
 
 /// Section 2, the target: a 10 s run at h = 1e-3 against Euler at dt = 1e-4.
@@ -709,6 +792,8 @@ struct Goals {
     fill_1e3: f64,
     force_post: f64,
     init: f64,
+    /// The Reference-FMUs' steps, when built here (section 1c).
+    reference: Vec<(&'static str, f64)>,
 }
 
 /// The performance issue's goals against this run, as a section put first in the results.
@@ -758,7 +843,25 @@ fn goals(md: &mut String, g: &Goals, s: &Summary) {
         g.plain
     )
     .unwrap();
+    reference_terms(&mut t, g);
     md.insert_str(0, &t);
+}
+
+/// When the Reference-FMUs were measured (section 1c): what they cost here against where the
+/// issue was filed, and the step goals in the issue's own terms, 4.0 / 4.9 of Dahlquist's step.
+fn reference_terms(t: &mut String, g: &Goals) {
+    let Some(&(_, dahlquist)) = g.reference.first() else {
+        return;
+    };
+    for (&(name, ns), (_, _, _, there)) in g.reference.iter().zip(REFERENCE_FMUS) {
+        writeln!(t, "Rebuilt and measured in this run (section \"Modelica's Reference-FMUs\"), {name} costs {:.1} Euler steps ({there} where the issue was filed).\n", ns / g.plain).unwrap();
+    }
+    let bar = 4.0 / REFERENCE_FMUS[0].3;
+    let verdict = |ns: f64| {
+        let r = ns / dahlquist;
+        format!("{r:.2}, {}", if r <= bar { "met" } else { "missed" })
+    };
+    writeln!(t, "The goal of 4.0 Euler steps was {bar:.2} of Dahlquist's step where it was set. In those terms, this run: Parachute's step after inflation {}; while filling {}; ParachuteForce's step after inflation {}.\n", verdict(g.post_1e3), verdict(g.fill_1e3), verdict(g.force_post)).unwrap();
 }
 
 fn write_outputs(out_dir: &Path, md: &str, csv: &str, s: &Summary) {
