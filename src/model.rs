@@ -861,6 +861,22 @@ impl Model for ParachuteModel {
     }
 }
 
+/// Logs the events of `tr` in the step (tau0, tau1] (times since line stretch \[s\]).
+// always: out of line it costs a filling step about 45 instructions more (callgrind)
+#[inline(always)]
+fn report_events(tr: &Trajectory, tau0: f64, tau1: f64, events: EventSink<'_>) {
+    let passed = |te: f64| tau0 < te && te <= tau1;
+    for pk in tr.peaks().iter().filter(|pk| passed(pk.t)) {
+        event_text::peak(events, pk.F_D, pk.t);
+    }
+    if passed(tr.p.t_f) {
+        event_text::filled(events, tr.p.t_f);
+    }
+    if passed(tr.t_steady) {
+        event_text::steady(events, tr.t_steady, tr.x_steady);
+    }
+}
+
 impl CoSimulation for ParachuteModel {
     /// The peaks of F_D, the end of filling t_f and the steady instant.
     fn next_event(&mut self, after: f64, t_end: f64) -> Option<f64> {
@@ -891,17 +907,10 @@ impl CoSimulation for ParachuteModel {
         }
         cs.t = t_end;
         cs.s = s;
+        // a step that starts after the last event (most of a descent) has nothing to scan
         let tr = &cs.traj;
-        let tau1 = cs.s.t;
-        let passed = |te: f64| tau0 < te && te <= tau1;
-        for pk in tr.peaks().iter().filter(|pk| passed(pk.t)) {
-            event_text::peak(events, pk.F_D, pk.t);
-        }
-        if passed(tr.p.t_f) {
-            event_text::filled(events, tr.p.t_f);
-        }
-        if passed(tr.t_steady) {
-            event_text::steady(events, tr.t_steady, tr.x_steady);
+        if tau0 < tr.t_last {
+            report_events(tr, tau0, s.t, events);
         }
         Ok(())
     }
