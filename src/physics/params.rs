@@ -122,23 +122,55 @@ pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
 /// or 2, and beta - 1) are done as products: `powf` is the costliest part of Eq. 6.
 #[inline]
 pub fn ratio_pow(r: f64, e: f64) -> f64 {
-    if e == 0.0 {
-        1.0
-    } else if e == 1.0 {
-        r
-    } else if e == 2.0 {
-        r * r
-    } else {
-        r.powf(e)
+    Power::of(e).apply(r)
+}
+
+/// The exponent e of r^e by its case (see [`ratio_pow`]): a caller that evaluates the
+/// filling law many times picks the case once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Power {
+    /// e = 0: r^e = 1.
+    Zero,
+    /// e = 1: r.
+    One,
+    /// e = 2: r·r.
+    Two,
+    /// Any other e: `powf`.
+    Real(f64),
+}
+
+impl Power {
+    #[inline]
+    pub fn of(e: f64) -> Power {
+        if e == 0.0 {
+            Power::Zero
+        } else if e == 1.0 {
+            Power::One
+        } else if e == 2.0 {
+            Power::Two
+        } else {
+            Power::Real(e)
+        }
+    }
+
+    /// r^e.
+    #[inline(always)]
+    pub fn apply(self, r: f64) -> f64 {
+        match self {
+            Power::Zero => 1.0,
+            Power::One => r,
+            Power::Two => r * r,
+            Power::Real(e) => r.powf(e),
+        }
     }
 }
 
 /// Drag area while filling, Eq. 3 with (CDA)_i: (CDA)_i + ((CDA)0 - (CDA)_i)·r^beta \[m2\] at
 /// the fraction `r` = t/t_f of the filling time.
 #[allow(non_snake_case)]
-#[inline]
-fn filling_CDA(CDA_i: f64, CDA0: f64, r: f64, beta: f64) -> f64 {
-    CDA_i + (CDA0 - CDA_i) * ratio_pow(r, beta)
+#[inline(always)]
+fn filling_CDA(CDA_i: f64, CDA0: f64, r: f64, beta: Power) -> f64 {
+    CDA_i + (CDA0 - CDA_i) * beta.apply(r)
 }
 
 /// Eq. 6 divided by m, dV/dt = g - (½·rho/m)·(CDA)(t)·V² \[m/s2\], with its constants folded:
@@ -152,7 +184,8 @@ pub struct Motion {
     half_rho_over_m: f64,
     CDA_i: f64,
     CDA0: f64,
-    beta: f64,
+    /// The inflation exponent beta by its case.
+    pub beta: Power,
     t_f: f64,
     /// 1/t_f \[1/s\].
     inv_t_f: f64,
@@ -163,17 +196,29 @@ impl Motion {
     /// (CDA)(t) \[m2\] at `t` \[s\] after line stretch (Eq. 3; (CDA)0 from t_f on).
     #[inline]
     pub fn CDA(&self, t: f64) -> f64 {
-        if t >= self.t_f {
-            self.CDA0
-        } else {
-            filling_CDA(self.CDA_i, self.CDA0, t.max(0.0) * self.inv_t_f, self.beta)
-        }
+        self.CDA_with(t, self.beta)
     }
 
     /// dV/dt \[m/s2\] at `t` \[s\] and velocity `V` \[m/s\] (Eq. 5 with Eq. 3 and 4).
     #[inline]
     pub fn accel(&self, t: f64, V: f64) -> f64 {
-        self.g - self.half_rho_over_m * self.CDA(t) * V * V
+        self.accel_with(t, V, self.beta)
+    }
+
+    /// [`Motion::accel`] with beta's case given: called with a constant case (see
+    /// `Trajectory`'s `with_rhs!`), the test of the case leaves each evaluation.
+    #[inline(always)]
+    pub fn accel_with(&self, t: f64, V: f64, beta: Power) -> f64 {
+        self.g - self.half_rho_over_m * self.CDA_with(t, beta) * V * V
+    }
+
+    #[inline(always)]
+    fn CDA_with(&self, t: f64, beta: Power) -> f64 {
+        if t >= self.t_f {
+            self.CDA0
+        } else {
+            filling_CDA(self.CDA_i, self.CDA0, t.max(0.0) * self.inv_t_f, beta)
+        }
     }
 }
 
@@ -308,7 +353,12 @@ impl Sizing {
         if t >= t_f {
             self.CDA0
         } else {
-            filling_CDA(self.CDA_i, self.CDA0, t.max(0.0) / t_f, self.beta)
+            filling_CDA(
+                self.CDA_i,
+                self.CDA0,
+                t.max(0.0) / t_f,
+                Power::of(self.beta),
+            )
         }
     }
 
@@ -431,7 +481,7 @@ impl Parachute {
             half_rho_over_m: 0.5 * self.rho / self.m,
             CDA_i: self.CDA_i,
             CDA0: self.CDA0,
-            beta: self.beta,
+            beta: Power::of(self.beta),
             t_f: self.t_f,
             inv_t_f: 1.0 / self.t_f,
         }

@@ -7,7 +7,28 @@
 
 use super::closed_form::{ConstantDragDescent, VX};
 use super::dopri::{self, Node, SolverError, Tolerance, Y};
-use super::params::{ratio_pow, Motion, Parachute};
+use super::params::{ratio_pow, Motion, Parachute, Power};
+
+/// `$body` with `$rhs` bound to Eq. 6 as a first-order system (V', x') = (dV/dt, V) of the
+/// [`Motion`] `$motion`, beta's case of the filling law matched once, outside `$body`:
+/// each arm's closure has its case as a constant, so the six evaluations of a
+/// Dormand-Prince step do not test it again.
+macro_rules! with_rhs {
+    ($motion:expr, |$rhs:ident| $body:expr) => {{
+        let motion: &Motion = $motion;
+        match motion.beta {
+            Power::Zero => with_rhs!(@arm motion, Power::Zero, $rhs, $body),
+            Power::One => with_rhs!(@arm motion, Power::One, $rhs, $body),
+            Power::Two => with_rhs!(@arm motion, Power::Two, $rhs, $body),
+            real => with_rhs!(@arm motion, real, $rhs, $body),
+        }
+    }};
+    (@arm $motion:ident, $beta:expr, $rhs:ident, $body:expr) => {{
+        let beta = $beta;
+        let $rhs = |t: f64, y: &Y| [$motion.accel_with(t, y[0], beta), y[0]];
+        $body
+    }};
+}
 
 /// Default relative tolerance of the filling-phase integration.
 pub const DEFAULT_RTOL: f64 = 1e-12;
@@ -86,13 +107,19 @@ impl Trajectory {
     /// Integrates the filling phase of `p` at relative tolerance `rtol` and locates the events.
     pub fn new(p: Parachute, rtol: f64) -> Result<Trajectory, SolverError> {
         let motion = p.motion();
-        let rhs = |t: f64, y: &Y| [motion.accel(t, y[0]), y[0]];
         let v_scale = p.V0.max(p.V_t);
         let tol = Tolerance {
             rtol,
             atol: [rtol * 1e-3 * v_scale, rtol * 1e-3 * v_scale * p.t_f],
         };
-        let nodes = dopri::integrate(&rhs, 0.0, [p.V0, 0.0], p.t_f, &tol, MAX_STEPS)?;
+        let nodes = with_rhs!(&motion, |rhs| dopri::integrate(
+            &rhs,
+            0.0,
+            [p.V0, 0.0],
+            p.t_f,
+            &tol,
+            MAX_STEPS
+        ))?;
         // integrate returns the initial node at least
         let Some(end) = nodes.last() else {
             return Err(SolverError::StepSizeUnderflow { t: 0.0 });
@@ -156,9 +183,13 @@ impl Trajectory {
         if t == node.t {
             return node.y;
         }
-        let motion = &self.motion;
-        let rhs = |t: f64, y: &Y| [motion.accel(t, y[0]), y[0]];
-        dopri::advance(&rhs, node.t, &node.y, &node.dy, t - node.t)
+        with_rhs!(&self.motion, |rhs| dopri::advance(
+            &rhs,
+            node.t,
+            &node.y,
+            &node.dy,
+            t - node.t
+        ))
     }
 
     fn find_peaks(&self) -> Vec<Peak> {
