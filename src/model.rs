@@ -129,13 +129,23 @@ struct Cs {
     s: Sample,
     /// The node interval of the last sample (a forward march pays no search).
     cursor: usize,
+    /// The first event instant after `t`, since line stretch \[s\]
+    /// ([`Trajectory::next_event_after`]).
+    next_event: f64,
 }
 
 impl Cs {
     fn new(traj: Trajectory, start_time: f64, t: f64) -> Cs {
         let mut cursor = 0;
         let s = traj.sample(t - start_time, &mut cursor);
-        Cs { traj, t, s, cursor }
+        let next_event = traj.next_event_after(t - start_time);
+        Cs {
+            traj,
+            t,
+            s,
+            cursor,
+            next_event,
+        }
     }
 
     fn point(&self) -> Point {
@@ -907,10 +917,10 @@ impl CoSimulation for ParachuteModel {
         }
         cs.t = t_end;
         cs.s = s;
-        // a step that starts after the last event (most of a descent) has nothing to scan
-        let tr = &cs.traj;
-        if tau0 < tr.t_last {
-            report_events(tr, tau0, s.t, events);
+        // a step that ends before the next event (most steps) has nothing to scan
+        if s.t >= cs.next_event {
+            report_events(&cs.traj, tau0, s.t, events);
+            cs.next_event = cs.traj.next_event_after(s.t);
         }
         Ok(())
     }

@@ -156,6 +156,17 @@ impl Trajectory {
         &self.peaks
     }
 
+    /// The first event instant (an interior peak of F_D, t_f or t_steady) after `tau` \[s\]
+    /// since line stretch, or infinity after the last: a step that ends before it has no
+    /// event to report.
+    pub fn next_event_after(&self, tau: f64) -> f64 {
+        let peaks = self.peaks.iter().map(|pk| pk.t);
+        peaks
+            .chain([self.p.t_f, self.t_steady])
+            .filter(|&te| te > tau)
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// dF_D/dt divided by ½·rho·V [N/s per (kg/m3·m/s)]: its sign is the sign of dF_D/dt.
     /// Uses the filling law's left limit at t = t_f.
     fn shock_indicator(&self, t: f64, V: f64) -> f64 {
@@ -351,6 +362,20 @@ mod tests {
         let b = tr.sample(tf, &mut 0);
         assert!((a.V - b.V).abs() < 1e-9 * b.V);
         assert!((a.x - b.x).abs() < 1e-9 * b.x);
+    }
+
+    /// The events in time order: the peak, t_f, t_steady, then none; an event at `tau`
+    /// itself is not after it.
+    #[test]
+    fn the_next_event_after_each_event_is_the_following_one() {
+        let tr = traj(Inputs::default());
+        let (pk, t_f, t_steady) = (tr.peaks()[0].t, tr.p.t_f, tr.t_steady);
+        assert!(0.0 < pk && pk < t_f && t_f < t_steady);
+        assert_eq!(tr.next_event_after(0.0), pk);
+        assert_eq!(tr.next_event_after(pk), t_f);
+        assert_eq!(tr.next_event_after(0.5 * (pk + t_f)), t_f);
+        assert_eq!(tr.next_event_after(t_f), t_steady);
+        assert_eq!(tr.next_event_after(t_steady), f64::INFINITY);
     }
 
     #[test]
