@@ -97,9 +97,6 @@ pub struct Trajectory {
     pub t_steady: f64,
     /// Distance travelled until t_steady (the paper's steady distance) \[m\].
     pub x_steady: f64,
-    /// The later of t_f and t_steady \[s\]: no event (peak, end of filling, steady
-    /// instant) falls after it, as the peaks fall during filling.
-    pub t_last: f64,
 }
 
 #[allow(non_snake_case)]
@@ -140,7 +137,6 @@ impl Trajectory {
             post,
             t_steady,
             x_steady,
-            t_last: t_steady.max(p.t_f),
         };
         tr.peaks = tr.find_peaks();
         Ok(tr)
@@ -340,7 +336,8 @@ impl Trajectory {
     /// The shock over the whole descent (at t = t_steady or t_f, whichever is later: F_D is
     /// monotone after t_f).
     pub fn opening_shock(&self) -> Shock {
-        self.shock(&self.sample(self.t_last, &mut 0))
+        let t = self.t_steady.max(self.p.t_f);
+        self.shock(&self.sample(t, &mut 0))
     }
 }
 
