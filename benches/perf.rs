@@ -19,7 +19,7 @@ mod host;
 use host::{Api, Fmu};
 use parachute::model_description::vr;
 use parachute::physics::{Inputs, Parachute, CANOPIES};
-use parachute::reference::{fixed_step, rk4::Reference, Events};
+use parachute_validation::reference::{fixed_step, rk4::Reference, Events};
 use std::fmt::Write as _;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};

@@ -158,10 +158,10 @@ impl<'a> Now<'a> {
     #[inline(always)]
     fn output(&self, r: u32) -> Option<f64> {
         let el = self.el;
-        // Only t_ls and t_f read the line stretch (zeros while stowed). Copying it out of its
-        // Option before the match, for every value asked for, cost the outputs of a master's
-        // hot path (F_x, F_y, F_z, F_D) about ten instructions each, a tenth of fmi2GetReal
-        // (callgrind).
+        // Only t_ls and t_f read the line stretch (zeros while stowed), so it is read in
+        // their arms: copied out of its Option before the match, it would be copied for
+        // every value asked for, the outputs of a master's hot path (F_x, F_y, F_z, F_D)
+        // among them.
         let ls = |field: fn(&LineStretch) -> f64| el.deployed.as_ref().map_or(0.0, field);
         Some(match r {
             vr::F_x => self.F[0],

@@ -18,9 +18,9 @@ pub mod force_description;
 pub mod force_model;
 pub mod model;
 pub mod model_description;
-pub mod paper;
-pub mod physics;
-pub mod reference;
+
+/// The paper's model, pure Rust: a crate of its own (crates/physics), which knows no FMI.
+pub use parachute_physics as physics;
 
 /// A hash of the sources the FMU binary is built from (src/, modelDescription/, build.rs,
 /// Cargo.toml), computed by build.rs. The binary carries it (see [`export_fmi2!`]) so that

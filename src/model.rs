@@ -872,7 +872,7 @@ impl Model for ParachuteModel {
 }
 
 /// Logs the events of `tr` in the step (tau0, tau1] (times since line stretch \[s\]).
-// always: out of line it costs a filling step about 45 instructions more (callgrind)
+// always: it runs in every filling step, where a call costs more than its body
 #[inline(always)]
 fn report_events(tr: &Trajectory, tau0: f64, tau1: f64, events: EventSink<'_>) {
     let passed = |te: f64| tau0 < te && te <= tau1;

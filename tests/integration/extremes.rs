@@ -11,7 +11,7 @@ use crate::common::host::{take_log, Api, Fmu};
 use crate::common::subject::Subject;
 use parachute::model_description::vr;
 use parachute::physics::{Inputs, Parachute};
-use parachute::reference::rk4::Reference;
+use parachute_validation::reference::rk4::Reference;
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs().max(1e-12)

@@ -1,5 +1,5 @@
 //! ParachuteForce through its C ABI (in-process): the force law against an independent
-//! derivation (src/reference's own Eqs. 2, 3 and 8), the opening shock located exactly on a
+//! derivation (crates/validation's reference own Eqs. 2, 3 and 8), the opening shock located exactly on a
 //! linear input path, line stretch and the deploy trigger, bad inputs, the declared
 //! dependencies against what the outputs really depend on, and Model Exchange: its time
 //! event, its F_max over accepted points, and the exact coupling with a vehicle ODE, which
@@ -10,7 +10,7 @@
 use crate::common::calls::serialize;
 use crate::common::host::{take_log, Api, EventInfo, Fmu};
 use parachute::force_description::{vr, DEPENDENCIES};
-use parachute::reference::{Case, Params};
+use parachute_validation::reference::{Case, Params};
 
 const RHO: f64 = 1.2;
 

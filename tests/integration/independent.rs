@@ -1,6 +1,6 @@
 //! The FMU, through its C ABI, against the independent reference: `Reference::independent`
 //! derives D0 (Eq. 8), t_f (Eq. 2), (CDA)0 and V_t itself from its own reading of Table 1
-//! (data/canopies.csv) and shares no code with src/physics. Every Table 1 canopy at the five
+//! (data/canopies.csv) and shares no code with the physics crate. Every Table 1 canopy at the five
 //! (m, V0) operating points of Tables 2-6, plus cases with a drag area at line stretch and
 //! with each override (D0, CD0, n, beta).
 //!
@@ -12,8 +12,8 @@
 use crate::common::host::{Api, Fmu};
 use parachute::model::fmi2 as e;
 use parachute::model_description::vr;
-use parachute::reference::rk4::Reference;
-use parachute::reference::{Case, Params};
+use parachute_validation::reference::rk4::Reference;
+use parachute_validation::reference::{Case, Params};
 use std::ffi::c_int;
 
 fn close(a: f64, b: f64, rel: f64) -> bool {

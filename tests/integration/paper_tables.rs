@@ -6,7 +6,7 @@
 
 use crate::common::host::{Api, Fmu};
 use parachute::model_description::vr;
-use parachute::paper::{self, Column, PaperRow};
+use parachute_validation::paper::{self, Column, PaperRow};
 
 struct Got {
     t_f: f64,

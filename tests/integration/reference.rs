@@ -1,10 +1,10 @@
 //! The physics core against the independent high-accuracy reference
-//! (`parachute::reference::rk4`: classical RK4 at a fixed step of t_f/2^14, global error
+//! (`parachute_validation::reference::rk4`: classical RK4 at a fixed step of t_f/2^14, global error
 //! about 1e-13 here, run straight through t_f with no closed form, with its own peak and
 //! steady searches by bisection). It shares no code with the core except the parameters.
 
 use parachute::physics::{Inputs, Parachute, Trajectory, CANOPIES};
-use parachute::reference::rk4::Reference;
+use parachute_validation::reference::rk4::Reference;
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs().max(1e-300)

@@ -113,7 +113,7 @@ def test_matches_the_scipy_reference(fmu_path, canopy):
     assert end["x_steady"] == pytest.approx(ref["x_s"], rel=1e-9)
 
 
-# Rows where the paper disagrees with itself (../shared/README.md, src/paper.rs).
+# Rows where the paper disagrees with itself (../shared/README.md, crates/validation/src/paper.rs).
 OUTLIERS = {(8, "a"), (9, "a")}
 
 

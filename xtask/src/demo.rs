@@ -6,7 +6,7 @@
 use crate::host::Library;
 use crate::{fmu, progress::Progress};
 use parachute::model_description::vr;
-use parachute::paper;
+use parachute_validation::paper;
 use std::fmt::Write as _;
 
 /// What the FMU reports for one case.

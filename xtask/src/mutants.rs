@@ -1,11 +1,12 @@
 //! `cargo xtask mutants [--in-diff REV | --since REV | --file GLOB ... [--re REGEX]] [-j N]` (or `--ci`:
 //! what CI runs, see [`ci`]; or `--no-run`:
 //! docs/testing.md again from the record, after docs/mutants-equivalent.txt changed): mutation testing with cargo-mutants
-//! (installed from the crates registry on first use) over the FMU crate's src/, and
+//! (installed from the crates registry on first use) over the models' src/ and the physics
+//! crate's sources ([`MUTATED`]), and
 //! docs/testing.md written from its outcomes: the score per module and every surviving mutant,
 //! each either killed since or listed in docs/mutants-equivalent.txt with why it is
 //! equivalent. `--in-diff REV` tests only the mutants of what changed since REV (what CI
-//! runs); without it the whole of src/ (the full run; docs/testing.md says how long it took).
+//! runs); without it all of them (the full run; docs/testing.md says how long it took).
 //! `--since REV` records an edit made after the record was taken at REV: the record and the
 //! equivalents are carried through `git diff REV` (a mutant of an unchanged line keeps its
 //! outcome under its new line number, one of a changed line is dropped), then the mutants of
@@ -24,6 +25,23 @@ use std::process::Command;
 
 /// The cargo-mutants release the project is measured with.
 const VERSION: &str = "27";
+
+/// The mutated packages and their sources: the models' crate and the physics crate. The
+/// validation crate (the test oracles) is not mutated: a mutant there is a wrong reference,
+/// not a wrong FMU. Each mutant runs the tests of the whole workspace (.cargo/mutants.toml),
+/// so a physics mutant meets the integration tests of the FMUs too.
+const MUTATED: [(&str, &str); 2] = [
+    ("parachute", "src"),
+    ("parachute-physics", "crates/physics/src"),
+];
+
+/// cargo-mutants' `--package` arguments for [`MUTATED`].
+fn package_args() -> Vec<&'static str> {
+    MUTATED
+        .iter()
+        .flat_map(|(p, _)| ["--package", *p])
+        .collect()
+}
 
 fn installed() -> bool {
     Command::new(crate::cargo())
@@ -54,13 +72,9 @@ fn mutate(args: &[String]) -> Result<(), String> {
     let tool = if nextest { "nextest" } else { "cargo" };
     eprintln!("xtask: cargo mutants with --test-tool {tool}");
     let status = Command::new(crate::cargo())
-        .args([
-            "mutants",
-            "--package",
-            "parachute",
-            "--no-shuffle",
-            "--output",
-        ])
+        .arg("mutants")
+        .args(package_args())
+        .args(["--no-shuffle", "--output"])
         .arg(&out)
         .arg(format!("--test-tool={tool}"))
         .args(args)
@@ -90,7 +104,7 @@ fn listed(what: &str) -> Vec<String> {
         .collect()
 }
 
-/// The module (file) of a mutant line "src/physics/params.rs:123:5: replace ...".
+/// The module (file) of a mutant line "crates/physics/src/params.rs:123:5: replace ...".
 fn module(line: &str) -> String {
     line.split(':').next().unwrap_or("").to_string()
 }
@@ -115,14 +129,14 @@ fn key(line: &str) -> String {
     line.trim().to_string()
 }
 
-/// The record of every run so far, module by module: docs/mutants-outcomes.txt, lines
-/// "<outcome> <mutant>" and "run <module> | <command> | <minutes>". A run replaces the
-/// lines of the modules it tested, so runs over different files add up.
+/// The current outcome of every recorded mutant: docs/mutants-outcomes.txt, lines
+/// `<outcome> <mutant>`. A run replaces the lines of the modules it tested, so runs over
+/// different files add up; the record keeps outcomes, not the runs that produced them.
 const OUTCOMES: &str = "docs/mutants-outcomes.txt";
 const KINDS: [&str; 4] = ["caught", "missed", "timeout", "unviable"];
 
 /// Merges the last run's outcomes into the record; returns the merged record.
-fn merge(args: &[String], seconds: f64) -> Result<String, String> {
+fn merge(args: &[String]) -> Result<String, String> {
     let path = root().join(OUTCOMES);
     let old = std::fs::read_to_string(&path).unwrap_or_default();
     let mut fresh: Vec<String> = Vec::new();
@@ -133,10 +147,6 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
         .iter()
         .map(|l| module(l.split_once(' ').map_or("", |x| x.1)))
         .collect();
-    let command = format!(
-        "cargo xtask mutants{}",
-        args.iter().map(|a| format!(" {a}")).collect::<String>()
-    );
     // a run of some mutants (--re) replaces their lines, and drops the tested modules'
     // lines of mutants the source no longer has (moved by an edit); a run of whole files
     // replaces the files' lines
@@ -153,30 +163,23 @@ fn merge(args: &[String], seconds: f64) -> Result<String, String> {
     };
     let mut lines: Vec<String> = old
         .lines()
-        .filter(|l| !l.starts_with('#') && !l.is_empty())
-        .filter(|l| match l.strip_prefix("run ") {
-            Some(r) => some || !tested.contains(r.split(" | ").next().unwrap_or("")),
-            None => {
-                let m = l.split_once(' ').map_or("", |x| x.1);
-                if some {
-                    !mutants.contains(m) && (!tested.contains(&module(m)) || current.contains(m))
-                } else {
-                    !tested.contains(&module(m))
-                }
+        .filter(|l| !l.starts_with('#') && !l.is_empty() && !l.starts_with("run "))
+        .filter(|l| {
+            let m = l.split_once(' ').map_or("", |x| x.1);
+            if some {
+                !mutants.contains(m) && (!tested.contains(&module(m)) || current.contains(m))
+            } else {
+                !tested.contains(&module(m))
             }
         })
         .map(str::to_string)
         .collect();
     lines.extend(fresh);
-    // one run line per module: a run of some mutants follows the module's earlier runs
-    for m in &tested {
-        lines.push(format!("run {m} | {command} | {:.0}", seconds / 60.0));
-    }
     lines.sort();
     // two runs of the same command (one waiting on the other's lock) leave one line
     lines.dedup();
     let text = format!(
-        "# Generated by cargo xtask mutants: every recorded mutant's outcome, and the run that\n# recorded each module (module | command | minutes). Do not edit by hand.\n{}\n",
+        "# Generated by cargo xtask mutants: every recorded mutant's outcome. Do not edit by hand.\n{}\n",
         lines.join("\n")
     );
     std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -188,7 +191,8 @@ fn existing(
     modules: &std::collections::BTreeSet<String>,
 ) -> Result<std::collections::BTreeSet<String>, String> {
     let mut list = Command::new(crate::cargo());
-    list.args(["mutants", "--list", "--package", "parachute"])
+    list.args(["mutants", "--list"])
+        .args(package_args())
         .current_dir(root());
     for m in modules {
         list.args(["--file", m]);
@@ -205,7 +209,7 @@ fn existing(
         .collect())
 }
 
-/// The mutated sources: src/**/*.rs but the test oracles (.cargo/mutants.toml).
+/// The mutated sources: every .rs file under [`MUTATED`]'s folders.
 fn sources() -> Vec<String> {
     fn walk(dir: &std::path::Path, out: &mut Vec<String>) {
         for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
@@ -218,13 +222,14 @@ fn sources() -> Vec<String> {
         }
     }
     let mut out = Vec::new();
-    walk(&root().join("src"), &mut out);
-    out.retain(|f| !f.starts_with("src/reference/") && f != "src/paper.rs");
+    for (_, dir) in MUTATED {
+        walk(&root().join(dir), &mut out);
+    }
     out.sort();
     out
 }
 
-/// The bytes a run's outcomes and their merge depend on: src/, tests/ and the record. A run
+/// The bytes a run's outcomes and their merge depend on: the sources, tests/ and the record. A run
 /// refuses to merge if they changed while cargo-mutants ran (an edit, a stash), which would
 /// record outcomes of one tree under the line numbers of another.
 fn snapshot() -> Vec<u8> {
@@ -248,6 +253,7 @@ fn snapshot() -> Vec<u8> {
     let mut out = Vec::new();
     for d in [
         "src",
+        "crates",
         "tests",
         "docs/mutants-outcomes.txt",
         "docs/mutants-equivalent.txt",
@@ -264,13 +270,13 @@ fn snapshot() -> Vec<u8> {
 
 /// docs/testing.md from the merged record; fails if a missed mutant is not a listed
 /// equivalent.
-fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
+fn write_doc(args: &[String]) -> Result<(), String> {
     let record = match args.first().map(String::as_str) {
         // --no-run: only the page from the record as it stands
         Some("--record") => {
             std::fs::read_to_string(root().join(OUTCOMES)).map_err(|e| e.to_string())?
         }
-        _ => merge(args, seconds)?,
+        _ => merge(args)?,
     };
     let of = |kind: &str| -> Vec<String> {
         record
@@ -281,15 +287,6 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     };
     let (caught, missed, timeout, unviable) =
         (of("caught"), of("missed"), of("timeout"), of("unviable"));
-    // the runs: (module, command, minutes); each command is listed once, under the table
-    let runs: Vec<(String, String, String)> = of("run")
-        .iter()
-        .filter_map(|r| {
-            let mut it = r.split(" | ");
-            let (m, cmd, min) = (it.next()?, it.next()?, it.next()?);
-            Some((m.to_string(), cmd.to_string(), min.to_string()))
-        })
-        .collect();
     let equivalent = equivalents();
     let is_equivalent = |l: &String| equivalent.iter().any(|(k, _)| *k == key(l));
     // caught, missed (not equivalent), equivalent, timed out, unviable
@@ -311,39 +308,19 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     for k in &now {
         *total.entry(module(k)).or_default() += 1;
     }
-    let mut md = String::from("# Testing: the mutation score\n\nGenerated by `cargo xtask mutants` (cargo-mutants over src/; see xtask/src/mutants.rs) from docs/mutants-outcomes.txt, where each run replaces the outcomes of the modules it tested. Do not edit by hand.\n\n");
-    writeln!(md, "| module | recorded | caught | missed | equivalent | timed out | unviable | score | runs | min |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|").unwrap();
+    let mut md = String::from("# Testing: the mutation score\n\nGenerated by `cargo xtask mutants` (cargo-mutants over src/ and crates/physics/src/; see xtask/src/mutants.rs) from docs/mutants-outcomes.txt, the current outcome of every recorded mutant. Do not edit by hand.\n\n");
+    writeln!(md, "| module | recorded | caught | missed | equivalent | timed out | unviable | score |\n|---|---:|---:|---:|---:|---:|---:|---:|").unwrap();
     let mut unrecorded = 0;
     for (m, [c, mi, eq, t, u]) in &per {
         let score = 100.0 * (*c + *t) as f64 / ((*c + *mi + *t).max(1)) as f64;
-        let mine: Vec<&(String, String, String)> = runs.iter().filter(|r| r.0 == *m).collect();
-        let min: u64 = mine.iter().filter_map(|r| r.2.parse::<u64>().ok()).sum();
         let of = total.get(m).copied().unwrap_or(0);
         unrecorded += of.saturating_sub(c + mi + eq + t + u);
         writeln!(
             md,
-            "| {m} | {} of {of} | {c} | {mi} | {eq} | {t} | {u} | {score:.1} % | {} | {min} |",
+            "| {m} | {} of {of} | {c} | {mi} | {eq} | {t} | {u} | {score:.1} % |",
             c + mi + eq + t + u,
-            mine.len()
         )
         .unwrap();
-    }
-    writeln!(
-        md,
-        "\nThe runs that recorded them (the minutes a run took, for all its modules):\n"
-    )
-    .unwrap();
-    let mut commands: Vec<(&str, &str)> =
-        runs.iter().map(|r| (r.1.as_str(), r.2.as_str())).collect();
-    commands.sort();
-    commands.dedup();
-    for (cmd, min) in commands {
-        let modules: Vec<&str> = runs
-            .iter()
-            .filter(|r| r.1 == cmd)
-            .map(|r| r.0.as_str())
-            .collect();
-        writeln!(md, "- `{cmd}` ({min} min): {}", modules.join(", ")).unwrap();
     }
     writeln!(md, "\nScore: caught and timed-out mutants (a hang counts as caught) over all but the equivalent and unviable ones (those do not compile).\n\n## Surviving mutants\n").unwrap();
     let mut unexplained = Vec::new();
@@ -376,13 +353,13 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     };
     let summary = if unrecorded == 0 {
         format!(
-            "None: every one of the {} mutants that src/ has now is recorded.",
+            "None: every one of the {} mutants that the sources have now is recorded.",
             now.len()
         )
     } else {
-        format!("{unrecorded} of the {} mutants that src/ has now: the rest of the partly recorded modules above, and {where_}.", now.len())
+        format!("{unrecorded} of the {} mutants that the sources have now: the rest of the partly recorded modules above, and {where_}.", now.len())
     };
-    writeln!(md, "\n## Not recorded yet\n\n{summary} `cargo xtask mutants --file FILE` records a module; with no arguments it runs the whole of src/ (but src/reference and src/paper.rs, the test oracles).\n\nNo mutants at all (declarations only): {}.", none.join(", ")).unwrap();
+    writeln!(md, "\n## Not recorded yet\n\n{summary} `cargo xtask mutants --file FILE` records a module; with no arguments it runs the whole of src/ and crates/physics/src/ (the validation crate, the test oracles, is not mutated).\n\nNo mutants at all (declarations only): {}.", none.join(", ")).unwrap();
     std::fs::write(root().join("docs/testing.md"), md).map_err(|e| e.to_string())?;
     if unexplained.is_empty() {
         Ok(())
@@ -395,10 +372,12 @@ fn write_doc(args: &[String], seconds: f64) -> Result<(), String> {
     }
 }
 
-/// `git diff REV` of src/ with `context` lines around each change.
+/// `git diff REV` of the mutated sources with `context` lines around each change. A file
+/// moved in is new there (no rename detection): cargo-mutants reads only `+++` paths.
 fn git_diff(rev: &str, context: &str) -> Result<String, String> {
     let out = Command::new("git")
-        .args(["diff", context, rev, "--", "src"])
+        .args(["diff", "--no-renames", context, rev, "--"])
+        .args(MUTATED.map(|(_, dir)| dir))
         .current_dir(root())
         .output()
         .map_err(|e| format!("git diff: {e}"))?;
@@ -409,7 +388,7 @@ fn git_diff(rev: &str, context: &str) -> Result<String, String> {
 }
 
 /// `--in-diff REV` and `--since REV` become cargo-mutants' `--in-diff FILE` with
-/// `git diff REV` of src/.
+/// `git diff REV` of the mutated sources.
 fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
     let Some(i) = args.iter().position(|a| a == "--in-diff" || a == "--since") else {
         return Ok(args.to_vec());
@@ -476,7 +455,11 @@ fn carry_line(hunks: &[[u32; 4]], line: u32) -> Option<u32> {
 /// A record or equivalents line carried through the change: its mutant "file:line:col:"
 /// renumbered, or None if that line changed. Lines naming no mutant stay as they are.
 fn carry(hunks: &Hunks, l: &str) -> Option<String> {
-    let at = l.find("src/").unwrap_or(l.len());
+    let at = MUTATED
+        .iter()
+        .filter_map(|(_, dir)| l.find(&format!("{dir}/")))
+        .min()
+        .unwrap_or(l.len());
     let (head, rest) = l.split_at(at);
     let mut it = rest.splitn(3, ':');
     let (Some(file), Some(line), Some(tail)) = (it.next(), it.next(), it.next()) else {
@@ -504,8 +487,8 @@ fn carry_record(rev: &str) -> Result<(), String> {
 /// 90 s baseline build.
 const CI_MUTANTS: usize = 30;
 
-/// What `cargo xtask test` runs: the mutants of the last change to src/ (the newest commit
-/// that changed src/, against its parent), the record of the newest code, which must hold
+/// What `cargo xtask test` runs: the mutants of the last change to the sources (the newest
+/// commit that changed them, against its parent), the record of the newest code, which must hold
 /// again: no mutant survives that is not listed as equivalent. A change with more than
 /// [`CI_MUTANTS`] mutants runs its first shard of that size (cargo-mutants' `--shard`).
 /// `cargo xtask mutants --ci` runs the same.
@@ -519,25 +502,28 @@ pub fn ci() -> Result<(), String> {
             .filter(|o| o.status.success())
             .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
-    let last = git(&["log", "-1", "--format=%H", "--", "src"]).unwrap_or_default();
+    let mut log = vec!["log", "-1", "--format=%H", "--"];
+    log.extend(MUTATED.map(|(_, dir)| dir));
+    let last = git(&log).unwrap_or_default();
     let Some(parent) = git(&["rev-parse", "--verify", "--quiet", &format!("{last}~1")]) else {
         // a shallow clone: no previous commit to diff against
         eprintln!(
-            "xtask: no parent of the last change to src/ here (a shallow clone?): no mutants"
+            "xtask: no parent of the last change to the sources here (a shallow clone?): no mutants"
         );
         return Ok(());
     };
     let mut args = vec!["--in-diff".to_string(), parent, "-j".into(), "2".into()];
     install()?;
     let listed = Command::new(crate::cargo())
-        .args(["mutants", "--list", "--package", "parachute"])
+        .args(["mutants", "--list"])
+        .args(package_args())
         .args(diff_args(&args)?.iter().take(2))
         .current_dir(root())
         .output()
         .map_err(|e| format!("cargo mutants --list: {e}"))?;
     let n = String::from_utf8_lossy(&listed.stdout).lines().count();
     let shards = n.div_ceil(CI_MUTANTS);
-    eprintln!("xtask: the last change to src/ ({last:.10}) has {n} mutants");
+    eprintln!("xtask: the last change to the sources ({last:.10}) has {n} mutants");
     if n == 0 {
         return Ok(());
     }
@@ -555,7 +541,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     if args.iter().any(|a| a == "--no-run") {
         // docs/testing.md from the record as it stands (after editing the equivalents)
-        return write_doc(&["--record".into()], 0.0);
+        return write_doc(&["--record".into()]);
     }
     if let Some(i) = args.iter().position(|a| a == "--since") {
         carry_record(args.get(i + 1).ok_or("--since needs a revision")?)?;
@@ -563,7 +549,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let before = snapshot();
     mutate(&diff_args(args)?)?;
     if snapshot() != before {
-        return Err("src/, tests/ or the record changed while cargo-mutants ran: nothing is recorded (run again on an unchanged tree)".into());
+        return Err("the sources, tests/ or the record changed while cargo-mutants ran: nothing is recorded (run again on an unchanged tree)".into());
     }
     if args.iter().any(|a| a == "--in-diff") {
         // a partial run: only the verdict, no rewrite of the full run's record
@@ -590,7 +576,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
             ))
         };
     }
-    write_doc(args, started.elapsed().as_secs_f64())
+    let minutes = started.elapsed().as_secs_f64() / 60.0;
+    eprintln!("xtask: mutants ran {minutes:.1} min");
+    write_doc(args)
 }
 
 #[cfg(test)]
@@ -612,10 +600,11 @@ mod tests {
             Some("caught src/a.rs:9:5: replace f -> bool with true")
         );
         assert_eq!(kept("missed src/a.rs:3:9: replace + with -"), None);
-        // another file, a run line and a comment are kept as they are
+        // another file (one under crates/ whose path ends like the changed one's too) and a
+        // comment are kept as they are
         for l in [
             "caught src/b.rs:3:1: x",
-            "run src/a.rs | cmd | 3",
+            "caught crates/physics/src/a.rs:7:5: x",
             "# src/a.rs:3",
         ] {
             assert_eq!(kept(l).as_deref(), Some(l));

@@ -1,6 +1,6 @@
 //! `cargo xtask fmu`: release builds for Linux and (cross-built with MinGW) Windows, then
 //! target/fmu/Parachute.fmu and target/fmu/ParachuteForce.fmu, each with its
-//! modelDescription.xml, binaries/linux64/<id>.so, binaries/win64/<id>.dll and
+//! modelDescription.xml, `binaries/linux64/<id>.so`, `binaries/win64/<id>.dll` and
 //! documentation/index.html; and their FMI 3.0 twins, target/fmu/3.0/Parachute.fmu and
 //! target/fmu/3.0/ParachuteForce.fmu (binaries/x86_64-linux, binaries/x86_64-windows, the
 //! modelDescription build.rs writes from the FMI 2.0 one; the same binaries).
@@ -19,7 +19,7 @@ pub struct Product {
     pub id: &'static str,
     /// The workspace package whose cdylib is the FMU's binary.
     pub package: &'static str,
-    /// That cdylib's file stem (lib<stem>.so, <stem>.dll).
+    /// That cdylib's file stem (`lib<stem>.so`, `<stem>.dll`).
     pub library: &'static str,
     /// Its modelDescription, from the workspace root.
     pub xml: &'static str,

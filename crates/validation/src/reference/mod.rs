@@ -1,7 +1,7 @@
 //! Solutions of Eq. 6 that the FMU is *measured against*; they are not used by the FMU.
 //!
 //! - [`rk4`]: an independent high-accuracy reference (classical RK4 on a fine fixed grid, no
-//!   closed form, its own event searches). It shares no code with [`crate::physics`]: with
+//!   closed form, its own event searches). It shares no code with [`parachute_physics`]: with
 //!   [`Params::derive`] it also derives D0, t_f, (CDA)0 and V_t itself from its own reading of
 //!   Table 1 (the transcribed data, data/canopies.csv, is all it shares).
 //! - [`fixed_step`]: the paper's own method (explicit integration at a fixed time step,
@@ -12,7 +12,7 @@
 pub mod fixed_step;
 pub mod rk4;
 
-use crate::physics::Parachute;
+use parachute_physics::Parachute;
 
 /// The events of one descent, as a method computes them.
 #[allow(non_snake_case)]
@@ -111,7 +111,7 @@ impl Case {
 /// This module's own reading of Table 1 (data/canopies.csv, the transcribed data): for
 /// canopy `no`, (CD0 at the middle of the range, n, beta by the class).
 fn table_1(no: i32) -> (f64, f64, f64) {
-    let row = include_str!("../../data/canopies.csv")
+    let row = include_str!("../../../../data/canopies.csv")
         .lines()
         .filter(|l| !l.starts_with('#'))
         .skip(1)

@@ -27,7 +27,7 @@ pub struct PaperRow {
 }
 
 /// The transcription, embedded so that nothing reads files at run time.
-pub const TABLES_CSV: &str = include_str!("../data/paper-tables.csv");
+pub const TABLES_CSV: &str = include_str!("../../../data/paper-tables.csv");
 
 /// All 80 rows in the paper's order.
 pub fn rows() -> Vec<PaperRow> {

@@ -180,7 +180,7 @@ pub fn partials(p: &Parachute, at: &At, sized: bool, known: Known) -> Partials {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Inputs;
+    use crate::Inputs;
 
     fn p(i: Inputs) -> Parachute {
         Parachute::new(&i).unwrap()
@@ -257,7 +257,7 @@ mod tests {
     /// second derivative leaves an error that does not shrink with h (order about 0).
     #[test]
     fn second_time_derivatives_are_the_first_ones_differentiated() {
-        use crate::physics::trajectory::{Trajectory, DEFAULT_RTOL};
+        use crate::trajectory::{Trajectory, DEFAULT_RTOL};
         for (beta, CDA_i) in CASES {
             let p = p(Inputs {
                 beta,

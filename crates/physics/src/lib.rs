@@ -1,4 +1,4 @@
-//! The physics core: pure Rust, no FFI, nothing about FMI.
+//! The physics core: pure Rust, no FFI, nothing about FMI (this crate depends on nothing).
 //!
 //! - [`canopy`]: Table 1 of the paper.
 //! - [`params`]: inputs, validation, sizing (Eq. 8), filling time (Eq. 2), drag area (Eq. 3).
@@ -8,6 +8,9 @@
 //! - [`force`]: the canopy as a force element on a vehicle (ParachuteForce).
 //! - [`derivatives`]: analytic time and parameter derivatives (output and directional
 //!   derivatives, event indicators).
+#![forbid(unsafe_code)]
+// Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).
+#![allow(non_snake_case)]
 
 pub mod canopy;
 pub mod closed_form;

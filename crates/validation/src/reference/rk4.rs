@@ -7,7 +7,7 @@
 //! last bit) on the analytic dF_D/dt and on the steady criterion, on that solution.
 
 use super::{dV_dt, is_steady, Case, Events, Params};
-use crate::physics::Parachute;
+use parachute_physics::Parachute;
 
 /// Least grid steps per filling time.
 pub const STEPS_PER_T_F: f64 = 16384.0;

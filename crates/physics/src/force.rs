@@ -367,7 +367,7 @@ fn bisect(d: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::params::{CanopyChoice, Inputs, Parachute};
+    use crate::params::{CanopyChoice, Inputs, Parachute};
 
     fn sizing() -> Sizing {
         let c = CanopyChoice {

@@ -8,7 +8,7 @@
 //! paper describes it, not tuned.
 
 use super::{dV_dt, is_steady, Events, Params};
-use crate::physics::Parachute;
+use parachute_physics::Parachute;
 
 /// The result of one fixed-step run.
 #[allow(non_snake_case)]
@@ -88,8 +88,8 @@ pub fn run_observed(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Inputs;
     use crate::reference::rk4::Reference;
+    use parachute_physics::Inputs;
 
     /// Forward Euler converges at first order: the least-squares slope of log(error) against
     /// log(dt) over dt = 1e-3 ... 6.25e-5 (five halvings) is 1 to within 0.1 for F_max and

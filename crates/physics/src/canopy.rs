@@ -116,7 +116,7 @@ mod tests {
     /// cells (rows 1-7 slotted, 8-16 solid textile).
     #[test]
     fn transcription_matches_the_paper() {
-        let printed = include_str!("../../data/paper-table1.txt");
+        let printed = include_str!("../../../data/paper-table1.txt");
         let rows: Vec<Vec<&str>> = printed
             .lines()
             .filter(|l| !l.starts_with('#'))
