@@ -1,8 +1,9 @@
 //! Reads each model's modelDescription (the single source of truth for its variables; see
 //! `MODELS`), checks its ModelStructure and its Canopy items, and generates
 //! `$OUT_DIR/<module>.rs`: the GUID, the model identifier, the log categories, the variable
-//! table, one value reference and one start value constant per variable, the enumeration
-//! items and the `DESCRIPTION` the FMI layer reads. Code that names a variable the XML lacks
+//! table, one value reference and one start value constant per variable, the parameters as
+//! one record (`Params`: so a model writes no field, getter, setter or state code for them),
+//! the enumeration items and the `DESCRIPTION` the FMI layer reads. Code that names a variable the XML lacks
 //! fails to compile. The Canopy items are checked against Table 1 as the physics crate has it.
 
 #[path = "build/fmi3.rs"]
@@ -624,6 +625,18 @@ struct Variables {
     derivatives: BTreeSet<usize>,
     outputs: BTreeSet<usize>,
     initial_unknowns: BTreeSet<usize>,
+    /// The parameters (causality="parameter"), in XML order, for the generated `Params`
+    params: Vec<Param>,
+}
+
+/// One parameter of the generated `Params` record.
+struct Param {
+    /// Its Rust name (the field and the vr:: and start:: constants).
+    id: String,
+    /// Its base type (Real, Integer, an Enumeration too, or Boolean) and the Rust type of
+    /// its values (also the name of the state writer's method).
+    ty: (&'static str, &'static str),
+    description: String,
 }
 
 /// The base type, its element and the Rust type of a variable's values.
@@ -772,6 +785,21 @@ impl Variables {
         .unwrap();
         let id = ident(&v.name);
         let doc = v.description.as_deref().unwrap_or("");
+        if causality == "parameter" {
+            self.params.push(Param {
+                id: id.clone(),
+                ty: match rust_ty {
+                    "f64" => ("Real", "f64"),
+                    "i32" => ("Integer", "i32"),
+                    "bool" => ("Boolean", "bool"),
+                    _ => fail(format!(
+                        "{}: a {ty} parameter has no place in Params",
+                        v.name
+                    )),
+                },
+                description: doc.to_string(),
+            });
+        }
         writeln!(self.vrs, "    /// `{}`: {doc}", v.name).unwrap();
         writeln!(self.vrs, "    pub const {id}: u32 = {};", v.value_reference).unwrap();
         if let Some(s) = &el.start {
@@ -800,8 +828,115 @@ impl Variables {
             self.starts
         )
         .unwrap();
+        out.push_str(&params_items(&self.params));
         out
     }
+}
+
+/// The generated `Params` (see [`params_items`]) around its field list.
+const PARAMS: &str = "
+/// The parameters of the XML (causality=\"parameter\"), in XML order, as the user set them.
+/// What a value may be is the layer's to check (the XML's range) and the model's (its
+/// physics): `Params` only holds it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[allow(non_snake_case)]
+pub struct Params {
+@FIELDS@}
+
+/// A parameter's value, by its base type (an Enumeration is an Integer).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+#[allow(dead_code, clippy::match_single_binding)]
+impl Params {
+    /// The start values of the XML.
+    pub const START: Params = Params {
+@START@    };
+@ACCESS@
+    /// Writes every parameter, in XML order: its part of the serialized state.
+    pub fn save(&self, w: &mut Writer) {
+@SAVE@    }
+
+    /// Reads every parameter in the order [`Params::save`] writes them and hands each to
+    /// `set`, which checks and keeps it.
+    pub fn load(
+        r: &mut Reader<'_>,
+        mut set: impl FnMut(u32, Value) -> Result<(), ReadError>,
+    ) -> Result<(), ReadError> {
+@LOAD@        Ok(())
+    }
+}
+";
+
+/// The value of a parameter of one base type by value reference, to read and to set.
+const ACCESS: &str = "
+    /// The @TY@ parameter with value reference `r`; None if `r` is not one.
+    #[inline]
+    pub fn @GET@(&self, r: u32) -> Option<@RUST@> {
+        Some(match r {
+@ARMS@            _ => return None,
+        })
+    }
+
+    /// Where the @TY@ parameter with value reference `r` is kept; None if `r` is not one.
+    #[inline]
+    pub fn @GET@_mut(&mut self, r: u32) -> Option<&mut @RUST@> {
+        Some(match r {
+@MUT_ARMS@            _ => return None,
+        })
+    }
+";
+
+/// `Params`, the parameters of the XML as one record (the [`PARAMS`] template): the
+/// struct with its start values, the value of each by value reference, and its part of the
+/// serialized state.
+fn params_items(params: &[Param]) -> String {
+    let each = |f: &dyn Fn(&Param) -> String| params.iter().map(f).collect::<String>();
+    let mut access = String::new();
+    for (ty, rust_ty, get) in [
+        ("Real", "f64", "real"),
+        ("Integer", "i32", "integer"),
+        ("Boolean", "bool", "boolean"),
+    ] {
+        let mine: Vec<&Param> = params.iter().filter(|p| p.ty.0 == ty).collect();
+        let arms = |value: &str| -> String {
+            let arm = |p: &&Param| format!("            vr::{0} => {value}self.{0},\n", p.id);
+            mine.iter().map(arm).collect()
+        };
+        access += &ACCESS
+            .replace("@MUT_ARMS@", &arms("&mut "))
+            .replace("@ARMS@", &arms(""))
+            .replace("@TY@", ty)
+            .replace("@GET@", get)
+            .replace("@RUST@", rust_ty);
+    }
+    PARAMS
+        .replace(
+            "@FIELDS@",
+            &each(&|p| format!("    /// {}\n    pub {}: {},\n", p.description, p.id, p.ty.1)),
+        )
+        .replace(
+            "@START@",
+            &each(&|p| format!("        {0}: start::{0},\n", p.id)),
+        )
+        .replace("@ACCESS@", &access)
+        .replace(
+            "@SAVE@",
+            &each(&|p| format!("        w.{}(self.{});\n", p.ty.1, p.id)),
+        )
+        .replace(
+            "@LOAD@",
+            &each(&|p| {
+                format!(
+                    "        set(vr::{}, Value::{}(r.{}()?))?;\n",
+                    p.id, p.ty.0, p.ty.1
+                )
+            }),
+        )
 }
 
 /// The rules of the standard (and of fmpy's validator) for one variable.

@@ -12,10 +12,10 @@ use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
     load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
-use crate::fmi::vars::Description;
-use crate::force_description::{start, vr, DESCRIPTION};
+use crate::fmi::vars::{Description, VarType};
+use crate::force_description::{start, vr, Params, Value, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch, Stage};
-use crate::physics::params::{non_negative, positive, CanopyChoice, Sizing};
+use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError, Sizing};
 use crate::physics::Canopy;
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process. The
@@ -29,50 +29,8 @@ pub mod fmi3 {
     crate::export_fmi3!(in_process super::ParachuteForceModel: CoSimulation, ModelExchange);
 }
 
-/// The parameters as the user set them.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Params {
-    canopy: i32,
-    /// The Integer view of the canopy (0: use `canopy`).
-    canopy_no: i32,
-    m: f64,
-    V_s: f64,
-    rho_s: f64,
-    g: f64,
-    use_D0: bool,
-    D0_user: f64,
-    use_CD0: bool,
-    CD0_user: f64,
-    use_n: bool,
-    n_user: f64,
-    use_beta: bool,
-    beta_user: f64,
-    CDA_i: f64,
-}
-
+/// What the parameters (the generated record, as the user set them) give the physics.
 impl Params {
-    /// The start values of ParachuteForce.xml.
-    fn start() -> Self {
-        Params {
-            canopy: start::canopy,
-            canopy_no: start::canopy_no,
-            m: start::m,
-            V_s: start::V_s,
-            rho_s: start::rho_s,
-            g: start::g,
-            use_D0: start::use_D0,
-            D0_user: start::D0_user,
-            use_CD0: start::use_CD0,
-            CD0_user: start::CD0_user,
-            use_n: start::use_n,
-            n_user: start::n_user,
-            use_beta: start::use_beta,
-            beta_user: start::beta_user,
-            CDA_i: start::CDA_i,
-        }
-    }
-
-    /// The sized canopy (Table 1, the overrides, Eq. 8).
     fn sizing(&self) -> Result<Sizing, String> {
         let c = CanopyChoice {
             canopy: if self.canopy_no != 0 {
@@ -273,32 +231,14 @@ impl ParachuteForceModel {
     /// A parameter or input as stored (None: an output or calculated parameter).
     #[inline]
     fn stored(&self, r: u32) -> Option<f64> {
-        let (p, d) = (&self.params, &self.drive);
+        let d = &self.drive;
         Some(match r {
-            vr::m => p.m,
-            vr::V_s => p.V_s,
-            vr::rho_s => p.rho_s,
-            vr::g => p.g,
-            vr::D0_user => p.D0_user,
-            vr::CD0_user => p.CD0_user,
-            vr::n_user => p.n_user,
-            vr::beta_user => p.beta_user,
-            vr::CDA_i => p.CDA_i,
             vr::v_x => d.v[0],
             vr::v_y => d.v[1],
             vr::v_z => d.v[2],
             vr::rho => d.rho,
-            _ => return None,
+            _ => return self.params.real(r),
         })
-    }
-
-    fn set_canopy(&mut self, r: u32, v: i32) -> Result<(), String> {
-        match r {
-            vr::canopy => self.params.canopy = Canopy::checked(v)?,
-            vr::canopy_no => self.params.canopy_no = Canopy::checked_no(v)?,
-            _ => return Err(format!("Integer value reference {r} is not settable")),
-        }
-        Ok(())
     }
 
     /// Reads the element of a serialized state and checks it against the run that could
@@ -360,12 +300,24 @@ fn interface_code(i: Option<Interface>) -> u32 {
     }
 }
 
+/// The physics' rule for the value of Real parameter `r` (the layer has checked the XML's
+/// range, which cannot say "> 0").
+fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
+    match r {
+        vr::CDA_i => non_negative("CDA_i", v),
+        _ => positive(
+            (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name),
+            v,
+        ),
+    }
+}
+
 impl Model for ParachuteForceModel {
     const DESCRIPTION: &'static Description = &DESCRIPTION;
 
     fn new() -> Self {
         ParachuteForceModel {
-            params: Params::start(),
+            params: Params::START,
             drive: Drive::start(),
             start_time: 0.0,
             t: 0.0,
@@ -473,9 +425,10 @@ impl Model for ParachuteForceModel {
     }
 
     fn get_integer(&mut self, r: u32) -> Result<i32, String> {
+        if let Some(v) = self.params.integer(r) {
+            return Ok(v);
+        }
         match r {
-            vr::canopy => Ok(self.params.canopy),
-            vr::canopy_no => Ok(self.params.canopy_no),
             vr::phase => {
                 let mut slot = None;
                 let now = self.now(&mut slot)?;
@@ -486,53 +439,47 @@ impl Model for ParachuteForceModel {
     }
 
     fn get_boolean(&mut self, r: u32) -> Result<bool, String> {
-        let p = &self.params;
-        match r {
-            vr::use_D0 => Ok(p.use_D0),
-            vr::use_CD0 => Ok(p.use_CD0),
-            vr::use_n => Ok(p.use_n),
-            vr::use_beta => Ok(p.use_beta),
-            vr::deploy => Ok(self.drive.deploy),
-            _ => Err(format!("Boolean value reference {r} has no value")),
+        match self.params.boolean(r) {
+            Some(v) => Ok(v),
+            None if r == vr::deploy => Ok(self.drive.deploy),
+            None => Err(format!("Boolean value reference {r} has no value")),
         }
     }
 
     #[inline(always)]
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
-        let e = |e: crate::physics::ParamError| e.to_string();
-        let (p, d) = (&mut self.params, &mut self.drive);
+        let e = |e: ParamError| e.to_string();
+        let d = &mut self.drive;
         match r {
-            vr::m => p.m = positive("m", v).map_err(e)?,
-            vr::V_s => p.V_s = positive("V_s", v).map_err(e)?,
-            vr::rho_s => p.rho_s = positive("rho_s", v).map_err(e)?,
-            vr::g => p.g = positive("g", v).map_err(e)?,
-            vr::D0_user => p.D0_user = positive("D0_user", v).map_err(e)?,
-            vr::CD0_user => p.CD0_user = positive("CD0_user", v).map_err(e)?,
-            vr::n_user => p.n_user = positive("n_user", v).map_err(e)?,
-            vr::beta_user => p.beta_user = positive("beta_user", v).map_err(e)?,
-            vr::CDA_i => p.CDA_i = non_negative("CDA_i", v).map_err(e)?,
             vr::v_x => d.v[0] = v,
             vr::v_y => d.v[1] = v,
             vr::v_z => d.v[2] = v,
             vr::rho => d.rho = non_negative("rho", v).map_err(e)?,
-            _ => return Err(format!("Real value reference {r} is not settable")),
+            _ => {
+                let slot = self.params.real_mut(r);
+                *slot.ok_or_else(|| format!("Real value reference {r} is not settable"))? =
+                    checked_real(r, v).map_err(e)?;
+            }
         }
         Ok(())
     }
 
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
-        self.set_canopy(r, v)
+        let slot = self.params.integer_mut(r);
+        *slot.ok_or_else(|| format!("Integer value reference {r} is not settable"))? =
+            if r == vr::canopy {
+                Canopy::checked(v)?
+            } else {
+                Canopy::checked_no(v)?
+            };
+        Ok(())
     }
 
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
-        let p = &mut self.params;
-        match r {
-            vr::use_D0 => p.use_D0 = v,
-            vr::use_CD0 => p.use_CD0 = v,
-            vr::use_n => p.use_n = v,
-            vr::use_beta => p.use_beta = v,
-            vr::deploy => self.drive.deploy = v,
-            _ => return Err(format!("Boolean value reference {r} is not settable")),
+        match self.params.boolean_mut(r) {
+            Some(slot) => *slot = v,
+            None if r == vr::deploy => self.drive.deploy = v,
+            None => return Err(format!("Boolean value reference {r} is not settable")),
         }
         Ok(())
     }
@@ -561,22 +508,7 @@ impl Model for ParachuteForceModel {
     }
 
     fn save(&self, w: &mut Writer) {
-        let p = &self.params;
-        w.i32(p.canopy);
-        w.i32(p.canopy_no);
-        for v in [p.m, p.V_s, p.rho_s, p.g] {
-            w.f64(v);
-        }
-        for (b, v) in [
-            (p.use_D0, p.D0_user),
-            (p.use_CD0, p.CD0_user),
-            (p.use_n, p.n_user),
-            (p.use_beta, p.beta_user),
-        ] {
-            w.bool(b);
-            w.f64(v);
-        }
-        w.f64(p.CDA_i);
+        self.params.save(w);
         let d = &self.drive;
         for v in d.v.iter().chain([&d.rho]).chain(&d.dv).chain([&d.drho]) {
             w.f64(*v);
@@ -601,21 +533,11 @@ impl Model for ParachuteForceModel {
 
     fn load(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
         let mut m = ParachuteForceModel::new();
-        m.set_integer(vr::canopy, r.i32()?)?;
-        m.set_integer(vr::canopy_no, r.i32()?)?;
-        for v in [vr::m, vr::V_s, vr::rho_s, vr::g] {
-            load_real(&mut m, v, r.f64()?)?;
-        }
-        for (b, v) in [
-            (vr::use_D0, vr::D0_user),
-            (vr::use_CD0, vr::CD0_user),
-            (vr::use_n, vr::n_user),
-            (vr::use_beta, vr::beta_user),
-        ] {
-            m.set_boolean(b, r.bool()?)?;
-            load_real(&mut m, v, r.f64()?)?;
-        }
-        load_real(&mut m, vr::CDA_i, r.f64()?)?;
+        Params::load(r, |vr, v| match v {
+            Value::Real(x) => load_real(&mut m, vr, x),
+            Value::Integer(i) => m.set_integer(vr, i),
+            Value::Boolean(b) => m.set_boolean(vr, b),
+        })?;
         for v in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
             load_real(&mut m, v, r.f64()?)?;
         }

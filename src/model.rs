@@ -11,10 +11,10 @@ use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
     load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
-use crate::fmi::vars::Description;
-use crate::model_description::{start, vr, DESCRIPTION};
+use crate::fmi::vars::{Description, VarType};
+use crate::model_description::{vr, Params, Value, DESCRIPTION};
 use crate::physics::derivatives::{partials, shock_indicator, time_derivs, At, Known, TimeDerivs};
-use crate::physics::params::{non_negative, positive, steady_factor};
+use crate::physics::params::{non_negative, positive, steady_factor, ParamError};
 use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
 
@@ -30,53 +30,8 @@ pub mod fmi3 {
     crate::export_fmi3!(in_process super::ParachuteModel: CoSimulation, ModelExchange);
 }
 
-/// The parameter values as the user set them (before overrides are resolved).
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Params {
-    canopy: i32,
-    /// The Integer view of the canopy (0: use `canopy`), for importers without Enumerations.
-    canopy_no: i32,
-    m: f64,
-    V0: f64,
-    V_s: f64,
-    rho: f64,
-    g: f64,
-    SF: f64,
-    use_D0: bool,
-    D0_user: f64,
-    use_CD0: bool,
-    CD0_user: f64,
-    use_n: bool,
-    n_user: f64,
-    use_beta: bool,
-    beta_user: f64,
-    CDA_i: f64,
-}
-
+/// What the parameters (the generated record, as the user set them) give the physics.
 impl Params {
-    /// The start values of modelDescription.xml.
-    fn start() -> Self {
-        Params {
-            canopy: start::canopy,
-            canopy_no: start::canopy_no,
-            m: start::m,
-            V0: start::V0,
-            V_s: start::V_s,
-            rho: start::rho,
-            g: start::g,
-            SF: start::SF,
-            use_D0: start::use_D0,
-            D0_user: start::D0_user,
-            use_CD0: start::use_CD0,
-            CD0_user: start::CD0_user,
-            use_n: start::use_n,
-            n_user: start::n_user,
-            use_beta: start::use_beta,
-            beta_user: start::beta_user,
-            CDA_i: start::CDA_i,
-        }
-    }
-
     fn inputs(&self) -> Inputs {
         Inputs {
             canopy: if self.canopy_no != 0 {
@@ -533,15 +488,6 @@ impl ParachuteModel {
         self.phase = Phase::Setup(None);
     }
 
-    fn set_canopy(&mut self, r: u32, v: i32) -> Result<(), String> {
-        match r {
-            vr::canopy => self.params.canopy = Canopy::checked(v)?,
-            vr::canopy_no => self.params.canopy_no = Canopy::checked_no(v)?,
-            _ => return Err(format!("Integer value reference {r} is not settable")),
-        }
-        Ok(())
-    }
-
     /// Reads the Model Exchange block of a serialized state and checks it against the run
     /// that could have written it.
     fn load_me(&self, r: &mut Reader<'_>) -> Result<Me, ReadError> {
@@ -594,6 +540,29 @@ impl ParachuteModel {
     }
 }
 
+/// The physics' rule for the value of Real parameter `r` (the layer has checked the XML's
+/// range, which cannot say "> 0" or "> 1").
+fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
+    match r {
+        vr::SF => steady_factor(v),
+        vr::CDA_i => non_negative("CDA_i", v),
+        _ => positive(
+            (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name),
+            v,
+        ),
+    }
+}
+
+/// The rule for the value of Integer parameter `r`: `canopy` is a Table 1 number, and
+/// `canopy_no` one too or 0 (use `canopy`).
+fn checked_canopy(r: u32, v: i32) -> Result<i32, String> {
+    if r == vr::canopy {
+        Canopy::checked(v)
+    } else {
+        Canopy::checked_no(v)
+    }
+}
+
 /// Phase codes of the serialized state.
 const SETUP: u32 = 0;
 const CS: u32 = 1;
@@ -604,7 +573,7 @@ impl Model for ParachuteModel {
 
     fn new() -> Self {
         ParachuteModel {
-            params: Params::start(),
+            params: Params::START,
             start_time: 0.0,
             rtol: DEFAULT_RTOL,
             phase: Phase::Setup(None),
@@ -613,19 +582,10 @@ impl Model for ParachuteModel {
 
     #[inline]
     fn get_real(&mut self, r: u32) -> Result<f64, String> {
-        let p = &self.params;
+        if let Some(v) = self.params.real(r) {
+            return Ok(v);
+        }
         Ok(match r {
-            vr::m => p.m,
-            vr::V0 => p.V0,
-            vr::V_s => p.V_s,
-            vr::rho => p.rho,
-            vr::g => p.g,
-            vr::SF => p.SF,
-            vr::D0_user => p.D0_user,
-            vr::CD0_user => p.CD0_user,
-            vr::n_user => p.n_user,
-            vr::beta_user => p.beta_user,
-            vr::CDA_i => p.CDA_i,
             _ if is_calculated(r) => {
                 let p = self.parachute()?;
                 let found = calculated(&p).into_iter().find(|(v, _)| *v == r);
@@ -652,61 +612,38 @@ impl Model for ParachuteModel {
     }
 
     fn get_integer(&mut self, r: u32) -> Result<i32, String> {
-        match r {
-            vr::canopy => Ok(self.params.canopy),
-            vr::canopy_no => Ok(self.params.canopy_no),
-            _ => Err(format!("Integer value reference {r} has no value")),
-        }
+        self.params
+            .integer(r)
+            .ok_or_else(|| format!("Integer value reference {r} has no value"))
     }
 
     fn get_boolean(&mut self, r: u32) -> Result<bool, String> {
-        let p = &self.params;
-        match r {
-            vr::use_D0 => Ok(p.use_D0),
-            vr::use_CD0 => Ok(p.use_CD0),
-            vr::use_n => Ok(p.use_n),
-            vr::use_beta => Ok(p.use_beta),
-            vr::steady => Ok(self.point()?.steady),
-            _ => Err(format!("Boolean value reference {r} has no value")),
+        match self.params.boolean(r) {
+            Some(v) => Ok(v),
+            None if r == vr::steady => Ok(self.point()?.steady),
+            None => Err(format!("Boolean value reference {r} has no value")),
         }
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
-        let e = |e: crate::physics::ParamError| e.to_string();
-        let p = &mut self.params;
-        match r {
-            vr::m => p.m = positive("m", v).map_err(e)?,
-            vr::V0 => p.V0 = positive("V0", v).map_err(e)?,
-            vr::V_s => p.V_s = positive("V_s", v).map_err(e)?,
-            vr::rho => p.rho = positive("rho", v).map_err(e)?,
-            vr::g => p.g = positive("g", v).map_err(e)?,
-            vr::SF => p.SF = steady_factor(v).map_err(e)?,
-            vr::D0_user => p.D0_user = positive("D0_user", v).map_err(e)?,
-            vr::CD0_user => p.CD0_user = positive("CD0_user", v).map_err(e)?,
-            vr::n_user => p.n_user = positive("n_user", v).map_err(e)?,
-            vr::beta_user => p.beta_user = positive("beta_user", v).map_err(e)?,
-            vr::CDA_i => p.CDA_i = non_negative("CDA_i", v).map_err(e)?,
-            _ => return Err(format!("Real value reference {r} is not settable")),
-        }
+        let slot = self.params.real_mut(r);
+        *slot.ok_or_else(|| format!("Real value reference {r} is not settable"))? =
+            checked_real(r, v).map_err(|e| e.to_string())?;
         self.invalidate();
         Ok(())
     }
 
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
-        self.set_canopy(r, v)?;
+        let slot = self.params.integer_mut(r);
+        *slot.ok_or_else(|| format!("Integer value reference {r} is not settable"))? =
+            checked_canopy(r, v)?;
         self.invalidate();
         Ok(())
     }
 
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
-        let p = &mut self.params;
-        match r {
-            vr::use_D0 => p.use_D0 = v,
-            vr::use_CD0 => p.use_CD0 = v,
-            vr::use_n => p.use_n = v,
-            vr::use_beta => p.use_beta = v,
-            _ => return Err(format!("Boolean value reference {r} is not settable")),
-        }
+        let slot = self.params.boolean_mut(r);
+        *slot.ok_or_else(|| format!("Boolean value reference {r} is not settable"))? = v;
         self.invalidate();
         Ok(())
     }
@@ -784,21 +721,7 @@ impl Model for ParachuteModel {
     }
 
     fn save(&self, w: &mut Writer) {
-        let p = &self.params;
-        w.i32(p.canopy);
-        w.i32(p.canopy_no);
-        for v in [p.m, p.V0, p.V_s, p.rho, p.g, p.SF] {
-            w.f64(v);
-        }
-        w.bool(p.use_D0);
-        w.f64(p.D0_user);
-        w.bool(p.use_CD0);
-        w.f64(p.CD0_user);
-        w.bool(p.use_n);
-        w.f64(p.n_user);
-        w.bool(p.use_beta);
-        w.f64(p.beta_user);
-        w.f64(p.CDA_i);
+        self.params.save(w);
         w.f64(self.start_time);
         w.f64(self.rtol);
         match &self.phase {
@@ -825,21 +748,11 @@ impl Model for ParachuteModel {
 
     fn load(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
         let mut m = ParachuteModel::new();
-        m.set_integer(vr::canopy, r.i32()?)?;
-        m.set_integer(vr::canopy_no, r.i32()?)?;
-        for v in [vr::m, vr::V0, vr::V_s, vr::rho, vr::g, vr::SF] {
-            load_real(&mut m, v, r.f64()?)?;
-        }
-        for (b, v) in [
-            (vr::use_D0, vr::D0_user),
-            (vr::use_CD0, vr::CD0_user),
-            (vr::use_n, vr::n_user),
-            (vr::use_beta, vr::beta_user),
-        ] {
-            m.set_boolean(b, r.bool()?)?;
-            load_real(&mut m, v, r.f64()?)?;
-        }
-        load_real(&mut m, vr::CDA_i, r.f64()?)?;
+        Params::load(r, |vr, v| match v {
+            Value::Real(x) => load_real(&mut m, vr, x),
+            Value::Integer(i) => m.set_integer(vr, i),
+            Value::Boolean(b) => m.set_boolean(vr, b),
+        })?;
         m.start_time = finite("startTime", r.f64()?)?;
         let rtol = r.f64()?;
         if !(1e-14..=1e-2).contains(&rtol) {
@@ -1120,7 +1033,7 @@ mod tests {
 
     #[test]
     fn the_start_values_are_the_physics_defaults() {
-        assert_eq!(Params::start().inputs(), Inputs::default());
+        assert_eq!(Params::START.inputs(), Inputs::default());
     }
 
     /// A Model Exchange instance of the default parachute whose experiment starts at

@@ -102,7 +102,7 @@ pub fn fnv1a64(data: &[u8]) -> u64 {
 /// The frame's magic number.
 pub const MAGIC: &[u8; 8] = b"FMI2STAT";
 /// Version of the frame and payload layout; bump on any change.
-pub const FORMAT_VERSION: u32 = 4;
+pub const FORMAT_VERSION: u32 = 5;
 
 /// Frames `payload`: magic, version, GUID, payload, checksum of everything before it.
 pub fn frame(guid: &str, payload: &[u8]) -> Vec<u8> {

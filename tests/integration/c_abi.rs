@@ -304,9 +304,26 @@ fn all_refused(c: *mut c_void, cases: Vec<(&str, Vec<u8>, &str)>) {
 }
 
 /// Offsets in the payload (see ParachuteModel::save): interface, instance state, the
-/// parameters (2 i32, 6 f64, 4 × (bool, f64), f64), start time, tolerance, then the phase.
+/// parameters (the generated `Params::save`: 2 i32, 11 f64 and 4 bool, in XML order), start
+/// time, tolerance, then the phase.
 const STATE: usize = 4;
-const PHASE: usize = 4 + 4 + 8 + 48 + 36 + 8 + 8 + 8;
+const PHASE: usize = 4 + 4 + 8 + 88 + 4 + 8 + 8;
+
+/// Where the payload keeps the mass m (in the parameter block, at its place in the XML).
+fn mass_at() -> usize {
+    use crate::state_fuzz::{header_and_params, Field};
+    let (_, params, after) = header_and_params(&parachute::model_description::VARIABLES);
+    assert_eq!(
+        after + 16,
+        PHASE,
+        "the parameter block ends before start time and tolerance"
+    );
+    let at = params.iter().find_map(|(v, f)| match f {
+        Field::F64(at) if v.vr == vr::m => Some(*at),
+        _ => None,
+    });
+    at.expect("m is a Real parameter")
+}
 
 #[test]
 fn a_real_state_continues_bit_for_bit() {
@@ -364,7 +381,10 @@ fn crafted_states_are_refused() {
         ),
         (
             "a negative mass",
-            crafted(&cs, |p| p[16..24].copy_from_slice(&(-1.0f64).to_le_bytes())),
+            crafted(&cs, |p| {
+                let at = mass_at();
+                p[at..at + 8].copy_from_slice(&(-1.0f64).to_le_bytes())
+            }),
             "m = -1",
         ),
         ("trailing bytes", crafted(&cs, |p| p.push(0)), ""),

@@ -577,23 +577,16 @@ fn four_threads_of_fifty_instances_match_a_serial_run_bit_for_bit() {
 
 /// The payload's fields (the layer's header, then ParachuteForceModel::save).
 fn force_fields(payload: &[u8]) -> Vec<crate::state_fuzz::Field> {
-    use crate::state_fuzz::Field;
-    let mut f = vec![Field::U32(0), Field::U32(4), Field::I32(8), Field::I32(12)];
-    let mut at = 16;
+    use crate::state_fuzz::{header_and_params, Field};
+    let (mut f, params, mut at) = header_and_params(&parachute::force_description::VARIABLES);
+    f.extend(params.iter().map(|(_, field)| *field));
     let mut add = |f: &mut Vec<Field>, k: fn(usize) -> Field, n: usize| {
         f.push(k(at));
         at += n;
         at
     };
-    for _ in 0..4 {
-        add(&mut f, Field::F64, 8); // m, V_s, rho_s, g
-    }
-    for _ in 0..4 {
-        add(&mut f, Field::Bool, 1);
-        add(&mut f, Field::F64, 8);
-    }
-    for _ in 0..9 {
-        add(&mut f, Field::F64, 8); // CDA_i, v, rho, their slopes
+    for _ in 0..8 {
+        add(&mut f, Field::F64, 8); // v, rho, their slopes
     }
     add(&mut f, Field::Bool, 1); // deploy
     add(&mut f, Field::F64, 8); // start time

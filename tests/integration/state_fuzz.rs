@@ -14,7 +14,7 @@
 use crate::common::calls::serialize;
 use crate::common::host::{take_log, Api, CALLBACKS};
 use parachute::fmi::bytes;
-use parachute::fmi::vars::{Causality, VarType};
+use parachute::fmi::vars::{Causality, VarInfo, VarType};
 use parachute::fmi2::abi::EventInfoC;
 use parachute::model::fmi2 as e;
 use parachute::model_description::{vr, GUID, VARIABLES};
@@ -33,24 +33,39 @@ pub enum Field {
     Bool(usize),
 }
 
+/// The layer's header of a payload (two U32), then the parameter block the generated
+/// `Params::save` writes: every parameter of `variables`, in XML order, each with the field
+/// it is. Returns the header's and the parameters' fields and the offset after them.
+pub fn header_and_params(variables: &[VarInfo]) -> (Vec<Field>, Vec<(&VarInfo, Field)>, usize) {
+    let mut at = 8;
+    let params = variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .map(|v| {
+            let (field, n) = match v.ty {
+                VarType::Real => (Field::F64(at), 8),
+                VarType::Integer => (Field::I32(at), 4),
+                VarType::Boolean => (Field::Bool(at), 1),
+                VarType::String => unreachable!("{}: no String parameter is saved", v.name),
+            };
+            at += n;
+            (v, field)
+        })
+        .collect();
+    (vec![Field::U32(0), Field::U32(4)], params, at)
+}
+
 /// The payload's fields, in order.
 fn fields(payload: &[u8]) -> Vec<Field> {
-    let mut f = vec![Field::U32(0), Field::U32(4), Field::I32(8), Field::I32(12)];
-    let mut at = 16;
+    let (mut f, params, mut at) = header_and_params(&VARIABLES);
+    f.extend(params.iter().map(|(_, field)| *field));
     let mut push = |f: &mut Vec<Field>, k: fn(usize) -> Field, n: usize| {
         f.push(k(at));
         at += n;
         at
     };
-    for _ in 0..6 {
-        push(&mut f, Field::F64, 8);
-    }
-    for _ in 0..4 {
-        push(&mut f, Field::Bool, 1);
-        push(&mut f, Field::F64, 8);
-    }
-    for _ in 0..3 {
-        push(&mut f, Field::F64, 8); // CDA_i, start time, tolerance
+    for _ in 0..2 {
+        push(&mut f, Field::F64, 8); // start time, tolerance
     }
     let phase_at = push(&mut f, Field::U32, 4) - 4;
     let phase = u32::from_le_bytes(payload[phase_at..phase_at + 4].try_into().unwrap());
@@ -232,27 +247,23 @@ fn fresh_run(payload: &[u8], t: f64) -> *mut c_void {
     let f64_at = |at: usize| f64::from_le_bytes(payload[at..at + 8].try_into().unwrap());
     let i32_at = |at: usize| i32::from_le_bytes(payload[at..at + 4].try_into().unwrap());
     let c = instantiate(1);
-    let params = [vr::m, vr::V0, vr::V_s, vr::rho, vr::g, vr::SF];
-    let users = [
-        (vr::use_D0, vr::D0_user),
-        (vr::use_CD0, vr::CD0_user),
-        (vr::use_n, vr::n_user),
-        (vr::use_beta, vr::beta_user),
-    ];
+    let (_, params, after) = header_and_params(&VARIABLES);
     // SAFETY: `c` is live; one value each.
     unsafe {
-        assert_eq!(e::fmi2SetInteger(c, &vr::canopy, 1, &i32_at(8)), OK);
-        assert_eq!(e::fmi2SetInteger(c, &vr::canopy_no, 1, &i32_at(12)), OK);
-        for (k, r) in params.iter().enumerate() {
-            assert_eq!(e::fmi2SetReal(c, r, 1, &f64_at(16 + 8 * k)), OK);
+        for (v, field) in params {
+            let status = match field {
+                Field::F64(at) => e::fmi2SetReal(c, &v.vr, 1, &f64_at(at)),
+                Field::I32(at) => e::fmi2SetInteger(c, &v.vr, 1, &i32_at(at)),
+                Field::Bool(at) => e::fmi2SetBoolean(c, &v.vr, 1, &(payload[at] as c_int)),
+                Field::U32(_) => unreachable!(),
+            };
+            assert_eq!(status, OK, "{}", v.name);
         }
-        for (k, (b, r)) in users.iter().enumerate() {
-            let at = 64 + 9 * k;
-            assert_eq!(e::fmi2SetBoolean(c, b, 1, &(payload[at] as c_int)), OK);
-            assert_eq!(e::fmi2SetReal(c, r, 1, &f64_at(at + 1)), OK);
-        }
-        assert_eq!(e::fmi2SetReal(c, &vr::CDA_i, 1, &f64_at(100)), OK);
-        assert_eq!(e::fmi2SetupExperiment(c, 1, f64_at(116), 0.0, 0, 0.0), OK);
+        // the tolerance follows the start time
+        assert_eq!(
+            e::fmi2SetupExperiment(c, 1, f64_at(after + 8), 0.0, 0, 0.0),
+            OK
+        );
         assert_eq!(e::fmi2EnterInitializationMode(c), OK);
         assert_eq!(e::fmi2ExitInitializationMode(c), OK);
         if t > 0.0 {
