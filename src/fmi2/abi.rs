@@ -120,7 +120,8 @@ unsafe fn guard<M: Model>(
 /// A function of an interface the model does not have.
 ///
 /// # Safety
-/// As for `guard`.
+/// The caller guarantees what `guard` needs: `c` is NULL or a live component of this `M`
+/// that no other call is using.
 pub unsafe fn refused<M: Model>(c: Component, func: Func) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -146,7 +147,9 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 /// export macro checks against the ones it was given at compile time.
 ///
 /// # Safety
-/// The pointers are NULL or as FMI 2.0 §2.1.5 specifies.
+/// The caller guarantees: `instance_name` and `guid` are NULL or NUL-terminated strings;
+/// `functions` is NULL or points to an fmi2CallbackFunctions whose `logger`, if not NULL, is
+/// a function of the header's fmi2CallbackLogger type.
 unsafe fn instantiate<M: Model>(
     instance_name: Fmi2String,
     fmu_type: c_int,
@@ -215,7 +218,12 @@ unsafe fn instantiate<M: Model>(
 }
 
 /// # Safety
-/// The pointers are NULL or as FMI 2.0 §2.1.5 specifies.
+/// The caller guarantees:
+/// - `instance_name` is NULL or a NUL-terminated string.
+/// - `fmu_guid` is NULL or a NUL-terminated string.
+/// - `_fmu_resource_location` is NULL or a NUL-terminated string.
+/// - `functions` is NULL or points to an fmi2CallbackFunctions whose `logger`, if not NULL,
+///   is a function of the header's fmi2CallbackLogger type.
 pub unsafe extern "C" fn fmi2Instantiate<M: Model>(
     instance_name: Fmi2String,
     fmu_type: c_int,
@@ -248,15 +256,18 @@ pub unsafe extern "C" fn fmi2FreeInstance<M: Model>(c: Component) {
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5 (as for every function below).
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `categories` is NULL or valid for `n_categories` values of `Fmi2String` to be read.
 pub unsafe extern "C" fn fmi2SetDebugLogging<M: Model>(
     c: Component,
     logging_on: Fmi2Boolean,
     n_categories: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    // SAFETY (every guard call in this module): `c` is the host's component, as the standard
-    // requires, and the closure's pointers are the host's arguments of the stated lengths.
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetDebugLogging, |i| {
             let ptrs = in_slice(categories, n_categories, "categories[]")?;
@@ -274,7 +285,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging<M: Model>(
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2SetupExperiment<M: Model>(
     c: Component,
     tolerance_defined: Fmi2Boolean,
@@ -283,6 +296,8 @@ pub unsafe extern "C" fn fmi2SetupExperiment<M: Model>(
     stop_time_defined: Fmi2Boolean,
     stop_time: f64,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetupExperiment, |i| {
             i.setup_experiment(
@@ -295,8 +310,12 @@ pub unsafe extern "C" fn fmi2SetupExperiment<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2EnterInitializationMode<M: Model>(c: Component) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::EnterInitializationMode, |i| {
             i.enter_initialization_mode()
@@ -305,8 +324,12 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode<M: Model>(c: Component) -> 
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2ExitInitializationMode<M: Model>(c: Component) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::ExitInitializationMode, |i| {
             i.exit_initialization_mode()
@@ -315,14 +338,22 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode<M: Model>(c: Component) -> F
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2Terminate<M: Model>(c: Component) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Terminate, |i| i.terminate()) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2Reset<M: Model>(c: Component) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
 }
 
@@ -331,13 +362,19 @@ pub unsafe extern "C" fn fmi2Reset<M: Model>(c: Component) -> Fmi2Status {
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `f64` to be written.
 pub unsafe extern "C" fn fmi2GetReal<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *mut f64,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetReal, |i| {
             i.get_real(
@@ -349,13 +386,19 @@ pub unsafe extern "C" fn fmi2GetReal<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `c_int` to be written.
 pub unsafe extern "C" fn fmi2GetInteger<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *mut c_int,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetInteger, |i| {
             i.get_integer(
@@ -367,13 +410,19 @@ pub unsafe extern "C" fn fmi2GetInteger<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `Fmi2Boolean` to be written.
 pub unsafe extern "C" fn fmi2GetBoolean<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetBoolean, |i| {
             i.get_boolean(
@@ -385,13 +434,19 @@ pub unsafe extern "C" fn fmi2GetBoolean<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `Fmi2String` to be written.
 pub unsafe extern "C" fn fmi2GetString<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetString, |i| {
             out_slice(value, nvr, "value[]")?;
@@ -401,13 +456,19 @@ pub unsafe extern "C" fn fmi2GetString<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `f64` to be read.
 pub unsafe extern "C" fn fmi2SetReal<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *const f64,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetReal, |i| {
             i.set_real(in_slice(vr, nvr, "vr[]")?, in_slice(value, nvr, "value[]")?)
@@ -416,13 +477,19 @@ pub unsafe extern "C" fn fmi2SetReal<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `c_int` to be read.
 pub unsafe extern "C" fn fmi2SetInteger<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *const c_int,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetInteger, |i| {
             i.set_integer(in_slice(vr, nvr, "vr[]")?, in_slice(value, nvr, "value[]")?)
@@ -431,13 +498,19 @@ pub unsafe extern "C" fn fmi2SetInteger<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `Fmi2Boolean` to be read.
 pub unsafe extern "C" fn fmi2SetBoolean<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *const Fmi2Boolean,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetBoolean, |i| {
             i.set_boolean(in_slice(vr, nvr, "vr[]")?, in_slice(value, nvr, "value[]")?)
@@ -446,13 +519,19 @@ pub unsafe extern "C" fn fmi2SetBoolean<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `value` is NULL or valid for `nvr` values of `Fmi2String` to be read.
 pub unsafe extern "C" fn fmi2SetString<M: Model>(
     c: Component,
     vr: *const ValueReference,
     nvr: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetString, |i| {
             in_slice(value, nvr, "value[]")?;
@@ -466,36 +545,57 @@ pub unsafe extern "C" fn fmi2SetString<M: Model>(
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` is NULL or valid for one `FmuState` to be written.
 pub unsafe extern "C" fn fmi2GetFMUstate<M: Model>(
     c: Component,
     state: *mut FmuState,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::GetFMUstate, |i| ffi::get_fmu_state(i, state)) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
 pub unsafe extern "C" fn fmi2SetFMUstate<M: Model>(c: Component, state: FmuState) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetFMUstate, |i| ffi::set_fmu_state(i, state)) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` is NULL or valid for one `FmuState` to be written.
 pub unsafe extern "C" fn fmi2FreeFMUstate<M: Model>(
     c: Component,
     state: *mut FmuState,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::FreeFMUstate, |i| ffi::free_fmu_state(i, state)) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
+/// - `size` is NULL or valid for one `usize` to be written.
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: Model>(
     c: Component,
     state: FmuState,
     size: *mut usize,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SerializedFMUstateSize, |i| {
             ffi::serialized_size(i, state, size)
@@ -504,13 +604,19 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
+/// - `serialized` is NULL or valid for `size` values of `c_char` to be written.
 pub unsafe extern "C" fn fmi2SerializeFMUstate<M: Model>(
     c: Component,
     state: FmuState,
     serialized: *mut c_char,
     size: usize,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SerializeFMUstate, |i| {
             ffi::serialize(i, state, serialized as *mut u8, size)
@@ -519,13 +625,19 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `serialized` is NULL or valid for `size` values of `c_char` to be read.
+/// - `state` is NULL or valid for one `FmuState` to be written.
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: Model>(
     c: Component,
     serialized: *const c_char,
     size: usize,
     state: *mut FmuState,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::DeSerializeFMUstate, |i| {
             ffi::deserialize(i, serialized as *const u8, size, state)
@@ -534,7 +646,13 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: Model>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `v_unknown_ref` is NULL or valid for `n_unknown` values of `ValueReference` to be read.
+/// - `v_known_ref` is NULL or valid for `n_known` values of `ValueReference` to be read.
+/// - `dv_known` is NULL or valid for `n_known` values of `f64` to be read.
+/// - `dv_unknown` is NULL or valid for `n_unknown` values of `f64` to be written.
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative<M: Model>(
     c: Component,
     v_unknown_ref: *const ValueReference,
@@ -544,6 +662,8 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative<M: Model>(
     dv_known: *const f64,
     dv_unknown: *mut f64,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetDirectionalDerivative, |i| {
             i.directional_derivative(
@@ -561,7 +681,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative<M: Model>(
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `order` is NULL or valid for `nvr` values of `c_int` to be read.
+/// - `value` is NULL or valid for `nvr` values of `f64` to be read.
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: CoSimulation>(
     c: Component,
     vr: *const ValueReference,
@@ -569,6 +694,8 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: CoSimulation>(
     order: *const c_int,
     value: *const f64,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetRealInputDerivatives, |i| {
             i.set_input_derivatives(
@@ -581,7 +708,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: CoSimulation>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `order` is NULL or valid for `nvr` values of `c_int` to be read.
+/// - `value` is NULL or valid for `nvr` values of `f64` to be written.
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: CoSimulation>(
     c: Component,
     vr: *const ValueReference,
@@ -589,6 +721,8 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: CoSimulation>(
     order: *const c_int,
     value: *mut f64,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetRealOutputDerivatives, |i| {
             i.output_derivatives(
@@ -601,13 +735,17 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: CoSimulation>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2DoStep<M: CoSimulation>(
     c: Component,
     current_communication_point: f64,
     communication_step_size: f64,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::DoStep, |i| {
             i.do_step(current_communication_point, communication_step_size)
@@ -616,30 +754,44 @@ pub unsafe extern "C" fn fmi2DoStep<M: CoSimulation>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2CancelStep<M: CoSimulation>(c: Component) -> Fmi2Status {
     // Only allowed in StepInProgress, which this synchronous layer never enters.
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::CancelStep, |_| Ok(Done::Ok)) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `_value` may be anything: it is not read.
 pub unsafe extern "C" fn fmi2GetStatus<M: CoSimulation>(
     c: Component,
     _kind: c_int,
     _value: *mut Fmi2Status,
 ) -> Fmi2Status {
     // fmi2DoStepStatus and fmi2PendingStatus exist only after fmi2Pending, never returned.
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::GetStatus, |_| Ok(Done::Discard)) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `value` is NULL or valid for one `f64` to be written.
 pub unsafe extern "C" fn fmi2GetRealStatus<M: CoSimulation>(
     c: Component,
     kind: c_int,
     value: *mut f64,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetRealStatus, |i| {
             let (s, v) = i.get_real_status(kind)?;
@@ -650,22 +802,32 @@ pub unsafe extern "C" fn fmi2GetRealStatus<M: CoSimulation>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `_value` may be anything: it is not read.
 pub unsafe extern "C" fn fmi2GetIntegerStatus<M: CoSimulation>(
     c: Component,
     _kind: c_int,
     _value: *mut c_int,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::GetIntegerStatus, |_| Ok(Done::Discard)) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `value` is NULL or valid for one `Fmi2Boolean` to be written.
 pub unsafe extern "C" fn fmi2GetBooleanStatus<M: CoSimulation>(
     c: Component,
     kind: c_int,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetBooleanStatus, |i| {
             let (s, v) = i.get_boolean_status(kind)?;
@@ -676,12 +838,17 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus<M: CoSimulation>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `_value` may be anything: it is not read.
 pub unsafe extern "C" fn fmi2GetStringStatus<M: CoSimulation>(
     c: Component,
     _kind: c_int,
     _value: *mut Fmi2String,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::GetStringStatus, |_| Ok(Done::Discard)) }
 }
 
@@ -690,17 +857,26 @@ pub unsafe extern "C" fn fmi2GetStringStatus<M: CoSimulation>(
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2EnterEventMode<M: ModelExchange>(c: Component) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::EnterEventMode, |i| i.enter_event_mode()) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `event_info` is NULL or valid for one `EventInfoC` to be written.
 pub unsafe extern "C" fn fmi2NewDiscreteStates<M: ModelExchange>(
     c: Component,
     event_info: *mut EventInfoC,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::NewDiscreteStates, |i| {
             if event_info.is_null() {
@@ -714,8 +890,12 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode<M: ModelExchange>(c: Component) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::EnterContinuousTimeMode, |i| {
             i.enter_continuous_time_mode()
@@ -724,13 +904,19 @@ pub unsafe extern "C" fn fmi2EnterContinuousTimeMode<M: ModelExchange>(c: Compon
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `enter_event_mode` is NULL or valid for one `Fmi2Boolean` to be written.
+/// - `terminate_simulation` is NULL or valid for one `Fmi2Boolean` to be written.
 pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: ModelExchange>(
     c: Component,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
     enter_event_mode: *mut Fmi2Boolean,
     terminate_simulation: *mut Fmi2Boolean,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::CompletedIntegratorStep, |i| {
             let (enter, terminate) = i.completed_integrator_step()?;
@@ -746,18 +932,27 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi2SetTime<M: ModelExchange>(c: Component, time: f64) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetTime, |i| i.set_time(time)) }
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `x` is NULL or valid for `nx` values of `f64` to be read.
 pub unsafe extern "C" fn fmi2SetContinuousStates<M: ModelExchange>(
     c: Component,
     x: *const f64,
     nx: usize,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetContinuousStates, |i| {
             i.set_continuous_states(in_slice(x, nx, "x[]")?)
@@ -766,12 +961,17 @@ pub unsafe extern "C" fn fmi2SetContinuousStates<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `derivatives` is NULL or valid for `nx` values of `f64` to be written.
 pub unsafe extern "C" fn fmi2GetDerivatives<M: ModelExchange>(
     c: Component,
     derivatives: *mut f64,
     nx: usize,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetDerivatives, |i| {
             i.derivatives(out_slice(derivatives, nx, "derivatives[]")?)
@@ -780,12 +980,17 @@ pub unsafe extern "C" fn fmi2GetDerivatives<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `event_indicators` is NULL or valid for `ni` values of `f64` to be written.
 pub unsafe extern "C" fn fmi2GetEventIndicators<M: ModelExchange>(
     c: Component,
     event_indicators: *mut f64,
     ni: usize,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetEventIndicators, |i| {
             i.event_indicators(out_slice(event_indicators, ni, "eventIndicators[]")?)
@@ -794,12 +999,17 @@ pub unsafe extern "C" fn fmi2GetEventIndicators<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `x` is NULL or valid for `nx` values of `f64` to be written.
 pub unsafe extern "C" fn fmi2GetContinuousStates<M: ModelExchange>(
     c: Component,
     x: *mut f64,
     nx: usize,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetContinuousStates, |i| {
             i.continuous_states(out_slice(x, nx, "x[]")?)
@@ -808,12 +1018,17 @@ pub unsafe extern "C" fn fmi2GetContinuousStates<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 2.0 §2.1.5.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `x_nominal` is NULL or valid for `nx` values of `f64` to be written.
 pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates<M: ModelExchange>(
     c: Component,
     x_nominal: *mut f64,
     nx: usize,
 ) -> Fmi2Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetNominalsOfContinuousStates, |i| {
             i.nominals(out_slice(x_nominal, nx, "x_nominal[]")?)

@@ -81,7 +81,8 @@ unsafe fn guard<M: Model>(
 /// A function of what the model or this layer does not provide.
 ///
 /// # Safety
-/// As for `guard`.
+/// The caller guarantees what `guard` needs: `c` is NULL or a live instance of this `M`
+/// that no other call is using.
 pub unsafe fn refused<M: Model>(c: Fmi3Instance, func: Func) -> Fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
@@ -105,7 +106,9 @@ struct CsArgs {
 /// fmi3InstantiateModelExchange and fmi3InstantiateCoSimulation.
 ///
 /// # Safety
-/// The pointers are NULL or as FMI 3.0 §2.3.1 specifies.
+/// The caller guarantees: `instance_name` and `token` are NULL or NUL-terminated strings;
+/// `log_message` is None or a function of the header's fmi3LogMessageCallback type; `env`
+/// may be any pointer (it is only passed back to `log_message`).
 unsafe fn instantiate<M: Model>(
     kind: Interface,
     instance_name: Fmi3String,
@@ -160,7 +163,12 @@ unsafe fn instantiate<M: Model>(
 }
 
 /// # Safety
-/// The pointers are NULL or as FMI 3.0 §2.3.1 specifies.
+/// The caller guarantees:
+/// - `instance_name` is NULL or a NUL-terminated string.
+/// - `instantiation_token` is NULL or a NUL-terminated string.
+/// - `_resource_path` is NULL or a NUL-terminated string.
+/// - `instance_environment` may be any pointer: it is only passed back to `log_message`.
+/// - `log_message` is None or a function of the header's fmi3LogMessageCallback type.
 pub unsafe extern "C" fn fmi3InstantiateModelExchange<M: Model>(
     instance_name: Fmi3String,
     instantiation_token: Fmi3String,
@@ -188,7 +196,14 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange<M: Model>(
 }
 
 /// # Safety
-/// The pointers are NULL or as FMI 3.0 §2.3.1 specifies.
+/// The caller guarantees:
+/// - `instance_name` is NULL or a NUL-terminated string.
+/// - `instantiation_token` is NULL or a NUL-terminated string.
+/// - `_resource_path` is NULL or a NUL-terminated string.
+/// - `_required_intermediate_variables` is NULL or valid for `n_required_intermediate_variables` values of `ValueReference` to be read.
+/// - `instance_environment` may be any pointer: it is only passed back to `log_message`.
+/// - `log_message` is None or a function of the header's fmi3LogMessageCallback type.
+/// - `_intermediate_update` may be anything: it is never called.
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation<M: Model>(
     instance_name: Fmi3String,
     instantiation_token: Fmi3String,
@@ -251,15 +266,18 @@ pub unsafe extern "C" fn fmi3FreeInstance<M: Model>(c: Fmi3Instance) {
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1 (as for every function below).
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `categories` is NULL or valid for `n_categories` values of `Fmi3String` to be read.
 pub unsafe extern "C" fn fmi3SetDebugLogging<M: Model>(
     c: Fmi3Instance,
     logging_on: Fmi3Boolean,
     n_categories: usize,
     categories: *const Fmi3String,
 ) -> Fmi3Status {
-    // SAFETY (every guard call in this module): `c` is the host's instance, as the standard
-    // requires, and the closure's pointers are the host's arguments of the stated lengths.
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetDebugLogging, |i| {
             let ptrs = in_slice(categories, n_categories, "categories[]")?;
@@ -275,7 +293,9 @@ pub unsafe extern "C" fn fmi3SetDebugLogging<M: Model>(
 /// fmi3EnterInitializationMode: the experiment (FMI 2.0's fmi2SetupExperiment) and the mode.
 ///
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3EnterInitializationMode<M: Model>(
     c: Fmi3Instance,
     tolerance_defined: Fmi3Boolean,
@@ -284,6 +304,8 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode<M: Model>(
     stop_time_defined: Fmi3Boolean,
     stop_time: f64,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::EnterInitializationMode, |i| {
             i.setup_experiment(
@@ -297,8 +319,12 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3ExitInitializationMode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::ExitInitializationMode, |i| {
             i.exit_initialization_mode3()
@@ -309,20 +335,32 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode<M: Model>(c: Fmi3Instance) -
 /// Event Mode: Model Exchange's, and Co-Simulation's with eventModeUsed.
 ///
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3EnterEventMode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::EnterEventMode, |i| i.enter_event_mode3()) }
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3Terminate<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Terminate, |i| i.terminate()) }
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3Reset<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
 }
 
@@ -349,7 +387,11 @@ fn elements<M: Model>(vrs: &[u32]) -> Cow<'_, [u32]> {
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetFloat64<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -357,6 +399,8 @@ pub unsafe extern "C" fn fmi3GetFloat64<M: Model>(
     values: *mut f64,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetFloat64, |i| {
             let vrs = elements::<M>(in_slice(vr, nvr, "valueReferences[]")?);
@@ -367,7 +411,11 @@ pub unsafe extern "C" fn fmi3GetFloat64<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `f64` to be read.
 pub unsafe extern "C" fn fmi3SetFloat64<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -375,6 +423,8 @@ pub unsafe extern "C" fn fmi3SetFloat64<M: Model>(
     values: *const f64,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetFloat64, |i| {
             let vrs = elements::<M>(in_slice(vr, nvr, "valueReferences[]")?);
@@ -387,7 +437,11 @@ pub unsafe extern "C" fn fmi3SetFloat64<M: Model>(
 /// Int32: the Integer variables.
 ///
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `i32` to be written.
 pub unsafe extern "C" fn fmi3GetInt32<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -395,6 +449,8 @@ pub unsafe extern "C" fn fmi3GetInt32<M: Model>(
     values: *mut i32,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetInt32, |i| {
             let n = scalars(nvr, n_values)?;
@@ -405,7 +461,11 @@ pub unsafe extern "C" fn fmi3GetInt32<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `i32` to be read.
 pub unsafe extern "C" fn fmi3SetInt32<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -413,6 +473,8 @@ pub unsafe extern "C" fn fmi3SetInt32<M: Model>(
     values: *const i32,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetInt32, |i| {
             let n = scalars(nvr, n_values)?;
@@ -425,7 +487,11 @@ pub unsafe extern "C" fn fmi3SetInt32<M: Model>(
 /// Int64: the Enumerations (section 2.4.7.3).
 ///
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `i64` to be written.
 pub unsafe extern "C" fn fmi3GetInt64<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -433,6 +499,8 @@ pub unsafe extern "C" fn fmi3GetInt64<M: Model>(
     values: *mut i64,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetInt64, |i| {
             let n = scalars(nvr, n_values)?;
@@ -443,7 +511,11 @@ pub unsafe extern "C" fn fmi3GetInt64<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `i64` to be read.
 pub unsafe extern "C" fn fmi3SetInt64<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -451,6 +523,8 @@ pub unsafe extern "C" fn fmi3SetInt64<M: Model>(
     values: *const i64,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetInt64, |i| {
             let n = scalars(nvr, n_values)?;
@@ -461,7 +535,11 @@ pub unsafe extern "C" fn fmi3SetInt64<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `Fmi3Boolean` to be written.
 pub unsafe extern "C" fn fmi3GetBoolean<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -469,6 +547,8 @@ pub unsafe extern "C" fn fmi3GetBoolean<M: Model>(
     values: *mut Fmi3Boolean,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetBoolean, |i| {
             let n = scalars(nvr, n_values)?;
@@ -479,7 +559,11 @@ pub unsafe extern "C" fn fmi3GetBoolean<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `values` is NULL or valid for `n_values` values of `Fmi3Boolean` to be read.
 pub unsafe extern "C" fn fmi3SetBoolean<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -487,6 +571,8 @@ pub unsafe extern "C" fn fmi3SetBoolean<M: Model>(
     values: *const Fmi3Boolean,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetBoolean, |i| {
             let n = scalars(nvr, n_values)?;
@@ -502,7 +588,9 @@ macro_rules! no_variables {
     ($($name:ident, $func:ident, $what:literal: $values:ty;)*) => {
         $(
             /// # Safety
-            /// FMI 3.0 §2.2.1.
+            /// The caller guarantees: `c` is NULL or a live instance of this FMU that no
+            /// other call is using; `vr` is NULL or valid for `nvr` value references to be
+            /// read. `values` is not read.
             pub unsafe extern "C" fn $name<M: Model>(
                 c: Fmi3Instance,
                 vr: *const ValueReference,
@@ -511,6 +599,8 @@ macro_rules! no_variables {
                 n_values: usize,
             ) -> Fmi3Status {
                 let _ = values;
+                // SAFETY: the caller meets the `# Safety` above: what guard and the
+                // pointer helpers need (they check NULL and lengths first).
                 unsafe {
                     guard::<M>(c, Func::$func, |i| {
                         scalars(nvr, n_values)?;
@@ -542,7 +632,12 @@ no_variables! {
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `_value_sizes` is NULL or valid for `n_values` values of `usize` to be written.
+/// - `_values` is NULL or valid for `n_values` values of `*const u8` to be written.
 pub unsafe extern "C" fn fmi3GetBinary<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -551,6 +646,8 @@ pub unsafe extern "C" fn fmi3GetBinary<M: Model>(
     _values: *mut *const u8,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetBinary, |i| {
             scalars(nvr, n_values)?;
@@ -560,7 +657,12 @@ pub unsafe extern "C" fn fmi3GetBinary<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `_value_sizes` is NULL or valid for `n_values` values of `usize` to be read.
+/// - `_values` is NULL or valid for `n_values` values of `*const u8` to be read.
 pub unsafe extern "C" fn fmi3SetBinary<M: Model>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -569,6 +671,8 @@ pub unsafe extern "C" fn fmi3SetBinary<M: Model>(
     _values: *const *const u8,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetBinary, |i| {
             scalars(nvr, n_values)?;
@@ -582,36 +686,57 @@ pub unsafe extern "C" fn fmi3SetBinary<M: Model>(
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` is NULL or valid for one `FmuState` to be written.
 pub unsafe extern "C" fn fmi3GetFMUState<M: Model>(
     c: Fmi3Instance,
     state: *mut FmuState,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::GetFMUState, |i| ffi::get_fmu_state(i, state)) }
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
 pub unsafe extern "C" fn fmi3SetFMUState<M: Model>(c: Fmi3Instance, state: FmuState) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetFMUState, |i| ffi::set_fmu_state(i, state)) }
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` is NULL or valid for one `FmuState` to be written.
 pub unsafe extern "C" fn fmi3FreeFMUState<M: Model>(
     c: Fmi3Instance,
     state: *mut FmuState,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::FreeFMUState, |i| ffi::free_fmu_state(i, state)) }
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
+/// - `size` is NULL or valid for one `usize` to be written.
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize<M: Model>(
     c: Fmi3Instance,
     state: FmuState,
     size: *mut usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SerializedFMUStateSize, |i| {
             ffi::serialized_size(i, state, size)
@@ -620,13 +745,19 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
+/// - `serialized` is NULL or valid for `size` values of `u8` to be written.
 pub unsafe extern "C" fn fmi3SerializeFMUState<M: Model>(
     c: Fmi3Instance,
     state: FmuState,
     serialized: *mut u8,
     size: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SerializeFMUState, |i| {
             ffi::serialize(i, state, serialized, size)
@@ -635,13 +766,19 @@ pub unsafe extern "C" fn fmi3SerializeFMUState<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `serialized` is NULL or valid for `size` values of `u8` to be read.
+/// - `state` is NULL or valid for one `FmuState` to be written.
 pub unsafe extern "C" fn fmi3DeserializeFMUState<M: Model>(
     c: Fmi3Instance,
     serialized: *const u8,
     size: usize,
     state: *mut FmuState,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::DeserializeFMUState, |i| {
             ffi::deserialize(i, serialized, size, state)
@@ -662,7 +799,13 @@ fn partial_lengths(n_seed: usize, want_seed: usize, n_sens: usize, want_sens: us
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `unknowns` is NULL or valid for `n_unknowns` values of `ValueReference` to be read.
+/// - `knowns` is NULL or valid for `n_knowns` values of `ValueReference` to be read.
+/// - `seed` is NULL or valid for `n_seed` values of `f64` to be read.
+/// - `sensitivity` is NULL or valid for `n_sensitivity` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
     c: Fmi3Instance,
     unknowns: *const ValueReference,
@@ -674,6 +817,8 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
     sensitivity: *mut f64,
     n_sensitivity: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetDirectionalDerivative, |i| {
             let unknowns = elements::<M>(in_slice(unknowns, n_unknowns, "unknowns[]")?);
@@ -690,7 +835,13 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `unknowns` is NULL or valid for `n_unknowns` values of `ValueReference` to be read.
+/// - `knowns` is NULL or valid for `n_knowns` values of `ValueReference` to be read.
+/// - `seed` is NULL or valid for `n_seed` values of `f64` to be read.
+/// - `sensitivity` is NULL or valid for `n_sensitivity` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
     c: Fmi3Instance,
     unknowns: *const ValueReference,
@@ -702,6 +853,8 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
     sensitivity: *mut f64,
     n_sensitivity: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetAdjointDerivative, |i| {
             let unknowns = elements::<M>(in_slice(unknowns, n_unknowns, "unknowns[]")?);
@@ -718,7 +871,15 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `discrete_states_need_update` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `terminate_simulation` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `nominals_changed` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `values_changed` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `next_event_time_defined` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `next_event_time` is NULL or valid for one `f64` to be written.
 pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
     c: Fmi3Instance,
     discrete_states_need_update: *mut Fmi3Boolean,
@@ -728,6 +889,8 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
     next_event_time_defined: *mut Fmi3Boolean,
     next_event_time: *mut f64,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::UpdateDiscreteStates, |i| {
             // Co-Simulation's events are instants the model passes: no discrete state to
@@ -781,14 +944,23 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3EnterStepMode<M: CoSimulation>(c: Fmi3Instance) -> Fmi3Status {
     // only from Event Mode (the table), which Co-Simulation has with eventModeUsed
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::EnterStepMode, |i| i.enter_step_mode()) }
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `orders` is NULL or valid for `nvr` values of `i32` to be read.
+/// - `values` is NULL or valid for `n_values` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
     c: Fmi3Instance,
     vr: *const ValueReference,
@@ -797,6 +969,8 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
     values: *mut f64,
     n_values: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetOutputDerivatives, |i| {
             let vrs = in_slice(vr, nvr, "valueReferences[]")?;
@@ -825,7 +999,13 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
 /// (see [`Instance::do_step3`]).
 ///
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `event_handling_needed` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `terminate_simulation` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `early_return` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `last_successful_time` is NULL or valid for one `f64` to be written.
 pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
     c: Fmi3Instance,
     current_communication_point: f64,
@@ -836,6 +1016,8 @@ pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
     early_return: *mut Fmi3Boolean,
     last_successful_time: *mut f64,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::DoStep, |i| {
             let end = i.do_step3(current_communication_point, communication_step_size)?;
@@ -858,10 +1040,14 @@ pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
 // ------------------------------------------------------------------------------------------
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3EnterContinuousTimeMode<M: ModelExchange>(
     c: Fmi3Instance,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::EnterContinuousTimeMode, |i| {
             i.enter_continuous_time_mode()
@@ -870,13 +1056,19 @@ pub unsafe extern "C" fn fmi3EnterContinuousTimeMode<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `enter_event_mode` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `terminate_simulation` is NULL or valid for one `Fmi3Boolean` to be written.
 pub unsafe extern "C" fn fmi3CompletedIntegratorStep<M: ModelExchange>(
     c: Fmi3Instance,
     _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
     enter_event_mode: *mut Fmi3Boolean,
     terminate_simulation: *mut Fmi3Boolean,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::CompletedIntegratorStep, |i| {
             let (enter, terminate) = i.completed_integrator_step()?;
@@ -892,18 +1084,27 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
 pub unsafe extern "C" fn fmi3SetTime<M: ModelExchange>(c: Fmi3Instance, time: f64) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetTime, |i| i.set_time(time)) }
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `x` is NULL or valid for `nx` values of `f64` to be read.
 pub unsafe extern "C" fn fmi3SetContinuousStates<M: ModelExchange>(
     c: Fmi3Instance,
     x: *const f64,
     nx: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::SetContinuousStates, |i| {
             i.set_continuous_states(in_slice(x, nx, "continuousStates[]")?)
@@ -912,12 +1113,17 @@ pub unsafe extern "C" fn fmi3SetContinuousStates<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `derivatives` is NULL or valid for `nx` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives<M: ModelExchange>(
     c: Fmi3Instance,
     derivatives: *mut f64,
     nx: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetContinuousStateDerivatives, |i| {
             i.derivatives(out_slice(derivatives, nx, "derivatives[]")?)
@@ -926,12 +1132,17 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `event_indicators` is NULL or valid for `ni` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetEventIndicators<M: ModelExchange>(
     c: Fmi3Instance,
     event_indicators: *mut f64,
     ni: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetEventIndicators, |i| {
             i.event_indicators(out_slice(event_indicators, ni, "eventIndicators[]")?)
@@ -940,12 +1151,17 @@ pub unsafe extern "C" fn fmi3GetEventIndicators<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `x` is NULL or valid for `nx` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetContinuousStates<M: ModelExchange>(
     c: Fmi3Instance,
     x: *mut f64,
     nx: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetContinuousStates, |i| {
             i.continuous_states(out_slice(x, nx, "continuousStates[]")?)
@@ -954,12 +1170,17 @@ pub unsafe extern "C" fn fmi3GetContinuousStates<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `nominals` is NULL or valid for `nx` values of `f64` to be written.
 pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates<M: ModelExchange>(
     c: Fmi3Instance,
     nominals: *mut f64,
     nx: usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetNominalsOfContinuousStates, |i| {
             i.nominals(out_slice(nominals, nx, "nominals[]")?)
@@ -968,11 +1189,16 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `n` is NULL or valid for one `usize` to be written.
 pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators<M: ModelExchange>(
     c: Fmi3Instance,
     n: *mut usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetNumberOfEventIndicators, |_| {
             write_out(n, M::DESCRIPTION.n_event_indicators, "nEventIndicators")?;
@@ -982,11 +1208,16 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators<M: ModelExchange>(
 }
 
 /// # Safety
-/// FMI 3.0 §2.2.1.
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `n` is NULL or valid for one `usize` to be written.
 pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates<M: ModelExchange>(
     c: Fmi3Instance,
     n: *mut usize,
 ) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetNumberOfContinuousStates, |_| {
             write_out(n, M::DESCRIPTION.n_states, "nContinuousStates")?;

@@ -556,6 +556,10 @@ struct Ctx3<'a> {
 }
 
 /// fmi3LogMessageCallback that calls back into the instance as `ctx.action` says.
+///
+/// # Safety
+/// `env` points to the test's live `Ctx3`, whose instance is the one logging; `msg` is a
+/// NUL-terminated string valid for the call.
 unsafe extern "C" fn reenter3(
     env: *mut c_void,
     _status: c_int,

@@ -44,8 +44,8 @@ fn run(
         assert_eq!(f.get_float64s(out, &mut v), OK);
         if event {
             events.push((t, v.clone()));
-            // SAFETY: a live instance; no pointers.
             assert_eq!(
+                // SAFETY: a live instance; no pointers.
                 unsafe { (f.api.enter_event_mode)(f.c) },
                 OK,
                 "{:?}",
@@ -136,8 +136,8 @@ fn the_force_elements_step_ends_at_the_end_of_filling_of_a_line_stretch_just_set
     let s = Subject::force();
     let out = [vr::F_D, vr::F_max, vr::t_ls, vr::t_f];
     let mut f = Fmu3::with_event_mode(&s.api3, true);
-    // SAFETY: one value reference and one byte.
     assert_eq!(
+        // SAFETY: one value reference and one byte.
         unsafe { (s.api3.set_boolean)(f.c, &vr::deploy, 1, &0, 1) },
         OK
     );
@@ -146,8 +146,8 @@ fn the_force_elements_step_ends_at_the_end_of_filling_of_a_line_stretch_just_set
     let set = |f: &mut Fmu3, t: f64| {
         assert_eq!(f.set_float64(vr::v_z, 100.0 - 5.0 * t), OK);
         if t == 0.5 {
-            // SAFETY: as above.
             assert_eq!(
+                // SAFETY: as above.
                 unsafe { (f.api.set_boolean)(f.c, &vr::deploy, 1, &1, 1) },
                 OK
             );
@@ -195,15 +195,15 @@ fn a_step_after_a_line_stretch_just_set_ends_at_its_end_of_filling() {
     use force_description::vr;
     let s = Subject::force();
     let mut f = Fmu3::with_event_mode(&s.api3, true);
-    // SAFETY: one value reference and one byte, then the same on a live instance.
     assert_eq!(
+        // SAFETY: one value reference and one byte, then the same on a live instance.
         unsafe { (s.api3.set_boolean)(f.c, &vr::deploy, 1, &0, 1) },
         OK
     );
     f.initialize(false);
     assert_eq!(f.do_step(0.0, 0.5), OK);
-    // SAFETY: as above.
     assert_eq!(
+        // SAFETY: as above.
         unsafe { (s.api3.set_boolean)(f.c, &vr::deploy, 1, &1, 1) },
         OK
     );

@@ -46,7 +46,7 @@ impl Me {
             )
         };
         assert!(!c.is_null());
-        // SAFETY (every call below): `c` is live; every pointer is a live local of the
+        // SAFETY: (every call below) `c` is live; every pointer is a live local of the
         // length passed.
         unsafe {
             for (r, v) in params {

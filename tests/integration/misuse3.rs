@@ -166,7 +166,7 @@ fn a_null_instance_and_bad_instantiations_are_refused() {
         let token = CString::new(e.token).unwrap();
         let bad = c"{00000000-0000-0000-0000-000000000000}";
         let (name, path, env) = (c"t".as_ptr(), c"".as_ptr(), ptr::null_mut());
-        // SAFETY (every instantiation below): NUL-terminated strings or NULL, a static
+        // SAFETY: (every instantiation below) NUL-terminated strings or NULL, a static
         // logger or none; nothing is kept but the returned instance, freed if not NULL.
         let cs = |n, t, event_mode: u8, required: &[u32], log| unsafe {
             let (r, nr) = (required.as_ptr(), required.len());
@@ -254,27 +254,31 @@ fn bad_arrays_types_and_values_are_errors_and_reset_recovers() {
         let enumeration = s.vr("canopy");
         let integer = s.vr("canopy_no");
         type Case<'a> = (&'a str, &'a str, Box<dyn Fn(&Fmu3) -> c_int + 'a>);
-        // SAFETY (every closure): live locals of the stated lengths, or NULL where the case
+        // SAFETY: (every closure) live locals of the stated lengths, or NULL where the case
         // is a NULL array; `f.c` is a live instance.
         let cases: Vec<Case> = vec![
             (
                 "nValues != nValueReferences",
                 "nValues = 2",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &m, 1, [1.0, 2.0].as_ptr(), 2) }),
             ),
             (
                 "a NULL value array",
                 "NULL",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &m, 1, ptr::null(), 1) }),
             ),
             (
                 "a NULL reference array",
                 "NULL",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, ptr::null(), 1, &1.0, 1) }),
             ),
             (
                 "an impossible length",
                 "impossible length",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe {
                     (e.set_float64)(f.c, &m, usize::MAX, &1.0, usize::MAX)
                 }),
@@ -282,36 +286,43 @@ fn bad_arrays_types_and_values_are_errors_and_reset_recovers() {
             (
                 "an unknown value reference",
                 "9999",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &9999, 1, &1.0, 1) }),
             ),
             (
                 "NaN",
                 "NaN",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_float64)(f.c, &m, 1, &f64::NAN, 1) }),
             ),
             (
                 "an Enumeration as Int32",
                 "not of type Integer",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_int32)(f.c, &enumeration, 1, &3, 1) }),
             ),
             (
                 "an Integer as Int64",
                 "not of type Enumeration",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_int64)(f.c, &integer, 1, &3, 1) }),
             ),
             (
                 "an Enumeration beyond 32 bits",
                 "not one of its values",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_int64)(f.c, &enumeration, 1, &(1 << 40), 1) }),
             ),
             (
                 "a Float32 reference",
                 "no Float32 variables",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe { (e.set_float32)(f.c, &m, 1, &1.0, 1) }),
             ),
             (
                 "a seed of the wrong length",
                 "nSeed = 2",
+                // SAFETY: a live instance; NULL or live locals, whatever the counts (the FMU checks them).
                 Box::new(|f: &Fmu3| unsafe {
                     let mut out = 0.0;
                     (e.get_directional_derivative)(
@@ -344,8 +355,8 @@ fn bad_arrays_types_and_values_are_errors_and_reset_recovers() {
         assert_eq!(unsafe { (e.set_boolean)(f.c, &switch, 1, &7, 1) }, OK);
         f.enter_initialization();
         let mut b = [0u8];
-        // SAFETY: one value reference and one output.
         assert_eq!(
+            // SAFETY: one value reference and one output.
             unsafe { (e.get_boolean)(f.c, &switch, 1, b.as_mut_ptr(), 1) },
             OK
         );

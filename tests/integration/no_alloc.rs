@@ -26,15 +26,21 @@ fn count() {
 
 // SAFETY: forwards to the system allocator unchanged; only counts calls.
 unsafe impl GlobalAlloc for Counting {
+    /// # Safety
+    /// GlobalAlloc::alloc's contract.
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
         count();
         // SAFETY: same contract as the caller's.
         unsafe { System.alloc(l) }
     }
+    /// # Safety
+    /// GlobalAlloc::dealloc's contract: `p` came from this allocator with layout `l`.
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         // SAFETY: same contract as the caller's.
         unsafe { System.dealloc(p, l) }
     }
+    /// # Safety
+    /// GlobalAlloc::realloc's contract: `p` came from this allocator with layout `l`.
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
         count();
         // SAFETY: same contract as the caller's.

@@ -163,7 +163,7 @@ fn instantiate(kind: c_int) -> *mut c_void {
 fn seeds() -> Vec<Vec<u8>> {
     let api = Api::in_process();
     let mut out = Vec::new();
-    // SAFETY (throughout): live instances, live locals of the lengths passed.
+    // SAFETY: (throughout) live instances, live locals of the lengths passed.
     unsafe {
         for (canopy, m) in [(3, 100.0), (8, 150.0), (16, 1500.0)] {
             let c = instantiate(1);
@@ -432,8 +432,8 @@ pub(crate) mod fmi3 {
         let mut out = Vec::new();
         for (canopy, m) in [(3_i64, 100.0), (8, 150.0), (16, 1500.0)] {
             let mut f = Fmu3::new(api, false);
-            // SAFETY: one value reference and one value.
             assert_eq!(
+                // SAFETY: one value reference and one value.
                 unsafe { (api.set_int64)(f.c, &vr::canopy, 1, &canopy, 1) },
                 OK
             );

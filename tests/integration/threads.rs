@@ -71,8 +71,8 @@ fn eight_threads_of_a_hundred_instances_match_a_serial_run_bit_for_bit() {
 fn run3(api: &Api3, i: usize) -> Vec<u64> {
     let mut f = Fmu3::new(api, false);
     let canopy = 1 + (i % 16) as i64;
-    // SAFETY: one value reference and one value, both live for the call.
     assert_eq!(
+        // SAFETY: one value reference and one value, both live for the call.
         unsafe { (api.set_int64)(f.c, &vr::canopy, 1, &canopy, 1) },
         0
     );

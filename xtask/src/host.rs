@@ -159,12 +159,12 @@ fn check(status: c_int, what: &str) -> Result<(), String> {
     }
 }
 
-// SAFETY (every call below): `self.c` is a live instance of `self.lib`, and every pointer
-// passed is a live slice of the length passed.
 impl Instance<'_> {
     pub fn set_real(&mut self, vrs: &[u32], v: &[f64]) -> Result<(), String> {
         assert_eq!(vrs.len(), v.len());
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`; the pointers are to live
+            // values of the counts passed.
             unsafe { (self.lib.f.set_real)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) },
             "fmi2SetReal",
         )
@@ -173,6 +173,8 @@ impl Instance<'_> {
     pub fn set_integer(&mut self, vrs: &[u32], v: &[i32]) -> Result<(), String> {
         assert_eq!(vrs.len(), v.len());
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`; the pointers are to live
+            // values of the counts passed.
             unsafe { (self.lib.f.set_integer)(self.c, vrs.as_ptr(), vrs.len(), v.as_ptr()) },
             "fmi2SetInteger",
         )
@@ -181,6 +183,8 @@ impl Instance<'_> {
     pub fn set_boolean(&mut self, vr: u32, v: bool) -> Result<(), String> {
         let v = c_int::from(v);
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`; the pointers are to live
+            // values of the counts passed.
             unsafe { (self.lib.f.set_boolean)(self.c, &vr, 1, &v) },
             "fmi2SetBoolean",
         )
@@ -189,14 +193,17 @@ impl Instance<'_> {
     /// SetupExperiment (start 0, the stop time), then initialization.
     pub fn initialize(&mut self, stop: f64) -> Result<(), String> {
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`.
             unsafe { (self.lib.f.setup)(self.c, 0, 0.0, 0.0, 1, stop) },
             "fmi2SetupExperiment",
         )?;
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`.
             unsafe { (self.lib.f.enter_init)(self.c) },
             "fmi2EnterInitializationMode",
         )?;
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`.
             unsafe { (self.lib.f.exit_init)(self.c) },
             "fmi2ExitInitializationMode",
         )
@@ -204,6 +211,7 @@ impl Instance<'_> {
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`.
             unsafe { (self.lib.f.do_step)(self.c, t, h, 1) },
             "fmi2DoStep",
         )
@@ -212,6 +220,8 @@ impl Instance<'_> {
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         assert_eq!(vrs.len(), out.len());
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`; the pointers are to live
+            // values of the counts passed.
             unsafe { (self.lib.f.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
             "fmi2GetReal",
         )
@@ -220,6 +230,8 @@ impl Instance<'_> {
     pub fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
         let mut v = 0;
         check(
+            // SAFETY: `self.c` is a live instance of `self.lib`; the pointers are to live
+            // values of the counts passed.
             unsafe { (self.lib.f.get_boolean)(self.c, &vr, 1, &mut v) },
             "fmi2GetBoolean",
         )?;
@@ -230,6 +242,7 @@ impl Instance<'_> {
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
         // SAFETY: a live instance, freed once.
+        // SAFETY: `self.c` is a live instance of `self.lib`.
         unsafe { (self.lib.f.free)(self.c) }
     }
 }

@@ -33,6 +33,9 @@ macro_rules! logger_fn {
     ($vis:vis const $name:ident = $handler:path;) => {
         #[cfg(miri)]
         $vis const $name: parachute::fmi2::abi::LoggerFn = {
+            /// # Safety
+            /// The FMU's call: `env` is the test's environment, the strings NUL-terminated,
+            /// and one `*const c_char` argument follows `fmt`.
             unsafe extern "C" fn f(
                 env: *mut std::ffi::c_void,
                 _name: *const std::ffi::c_char,
@@ -136,6 +139,11 @@ type InstantiateFn =
     unsafe extern "C" fn(Str, c_int, Str, Str, *const Callbacks, c_int, c_int) -> Component;
 
 /// Every fmi2 function that takes an instance, and fmi2Instantiate.
+///
+/// # Safety
+/// Each field is one of the FMU's C functions, so calling it needs what that function's
+/// `# Safety` says (src/fmi2/abi.rs): an instance this FMU made and has not freed, used by
+/// no other call at the time, and pointers that are NULL or valid for the counts passed.
 #[allow(dead_code)] // some are called only by benches/perf.rs and examples/memcheck.rs
 pub struct Api {
     /// The GUID of the model the functions belong to.

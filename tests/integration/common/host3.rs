@@ -34,6 +34,9 @@ fn text(p: S) -> String {
 }
 
 /// fmi3LogMessageCallback: records what the FMU logs.
+///
+/// # Safety
+/// `category` and `message` are NULL or NUL-terminated strings valid for the call.
 pub unsafe extern "C" fn logger(_env: *mut c_void, status: c_int, category: S, message: S) {
     LOG.with(|l| l.borrow_mut().push((status, text(category), text(message))));
 }
