@@ -383,7 +383,14 @@ fn source_hash() -> String {
         Path::new("Cargo.toml").to_path_buf(),
         Path::new("data/canopies.csv").to_path_buf(),
     ];
-    for dir in ["src", "modelDescription", "fmus", "build", "crates/physics"] {
+    for dir in [
+        "src",
+        "modelDescription",
+        "fmus",
+        "build",
+        "crates/physics",
+        "crates/fmi-layer",
+    ] {
         walk(Path::new(dir), &mut files);
     }
     files.retain(|p| !p.components().any(|c| c.as_os_str() == "target"));

@@ -1,9 +1,9 @@
 //! Parachute inflation and descent (Mohaghegh & Jahannama) as FMI 2.0 and FMI 3.0 FMUs.
 //! See ARCHITECTURE.md for the code map.
 //!
-//! - [`physics`]: the paper's model, pure Rust.
-//! - [`fmi`], [`fmi2`], [`fmi3`]: the generic FMI layers; they name no model.
-//!   [`fmi::ffi`], [`fmi2::abi`] and [`fmi3::abi`] are the only modules with `unsafe`.
+//! - [`physics`]: the paper's model, pure Rust (the crate parachute-physics).
+//! - [`fmi`], [`fmi2`], [`fmi3`]: the generic FMI layers (the crate fmi-layer, which names
+//!   no model).
 //! - [`model`], [`force_model`]: the models behind those layers; each FMU binary (fmus/) is
 //!   one [`export_fmi2!`] and one [`export_fmi3!`] line.
 #![deny(unsafe_code)]
@@ -11,9 +11,6 @@
 // Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).
 #![allow(non_snake_case)]
 
-pub mod fmi;
-pub mod fmi2;
-pub mod fmi3;
 pub mod force_description;
 pub mod force_model;
 pub mod model;
@@ -21,6 +18,9 @@ pub mod model_description;
 
 /// The paper's model, pure Rust: a crate of its own (crates/physics), which knows no FMI.
 pub use parachute_physics as physics;
+
+/// The generic FMI layers: a crate of their own (crates/fmi-layer), which names no model.
+pub use fmi_layer::{export_fmi2, export_fmi3, fmi, fmi2, fmi3};
 
 /// A hash of the sources the FMU binary is built from (src/, modelDescription/, build.rs,
 /// Cargo.toml), computed by build.rs. The binary carries it (see [`export_fmi2!`]) so that

@@ -17,6 +17,7 @@ mod fmu_import;
 mod force;
 mod fuzz_api;
 mod independent;
+mod layer;
 mod me_no_reinit;
 mod misuse;
 mod misuse3;

@@ -4,8 +4,8 @@
 //! ([`Subject::all`]), from the same machinery as FMI 2.0's misuse tests.
 //!
 //! The oracle of the state-table walk is the layer's table itself, which
-//! src/fmi3/state.rs tests pair by pair against a transcription of the standard's "Allowed
-//! Function Calls": here it checks that every C function goes through the guard with its
+//! crates/fmi-layer/src/fmi3/state.rs tests pair by pair against a transcription of the
+//! standard's "Allowed Function Calls": here it checks that every C function goes through the guard with its
 //! own entry and that every refused pair ends in Terminated and recovers.
 
 use crate::common::calls3::{time_of, Call3};

@@ -142,7 +142,7 @@ type InstantiateFn =
 ///
 /// # Safety
 /// Each field is one of the FMU's C functions, so calling it needs what that function's
-/// `# Safety` says (src/fmi2/abi.rs): an instance this FMU made and has not freed, used by
+/// `# Safety` says (crates/fmi-layer/src/fmi2/abi.rs): an instance this FMU made and has not freed, used by
 /// no other call at the time, and pointers that are NULL or valid for the counts passed.
 #[allow(dead_code)] // some are called only by benches/perf.rs and examples/memcheck.rs
 pub struct Api {

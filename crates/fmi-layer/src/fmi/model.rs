@@ -162,9 +162,9 @@ pub fn load_real<M: Model>(m: &mut M, vr: u32, v: f64) -> Result<(), ReadError> 
 }
 
 /// Test support for every model: sets each parameter and input of `M` to a valid value
-/// other than its start value and reads it back (Reals also through `get_reals`).
-#[cfg(test)]
-pub(crate) fn check_read_back<M: Model>() {
+/// other than its start value and reads it back (Reals also through `get_reals`); panics
+/// at the first that does not. For a model's own tests, never called by the layer.
+pub fn check_read_back<M: Model>() {
     use super::vars::Causality;
     let mut m = M::new();
     let settable =

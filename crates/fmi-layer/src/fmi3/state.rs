@@ -550,20 +550,6 @@ mod tests {
         assert_eq!(Func::ALL.len(), 71);
     }
 
-    /// build.rs writes each variable's FMI 3 mask from its own causality, variability and
-    /// initial, as it writes the FMI 2 one.
-    #[test]
-    fn every_generated_mask_is_the_rule_for_its_variable() {
-        let models = [
-            crate::model_description::DESCRIPTION,
-            crate::force_description::DESCRIPTION,
-        ];
-        for v in models.iter().flat_map(|d| d.variables) {
-            let want = settable_in(v.causality, v.variability, v.initial);
-            assert_eq!(v.settable_fmi3, want, "{}", v.name);
-        }
-    }
-
     /// The variable rule written out case by case from the standard's text.
     #[test]
     fn what_may_be_set_in_each_state_is_the_standards_rule() {

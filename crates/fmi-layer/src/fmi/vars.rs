@@ -265,62 +265,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_description_declares_exactly_its_log_categories() {
-        let d = crate::model_description::DESCRIPTION;
-        for c in d.log_categories {
-            assert!(d.declares(c), "{c}");
-        }
-        // a prefix, an extension, another case, nothing
-        for c in ["logEvent", "logEventsX", "logevents", ""] {
-            assert!(!d.declares(c), "{c}");
-        }
+    fn log_category_names_compare_whole() {
         assert!(const_eq("logCalls", "logCalls"));
         assert!(!const_eq("logCalls", "logCallz") && !const_eq("logCalls", "logCall"));
-    }
-
-    #[test]
-    fn an_array_expands_into_its_elements_in_place() {
-        let d = crate::force_description::DESCRIPTION;
-        use crate::force_description::vr;
-        assert_eq!(d.arrays.len(), 1);
-        let plain = [vr::F_D, vr::rho];
-        assert!(matches!(d.expand(&plain), Cow::Borrowed(_)));
-        let mixed = [vr::rho, vr::v, vr::F_D, vr::v];
-        assert_eq!(
-            *d.expand(&mixed),
-            [
-                vr::rho,
-                vr::v_x,
-                vr::v_y,
-                vr::v_z,
-                vr::F_D,
-                vr::v_x,
-                vr::v_y,
-                vr::v_z
-            ]
-        );
-        assert_eq!(*d.expand(&[]), []);
-        assert!(crate::model_description::DESCRIPTION.arrays.is_empty());
-    }
-
-    #[test]
-    fn the_check_refuses_a_description_without_the_layers_categories() {
-        let d = crate::model_description::DESCRIPTION;
-        check(&d);
-        for missing in LogCategory::ALL {
-            let others: Vec<&'static str> = LogCategory::ALL
-                .iter()
-                .filter(|c| **c != missing)
-                .map(|c| c.name())
-                .collect();
-            let bad = Description {
-                log_categories: others.leak(),
-                ..d
-            };
-            assert!(
-                std::panic::catch_unwind(|| check(&bad)).is_err(),
-                "{missing:?}"
-            );
-        }
     }
 }

@@ -147,8 +147,25 @@ impl<M: Model, V: Version> Instance<M, V> {
         self.kind
     }
 
+    /// The model, as the layer's checks leave it.
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// The model, to change behind the layer's checks (for tests that reach states no
+    /// host call can).
+    pub fn model_mut(&mut self) -> &mut M {
+        &mut self.model
+    }
+
+    /// The stop time of the experiment, if the host gave one.
+    pub fn stop_time(&self) -> Option<f64> {
+        self.stop_time
+    }
+
     #[inline]
-    pub(crate) fn category_on(&self, category: LogCategory) -> bool {
+    /// Whether the host has switched log category `category` on.
+    pub fn category_on(&self, category: LogCategory) -> bool {
         self.logging_on && self.categories[category as usize]
     }
 

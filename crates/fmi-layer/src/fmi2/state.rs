@@ -263,17 +263,4 @@ mod tests {
         assert!(Func::FreeInstance.allowed_in(Terminated));
         assert!(!Func::Terminate.allowed_in(Instantiated));
     }
-
-    /// build.rs writes each variable's mask from its own causality, variability and initial.
-    #[test]
-    fn every_generated_mask_is_the_rule_for_its_variable() {
-        let tables = [
-            crate::model_description::DESCRIPTION.variables,
-            crate::force_description::DESCRIPTION.variables,
-        ];
-        for v in tables.iter().flat_map(|t| t.iter()) {
-            let want = settable_in(v.causality, v.variability, v.initial);
-            assert_eq!(v.settable_fmi2, want, "{}", v.name);
-        }
-    }
 }

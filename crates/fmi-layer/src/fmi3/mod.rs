@@ -1,0 +1,89 @@
+//! The generic FMI 3.0 layer: thin, and it names no model.
+//!
+//! - [`state`]: the standard's "Allowed Function Calls" as one table of masks.
+//! - the shared [`Instance`](crate::fmi::instance::Instance) with this state machine.
+//! - [`abi`]: the `extern "C"` functions, generic over the model, and the
+//!   [`export_fmi3!`](crate::export_fmi3) macro that gives them their C names for one model.
+
+#[allow(unsafe_code)]
+pub mod abi;
+mod export;
+pub mod state;
+
+use crate::fmi::instance::{time_slack, CallResult, Done};
+use crate::fmi::model::{CoSimulation, Interface, Model};
+use state::State;
+
+/// An FMI 3.0 instance of model `M`.
+pub type Instance<M> = crate::fmi::instance::Instance<M, state::Fmi3>;
+
+/// Where an FMI 3.0 Co-Simulation step ended (fmi3DoStep's outputs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepEnd {
+    /// An event lies in the step (at its end, if it returned early); only with eventModeUsed.
+    pub event_handling_needed: bool,
+    /// The step ended at that event, before its end; only with earlyReturnAllowed.
+    pub early_return: bool,
+    /// The FMU's time after the step \[s\].
+    pub last_successful_time: f64,
+}
+
+impl<M: Model> Instance<M> {
+    /// Whether this is a Co-Simulation instance with eventModeUsed.
+    fn cs_event_mode(&self) -> bool {
+        self.interface() == Interface::CoSimulation && self.cs_options.event_mode_used
+    }
+
+    /// fmi3ExitInitializationMode: Co-Simulation with eventModeUsed goes to Event Mode
+    /// (section 4.2.1), as Model Exchange does.
+    pub fn exit_initialization_mode3(&mut self) -> CallResult {
+        self.exit_initialization_mode()?;
+        if self.cs_event_mode() {
+            self.state = State::EventMode;
+        }
+        Ok(Done::Ok)
+    }
+
+    /// fmi3EnterEventMode: Model Exchange's, and Co-Simulation's with eventModeUsed.
+    pub fn enter_event_mode3(&mut self) -> CallResult {
+        if self.interface() == Interface::CoSimulation && !self.cs_event_mode() {
+            return Err(
+                "this Co-Simulation instance has no event mode (eventModeUsed = false)".into(),
+            );
+        }
+        self.state = State::EventMode;
+        Ok(Done::Ok)
+    }
+
+    /// fmi3EnterStepMode.
+    pub fn enter_step_mode(&mut self) -> CallResult {
+        self.state = State::StepMode;
+        Ok(Done::Ok)
+    }
+}
+
+impl<M: CoSimulation> Instance<M> {
+    /// fmi3DoStep: with eventModeUsed, whether the model passes an event in the step (its
+    /// end of filling, opening shock, steady instant) and, with earlyReturnAllowed, the
+    /// step ends at the first one. Events at the current time (a step that returned early
+    /// to it, to rounding) are behind.
+    pub fn do_step3(&mut self, t: f64, h: f64) -> Result<StepEnd, String> {
+        let opts = self.cs_options;
+        let event = if opts.event_mode_used {
+            let now = self.model.time();
+            self.model.next_event(now + time_slack(now, now), t + h)
+        } else {
+            None
+        };
+        let early = event.filter(|te| opts.early_return_allowed && *te < t + h);
+        match early {
+            Some(te) => self.do_step(t, te - t)?,
+            None => self.do_step(t, h)?,
+        };
+        Ok(StepEnd {
+            event_handling_needed: event.is_some(),
+            early_return: early.is_some(),
+            last_successful_time: self.model.time(),
+        })
+    }
+}
