@@ -503,6 +503,7 @@ fn write_fmi3(md: &Md, indicators: &[u32], arrays: &[fmi3::Array], xml: &str, de
         vrs: &vrs,
         event_indicators: indicators,
         source: xml,
+        model_exchange: md.model_exchange.is_some(),
     };
     let out = fmi3::convert(&src, &cx).unwrap_or_else(|e| fail(format!("FMI 3.0: {e}")));
     let count = |s: &str, pat: &str| s.matches(pat).count();

@@ -24,6 +24,9 @@ pub struct Context<'a> {
     pub units: &'a [String],
     /// The array variables, each a view of scalar Real variables.
     pub arrays: &'a [Array],
+    /// Whether the model has Model Exchange: Co-Simulation's Event Mode runs its event
+    /// update, so only then does the CoSimulation element say hasEventMode="true".
+    pub model_exchange: bool,
 }
 
 /// An FMI 3.0 array variable made of scalar variables of the FMI 2.0 file: an input (its
@@ -67,6 +70,7 @@ fn attrs_text(attrs: &[(String, String)]) -> String {
 fn header_attrs(
     element: &str,
     attrs: Vec<(String, String)>,
+    model_exchange: bool,
 ) -> Result<Vec<(String, String)>, String> {
     let mut out = Vec::new();
     for (k, v) in attrs {
@@ -102,8 +106,9 @@ fn header_attrs(
         }
     }
     if element == "CoSimulation" {
-        // the layer's Event Mode and early return at the model's events (fmi3/mod.rs)
-        out.push(("hasEventMode".into(), "true".into()));
+        // the layer's Event Mode (with the model's event update: Model Exchange's) and early
+        // return at the model's events (fmi3/mod.rs)
+        out.push(("hasEventMode".into(), model_exchange.to_string()));
         out.push(("mightReturnEarlyFromDoStep".into(), "true".into()));
     }
     Ok(out)
@@ -151,7 +156,7 @@ impl Writer<'_> {
         let close = if empty { "/>" } else { ">" };
         match name.as_str() {
             "fmiModelDescription" => {
-                let a = header_attrs(&name, attrs)?;
+                let a = header_attrs(&name, attrs, self.cx.model_exchange)?;
                 let a: String = a
                     .iter()
                     .map(|(k, v)| format!("\n  {k}=\"{}\"", escape(v.as_str())))
@@ -159,7 +164,7 @@ impl Writer<'_> {
                 self.line(0, &format!("<fmiModelDescription{a}>"));
             }
             "ModelExchange" | "CoSimulation" => {
-                let a = attrs_text(&header_attrs(&name, attrs)?);
+                let a = attrs_text(&header_attrs(&name, attrs, self.cx.model_exchange)?);
                 self.line(2, &format!("<{name}{a}/>"));
             }
             "UnitDefinitions" | "LogCategories" | "ModelVariables" | "ModelStructure" => {

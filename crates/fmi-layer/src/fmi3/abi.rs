@@ -150,6 +150,11 @@ unsafe fn instantiate<M: Model>(
     if !declared {
         return fail(&format!("this FMU does not provide {kind:?}"));
     }
+    // Co-Simulation's Event Mode runs the model's event update (fmi3UpdateDiscreteStates),
+    // which a model without Model Exchange does not have: its XML says hasEventMode="false"
+    if cs.is_some_and(|cs| cs.options.event_mode_used) && !d.model_exchange {
+        return fail("eventModeUsed, but this FMU has no Event Mode (hasEventMode=\"false\")");
+    }
     if cs.is_some_and(|cs| cs.n_required_intermediate > 0) {
         return fail(
             "requiredIntermediateVariables given, but this FMU provides no intermediate update",
