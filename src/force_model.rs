@@ -1058,4 +1058,15 @@ mod tests {
             assert_eq!(m.get_real(r), Ok(before - 0.125), "vr {r}");
         }
     }
+
+    /// The model itself refuses a Boolean value reference it does not have, to read or to
+    /// set (the layer checks first, but the model's answer does not lean on that).
+    #[test]
+    fn a_boolean_it_does_not_have_is_refused() {
+        use super::*;
+        let mut m = ParachuteForceModel::new();
+        assert!(m.get_boolean(9999).is_err());
+        assert!(m.set_boolean(9999, !start::deploy).is_err());
+        assert_eq!(m.get_boolean(vr::deploy), Ok(start::deploy));
+    }
 }

@@ -1321,4 +1321,13 @@ mod tests {
         m.exit_initialization_mode(Interface::CoSimulation).unwrap();
         assert!(m.set_input_derivative(vr::m, 1, 1.0).is_err());
     }
+
+    /// The model itself refuses a Boolean value reference it does not have (the layer
+    /// checks first, but the model's answer does not lean on that).
+    #[test]
+    fn a_boolean_it_does_not_have_is_refused() {
+        let mut m = ParachuteModel::new();
+        assert!(m.get_boolean(9999).is_err());
+        assert!(m.set_boolean(9999, true).is_err());
+    }
 }

@@ -9,7 +9,7 @@
 //! state continues bit for bit as a fresh run with the same (decoded) parameters does.
 //! The counts of cases, accepted, refused and compared states are asserted, so a run that
 //! exercised nothing fails. PARACHUTE_STATE_FUZZ_CASES sets the number of cases (default
-//! 20 000; the closing note of the session that wrote this gives a long run).
+//! 20 000; set it to millions for a long run).
 
 use crate::common::calls::serialize;
 use crate::common::host::{take_log, Api, CALLBACKS};
