@@ -217,7 +217,10 @@ pub fn run() -> Result<(), String> {
     crate::bench::run(true)?;
     stage(10, "the demo on a bare toolchain (no libclang, no MinGW)");
     bare_demo()?;
-    stage(11, "mutants of the last change to src/ (cargo-mutants)");
+    stage(
+        11,
+        "mutants of the last change to the sources (cargo-mutants)",
+    );
     crate::mutants::ci()?;
     let m = started.elapsed().as_secs_f64() / 60.0;
     eprintln!("[test] all {stages} stages passed in {m:.1} min");
