@@ -115,81 +115,61 @@ stub!(
     MeStub: false, true
 );
 
-impl CoSimulation for Stub {
-    fn do_step(&mut self, t_end: f64, _: EventSink<'_>) -> Result<(), String> {
-        self.t = t_end;
-        Ok(())
-    }
-    fn next_event(&mut self, _: f64, _: f64) -> Option<f64> {
-        None
-    }
+/// The Co-Simulation of a stub: a step moves time to its end; no events.
+macro_rules! co_simulation {
+    ($($stub:ident),*) => {
+        $(
+            impl CoSimulation for $stub {
+                fn do_step(&mut self, t_end: f64, _: EventSink<'_>) -> Result<(), String> {
+                    self.t = t_end;
+                    Ok(())
+                }
+                fn next_event(&mut self, _: f64, _: f64) -> Option<f64> {
+                    None
+                }
+            }
+        )*
+    };
 }
 
-impl CoSimulation for CsStub {
-    fn do_step(&mut self, t_end: f64, _: EventSink<'_>) -> Result<(), String> {
-        self.t = t_end;
-        Ok(())
-    }
-    fn next_event(&mut self, _: f64, _: f64) -> Option<f64> {
-        None
-    }
+co_simulation!(Stub, CsStub);
+
+/// The Model Exchange of a stub: time is all it keeps.
+macro_rules! model_exchange {
+    ($($stub:ident),*) => {
+        $(
+            impl ModelExchange for $stub {
+                fn set_time(&mut self, t: f64) -> Result<(), String> {
+                    self.t = t;
+                    Ok(())
+                }
+                fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), String> {
+                    Ok(())
+                }
+                fn continuous_states(&mut self, _: &mut [f64]) -> Result<(), String> {
+                    Ok(())
+                }
+                fn nominals(&mut self, _: &mut [f64]) -> Result<(), String> {
+                    Ok(())
+                }
+                fn derivatives(&mut self, _: &mut [f64]) -> Result<(), String> {
+                    Ok(())
+                }
+                fn event_indicators(&mut self, _: &mut [f64]) -> Result<(), String> {
+                    Ok(())
+                }
+                fn event_update(&mut self, _: EventSink<'_>) -> Result<EventInfo, String> {
+                    Ok(EventInfo::default())
+                }
+                fn completed_integrator_step(&mut self, _: EventSink<'_>) -> Result<bool, String> {
+                    Ok(false)
+                }
+            }
+        )*
+    };
 }
 
-impl ModelExchange for Stub {
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
-        self.t = t;
-        Ok(())
-    }
-    fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn continuous_states(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn nominals(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn derivatives(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn event_indicators(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn event_update(&mut self, _: EventSink<'_>) -> Result<EventInfo, String> {
-        Ok(EventInfo::default())
-    }
-    fn completed_integrator_step(&mut self, _: EventSink<'_>) -> Result<bool, String> {
-        Ok(false)
-    }
-}
-
-impl ModelExchange for MeStub {
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
-        self.t = t;
-        Ok(())
-    }
-    fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn continuous_states(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn nominals(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn derivatives(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn event_indicators(&mut self, _: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-    fn event_update(&mut self, _: EventSink<'_>) -> Result<EventInfo, String> {
-        Ok(EventInfo::default())
-    }
-    fn completed_integrator_step(&mut self, _: EventSink<'_>) -> Result<bool, String> {
-        Ok(false)
-    }
-}
+model_exchange!(Stub, MeStub);
 
 /// Each single-interface arm of the export macros, compiled (the FMU binaries use only the
 /// arm with both interfaces).
