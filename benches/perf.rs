@@ -17,7 +17,7 @@
 mod host;
 
 use host::{Api, Fmu};
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 use parachute::physics::{Inputs, Parachute, CANOPIES};
 use parachute_validation::reference::{fixed_step, rk4::Reference, Events};
 use std::fmt::Write as _;
@@ -239,7 +239,7 @@ fn main() {
     // SAFETY: as above, ParachuteForce's library.
     let force_library = unsafe { libloading::Library::new(&force_lib) }
         .unwrap_or_else(|e| panic!("cannot load {force_lib}: {e} (run `cargo xtask fmu` first)"));
-    let force_api = Api::load_model(&force_library, parachute::force_description::GUID);
+    let force_api = Api::load_model(&force_library, parachute::parachute_force_description::GUID);
     let reference_dir = std::env::var_os("REFERENCE_FMUS").map(PathBuf::from);
     let steps = 2 * HS.len()
         + 3
@@ -379,15 +379,15 @@ fn master_loop(b: &mut Bench) -> (f64, f64, f64, f64) {
 }
 
 const FORCE_IN: [u32; 3] = [
-    parachute::force_description::vr::v_x,
-    parachute::force_description::vr::v_y,
-    parachute::force_description::vr::v_z,
+    parachute::parachute_force_description::vr::v_x,
+    parachute::parachute_force_description::vr::v_y,
+    parachute::parachute_force_description::vr::v_z,
 ];
 const FORCE_OUT: [u32; 4] = [
-    parachute::force_description::vr::F_x,
-    parachute::force_description::vr::F_y,
-    parachute::force_description::vr::F_z,
-    parachute::force_description::vr::F_D,
+    parachute::parachute_force_description::vr::F_x,
+    parachute::parachute_force_description::vr::F_y,
+    parachute::parachute_force_description::vr::F_z,
+    parachute::parachute_force_description::vr::F_D,
 ];
 
 /// Times `n` ParachuteForce master steps of size `h` from `t0`: fmi2SetReal of v (three

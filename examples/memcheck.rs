@@ -19,7 +19,7 @@ mod host;
 mod host3;
 
 use host::{Api, Fmu};
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -61,11 +61,21 @@ fn main() {
     if let Some(force) = &force {
         checksum += force_rounds(force, rounds);
     }
-    checksum += fmi3_rounds(&library, parachute::model_description::GUID, rounds, true);
+    checksum += fmi3_rounds(
+        &library,
+        parachute::parachute_description::GUID,
+        rounds,
+        true,
+    );
     if let Some(force) = &force {
         // SAFETY: as for the first library.
         let library = unsafe { libloading::Library::new(force) }.expect("load the library");
-        checksum += fmi3_rounds(&library, parachute::force_description::GUID, rounds, false);
+        checksum += fmi3_rounds(
+            &library,
+            parachute::parachute_force_description::GUID,
+            rounds,
+            false,
+        );
     }
     host::take_log();
     host3::take_log();
@@ -74,7 +84,7 @@ fn main() {
 
 /// ParachuteForce's calls, `rounds` times; returns a checksum.
 fn force_rounds(lib: &str, rounds: usize) -> f64 {
-    use parachute::force_description::{vr, GUID};
+    use parachute::parachute_force_description::{vr, GUID};
     // SAFETY: as for the first library.
     let library = unsafe { libloading::Library::new(lib) }.expect("load the library");
     let api = Api::load_model(&library, GUID);
@@ -122,9 +132,9 @@ fn fmi3_rounds(
     use host3::{Api3, Fmu3};
     let api = Api3::load(library, token);
     let (m, out, known) = if payload {
-        (vr::m, parachute::model_description::vr::F_D, vr::V)
+        (vr::m, parachute::parachute_description::vr::F_D, vr::V)
     } else {
-        use parachute::force_description::vr as f;
+        use parachute::parachute_force_description::vr as f;
         (f::m, f::F_D, f::v_z)
     };
     let mut checksum = 0.0;

@@ -4,17 +4,20 @@
 //! - [`physics`]: the paper's model, pure Rust (the crate parachute-physics).
 //! - [`fmi`], [`fmi2`], [`fmi3`]: the generic FMI layers (the crate fmi-layer, which names
 //!   no model).
-//! - [`model`], [`force_model`]: the models behind those layers; each FMU binary (fmus/) is
-//!   one [`export_fmi2!`] and one [`export_fmi3!`] line.
+//! - [`parachute`], [`parachute_force`]: the models behind those layers; each FMU binary
+//!   (fmus/) is one [`export_fmi2!`] and one [`export_fmi3!`] line.
+//! - [`parachute_description`], [`parachute_force_description`]: what fmi-layer's generator
+//!   writes from each `modelDescription/<id>.xml` (one `<snake id>_description` module per
+//!   XML, found by file name), and [`with_models!`], the one list of the models.
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 // Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).
 #![allow(non_snake_case)]
 
-pub mod force_description;
-pub mod force_model;
-pub mod model;
-pub mod model_description;
+pub mod parachute;
+pub mod parachute_force;
+
+include!(concat!(env!("OUT_DIR"), "/models.rs"));
 
 /// The paper's model, pure Rust: a crate of its own (crates/physics), which knows no FMI.
 pub use parachute_physics as physics;

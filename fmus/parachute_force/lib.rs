@@ -1,4 +1,4 @@
 //! The binary of ParachuteForce.fmu and of its FMI 3.0 twin: the force element's FMI 2.0
 //! and FMI 3.0 functions under their C names.
-parachute::export_fmi2!(parachute::force_model::ParachuteForceModel: CoSimulation, ModelExchange);
-parachute::export_fmi3!(parachute::force_model::ParachuteForceModel: CoSimulation, ModelExchange);
+parachute::export_fmi2!(parachute::parachute_force::ParachuteForceModel: CoSimulation, ModelExchange);
+parachute::export_fmi3!(parachute::parachute_force::ParachuteForceModel: CoSimulation, ModelExchange);

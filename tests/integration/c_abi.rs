@@ -12,8 +12,8 @@ use crate::common::calls::serialize;
 use crate::common::host::{logger_fn, message, take_log, Api, Callbacks, CALLBACKS};
 use crate::common::subject::Subject;
 use parachute::fmi::bytes;
-use parachute::model::fmi2 as e;
-use parachute::model_description::{vr, GUID};
+use parachute::parachute::fmi2 as e;
+use parachute::parachute_description::{vr, GUID};
 use std::ffi::{c_char, c_int, c_void, CString};
 use std::ptr;
 
@@ -312,7 +312,7 @@ const PHASE: usize = 4 + 4 + 8 + 88 + 4 + 8 + 8;
 /// Where the payload keeps the mass m (in the parameter block, at its place in the XML).
 fn mass_at() -> usize {
     use crate::state_fuzz::{header_and_params, Field};
-    let (_, params, after) = header_and_params(&parachute::model_description::VARIABLES);
+    let (_, params, after) = header_and_params(&parachute::parachute_description::VARIABLES);
     assert_eq!(
         after + 16,
         PHASE,

@@ -11,7 +11,7 @@
 
 use crate::common::host::{Api, Fmu};
 use parachute::fmi::vars::VarType;
-use parachute::model_description::{lookup, vr, DEPENDENCIES, STATES};
+use parachute::parachute_description::{lookup, vr, DEPENDENCIES, STATES};
 
 fn close(a: f64, b: f64, rel: f64, abs: f64) -> bool {
     (a - b).abs() <= rel * b.abs().max(a.abs()) + abs

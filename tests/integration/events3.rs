@@ -6,7 +6,7 @@
 
 use crate::common::host3::{take_log, Fmu3};
 use crate::common::subject::Subject;
-use parachute::{force_description, model_description};
+use parachute::{parachute_description, parachute_force_description};
 
 const OK: i32 = 0;
 const ERROR: i32 = 3;
@@ -66,7 +66,7 @@ fn close(got: f64, want: f64) -> bool {
 
 #[test]
 fn parachutes_steps_end_at_the_shock_t_f_and_steady_and_nowhere_else() {
-    use model_description::vr;
+    use parachute_description::vr;
     let s = Subject::parachute();
     let out = [
         vr::V,
@@ -115,7 +115,7 @@ fn parachutes_steps_end_at_the_shock_t_f_and_steady_and_nowhere_else() {
 
 #[test]
 fn a_step_that_ends_at_an_event_is_not_an_early_return() {
-    use model_description::vr;
+    use parachute_description::vr;
     let s = Subject::parachute();
     let mut f = Fmu3::with_event_mode(&s.api3, true);
     f.initialize(false);
@@ -132,7 +132,7 @@ fn a_step_that_ends_at_an_event_is_not_an_early_return() {
 
 #[test]
 fn the_force_elements_step_ends_at_the_end_of_filling_of_a_line_stretch_just_set() {
-    use force_description::vr;
+    use parachute_force_description::vr;
     let s = Subject::force();
     let out = [vr::F_D, vr::F_max, vr::t_ls, vr::t_f];
     let mut f = Fmu3::with_event_mode(&s.api3, true);
@@ -192,7 +192,7 @@ fn event_mode_is_entered_where_it_exists_only() {
 /// step ends at its end (the model finds the pending line stretch's filling time).
 #[test]
 fn a_step_after_a_line_stretch_just_set_ends_at_its_end_of_filling() {
-    use force_description::vr;
+    use parachute_force_description::vr;
     let s = Subject::force();
     let mut f = Fmu3::with_event_mode(&s.api3, true);
     assert_eq!(

@@ -9,7 +9,7 @@
 use crate::common::calls::{last_time, Call};
 use crate::common::host::{take_log, Api, Fmu};
 use crate::common::subject::Subject;
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 use parachute::physics::{Inputs, Parachute};
 use parachute_validation::reference::rk4::Reference;
 

@@ -8,7 +8,7 @@ use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model, GetSet as _};
 use fmi::traits::{FmiModelExchange, FmiStatus};
 use fmi::EventFlags;
-use parachute::{force_description, model_description};
+use parachute::{parachute_description, parachute_force_description};
 use std::fmt::Debug;
 
 use crate::common::artifact::{packaged, packaged3};
@@ -34,7 +34,7 @@ where
 #[test]
 fn parachute_co_simulation_is_fmi2s_bit_for_bit() {
     use fmi::fmi2::instance::{CoSimulation as _, Common as _};
-    use model_description::vr;
+    use parachute_description::vr;
     let Some((two, three)) = imports("Parachute") else {
         return;
     };
@@ -84,7 +84,7 @@ fn parachute_co_simulation_is_fmi2s_bit_for_bit() {
 #[test]
 fn parachute_force_co_simulation_is_fmi2s_bit_for_bit() {
     use fmi::fmi2::instance::{CoSimulation as _, Common as _};
-    use force_description::vr;
+    use parachute_force_description::vr;
     let Some((two, three)) = imports("ParachuteForce") else {
         return;
     };
@@ -195,7 +195,7 @@ where
 /// and outputs equal FMI 2.0's bit for bit, through the time event t_f and the peak.
 #[test]
 fn parachute_model_exchange_is_fmi2s_bit_for_bit() {
-    use model_description::vr;
+    use parachute_description::vr;
     let Some((two, three)) = imports("Parachute") else {
         return;
     };
@@ -245,7 +245,7 @@ fn parachute_model_exchange_is_fmi2s_bit_for_bit() {
 /// ParachuteForce in Model Exchange (no states; the time event at t_ls + t_f).
 #[test]
 fn parachute_force_model_exchange_is_fmi2s_bit_for_bit() {
-    use force_description::vr;
+    use parachute_force_description::vr;
     let Some((two, three)) = imports("ParachuteForce") else {
         return;
     };
@@ -270,7 +270,7 @@ fn parachute_force_model_exchange_is_fmi2s_bit_for_bit() {
 /// neither answers to the other's function; a value beyond the enumeration is refused.
 #[test]
 fn the_enumeration_is_int64_and_the_integer_int32() {
-    use model_description::vr;
+    use parachute_description::vr;
     let Some((_, three)) = imports("Parachute") else {
         return;
     };
@@ -337,7 +337,7 @@ fn what_is_not_provided_is_refused() {
 /// refused, and the Jacobian with respect to v is the one with respect to the scalars.
 #[test]
 fn the_velocity_array_is_its_three_scalars() {
-    use force_description::vr;
+    use parachute_force_description::vr;
     let Some((_, three)) = imports("ParachuteForce") else {
         return;
     };
@@ -450,7 +450,7 @@ fn run_with_events(
 /// steps reports the event at its end.
 #[test]
 fn parachute_co_simulation_events_end_the_steps_at_the_shock_t_f_and_steady() {
-    use model_description::vr;
+    use parachute_description::vr;
     let Some((_, three)) = imports("Parachute") else {
         return;
     };
@@ -502,7 +502,7 @@ fn parachute_co_simulation_events_end_the_steps_at_the_shock_t_f_and_steady() {
 /// ends at the end of filling, where F_D is the opening shock F_max.
 #[test]
 fn parachute_force_co_simulation_events_end_a_step_at_the_end_of_filling() {
-    use force_description::vr;
+    use parachute_force_description::vr;
     let Some((_, three)) = imports("ParachuteForce") else {
         return;
     };

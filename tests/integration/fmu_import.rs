@@ -5,7 +5,7 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 use std::path::PathBuf;
 
 use crate::common::artifact::fmu_path;
@@ -191,7 +191,7 @@ fn the_packaged_model_description_is_the_source_xml() {
     std::io::Read::read_to_string(&mut z.by_name("modelDescription.xml").unwrap(), &mut xml)
         .unwrap();
     let src = std::fs::read_to_string(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml"),
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/Parachute.xml"),
     )
     .unwrap();
     // the build adds one attribute, generationDateAndTime (xs:dateTime, UTC, from the commit)
@@ -209,7 +209,7 @@ fn the_packaged_model_description_is_the_source_xml() {
         "{date}"
     );
     assert_eq!(xml.replacen(&format!("{line}\n"), "", 1), src);
-    assert!(xml.contains(parachute::model_description::GUID));
+    assert!(xml.contains(parachute::parachute_description::GUID));
     for name in [
         "binaries/linux64/Parachute.so",
         "binaries/win64/Parachute.dll",
@@ -221,7 +221,7 @@ fn the_packaged_model_description_is_the_source_xml() {
     let Some(imp) = import() else { return };
     use fmi::traits::FmiImport;
     let md = imp.model_description();
-    assert_eq!(md.guid, parachute::model_description::GUID);
+    assert_eq!(md.guid, parachute::parachute_description::GUID);
     assert_eq!(
         md.co_simulation.as_ref().unwrap().model_identifier,
         "Parachute"

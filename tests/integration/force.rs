@@ -9,7 +9,7 @@
 
 use crate::common::calls::serialize;
 use crate::common::host::{take_log, Api, EventInfo, Fmu};
-use parachute::force_description::{vr, DEPENDENCIES};
+use parachute::parachute_force_description::{vr, DEPENDENCIES};
 use parachute_validation::reference::{Case, Params};
 
 const RHO: f64 = 1.2;
@@ -495,7 +495,7 @@ fn peak<H: MeHost>(v: &mut Vehicle<H>, t: f64, y: [f64; 2], h: f64) -> Option<(f
 
 /// Checks a coupled descent against Parachute.fmu's.
 fn is_parachutes_descent(([F_max, t_O, t_steady, x_steady], F_points): ([f64; 4], f64)) {
-    use parachute::model_description::vr as pvr;
+    use parachute::parachute_description::vr as pvr;
     let papi = Api::in_process();
     let mut p = Fmu::new(&papi);
     p.initialize(None);
@@ -578,7 +578,8 @@ fn four_threads_of_fifty_instances_match_a_serial_run_bit_for_bit() {
 /// The payload's fields (the layer's header, then ParachuteForceModel::save).
 fn force_fields(payload: &[u8]) -> Vec<crate::state_fuzz::Field> {
     use crate::state_fuzz::{header_and_params, Field};
-    let (mut f, params, mut at) = header_and_params(&parachute::force_description::VARIABLES);
+    let (mut f, params, mut at) =
+        header_and_params(&parachute::parachute_force_description::VARIABLES);
     f.extend(params.iter().map(|(_, field)| *field));
     let mut add = |f: &mut Vec<Field>, k: fn(usize) -> Field, n: usize| {
         f.push(k(at));
@@ -632,7 +633,7 @@ fn force_seeds(api: &Api) -> Vec<(Vec<u8>, bool)> {
 fn with_field_from_end(seed: &[u8], k: usize, v: f64) -> Vec<u8> {
     use crate::state_fuzz::Field;
     use parachute::fmi::bytes;
-    use parachute::force_description::GUID;
+    use parachute::parachute_force_description::GUID;
     let mut payload = bytes::unframe(GUID, seed).unwrap().to_vec();
     let fields = force_fields(&payload);
     match fields[fields.len() - k] {
@@ -726,7 +727,7 @@ fn input_slopes_last_one_step_and_leave_the_inputs_at_their_ends() {
 /// Every Real of ParachuteForce through one instance: fmi2OK with finite values, or fmi2Error.
 fn all_reals_finite_or_refused(f: &mut Fmu) -> bool {
     use parachute::fmi::vars::VarType;
-    let vrs: Vec<u32> = parachute::force_description::VARIABLES
+    let vrs: Vec<u32> = parachute::parachute_force_description::VARIABLES
         .iter()
         .filter(|v| v.ty == VarType::Real)
         .map(|v| v.vr)
@@ -839,7 +840,7 @@ fn fuzz_force_states(
 ) {
     use crate::state_fuzz::{mutate, Rng};
     use parachute::fmi::bytes;
-    use parachute::force_description::GUID;
+    use parachute::parachute_force_description::GUID;
     let cases: usize = std::env::var("PARACHUTE_STATE_FUZZ_CASES")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -908,7 +909,7 @@ fn fmi3_force_seeds(api: &crate::common::host3::Api3) -> Vec<(Vec<u8>, bool)> {
 fn fmi3_crafted_parachute_force_states_are_refused_or_run_finite() {
     use crate::common::host3::{take_log, Api3, Fmu3};
     use parachute::fmi::vars::VarType;
-    use parachute::force_description::VARIABLES;
+    use parachute::parachute_force_description::VARIABLES;
     let api = Api3::force_in_process();
     let seeds = fmi3_force_seeds(&api);
     let vrs: Vec<u32> = VARIABLES

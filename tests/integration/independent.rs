@@ -10,8 +10,8 @@
 //! known only to about sqrt(1e-13) of the peak's curvature by either root-finder: 1e-6.
 
 use crate::common::host::{Api, Fmu};
-use parachute::model::fmi2 as e;
-use parachute::model_description::vr;
+use parachute::parachute::fmi2 as e;
+use parachute::parachute_description::vr;
 use parachute_validation::reference::rk4::Reference;
 use parachute_validation::reference::{Case, Params};
 use std::ffi::c_int;

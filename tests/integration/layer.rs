@@ -9,7 +9,7 @@ mod fmi2 {
     use parachute::fmi::vars::LogCategory;
     use parachute::fmi2::instance::*;
     use parachute::fmi2::state::{Func, State};
-    use parachute::model::ParachuteModel;
+    use parachute::parachute::ParachuteModel;
 
     /// An instance of `M` with a silent logger, not initialized.
     fn fresh<M: Model>(kind: Interface) -> Instance<M> {
@@ -149,7 +149,7 @@ mod fmi2 {
         i.exit_initialization_mode().unwrap();
         let t_f = i
             .model_mut()
-            .get_real(parachute::model_description::vr::t_f)
+            .get_real(parachute::parachute_description::vr::t_f)
             .unwrap();
         i.do_step(0.0, 2.0 * t_f).unwrap();
         assert!(
@@ -186,8 +186,8 @@ mod fmi2 {
         // within the description's ranges (|v| <= 1e4 m/s, rho <= 100 kg/m3) the force is
         // finite; the layer's last check is reached here with a density set below the
         // layer's range check, in the model itself
-        use parachute::force_description::vr as f;
-        use parachute::force_model::ParachuteForceModel;
+        use parachute::parachute_force::ParachuteForceModel;
+        use parachute::parachute_force_description::vr as f;
         let mut i = running::<ParachuteForceModel>(Interface::CoSimulation, 0.0, None);
         i.do_step(0.0, 1.0).unwrap();
         i.model_mut().set_real(f::rho, 1e306).unwrap();
@@ -200,7 +200,7 @@ mod fmi2 {
 
     #[test]
     fn the_directional_derivative_is_linear_in_the_seed() {
-        use parachute::model_description::vr as p;
+        use parachute::parachute_description::vr as p;
         let mut i = running::<ParachuteModel>(Interface::ModelExchange, 0.0, None);
         // after filling, where the drag pulls (at t = 0 the drag area is 0)
         i.set_time(1.0).unwrap();
@@ -248,8 +248,8 @@ mod fmi3 {
     use parachute::fmi2::state::Func as Func2;
     use parachute::fmi3::state::{Func, State};
     use parachute::fmi3::Instance;
-    use parachute::force_model::ParachuteForceModel;
-    use parachute::model::ParachuteModel;
+    use parachute::parachute::ParachuteModel;
+    use parachute::parachute_force::ParachuteForceModel;
 
     fn fresh<M: Model>(kind: Interface) -> Instance<M> {
         Instance::new(kind, Box::new(|_, _, _| {}), false)
@@ -273,7 +273,7 @@ mod fmi3 {
     /// forces bit for bit (the same model, the same steps).
     #[test]
     fn a_co_simulation_run_is_fmi2s_run_bit_for_bit() {
-        use parachute::force_description::vr;
+        use parachute::parachute_force_description::vr;
         type M = ParachuteForceModel;
         let mut i3 = fresh::<M>(Interface::CoSimulation);
         let mut i2 = parachute::fmi2::instance::Instance::<M>::new(
@@ -324,7 +324,7 @@ mod fmi3 {
     /// derivative gives, summed in the same order (so the same bits).
     #[test]
     fn the_adjoint_is_the_transposed_jacobians_product() {
-        use parachute::force_description::vr;
+        use parachute::parachute_force_description::vr;
         let mut i = fresh::<ParachuteForceModel>(Interface::CoSimulation);
         initialize(&mut i);
         assert_eq!(i.set_real(&[vr::v_x, vr::v_z], &[4.0, 90.0]), Ok(Done::Ok));
@@ -366,7 +366,7 @@ mod fmi3 {
     /// getters still answer; fmi3Reset recovers.
     #[test]
     fn an_error_terminates_and_reset_recovers() {
-        use parachute::force_description::vr;
+        use parachute::parachute_force_description::vr;
         let mut i = fresh::<ParachuteForceModel>(Interface::CoSimulation);
         let mut v = [0.0];
         // a getter before initialization
@@ -414,7 +414,7 @@ mod fmi3 {
     /// a parameter cannot be set there, a continuous state only by SetContinuousStates.
     #[test]
     fn a_model_exchange_run_walks_the_modes() {
-        use parachute::model_description::vr;
+        use parachute::parachute_description::vr;
         let mut i = fresh::<ParachuteModel>(Interface::ModelExchange);
         initialize(&mut i);
         assert_eq!(i.state(), State::EventMode);
@@ -448,7 +448,7 @@ mod descriptions {
 
     #[test]
     fn a_description_declares_exactly_its_log_categories() {
-        let d = parachute::model_description::DESCRIPTION;
+        let d = parachute::parachute_description::DESCRIPTION;
         for c in d.log_categories {
             assert!(d.declares(c), "{c}");
         }
@@ -460,8 +460,8 @@ mod descriptions {
 
     #[test]
     fn an_array_expands_into_its_elements_in_place() {
-        let d = parachute::force_description::DESCRIPTION;
-        use parachute::force_description::vr;
+        let d = parachute::parachute_force_description::DESCRIPTION;
+        use parachute::parachute_force_description::vr;
         assert_eq!(d.arrays.len(), 1);
         let plain = [vr::F_D, vr::rho];
         assert!(matches!(d.expand(&plain), Cow::Borrowed(_)));
@@ -480,12 +480,14 @@ mod descriptions {
             ]
         );
         assert_eq!(*d.expand(&[]), []);
-        assert!(parachute::model_description::DESCRIPTION.arrays.is_empty());
+        assert!(parachute::parachute_description::DESCRIPTION
+            .arrays
+            .is_empty());
     }
 
     #[test]
     fn the_check_refuses_a_description_without_the_layers_categories() {
-        let d = parachute::model_description::DESCRIPTION;
+        let d = parachute::parachute_description::DESCRIPTION;
         check(&d);
         for missing in LogCategory::ALL {
             let others: Vec<&'static str> = LogCategory::ALL
@@ -509,8 +511,8 @@ mod descriptions {
     #[test]
     fn every_generated_mask_is_the_rule_for_its_variable() {
         let models = [
-            parachute::model_description::DESCRIPTION,
-            parachute::force_description::DESCRIPTION,
+            parachute::parachute_description::DESCRIPTION,
+            parachute::parachute_force_description::DESCRIPTION,
         ];
         for v in models.iter().flat_map(|d| d.variables) {
             let rule2 = parachute::fmi2::state::settable_in(v.causality, v.variability, v.initial);

@@ -12,8 +12,8 @@
 //! (the interior F_D peaks, the end of filling, the steady instant), and an indicator with
 //! nothing left to find must stay away from zero.
 
-use parachute::model::fmi2 as e;
-use parachute::model_description::{vr, GUID};
+use parachute::parachute::fmi2 as e;
+use parachute::parachute_description::{vr, GUID};
 use parachute::physics::derivatives::time_derivs;
 use parachute::physics::{Inputs, Parachute, Trajectory};
 use std::ffi::{c_int, c_void, CString};

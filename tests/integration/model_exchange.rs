@@ -6,7 +6,7 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
 use fmi::EventFlags;
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 
 fn import() -> Option<Fmi2Import> {
     Some(

@@ -4,7 +4,7 @@
 //! harness's own threads do not show up in the count of the thread that drives the FMU.
 
 use crate::common::host::{Api, Fmu};
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 

@@ -5,7 +5,7 @@
 #![allow(non_snake_case)] // the paper's nomenclature (V0, t_O, ...)
 
 use crate::common::host::{Api, Fmu};
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 use parachute_validation::paper::{self, Column, PaperRow};
 
 struct Got {

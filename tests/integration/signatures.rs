@@ -19,8 +19,8 @@ use fmi_sys::fmi2 as h;
 use fmi_sys::fmi3 as h3;
 use parachute::fmi2::abi::{CallbackFunctions, EventInfoC, LoggerFn};
 use parachute::fmi3::abi::LogMessageFn;
-use parachute::model::fmi2 as e;
-use parachute::model::fmi3 as e3;
+use parachute::parachute::fmi2 as e;
+use parachute::parachute::fmi3 as e3;
 use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::mem::{align_of, offset_of, size_of};
 

@@ -16,8 +16,8 @@ use crate::common::host::{take_log, Api, CALLBACKS};
 use parachute::fmi::bytes;
 use parachute::fmi::vars::{Causality, VarInfo, VarType};
 use parachute::fmi2::abi::EventInfoC;
-use parachute::model::fmi2 as e;
-use parachute::model_description::{vr, GUID, VARIABLES};
+use parachute::parachute::fmi2 as e;
+use parachute::parachute_description::{vr, GUID, VARIABLES};
 use std::ffi::{c_int, c_void, CString};
 use std::ptr;
 
@@ -406,7 +406,7 @@ pub(crate) mod fmi3 {
     use super::{fields, fresh_run, mutate, reals, step_and_read, Rng, ERROR, OK};
     use crate::common::host3::{take_log, Api3, Fmu3};
     use parachute::fmi::bytes;
-    use parachute::model_description::{vr, GUID};
+    use parachute::parachute_description::{vr, GUID};
     use std::ffi::{c_int, c_void};
     use std::ptr;
 
@@ -545,7 +545,7 @@ pub(crate) mod fmi3 {
         let fresh = fresh_run(payload, t);
         let theirs = step_and_read(fresh, t, vrs).expect("the fresh run steps");
         // SAFETY: live; freed once.
-        unsafe { parachute::model::fmi2::fmi2FreeInstance(fresh) };
+        unsafe { parachute::parachute::fmi2::fmi2FreeInstance(fresh) };
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(
             bits(&mine),

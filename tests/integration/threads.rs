@@ -4,7 +4,7 @@
 
 use crate::common::host::{Api, Fmu};
 use crate::common::host3::{Api3, Fmu3};
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 
 /// The outputs of run `i` (its own canopy, mass and velocity): every step's V, x, F_D and the
 /// final events, as bits.

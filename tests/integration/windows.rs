@@ -11,7 +11,7 @@
 //! Needs Debian's gcc-mingw-w64-x86-64 and wine64 (`.ci/run` installs them).
 
 use crate::common::host::{Api, Fmu};
-use parachute::model_description::{vr, GUID};
+use parachute::parachute_description::{vr, GUID};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 

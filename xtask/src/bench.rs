@@ -52,7 +52,7 @@ pub fn run(quick: bool) -> Result<(), String> {
         .arg("--lib")
         .arg(&lib)
         .arg("--force-lib")
-        .arg(crate::fmu::FORCE.linux_library());
+        .arg(crate::fmu::product("ParachuteForce").linux_library());
     if quick {
         bench.arg("--quick");
     }

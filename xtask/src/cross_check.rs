@@ -14,7 +14,8 @@
 //! interfaces and both platforms are in the one FMU, so every directory gets the same files.
 //! tests/python/test_cross_check.py runs fmpy's validator and cross-check simulation on it.
 
-use crate::{fmu, root};
+use crate::fmu::{self, Product};
+use crate::root;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use parachute::fmi::vars::{Causality, VarInfo, VarType};
@@ -32,33 +33,6 @@ const STOP: f64 = 10.0;
 const STEP: f64 = 0.02;
 /// fmpy's cross-check simulation uses RelTol for the ME solver; CS ignores it.
 const REL_TOL: f64 = 1e-6;
-
-/// One model's entry: its product, variables and what its ReadMe says of it.
-struct Entry {
-    product: &'static fmu::Product,
-    variables: &'static [VarInfo],
-    /// The model, the experiment and the Model Exchange line of the ReadMe.
-    about: &'static str,
-    experiment: &'static str,
-    me: &'static str,
-}
-
-const ENTRIES: [Entry; 2] = [
-    Entry {
-        product: &fmu::PARACHUTE,
-        variables: &parachute::model_description::VARIABLES,
-        about: "Parachute inflation and descent after Mohaghegh and Jahannama, *Decisive Roll of Filling\nTime on Classification of Parachute Types*: filling time t_f = n*D0/V0, drag area\n(CDA)(t) = (CDA)0*(t/t_f)^beta while the canopy fills, m*dV/dt = m*g - 0.5*rho*(CDA)(t)*V^2.",
-        experiment: "the FMU's start values (canopy 3, Ribbon; m = 100 kg; V0 = 100 m/s;\n  V_s = 10 m/s); no inputs",
-        me: "Model Exchange: states V and x, a time event at t_f and state events at the opening-shock peak and the steady instant; solved by the importer (RelTol in the .opt file), so expect the solver's error, not the reference's.",
-    },
-    Entry {
-        product: &fmu::FORCE,
-        variables: &parachute::force_description::VARIABLES,
-        about: "The same canopy as a force element for a vehicle model: air-relative velocity v and density rho\nin, drag force F = -0.5*rho*(CDA)(t)*|v|*v out, line stretch when deploy is first true.",
-        experiment: "the FMU's start values (v = (0, 0, 100) m/s and rho = 1.2 kg/m3 held,\n  deploy true: line stretch at t = 0; canopy 3, Ribbon, sized for m = 100 kg)",
-        me: "Model Exchange: no continuous states, a time event at t_ls + t_f; with held inputs the outputs are those of Co-Simulation.",
-    },
-];
 
 /// The outputs the reference lists (every output of the FMU), with their types.
 fn outputs(variables: &'static [VarInfo]) -> Vec<(&'static str, u32, VarType)> {
@@ -119,9 +93,14 @@ fn reference(fmu_path: &Path, variables: &'static [VarInfo]) -> Result<String, S
     Ok(csv)
 }
 
-fn readme(m: &Entry, fmi_type: &str, platform: &str) -> String {
-    let id = m.product.id;
-    let outs: Vec<String> = outputs(m.variables)
+fn readme(m: &Product, fmi_type: &str, platform: &str) -> String {
+    let id = m.id;
+    let mut about = m.readme.split("\n---\n").map(str::trim_end);
+    let (Some(model), Some(experiment), Some(me)) = (about.next(), about.next(), about.next())
+    else {
+        panic!("{id}.readme.md: three paragraphs separated by lines of ---");
+    };
+    let outs: Vec<String> = outputs(m.description.variables)
         .iter()
         .map(|(n, _, _)| format!("`{n}`"))
         .collect();
@@ -136,11 +115,11 @@ fn readme(m: &Entry, fmi_type: &str, platform: &str) -> String {
          - The FMU holds both binaries (linux64 and win64) and both interfaces; the FMU, the\n\
            reference and the options are the same in all four directories.\n\n\
          Written by `cargo xtask cross-check`.\n",
-        m.about,
-        m.experiment,
+        model,
+        experiment,
         outs.join(", "),
         if fmi_type == "me" {
-            m.me
+            me
         } else {
             "Co-Simulation: any communication step gives the same values at the communication points (the FMU integrates with exact events)."
         },
@@ -163,7 +142,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     };
     eprintln!("[cross-check 1/3] building the FMUs");
     fmu::build()?;
-    for m in &ENTRIES {
+    for m in fmu::PRODUCTS {
         publish(m, &out)?;
     }
     println!("wrote {}", out.join("fmus").display());
@@ -200,11 +179,11 @@ fn inputs_csv(variables: &'static [VarInfo]) -> Option<String> {
 }
 
 /// One model's four directories.
-fn publish(m: &Entry, out: &Path) -> Result<(), String> {
-    let id = m.product.id;
-    let fmu_path = m.product.path();
+fn publish(m: &Product, out: &Path) -> Result<(), String> {
+    let id = m.id;
+    let fmu_path = m.path();
     eprintln!("[cross-check 2/3] {id}: reference result ({STOP} s, step {STEP} s)");
-    let csv = reference(&fmu_path, m.variables)?;
+    let csv = reference(&fmu_path, m.description.variables)?;
     let opt = format!("StepSize,{STEP}\nStartTime,{START}\nStopTime,{STOP}\nRelTol,{REL_TOL}\n");
     let dirs: Vec<(&str, &str)> = ["cs", "me"]
         .into_iter()
@@ -232,7 +211,7 @@ fn publish(m: &Entry, out: &Path) -> Result<(), String> {
         std::fs::copy(&fmu_path, dir.join(format!("{id}.fmu"))).map_err(|e| e.to_string())?;
         write(format!("{id}_ref.csv"), csv.as_bytes())?;
         write(format!("{id}_ref.opt"), opt.as_bytes())?;
-        if let Some(inputs) = inputs_csv(m.variables) {
+        if let Some(inputs) = inputs_csv(m.description.variables) {
             write(format!("{id}_in.csv"), inputs.as_bytes())?;
         }
         write("ReadMe.md".into(), readme(m, fmi_type, platform).as_bytes())?;

@@ -5,7 +5,7 @@
 
 use crate::host::Library;
 use crate::{fmu, progress::Progress};
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 use parachute_validation::paper;
 use std::fmt::Write as _;
 

@@ -7,8 +7,8 @@
 //! bound.
 
 use crate::host::{Instance, Library};
-use parachute::force_description as force;
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
+use parachute::parachute_force_description as force;
 use parachute::physics::CANOPIES;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -17,7 +17,7 @@ use std::process::Command;
 const BOUND: f64 = 1e-13;
 
 /// Gravity in every case: the start value of g \[m/s2\].
-const G: f64 = parachute::model_description::start::g;
+const G: f64 = parachute::parachute_description::start::g;
 
 /// Parachute's outputs compared, by name.
 const OUTPUTS: [(&str, u32); 11] = [

@@ -66,7 +66,7 @@ impl Library {
     pub fn load(fmu: &Path, dir: &Path) -> Result<Library, String> {
         let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
         let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
-        let d = parachute::model_description::DESCRIPTION;
+        let d = parachute::parachute_description::DESCRIPTION;
         let entry = format!("binaries/linux64/{}.so", d.model_identifier);
         let mut bytes = Vec::new();
         zip.by_name(&entry)
@@ -81,7 +81,7 @@ impl Library {
 
     /// Loads a Parachute shared library (`binaries/linux64/Parachute.so`, or a cdylib).
     pub fn open(so: &Path) -> Result<Library, String> {
-        Library::open_model(so, parachute::model_description::DESCRIPTION.guid)
+        Library::open_model(so, parachute::parachute_description::DESCRIPTION.guid)
     }
 
     /// Loads the shared library of the model whose GUID is `guid` (either FMU's cdylib).

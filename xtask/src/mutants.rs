@@ -227,8 +227,24 @@ fn sources() -> Vec<String> {
     for (_, dir) in MUTATED {
         walk(&root().join(dir), &mut out);
     }
+    let excluded = excluded_dirs();
+    out.retain(|f| !excluded.iter().any(|d| f.starts_with(d)));
     out.sort();
     out
+}
+
+/// The folders .cargo/mutants.toml's `exclude_globs` leave out (each glob `<dir>/**`).
+fn excluded_dirs() -> Vec<String> {
+    let toml = std::fs::read_to_string(root().join(".cargo/mutants.toml")).unwrap_or_default();
+    let Some(line) = toml.lines().find(|l| l.starts_with("exclude_globs")) else {
+        return Vec::new();
+    };
+    line.split('"')
+        .skip(1)
+        .step_by(2)
+        .filter_map(|g| g.strip_suffix("**"))
+        .map(str::to_string)
+        .collect()
 }
 
 /// The bytes a run's outcomes and their merge depend on: the sources, tests/ and the record. A run

@@ -42,13 +42,13 @@ pub fn fmi_sim() -> Result<std::path::PathBuf, String> {
 pub fn run_python_tests() -> Result<(), String> {
     let py = crate::venv::python()?;
     let fmi_sim = fmi_sim()?;
-    sh(Command::new(&py)
-        .args(["-m", "pytest", "-q", "tests/python"])
-        .env("PARACHUTE_FMU", fmu::PARACHUTE.path())
-        .env("PARACHUTE_FORCE_FMU", fmu::FORCE.path())
-        .env("PARACHUTE_FMU3", fmu::PARACHUTE.fmi3_path())
-        .env("PARACHUTE_FORCE_FMU3", fmu::FORCE.fmi3_path())
-        .env("PARACHUTE_FMI_SIM", fmi_sim))
+    let mut pytest = Command::new(&py);
+    pytest.args(["-m", "pytest", "-q", "tests/python"]);
+    for p in fmu::PRODUCTS {
+        pytest.env(p.env_var(), p.path());
+        pytest.env(p.env_var() + "3", p.fmi3_path());
+    }
+    sh(pytest.env("PARACHUTE_FMI_SIM", fmi_sim))
 }
 
 /// valgrind memcheck over a host loop (examples/memcheck.rs) on both FMUs' binaries: any
@@ -65,7 +65,7 @@ fn memcheck() -> Result<(), String> {
         .arg(root().join("target/release/examples/memcheck"))
         .arg(crate::fmu::linux_library())
         .arg("20")
-        .arg(crate::fmu::FORCE.linux_library()))
+        .arg(crate::fmu::product("ParachuteForce").linux_library()))
 }
 
 /// Cargo of the nightly toolchain (through rustup: the CARGO this task runs under is the

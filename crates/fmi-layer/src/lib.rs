@@ -16,5 +16,7 @@
 pub mod fmi;
 pub mod fmi2;
 pub mod fmi3;
+#[cfg(feature = "generate")]
+pub mod generate;
 #[cfg(test)]
 mod stub;

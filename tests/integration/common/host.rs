@@ -253,42 +253,47 @@ macro_rules! api_from {
     };
 }
 
-impl Api {
-    /// This crate's own exports, linked into the test binary.
-    pub fn in_process() -> Api {
-        use parachute::model::fmi2 as e;
-        macro_rules! direct {
-            ($f:ident) => {
-                e::$f as _
-            };
+/// `e::$f`: the function `$f` of the exports module that the caller names `e`.
+macro_rules! direct {
+    ($f:ident) => {
+        e::$f as _
+    };
+}
+
+/// [`Api::of`], over every model of modelDescription/ (`parachute::with_models!`).
+macro_rules! in_process {
+    ($(($id:ident, $binding:ident, $description:ident)),* $(,)?) => {
+        impl Api {
+            /// The in-process exports of the model with modelIdentifier `id`, linked into
+            /// the test binary.
+            pub fn of(id: &str) -> Api {
+                $(if id == stringify!($id) {
+                    use parachute::$binding::fmi2 as e;
+                    return api_from!(parachute::$description::GUID, direct, e::fmi2Instantiate);
+                })*
+                panic!("no model {id} in modelDescription/")
+            }
         }
-        api_from!(
-            parachute::model_description::GUID,
-            direct,
-            e::fmi2Instantiate
-        )
+    };
+}
+parachute::with_models!(in_process);
+
+impl Api {
+    /// Parachute's exports, linked into the test binary.
+    pub fn in_process() -> Api {
+        Api::of("Parachute")
     }
 
     /// ParachuteForce's exports, linked into the test binary.
     #[allow(dead_code)] // not used by benches/perf.rs and examples/memcheck.rs
     pub fn force_in_process() -> Api {
-        use parachute::force_model::fmi2 as e;
-        macro_rules! direct {
-            ($f:ident) => {
-                e::$f as _
-            };
-        }
-        api_from!(
-            parachute::force_description::GUID,
-            direct,
-            e::fmi2Instantiate
-        )
+        Api::of("ParachuteForce")
     }
 
     /// The exports of a shared library (the FMU's binary). The library must outlive the Api.
     #[allow(dead_code)] // benches/perf.rs and examples/memcheck.rs load the .so
     pub fn load(lib: &libloading::Library) -> Api {
-        Api::load_model(lib, parachute::model_description::GUID)
+        Api::load_model(lib, parachute::parachute_description::GUID)
     }
 
     /// The exports of the shared library of the model with `guid`.

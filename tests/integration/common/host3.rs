@@ -46,6 +46,16 @@ pub const LOGGER: LogMessageFn = logger;
 /// Declares [`Api3`] from one list of (field, C name, type), and its two constructors.
 macro_rules! api3 {
     ($($field:ident: $name:ident: $ty:ty;)*) => {
+        /// The in-process FMI 3.0 exports of one model: its binding module and description.
+        macro_rules! api3_of {
+            ($binding:ident, $description:ident) => {
+                Api3 {
+                    token: parachute::$description::GUID,
+                    $($field: parachute::$binding::fmi3::$name as $ty,)*
+                }
+            };
+        }
+
         /// Every fmi3 function of one model.
         pub struct Api3 {
             /// The instantiation token of the model the functions belong to.
@@ -56,14 +66,12 @@ macro_rules! api3 {
         impl Api3 {
             /// Parachute's in-process exports.
             pub fn in_process() -> Api3 {
-                use parachute::model::fmi3 as e;
-                Api3 { token: parachute::model_description::GUID, $($field: e::$name as $ty,)* }
+                Api3::of("Parachute")
             }
 
             /// ParachuteForce's in-process exports.
             pub fn force_in_process() -> Api3 {
-                use parachute::force_model::fmi3 as e;
-                Api3 { token: parachute::force_description::GUID, $($field: e::$name as $ty,)* }
+                Api3::of("ParachuteForce")
             }
 
             /// The exports of a shared library of the model with `token`, which must outlive
@@ -192,6 +200,23 @@ api3! {
         unsafe extern "C" fn(I, f64, f64, B, *mut B, *mut B, *mut B, *mut f64) -> St;
     activate_model_partition: fmi3ActivateModelPartition: unsafe extern "C" fn(I, u32, f64) -> St;
 }
+
+/// [`Api3::of`], over every model of modelDescription/ (`parachute::with_models!`).
+macro_rules! in_process3 {
+    ($(($id:ident, $binding:ident, $description:ident)),* $(,)?) => {
+        impl Api3 {
+            /// The in-process exports of the model with modelIdentifier `id`, linked into
+            /// the test binary.
+            pub fn of(id: &str) -> Api3 {
+                $(if id == stringify!($id) {
+                    return api3_of!($binding, $description);
+                })*
+                panic!("no model {id} in modelDescription/")
+            }
+        }
+    };
+}
+parachute::with_models!(in_process3);
 
 fn ok(status: c_int, what: &str) {
     assert_eq!(

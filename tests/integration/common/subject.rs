@@ -9,7 +9,7 @@ use crate::common::host::{Api, Fmu};
 use crate::common::host3::{Api3, Fmu3};
 use parachute::fmi::vars::{Causality, Description, VarInfo, VarType};
 use parachute::physics::force::RISE;
-use parachute::{force_description, model_description};
+use parachute::{parachute_description, parachute_force_description};
 
 /// The invariants of one model's [`Subject::outputs`] (values in that order): `tau` is the
 /// time since the start, `before` the values after the previous step of an unbroken run
@@ -43,12 +43,12 @@ pub struct Subject {
 impl Subject {
     /// Parachute.fmu: the payload and its canopy.
     pub fn parachute() -> Subject {
-        use model_description::vr;
+        use parachute_description::vr;
         Subject {
             name: "Parachute",
             api: Api::in_process(),
             api3: Api3::in_process(),
-            description: &model_description::DESCRIPTION,
+            description: &parachute_description::DESCRIPTION,
             progress: vr::x,
             parameter: (vr::m, 250.0),
             partial: Some((vr::F_D, vr::V)),
@@ -61,12 +61,12 @@ impl Subject {
 
     /// ParachuteForce.fmu: the canopy as a force element.
     pub fn force() -> Subject {
-        use force_description::vr;
+        use parachute_force_description::vr;
         Subject {
             name: "ParachuteForce",
             api: Api::force_in_process(),
             api3: Api3::force_in_process(),
-            description: &force_description::DESCRIPTION,
+            description: &parachute_force_description::DESCRIPTION,
             progress: vr::F_D,
             parameter: (vr::m, 250.0),
             partial: Some((vr::F_D, vr::v_z)),
@@ -82,9 +82,57 @@ impl Subject {
         }
     }
 
-    /// Every model the project builds.
-    pub fn all() -> [Subject; 2] {
-        [Subject::parachute(), Subject::force()]
+    /// Every model of modelDescription/ (`parachute::with_models!`): each with its facts
+    /// below, or (a model not named there) with those [`Subject::read_off`] its description.
+    pub fn all() -> Vec<Subject> {
+        macro_rules! all {
+            ($(($id:ident, $binding:ident, $description:ident)),* $(,)?) => {
+                vec![$(match stringify!($id) {
+                    "Parachute" => Subject::parachute(),
+                    "ParachuteForce" => Subject::force(),
+                    id => Subject::read_off(id, &parachute::$description::DESCRIPTION),
+                }),*]
+            };
+        }
+        parachute::with_models!(all)
+    }
+
+    /// A model's facts as its description gives them: its first Real output as progress,
+    /// its first Real parameter with a start value (half again, inside its range) as the
+    /// parameter to set, its Real inputs over their start value ± 1, its Real outputs
+    /// checked for finite values; no partial derivative and no output derivative (where its
+    /// XML declares them, `each_subject_states_its_xmls_capabilities` fails until the model
+    /// is named in [`Subject::all`] with its facts).
+    fn read_off(id: &'static str, description: &'static Description) -> Subject {
+        let vars = description.variables;
+        let real = |c: Causality| {
+            vars.iter()
+                .filter(move |v| v.ty == VarType::Real && v.causality == c)
+        };
+        let p = real(Causality::Parameter)
+            .find(|v| v.start.parse::<f64>().is_ok())
+            .expect("a Real parameter");
+        let start: f64 = p.start.parse().unwrap();
+        let inputs = real(Causality::Input)
+            .map(|v| {
+                let x: f64 = v.start.parse().unwrap_or(0.0);
+                (v.vr, (x - 1.0).max(v.min), (x + 1.0).min(v.max))
+            })
+            .collect::<Vec<_>>();
+        let outputs: Vec<u32> = real(Causality::Output).map(|v| v.vr).collect();
+        Subject {
+            name: id,
+            api: Api::of(id),
+            api3: Api3::of(id),
+            description,
+            progress: outputs[0],
+            parameter: (p.vr, (1.5 * start).clamp(p.min, p.max)),
+            partial: None,
+            max_output_derivative_order: 0,
+            inputs: Vec::leak(inputs),
+            outputs: Vec::leak(outputs),
+            invariants: finite,
+        }
     }
 
     /// The value references of the variables of base type `ty`.
@@ -143,6 +191,14 @@ impl Subject {
     }
 }
 
+/// Any model: every output finite.
+fn finite(now: &[f64], _before: Option<&[f64]>, _tau: f64, _stepped: bool) -> Result<(), String> {
+    match now.iter().all(|v| v.is_finite()) {
+        true => Ok(()),
+        false => Err(format!("{now:?}")),
+    }
+}
+
 /// Parachute: V and x finite, x non-decreasing while V > 0, 0 <= F_D <= F_max, t_O <= t.
 fn descent(now: &[f64], before: Option<&[f64]>, tau: f64, _stepped: bool) -> Result<(), String> {
     let &[V, x, F_D, F_max, t_O] = now else {
@@ -189,11 +245,10 @@ fn drag(now: &[f64], before: Option<&[f64]>, tau: f64, stepped: bool) -> Result<
 /// The capability facts a Subject repeats from its XML (the model's one source) agree with it.
 #[test]
 fn each_subject_states_its_xmls_capabilities() {
-    let xml = [
-        include_str!("../../../modelDescription/modelDescription.xml"),
-        include_str!("../../../modelDescription/ParachuteForce.xml"),
-    ];
-    for (s, xml) in Subject::all().iter().zip(xml) {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    for s in Subject::all() {
+        let xml =
+            std::fs::read_to_string(root.join(format!("modelDescription/{}.xml", s.name))).unwrap();
         let partials = xml.contains(r#"providesDirectionalDerivative="true""#);
         assert_eq!(s.partial.is_some(), partials, "{}", s.name);
         let order = format!(

@@ -13,50 +13,71 @@ use std::path::PathBuf;
 use std::process::Command;
 use zip::write::SimpleFileOptions;
 
-/// One FMU the project builds.
+/// One FMU the project builds: one per `modelDescription/<id>.xml` (`parachute::with_models!`),
+/// each found by convention: its binary is the cdylib of `fmus/<snake id>/` (package
+/// `<snake id>-fmu`, with `-` for `_`), its documentation the template
+/// `xtask/src/fmu/<id>.html` and its cross-check ReadMe `xtask/src/fmu/<id>.readme.md`.
 pub struct Product {
     /// The modelIdentifier: the FMU's and its binaries' file name.
     pub id: &'static str,
-    /// The workspace package whose cdylib is the FMU's binary.
-    pub package: &'static str,
-    /// That cdylib's file stem (`lib<stem>.so`, `<stem>.dll`).
-    pub library: &'static str,
+    /// The snake_case id: the module of its binding and the directory of its cdylib.
+    pub snake: &'static str,
     /// Its modelDescription, from the workspace root.
     pub xml: &'static str,
-    /// Its FMI 3.0 modelDescription, which build.rs writes from `xml`.
+    /// Its FMI 3.0 modelDescription, which the generator writes from `xml`.
     pub fmi3_xml: &'static str,
     /// What the FMI layer knows of it (generated from `xml`).
     pub description: &'static parachute::fmi::vars::Description,
-    /// documentation/index.html.
-    pub documentation: fn() -> String,
+    /// The template of documentation/index.html (see [`documentation`]).
+    pub documentation: &'static str,
+    /// The cross-check ReadMe's paragraphs on the model, its experiment and Model Exchange,
+    /// separated by lines of `---`.
+    #[cfg_attr(not(feature = "importer"), allow(dead_code))] // cross_check.rs reads it
+    pub readme: &'static str,
 }
 
-/// Parachute.fmu: the paper's payload and canopy.
-pub const PARACHUTE: Product = Product {
-    id: parachute::model_description::MODEL_IDENTIFIER,
-    package: "parachute-fmu",
-    library: "parachute_fmu",
-    xml: "modelDescription/modelDescription.xml",
-    fmi3_xml: parachute::model_description::FMI3_XML,
-    description: &parachute::model_description::DESCRIPTION,
-    documentation,
-};
+macro_rules! products {
+    ($(($id:ident, $binding:ident, $description:ident)),* $(,)?) => {
+        /// Every FMU `cargo xtask fmu` writes, in file-name order of their XML.
+        pub const PRODUCTS: &[Product] = &[$(Product {
+            id: stringify!($id),
+            snake: stringify!($binding),
+            xml: parachute::$description::XML_PATH,
+            fmi3_xml: parachute::$description::FMI3_XML,
+            description: &parachute::$description::DESCRIPTION,
+            documentation: include_str!(concat!(stringify!($id), ".html")),
+            readme: include_str!(concat!(stringify!($id), ".readme.md")),
+        }),*];
+    };
+}
+parachute::with_models!(products);
 
-/// ParachuteForce.fmu: the canopy as a force element.
-pub const FORCE: Product = Product {
-    id: parachute::force_description::MODEL_IDENTIFIER,
-    package: "parachute-force-fmu",
-    library: "parachute_force_fmu",
-    xml: "modelDescription/ParachuteForce.xml",
-    fmi3_xml: parachute::force_description::FMI3_XML,
-    description: &parachute::force_description::DESCRIPTION,
-    documentation: force_documentation,
-};
-
-/// Every FMU `cargo xtask fmu` writes.
-pub const PRODUCTS: [&Product; 2] = [&PARACHUTE, &FORCE];
+/// The product with modelIdentifier `id`.
+pub fn product(id: &str) -> &'static Product {
+    PRODUCTS
+        .iter()
+        .find(|p| p.id == id)
+        .unwrap_or_else(|| panic!("no model {id} in modelDescription/"))
+}
 
 impl Product {
+    /// The workspace package whose cdylib is the FMU's binary.
+    pub fn package(&self) -> String {
+        format!("{}-fmu", self.snake.replace('_', "-"))
+    }
+
+    /// That cdylib's file stem (`lib<stem>.so`, `<stem>.dll`).
+    pub fn library(&self) -> String {
+        format!("{}_fmu", self.snake)
+    }
+
+    /// The environment variable that names the packaged FMI 2.0 FMU for the Python tests
+    /// (`PARACHUTE_FORCE_FMU`; with `3` appended, the FMI 3.0 one).
+    #[cfg_attr(not(feature = "importer"), allow(dead_code))] // test.rs's Python stage
+    pub fn env_var(&self) -> String {
+        format!("{}_FMU", self.snake.to_uppercase())
+    }
+
     /// Path of the packaged FMI 2.0 FMU.
     pub fn path(&self) -> PathBuf {
         crate::target_dir()
@@ -74,7 +95,7 @@ impl Product {
 
     /// The Linux release library.
     pub fn linux_library(&self) -> PathBuf {
-        crate::target_dir().join(format!("release/lib{}.so", self.library))
+        crate::target_dir().join(format!("release/lib{}.so", self.library()))
     }
 }
 
@@ -131,11 +152,11 @@ fn canopy_rows() -> String {
         .collect()
 }
 
-/// ParachuteForce's documentation/index.html: its template (ParachuteForce.html) with the
-/// variable tables (from the XML via the generated table) and Table 1 filled in.
-pub fn force_documentation() -> String {
-    let group = |c: Causality| rows(&variables(&parachute::force_description::VARIABLES, c));
-    include_str!("ParachuteForce.html")
+/// documentation/index.html: the product's template with the variable tables (from the XML
+/// via the generated table) and Table 1 (from the physics crate) filled in.
+pub fn documentation(p: &Product) -> String {
+    let group = |c: Causality| rows(&variables(p.description.variables, c));
+    p.documentation
         .replace("{head}", HEAD)
         .replace("{inputs}", &group(Causality::Input))
         .replace("{parameters}", &group(Causality::Parameter))
@@ -144,78 +165,9 @@ pub fn force_documentation() -> String {
         .replace("{canopies}", &canopy_rows())
 }
 
-/// documentation/index.html: the model, its equations, the variables (from the XML via the
-/// generated table), the canopy table (from the physics core) and the limits.
-pub fn documentation() -> String {
-    let group = |c: Causality| variables(&parachute::model_description::VARIABLES, c);
-    let canopies = canopy_rows();
-    let head = HEAD;
-    format!(
-        r#"<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>Parachute FMU</title>
-<style>body{{font-family:sans-serif;max-width:60em;margin:auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #aaa;padding:2px 6px}}</style>
-</head><body>
-<h1>Parachute: inflation and descent of a recovery parachute</h1>
-<p>An FMI 2.0 FMU (Co-Simulation and Model Exchange) of the model of F. Mohaghegh and M. R. Jahannama,
-<em>Decisive Roll of Filling Time on Classification of Parachute Types</em>. A payload of mass m
-reaches line stretch at velocity V0 (t = 0 is the experiment's start time); the canopy fills
-during the filling time t_f, then descends with its full drag area.</p>
-<p>Co-Simulation: the FMU integrates itself with exact events, for any step size. Model
-Exchange: states V and x, a time event at t_f, event indicators dF_D/dt (opening-shock peak)
-and the steady criterion. Both: analytic directional derivatives; CS: output derivatives up to
-order 2.</p>
-<h2>Equations</h2>
-<ul>
-<li>Filling time (Eq. 2): t_f = n·D0/V0</li>
-<li>Drag area (Eq. 3): (CDA)(t) = (CDA)_i + ((CDA)0 − (CDA)_i)·(t/t_f)^β for t &lt; t_f, (CDA)0 afterwards; (CDA)0 = CD0·π·D0²/4; the paper has (CDA)_i = 0</li>
-<li>Drag (Eq. 4): F_D = ½·ρ·(CDA)(t)·V²</li>
-<li>Motion (Eqs. 5-7): m·dV/dt = m·g − F_D, dx/dt = V, V(0) = V0, x(0) = 0</li>
-<li>Sizing (Eq. 8): D0 = sqrt(8·m·g/(π·ρ·CD0·V_s²)), unless <code>use_D0</code> gives D0 directly</li>
-<li>Steady (the paper's SF): the first t ≥ t_f with |V/V_t − 1| ≤ SF − 1, with V_t = sqrt(2·m·g/(ρ·(CDA)0))</li>
-</ul>
-<h2>Numerics</h2>
-<p>The filling phase is integrated once, at initialization, by an adaptive Dormand–Prince 5(4)
-method at relative tolerance 1e-12 (or the tolerance given to fmi2SetupExperiment), ending
-exactly at t_f. After t_f the exact closed form (coth/tanh, with the matching logarithms for x)
-is used. The opening shock (maximum of F_D) is located by root-finding on dF_D/dt = 0, and the
-steady instant by inverting the closed form. Outputs therefore do not depend on the
-communication step size.</p>
-<h2>Canopies (Table 1)</h2>
-<p>The <code>canopy</code> parameter is an Enumeration with Table 1's numbers. CD0 defaults to the
-middle of the range; <code>use_CD0</code>, <code>use_n</code> and <code>use_beta</code> override a
-canopy's values (for example β = 0.5 reefed, β = 6 after Doherr).</p>
-<p>Importers that do not show Enumerations (Ecos, for example) pick the canopy with the plain
-Integer parameter <code>canopy_no</code> (value reference 101): 0, its start value, means "use
-<code>canopy</code>", and 1-16 overrides it. It has its own value reference rather than being an
-alias of <code>canopy</code>, because FMI 2.0 allows at most one settable variable in an alias set.</p>
-<h2>Platforms</h2>
-<p>binaries/linux64 (x86-64 Linux, glibc) and binaries/win64 (x86-64 Windows 10 or later,
-statically linked: it needs no MinGW or Visual C++ runtime DLL). Both binaries give the same
-results to within a few units in the last place.</p>
-<table><tr><th>no.</th><th>type</th><th>class</th><th>CD0 range</th><th>CD0 used</th><th>n</th><th>β</th></tr>
-{canopies}</table>
-<h2>Parameters</h2><table>{head}{}</table>
-<h2>Calculated parameters</h2><table>{head}{}</table>
-<h2>Outputs</h2><table>{head}{}</table>
-<h2>Limits</h2>
-<ul>
-<li>Vertical descent only, constant air density and gravity, no added mass, no over-inflation, no wake recontact: the paper's model.</li>
-<li>Eq. 2 is stated for 46 ≤ V0 ≤ 152 m/s and R_m ≤ 10; the FMU computes outside that range but the model's validity is the user's judgement.</li>
-<li>Parameters are fixed: they can be set before initialization only. The FMU has no inputs.</li>
-<li>Model Exchange: the importer's solver integrates V and x; its accuracy is the solver's. Co-Simulation is exact to about 1e-12 for any step.</li>
-<li>Every physical parameter must be finite and &gt; 0 (SF &gt; 1, CDA_i ≥ 0 and ≤ (CDA)0); bad values get fmi2Error with a message.</li>
-</ul>
-</body></html>
-"#,
-        rows(&group(Causality::Parameter)),
-        rows(&group(Causality::CalculatedParameter)),
-        rows(&group(Causality::Output)),
-    )
-}
-
 /// The Linux release library of Parachute.fmu.
 pub fn linux_library() -> PathBuf {
-    PARACHUTE.linux_library()
+    product("Parachute").linux_library()
 }
 
 /// The FMU entry that names the sources its binaries were built from
@@ -259,7 +211,7 @@ fn build_packages(cargo: &str, target: Option<&str>) -> Result<(), String> {
     let mut cmd = Command::new(cargo);
     cmd.args(["build", "--release"]);
     for p in PRODUCTS {
-        cmd.args(["--package", p.package]);
+        cmd.args(["--package", &p.package()]);
     }
     if let Some(t) = target {
         cmd.args(["--target", t]);
@@ -284,7 +236,7 @@ fn build_windows(cargo: &str) -> Result<Option<Vec<Vec<u8>>>, String> {
     PRODUCTS
         .iter()
         .map(|p| {
-            let dll = dir.join(format!("{}.dll", p.library));
+            let dll = dir.join(format!("{}.dll", p.library()));
             std::fs::read(&dll).map_err(|e| format!("{}: {e}", dll.display()))
         })
         .collect::<Result<Vec<_>, _>>()
@@ -357,7 +309,7 @@ fn build_and_package() -> Result<PathBuf, String> {
         package(p, Fmi::V2, date.as_deref(), dll)?;
         package(p, Fmi::V3, date.as_deref(), dll)?;
     }
-    Ok(PARACHUTE.path())
+    Ok(product("Parachute").path())
 }
 
 /// The FMI 3.0 package's documentation/index.html: the model's, with what FMI 3.0 changes
@@ -384,7 +336,7 @@ fn fmi3_documentation(p: &Product) -> String {
         })
         .collect();
     let fmi3 = include_str!("fmi3.html").replace("{arrays}", &arrays);
-    let doc = (p.documentation)();
+    let doc = documentation(p);
     match doc.find("</h1>") {
         Some(at) => format!("{}{fmi3}{}", &doc[..at + 5], &doc[at + 5..]),
         None => doc + &fmi3,
@@ -422,7 +374,7 @@ fn package(p: &Product, v: Fmi, date: Option<&str>, dll: Option<&[u8]>) -> Resul
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let doc = match v {
-        Fmi::V2 => (p.documentation)(),
+        Fmi::V2 => documentation(p),
         Fmi::V3 => fmi3_documentation(p),
     };
     let mut entries: Vec<(String, &[u8])> = vec![

@@ -11,7 +11,7 @@
 use crate::{fmu, root, run as sh};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use parachute::model_description::vr;
+use parachute::parachute_description::vr;
 use parachute::physics::{Canopy, Inputs, Parachute, CANOPIES};
 use parachute_validation::paper::{self, PaperRow, Verdict};
 use parachute_validation::reference::{fixed_step, rk4::Reference};

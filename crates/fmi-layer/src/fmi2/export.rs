@@ -3,7 +3,7 @@
 //! name in `abi.rs`, so a model's binary is one line:
 //!
 //! ```ignore
-//! parachute::export_fmi2!(parachute::model::ParachuteModel: CoSimulation, ModelExchange);
+//! parachute::export_fmi2!(parachute::parachute::ParachuteModel: CoSimulation, ModelExchange);
 //! ```
 //!
 //! The interfaces named are the ones the model implements; the functions of an interface

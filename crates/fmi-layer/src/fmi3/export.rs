@@ -2,7 +2,7 @@
 //! names, next to its FMI 2.0 ones (the names differ, so one binary serves both FMUs):
 //!
 //! ```ignore
-//! parachute::export_fmi3!(parachute::model::ParachuteModel: CoSimulation, ModelExchange);
+//! parachute::export_fmi3!(parachute::parachute::ParachuteModel: CoSimulation, ModelExchange);
 //! ```
 //!
 //! As with [`export_fmi2!`](crate::export_fmi2), each wrapper forwards to the generic

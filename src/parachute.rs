@@ -12,7 +12,7 @@ use crate::fmi::model::{
     load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::model_description::{vr, Params, Value, DESCRIPTION};
+use crate::parachute_description::{vr, Params, Value, DESCRIPTION};
 use crate::physics::derivatives::{partials, shock_indicator, time_derivs, At, Known, TimeDerivs};
 use crate::physics::params::{non_negative, positive, steady_factor, ParamError};
 use crate::physics::trajectory::DEFAULT_RTOL;
@@ -926,7 +926,7 @@ impl ModelExchange for ParachuteModel {
 mod tests {
     use super::*;
     use crate::fmi::vars::{lookup, VarType};
-    use crate::model_description::{lookup as generated, VARIABLES};
+    use crate::parachute_description::{lookup as generated, VARIABLES};
 
     #[test]
     fn the_generated_lookup_agrees_with_the_table() {
@@ -1147,7 +1147,7 @@ mod tests {
         // what a co-simulation instance keeps ready are Reals of the model
         for r in CACHED {
             assert!(
-                crate::model_description::lookup(VarType::Real, r).is_some(),
+                crate::parachute_description::lookup(VarType::Real, r).is_some(),
                 "{r}"
             );
         }

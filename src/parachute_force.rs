@@ -13,7 +13,7 @@ use crate::fmi::model::{
     load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::force_description::{start, vr, Params, Value, DESCRIPTION};
+use crate::parachute_force_description::{start, vr, Params, Value, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch, Stage};
 use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError, Sizing};
 use crate::physics::Canopy;
@@ -717,7 +717,7 @@ impl ModelExchange for ParachuteForceModel {
 #[cfg(test)]
 mod tests {
     use crate::fmi::vars::{lookup, VarType};
-    use crate::force_description::{lookup as generated, VARIABLES};
+    use crate::parachute_force_description::{lookup as generated, VARIABLES};
 
     #[test]
     fn the_generated_lookup_agrees_with_the_table() {
@@ -737,7 +737,7 @@ mod tests {
     /// stretch at `t_ls` (None: deploy stays false; a later one is pending at `t_ls`).
     fn at(t_ls: Option<f64>, t: f64, v: [f64; 3], rho: f64) -> super::ParachuteForceModel {
         use crate::fmi::model::{CoSimulation, Interface, Model};
-        use crate::force_description::vr;
+        use crate::parachute_force_description::vr;
         let mut m = super::ParachuteForceModel::new();
         m.set_boolean(vr::deploy, t_ls == Some(0.0)).unwrap();
         m.exit_initialization_mode(Interface::CoSimulation).unwrap();
@@ -762,7 +762,7 @@ mod tests {
     #[test]
     fn output_derivatives_are_the_outputs_rates() {
         use crate::fmi::model::{CoSimulation, Model};
-        use crate::force_description::vr;
+        use crate::parachute_force_description::vr;
         let (v, rho) = ([12.0, -7.0, 60.0], 1.1);
         let outputs = [
             vr::F_x,
@@ -818,7 +818,7 @@ mod tests {
     #[test]
     fn partial_derivatives_are_central_differences() {
         use crate::fmi::model::Model;
-        use crate::force_description::vr;
+        use crate::parachute_force_description::vr;
         let knowns = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
         let unknowns = [
             vr::F_x,
@@ -904,7 +904,7 @@ mod tests {
     #[test]
     fn line_stretch_and_the_end_of_filling_are_reported_as_events() {
         use crate::fmi::model::{CoSimulation, Interface, Model};
-        use crate::force_description::vr;
+        use crate::parachute_force_description::vr;
         let mut m = super::ParachuteForceModel::new();
         m.setup_experiment(1.0, None).unwrap();
         m.set_boolean(vr::deploy, false).unwrap();
@@ -951,7 +951,9 @@ mod tests {
         use crate::fmi::model::{CoSimulation, Interface, Model};
         let mut m = super::ParachuteForceModel::new();
         m.exit_initialization_mode(Interface::CoSimulation).unwrap();
-        let t_f = m.get_real(crate::force_description::vr::t_f).unwrap();
+        let t_f = m
+            .get_real(crate::parachute_force_description::vr::t_f)
+            .unwrap();
         m.do_step(t_f / 3.0, &mut |_| {}).unwrap();
         let reals: Vec<u32> = VARIABLES
             .iter()
@@ -969,7 +971,7 @@ mod tests {
     #[test]
     fn the_outputs_are_read_without_the_lookup_once_the_element_runs() {
         use crate::fmi::model::{Interface, Model};
-        use crate::force_description::vr;
+        use crate::parachute_force_description::vr;
         let outputs = [
             vr::F_z,
             vr::F_x,
@@ -1018,7 +1020,7 @@ mod tests {
     #[test]
     fn each_input_follows_its_own_derivative_over_a_step() {
         use crate::fmi::model::{CoSimulation, Interface, Model};
-        use crate::force_description::vr;
+        use crate::parachute_force_description::vr;
         let mut m = super::ParachuteForceModel::new();
         m.exit_initialization_mode(Interface::CoSimulation).unwrap();
         let inputs = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
@@ -1045,7 +1047,7 @@ mod tests {
     fn after_filling_a_slope_of_any_one_input_is_followed() {
         // a step after filling with held inputs follows nothing: one slope must undo that
         use crate::fmi::model::{CoSimulation, Interface, Model};
-        use crate::force_description::vr;
+        use crate::parachute_force_description::vr;
         for r in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
             let mut m = super::ParachuteForceModel::new();
             m.exit_initialization_mode(Interface::CoSimulation).unwrap();

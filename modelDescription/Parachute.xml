@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- The single source of truth for the FMU's variables: build.rs reads this file and generates
+<!-- The single source of truth for the FMU's variables: the generator (build.rs) reads this file and generates
      the value references, start values, variable table, enumeration items and GUID that the
      code uses. Edit here, never in the code. -->
 <fmiModelDescription
