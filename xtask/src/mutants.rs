@@ -426,29 +426,34 @@ fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
     Ok(v)
 }
 
-/// The hunks of a `git diff -U0`, per file: (old start, old length, new start, new length).
-type Hunks = BTreeMap<String, Vec<[u32; 4]>>;
+/// The hunks of a `git diff -U0`, per file by its old path: its new path (another if the
+/// diff renames it) and its hunks (old start, old length, new start, new length).
+type Hunks = BTreeMap<String, (String, Vec<[u32; 4]>)>;
 
 fn hunks(diff: &str) -> Hunks {
     let mut out = Hunks::new();
-    let mut file = String::new();
+    let mut old = String::new();
     // "-a,b" or "-a" (length 1)
     let range = |r: &str| -> Option<[u32; 2]> {
         let (a, b) = r.split_once(',').unwrap_or((r, "1"));
         Some([a.parse().ok()?, b.parse().ok()?])
     };
     for l in diff.lines() {
-        if let Some(f) = l.strip_prefix("+++ b/") {
-            file = f.to_string();
+        // "--- /dev/null" (a new file) and "+++ /dev/null" (a deleted one) keep that name
+        let path = |f: &str, side: &str| f.strip_prefix(side).unwrap_or(f).to_string();
+        if let Some(f) = l.strip_prefix("--- ").or(l.strip_prefix("rename from ")) {
+            old = path(f, "a/");
+        } else if let Some(f) = l.strip_prefix("+++ ").or(l.strip_prefix("rename to ")) {
+            out.entry(old.clone()).or_default().0 = path(f, "b/");
         } else if let Some(h) = l.strip_prefix("@@ -") {
             let mut parts = h.split(' ');
-            let old = parts.next().and_then(range);
-            let new = parts
+            let was = parts.next().and_then(range);
+            let now = parts
                 .next()
                 .and_then(|r| r.strip_prefix('+'))
                 .and_then(range);
-            if let (Some([a, b]), Some([c, d])) = (old, new) {
-                out.entry(file.clone()).or_default().push([a, b, c, d]);
+            if let (Some([a, b]), Some([c, d])) = (was, now) {
+                out.entry(old.clone()).or_default().1.push([a, b, c, d]);
             }
         }
     }
@@ -485,10 +490,10 @@ fn carry(hunks: &Hunks, l: &str) -> Option<String> {
     let (Some(file), Some(line), Some(tail)) = (it.next(), it.next(), it.next()) else {
         return Some(l.to_string());
     };
-    let (Some(h), Ok(n)) = (hunks.get(file), line.parse::<u32>()) else {
+    let (Some((new, h)), Ok(n)) = (hunks.get(file), line.parse::<u32>()) else {
         return Some(l.to_string());
     };
-    carry_line(h, n).map(|n| format!("{head}{file}:{n}:{tail}"))
+    carry_line(h, n).map(|n| format!("{head}{new}:{n}:{tail}"))
 }
 
 /// `--since REV`: the record and the equivalents carried from REV to the working tree.
@@ -608,9 +613,10 @@ mod tests {
     #[test]
     fn a_line_is_carried_past_insertions_deletions_and_changes() {
         // old 3 replaced by two lines; after old 6, one line inserted; old 9-10 deleted
-        let diff = "+++ b/src/a.rs\n@@ -3 +3,2 @@\n@@ -6,0 +8 @@\n@@ -9,2 +10,0 @@\n";
+        let diff =
+            "--- a/src/a.rs\n+++ b/src/a.rs\n@@ -3 +3,2 @@\n@@ -6,0 +8 @@\n@@ -9,2 +10,0 @@\n";
         let h = hunks(diff);
-        let a = &h["src/a.rs"];
+        let a = &h["src/a.rs"].1;
         let moved: Vec<Option<u32>> = (1..=12).map(|l| carry_line(a, l)).collect();
         let want = [1, 2, 0, 5, 6, 7, 9, 10, 0, 0, 11, 12].map(|l| (l > 0).then_some(l));
         assert_eq!(moved, want);
@@ -629,5 +635,25 @@ mod tests {
         ] {
             assert_eq!(kept(l).as_deref(), Some(l));
         }
+    }
+
+    #[test]
+    fn a_line_follows_its_file_when_the_diff_renames_it() {
+        // renamed with a change (old 2 replaced by two lines), and renamed as it is
+        let diff = "diff --git a/src/a.rs b/src/c.rs\nrename from src/a.rs\nrename to src/c.rs\n\
+                    --- a/src/a.rs\n+++ b/src/c.rs\n@@ -2 +2,2 @@\n\
+                    diff --git a/src/b.rs b/src/d.rs\nsimilarity index 100%\n\
+                    rename from src/b.rs\nrename to src/d.rs\n";
+        let h = hunks(diff);
+        let kept = |l: &str| carry(&h, l);
+        assert_eq!(
+            kept("caught src/a.rs:5:1: x").as_deref(),
+            Some("caught src/c.rs:6:1: x")
+        );
+        assert_eq!(kept("caught src/a.rs:2:1: x"), None);
+        assert_eq!(
+            kept("caught src/b.rs:5:1: x").as_deref(),
+            Some("caught src/d.rs:5:1: x")
+        );
     }
 }
