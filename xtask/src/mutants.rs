@@ -66,6 +66,8 @@ fn install() -> Result<(), String> {
 fn mutate(args: &[String]) -> Result<(), String> {
     install()?;
     let out = crate::target_dir().join("mutants");
+    // a run with no mutant to test writes no lists: the last run's must not stand for it
+    let _ = std::fs::remove_dir_all(out.join("mutants.out"));
     // nextest stops a mutant's run at its first failing test: most mutants end in a second
     let nextest = Command::new(crate::cargo())
         .args(["nextest", "--version"])
