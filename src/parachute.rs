@@ -9,7 +9,7 @@
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
-    load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
+    load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_description::{vr, Params, Value, DESCRIPTION};
@@ -53,12 +53,12 @@ impl Params {
         }
     }
 
-    fn parachute(&self) -> Result<Parachute, String> {
-        Parachute::new(&self.inputs()).map_err(|e| e.to_string())
+    fn parachute(&self) -> Result<Parachute, Error> {
+        Parachute::new(&self.inputs()).map_err(Error::physics)
     }
 
-    fn trajectory(&self, rtol: f64) -> Result<Trajectory, String> {
-        Trajectory::new(self.parachute()?, rtol).map_err(|e| e.to_string())
+    fn trajectory(&self, rtol: f64) -> Result<Trajectory, Error> {
+        Trajectory::new(self.parachute()?, rtol).map_err(Error::physics)
     }
 }
 
@@ -67,7 +67,7 @@ impl Params {
 enum Phase {
     /// Before initialization ends. The descent is built on the first Get (initialization
     /// mode) and kept, as is a failure to build it, until a parameter changes.
-    Setup(Option<Result<Trajectory, String>>),
+    Setup(Option<Result<Trajectory, Error>>),
     /// Co-Simulation: the precomputed descent and the outputs at the current time.
     Cs(Cs),
     /// Model Exchange: the importer integrates the states.
@@ -334,11 +334,11 @@ pub struct ParachuteModel {
     phase: Phase,
 }
 
-fn finite(name: &str, v: f64) -> Result<f64, String> {
+fn finite(name: &str, v: f64) -> Result<f64, Error> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(format!("{name} = {v} must be finite"))
+        Err(Error::Invalid(format!("{name} = {v} must be finite")))
     }
 }
 
@@ -380,7 +380,7 @@ fn cached(s: &Sample) -> [f64; 5] {
 }
 
 /// An output (or a state derivative) at a point.
-fn output(pt: &Point, r: u32) -> Result<f64, String> {
+fn output(pt: &Point, r: u32) -> Result<f64, Error> {
     Ok(match r {
         vr::V | vr::der_x => pt.V,
         vr::x => pt.x,
@@ -393,7 +393,7 @@ fn output(pt: &Point, r: u32) -> Result<f64, String> {
         vr::t_steady | vr::x_steady if !pt.steady => 0.0,
         vr::t_steady => pt.t_steady,
         vr::x_steady => pt.x_steady,
-        _ => return Err(format!("Real value reference {r} has no value")),
+        _ => return Err(Error::NoValue(VarType::Real, r)),
     })
 }
 
@@ -402,21 +402,21 @@ fn output(pt: &Point, r: u32) -> Result<f64, String> {
 /// step's copy into the instance read it back in pieces the stores could not forward.
 #[cold]
 #[inline(never)]
-fn not_finite(t: f64, V: f64, x: f64) -> String {
-    format!(
+fn not_finite(t: f64, V: f64, x: f64) -> Error {
+    Error::Physics(format!(
         "the descent at t = {t} s is not finite (V = {V}, x = {x}): the step leaves the model's range"
-    )
+    ))
 }
 
-fn not_me() -> String {
-    "not in Model Exchange".into()
+fn not_me() -> Error {
+    Error::Phase("not in Model Exchange")
 }
 
 impl ParachuteModel {
     /// The descent being set up (built on first use, a failure remembered).
-    fn setup_trajectory(&mut self) -> Result<&Trajectory, String> {
+    fn setup_trajectory(&mut self) -> Result<&Trajectory, Error> {
         let Phase::Setup(built) = &mut self.phase else {
-            return Err("initialization has ended".into());
+            return Err(Error::Phase("initialization has ended"));
         };
         let (params, rtol) = (&self.params, self.rtol);
         built
@@ -427,20 +427,20 @@ impl ParachuteModel {
 
     /// The descent set up, moved out of the setup phase (which is left empty): initialization
     /// ends with it, and copying its nodes would cost as much as a tenth of building them.
-    fn take_trajectory(&mut self) -> Result<Trajectory, String> {
+    fn take_trajectory(&mut self) -> Result<Trajectory, Error> {
         self.setup_trajectory()?;
         match std::mem::replace(&mut self.phase, Phase::Setup(None)) {
             Phase::Setup(Some(Ok(traj))) => Ok(traj),
             other => {
                 self.phase = other;
-                Err("initialization has ended".into())
+                Err(Error::Phase("initialization has ended"))
             }
         }
     }
 
     /// The values at the current instant.
     #[inline]
-    fn point(&mut self) -> Result<Point, String> {
+    fn point(&mut self) -> Result<Point, Error> {
         let start = self.start_time;
         match &self.phase {
             Phase::Cs(cs) => Ok(cs.point()),
@@ -453,7 +453,7 @@ impl ParachuteModel {
     }
 
     /// The effective parameters.
-    fn parachute(&mut self) -> Result<Parachute, String> {
+    fn parachute(&mut self) -> Result<Parachute, Error> {
         match &self.phase {
             Phase::Cs(cs) => Ok(cs.traj.p),
             Phase::Me(me) => Ok(me.p),
@@ -463,7 +463,7 @@ impl ParachuteModel {
 
     /// The event indicator `r` (z_shock or z_steady): in Model Exchange the importer's,
     /// else the values Model Exchange has on the exact descent (see [`indicators_on`]).
-    fn indicator(&mut self, r: u32) -> Result<f64, String> {
+    fn indicator(&mut self, r: u32) -> Result<f64, Error> {
         let start = self.start_time;
         let z = match &self.phase {
             Phase::Me(me) => me.indicators(start),
@@ -476,7 +476,7 @@ impl ParachuteModel {
         Ok(z[usize::from(r == vr::z_steady)])
     }
 
-    fn me(&mut self) -> Result<&mut Me, String> {
+    fn me(&mut self) -> Result<&mut Me, Error> {
         match &mut self.phase {
             Phase::Me(me) => Ok(me),
             _ => Err(not_me()),
@@ -494,7 +494,7 @@ impl ParachuteModel {
         let p = self.params.parachute()?;
         let start = self.start_time;
         let mut me = Me::new(p, start);
-        let mut f = |name: &str| -> Result<f64, ReadError> { finite(name, r.f64()?) };
+        let mut f = |name: &str| -> Result<f64, ReadError> { Ok(finite(name, r.f64()?)?) };
         me.t = f("Model Exchange time")?;
         me.y = [f("V")?, f("x")?];
         me.F_max = f("F_max")?;
@@ -555,11 +555,11 @@ fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
 
 /// The rule for the value of Integer parameter `r`: `canopy` is a Table 1 number, and
 /// `canopy_no` one too or 0 (use `canopy`).
-fn checked_canopy(r: u32, v: i32) -> Result<i32, String> {
+fn checked_canopy(r: u32, v: i32) -> Result<i32, Error> {
     if r == vr::canopy {
-        Canopy::checked(v)
+        Canopy::checked(v).map_err(Error::Invalid)
     } else {
-        Canopy::checked_no(v)
+        Canopy::checked_no(v).map_err(Error::Invalid)
     }
 }
 
@@ -581,7 +581,7 @@ impl Model for ParachuteModel {
     }
 
     #[inline]
-    fn get_real(&mut self, r: u32) -> Result<f64, String> {
+    fn get_real(&mut self, r: u32) -> Result<f64, Error> {
         if let Some(v) = self.params.real(r) {
             return Ok(v);
         }
@@ -589,7 +589,10 @@ impl Model for ParachuteModel {
             _ if is_calculated(r) => {
                 let p = self.parachute()?;
                 let found = calculated(&p).into_iter().find(|(v, _)| *v == r);
-                found.map_or_else(|| Err(format!("{r} is not calculated")), |(_, v)| Ok(v))?
+                found.map_or_else(
+                    || Err(Error::Invalid(format!("{r} is not calculated"))),
+                    |(_, v)| Ok(v),
+                )?
             }
             vr::z_shock | vr::z_steady => self.indicator(r)?,
             _ => output(&self.point()?, r)?,
@@ -611,44 +614,43 @@ impl Model for ParachuteModel {
         true
     }
 
-    fn get_integer(&mut self, r: u32) -> Result<i32, String> {
+    fn get_integer(&mut self, r: u32) -> Result<i32, Error> {
         self.params
             .integer(r)
-            .ok_or_else(|| format!("Integer value reference {r} has no value"))
+            .ok_or(Error::NoValue(VarType::Integer, r))
     }
 
-    fn get_boolean(&mut self, r: u32) -> Result<bool, String> {
+    fn get_boolean(&mut self, r: u32) -> Result<bool, Error> {
         match self.params.boolean(r) {
             Some(v) => Ok(v),
             None if r == vr::steady => Ok(self.point()?.steady),
-            None => Err(format!("Boolean value reference {r} has no value")),
+            None => Err(Error::NoValue(VarType::Boolean, r)),
         }
     }
 
-    fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
+    fn set_real(&mut self, r: u32, v: f64) -> Result<(), Error> {
         let slot = self.params.real_mut(r);
-        *slot.ok_or_else(|| format!("Real value reference {r} is not settable"))? =
-            checked_real(r, v).map_err(|e| e.to_string())?;
+        *slot.ok_or(Error::NotSettable(VarType::Real, r))? =
+            checked_real(r, v).map_err(|e| Error::Invalid(e.to_string()))?;
         self.invalidate();
         Ok(())
     }
 
-    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
+    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), Error> {
         let slot = self.params.integer_mut(r);
-        *slot.ok_or_else(|| format!("Integer value reference {r} is not settable"))? =
-            checked_canopy(r, v)?;
+        *slot.ok_or(Error::NotSettable(VarType::Integer, r))? = checked_canopy(r, v)?;
         self.invalidate();
         Ok(())
     }
 
-    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), Error> {
         let slot = self.params.boolean_mut(r);
-        *slot.ok_or_else(|| format!("Boolean value reference {r} is not settable"))? = v;
+        *slot.ok_or(Error::NotSettable(VarType::Boolean, r))? = v;
         self.invalidate();
         Ok(())
     }
 
-    fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String> {
+    fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), Error> {
         self.start_time = finite("startTime", start_time)?;
         // The tolerance drives the filling-phase integrator; below 1e-14 a double cannot
         // follow it, above 1e-2 the events would be meaningless.
@@ -657,7 +659,7 @@ impl Model for ParachuteModel {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String> {
+    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error> {
         let start = self.start_time;
         self.phase = match interface {
             Interface::CoSimulation => Phase::Cs(Cs::new(self.take_trajectory()?, start, start)),
@@ -682,7 +684,7 @@ impl Model for ParachuteModel {
         }
     }
 
-    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String> {
+    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, Error> {
         let pt = self.point()?;
         let known = match known {
             vr::V => Known::V,
@@ -690,9 +692,9 @@ impl Model for ParachuteModel {
             vr::m => Known::M,
             vr::V0 => Known::V0,
             _ => {
-                return Err(format!(
+                return Err(Error::Invalid(format!(
                 "value reference {known} is not a known of the partial derivatives (V, x, m, V0)"
-            ))
+            )))
             }
         };
         let at = At {
@@ -713,9 +715,9 @@ impl Model for ParachuteModel {
             vr::a_max_g => d.a_max_g,
             vr::t_O | vr::t_steady | vr::x_steady => 0.0,
             _ => {
-                return Err(format!(
+                return Err(Error::Invalid(format!(
                     "value reference {unknown} is not an output or a state derivative"
-                ))
+                )))
             }
         })
     }
@@ -750,8 +752,8 @@ impl Model for ParachuteModel {
         let mut m = ParachuteModel::new();
         Params::load(r, |vr, v| match v {
             Value::Real(x) => load_real(&mut m, vr, x),
-            Value::Integer(i) => m.set_integer(vr, i),
-            Value::Boolean(b) => m.set_boolean(vr, b),
+            Value::Integer(i) => Ok(m.set_integer(vr, i)?),
+            Value::Boolean(b) => Ok(m.set_boolean(vr, b)?),
         })?;
         m.start_time = finite("startTime", r.f64()?)?;
         let rtol = r.f64()?;
@@ -818,10 +820,10 @@ impl CoSimulation for ParachuteModel {
 
     // always: with an FMI 2.0 and an FMI 3.0 caller the optimizer would keep it out of line
     #[inline(always)]
-    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
+    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), Error> {
         let start = self.start_time;
         let Phase::Cs(cs) = &mut self.phase else {
-            return Err("not initialized for Co-Simulation".into());
+            return Err(Error::Phase("not initialized for Co-Simulation"));
         };
         let tau0 = cs.t - start;
         let s = cs.traj.sample(t_end - start, &mut cs.cursor);
@@ -838,19 +840,24 @@ impl CoSimulation for ParachuteModel {
         Ok(())
     }
 
-    fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, String> {
+    fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, Error> {
         let pt = self.point()?;
         if order == 0 {
             return output(&pt, r);
         }
         if !(1..=2).contains(&order) {
-            return Err(format!(
+            return Err(Error::Invalid(format!(
                 "order {order} is not 1 or 2 (maxOutputDerivativeOrder = 2)"
-            ));
+            )));
         }
         let k = order as usize;
-        let TimeDerivs { V, x, F_D, CDA } = time_derivs(&pt.p, pt.tau, pt.V, pt.x)
-            .ok_or_else(|| format!("d^{k}/dt^{k} is infinite at t = {} (beta < 2)", pt.tau))?;
+        let TimeDerivs { V, x, F_D, CDA } =
+            time_derivs(&pt.p, pt.tau, pt.V, pt.x).ok_or_else(|| {
+                Error::Physics(format!(
+                    "d^{k}/dt^{k} is infinite at t = {} (beta < 2)",
+                    pt.tau
+                ))
+            })?;
         // F_max follows F_D while F_D rises through a new maximum, and is constant otherwise
         let rising = pt.F_D >= pt.F_max && F_D[1] > 0.0;
         let F_max = if rising { F_D[k] } else { 0.0 };
@@ -868,22 +875,22 @@ impl CoSimulation for ParachuteModel {
 }
 
 impl ModelExchange for ParachuteModel {
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
+    fn set_time(&mut self, t: f64) -> Result<(), Error> {
         self.me()?.t = t;
         Ok(())
     }
 
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error> {
         self.me()?.y = [x[0], x[1]];
         Ok(())
     }
 
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Error> {
         x.copy_from_slice(&self.me()?.y);
         Ok(())
     }
 
-    fn nominals(&mut self, x: &mut [f64]) -> Result<(), String> {
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), Error> {
         // before initialization: from the start values
         let p = match &self.phase {
             Phase::Me(me) => me.p,
@@ -895,27 +902,27 @@ impl ModelExchange for ParachuteModel {
         Ok(())
     }
 
-    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), Error> {
         let start = self.start_time;
         let pt = self.me()?.point(start);
         dx.copy_from_slice(&[pt.a, pt.V]);
         Ok(())
     }
 
-    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String> {
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), Error> {
         let start = self.start_time;
         z.copy_from_slice(&self.me()?.indicators(start));
         Ok(())
     }
 
-    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String> {
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, Error> {
         let start = self.start_time;
         let me = self.me()?;
         me.record(start, events);
         Ok(me.event_update(start, events))
     }
 
-    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, String> {
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error> {
         let start = self.start_time;
         self.me()?.record(start, events);
         Ok(false)
@@ -1017,7 +1024,10 @@ mod tests {
             m.set_real(r, v).unwrap();
         }
         let first = m.get_real(vr::F_D).unwrap_err();
-        assert!(first.contains("steps"), "{first}");
+        assert!(
+            matches!(&first, Error::Physics(e) if e.contains("steps")),
+            "{first}"
+        );
         assert!(matches!(&m.phase, Phase::Setup(Some(Err(e))) if *e == first));
         assert_eq!(m.get_real(vr::x).unwrap_err(), first);
         assert_eq!(
@@ -1132,7 +1142,7 @@ mod tests {
     fn a_descent_that_is_not_finite_is_named_with_its_time_and_values() {
         let e = not_finite(2.5, f64::INFINITY, f64::NAN);
         assert_eq!(
-            e,
+            e.to_string(),
             "the descent at t = 2.5 s is not finite (V = inf, x = NaN): the step leaves the model's range"
         );
     }
@@ -1157,7 +1167,7 @@ mod tests {
     fn model_exchange_functions_refuse_a_co_simulation_instance() {
         let mut m = ParachuteModel::new();
         m.exit_initialization_mode(Interface::CoSimulation).unwrap();
-        assert_eq!(m.set_time(1.0), Err("not in Model Exchange".to_string()));
+        assert_eq!(m.set_time(1.0), Err(Error::Phase("not in Model Exchange")));
         assert_eq!(m.event_indicators(&mut [0.0; 2]), Err(not_me()));
     }
 

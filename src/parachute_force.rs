@@ -10,7 +10,7 @@
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
-    load_real, CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange,
+    load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_force_description::{start, vr, Params, Value, DESCRIPTION};
@@ -31,7 +31,7 @@ pub mod fmi3 {
 
 /// What the parameters (the generated record, as the user set them) give the physics.
 impl Params {
-    fn sizing(&self) -> Result<Sizing, String> {
+    fn sizing(&self) -> Result<Sizing, Error> {
         let c = CanopyChoice {
             canopy: if self.canopy_no != 0 {
                 self.canopy_no
@@ -44,7 +44,7 @@ impl Params {
             beta: self.use_beta.then_some(self.beta_user),
             CDA_i: self.CDA_i,
         };
-        Sizing::new(&c, self.m, self.g, self.rho_s, self.V_s).map_err(|e| e.to_string())
+        Sizing::new(&c, self.m, self.g, self.rho_s, self.V_s).map_err(Error::physics)
     }
 }
 
@@ -148,8 +148,8 @@ fn pending(el: &ForceElement, d: &Drive) -> bool {
 }
 
 #[cold]
-fn no_value(r: u32) -> String {
-    format!("Real value reference {r} has no value")
+fn no_value(r: u32) -> Error {
+    Error::NoValue(VarType::Real, r)
 }
 
 fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
@@ -167,7 +167,7 @@ impl ParachuteForceModel {
     /// The values at the current time: the element as it stands, with a pending line
     /// stretch (deploy true, still stowed) applied in a copy in `slot`, not committed.
     #[inline]
-    fn now<'a>(&'a self, slot: &'a mut Option<ForceElement>) -> Result<Now<'a>, String> {
+    fn now<'a>(&'a self, slot: &'a mut Option<ForceElement>) -> Result<Now<'a>, Error> {
         let el = match &self.running {
             Some((_, el)) if !pending(el, &self.drive) => el,
             _ => slot.insert(self.pending_element()?),
@@ -178,7 +178,7 @@ impl ParachuteForceModel {
     /// The element with a pending line stretch applied at the current time (before
     /// initialization: sized from the parameters).
     #[cold]
-    fn pending_element(&self) -> Result<ForceElement, String> {
+    fn pending_element(&self) -> Result<ForceElement, Error> {
         let mut el = match &self.running {
             Some((_, el)) => *el,
             None => ForceElement::new(self.params.sizing()?),
@@ -194,7 +194,7 @@ impl ParachuteForceModel {
         t: f64,
         d: &Drive,
         events: EventSink<'_>,
-    ) -> Result<(), String> {
+    ) -> Result<(), Error> {
         if pending(el, d) {
             Self::stretch(el, t, d, events)
         } else {
@@ -208,8 +208,8 @@ impl ParachuteForceModel {
         t: f64,
         d: &Drive,
         events: EventSink<'_>,
-    ) -> Result<(), String> {
-        el.line_stretch(t, d.v, d.rho).map_err(|e| e.to_string())?;
+    ) -> Result<(), Error> {
+        el.line_stretch(t, d.v, d.rho).map_err(Error::physics)?;
         if let Some(ls) = &el.deployed {
             log_line_stretch(events, ls);
         }
@@ -218,10 +218,10 @@ impl ParachuteForceModel {
 
     /// Commits the current instant: a pending line stretch and the current F_D.
     #[inline(always)]
-    fn commit(&mut self, events: EventSink<'_>) -> Result<(), String> {
+    fn commit(&mut self, events: EventSink<'_>) -> Result<(), Error> {
         let (t, d) = (self.t, &self.drive);
         let Some((_, el)) = &mut self.running else {
-            return Err("not initialized".into());
+            return Err(Error::Phase("not initialized"));
         };
         Self::settle(el, t, d, events)?;
         el.record(t, d.v, d.rho);
@@ -262,7 +262,7 @@ impl ParachuteForceModel {
             // the same airspeed along any axis gives the same t_f
             fresh
                 .line_stretch(t_ls, [V, 0.0, 0.0], 0.0)
-                .map_err(|e| e.to_string())?;
+                .map_err(Error::physics)?;
             el.deployed = fresh.deployed;
         }
         let checks = [
@@ -325,7 +325,7 @@ impl Model for ParachuteForceModel {
         }
     }
 
-    fn get_real(&mut self, r: u32) -> Result<f64, String> {
+    fn get_real(&mut self, r: u32) -> Result<f64, Error> {
         match self.stored(r) {
             Some(v) => Ok(v),
             None => self.now(&mut None)?.output(r).ok_or_else(|| no_value(r)),
@@ -355,7 +355,7 @@ impl Model for ParachuteForceModel {
     // always: with an FMI 2.0 and an FMI 3.0 caller the optimizer would keep it out of line
     // (and then evaluate the filling law's pow ahead of the branch that needs it)
     #[inline(always)]
-    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
         match &self.running {
             // the current instant once for all the values asked for (outputs among
             // parameters and inputs: outputs alone come through cached_reals)
@@ -382,16 +382,16 @@ impl Model for ParachuteForceModel {
     /// the right derivative), and -t_f·v_j/|v|² for t_f where the
     /// current v fixes it (a line stretch pending now; Eq. 2). (CDA)(t), t_ls, t_O and the
     /// calculated parameters do not depend on the inputs.
-    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String> {
+    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, Error> {
         let j = match known {
             vr::v_x => Some(0),
             vr::v_y => Some(1),
             vr::v_z => Some(2),
             vr::rho => None,
             _ => {
-                return Err(format!(
+                return Err(Error::Invalid(format!(
                     "value reference {known} is not a known of the partial derivatives (v_x, v_y, v_z, rho)"
-                ))
+                )))
             }
         };
         let d = self.drive;
@@ -417,14 +417,14 @@ impl Model for ParachuteForceModel {
             vr::F_max | vr::t_f | vr::CDA | vr::t_ls | vr::t_O => 0.0,
             vr::D0 | vr::CD0 | vr::n | vr::beta | vr::CDA0 => 0.0,
             _ => {
-                return Err(format!(
+                return Err(Error::Invalid(format!(
                     "value reference {unknown} is not an output or calculated parameter"
-                ))
+                )))
             }
         })
     }
 
-    fn get_integer(&mut self, r: u32) -> Result<i32, String> {
+    fn get_integer(&mut self, r: u32) -> Result<i32, Error> {
         if let Some(v) = self.params.integer(r) {
             return Ok(v);
         }
@@ -434,21 +434,21 @@ impl Model for ParachuteForceModel {
                 let now = self.now(&mut slot)?;
                 Ok(now.el.stage(now.t) as i32)
             }
-            _ => Err(format!("Integer value reference {r} has no value")),
+            _ => Err(Error::NoValue(VarType::Integer, r)),
         }
     }
 
-    fn get_boolean(&mut self, r: u32) -> Result<bool, String> {
+    fn get_boolean(&mut self, r: u32) -> Result<bool, Error> {
         match self.params.boolean(r) {
             Some(v) => Ok(v),
             None if r == vr::deploy => Ok(self.drive.deploy),
-            None => Err(format!("Boolean value reference {r} has no value")),
+            None => Err(Error::NoValue(VarType::Boolean, r)),
         }
     }
 
     #[inline(always)]
-    fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
-        let e = |e: ParamError| e.to_string();
+    fn set_real(&mut self, r: u32, v: f64) -> Result<(), Error> {
+        let e = |e: ParamError| Error::Invalid(e.to_string());
         let d = &mut self.drive;
         match r {
             vr::v_x => d.v[0] = v,
@@ -457,44 +457,45 @@ impl Model for ParachuteForceModel {
             vr::rho => d.rho = non_negative("rho", v).map_err(e)?,
             _ => {
                 let slot = self.params.real_mut(r);
-                *slot.ok_or_else(|| format!("Real value reference {r} is not settable"))? =
+                *slot.ok_or(Error::NotSettable(VarType::Real, r))? =
                     checked_real(r, v).map_err(e)?;
             }
         }
         Ok(())
     }
 
-    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
+    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), Error> {
         let slot = self.params.integer_mut(r);
-        *slot.ok_or_else(|| format!("Integer value reference {r} is not settable"))? =
-            if r == vr::canopy {
-                Canopy::checked(v)?
-            } else {
-                Canopy::checked_no(v)?
-            };
+        *slot.ok_or(Error::NotSettable(VarType::Integer, r))? = if r == vr::canopy {
+            Canopy::checked(v).map_err(Error::Invalid)?
+        } else {
+            Canopy::checked_no(v).map_err(Error::Invalid)?
+        };
         Ok(())
     }
 
-    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), Error> {
         match self.params.boolean_mut(r) {
             Some(slot) => *slot = v,
             None if r == vr::deploy => self.drive.deploy = v,
-            None => return Err(format!("Boolean value reference {r} is not settable")),
+            None => return Err(Error::NotSettable(VarType::Boolean, r)),
         }
         Ok(())
     }
 
-    fn setup_experiment(&mut self, start_time: f64, _tolerance: Option<f64>) -> Result<(), String> {
+    fn setup_experiment(&mut self, start_time: f64, _tolerance: Option<f64>) -> Result<(), Error> {
         // the element is exact along its input path: there is nothing for a tolerance to drive
         if !start_time.is_finite() {
-            return Err(format!("startTime = {start_time} must be finite"));
+            return Err(Error::Invalid(format!(
+                "startTime = {start_time} must be finite"
+            )));
         }
         self.start_time = start_time;
         self.t = start_time;
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String> {
+    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error> {
         self.running = Some((interface, ForceElement::new(self.params.sizing()?)));
         Ok(())
     }
@@ -535,8 +536,8 @@ impl Model for ParachuteForceModel {
         let mut m = ParachuteForceModel::new();
         Params::load(r, |vr, v| match v {
             Value::Real(x) => load_real(&mut m, vr, x),
-            Value::Integer(i) => m.set_integer(vr, i),
-            Value::Boolean(b) => m.set_boolean(vr, b),
+            Value::Integer(i) => Ok(m.set_integer(vr, i)?),
+            Value::Boolean(b) => Ok(m.set_boolean(vr, b)?),
         })?;
         for v in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
             load_real(&mut m, v, r.f64()?)?;
@@ -590,11 +591,11 @@ impl CoSimulation for ParachuteForceModel {
     }
 
     #[inline(always)]
-    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String> {
+    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), Error> {
         self.commit(events)?;
         let t = self.t;
         let Some((_, el)) = &mut self.running else {
-            return Err("not initialized".into());
+            return Err(Error::Phase("not initialized"));
         };
         // after filling with held inputs F_D is constant over the step, and commit has just
         // recorded it: nothing to follow (a master's usual step)
@@ -604,7 +605,7 @@ impl CoSimulation for ParachuteForceModel {
         }
         let path = self.drive.path(t);
         // advance refuses a path (a negative density) before it changes the element
-        el.advance(&path, t_end).map_err(|e| e.to_string())?;
+        el.advance(&path, t_end).map_err(Error::physics)?;
         if let Some(ls) = &el.deployed {
             let t_e = ls.t_ls + ls.t_f;
             if t < t_e && t_e <= t_end {
@@ -628,11 +629,11 @@ impl CoSimulation for ParachuteForceModel {
     /// the input slopes set for the next step (fmi2SetRealInputDerivatives; none: held) and
     /// the filling law. F_max follows F_D where the current F_D is the maximum and rises
     /// (and t_O then grows at 1); t_ls, t_f and the calculated parameters are constant.
-    fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, String> {
+    fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, Error> {
         if order != 1 {
-            return Err(format!(
+            return Err(Error::Invalid(format!(
                 "order {order}: only first derivatives are provided (maxOutputDerivativeOrder = 1)"
-            ));
+            )));
         }
         let d = self.drive;
         let mut slot = None;
@@ -652,11 +653,11 @@ impl CoSimulation for ParachuteForceModel {
         })
     }
 
-    fn set_input_derivative(&mut self, r: u32, order: i32, value: f64) -> Result<(), String> {
+    fn set_input_derivative(&mut self, r: u32, order: i32, value: f64) -> Result<(), Error> {
         if order != 1 {
-            return Err(format!(
+            return Err(Error::Invalid(format!(
                 "order {order} is not 1: the inputs follow straight lines over a step"
-            ));
+            )));
         }
         let d = &mut self.drive;
         match r {
@@ -664,39 +665,43 @@ impl CoSimulation for ParachuteForceModel {
             vr::v_y => d.dv[1] = value,
             vr::v_z => d.dv[2] = value,
             vr::rho => d.drho = value,
-            _ => return Err(format!("value reference {r} is not a Real input")),
+            _ => {
+                return Err(Error::Invalid(format!(
+                    "value reference {r} is not a Real input"
+                )))
+            }
         }
         Ok(())
     }
 }
 
 impl ModelExchange for ParachuteForceModel {
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
+    fn set_time(&mut self, t: f64) -> Result<(), Error> {
         self.t = t;
         Ok(())
     }
 
-    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), Error> {
         Ok(())
     }
 
-    fn continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
+    fn continuous_states(&mut self, _x: &mut [f64]) -> Result<(), Error> {
         Ok(())
     }
 
-    fn nominals(&mut self, _x: &mut [f64]) -> Result<(), String> {
+    fn nominals(&mut self, _x: &mut [f64]) -> Result<(), Error> {
         Ok(())
     }
 
-    fn derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+    fn derivatives(&mut self, _dx: &mut [f64]) -> Result<(), Error> {
         Ok(())
     }
 
-    fn event_indicators(&mut self, _z: &mut [f64]) -> Result<(), String> {
+    fn event_indicators(&mut self, _z: &mut [f64]) -> Result<(), Error> {
         Ok(())
     }
 
-    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String> {
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, Error> {
         self.commit(events)?;
         let next = match &self.running {
             Some((_, el)) => el.deployed.map(|ls| ls.t_ls + ls.t_f),
@@ -708,7 +713,7 @@ impl ModelExchange for ParachuteForceModel {
         })
     }
 
-    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, String> {
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error> {
         self.commit(events)?;
         Ok(false)
     }
@@ -935,9 +940,10 @@ mod tests {
     fn a_reference_without_a_value_is_named() {
         use crate::fmi::model::Model;
         let mut m = super::ParachuteForceModel::new();
-        let want = "Real value reference 9999 has no value";
-        assert_eq!(m.get_real(9999), Err(want.into()));
-        assert_eq!(m.get_reals(&[9999], &mut [0.0]), Err(want.into()));
+        let want = super::Error::NoValue(super::VarType::Real, 9999);
+        assert_eq!(want.to_string(), "Real value reference 9999 has no value");
+        assert_eq!(m.get_real(9999), Err(want.clone()));
+        assert_eq!(m.get_reals(&[9999], &mut [0.0]), Err(want));
     }
 
     #[test]

@@ -5,7 +5,9 @@
 //! models are tested through the layer in the root package's tests.
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
-use crate::fmi::model::{CoSimulation, EventInfo, EventSink, Interface, Model, ModelExchange};
+use crate::fmi::model::{
+    CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
+};
 use crate::fmi::vars::{Description, LogCategory, VarInfo, VarType};
 
 /// The log categories the layer logs in.
@@ -38,8 +40,8 @@ fn lookup(_: VarType, _: u32) -> Option<&'static VarInfo> {
     None
 }
 
-fn none<T>(vr: u32) -> Result<T, String> {
-    Err(format!("the stub has no variable {vr}"))
+fn none<T>(vr: u32) -> Result<T, Error> {
+    Err(Error::Invalid(format!("the stub has no variable {vr}")))
 }
 
 /// One stub type with its Model implementation: no variables, time its only state.
@@ -57,29 +59,29 @@ macro_rules! stub {
             fn new() -> Self {
                 $stub::default()
             }
-            fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+            fn get_real(&mut self, vr: u32) -> Result<f64, Error> {
                 none(vr)
             }
-            fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
+            fn get_integer(&mut self, vr: u32) -> Result<i32, Error> {
                 none(vr)
             }
-            fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
+            fn get_boolean(&mut self, vr: u32) -> Result<bool, Error> {
                 none(vr)
             }
-            fn set_real(&mut self, vr: u32, _: f64) -> Result<(), String> {
+            fn set_real(&mut self, vr: u32, _: f64) -> Result<(), Error> {
                 none(vr)
             }
-            fn set_integer(&mut self, vr: u32, _: i32) -> Result<(), String> {
+            fn set_integer(&mut self, vr: u32, _: i32) -> Result<(), Error> {
                 none(vr)
             }
-            fn set_boolean(&mut self, vr: u32, _: bool) -> Result<(), String> {
+            fn set_boolean(&mut self, vr: u32, _: bool) -> Result<(), Error> {
                 none(vr)
             }
-            fn setup_experiment(&mut self, start_time: f64, _: Option<f64>) -> Result<(), String> {
+            fn setup_experiment(&mut self, start_time: f64, _: Option<f64>) -> Result<(), Error> {
                 self.t = start_time;
                 Ok(())
             }
-            fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String> {
+            fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error> {
                 self.initialized = Some(interface);
                 Ok(())
             }
@@ -120,7 +122,7 @@ macro_rules! co_simulation {
     ($($stub:ident),*) => {
         $(
             impl CoSimulation for $stub {
-                fn do_step(&mut self, t_end: f64, _: EventSink<'_>) -> Result<(), String> {
+                fn do_step(&mut self, t_end: f64, _: EventSink<'_>) -> Result<(), Error> {
                     self.t = t_end;
                     Ok(())
                 }
@@ -139,29 +141,29 @@ macro_rules! model_exchange {
     ($($stub:ident),*) => {
         $(
             impl ModelExchange for $stub {
-                fn set_time(&mut self, t: f64) -> Result<(), String> {
+                fn set_time(&mut self, t: f64) -> Result<(), Error> {
                     self.t = t;
                     Ok(())
                 }
-                fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), String> {
+                fn set_continuous_states(&mut self, _: &[f64]) -> Result<(), Error> {
                     Ok(())
                 }
-                fn continuous_states(&mut self, _: &mut [f64]) -> Result<(), String> {
+                fn continuous_states(&mut self, _: &mut [f64]) -> Result<(), Error> {
                     Ok(())
                 }
-                fn nominals(&mut self, _: &mut [f64]) -> Result<(), String> {
+                fn nominals(&mut self, _: &mut [f64]) -> Result<(), Error> {
                     Ok(())
                 }
-                fn derivatives(&mut self, _: &mut [f64]) -> Result<(), String> {
+                fn derivatives(&mut self, _: &mut [f64]) -> Result<(), Error> {
                     Ok(())
                 }
-                fn event_indicators(&mut self, _: &mut [f64]) -> Result<(), String> {
+                fn event_indicators(&mut self, _: &mut [f64]) -> Result<(), Error> {
                     Ok(())
                 }
-                fn event_update(&mut self, _: EventSink<'_>) -> Result<EventInfo, String> {
+                fn event_update(&mut self, _: EventSink<'_>) -> Result<EventInfo, Error> {
                     Ok(EventInfo::default())
                 }
-                fn completed_integrator_step(&mut self, _: EventSink<'_>) -> Result<bool, String> {
+                fn completed_integrator_step(&mut self, _: EventSink<'_>) -> Result<bool, Error> {
                     Ok(false)
                 }
             }

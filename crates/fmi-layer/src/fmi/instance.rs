@@ -4,7 +4,7 @@
 //! version's C ABI turns pointers into the slices and strings this module takes.
 
 use super::bytes::{self, Reader, Writer};
-use super::model::{lookup, CoSimulation, EventInfo, Interface, Model, ModelExchange};
+use super::model::{lookup, CoSimulation, Error, EventInfo, Interface, Model, ModelExchange};
 use super::vars::{Causality, LogCategory, VarInfo, VarType};
 use std::fmt::{self, Debug};
 
@@ -780,7 +780,7 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
         x: &mut [f64],
         n: usize,
         what: &str,
-        f: fn(&mut M, &mut [f64]) -> Result<(), String>,
+        f: fn(&mut M, &mut [f64]) -> Result<(), Error>,
     ) -> CallResult {
         Self::check_nx(x.len(), n, what)?;
         f(&mut self.model, x)?;
@@ -829,7 +829,7 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
 
     /// fmi2NewDiscreteStates.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, String> {
-        self.with_events(|model, sink| model.event_update(sink))
+        Ok(self.with_events(|model, sink| model.event_update(sink))?)
     }
 
     /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation).

@@ -25,6 +25,54 @@ pub struct EventInfo {
     pub next_event_time: Option<f64>,
 }
 
+/// Why a model refuses a call. Its Display is the message the layer logs (with the
+/// function's name before it) and returns fmi2Error or fmi3Error for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Error {
+    /// No variable of this base type with this value reference has a value to give.
+    NoValue(VarType, u32),
+    /// This base type's variable with this value reference is not one the model sets.
+    NotSettable(VarType, u32),
+    /// The call needs another phase than the model's (what is wrong, in words: "not in
+    /// Model Exchange", "initialization has ended").
+    Phase(&'static str),
+    /// A value or an argument the model's rules refuse (the rule, in words).
+    Invalid(String),
+    /// The physics could not compute what was asked (its message).
+    Physics(String),
+    /// The model does not provide what the call asks for (what, in words).
+    Unsupported(&'static str),
+}
+
+impl Error {
+    /// A failure of the physics, by its message.
+    pub fn physics(e: impl fmt::Display) -> Error {
+        Error::Physics(e.to_string())
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NoValue(ty, vr) => write!(f, "{ty:?} value reference {vr} has no value"),
+            Error::NotSettable(ty, vr) => {
+                write!(f, "{ty:?} value reference {vr} is not settable")
+            }
+            Error::Phase(what) | Error::Unsupported(what) => f.write_str(what),
+            Error::Invalid(what) | Error::Physics(what) => f.write_str(what),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// The layer's messages (and a serialized state's [`ReadError`]) are text.
+impl From<Error> for String {
+    fn from(e: Error) -> String {
+        e.to_string()
+    }
+}
+
 /// The interface an instance runs as.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u32)]
@@ -42,10 +90,10 @@ pub trait Model: Clone + Sized + 'static {
     fn new() -> Self;
 
     /// Value of a Real variable.
-    fn get_real(&mut self, vr: u32) -> Result<f64, String>;
+    fn get_real(&mut self, vr: u32) -> Result<f64, Error>;
     /// Values of Real variables (checked Real and not the independent variable); a model may
     /// answer a batch faster than one by one.
-    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Error> {
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
             *out = self.get_real(*vr)?;
         }
@@ -62,21 +110,21 @@ pub trait Model: Clone + Sized + 'static {
         false
     }
     /// Value of an Integer or Enumeration variable.
-    fn get_integer(&mut self, vr: u32) -> Result<i32, String>;
+    fn get_integer(&mut self, vr: u32) -> Result<i32, Error>;
     /// Value of a Boolean variable.
-    fn get_boolean(&mut self, vr: u32) -> Result<bool, String>;
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, Error>;
     /// Sets a Real variable; rejects out-of-range values without changing anything.
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), Error>;
     /// Sets an Integer or Enumeration variable.
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), Error>;
     /// Sets a Boolean variable.
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String>;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), Error>;
 
     /// The experiment: start time and, if given, the relative tolerance.
-    fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), String>;
+    fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), Error>;
     /// End of initialization: the parameters are final; compute what depends on them for
     /// the interface the instance runs as.
-    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), String>;
+    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error>;
     /// Current time \[s\].
     fn time(&self) -> f64;
     /// The interface initialization was completed for, or None before that.
@@ -84,9 +132,11 @@ pub trait Model: Clone + Sized + 'static {
 
     /// One partial derivative ∂unknown/∂known at the current point (directional and
     /// adjoint derivatives are built from these).
-    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, String> {
+    fn partial_derivative(&mut self, unknown: u32, known: u32) -> Result<f64, Error> {
         let _ = (unknown, known);
-        Err("this model provides no partial derivatives".into())
+        Err(Error::Unsupported(
+            "this model provides no partial derivatives",
+        ))
     }
 
     /// Appends the complete model state.
@@ -101,18 +151,20 @@ pub trait Model: Clone + Sized + 'static {
 pub trait CoSimulation: Model {
     /// Advances to `t_end` (> time()). Must not allocate on the heap unless `events` is
     /// called, and then only for formatting.
-    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), String>;
+    fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), Error>;
     /// The `order`-th time derivative of a Real output at the current time.
-    fn output_derivative(&mut self, vr: u32, order: i32) -> Result<f64, String> {
+    fn output_derivative(&mut self, vr: u32, order: i32) -> Result<f64, Error> {
         let _ = (vr, order);
-        Err("this model provides no output derivatives".into())
+        Err(Error::Unsupported(
+            "this model provides no output derivatives",
+        ))
     }
     /// Sets the `order`-th time derivative of a Real input, held over the next step.
-    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String> {
+    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), Error> {
         let _ = (order, value);
-        Err(format!(
+        Err(Error::Invalid(format!(
             "value reference {vr} is not an input that can be interpolated"
-        ))
+        )))
     }
     /// The first instant `te` with `after < te <= t_end` \[s\] at which the model passes
     /// an event a master may want to handle (FMI 3.0 Co-Simulation's event mode), with the
@@ -124,22 +176,22 @@ pub trait CoSimulation: Model {
 /// A model whose continuous states the importer integrates.
 pub trait ModelExchange: Model {
     /// Sets the time \[s\].
-    fn set_time(&mut self, t: f64) -> Result<(), String>;
+    fn set_time(&mut self, t: f64) -> Result<(), Error>;
     /// Sets the continuous states (`DESCRIPTION.n_states` finite values).
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error>;
     /// The continuous states.
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String>;
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Error>;
     /// The states' nominal values.
-    fn nominals(&mut self, x: &mut [f64]) -> Result<(), String>;
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), Error>;
     /// The states' time derivatives.
-    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), Error>;
     /// The event indicators (`DESCRIPTION.n_event_indicators` values).
-    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), String>;
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), Error>;
     /// Handles the event at the current time and state.
-    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, String>;
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, Error>;
     /// An integrator step was accepted at the current point. Returns whether the model
     /// wants event mode.
-    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, String>;
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error>;
 }
 
 /// The variable of base type `ty` with value reference `vr` of model `M`.
@@ -152,7 +204,7 @@ pub fn lookup<M: Model>(ty: VarType, vr: u32) -> Option<&'static super::vars::Va
 /// fmi2SetReal requires, then set (and validated) by the model.
 pub fn load_real<M: Model>(m: &mut M, vr: u32, v: f64) -> Result<(), ReadError> {
     match lookup::<M>(VarType::Real, vr) {
-        Some(var) if var.in_range(v) => m.set_real(vr, v),
+        Some(var) if var.in_range(v) => Ok(m.set_real(vr, v)?),
         Some(var) => Err(format!(
             "serialized FMU state has {} = {v}, outside its range",
             var.name
@@ -193,5 +245,41 @@ pub fn check_read_back<M: Model>() {
             }
             VarType::String => unreachable!("{}", v.name),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Error, VarType};
+
+    #[test]
+    fn each_error_says_what_is_wrong() {
+        let says = [
+            (
+                Error::NoValue(VarType::Real, 7),
+                "Real value reference 7 has no value",
+            ),
+            (
+                Error::NotSettable(VarType::Boolean, 3),
+                "Boolean value reference 3 is not settable",
+            ),
+            (
+                Error::Phase("not in Model Exchange"),
+                "not in Model Exchange",
+            ),
+            (
+                Error::Invalid("m = -1 must be > 0".into()),
+                "m = -1 must be > 0",
+            ),
+            (Error::physics("too many steps"), "too many steps"),
+            (
+                Error::Unsupported("no partial derivatives"),
+                "no partial derivatives",
+            ),
+        ];
+        for (e, want) in says {
+            assert_eq!(String::from(e.clone()), want, "{e:?}");
+        }
+        assert_eq!(Error::physics(1.5), Error::Physics("1.5".into()));
     }
 }
