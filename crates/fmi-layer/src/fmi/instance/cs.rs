@@ -1,0 +1,74 @@
+//! What an instance does in Co-Simulation: the step (its start, size and end checked),
+//! input and output derivatives.
+
+use super::*;
+
+impl<M: CoSimulation, V: Version> Instance<M, V> {
+    /// fmi2DoStep: the step must start at the FMU's time (to rounding), have h > 0, end at a
+    /// finite time and at or before a defined stop time.
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let t_end = t + h;
+        if !(t_end.is_finite() && h > 0.0) {
+            return Err(format!(
+                "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, h > 0, and end at a finite time"
+            ));
+        }
+        let now = self.model.time();
+        // a master that adds h as the FMU does passes the FMU's time exactly
+        if t != now && (t - now).abs() > time_slack(t, now) {
+            return Err(format!(
+                "currentCommunicationPoint = {t} is not the FMU's current time {now}"
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t_end > stop + time_slack(t_end, stop) {
+                return Err(format!(
+                    "the step to {t_end} passes the defined stopTime = {stop}"
+                ));
+            }
+        }
+        self.with_events(|model, sink| model.do_step(t_end, sink))?;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2GetRealOutputDerivatives.
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> CallResult {
+        for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
+            let v = self.var(VarType::Real, *vr)?;
+            if v.causality != Causality::Output {
+                return Err(format!("{} is not an output", v.name));
+            }
+            *out = self.model.output_derivative(*vr, *order)?;
+        }
+        Self::all_finite(vrs, values)
+    }
+
+    /// fmi2SetRealInputDerivatives.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.var(VarType::Real, *vr)?;
+            if v.causality != Causality::Input {
+                return Err(format!("{} is not an input", v.name));
+            }
+            if !value.is_finite() {
+                return Err(format!(
+                    "the derivative of {} must be finite, not {value}",
+                    v.name
+                ));
+            }
+            self.model.set_input_derivative(*vr, *order, *value)?;
+        }
+        Ok(Done::Ok)
+    }
+}

@@ -1,0 +1,97 @@
+//! What an instance does in Model Exchange: the importer's time and states, the model's
+//! derivatives and event indicators (checked finite), event updates.
+
+use super::*;
+
+impl<M: ModelExchange, V: Version> Instance<M, V> {
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(format!("time = {t} must be finite"));
+        }
+        self.model.set_time(t)?;
+        Ok(Done::Ok)
+    }
+
+    fn check_nx(n: usize, want: usize, what: &str) -> Result<(), String> {
+        if n == want {
+            Ok(())
+        } else {
+            Err(format!("{what}: {n} elements given, the model has {want}"))
+        }
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        Self::check_nx(x.len(), M::DESCRIPTION.n_states, "nx")?;
+        if let Some(v) = x.iter().find(|v| !v.is_finite()) {
+            return Err(format!("continuous state value {v} must be finite"));
+        }
+        self.model.set_continuous_states(x)?;
+        Ok(Done::Ok)
+    }
+
+    /// A model answer of `n` values, checked finite.
+    fn states_out(
+        &mut self,
+        x: &mut [f64],
+        n: usize,
+        what: &str,
+        f: fn(&mut M, &mut [f64]) -> Result<(), Error>,
+    ) -> CallResult {
+        Self::check_nx(x.len(), n, what)?;
+        f(&mut self.model, x)?;
+        match x.iter().position(|v| !v.is_finite()) {
+            None => Ok(Done::Ok),
+            Some(i) => Err(format!("{what}: element {i} is {} (not finite)", x[i])),
+        }
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        self.states_out(x, M::DESCRIPTION.n_states, "nx", M::continuous_states)
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn nominals(&mut self, x: &mut [f64]) -> CallResult {
+        self.states_out(x, M::DESCRIPTION.n_states, "nx", M::nominals)
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        self.states_out(dx, M::DESCRIPTION.n_states, "nx", M::derivatives)
+    }
+
+    /// fmi2GetEventIndicators.
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> CallResult {
+        self.states_out(
+            z,
+            M::DESCRIPTION.n_event_indicators,
+            "ni",
+            M::event_indicators,
+        )
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.state = V::EVENT_MODE;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.state = V::CONTINUOUS_TIME_MODE;
+        Ok(Done::Ok)
+    }
+
+    /// fmi2NewDiscreteStates.
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, String> {
+        Ok(self.with_events(|model, sink| model.event_update(sink))?)
+    }
+
+    /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation).
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
+        let enter = self.with_events(|model, sink| model.completed_integrator_step(sink))?;
+        Ok((enter, false))
+    }
+}

@@ -1,0 +1,100 @@
+//! The FMI 3.0 Co-Simulation functions, generic over the model (a model without
+//! Co-Simulation never exports them: see export_fmi3!).
+
+use super::*;
+
+// ------------------------------------------------------------------------------------------
+// Co-Simulation
+// ------------------------------------------------------------------------------------------
+
+/// # Safety
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+pub unsafe extern "C" fn fmi3EnterStepMode<M: CoSimulation>(c: Fmi3Instance) -> Fmi3Status {
+    // only from Event Mode (the table), which Co-Simulation has with eventModeUsed
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
+    unsafe { guard::<M>(c, Func::EnterStepMode, |i| i.enter_step_mode()) }
+}
+
+/// # Safety
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
+/// - `orders` is NULL or valid for `nvr` values of `i32` to be read.
+/// - `values` is NULL or valid for `n_values` values of `f64` to be written.
+pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
+    c: Fmi3Instance,
+    vr: *const ValueReference,
+    nvr: usize,
+    orders: *const i32,
+    values: *mut f64,
+    n_values: usize,
+) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
+    unsafe {
+        guard::<M>(c, Func::GetOutputDerivatives, |i| {
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            let orders = in_slice(orders, nvr, "orders[]")?;
+            if let Cow::Borrowed(_) = elements::<M>(vrs) {
+                let n = scalars(nvr, n_values)?;
+                return i.output_derivatives(vrs, orders, out_slice(values, n, "values[]")?);
+            }
+            // an array's order applies to each of its elements
+            let mut each = Vec::with_capacity(nvr);
+            for (vr, order) in vrs.iter().zip(orders) {
+                each.extend(
+                    elements::<M>(std::slice::from_ref(vr))
+                        .iter()
+                        .map(|e| (*e, *order)),
+                );
+            }
+            let (vrs, orders): (Vec<u32>, Vec<i32>) = each.into_iter().unzip();
+            let n = values_of(nvr, vrs.len(), n_values)?;
+            i.output_derivatives(&vrs, &orders, out_slice(values, n, "values[]")?)
+        })
+    }
+}
+
+/// fmi3DoStep: the whole step, or with earlyReturnAllowed up to the model's next event
+/// (see [`Instance::do_step3`]).
+///
+/// # Safety
+/// The caller guarantees:
+/// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
+///   has not freed, and no other call on that instance runs at the same time.
+/// - `event_handling_needed` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `terminate_simulation` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `early_return` is NULL or valid for one `Fmi3Boolean` to be written.
+/// - `last_successful_time` is NULL or valid for one `f64` to be written.
+pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
+    c: Fmi3Instance,
+    current_communication_point: f64,
+    communication_step_size: f64,
+    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
+    event_handling_needed: *mut Fmi3Boolean,
+    terminate_simulation: *mut Fmi3Boolean,
+    early_return: *mut Fmi3Boolean,
+    last_successful_time: *mut f64,
+) -> Fmi3Status {
+    // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
+    // need (they check NULL and lengths before they make a reference).
+    unsafe {
+        guard::<M>(c, Func::DoStep, |i| {
+            let end = i.do_step3(current_communication_point, communication_step_size)?;
+            let event = end.event_handling_needed.into();
+            write_out(event_handling_needed, event, "eventHandlingNeeded")?;
+            write_out(terminate_simulation, 0, "terminateSimulation")?;
+            write_out(early_return, end.early_return.into(), "earlyReturn")?;
+            write_out(
+                last_successful_time,
+                end.last_successful_time,
+                "lastSuccessfulTime",
+            )?;
+            Ok(Done::Ok)
+        })
+    }
+}

@@ -1,0 +1,193 @@
+//! ParachuteModel in Model Exchange: the importer's time and states, the time event at t_f
+//! and the state events (the opening-shock peak, the steady instant), kept in [`Me`].
+
+use super::*;
+
+/// Model Exchange after initialization: the importer's time and states, and the events.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Me {
+    pub(super) p: Parachute,
+    /// Absolute time \[s\] (fmi2SetTime).
+    pub(super) t: f64,
+    /// States \[V, x\] (fmi2SetContinuousStates).
+    pub(super) y: [f64; 2],
+    /// Running maximum of F_D over the event and accepted points so far \[N\], and its instant
+    /// since line stretch \[s\].
+    pub(super) F_max: f64,
+    pub(super) t_O: f64,
+    /// Whether the shock indicator was positive (F_D rising) at the last accepted point.
+    pub(super) rising: bool,
+    /// The time event t = t_f has been handled.
+    pub(super) t_f_done: bool,
+    /// The shock indicator from t_f on: -1 or 1, the sign it had there.
+    pub(super) z_shock_after: f64,
+    pub(super) steady: bool,
+    pub(super) t_steady: f64,
+    pub(super) x_steady: f64,
+    /// The steady indicator once steady was found (nothing more to find).
+    pub(super) z_steady_after: f64,
+}
+
+impl Me {
+    pub(super) fn new(p: Parachute, start_time: f64) -> Me {
+        Me {
+            p,
+            t: start_time,
+            y: [p.V0, 0.0],
+            F_max: p.F_D(p.CDA_i, p.V0),
+            t_O: 0.0,
+            rising: shock_indicator(&p, 0.0, p.V0) > 0.0,
+            t_f_done: false,
+            z_shock_after: 0.0,
+            steady: false,
+            t_steady: 0.0,
+            x_steady: 0.0,
+            z_steady_after: 0.0,
+        }
+    }
+
+    pub(super) fn point(&self, start_time: f64) -> Point {
+        let p = self.p;
+        let tau = self.t - start_time;
+        let [V, x] = self.y;
+        let CDA = p.CDA(tau);
+        let F_D = p.F_D(CDA, V);
+        let (F_max, t_O) = if F_D > self.F_max {
+            (F_D, tau)
+        } else {
+            (self.F_max, self.t_O)
+        };
+        Point {
+            p,
+            tau,
+            V,
+            x,
+            CDA,
+            F_D,
+            a: p.accel_of(F_D),
+            F_max,
+            t_O,
+            a_max_g: p.a_max_g(F_max),
+            steady: self.steady,
+            t_steady: self.t_steady,
+            x_steady: self.x_steady,
+        }
+    }
+
+    /// The two event indicators: the opening shock (dF_D/dt during filling) and the steady
+    /// criterion (eligible from t_f). Each is frozen, with the sign it had, once it has
+    /// nothing left to find, so neither sits at or chatters around zero.
+    pub(super) fn indicators(&self, start_time: f64) -> [f64; 2] {
+        let tau = self.t - start_time;
+        let z_shock = if self.t_f_done {
+            self.z_shock_after
+        } else {
+            shock_indicator(&self.p, tau, self.y[0])
+        };
+        let z_steady = match (self.t_f_done, self.steady) {
+            (false, _) => -1.0,
+            (true, false) => self.p.steady_margin(self.y[0]),
+            (true, true) => self.z_steady_after,
+        };
+        [z_shock, z_steady]
+    }
+
+    /// Takes the current point into the running maximum of F_D, and reports a peak of F_D
+    /// if the shock indicator has turned from rising to falling since the last point.
+    fn record(&mut self, start_time: f64, events: EventSink<'_>) {
+        let pt = self.point(start_time);
+        self.F_max = pt.F_max;
+        self.t_O = pt.t_O;
+        if !self.t_f_done {
+            let rising = self.indicators(start_time)[0] > 0.0;
+            if self.rising && !rising {
+                event_text::peak(events, pt.F_D, pt.tau);
+            }
+            self.rising = rising;
+        }
+    }
+
+    /// The event update at the current point: the time event t_f, and the steady instant.
+    fn event_update(&mut self, start_time: f64, events: EventSink<'_>) -> EventInfo {
+        let p = self.p;
+        let at_t_f = !self.t_f_done && self.t >= start_time + p.t_f;
+        if at_t_f {
+            // from here on the indicator keeps the sign the importer last saw (a host that
+            // does not re-evaluate the indicators after a time event sees no crossing); F_D
+            // can peak here only as the kink of the full canopy, which CS does not report
+            // as a peak either
+            let z = self.indicators(start_time)[0];
+            self.z_shock_after = if z > 0.0 { 1.0 } else { -1.0 };
+            self.t_f_done = true;
+            self.rising = false;
+            event_text::filled(events, p.t_f);
+        }
+        if self.t_f_done && !self.steady && p.is_steady(self.y[0]) {
+            self.steady = true;
+            self.t_steady = self.t - start_time;
+            self.x_steady = self.y[1];
+            // steady at the t_f event: the importer last saw -1; at a crossing: positive
+            self.z_steady_after = if at_t_f { -1.0 } else { 1.0 };
+            event_text::steady(events, self.t_steady, self.x_steady);
+        }
+        EventInfo {
+            next_event_time: (!self.t_f_done).then_some(start_time + p.t_f),
+            ..EventInfo::default()
+        }
+    }
+}
+
+impl ModelExchange for ParachuteModel {
+    fn set_time(&mut self, t: f64) -> Result<(), Error> {
+        self.me()?.t = t;
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error> {
+        self.me()?.y = [x[0], x[1]];
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Error> {
+        x.copy_from_slice(&self.me()?.y);
+        Ok(())
+    }
+
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), Error> {
+        // before initialization: from the start values
+        let p = match &self.phase {
+            Phase::Me(me) => me.p,
+            _ => self.params.parachute()?,
+        };
+        // The smaller velocity scale: importers take the absolute tolerance as rtol·nominal,
+        // and near the steady descent V is V_t.
+        x.copy_from_slice(&[p.V0.min(p.V_t), (p.V_t * p.t_f).max(1.0)]);
+        Ok(())
+    }
+
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), Error> {
+        let start = self.start_time;
+        let pt = self.me()?.point(start);
+        dx.copy_from_slice(&[pt.a, pt.V]);
+        Ok(())
+    }
+
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), Error> {
+        let start = self.start_time;
+        z.copy_from_slice(&self.me()?.indicators(start));
+        Ok(())
+    }
+
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, Error> {
+        let start = self.start_time;
+        let me = self.me()?;
+        me.record(start, events);
+        Ok(me.event_update(start, events))
+    }
+
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error> {
+        let start = self.start_time;
+        self.me()?.record(start, events);
+        Ok(false)
+    }
+}

@@ -1,0 +1,411 @@
+//! ParachuteModel's unit tests: the binding's value references, phases, events and state.
+
+use super::*;
+use crate::fmi::vars::{lookup, VarType};
+use crate::parachute_description::{lookup as generated, VARIABLES};
+
+#[test]
+fn the_generated_lookup_agrees_with_the_table() {
+    for ty in [
+        VarType::Real,
+        VarType::Integer,
+        VarType::Boolean,
+        VarType::String,
+    ] {
+        for r in 0..1000 {
+            assert_eq!(generated(ty, r), lookup(&VARIABLES, ty, r), "{ty:?} {r}");
+        }
+    }
+}
+
+/// Co-Simulation (and the instance before initialization) gives the event indicators
+/// Model Exchange has on the same descent: the shock indicator while filling and the
+/// sign it had at t_f afterwards, the steady criterion from t_f and then the sign it had
+/// when the descent became steady. Three descents: the paper's default (F_D falling at
+/// t_f, steady later), a small canopy (D0 = 2 m: F_D still rising at t_f) and a slow one
+/// (V0 = 10 m/s, SF = 2: steady at t_f itself); at t_f exactly and on a grid.
+#[test]
+fn co_simulation_gives_the_event_indicators_model_exchange_has_on_its_descent() {
+    let cases: [&[(u32, f64)]; 3] = [
+        &[],
+        &[(vr::use_D0, 1.0), (vr::D0_user, 2.0)],
+        &[(vr::V0, 10.0), (vr::SF, 2.0)],
+    ];
+    let mut after = Vec::new();
+    for set in cases {
+        after.push(indicators_along_a_descent(set));
+    }
+    // (z_shock, z_steady) after t_f and at the end: the signs each case is chosen for
+    assert_eq!(after[0], [-1.0, 1.0]);
+    assert_eq!(after[1][0], 1.0, "F_D rises at t_f with a small canopy");
+    assert_eq!(after[2][1], -1.0, "steady at t_f");
+}
+
+/// Runs a CS and an ME model with parameters `set` (Booleans as 0/1) side by side, the
+/// ME states taken from the CS run at t_f and at 10 ms steps to 8 s, and asserts that
+/// the indicators agree; returns them at the end.
+fn indicators_along_a_descent(set: &[(u32, f64)]) -> [f64; 2] {
+    let z = |m: &mut ParachuteModel| {
+        [
+            m.get_real(vr::z_shock).unwrap(),
+            m.get_real(vr::z_steady).unwrap(),
+        ]
+    };
+    let sink = &mut |_: std::fmt::Arguments<'_>| {};
+    let model = |kind| {
+        let mut m = ParachuteModel::new();
+        for &(r, v) in set {
+            match r {
+                vr::use_D0 => m.set_boolean(r, v != 0.0).unwrap(),
+                _ => m.set_real(r, v).unwrap(),
+            }
+        }
+        m.setup_experiment(0.0, None).unwrap();
+        let before = z(&mut m);
+        m.exit_initialization_mode(kind).unwrap();
+        (m, before)
+    };
+    let (mut cs, before) = model(Interface::CoSimulation);
+    let (mut me, _) = model(Interface::ModelExchange);
+    me.event_update(sink).unwrap();
+    assert_eq!(before, z(&mut me), "at line stretch, before initialization");
+    assert_eq!(before[1], -1.0);
+    let t_f = cs.get_real(vr::t_f).unwrap();
+    let mut times: Vec<f64> = (1..=800).map(|k| k as f64 * 0.01).collect();
+    times.push(t_f);
+    times.sort_by(f64::total_cmp);
+    for t in times {
+        cs.do_step(t, sink).unwrap();
+        let x = [cs.get_real(vr::V).unwrap(), cs.get_real(vr::x).unwrap()];
+        me.set_time(t).unwrap();
+        me.set_continuous_states(&x).unwrap();
+        me.event_update(sink).unwrap();
+        assert_eq!(z(&mut cs), z(&mut me), "t = {t}");
+    }
+    z(&mut cs)
+}
+
+#[test]
+fn a_failed_descent_is_built_once_and_remembered() {
+    let mut m = ParachuteModel::new();
+    // a filling phase too stiff for the explicit integrator's step limit
+    for (r, v) in [(vr::m, 1e-3), (vr::V_s, 1e-2), (vr::V0, 1e-2)] {
+        m.set_real(r, v).unwrap();
+    }
+    let first = m.get_real(vr::F_D).unwrap_err();
+    assert!(
+        matches!(&first, Error::Physics(e) if e.contains("steps")),
+        "{first}"
+    );
+    assert!(matches!(&m.phase, Phase::Setup(Some(Err(e))) if *e == first));
+    assert_eq!(m.get_real(vr::x).unwrap_err(), first);
+    assert_eq!(
+        m.exit_initialization_mode(Interface::CoSimulation)
+            .unwrap_err(),
+        first
+    );
+    // a parameter change forgets it
+    m.set_real(vr::V0, 100.0).unwrap();
+    assert!(matches!(&m.phase, Phase::Setup(None)));
+    assert!(m.get_real(vr::F_D).is_ok());
+}
+
+#[test]
+fn the_start_values_are_the_physics_defaults() {
+    assert_eq!(Params::START.inputs(), Inputs::default());
+}
+
+/// A Model Exchange instance of the default parachute whose experiment starts at
+/// `start` \[s\].
+fn me_from(start: f64) -> ParachuteModel {
+    let mut m = ParachuteModel::new();
+    m.setup_experiment(start, None).unwrap();
+    m.exit_initialization_mode(Interface::ModelExchange)
+        .unwrap();
+    m
+}
+
+/// An importer's visit at `tau` after the start \[s\] with the states `y`: the
+/// indicators it reads, then an event update; returns them and the indicators after.
+fn visit(m: &mut ParachuteModel, tau: f64, y: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    m.set_time(m.start_time + tau).unwrap();
+    m.set_continuous_states(&y).unwrap();
+    let (mut before, mut after) = ([0.0; 2], [0.0; 2]);
+    m.event_indicators(&mut before).unwrap();
+    m.event_update(&mut |_| {}).unwrap();
+    m.event_indicators(&mut after).unwrap();
+    (before, after)
+}
+
+#[test]
+fn model_exchange_measures_every_instant_from_the_start_time() {
+    // start + tau - start == tau for these, so both instances see the same instants
+    let (mut a, mut b) = (me_from(0.0), me_from(64.0));
+    let p = a.parachute().unwrap();
+    let visits = [(0.25, [95.0, 24.0]), (0.5, [90.0, 47.0])];
+    for (tau, y) in visits {
+        assert_eq!(visit(&mut a, tau, y), visit(&mut b, tau, y), "tau = {tau}");
+    }
+    // the time event t_f, then a steady state at tau = 2
+    for m in [&mut a, &mut b] {
+        visit(m, p.t_f, [3.0 * p.V_t, 60.0]);
+        visit(m, 2.0, [p.V_t, 70.0]);
+        assert_eq!(m.get_real(vr::t_steady), Ok(2.0));
+        assert_eq!(m.get_real(vr::x_steady), Ok(70.0));
+    }
+}
+
+#[test]
+fn the_steady_indicator_keeps_the_sign_the_importer_last_saw() {
+    let p = me_from(0.0).parachute().unwrap();
+    // steady already at the time event t_f: the importer saw -1 before it
+    let mut at_t_f = me_from(0.0);
+    let (before, after) = visit(&mut at_t_f, p.t_f, [p.V_t, 60.0]);
+    assert_eq!((before[1], after[1]), (-1.0, -1.0));
+    assert_eq!(visit(&mut at_t_f, 3.0, [p.V_t, 80.0]).0[1], -1.0);
+    // steady at a crossing after t_f: the importer saw the margin turn positive
+    let mut later = me_from(0.0);
+    visit(&mut later, p.t_f, [3.0 * p.V_t, 60.0]);
+    let (before, after) = visit(&mut later, 2.0, [p.V_t, 70.0]);
+    assert!(before[1] > 0.0, "{before:?}");
+    assert_eq!(after[1], 1.0);
+}
+
+#[test]
+fn co_simulation_reads_agree_on_the_hot_path_and_the_general_one() {
+    let mut m = ParachuteModel::new();
+    m.set_integer(vr::canopy_no, 5).unwrap();
+    assert_eq!(m.get_integer(vr::canopy_no), Ok(5));
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    let Phase::Cs(cs) = &m.phase else {
+        unreachable!()
+    };
+    let (t_steady, x_steady) = (cs.traj.t_steady, cs.traj.x_steady);
+    // every cached value, in another order and repeated
+    let hot = [vr::CDA, vr::V, vr::x, vr::F_D, vr::a, vr::V];
+    for t in [0.0, 0.5 * t_steady, 2.0 * t_steady] {
+        if t > 0.0 {
+            m.do_step(t, &mut |_| {}).unwrap();
+        }
+        let mut values = [0.0; 6];
+        assert!(m.cached_reals(&hot, &mut values));
+        assert_eq!(values, hot.map(|r| m.get_real(r).unwrap()), "t = {t}");
+        // one value it does not keep (either side of the range) and it answers none
+        for other in [vr::V - 1, vr::CDA + 1] {
+            assert!(!m.cached_reals(&[vr::V, other], &mut [0.0; 2]), "{other}");
+        }
+        // t_steady and x_steady are 0 until the descent is steady
+        let steady = t > t_steady;
+        assert_eq!(m.get_boolean(vr::steady), Ok(steady));
+        let expected = if steady {
+            (t_steady, x_steady)
+        } else {
+            (0.0, 0.0)
+        };
+        let read = (m.get_real(vr::t_steady), m.get_real(vr::x_steady));
+        assert_eq!(read, (Ok(expected.0), Ok(expected.1)), "t = {t}");
+    }
+}
+
+#[test]
+fn a_descent_that_is_not_finite_is_named_with_its_time_and_values() {
+    let e = not_finite(2.5, f64::INFINITY, f64::NAN);
+    assert_eq!(
+        e.to_string(),
+        "the descent at t = 2.5 s is not finite (V = inf, x = NaN): the step leaves the model's range"
+    );
+}
+
+#[test]
+fn only_a_co_simulation_instance_keeps_values_ready() {
+    let mut m = ParachuteModel::new();
+    assert!(!m.cached_reals(&[vr::V], &mut [0.0]));
+    m.exit_initialization_mode(Interface::ModelExchange)
+        .unwrap();
+    assert!(!m.cached_reals(&[vr::V], &mut [0.0]));
+    // what a co-simulation instance keeps ready are Reals of the model
+    for r in CACHED {
+        assert!(
+            crate::parachute_description::lookup(VarType::Real, r).is_some(),
+            "{r}"
+        );
+    }
+}
+
+#[test]
+fn model_exchange_functions_refuse_a_co_simulation_instance() {
+    let mut m = ParachuteModel::new();
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    assert_eq!(m.set_time(1.0), Err(Error::Phase("not in Model Exchange")));
+    assert_eq!(m.event_indicators(&mut [0.0; 2]), Err(not_me()));
+}
+
+#[test]
+fn every_parameter_reads_back_what_was_set() {
+    crate::fmi::model::check_read_back::<super::ParachuteModel>();
+}
+
+/// The descent's t_f, t_steady and peak instants of a Co-Simulation instance \[s\].
+fn events_of(m: &ParachuteModel) -> (f64, f64, Vec<f64>) {
+    let Phase::Cs(cs) = &m.phase else {
+        unreachable!()
+    };
+    let peaks = cs.traj.peaks().iter().map(|pk| pk.t).collect();
+    (cs.traj.p.t_f, cs.traj.t_steady, peaks)
+}
+
+#[test]
+fn co_simulation_reports_each_event_once_in_the_step_that_contains_it() {
+    for start in [0.0, 64.0] {
+        let mut m = ParachuteModel::new();
+        m.setup_experiment(start, None).unwrap();
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        let (t_f, t_steady, peaks) = events_of(&m);
+        assert!(!peaks.is_empty());
+        // steps that end exactly at t_f and at t_steady, and steps that start there
+        let ends = [0.5 * t_f, t_f, 1.5 * t_f, t_steady, 2.0 * t_steady];
+        let mut t0 = start;
+        for t1 in ends.map(|tau| start + tau) {
+            let mut said = Vec::new();
+            m.do_step(t1, &mut |a| said.push(a.to_string())).unwrap();
+            // the instants since line stretch that the step covers
+            let inside = |tau: f64| t0 - start < tau && tau <= t1 - start;
+            let count = |what: &str| said.iter().filter(|s| s.contains(what)).count();
+            let peaks_inside = peaks.iter().filter(|t| inside(**t)).count();
+            assert_eq!(count("peak"), peaks_inside, "({t0}, {t1}]: {said:?}");
+            assert_eq!(count("filled"), inside(t_f) as usize, "({t0}, {t1}]");
+            assert_eq!(count("steady"), inside(t_steady) as usize, "({t0}, {t1}]");
+            t0 = t1;
+        }
+    }
+}
+
+/// Over 200 steps of filling: how often dF_D/dt > 0 was seen below the running maximum
+/// and at it, asserting dF_max/dt is 0 in the first case and dF_D/dt in the second.
+fn shock_slopes(mut m: ParachuteModel) -> (usize, usize) {
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    let (t_f, _, _) = events_of(&m);
+    let (mut below, mut at) = (0, 0);
+    for k in 1..=200 {
+        m.do_step(k as f64 * t_f / 200.0, &mut |_| {}).unwrap();
+        let dF_D = m.output_derivative(vr::F_D, 1).unwrap();
+        let dF_max = m.output_derivative(vr::F_max, 1).unwrap();
+        let (F_D, F_max) = (m.get_real(vr::F_D).unwrap(), m.get_real(vr::F_max).unwrap());
+        if dF_D > 0.0 && F_D < F_max {
+            assert_eq!(dF_max, 0.0, "step {k}");
+            below += 1;
+        } else if dF_D > 0.0 {
+            assert_eq!(dF_max, dF_D, "step {k}");
+            at += 1;
+        }
+    }
+    (below, at)
+}
+
+#[test]
+fn the_opening_shock_rises_with_F_D_only_through_a_new_maximum() {
+    // the paper's case: F_D rises from 0, each step a new maximum
+    assert!(shock_slopes(ParachuteModel::new()).1 > 0);
+    // a pilot drag area of 10 % with beta = 2: F_D first falls, rises below its start
+    // value for about a fifth of t_f, then passes it
+    let mut m = ParachuteModel::new();
+    m.set_boolean(vr::use_beta, true).unwrap();
+    m.set_real(vr::beta_user, 2.0).unwrap();
+    let CDA0 = m.get_real(vr::CDA0).unwrap();
+    m.set_real(vr::CDA_i, 0.1 * CDA0).unwrap();
+    let (below, at) = shock_slopes(m);
+    assert!(below > 0 && at > 0, "{below} {at}");
+}
+
+#[test]
+fn output_derivatives_are_the_outputs_differentiated() {
+    const OUTPUTS: [u32; 7] = [
+        vr::V,
+        vr::x,
+        vr::F_D,
+        vr::a,
+        vr::CDA,
+        vr::F_max,
+        vr::a_max_g,
+    ];
+    let mut m = ParachuteModel::new();
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    let (t_f, _, _) = events_of(&m);
+    // central differences with h = 1e-4 t_f: the descent changes on a time scale of about
+    // t_f/10, so their truncation errors are about (h/(t_f/10))^2 = 1e-6 of the scale
+    // f/t_f^k; rounding adds eps f/h^k, below 1e-7 of it. 1e-4 leaves room for both.
+    let h = 1e-4 * t_f;
+    let read = |m: &mut ParachuteModel| OUTPUTS.map(|r| m.get_real(r).unwrap());
+    // while filling, F_D rising through new maxima and falling after its peak, and after
+    for t in [0.05 * t_f, 0.5 * t_f, 2.0 * t_f] {
+        m.do_step(t - h, &mut |_| {}).unwrap();
+        let before = read(&mut m);
+        m.do_step(t, &mut |_| {}).unwrap();
+        let now = read(&mut m);
+        let d = [1, 2].map(|k| OUTPUTS.map(|r| m.output_derivative(r, k).unwrap()));
+        m.do_step(t + h, &mut |_| {}).unwrap();
+        let after = read(&mut m);
+        for i in 0..OUTPUTS.len() {
+            let fd = [
+                (after[i] - before[i]) / (2.0 * h),
+                (after[i] - 2.0 * now[i] + before[i]) / (h * h),
+            ];
+            for k in 0..2 {
+                let scale = d[k][i].abs().max(now[i].abs() / t_f.powi(k as i32 + 1));
+                let what = format!("d^{}/dt^{} of {} at t = {t}", k + 1, k + 1, OUTPUTS[i]);
+                assert!(
+                    (d[k][i] - fd[k]).abs() <= 1e-4 * scale,
+                    "{what}: {} vs {}",
+                    d[k][i],
+                    fd[k]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_nominals_are_the_descents_velocity_and_distance_scales() {
+    let mut m = me_from(0.0);
+    let p = m.parachute().unwrap();
+    let mut x = [0.0; 2];
+    m.nominals(&mut x).unwrap();
+    // V_t < V0 in the paper's drop, and V_t t_f (about 8 m) is above the 1 m floor
+    assert_eq!(x, [p.V_t, p.V_t * p.t_f]);
+    assert!(p.V_t < p.V0 && p.V_t * p.t_f > 1.0);
+}
+
+#[test]
+fn a_completed_integrator_step_takes_its_point_into_the_opening_shock() {
+    let mut m = me_from(0.0);
+    let t_f = m.parachute().unwrap().t_f;
+    let at = |m: &mut ParachuteModel, tau: f64, V: f64| {
+        m.set_time(tau).unwrap();
+        m.set_continuous_states(&[V, 10.0]).unwrap();
+        m.get_real(vr::F_D).unwrap()
+    };
+    let F_A = at(&mut m, 0.5 * t_f, 100.0);
+    assert_eq!(m.completed_integrator_step(&mut |_| {}), Ok(false));
+    // a later point with less drag (1.2 times the drag area, a quarter of V^2)
+    let F_B = at(&mut m, 0.6 * t_f, 50.0);
+    assert!(F_B < F_A);
+    assert_eq!(m.get_real(vr::F_max), Ok(F_A));
+    assert_eq!(m.get_real(vr::t_O), Ok(0.5 * t_f));
+}
+
+#[test]
+fn inputs_cannot_be_interpolated() {
+    // canInterpolateInputs="false": the layer's default answer
+    let mut m = ParachuteModel::new();
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    assert!(m.set_input_derivative(vr::m, 1, 1.0).is_err());
+}
+
+/// The model itself refuses a Boolean value reference it does not have (the layer
+/// checks first, but the model's answer does not lean on that).
+#[test]
+fn a_boolean_it_does_not_have_is_refused() {
+    let mut m = ParachuteModel::new();
+    assert!(m.get_boolean(9999).is_err());
+    assert!(m.set_boolean(9999, true).is_err());
+}

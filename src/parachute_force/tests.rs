@@ -1,0 +1,358 @@
+//! ParachuteForceModel's unit tests: the binding's value references, line stretch, events and state.
+
+use crate::fmi::vars::{lookup, VarType};
+use crate::parachute_force_description::{lookup as generated, VARIABLES};
+
+#[test]
+fn the_generated_lookup_agrees_with_the_table() {
+    for ty in [
+        VarType::Real,
+        VarType::Integer,
+        VarType::Boolean,
+        VarType::String,
+    ] {
+        for r in 0..1000 {
+            assert_eq!(generated(ty, r), lookup(&VARIABLES, ty, r), "{ty:?} {r}");
+        }
+    }
+}
+
+/// A model at `t` with inputs `v`, `rho`, initialized for Co-Simulation at 0 with a line
+/// stretch at `t_ls` (None: deploy stays false; a later one is pending at `t_ls`).
+fn at(t_ls: Option<f64>, t: f64, v: [f64; 3], rho: f64) -> super::ParachuteForceModel {
+    use crate::fmi::model::{CoSimulation, Interface, Model};
+    use crate::parachute_force_description::vr;
+    let mut m = super::ParachuteForceModel::new();
+    m.set_boolean(vr::deploy, t_ls == Some(0.0)).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    for (r, x) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(v) {
+        m.set_real(r, x).unwrap();
+    }
+    m.set_real(vr::rho, rho).unwrap();
+    if t > m.time() {
+        m.do_step(t, &mut |_| {}).unwrap();
+    }
+    if t_ls.is_some_and(|t| t > 0.0) {
+        m.set_boolean(vr::deploy, true).unwrap();
+    }
+    m
+}
+
+/// First time derivatives of the outputs against the outputs one step later along the
+/// same input slopes, Richardson-extrapolated from steps of h = 1e-4 s and h/2
+/// (error O(h²): |f‴|·h² is below 1e-7 of F/t_f here; rounding 1e-16·F/h is 1e-9 of it):
+/// tolerance 1e-6 of the derivative's scale. While filling with rising inputs (F_max and
+/// t_O follow), inflated and held, inflated and slowing (F_max stays), stowed.
+#[test]
+fn output_derivatives_are_the_outputs_rates() {
+    use crate::fmi::model::{CoSimulation, Model};
+    use crate::parachute_force_description::vr;
+    let (v, rho) = ([12.0, -7.0, 60.0], 1.1);
+    let outputs = [
+        vr::F_x,
+        vr::F_y,
+        vr::F_z,
+        vr::F_D,
+        vr::CDA,
+        vr::t_ls,
+        vr::t_f,
+        vr::F_max,
+        vr::t_O,
+    ];
+    // (what, line stretch, t, dv, drho)
+    let cases = [
+        ("filling, rising", Some(0.0), 0.02, [0.5, 0.0, 20.0], 0.01),
+        ("inflated, held", Some(0.0), 5.0, [0.0; 3], 0.0),
+        ("inflated, slowing", Some(0.0), 5.0, [0.0, 1.0, -3.0], -0.02),
+        ("stowed", None, 0.3, [1.0, 2.0, 3.0], 0.0),
+    ];
+    for (what, t_ls, t, dv, drho) in cases {
+        let mut m = at(t_ls, t, v, rho);
+        for (r, c) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(dv) {
+            m.set_input_derivative(r, 1, c).unwrap();
+        }
+        m.set_input_derivative(vr::rho, 1, drho).unwrap();
+        let start = m.clone();
+        let later = |u: u32, h: f64| {
+            let mut n = start.clone();
+            n.do_step(t + h, &mut |_| {}).unwrap();
+            n.get_real(u).unwrap()
+        };
+        for u in outputs {
+            let (y, h) = (m.get_real(u).unwrap(), 1e-4);
+            let rate = |h: f64| (later(u, h) - y) / h;
+            let fd = 2.0 * rate(h / 2.0) - rate(h);
+            let d = m.output_derivative(u, 1).unwrap();
+            let tol = 1e-6 * (fd.abs() + y.abs() / 0.3).max(1e-9);
+            assert!(
+                (d - fd).abs() <= tol,
+                "{what}: d{u}/dt = {d}, difference {fd}"
+            );
+        }
+        assert!(m.output_derivative(vr::F_x, 2).is_err(), "order 2");
+    }
+}
+
+/// Every partial derivative against a central difference of the output, the inputs
+/// changed at the current instant only (the run up to it is the same): while filling
+/// above the recorded maximum of F_D (F_max follows F_D), inflated below it, with a line
+/// stretch pending (t_f depends on v), stowed. Tolerance: the difference's truncation
+/// error h²/6·|f‴| with h = 1e-6 of the input's scale, and its rounding, 1e-16/h of the
+/// output: 1e-8 of the output's scale covers both with a margin of 100.
+#[test]
+fn partial_derivatives_are_central_differences() {
+    use crate::fmi::model::Model;
+    use crate::parachute_force_description::vr;
+    let knowns = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
+    let unknowns = [
+        vr::F_x,
+        vr::F_y,
+        vr::F_z,
+        vr::F_D,
+        vr::CDA,
+        vr::t_ls,
+        vr::t_f,
+        vr::F_max,
+        vr::t_O,
+        vr::D0,
+        vr::CDA0,
+    ];
+    let (v, rho) = ([12.0, -7.0, 60.0], 1.1);
+    // (what, line stretch, t, v at t)
+    let cases = [
+        (
+            "filling, above the maximum",
+            Some(0.0),
+            0.02,
+            [12.0, -7.0, 61.0],
+        ),
+        (
+            "inflated, below the maximum",
+            Some(0.0),
+            5.0,
+            [12.0, -7.0, 50.0],
+        ),
+        ("line stretch pending", Some(0.5), 0.5, v),
+        ("stowed", None, 0.3, v),
+    ];
+    for (what, t_ls, t, v_now) in cases {
+        let now = |known: u32, x: f64| {
+            let mut m = at(t_ls, t, v, rho);
+            for (r, c) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(v_now) {
+                m.set_real(r, c).unwrap();
+            }
+            m.set_real(known, x).unwrap();
+            m
+        };
+        for (k, known) in knowns.iter().enumerate() {
+            let (scale, x0) = if k < 3 { (60.0, v_now[k]) } else { (rho, rho) };
+            let h = 1e-6 * scale;
+            let f = |u: u32, x: f64| now(*known, x).get_real(u).unwrap();
+            let mut m = now(*known, x0);
+            for u in unknowns {
+                let d = m.partial_derivative(u, *known).unwrap();
+                let fd = (f(u, x0 + h) - f(u, x0 - h)) / (2.0 * h);
+                let tol = 1e-8 * (f(u, x0).abs() / scale).max(fd.abs()).max(1e-6);
+                assert!(
+                    (d - fd).abs() <= tol,
+                    "{what}: d{u}/d{known} = {d}, difference {fd}"
+                );
+            }
+        }
+    }
+    // at the recorded maximum (F_D rising, recorded at the step's end) F_max has a kink:
+    // its derivative is the right one, where the running maximum follows F_D
+    let mut m = at(Some(0.0), 0.02, v, rho);
+    let d = m.partial_derivative(vr::F_max, vr::v_z).unwrap();
+    assert_eq!(d, m.partial_derivative(vr::F_D, vr::v_z).unwrap());
+    assert!(d > 0.0);
+    // at zero airspeed the Jacobian of F is 0 (|v|·v is flat there), not 0/0
+    let mut m = at(Some(0.0), 5.0, v, rho);
+    for r in [vr::v_x, vr::v_y, vr::v_z] {
+        m.set_real(r, 0.0).unwrap();
+    }
+    for (u, k) in [vr::F_x, vr::F_y, vr::F_z].into_iter().zip(knowns) {
+        assert_eq!(
+            m.partial_derivative(u, k).unwrap(),
+            0.0,
+            "d{u}/d{k} at rest"
+        );
+    }
+    // inputs and parameters are not unknowns, outputs and parameters not knowns
+    let mut m = at(Some(0.0), 1.0, v, rho);
+    assert!(m.partial_derivative(vr::v_x, vr::v_y).is_err());
+    assert!(m.partial_derivative(vr::F_x, vr::F_D).is_err());
+    assert!(m.partial_derivative(vr::F_x, vr::m).is_err());
+}
+
+#[test]
+fn line_stretch_and_the_end_of_filling_are_reported_as_events() {
+    use crate::fmi::model::{CoSimulation, Interface, Model};
+    use crate::parachute_force_description::vr;
+    let mut m = super::ParachuteForceModel::new();
+    m.setup_experiment(1.0, None).unwrap();
+    m.set_boolean(vr::deploy, false).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    assert_eq!(m.time(), 1.0, "the experiment's start time");
+    let mut seen = Vec::new();
+    m.do_step(1.5, &mut |a| seen.push(a.to_string())).unwrap();
+    assert!(seen.is_empty(), "stowed: {seen:?}");
+    m.set_boolean(vr::deploy, true).unwrap();
+    let t_f = m.get_real(vr::t_f).unwrap();
+    m.do_step(1.5 + t_f / 2.0, &mut |a| seen.push(a.to_string()))
+        .unwrap();
+    assert_eq!(seen.len(), 1, "{seen:?}");
+    assert!(seen[0].starts_with("line stretch at t = 1.5 s with airspeed "));
+    assert!(seen[0].ends_with(&format!(": filling time t_f = {t_f} s")));
+    // a step that ends exactly at the end of filling reports it, the next one does not,
+    // also when it follows its inputs along a slope (a held one is not followed at all)
+    m.do_step(1.5 + t_f, &mut |a| seen.push(a.to_string()))
+        .unwrap();
+    assert_eq!(seen[1..], [format!("canopy filled at t = {} s", 1.5 + t_f)]);
+    m.set_input_derivative(vr::v_z, 1, -1.0).unwrap();
+    m.do_step(1.5 + 2.0 * t_f, &mut |a| seen.push(a.to_string()))
+        .unwrap();
+    assert_eq!(seen.len(), 2, "{seen:?}");
+}
+
+#[test]
+fn a_reference_without_a_value_is_named() {
+    use crate::fmi::model::Model;
+    let mut m = super::ParachuteForceModel::new();
+    let want = super::Error::NoValue(super::VarType::Real, 9999);
+    assert_eq!(want.to_string(), "Real value reference 9999 has no value");
+    assert_eq!(m.get_real(9999), Err(want.clone()));
+    assert_eq!(m.get_reals(&[9999], &mut [0.0]), Err(want));
+}
+
+#[test]
+fn every_parameter_and_input_reads_back_what_was_set() {
+    crate::fmi::model::check_read_back::<super::ParachuteForceModel>();
+}
+
+#[test]
+fn one_value_read_alone_equals_the_batch_read() {
+    // two code paths: the layer reads one value at a time when the time is asked for too
+    use crate::fmi::model::{CoSimulation, Interface, Model};
+    let mut m = super::ParachuteForceModel::new();
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    let t_f = m
+        .get_real(crate::parachute_force_description::vr::t_f)
+        .unwrap();
+    m.do_step(t_f / 3.0, &mut |_| {}).unwrap();
+    let reals: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.ty == VarType::Real)
+        .map(|v| v.vr)
+        .filter(|r| Some(*r) != super::DESCRIPTION.independent)
+        .collect();
+    let mut batch = vec![f64::NAN; reals.len()];
+    m.get_reals(&reals, &mut batch).unwrap();
+    for (r, b) in reals.iter().zip(&batch) {
+        assert_eq!(m.get_real(*r), Ok(*b), "vr {r}");
+    }
+}
+
+#[test]
+fn the_outputs_are_read_without_the_lookup_once_the_element_runs() {
+    use crate::fmi::model::{Interface, Model};
+    use crate::parachute_force_description::vr;
+    let outputs = [
+        vr::F_z,
+        vr::F_x,
+        vr::F_y,
+        vr::F_D,
+        vr::CDA,
+        vr::F_max,
+        vr::t_O,
+    ];
+    let calculated = [
+        vr::t_ls,
+        vr::t_f,
+        vr::D0,
+        vr::CD0,
+        vr::n,
+        vr::beta,
+        vr::CDA0,
+    ];
+    let hot: Vec<u32> = outputs
+        .iter()
+        .chain(&calculated)
+        .chain(&[vr::F_z])
+        .copied()
+        .collect();
+    let mut values = vec![f64::NAN; hot.len()];
+    // before initialization, and with a line stretch pending: the general way
+    let mut m = super::ParachuteForceModel::new();
+    assert!(!m.cached_reals(&hot, &mut values));
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.set_boolean(vr::deploy, true).unwrap();
+    assert!(!m.cached_reals(&hot, &mut values));
+    // while filling and inflated: every one, in any order, as get_real reads it
+    for t in [0.3, 5.0] {
+        let mut m = at(Some(0.0), t, [3.0, -2.0, 40.0], 1.1);
+        assert!(m.cached_reals(&hot, &mut values), "t = {t}");
+        for (r, v) in hot.iter().zip(&values) {
+            assert_eq!(m.get_real(*r), Ok(*v), "vr {r} at t = {t}");
+        }
+        // a parameter, an input or the time among them: the general way
+        for other in [vr::m, vr::v_x, vr::rho, 0] {
+            assert!(!m.cached_reals(&[vr::F_x, other], &mut [0.0; 2]), "{other}");
+        }
+    }
+}
+
+#[test]
+fn each_input_follows_its_own_derivative_over_a_step() {
+    use crate::fmi::model::{CoSimulation, Interface, Model};
+    use crate::parachute_force_description::vr;
+    let mut m = super::ParachuteForceModel::new();
+    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    let inputs = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
+    let before = inputs.map(|r| m.get_real(r).unwrap());
+    // slopes that are exact in binary, over a step of 0.25 s
+    let slopes = [1.0, -2.0, 4.0, -0.5];
+    for (r, s) in inputs.iter().zip(slopes) {
+        m.set_input_derivative(*r, 1, s).unwrap();
+    }
+    m.do_step(0.25, &mut |_| {}).unwrap();
+    for ((r, b), s) in inputs.iter().zip(before).zip(slopes) {
+        assert_eq!(m.get_real(*r), Ok(b + 0.25 * s), "vr {r}");
+    }
+    // the derivatives held for that step only
+    m.do_step(0.5, &mut |_| {}).unwrap();
+    for ((r, b), s) in inputs.iter().zip(before).zip(slopes) {
+        assert_eq!(m.get_real(*r), Ok(b + 0.25 * s), "vr {r}");
+    }
+    assert!(m.set_input_derivative(vr::v_x, 2, 1.0).is_err());
+    assert!(m.set_input_derivative(vr::F_x, 1, 1.0).is_err());
+}
+
+#[test]
+fn after_filling_a_slope_of_any_one_input_is_followed() {
+    // a step after filling with held inputs follows nothing: one slope must undo that
+    use crate::fmi::model::{CoSimulation, Interface, Model};
+    use crate::parachute_force_description::vr;
+    for r in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
+        let mut m = super::ParachuteForceModel::new();
+        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        m.do_step(10.0, &mut |_| {}).unwrap();
+        assert_eq!(m.get_integer(vr::phase), Ok(2), "inflated");
+        let before = m.get_real(r).unwrap();
+        // exact in binary over a step of 0.25 s
+        m.set_input_derivative(r, 1, -0.5).unwrap();
+        m.do_step(10.25, &mut |_| {}).unwrap();
+        assert_eq!(m.get_real(r), Ok(before - 0.125), "vr {r}");
+    }
+}
+
+/// The model itself refuses a Boolean value reference it does not have, to read or to
+/// set (the layer checks first, but the model's answer does not lean on that).
+#[test]
+fn a_boolean_it_does_not_have_is_refused() {
+    use super::*;
+    let mut m = ParachuteForceModel::new();
+    assert!(m.get_boolean(9999).is_err());
+    assert!(m.set_boolean(9999, !start::deploy).is_err());
+    assert_eq!(m.get_boolean(vr::deploy), Ok(start::deploy));
+}
