@@ -282,4 +282,24 @@ mod tests {
         }
         assert_eq!(Error::physics(1.5), Error::Physics("1.5".into()));
     }
+
+    #[test]
+    fn the_defaults_refuse_what_a_model_does_not_provide() {
+        use super::{CoSimulation, Model};
+        let mut m = crate::stub::CsStub::new();
+        let no = |what| Err(Error::Unsupported(what));
+        assert_eq!(
+            m.partial_derivative(1, 2),
+            no("this model provides no partial derivatives")
+        );
+        assert_eq!(
+            m.output_derivative(1, 1),
+            no("this model provides no output derivatives")
+        );
+        let input = "value reference 7 is not an input that can be interpolated";
+        assert_eq!(
+            m.set_input_derivative(7, 1, 0.5),
+            Err(Error::Invalid(input.into()))
+        );
+    }
 }
