@@ -498,16 +498,113 @@ fn carry(hunks: &Hunks, l: &str) -> Option<String> {
     carry_line(h, n).map(|n| format!("{head}{new}:{n}:{tail}"))
 }
 
-/// `--since REV`: the record and the equivalents carried from REV to the working tree.
-fn carry_record(rev: &str) -> Result<(), String> {
+/// `--since REV`: the record and the equivalents carried from REV to the working tree: each
+/// line renumbered through the diff, or, where the diff removed its line, carried to where the
+/// code moved as it was ([`moves`]). Returns the mutants carried by a move, which the run then
+/// leaves out (the diff shows their lines as new).
+fn carry_record(rev: &str) -> Result<Vec<String>, String> {
     let h = hunks(&git_diff(rev, "-U0")?);
-    for f in [OUTCOMES, "docs/mutants-equivalent.txt"] {
-        let path = root().join(f);
-        let text = std::fs::read_to_string(&path).map_err(|e| format!("{f}: {e}"))?;
-        let kept: Vec<String> = text.lines().filter_map(|l| carry(&h, l)).collect();
-        std::fs::write(&path, kept.join("\n") + "\n").map_err(|e| format!("{f}: {e}"))?;
+    let files = [OUTCOMES, "docs/mutants-equivalent.txt"];
+    let mut texts = Vec::new();
+    let mut dropped = Vec::new();
+    for f in files {
+        let text = std::fs::read_to_string(root().join(f)).map_err(|e| format!("{f}: {e}"))?;
+        for l in text.lines().filter(|l| carry(&h, l).is_none()) {
+            dropped.push(mutant_of(l).to_string());
+        }
+        texts.push(text);
     }
-    Ok(())
+    let moved = moves(rev, &dropped)?;
+    for (f, text) in files.iter().zip(texts) {
+        let kept: Vec<String> = text
+            .lines()
+            .filter_map(|l| match carry(&h, l) {
+                Some(l) => Some(l),
+                None => moved
+                    .get(mutant_of(l))
+                    .map(|new| l.replacen(mutant_of(l), new, 1)),
+            })
+            .collect();
+        std::fs::write(root().join(f), kept.join("\n") + "\n").map_err(|e| format!("{f}: {e}"))?;
+    }
+    Ok(moved.into_values().collect())
+}
+
+/// The mutant a record line ("caught <mutant>") or an equivalents line ("<mutant> | why")
+/// names.
+fn mutant_of(line: &str) -> &str {
+    let m = line.rsplit_once(" | ").map_or(line, |(m, _)| m);
+    match m.split_once(' ') {
+        Some((kind, rest)) if KINDS.contains(&kind) => rest,
+        _ => m,
+    }
+}
+
+/// "file:line:col: description" -> (file, line, col, description).
+fn parts(mutant: &str) -> Option<(&str, usize, &str, &str)> {
+    let mut it = mutant.splitn(4, ':');
+    let (file, line, col, desc) = (it.next()?, it.next()?, it.next()?, it.next()?);
+    Some((file, line.parse().ok()?, col, desc))
+}
+
+/// Mutants the change moved as they were (a function from one file to another): each of
+/// `dropped` (mutants of REV whose line the diff removed) matched to the working tree's
+/// mutant with the same description and column, on a line of the same text, not matched
+/// already. Old name -> new name.
+fn moves(rev: &str, dropped: &[String]) -> Result<BTreeMap<String, String>, String> {
+    let mut old_files: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    let mut new_files: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    let line_of =
+        |files: &mut BTreeMap<String, Vec<String>>, at: Option<&str>, file: &str, n: usize| {
+            let lines = files.entry(file.to_string()).or_insert_with(|| {
+                let text = match at {
+                    Some(rev) => Command::new("git")
+                        .args(["show", &format!("{rev}:{file}")])
+                        .current_dir(root())
+                        .output()
+                        .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
+                        .unwrap_or_default(),
+                    None => std::fs::read_to_string(root().join(file)).unwrap_or_default(),
+                };
+                text.lines().map(|l| l.trim().to_string()).collect()
+            });
+            lines.get(n.wrapping_sub(1)).cloned().unwrap_or_default()
+        };
+    let mut candidates: BTreeMap<(String, String, String), Vec<String>> = BTreeMap::new();
+    for m in existing(&Default::default())? {
+        if let Some((file, n, col, desc)) = parts(&m) {
+            let text = line_of(&mut new_files, None, file, n);
+            candidates
+                .entry((desc.into(), col.into(), text))
+                .or_default()
+                .push(m.clone());
+        }
+    }
+    let mut out = BTreeMap::new();
+    for m in dropped {
+        let Some((file, n, col, desc)) = parts(m) else {
+            continue;
+        };
+        let text = line_of(&mut old_files, Some(rev), file, n);
+        if let Some(new) = candidates.get_mut(&(desc.into(), col.into(), text)) {
+            if !new.is_empty() {
+                out.insert(m.clone(), new.remove(0));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// `^name$` as a regular expression (cargo-mutants' `--exclude-re`).
+fn exact(name: &str) -> String {
+    let mut re = String::from("^");
+    for c in name.chars() {
+        if "\\.+*?()|[]{}^$".contains(c) {
+            re.push('\\');
+        }
+        re.push(c);
+    }
+    re + "$"
 }
 
 /// At most this many mutants in CI's run: about 10 s each at -j 2 on the CI machine, after a
@@ -570,11 +667,19 @@ pub fn run(args: &[String]) -> Result<(), String> {
         // docs/testing.md from the record as it stands (after editing the equivalents)
         return write_doc(&["--record".into()]);
     }
+    let mut mutate_args = diff_args(args)?;
     if let Some(i) = args.iter().position(|a| a == "--since") {
-        carry_record(args.get(i + 1).ok_or("--since needs a revision")?)?;
+        let moved = carry_record(args.get(i + 1).ok_or("--since needs a revision")?)?;
+        eprintln!(
+            "xtask: {} recorded mutants moved with their code",
+            moved.len()
+        );
+        for m in moved {
+            mutate_args.extend(["--exclude-re".into(), exact(&m)]);
+        }
     }
     let before = snapshot();
-    mutate(&diff_args(args)?)?;
+    mutate(&mutate_args)?;
     if snapshot() != before {
         return Err("the sources, tests/ or the record changed while cargo-mutants ran: nothing is recorded (run again on an unchanged tree)".into());
     }
@@ -637,6 +742,30 @@ mod tests {
         ] {
             assert_eq!(kept(l).as_deref(), Some(l));
         }
+    }
+
+    #[test]
+    fn a_mutant_name_is_read_off_either_file_and_matched_exactly() {
+        let m = "src/a.rs:3:9: replace + with - in f";
+        for l in [
+            format!("caught {m}"),
+            format!("{m} | why | not"),
+            m.to_string(),
+        ] {
+            assert_eq!(
+                mutant_of(&l),
+                if l.contains("| not") {
+                    "src/a.rs:3:9: replace + with - in f | why"
+                } else {
+                    m
+                }
+            );
+        }
+        assert_eq!(
+            parts(m),
+            Some(("src/a.rs", 3, "9", " replace + with - in f"))
+        );
+        assert_eq!(exact("a.rs:1: x + (y)"), r"^a\.rs:1: x \+ \(y\)$");
     }
 
     #[test]
