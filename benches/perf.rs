@@ -12,9 +12,7 @@
 
 #![allow(non_snake_case)] // the paper's nomenclature (F_max, ...)
 
-#[path = "../tests/integration/common/host.rs"]
-#[allow(dead_code)] // a host for every test; this program uses part of it
-mod host;
+use fmu_test_host::host;
 
 use host::{Api, Fmu};
 use parachute::parachute_description::vr;
@@ -233,7 +231,7 @@ fn main() {
     // SAFETY: loading the FMU's own shared library runs no initialisers beyond Rust's std.
     let library = unsafe { libloading::Library::new(&lib) }
         .unwrap_or_else(|e| panic!("cannot load {lib}: {e} (run `cargo xtask fmu` first)"));
-    let api = Api::load(&library);
+    let api = Api::load_model(&library, parachute::parachute_description::GUID);
     let case = Inputs::default(); // Table 2, first row
     let p = Parachute::new(&case).expect("Table 2 case");
     // SAFETY: as above, ParachuteForce's library.

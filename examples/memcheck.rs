@@ -12,11 +12,8 @@
 //!
 //! usage: memcheck LIBRARY [ROUNDS [FORCE_LIBRARY]]
 
-#[path = "../tests/integration/common/host.rs"]
-#[allow(dead_code)] // a host for every test; this program uses part of it
-mod host;
-#[path = "../tests/integration/common/host3.rs"]
-mod host3;
+use fmu_test_host::host;
+use fmu_test_host::host3;
 
 use host::{Api, Fmu};
 use parachute::parachute_description::vr;
@@ -27,7 +24,7 @@ fn main() {
     let rounds: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(20);
     // SAFETY: loading the FMU's own shared library runs no initialisers beyond Rust's std.
     let library = unsafe { libloading::Library::new(&lib) }.expect("load the library");
-    let api = Api::load(&library);
+    let api = Api::load_model(&library, parachute::parachute_description::GUID);
     let mut checksum = 0.0;
     for k in 0..rounds {
         // Co-Simulation

@@ -9,7 +9,7 @@
 //!   real one continues bit for bit.
 
 use crate::common::calls::serialize;
-use crate::common::host::{logger_fn, message, take_log, Api, Callbacks, CALLBACKS};
+use crate::common::host::{api, logger_fn, message, take_log, Api, Callbacks, CALLBACKS};
 use crate::common::subject::Subject;
 use parachute::fmi::bytes;
 use parachute::parachute::fmi2 as e;
@@ -43,7 +43,8 @@ fn reenter(env: *mut c_void, _status: c_int, fmt: *const c_char, msg: *const c_c
     let ctx = env as *mut Ctx;
     // SAFETY: `env` is the Ctx the test put into the callback table, which the test does
     // not touch while the FMU runs. Every borrow here is short and none is held across the
-    // call into the FMU, which may call this logger again.
+    // call into the FMU, which may call this logger again. `fmt` and `msg` are the FMU's
+    // logger arguments (NULL or NUL-terminated strings valid for the call).
     let (s, c, action, freed) = unsafe {
         (*ctx).messages.extend(message(fmt, msg));
         ((*ctx).s, (*ctx).c, (*ctx).action, (*ctx).freed)
@@ -244,7 +245,7 @@ fn a_freed_fmu_state_handle_stays_invalid() {
 
 /// A CS instance with the test host's logger, initialized and stepped to `t`.
 fn stepped(t: f64) -> *mut c_void {
-    let (api, guid) = (Api::in_process(), CString::new(GUID).unwrap());
+    let (api, guid) = (api("Parachute"), CString::new(GUID).unwrap());
     // SAFETY: static callbacks, strings live for the call; then a live instance.
     unsafe {
         let c = e::fmi2Instantiate(
@@ -328,10 +329,10 @@ fn mass_at() -> usize {
 #[test]
 fn a_real_state_continues_bit_for_bit() {
     let c = stepped(0.3);
-    let data = serialize(&Api::in_process(), c);
+    let data = serialize(&api("Parachute"), c);
     let d = stepped(0.0);
     // a state at the start time itself restores too
-    let at_start = serialize(&Api::in_process(), d);
+    let at_start = serialize(&api("Parachute"), d);
     assert_eq!(restore(d, &at_start), OK);
     assert_eq!(restore(d, &data), OK);
     let mut a = [0.0; 3];
@@ -352,10 +353,10 @@ fn a_real_state_continues_bit_for_bit() {
 #[test]
 fn crafted_states_are_refused() {
     let c = stepped(0.3);
-    let cs = serialize(&Api::in_process(), c);
+    let cs = serialize(&api("Parachute"), c);
     // SAFETY: `c` is live.
     unsafe { assert_eq!(e::fmi2Reset(c), OK) };
-    let fresh = serialize(&Api::in_process(), c); // Instantiated, phase Setup
+    let fresh = serialize(&api("Parachute"), c); // Instantiated, phase Setup
     let step_complete = bytes::unframe(GUID, &cs).unwrap()[STATE..STATE + 4].to_vec();
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         (
@@ -446,10 +447,10 @@ fn crafted_model_exchange_states_break_one_rule_each() {
         move |p: &mut Vec<u8>| p[PHASE + off..PHASE + off + 8].copy_from_slice(&v.to_le_bytes())
     };
     let filling = me_at(10.0, &[(0.2, [95.0, 19.0])]);
-    let early = serialize(&Api::in_process(), filling);
+    let early = serialize(&api("Parachute"), filling);
     assert_eq!(restore(filling, &early), OK, "a state before t_f restores");
     let steady = me_at(0.0, &[(2.0, [12.0, 40.0]), (4.0, [10.05, 90.0])]);
-    let late = serialize(&Api::in_process(), steady);
+    let late = serialize(&api("Parachute"), steady);
     let payload = bytes::unframe(GUID, &late).unwrap();
     assert_eq!(payload[PHASE + 78], 1, "the descent is steady at 4 s");
     assert_eq!(restore(steady, &late), OK, "a steady state restores");
@@ -472,7 +473,7 @@ fn crafted_model_exchange_states_break_one_rule_each() {
     all_refused(filling, early_cases);
     // the same rule from a start at 0 (where start + t_f and start·t_f differ most)
     let from_0 = me_at(0.0, &[(0.2, [95.0, 19.0])]);
-    let early_0 = serialize(&Api::in_process(), from_0);
+    let early_0 = serialize(&api("Parachute"), from_0);
     let t_f_passed = crafted(&early_0, |p| {
         p[PHASE + 77] = 1;
         f64_at(44, 1.0)(p);
@@ -498,7 +499,7 @@ fn crafted_model_exchange_states_break_one_rule_each() {
 #[test]
 fn crafted_model_exchange_states_are_refused() {
     let c = me_past_t_f();
-    let me = serialize(&Api::in_process(), c);
+    let me = serialize(&api("Parachute"), c);
     assert_eq!(restore(c, &me), OK);
     let f64_at = |off: usize, v: f64| {
         move |p: &mut Vec<u8>| p[PHASE + off..PHASE + off + 8].copy_from_slice(&v.to_le_bytes())
@@ -779,7 +780,7 @@ fn fmi3_states_continue_bit_for_bit_and_crafted_ones_are_refused() {
     assert_eq!(x.map(f64::to_bits), y.map(f64::to_bits));
     // an FMI 2.0 state of the same model: its instance-state code is not FMI 3.0's
     let c2 = stepped(0.3);
-    let fmi2_state = serialize(&Api::in_process(), c2);
+    let fmi2_state = serialize(&api("Parachute"), c2);
     // SAFETY: `c2` is live and not used after.
     unsafe { e::fmi2FreeInstance(c2) };
     // a fresh instance's state claiming Step Mode, a flipped byte, trailing bytes

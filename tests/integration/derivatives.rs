@@ -9,7 +9,7 @@
 
 #![allow(non_snake_case)]
 
-use crate::common::host::{Api, Fmu};
+use crate::common::host::{api, Api, Fmu};
 use parachute::fmi::vars::VarType;
 use parachute::parachute_description::{lookup, vr, DEPENDENCIES, STATES};
 
@@ -31,7 +31,7 @@ const OUTS: [u32; 3] = [vr::V, vr::x, vr::F_D];
 
 #[test]
 fn output_derivatives_match_differences_of_the_outputs() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let t_f = cs_at(&api, 0.0).get_real(vr::t_f);
     let val = |t: f64, r: u32| cs_at(&api, t).get_real(r);
     for t in [0.2 * t_f, 0.6 * t_f, t_f, 1.5 * t_f, 4.0] {
@@ -96,7 +96,7 @@ const UNKNOWNS: [u32; 10] = [
 
 #[test]
 fn directional_derivatives_match_differences() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let (m, V0) = (100.0, 100.0);
     let t_f = cs_at(&api, 0.0).get_real(vr::t_f);
     for (t, V, x) in [
@@ -140,7 +140,7 @@ fn directional_derivatives_match_differences() {
 
 #[test]
 fn declared_dependencies_are_the_sparsity_of_the_jacobian() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let t_f = cs_at(&api, 0.0).get_real(vr::t_f);
     // points early (F_D rising: F_max follows it), late in filling and after it
     let points = [

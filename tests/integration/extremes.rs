@@ -7,7 +7,7 @@
 #![allow(non_snake_case)]
 
 use crate::common::calls::{last_time, Call};
-use crate::common::host::{take_log, Api, Fmu};
+use crate::common::host::{api, take_log, Api, Fmu};
 use crate::common::subject::Subject;
 use parachute::parachute_description::vr;
 use parachute::physics::{Inputs, Parachute};
@@ -123,7 +123,7 @@ const REL: f64 = 1e-9;
 
 #[test]
 fn masses_and_velocities_over_the_whole_range() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     for m in [0.01, 1.0, 100.0, 1e4, 1e5] {
         for V0 in [1.0, 10.0, 100.0, 300.0] {
             // V0 = 1 and 10 m/s are at or below the terminal velocity (10 m/s): it accelerates
@@ -142,7 +142,7 @@ fn masses_and_velocities_over_the_whole_range() {
 
 #[test]
 fn inflation_exponents_half_and_six() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let d = Inputs::default();
     // beta = 0.5: d(CDA)/dt is infinite at t = 0; the reference takes 2^22 steps there (at
     // 2^18 its order-1.5 error is still 1e-9; measured against DOPRI at rtol 1e-14)
@@ -159,7 +159,7 @@ fn inflation_exponents_half_and_six() {
 
 #[test]
 fn communication_steps_from_1e_9_to_1e4_s() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let i = Inputs::default();
     let p = Parachute::new(&i).unwrap();
     let r = Reference::new(&p, 10.0);
@@ -196,7 +196,7 @@ fn communication_steps_from_1e_9_to_1e4_s() {
 
 #[test]
 fn parameters_outside_the_physical_range_are_refused() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     // a mass so small that the drag area would underflow (no descent is defined there):
     // refused by modelDescription.xml's min, which the layer enforces for every Real
     for (r, v) in [
@@ -222,7 +222,7 @@ fn parameters_outside_the_physical_range_are_refused() {
 
 #[test]
 fn steps_to_a_state_that_is_not_finite_are_refused() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     // x = V_t·t overflows long before t = 1e308, and so it does after a start of -1.7e308
     for start in [0.0, -1.7e308] {
         let mut f = Fmu::new(&api);

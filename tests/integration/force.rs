@@ -8,7 +8,7 @@
 #![allow(non_snake_case)]
 
 use crate::common::calls::serialize;
-use crate::common::host::{take_log, Api, EventInfo, Fmu};
+use crate::common::host::{api, take_log, Api, EventInfo, Fmu};
 use parachute::parachute_force_description::{vr, DEPENDENCIES};
 use parachute_validation::reference::{Case, Params};
 
@@ -38,7 +38,7 @@ fn close(a: f64, b: f64) -> bool {
 
 #[test]
 fn held_inputs_give_the_paper_canopys_drag_and_the_shock_at_the_end_of_filling() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let p = paper();
     for h in [0.3, 0.01, 1.7] {
         let mut f = initialized(&api);
@@ -64,7 +64,7 @@ fn held_inputs_give_the_paper_canopys_drag_and_the_shock_at_the_end_of_filling()
 /// dF_D/dt = 0 at t* = V0/(3k).
 #[test]
 fn the_shock_on_a_linear_input_path_is_the_exact_peak_for_any_step() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let p = paper();
     let (V0, k) = (100.0, 60.0);
     let t_star = V0 / (3.0 * k);
@@ -90,7 +90,7 @@ fn the_shock_on_a_linear_input_path_is_the_exact_peak_for_any_step() {
 
 #[test]
 fn line_stretch_is_the_first_instant_deploy_is_true_and_a_later_false_changes_nothing() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let p = Params::derive(&Case::paper(3, 100.0, 80.0));
     let mut f = Fmu::new(&api);
     assert_eq!(f.set_boolean(vr::deploy, false), 0);
@@ -120,7 +120,7 @@ fn line_stretch_is_the_first_instant_deploy_is_true_and_a_later_false_changes_no
 
 #[test]
 fn bad_inputs_are_errors_reset_recovers_and_line_stretch_waits_for_airspeed() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let mut f = initialized(&api);
     take_log();
     for (r, v) in [
@@ -205,7 +205,7 @@ fn observed(f: &mut Fmu) -> Vec<(u32, u32)> {
 
 #[test]
 fn the_declared_dependencies_are_exactly_what_the_outputs_depend_on() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let declared: Vec<(u32, u32)> = DEPENDENCIES
         .iter()
         .flat_map(|(o, ins, _)| ins.iter().map(move |i| (*o, *i)))
@@ -496,7 +496,7 @@ fn peak<H: MeHost>(v: &mut Vehicle<H>, t: f64, y: [f64; 2], h: f64) -> Option<(f
 /// Checks a coupled descent against Parachute.fmu's.
 fn is_parachutes_descent(([F_max, t_O, t_steady, x_steady], F_points): ([f64; 4], f64)) {
     use parachute::parachute_description::vr as pvr;
-    let papi = Api::in_process();
+    let papi = api("Parachute");
     let mut p = Fmu::new(&papi);
     p.initialize(None);
     assert_eq!(p.do_step(0.0, 8.0), 0);
@@ -520,7 +520,7 @@ fn is_parachutes_descent(([F_max, t_O, t_steady, x_steady], F_points): ([f64; 4]
 
 #[test]
 fn model_exchange_coupled_with_the_vehicle_is_parachutes_descent() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     is_parachutes_descent(coupled_descent(in_process_me(&api)));
 }
 
@@ -572,7 +572,7 @@ fn threaded_run(api: &Api, i: usize) -> Vec<u64> {
 
 #[test]
 fn four_threads_of_fifty_instances_match_a_serial_run_bit_for_bit() {
-    crate::threads::threads_match_serial(&Api::force_in_process(), 4, 50, threaded_run);
+    crate::threads::threads_match_serial(&api("ParachuteForce"), 4, 50, threaded_run);
 }
 
 /// The payload's fields (the layer's header, then ParachuteForceModel::save).
@@ -665,7 +665,7 @@ fn deserialized(api: &Api, data: &[u8]) -> (i32, Vec<(i32, String)>) {
 /// F_max and t_O 0) restores.
 #[test]
 fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let seeds = force_seeds(&api);
     let (stowed, inflated) = (&seeds[1].0, &seeds[3].0); // inflated: line stretch at 0.5 s, now 3.8 s
     assert_eq!(deserialized(&api, stowed).0, 0, "a stowed state restores");
@@ -692,7 +692,7 @@ fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
 /// and the next step, with no new derivatives, holds them.
 #[test]
 fn input_slopes_last_one_step_and_leave_the_inputs_at_their_ends() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let mut f = initialized(&api);
     f.set_real(vr::v_z, 100.0);
     assert_eq!(
@@ -750,7 +750,7 @@ fn all_reals_finite_or_refused(f: &mut Fmu) -> bool {
 /// of its interface, and an accepted state set, read and (Co-Simulation) stepped.
 #[test]
 fn crafted_parachute_force_states_are_refused_or_run_finite() {
-    let api = Api::force_in_process();
+    let api = api("ParachuteForce");
     let seeds = force_seeds(&api);
     fuzz_force_states(
         "ParachuteForce states",
@@ -907,10 +907,10 @@ fn fmi3_force_seeds(api: &crate::common::host3::Api3) -> Vec<(Vec<u8>, bool)> {
 /// (fmi3OK with finite values, or fmi3Error) and, in Co-Simulation, stepped.
 #[test]
 fn fmi3_crafted_parachute_force_states_are_refused_or_run_finite() {
-    use crate::common::host3::{take_log, Api3, Fmu3};
+    use crate::common::host3::{api3, take_log, Fmu3};
     use parachute::fmi::vars::VarType;
     use parachute::parachute_force_description::VARIABLES;
-    let api = Api3::force_in_process();
+    let api = api3("ParachuteForce");
     let seeds = fmi3_force_seeds(&api);
     let vrs: Vec<u32> = VARIABLES
         .iter()

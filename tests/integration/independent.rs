@@ -9,7 +9,7 @@
 //! parameters, closed-form arithmetic on both sides, to 1e-13. t_O is a maximum's instant,
 //! known only to about sqrt(1e-13) of the peak's curvature by either root-finder: 1e-6.
 
-use crate::common::host::{Api, Fmu};
+use crate::common::host::{api, Api, Fmu};
 use parachute::parachute::fmi2 as e;
 use parachute::parachute_description::vr;
 use parachute_validation::reference::rk4::Reference;
@@ -104,7 +104,7 @@ const OPERATING_POINTS: [(f64, f64); 5] = [
 
 #[test]
 fn every_canopy_at_every_operating_point_matches_the_independent_reference() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     for canopy in 1..=16 {
         for (m, V0) in OPERATING_POINTS {
             check(&api, &Case::paper(canopy, m, V0));
@@ -114,7 +114,7 @@ fn every_canopy_at_every_operating_point_matches_the_independent_reference() {
 
 #[test]
 fn initial_drag_area_and_every_override_match_the_independent_reference() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let d = |canopy| Case::paper(canopy, 100.0, 100.0);
     for c in [
         Case { CDA_i: 0.3, ..d(8) },

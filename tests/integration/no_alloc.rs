@@ -3,7 +3,7 @@
 //! binary, which links the FMU's exports in-process. It counts per thread, so the test
 //! harness's own threads do not show up in the count of the thread that drives the FMU.
 
-use crate::common::host::{Api, Fmu};
+use crate::common::host::{api, Fmu};
 use parachute::parachute_description::vr;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -53,7 +53,7 @@ static A: Counting = Counting;
 
 #[test]
 fn do_step_and_the_getters_do_not_allocate() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     for h in [1e-4, 1e-3, 0.1, 1.0] {
         let mut fmu = Fmu::new(&api);
         fmu.initialize(None);
@@ -82,7 +82,7 @@ fn do_step_and_the_getters_do_not_allocate() {
 #[test]
 fn the_counter_sees_allocations_made_inside_the_fmu() {
     // The counter is not blind: instantiation allocates, and so does the first evaluation.
-    let api = Api::in_process();
+    let api = api("Parachute");
     let before = allocations();
     let mut fmu = Fmu::new(&api);
     fmu.initialize(None);

@@ -4,7 +4,7 @@
 //! outliers at their measured deviation, so the test fails if the model changes.
 #![allow(non_snake_case)] // the paper's nomenclature (V0, t_O, ...)
 
-use crate::common::host::{Api, Fmu};
+use crate::common::host::{api, Api, Fmu};
 use parachute::parachute_description::vr;
 use parachute_validation::paper::{self, Column, PaperRow};
 
@@ -54,7 +54,7 @@ const TABLE_6_BAND: (f64, f64) = (2.95, 4.14);
 
 #[test]
 fn tables_2_to_6_match_the_paper_or_its_documented_outliers() {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let rows = paper::rows();
     assert_eq!(rows.len(), 80);
     let mut failures = Vec::new();
@@ -107,7 +107,7 @@ fn tables_2_to_6_match_the_paper_or_its_documented_outliers() {
 fn conical_in_table_2_is_listed_but_within_the_bound() {
     // Listed in ../shared as an outlier of the table's ordering; the accurate value differs
     // from the print by +0.65 %, inside the 1 % bound, so it passes as an ordinary row.
-    let api = Api::in_process();
+    let api = api("Parachute");
     let r = paper::rows()
         .into_iter()
         .find(|r| r.table == 2 && r.canopy == 9)

@@ -12,7 +12,7 @@
 //! 20 000; set it to millions for a long run).
 
 use crate::common::calls::serialize;
-use crate::common::host::{take_log, Api, CALLBACKS};
+use crate::common::host::{api, take_log, CALLBACKS};
 use parachute::fmi::bytes;
 use parachute::fmi::vars::{Causality, VarInfo, VarType};
 use parachute::fmi2::abi::EventInfoC;
@@ -161,7 +161,7 @@ fn instantiate(kind: c_int) -> *mut c_void {
 /// several times and canopies, Terminated, Error; ME EventMode, ContinuousTimeMode in
 /// filling and after it, Terminated.
 fn seeds() -> Vec<Vec<u8>> {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let mut out = Vec::new();
     // SAFETY: (throughout) live instances, live locals of the lengths passed.
     unsafe {
@@ -404,7 +404,7 @@ fn crafted_states_are_refused_or_continue_as_their_run() {
 /// two versions give the same bits, tests/integration/fmi3_import.rs).
 pub(crate) mod fmi3 {
     use super::{fields, fresh_run, mutate, reals, step_and_read, Rng, ERROR, OK};
-    use crate::common::host3::{take_log, Api3, Fmu3};
+    use crate::common::host3::{api3, take_log, Api3, Fmu3};
     use parachute::fmi::bytes;
     use parachute::parachute_description::{vr, GUID};
     use std::ffi::{c_int, c_void};
@@ -560,7 +560,7 @@ pub(crate) mod fmi3 {
         let cases: usize = std::env::var("PARACHUTE_STATE_FUZZ_CASES")
             .map(|v| v.parse().expect("a number"))
             .unwrap_or(20_000);
-        let api = Api3::in_process();
+        let api = api3("Parachute");
         let seeds = seeds(&api);
         let vrs = reals();
         let mut rng = Rng(0x2545_f491_4f6c_dd1d);

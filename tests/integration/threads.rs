@@ -2,8 +2,8 @@
 //! results bit-identical to the same 800 runs done serially ([`threads_match_serial`], which
 //! tests/integration/force.rs runs for ParachuteForce too).
 
-use crate::common::host::{Api, Fmu};
-use crate::common::host3::{Api3, Fmu3};
+use crate::common::host::{api, Api, Fmu};
+use crate::common::host3::{api3, Api3, Fmu3};
 use parachute::parachute_description::vr;
 
 /// The outputs of run `i` (its own canopy, mass and velocity): every step's V, x, F_D and the
@@ -64,7 +64,7 @@ pub fn threads_match_serial<A: Sync>(
 
 #[test]
 fn eight_threads_of_a_hundred_instances_match_a_serial_run_bit_for_bit() {
-    threads_match_serial(&Api::in_process(), 8, 100, run);
+    threads_match_serial(&api("Parachute"), 8, 100, run);
 }
 
 /// [`run`] through the FMI 3.0 functions (the canopy as an Int64 Enumeration).
@@ -97,9 +97,9 @@ fn run3(api: &Api3, i: usize) -> Vec<u64> {
 /// FMI 3.0 instances on 4 threads match their serial runs, and each run is FMI 2.0's.
 #[test]
 fn fmi3_instances_on_four_threads_match_serial_and_fmi2_bit_for_bit() {
-    let api3 = Api3::in_process();
+    let api3 = api3("Parachute");
     threads_match_serial(&api3, 4, 50, run3);
-    let api = Api::in_process();
+    let api = api("Parachute");
     for i in [0, 7, 33, 199] {
         assert_eq!(
             run3(&api3, i),

@@ -10,7 +10,7 @@
 //!
 //! Needs Debian's gcc-mingw-w64-x86-64 and wine64 (`.ci/run` installs them).
 
-use crate::common::host::{Api, Fmu};
+use crate::common::host::{api, Fmu};
 use parachute::parachute_description::{vr, GUID};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -96,7 +96,7 @@ fn wine() -> PathBuf {
 
 /// The Linux binary's values for the host's loop: canopy 1..16, 200 steps of 0.05 s.
 fn linux_rows() -> Vec<(i32, usize, [f64; 6])> {
-    let api = Api::in_process();
+    let api = api("Parachute");
     let out = [vr::V, vr::x, vr::F_D, vr::F_max, vr::t_O, vr::x_steady];
     let mut rows = Vec::new();
     for canopy in 1..=16 {

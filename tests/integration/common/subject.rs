@@ -5,8 +5,8 @@
 
 #![allow(non_snake_case)]
 
-use crate::common::host::{Api, Fmu};
-use crate::common::host3::{Api3, Fmu3};
+use crate::common::host::{api, Api, Fmu};
+use crate::common::host3::{api3, Api3, Fmu3};
 use parachute::fmi::vars::{Causality, Description, VarInfo, VarType};
 use parachute::physics::force::RISE;
 use parachute::{parachute_description, parachute_force_description};
@@ -46,8 +46,8 @@ impl Subject {
         use parachute_description::vr;
         Subject {
             name: "Parachute",
-            api: Api::in_process(),
-            api3: Api3::in_process(),
+            api: api("Parachute"),
+            api3: api3("Parachute"),
             description: &parachute_description::DESCRIPTION,
             progress: vr::x,
             parameter: (vr::m, 250.0),
@@ -64,8 +64,8 @@ impl Subject {
         use parachute_force_description::vr;
         Subject {
             name: "ParachuteForce",
-            api: Api::force_in_process(),
-            api3: Api3::force_in_process(),
+            api: api("ParachuteForce"),
+            api3: api3("ParachuteForce"),
             description: &parachute_force_description::DESCRIPTION,
             progress: vr::F_D,
             parameter: (vr::m, 250.0),
@@ -122,8 +122,8 @@ impl Subject {
         let outputs: Vec<u32> = real(Causality::Output).map(|v| v.vr).collect();
         Subject {
             name: id,
-            api: Api::of(id),
-            api3: Api3::of(id),
+            api: api(id),
+            api3: api3(id),
             description,
             progress: outputs[0],
             parameter: (p.vr, (1.5 * start).clamp(p.min, p.max)),
