@@ -57,8 +57,9 @@ impl Params {
         Parachute::new(&self.inputs()).map_err(Error::physics)
     }
 
-    fn trajectory(&self, rtol: f64) -> Result<Trajectory, Error> {
-        Trajectory::new(self.parachute()?, rtol).map_err(Error::physics)
+    /// The descent, its filling phase integrated at the FMU's own tolerance.
+    fn trajectory(&self) -> Result<Trajectory, Error> {
+        Trajectory::new(self.parachute()?, DEFAULT_RTOL).map_err(Error::physics)
     }
 }
 
@@ -196,7 +197,10 @@ pub struct ParachuteModel {
     params: Params,
     /// Line stretch \[s\].
     start_time: f64,
-    rtol: f64,
+    /// The importer's tolerance (fmi2SetupExperiment), kept so that a state restores what
+    /// was set. The descent never uses it: the FMU integrates the filling phase at its own
+    /// DEFAULT_RTOL, so Co-Simulation gives the same values whatever an importer passes.
+    tolerance: f64,
     phase: Phase,
 }
 
@@ -284,9 +288,9 @@ impl ParachuteModel {
         let Phase::Setup(built) = &mut self.phase else {
             return Err(Error::Phase("initialization has ended"));
         };
-        let (params, rtol) = (&self.params, self.rtol);
+        let params = &self.params;
         built
-            .get_or_insert_with(|| params.trajectory(rtol))
+            .get_or_insert_with(|| params.trajectory())
             .as_ref()
             .map_err(Clone::clone)
     }
@@ -441,7 +445,7 @@ impl Model for ParachuteModel {
         ParachuteModel {
             params: Params::START,
             start_time: 0.0,
-            rtol: DEFAULT_RTOL,
+            tolerance: DEFAULT_RTOL,
             phase: Phase::Setup(None),
         }
     }
@@ -518,9 +522,9 @@ impl Model for ParachuteModel {
 
     fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), Error> {
         self.start_time = finite("startTime", start_time)?;
-        // The tolerance drives the filling-phase integrator; below 1e-14 a double cannot
-        // follow it, above 1e-2 the events would be meaningless.
-        self.rtol = tolerance.map_or(DEFAULT_RTOL, |t| t.clamp(1e-14, 1e-2));
+        // kept, not used: an importer's tolerance (OMSimulator passes 1e-4) is for its own
+        // solver, and must not loosen the FMU's (the layer has checked it is finite and > 0)
+        self.tolerance = tolerance.unwrap_or(DEFAULT_RTOL);
         self.invalidate();
         Ok(())
     }
@@ -591,7 +595,7 @@ impl Model for ParachuteModel {
     fn save(&self, w: &mut Writer) {
         self.params.save(w);
         w.f64(self.start_time);
-        w.f64(self.rtol);
+        w.f64(self.tolerance);
         match &self.phase {
             // what Setup caches is derived from the above again on load
             Phase::Setup(_) => w.u32(SETUP),
@@ -622,13 +626,13 @@ impl Model for ParachuteModel {
             Value::Boolean(b) => Ok(m.set_boolean(vr, b)?),
         })?;
         m.start_time = finite("startTime", r.f64()?)?;
-        let rtol = r.f64()?;
-        if !(1e-14..=1e-2).contains(&rtol) {
+        m.tolerance = r.f64()?;
+        if !(m.tolerance.is_finite() && m.tolerance > 0.0) {
             return Err(format!(
-                "serialized FMU state has an invalid tolerance {rtol}"
+                "serialized FMU state has an invalid tolerance {}",
+                m.tolerance
             ));
         }
-        m.rtol = rtol;
         let start = m.start_time;
         m.phase = match (r.u32()?, interface) {
             (SETUP, _) => Phase::Setup(None),
@@ -639,7 +643,7 @@ impl Model for ParachuteModel {
                         "serialized FMU state has time {t} before its start time {start}"
                     ));
                 }
-                Phase::Cs(Cs::new(m.params.trajectory(rtol)?, start, t))
+                Phase::Cs(Cs::new(m.params.trajectory()?, start, t))
             }
             (ME, Interface::ModelExchange) => Phase::Me(m.load_me(r)?),
             (code, _) => {

@@ -251,24 +251,27 @@ fn reset_restores_the_start_values() {
     assert_eq!((c[0], v), (3, [100.0, 100.0, 0.0]));
 }
 
+/// An importer's tolerance is for its own solver: Co-Simulation gives the same values, to
+/// the last bit, whatever fmi2SetupExperiment passes (OMSimulator passes 1e-4).
 #[test]
-fn the_tolerance_drives_the_solver() {
+fn an_importers_tolerance_changes_no_co_simulation_output() {
     let Some(imp) = import() else { return };
     let run = |tol: Option<f64>| {
         let mut i = imp.instantiate_cs("tol", false, false).unwrap();
         Common::setup_experiment(&mut i, tol, 0.0, None).unwrap();
         Common::enter_initialization_mode(&mut i).unwrap();
         Common::exit_initialization_mode(&mut i).unwrap();
-        advance(&mut i, 0.0, 0.5, 0.5);
-        get3(&mut i)[0]
+        let (mut at, mut t) = (Vec::new(), 0.0);
+        for t_end in [0.1, 0.5, 3.0] {
+            t = advance(&mut i, t, t_end, 0.1);
+            at.push(get3(&mut i));
+        }
+        at
     };
-    let (fine, loose) = (run(None), run(Some(1e-4)));
-    assert_ne!(
-        fine, loose,
-        "a loose tolerance must change the internal steps"
-    );
-    // DOPRI5 at rtol 1e-4 is still accurate to about 1e-5 relative here.
-    assert!((fine - loose).abs() < 1e-3 * fine);
+    let own = run(None);
+    for tol in [1e-2, 1e-4, 1e-8, 1e-12, 1e-15] {
+        assert_eq!(run(Some(tol)), own, "tolerance {tol}");
+    }
 }
 
 /// `canopy_no` (the Integer view for importers without Enumerations, issue 6): 0 follows

@@ -94,6 +94,18 @@ def test_outputs_are_independent_of_the_output_interval(fmu_path, canopy):
                 assert row[name] == pytest.approx(base[name], rel=1e-9, abs=1e-12), (h, t, name)
 
 
+@pytest.mark.parametrize("canopy", [3, 8])
+def test_an_importers_tolerance_changes_no_co_simulation_output(fmu_path, canopy):
+    # fmpy passes relative_tolerance to fmi2SetupExperiment (OMSimulator passes 1e-4): it is
+    # for the importer's solver, so Co-Simulation gives the same values to the last bit.
+    def run_at(tol):
+        return simulate_fmu(fmu_path, fmi_type="CoSimulation", stop_time=6.0, output_interval=0.05,
+                            output=OUT, start_values=dict(canopy=canopy), relative_tolerance=tol)
+    loose, tight = run_at(1e-4), run_at(1e-12)
+    for name in OUT:
+        assert np.array_equal(loose[name], tight[name]), name
+
+
 @pytest.mark.parametrize("canopy", [1, 3, 5, 8, 13, 15])
 def test_matches_the_scipy_reference(fmu_path, canopy):
     ref = reference(canopy)
