@@ -39,6 +39,13 @@ pub struct Array {
     pub elements: Vec<u32>,
 }
 
+/// The name of the Float64Type of `unit`: not the unit itself, which may be a variable's
+/// name too (the unit m and the mass m), and FMI 3.0 gives types and variables one namespace
+/// (VDMCheck3: "TypeDefinition and Variable names overlap").
+pub fn unit_type(unit: &str) -> String {
+    format!("Float64 [{unit}]")
+}
+
 /// An element's attributes, in order.
 type Attrs = Vec<(String, String)>;
 
@@ -180,8 +187,8 @@ impl Writer<'_> {
             "TypeDefinitions" => {
                 self.line(2, "<TypeDefinitions>");
                 for unit in self.cx.units {
-                    let u = escape(unit.as_str());
-                    self.line(4, &format!("<Float64Type name=\"{u}\" unit=\"{u}\"/>"));
+                    let (name, u) = (escape(unit_type(unit)).into_owned(), escape(unit));
+                    self.line(4, &format!("<Float64Type name=\"{name}\" unit=\"{u}\"/>"));
                 }
             }
             "Enumeration" if self.var.is_none() => {
@@ -327,7 +334,7 @@ impl Writer<'_> {
         for (k, v) in type_attrs {
             match k.as_str() {
                 // the unit through a type of its own (see `unit_types`)
-                "unit" if ty == "Float64" => a.push(("declaredType".into(), v)),
+                "unit" if ty == "Float64" => a.push(("declaredType".into(), unit_type(&v))),
                 "declaredType" | "unit" | "start" | "min" | "max" => a.push((k, v)),
                 "derivative" => a.push((k, self.vr_of(&v)?.to_string())),
                 _ => return Err(format!("{ty}: no FMI 3.0 rule for attribute {k}")),

@@ -119,6 +119,7 @@ fn describe(xml: PathBuf, out_dir: &Path) -> Model {
     if xml.file_stem().is_none_or(|s| *s != *id) {
         fail(format!("the file of model {id} is named {id}.xml"));
     }
+    check_type_names(&md);
     let mut vars = Variables::collect(&md);
     structure::check_structure(&md, &vars);
     let ext = Fmi3Extensions::read(&xml.with_extension("fmi3.xml"));
@@ -207,6 +208,24 @@ fn write_fmi3(md: &Md, indicators: &[u32], arrays: &[fmi3::Array], xml: &Path, d
     let out = fmi3::convert(&src, &cx).unwrap_or_else(|e| fail(format!("FMI 3.0: {e}")));
     check_fmi3(md, &out, indicators.len(), cx.vrs.len() + arrays.len());
     std::fs::write(dest, out).unwrap();
+}
+
+/// No type (FMI 2.0's SimpleTypes, FMI 3.0's unit types) has a variable's name: FMI 3.0
+/// gives them one namespace.
+fn check_type_names(md: &Md) {
+    let simple = md
+        .type_definitions
+        .iter()
+        .flat_map(|t| &t.types)
+        .map(|t| t.name.clone());
+    let unit = units(md).into_iter().map(|u| fmi3::unit_type(&u));
+    for name in simple.chain(unit) {
+        if md.model_variables.variables.iter().any(|v| v.name == name) {
+            fail(format!(
+                "the type {name} has a variable's name (FMI 3.0 refuses it)"
+            ));
+        }
+    }
 }
 
 /// The units of the Real variables, sorted.
