@@ -108,3 +108,51 @@ fn fmi3_instances_on_four_threads_match_serial_and_fmi2_bit_for_bit() {
         );
     }
 }
+
+/// Concurrent calls on one instance, which the standard forbids and hosts make by mistake:
+/// each call either runs alone or is refused with fmi2Error (the guard's busy flag is
+/// atomic), those that run answer what a serial call does, and the instance is unharmed.
+#[test]
+fn concurrent_calls_on_one_instance_run_alone_or_are_refused() {
+    /// The instance pointer, shared on purpose.
+    struct Shared(crate::common::host::Component);
+    // SAFETY: the FMU guards every call on the instance with an atomic flag; the test
+    // shares the pointer to exercise exactly that.
+    unsafe impl Sync for Shared {}
+    impl Shared {
+        fn c(&self) -> crate::common::host::Component {
+            self.0
+        }
+    }
+    let api = api("Parachute");
+    let mut f = Fmu::new(&api);
+    f.initialize(None);
+    assert_eq!(f.do_step(0.0, 0.5), 0);
+    let want = f.get_real(vr::F_D).to_bits();
+    let (c, threads, calls) = (Shared(f.c), 4, 100_000);
+    let start = std::sync::Barrier::new(threads);
+    let counts: Vec<[usize; 2]> = std::thread::scope(|s| {
+        let run = || {
+            let mut n = [0, 0];
+            start.wait();
+            for _ in 0..calls {
+                let mut v = 0.0;
+                // SAFETY: a live instance and live locals; the calls race on purpose.
+                match unsafe { (api.get_real)(c.c(), &vr::F_D, 1, &mut v) } {
+                    0 if v.to_bits() == want => n[0] += 1,
+                    3 => n[1] += 1,
+                    s => panic!("status {s}, F_D {v}"),
+                }
+            }
+            n
+        };
+        let runs: Vec<_> = (0..threads).map(|_| s.spawn(run)).collect();
+        runs.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let (ran, refused) = counts.iter().fold((0, 0), |a, n| (a.0 + n[0], a.1 + n[1]));
+    eprintln!("{threads} threads x {calls} fmi2GetReal: {ran} ran, {refused} refused");
+    assert_eq!(ran + refused, threads * calls);
+    assert!(ran >= calls, "at least one thread's worth ran: {ran}");
+    assert_eq!(f.get_real(vr::F_D).to_bits(), want);
+    assert_eq!(f.do_step(0.5, 0.5), 0);
+}

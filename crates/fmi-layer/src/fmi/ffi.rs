@@ -10,10 +10,11 @@
 
 use super::instance::{CallResult, Done, Handle, Instance, LogFn, Status, Version};
 use super::model::Model;
-use std::cell::{Cell, UnsafeCell};
+use std::cell::UnsafeCell;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A text as a C string (a NUL inside becomes U+FFFD, so nothing is cut short).
 pub fn c_string(s: &str) -> CString {
@@ -131,14 +132,18 @@ pub fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 
 /// What an instance pointer (fmi2Component, fmi3Instance) points to: the instance, and what
 /// guards it.
+///
+/// The flags are atomic: the standard forbids concurrent calls on one instance, but a host
+/// that makes them by mistake gets each refused (one call runs, the others answer Error),
+/// never two references to the instance at once.
 pub struct Shell<M: Model, V: Version> {
     /// Inside a call on this instance.
-    busy: Cell<bool>,
+    busy: AtomicBool,
     /// Inside the logging of a refused reentrant call (so a logger that keeps calling in
     /// cannot recurse without end).
-    refusing: Cell<bool>,
+    refusing: AtomicBool,
     /// The host freed the instance during a call; free when that call returns.
-    free_pending: Cell<bool>,
+    free_pending: AtomicBool,
     /// The host's logger, for what is logged while the instance is busy.
     log: LogFn,
     instance: UnsafeCell<Instance<M, V>>,
@@ -148,9 +153,9 @@ impl<M: Model, V: Version> Shell<M, V> {
     /// A new instance behind its shell, as the pointer the host keeps (freed by [`free`]).
     pub fn into_raw(log: LogFn, instance: Instance<M, V>) -> *mut c_void {
         let shell = Shell {
-            busy: Cell::new(false),
-            refusing: Cell::new(false),
-            free_pending: Cell::new(false),
+            busy: AtomicBool::new(false),
+            refusing: AtomicBool::new(false),
+            free_pending: AtomicBool::new(false),
             log,
             instance: UnsafeCell::new(instance),
         };
@@ -159,13 +164,13 @@ impl<M: Model, V: Version> Shell<M, V> {
 
     #[cold]
     fn refuse_reentrant(&self, func: V::Func) -> Status {
-        if !self.refusing.replace(true) {
+        if !self.refusing.swap(true, Ordering::Acquire) {
             let msg = format!(
-                "{}: refused: called while another call on this instance is running (from its logger?)",
+                "{}: refused: called while another call on this instance is running (from its logger, or from another thread)",
                 V::name(func)
             );
             (self.log)(Status::Error, "logStatusError", &msg);
-            self.refusing.set(false);
+            self.refusing.store(false, Ordering::Release);
         }
         Status::Error
     }
@@ -190,11 +195,13 @@ pub unsafe fn guard<M: Model, V: Version>(
     // SAFETY: a live shell by this function's contract. Only a shared reference is made;
     // the instance itself is reached through the UnsafeCell below.
     let shell = unsafe { &*shell_ptr };
-    if shell.busy.replace(true) {
+    // Acquire: what the previous call did to the instance happens before this one
+    if shell.busy.swap(true, Ordering::Acquire) {
         return shell.refuse_reentrant(func);
     }
-    // SAFETY: `busy` was false, so no reference to the instance exists (reentrant calls are
-    // refused above and calls are not concurrent); this is the only one until busy is reset.
+    // SAFETY: `busy` was false and this call set it, atomically, so no other reference to
+    // the instance exists (reentrant and concurrent calls are refused above); this is the
+    // only one until busy is reset.
     let inst = unsafe { &mut *shell.instance.get() };
     let status = match catch_unwind(AssertUnwindSafe(|| inst.call(func, f))) {
         Ok(s) => s,
@@ -203,8 +210,8 @@ pub unsafe fn guard<M: Model, V: Version>(
             catch_unwind(AssertUnwindSafe(|| inst.fail(&msg))).unwrap_or(Status::Error)
         }
     };
-    shell.busy.set(false);
-    if shell.free_pending.get() {
+    shell.busy.store(false, Ordering::Release);
+    if shell.free_pending.load(Ordering::Acquire) {
         // SAFETY: the host freed the instance during this call; no reference to it is used
         // after this point, and it came from Box::into_raw in Shell::into_raw.
         drop(unsafe { Box::from_raw(shell_ptr) });
@@ -226,8 +233,8 @@ pub unsafe fn free<M: Model, V: Version>(c: *mut c_void) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: a live shell by this function's contract (shared reference only).
         let shell = unsafe { &*shell_ptr };
-        if shell.busy.get() {
-            shell.free_pending.set(true);
+        if shell.busy.load(Ordering::Acquire) {
+            shell.free_pending.store(true, Ordering::Release);
             return;
         }
         // SAFETY: not busy, so no reference to the shell is live; it came from
