@@ -530,7 +530,7 @@ fn carry_record(rev: &str) -> Result<Vec<String>, String> {
     Ok(moved.into_values().collect())
 }
 
-/// The mutant a record line ("caught <mutant>") or an equivalents line ("<mutant> | why")
+/// The mutant a record line (`caught <mutant>`) or an equivalents line (`<mutant> | why`)
 /// names.
 fn mutant_of(line: &str) -> &str {
     let m = line.rsplit_once(" | ").map_or(line, |(m, _)| m);

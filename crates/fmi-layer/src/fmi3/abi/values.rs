@@ -1,11 +1,11 @@
-//! fmi3Get<T> and fmi3Set<T>: the values of variables by value reference.
+//! `fmi3Get<T>` and `fmi3Set<T>`: the values of variables by value reference.
 
 use super::*;
 
-/// A C type of the values fmi3Get<T> and fmi3Set<T> pass, with what the instance does
+/// A C type of the values `fmi3Get<T>` and `fmi3Set<T>` pass, with what the instance does
 /// with it: the one difference between the functions of each direction.
 pub trait Values: Copy + 'static {
-    /// fmi3Get<T> and fmi3Set<T> in the state table.
+    /// `fmi3Get<T>` and `fmi3Set<T>` in the state table.
     const GET: Func;
     const SET: Func;
 
@@ -73,7 +73,7 @@ impl Values for Fmi3Boolean {
     }
 }
 
-/// fmi3Get<T>: the values of `nvr` variables, `n_values` of them (arrays by their
+/// `fmi3Get<T>`: the values of `nvr` variables, `n_values` of them (arrays by their
 /// elements).
 ///
 /// # Safety
@@ -100,7 +100,7 @@ pub unsafe fn get_values<M: Model, T: Values>(
     }
 }
 
-/// fmi3Set<T>: sets `nvr` variables from `n_values` values (arrays by their elements).
+/// `fmi3Set<T>`: sets `nvr` variables from `n_values` values (arrays by their elements).
 ///
 /// # Safety
 /// As [`get_values`]'s, with `values` NULL or valid for `n_values` values of `T` to be read.
