@@ -57,7 +57,7 @@ def test_the_fmi3_description_is_the_fmi2_one_under_fmi3_names(pair):
     ty = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "Enumeration": "Enumeration"}
     v2 = [(v.name, v.valueReference, ty[v.type], v.causality, v.variability, v.unit, v.start)
           for v in md2.modelVariables]
-    # FMI 3.0: the unit comes through the variable's declared Float64Type (see build/fmi3.rs)
+    # FMI 3.0: the unit comes through the variable's declared Float64Type (see crates/fmi-layer/src/generate/fmi3.rs)
     unit3 = lambda v: v.unit or (v.declaredType.unit if v.declaredType is not None else None)
     # the arrays are FMI 3.0's own (views of scalars, checked in the array test below)
     v3 = [(v.name, v.valueReference, v.type, v.causality, v.variability,
