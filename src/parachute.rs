@@ -379,6 +379,10 @@ impl ParachuteModel {
         let tau = me.t - start;
         let checks = [
             (tau >= 0.0, "time before the start time"),
+            (
+                me::velocity_in_range(&p, me.y[0]),
+                "a velocity V beyond the model's range",
+            ),
             (me.F_max >= 0.0, "negative F_max"),
             ((0.0..=tau).contains(&me.t_O), "t_O outside [0, t]"),
             (

@@ -137,6 +137,15 @@ impl Me {
     }
 }
 
+/// Whether every output at velocity `V` \[m/s\] is finite whatever the drag area: the drag
+/// force of the full canopy (Eq. 4), the acceleration (Eq. 5), the g-load and V·dV/dt (the
+/// shock indicator's term).
+pub(super) fn velocity_in_range(p: &Parachute, V: f64) -> bool {
+    let F = p.F_D(p.CDA0, V);
+    let a = p.accel_of(F);
+    [F, a, p.a_max_g(F), V * a].iter().all(|v| v.is_finite())
+}
+
 impl ModelExchange for ParachuteModel {
     fn set_time(&mut self, t: f64) -> Result<(), Error> {
         self.me()?.t = t;
@@ -144,7 +153,15 @@ impl ModelExchange for ParachuteModel {
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error> {
-        self.me()?.y = [x[0], x[1]];
+        let me = self.me()?;
+        if !velocity_in_range(&me.p, x[0]) {
+            return Err(Error::Invalid(format!(
+                "V = {:?} m/s is beyond the model's range: the drag force of the full canopy, \
+                 ½·rho·(CDA)0·V², or the deceleration it gives would not be finite",
+                x[0]
+            )));
+        }
+        me.y = [x[0], x[1]];
         Ok(())
     }
 

@@ -1,5 +1,6 @@
 //! ParachuteModel's unit tests: the binding's value references, phases, events and state.
 
+use super::me::velocity_in_range;
 use super::*;
 use crate::fmi::vars::{lookup, VarType};
 use crate::parachute_description::{lookup as generated, VARIABLES};
@@ -408,4 +409,23 @@ fn a_boolean_it_does_not_have_is_refused() {
     let mut m = ParachuteModel::new();
     assert!(m.get_boolean(9999).is_err());
     assert!(m.set_boolean(9999, true).is_err());
+}
+
+#[test]
+fn a_velocity_whose_drag_force_overflows_is_refused_where_it_is_set_and_in_a_state() {
+    let mut m = me_from(0.0);
+    let p = m.parachute().unwrap();
+    // V·dV/dt ~ V³ overflows first, near 1e103 m/s for this canopy
+    let (V_ok, V_bad) = (1e100, 1e200);
+    assert!(velocity_in_range(&p, V_ok) && velocity_in_range(&p, -V_ok));
+    assert!(!velocity_in_range(&p, V_bad) && !velocity_in_range(&p, -V_bad));
+    let e = m.set_continuous_states(&[V_bad, 0.0]).unwrap_err();
+    assert!(e.to_string().contains("V = 1e200 m/s is beyond"), "{e}");
+    assert_eq!(m.get_real(vr::V), Ok(p.V0), "a refused state is not taken");
+    // a state that holds such a velocity is refused when it is read
+    m.me().unwrap().y[0] = V_bad;
+    let mut w = Writer::default();
+    m.save(&mut w);
+    let e = ParachuteModel::load(&mut Reader::new(&w.buf), Interface::ModelExchange).unwrap_err();
+    assert!(e.contains("a velocity V beyond the model's range"), "{e}");
 }

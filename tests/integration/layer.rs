@@ -194,7 +194,7 @@ mod fmi2 {
         i.model_mut().set_real(f::v_y, 50.0).unwrap();
         let mut out = [0.0; 3];
         let e = i.get_real(&[f::v_x, f::F_y, f::F_D], &mut out).unwrap_err();
-        let want = "F_y = -inf is not finite (the parameters are outside the model's range)";
+        let want = "F_y = -inf is not finite: the parameters, inputs or states are outside the model's range";
         assert_eq!(e, want);
     }
 

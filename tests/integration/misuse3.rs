@@ -395,3 +395,42 @@ fn a_bad_step_is_refused_and_outputs_stay_finite() {
         }
     }
 }
+
+#[test]
+fn model_exchange_time_never_goes_before_the_last_accepted_point() {
+    let call = |func, x| Call3 { func, vr: 0, x };
+    for s in Subject::all() {
+        let mut f = s.instance3(true);
+        f.initialize(true);
+        take_log();
+        let what = |c: &str| format!("{}: {c}", s.name);
+        let set_time = |f: &Fmu3, t| call(Func::SetTime, t).run(&s, f.c);
+        refused(set_time(&f, -1.0), "before 0", &what("start 0, then -1"));
+        recovers(&s, &mut f, true);
+        // within a rejected step, back is allowed; before the accepted point, not
+        for t in [2.0, 1.0, 1.5] {
+            assert_eq!(set_time(&f, t), OK, "{}", what(&t.to_string()));
+        }
+        assert_eq!(call(Func::CompletedIntegratorStep, 0.0).run(&s, f.c), OK);
+        refused(set_time(&f, 1.0), "before 1.5", &what("1.5 accepted, then 1"));
+        take_log();
+    }
+}
+
+#[test]
+fn a_velocity_beyond_the_models_range_is_refused_where_it_is_set() {
+    let with_states = Subject::all().into_iter().filter(|s| s.description.n_states == 2);
+    let mut n = 0;
+    for s in with_states {
+        n += 1;
+        let mut f = s.instance3(true);
+        f.initialize(true);
+        take_log();
+        let x = [1e200, 0.0];
+        // SAFETY: a live instance; two states.
+        let st = unsafe { (s.api3.set_continuous_states)(f.c, x.as_ptr(), 2) };
+        refused(st, "V = 1e200 m/s is beyond the model's range", s.name);
+        recovers(&s, &mut f, true);
+    }
+    assert_eq!(n, 1, "Parachute has the states");
+}

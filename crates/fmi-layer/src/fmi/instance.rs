@@ -108,6 +108,10 @@ pub struct Instance<M: Model, V: Version> {
     last_handle: Handle,
     /// FMI 3.0 Co-Simulation's instantiation options (FMI 2.0 has neither).
     pub(crate) cs_options: CsOptions,
+    /// Model Exchange: the time of the last accepted point (a completed integrator step or
+    /// an event), which the importer's time may not go before; `None` until the first
+    /// `set_time` after initialization or a restored state, which takes the model's time.
+    pub(crate) me_floor: Option<f64>,
 }
 
 /// What an FMI 3.0 Co-Simulation master asks for at instantiation: Event Mode around the
@@ -137,6 +141,7 @@ impl<M: Model, V: Version> Instance<M, V> {
             snapshots: Vec::new(),
             last_handle: 0,
             cs_options: CsOptions::default(),
+            me_floor: None,
         }
     }
 
@@ -284,6 +289,7 @@ impl<M: Model, V: Version> Instance<M, V> {
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.model.exit_initialization_mode(self.kind)?;
         self.state = V::initialized(self.kind);
+        self.me_floor = None;
         Ok(Done::Ok)
     }
 
@@ -297,6 +303,7 @@ impl<M: Model, V: Version> Instance<M, V> {
     pub fn reset(&mut self) -> CallResult {
         self.model = M::new();
         self.stop_time = None;
+        self.me_floor = None;
         self.state = V::INSTANTIATED;
         Ok(Done::Ok)
     }
@@ -384,7 +391,10 @@ impl<M: Model, V: Version> Instance<M, V> {
         let i = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
         let (vr, v) = (vrs[i], values[i]);
         let name = lookup::<M>(VarType::Real, vr).map_or("?", |v| v.name);
-        format!("{name} = {v} is not finite (the parameters are outside the model's range)")
+        format!(
+            "{name} = {v} is not finite: the parameters, inputs or states are outside the \
+             model's range"
+        )
     }
 
     /// fmi2GetInteger (Integer and Enumeration variables alike).
@@ -625,6 +635,7 @@ impl<M: Model, V: Version> Instance<M, V> {
         let snap = &self.snapshots[i].1;
         self.model = snap.model.clone();
         self.state = snap.state;
+        self.me_floor = None;
         Ok(Done::Ok)
     }
 

@@ -4,13 +4,28 @@
 use super::*;
 
 impl<M: ModelExchange, V: Version> Instance<M, V> {
-    /// fmi2SetTime.
+    /// fmi2SetTime: never before the last accepted point (the start time, a completed
+    /// integrator step, an event, or the time of a restored state). An integrator that
+    /// rejects a step sets an earlier time than its last attempt, never an earlier one.
     pub fn set_time(&mut self, t: f64) -> CallResult {
         if !t.is_finite() {
             return Err(format!("time = {t} must be finite"));
         }
+        let floor = self.me_floor.unwrap_or_else(|| self.model.time());
+        if t < floor {
+            return Err(format!(
+                "time = {t} is before {floor}, the last accepted point (start time, \
+                 completed integrator step, event or restored state)"
+            ));
+        }
         self.model.set_time(t)?;
+        self.me_floor = Some(floor);
         Ok(Done::Ok)
+    }
+
+    /// The current point is accepted: the importer's time may not go before it.
+    fn accept(&mut self) {
+        self.me_floor = Some(self.model.time());
     }
 
     fn check_nx(n: usize, want: usize, what: &str) -> Result<(), String> {
@@ -86,12 +101,15 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
 
     /// fmi2NewDiscreteStates.
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, String> {
-        Ok(self.with_events(|model, sink| model.event_update(sink))?)
+        let info = self.with_events(|model, sink| model.event_update(sink))?;
+        self.accept();
+        Ok(info)
     }
 
     /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation).
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
         let enter = self.with_events(|model, sink| model.completed_integrator_step(sink))?;
+        self.accept();
         Ok((enter, false))
     }
 }
