@@ -13,7 +13,7 @@ use crate::fmi::model::{
     load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::parachute_force_description::{start, vr, Params, Value, DESCRIPTION};
+use crate::parachute_force_description::{lookup, start, vr, Params, Value, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch, Stage};
 use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError, Sizing};
 use crate::physics::Canopy;
@@ -80,6 +80,35 @@ impl Drive {
             drho: self.drho,
         }
     }
+}
+
+/// Ok if every input stays within its declared range over the step to `t_end` \[s\] along
+/// the slopes set (straight lines, so at both ends); else an error naming the input.
+fn check_path(d: &Drive, t: f64, t_end: f64) -> Result<(), Error> {
+    let path = d.path(t);
+    if path.is_held() {
+        return Ok(());
+    }
+    let (v, rho) = path.at(t_end);
+    let ends = [
+        (vr::v_x, v[0]),
+        (vr::v_y, v[1]),
+        (vr::v_z, v[2]),
+        (vr::rho, rho),
+    ];
+    for (r, x) in ends {
+        let Some(info) = lookup(VarType::Real, r) else {
+            continue;
+        };
+        if !info.in_range(x) {
+            return Err(Error::Invalid(format!(
+                "along the derivative set, {} would reach {x:?} at the end of the step \
+                 (t = {t_end}), outside its range [{:?}, {:?}]: the step is refused",
+                info.name, info.min, info.max
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The FMU's model.
@@ -273,6 +302,10 @@ impl ParachuteForceModel {
             (
                 !deployed || V > 0.0,
                 "a non-positive airspeed at line stretch",
+            ),
+            (
+                !deployed || el.deployed.is_some(),
+                "line stretch at an airspeed whose square underflows to 0, which deploys nothing",
             ),
             (el.F_max >= 0.0, "a negative F_max"),
             (
@@ -592,6 +625,7 @@ impl CoSimulation for ParachuteForceModel {
 
     #[inline(always)]
     fn do_step(&mut self, t_end: f64, events: EventSink<'_>) -> Result<(), Error> {
+        check_path(&self.drive, self.t, t_end)?;
         self.commit(events)?;
         let t = self.t;
         let Some((_, el)) = &mut self.running else {

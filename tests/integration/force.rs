@@ -143,7 +143,7 @@ fn bad_inputs_are_errors_reset_recovers_and_line_stretch_waits_for_airspeed() {
     assert_eq!(f.do_step(0.1, 0.1), 3);
     let log = take_log();
     assert!(
-        log.iter().any(|(_, m)| m.contains("reaches rho = -0.1")),
+        log.iter().any(|(_, m)| m.contains("rho would reach -0.1")),
         "{log:?}"
     );
     // line stretch waits for airspeed: stowed while |v| = 0, then at the first step with it
@@ -252,6 +252,11 @@ trait MeHost {
     /// The time event: event mode, the event iteration, continuous-time mode again; returns
     /// whether a next time event is defined.
     fn time_event(&mut self) -> bool;
+    /// An FMU state of the current point, and setting it back: the time may not go before
+    /// an accepted point, so the host looks back at its solution from the start's state.
+    type Mark;
+    fn mark(&mut self) -> Self::Mark;
+    fn rewind(&mut self, mark: &Self::Mark);
 }
 
 impl MeHost for Fmu<'_> {
@@ -276,6 +281,17 @@ impl MeHost for Fmu<'_> {
             assert_eq!((self.api.enter_continuous_time_mode)(self.c), 0);
         }
         ev.next_event_time_defined != 0
+    }
+    type Mark = *mut std::ffi::c_void;
+    fn mark(&mut self) -> Self::Mark {
+        let mut h = std::ptr::null_mut();
+        // SAFETY: a live instance; `h` is a live handle slot.
+        unsafe { assert_eq!((self.api.get_fmu_state)(self.c, &mut h), 0) };
+        h
+    }
+    fn rewind(&mut self, mark: &Self::Mark) {
+        // SAFETY: a live instance and a handle `mark` got from it.
+        unsafe { assert_eq!((self.api.set_fmu_state)(self.c, *mark), 0) };
     }
 }
 
@@ -306,6 +322,13 @@ impl MeHost for fmi::fmi2::instance::InstanceME {
         self.new_discrete_states(&mut flags).unwrap();
         self.enter_continuous_time_mode().unwrap();
         flags.next_event_time.is_some()
+    }
+    type Mark = fmi::fmi2::instance::FmuState;
+    fn mark(&mut self) -> Self::Mark {
+        self.get_fmu_state().unwrap()
+    }
+    fn rewind(&mut self, mark: &Self::Mark) {
+        Result::<_, _>::from(self.set_fmu_state(mark)).unwrap();
     }
 }
 
@@ -402,6 +425,7 @@ fn coupled_descent<H: MeHost>(f: H) -> ([f64; 4], f64) {
     let t_f = v.f.get(vr::t_f);
     let V_t = (2.0 * m * g / (RHO * v.f.get(vr::CDA0))).sqrt();
     let mut nodes = vec![(0.0, [100.0, 0.0])];
+    let start = v.f.mark();
     let mut h = 1e-4;
     let mut F_at_points = 0.0f64;
     while nodes.last().unwrap().0 < 8.0 {
@@ -419,6 +443,7 @@ fn coupled_descent<H: MeHost>(f: H) -> ([f64; 4], f64) {
     }
     // the FMU's F_max is the largest F_D over the accepted points
     assert_eq!(v.f.get(vr::F_max), F_at_points);
+    v.f.rewind(&start);
     let F: Vec<f64> = nodes.iter().map(|&(t, y)| F_D(&mut v, t, y)).collect();
     let k = (0..F.len()).max_by(|&a, &b| F[a].total_cmp(&F[b])).unwrap();
     let (mut F_max, mut t_O) = (F[k], nodes[k].0);
@@ -675,6 +700,8 @@ fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
         (inflated, 4, 10.0, "line stretch outside"),
         (inflated, 3, -100.0, "non-positive airspeed"),
         (inflated, 3, 0.0, "non-positive airspeed"),
+        // a denormal airspeed: |v|² underflows and the canopy would stay stowed
+        (inflated, 3, 1e-170, "underflows to 0"),
         (inflated, 1, 3.5, "t_O outside"), // t - t_ls = 3.3
         (stowed, 2, 5.0, "opening shock before line stretch"),
         (stowed, 1, 0.1, "opening shock before line stretch"),
@@ -952,4 +979,32 @@ fn fmi3_crafted_parachute_force_states_are_refused_or_run_finite() {
         no_panic(&take_log());
         case
     });
+}
+
+#[test]
+fn a_step_along_which_an_input_leaves_its_range_is_refused() {
+    let api = api("ParachuteForce");
+    let mut f = initialized(&api);
+    take_log();
+    // v_z = 100 and rho = 1.2 at the start; the slopes of the reproducers
+    for (r, slope, t, h, words) in [
+        (vr::v_z, 1e6, 0.0, 1.0, "v_z would reach 1000100.0"),
+        (vr::rho, 1e3, 0.0, 1.0, "rho would reach 1001.2"),
+        (vr::v_z, 1e308, 0.0, 10.0, "v_z would reach inf"),
+        (vr::v_x, -2e4, 0.0, 1.0, "v_x would reach -20000.0"),
+    ] {
+        assert_eq!(f.set_input_slopes(&[r], &[slope]), 0);
+        assert_eq!(f.do_step(t, h), 3, "der({r}) = {slope}, step {h}");
+        let log = take_log();
+        assert!(
+            log.iter().any(|(_, m)| m.contains(words)),
+            "{words}: {log:?}"
+        );
+        f.reset();
+        f.initialize(None);
+    }
+    // the ends of the range are inside it; a refused step changed nothing
+    assert_eq!(f.set_input_slopes(&[vr::v_z], &[9900.0]), 0);
+    assert_eq!(f.do_step(0.0, 1.0), 0, "{:?}", take_log());
+    assert_eq!(f.get_real(vr::v_z), 1e4);
 }

@@ -576,28 +576,47 @@ fn model_exchange_time_never_goes_before_the_last_accepted_point() {
         f.enter_continuous_time();
         take_log();
         let what = |c: &str| format!("{}: {c}", s.name);
-        refused(Call::SetTime(-1.0).run(&s, f.c), "before 0", &what("start 0, then -1"));
+        refused(
+            Call::SetTime(-1.0).run(&s, f.c),
+            "before 0",
+            &what("start 0, then -1"),
+        );
         recovers(&s, &mut f, true);
         // an integrator that rejects a step goes back within it, which is allowed ...
         for t in [2.0, 1.0, 1.5] {
-            assert_eq!(Call::SetTime(t).run(&s, f.c), OK, "{}", what(&t.to_string()));
+            assert_eq!(
+                Call::SetTime(t).run(&s, f.c),
+                OK,
+                "{}",
+                what(&t.to_string())
+            );
         }
         // ... but not before the point it accepted
         assert_eq!(Call::CompletedIntegratorStep.run(&s, f.c), OK);
-        refused(Call::SetTime(1.0).run(&s, f.c), "before 1.5", &what("1.5 accepted, then 1"));
+        refused(
+            Call::SetTime(1.0).run(&s, f.c),
+            "before 1.5",
+            &what("1.5 accepted, then 1"),
+        );
         recovers(&s, &mut f, true);
         // a restored state sets the point its time was
         assert_eq!(Call::SetTime(2.0).run(&s, f.c), OK);
         let bytes = serialize(&s.api, f.c);
         assert_eq!(restore(&f, &bytes), OK, "{}", what("restore"));
-        refused(Call::SetTime(1.9).run(&s, f.c), "before 2", &what("restored at 2, then 1.9"));
+        refused(
+            Call::SetTime(1.9).run(&s, f.c),
+            "before 2",
+            &what("restored at 2, then 1.9"),
+        );
         take_log();
     }
 }
 
 #[test]
 fn a_velocity_beyond_the_models_range_is_refused_where_it_is_set() {
-    let with_states = Subject::all().into_iter().filter(|s| s.description.n_states == 2);
+    let with_states = Subject::all()
+        .into_iter()
+        .filter(|s| s.description.n_states == 2);
     let mut n = 0;
     for s in with_states {
         n += 1;

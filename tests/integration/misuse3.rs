@@ -412,14 +412,20 @@ fn model_exchange_time_never_goes_before_the_last_accepted_point() {
             assert_eq!(set_time(&f, t), OK, "{}", what(&t.to_string()));
         }
         assert_eq!(call(Func::CompletedIntegratorStep, 0.0).run(&s, f.c), OK);
-        refused(set_time(&f, 1.0), "before 1.5", &what("1.5 accepted, then 1"));
+        refused(
+            set_time(&f, 1.0),
+            "before 1.5",
+            &what("1.5 accepted, then 1"),
+        );
         take_log();
     }
 }
 
 #[test]
 fn a_velocity_beyond_the_models_range_is_refused_where_it_is_set() {
-    let with_states = Subject::all().into_iter().filter(|s| s.description.n_states == 2);
+    let with_states = Subject::all()
+        .into_iter()
+        .filter(|s| s.description.n_states == 2);
     let mut n = 0;
     for s in with_states {
         n += 1;
