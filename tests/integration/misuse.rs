@@ -632,3 +632,17 @@ fn a_velocity_beyond_the_models_range_is_refused_where_it_is_set() {
     }
     assert_eq!(n, 1, "Parachute has the states");
 }
+
+#[test]
+fn a_step_that_cannot_advance_the_time_is_refused() {
+    for s in Subject::all() {
+        let f = s.instance(false);
+        initialize(&s, &f, None);
+        // SAFETY: a live instance; no pointers.
+        assert_eq!(unsafe { (s.api.do_step)(f.c, 0.0, 1.0, 1) }, OK);
+        take_log();
+        // SAFETY: as above.
+        let st = unsafe { (s.api.do_step)(f.c, 1.0, 1e-300, 1) };
+        refused(st, "does not advance the time", s.name);
+    }
+}

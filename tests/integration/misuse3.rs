@@ -12,7 +12,7 @@ use crate::common::calls3::{time_of, Call3};
 use crate::common::host3::{take_log, Fmu3, LOGGER};
 use crate::common::subject::Subject;
 use parachute::fmi3::state::{Func, Scope, State};
-use std::ffi::{c_int, CString};
+use std::ffi::{c_int, c_void, CString};
 use std::ptr;
 
 const OK: c_int = 0;
@@ -439,4 +439,123 @@ fn a_velocity_beyond_the_models_range_is_refused_where_it_is_set() {
         recovers(&s, &mut f, true);
     }
     assert_eq!(n, 1, "Parachute has the states");
+}
+
+/// The serialized FMU state of `f` now.
+fn serialized(f: &Fmu3) -> Vec<u8> {
+    let e = f.api;
+    let (mut h, mut n) = (ptr::null_mut(), 0);
+    // SAFETY: a live instance; live handle and size slots; `buf` has the size reported.
+    unsafe {
+        assert_eq!((e.get_fmu_state)(f.c, &mut h), OK);
+        assert_eq!((e.serialized_fmu_state_size)(f.c, h, &mut n), OK);
+        let mut buf = vec![0u8; n];
+        assert_eq!((e.serialize_fmu_state)(f.c, h, buf.as_mut_ptr(), n), OK);
+        assert_eq!((e.free_fmu_state)(f.c, &mut h), OK);
+        buf
+    }
+}
+
+#[test]
+fn an_event_mode_state_is_refused_by_an_instance_without_event_mode() {
+    for s in Subject::all() {
+        let mut with = Fmu3::with_event_mode(&s.api3, false);
+        with.enter_initialization();
+        // SAFETY: a live instance; no pointers.
+        assert_eq!(unsafe { (s.api3.exit_initialization_mode)(with.c) }, OK);
+        let in_event_mode = serialized(&with);
+        let mut without = s.instance3(false);
+        without.initialize(false);
+        take_log();
+        let mut h = ptr::null_mut();
+        let data = in_event_mode.as_ptr();
+        // SAFETY: a live instance; `data` has its length; a live handle slot.
+        let st =
+            unsafe { (s.api3.deserialize_fmu_state)(without.c, data, in_event_mode.len(), &mut h) };
+        refused(st, "without eventModeUsed", s.name);
+        // the instance that wrote it reads it back
+        let mut h = ptr::null_mut();
+        // SAFETY: as above.
+        let st =
+            unsafe { (s.api3.deserialize_fmu_state)(with.c, data, in_event_mode.len(), &mut h) };
+        assert_eq!(st, OK, "{}: {:?}", s.name, take_log());
+    }
+}
+
+#[test]
+fn a_step_checks_its_arguments_before_it_runs() {
+    for s in Subject::all() {
+        // each output NULL in turn: refused, and the time has not moved
+        for k in 0..4 {
+            let mut f = s.instance3(false);
+            f.initialize(false);
+            take_log();
+            let (mut a, mut b, mut c, mut t) = (0u8, 0u8, 0u8, 0.0);
+            let mut outs: [*mut c_void; 4] = [
+                (&raw mut a).cast(),
+                (&raw mut b).cast(),
+                (&raw mut c).cast(),
+                (&raw mut t).cast(),
+            ];
+            outs[k] = ptr::null_mut();
+            // SAFETY: a live instance; live outputs but the one NULL.
+            let st = unsafe {
+                (s.api3.do_step)(
+                    f.c,
+                    0.0,
+                    0.5,
+                    0,
+                    outs[0].cast(),
+                    outs[1].cast(),
+                    outs[2].cast(),
+                    outs[3].cast(),
+                )
+            };
+            refused(st, "is NULL", &format!("{}: output {k} NULL", s.name));
+            assert_eq!(time_of(&s, f.c), 0.0, "{}: the step did not run", s.name);
+        }
+        // with early return, a step from the wrong time is named as the master passed it
+        let mut f = Fmu3::with_event_mode(&s.api3, true);
+        f.initialize(false);
+        take_log();
+        refused(
+            f.do_step(5.0, 1.0),
+            "currentCommunicationPoint = 5 is not",
+            s.name,
+        );
+        // a step that cannot advance the time
+        let mut f = s.instance3(false);
+        f.initialize(false);
+        assert_eq!(f.do_step(0.0, 1.0), OK);
+        take_log();
+        refused(f.do_step(1.0, 1e-300), "does not advance the time", s.name);
+    }
+}
+
+#[test]
+fn a_refused_array_write_changes_nothing() {
+    let mut tested = 0;
+    for s in Subject::all() {
+        for a in s.description.arrays {
+            tested += 1;
+            let mut f = s.instance3(false);
+            f.initialize(false);
+            let n = a.elements.len();
+            let good: Vec<f64> = (0..n).map(|i| 4.0 + i as f64).collect();
+            let mut bad: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+            bad[n / 2] = f64::NAN;
+            let set = |v: &[f64]| {
+                // SAFETY: a live instance; one value reference, `v` has the array's length.
+                unsafe { (s.api3.set_float64)(f.c, &a.vr, 1, v.as_ptr(), v.len()) }
+            };
+            assert_eq!(set(&good), OK, "{}: {}", s.name, a.name);
+            take_log();
+            refused(set(&bad), "NaN", &format!("{}: {}", s.name, a.name));
+            let mut now = vec![0.0; n];
+            // SAFETY: as above, to be written.
+            let st = unsafe { (s.api3.get_float64)(f.c, &a.vr, 1, now.as_mut_ptr(), n) };
+            assert_eq!((st, now), (OK, good), "{}: {}", s.name, a.name);
+        }
+    }
+    assert!(tested > 0, "ParachuteForce has the array v");
 }

@@ -100,6 +100,16 @@ pub unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Ok if the output pointer `p` is not NULL: a function checks every output it will write
+/// before it does anything, so a NULL output never follows a call that has already acted.
+pub fn required<T>(p: *mut T, what: &str) -> Result<(), String> {
+    if p.is_null() {
+        Err(format!("{what} is NULL"))
+    } else {
+        Ok(())
+    }
+}
+
 /// An FMU state as the host passes it: an opaque pointer (fmi2FMUstate, fmi3FMUState).
 pub type FmuState = *mut c_void;
 

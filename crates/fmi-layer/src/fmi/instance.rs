@@ -464,15 +464,37 @@ impl<M: Model, V: Version> Instance<M, V> {
 
     /// fmi2SetReal.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        for (vr, value) in vrs.iter().zip(values) {
-            let v = self.var(VarType::Real, *vr)?;
-            self.check_settable(v)?;
-            if !v.in_range(*value) {
-                return Err(Self::out_of_range(v, *value));
+        self.all_or_nothing(vrs.len(), |i| {
+            for (vr, value) in vrs.iter().zip(values) {
+                let v = i.var(VarType::Real, *vr)?;
+                i.check_settable(v)?;
+                if !v.in_range(*value) {
+                    return Err(Self::out_of_range(v, *value));
+                }
+                i.model.set_real(*vr, *value)?;
             }
-            self.model.set_real(*vr, *value)?;
+            Ok(Done::Ok)
+        })
+    }
+
+    /// Runs `set`, a setter of `n` values; if it fails, the model is as it was before the
+    /// call (a refused write changes nothing). A single value needs no copy: every check
+    /// comes before the model takes it.
+    #[inline]
+    fn all_or_nothing(
+        &mut self,
+        n: usize,
+        set: impl FnOnce(&mut Self) -> CallResult,
+    ) -> CallResult {
+        if n <= 1 {
+            return set(self);
         }
-        Ok(Done::Ok)
+        let before = self.model.clone();
+        let result = set(self);
+        if result.is_err() {
+            self.model = before;
+        }
+        result
     }
 
     #[cold]
@@ -505,26 +527,30 @@ impl<M: Model, V: Version> Instance<M, V> {
         values: &[T],
         enumeration: Option<bool>,
     ) -> CallResult {
-        for (vr, value) in vrs.iter().zip(values) {
-            let v = self.int_var(*vr, enumeration)?;
-            self.check_settable(v)?;
-            let Ok(x) = (*value).try_into() else {
-                return Err(format!("{} = {value} is not one of its values", v.name));
-            };
-            self.model.set_integer(*vr, x)?;
-        }
-        Ok(Done::Ok)
+        self.all_or_nothing(vrs.len(), |i| {
+            for (vr, value) in vrs.iter().zip(values) {
+                let v = i.int_var(*vr, enumeration)?;
+                i.check_settable(v)?;
+                let Ok(x) = (*value).try_into() else {
+                    return Err(format!("{} = {value} is not one of its values", v.name));
+                };
+                i.model.set_integer(*vr, x)?;
+            }
+            Ok(Done::Ok)
+        })
     }
 
     /// fmi2SetBoolean and fmi3SetBoolean, from C int or C bool values read as bytes: any
     /// non-zero value is true.
     pub fn set_boolean<T: Copy + Into<i32>>(&mut self, vrs: &[u32], values: &[T]) -> CallResult {
-        for (vr, value) in vrs.iter().zip(values) {
-            let v = self.var(VarType::Boolean, *vr)?;
-            self.check_settable(v)?;
-            self.model.set_boolean(*vr, (*value).into() != 0)?;
-        }
-        Ok(Done::Ok)
+        self.all_or_nothing(vrs.len(), |i| {
+            for (vr, value) in vrs.iter().zip(values) {
+                let v = i.var(VarType::Boolean, *vr)?;
+                i.check_settable(v)?;
+                i.model.set_boolean(*vr, (*value).into() != 0)?;
+            }
+            Ok(Done::Ok)
+        })
     }
 
     /// fmi2GetDirectionalDerivative and fmi3GetDirectionalDerivative:
@@ -685,6 +711,14 @@ impl<M: Model, V: Version> Instance<M, V> {
                     None => "not initialized".into(),
                 }
             ));
+        }
+        let event_mode = state == V::EVENT_MODE && self.kind == Interface::CoSimulation;
+        if event_mode && !self.cs_options.event_mode_used {
+            return Err(
+                "serialized FMU state is in Event Mode, which this Co-Simulation \
+                 instance cannot enter (it was instantiated without eventModeUsed)"
+                    .into(),
+            );
         }
         self.store_snapshot(existing, Snapshot { model, state })
     }

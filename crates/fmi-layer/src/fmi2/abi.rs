@@ -11,7 +11,7 @@
 
 use super::instance::{CallResult, Done, Instance, LogFn, Status};
 use super::state::{Fmi2, Func};
-use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, write_out, Shell};
+use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, required, write_out, Shell};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};
 use std::panic::catch_unwind;

@@ -13,7 +13,7 @@
 
 use super::state::{Fmi3, Func};
 use super::Instance;
-use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, write_out};
+use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, required, write_out};
 use crate::fmi::ffi::{FmuState, Shell};
 use crate::fmi::instance::{CallResult, CsOptions, Done, LogFn, Status};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
@@ -610,6 +610,17 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::UpdateDiscreteStates, |i| {
+            let flags = [
+                (discrete_states_need_update, "discreteStatesNeedUpdate"),
+                (terminate_simulation, "terminateSimulation"),
+                (nominals_changed, "nominalsOfContinuousStatesChanged"),
+                (values_changed, "valuesOfContinuousStatesChanged"),
+                (next_event_time_defined, "nextEventTimeDefined"),
+            ];
+            for (p, what) in flags {
+                required(p, what)?;
+            }
+            required(next_event_time, "nextEventTime")?;
             // Co-Simulation's events are instants the model passes: no discrete state to
             // update there
             let e = match i.interface() {

@@ -68,6 +68,8 @@ impl<M: CoSimulation> Instance<M> {
     /// step ends at the first one. Events at the current time (a step that returned early
     /// to it, to rounding) are behind.
     pub fn do_step3(&mut self, t: f64, h: f64) -> Result<StepEnd, String> {
+        // the step the master passed is checked before an early end shortens it
+        self.check_step(t, h)?;
         let opts = self.cs_options;
         let event = if opts.event_mode_used {
             let now = self.model.time();

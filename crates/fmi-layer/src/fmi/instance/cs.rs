@@ -5,13 +5,27 @@ use super::*;
 
 impl<M: CoSimulation, V: Version> Instance<M, V> {
     /// fmi2DoStep: the step must start at the FMU's time (to rounding), have h > 0, end at a
-    /// finite time and at or before a defined stop time.
+    /// finite time after its start and at or before a defined stop time.
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let t_end = self.check_step(t, h)?;
+        self.with_events(|model, sink| model.do_step(t_end, sink))?;
+        Ok(Done::Ok)
+    }
+
+    /// The end of the step (t, h) the master passed, if the step is one this instance can
+    /// take (see [`Self::do_step`]).
+    #[inline]
+    pub(crate) fn check_step(&self, t: f64, h: f64) -> Result<f64, String> {
         let t_end = t + h;
         if !(t_end.is_finite() && h > 0.0) {
             return Err(format!(
                 "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, h > 0, and end at a finite time"
+            ));
+        }
+        if t_end == t {
+            return Err(format!(
+                "communicationStepSize = {h:?} does not advance the time: {t} + h rounds to {t}"
             ));
         }
         let now = self.model.time();
@@ -28,8 +42,7 @@ impl<M: CoSimulation, V: Version> Instance<M, V> {
                 ));
             }
         }
-        self.with_events(|model, sink| model.do_step(t_end, sink))?;
-        Ok(Done::Ok)
+        Ok(t_end)
     }
 
     /// fmi2GetRealOutputDerivatives.

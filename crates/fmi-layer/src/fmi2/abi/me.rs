@@ -70,6 +70,8 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: ModelExchange>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::CompletedIntegratorStep, |i| {
+            required(enter_event_mode, "enterEventMode")?;
+            required(terminate_simulation, "terminateSimulation")?;
             let (enter, terminate) = i.completed_integrator_step()?;
             write_out(enter_event_mode, enter.into(), "enterEventMode")?;
             write_out(

@@ -84,6 +84,10 @@ pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::DoStep, |i| {
+            required(event_handling_needed, "eventHandlingNeeded")?;
+            required(terminate_simulation, "terminateSimulation")?;
+            required(early_return, "earlyReturn")?;
+            required(last_successful_time, "lastSuccessfulTime")?;
             let end = i.do_step3(current_communication_point, communication_step_size)?;
             let event = end.event_handling_needed.into();
             write_out(event_handling_needed, event, "eventHandlingNeeded")?;
