@@ -3,12 +3,14 @@
 //! "internal error"), and on every valid sequence the model's output invariants
 //! ([`Subject::invariants`]: for Parachute V and x finite, x non-decreasing while V > 0,
 //! 0 <= F_D <= F_max, t_O <= t; for ParachuteForce F finite with |F| = F_D, F_max never
-//! falling).
+//! falling). After every call, the state the instance writes is read back into another
+//! instance ([`read_back`], [`read_back3`](crate::common::calls3::read_back3)): it deserializes, sets and serializes to the same
+//! bytes, and after a step it gives the same outputs.
 //!
 //! PARACHUTE_FUZZ_SEQUENCES sets the number of sequences per model (default 100 000, about
 //! 20 s each).
 
-use crate::common::calls::{last_time, Call};
+use crate::common::calls::{last_time, read_back, Call};
 use crate::common::host::{take_log, Fmu};
 use crate::common::subject::Subject;
 use parachute::fmi::vars::{Causality, VarType};
@@ -34,6 +36,8 @@ fn value() -> impl Strategy<Value = f64> {
         1 => Just(f64::INFINITY),
         1 => Just(0.0),
         1 => -100.0..0.0f64,
+        // huge but finite (a state or input beyond any model's range)
+        1 => Just(1e200),
     ]
 }
 
@@ -133,6 +137,8 @@ fn outputs(s: &Subject, f: &mut Fmu) -> Option<Vec<f64>> {
 
 fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call]) -> Result<(), TestCaseError> {
     let mut f = s.instance(me);
+    // where every state `f` writes is read back, after every call
+    let mut mirror = s.instance(me);
     let mut start = 0.0;
     // the outputs after the last successful DoStep of an unbroken run
     let mut prev: Option<Vec<f64>> = None;
@@ -152,6 +158,9 @@ fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call]) -> Result<(), Tes
             !log.iter().any(|(_, m)| m.contains("internal error")),
             "a panic: {log:?}"
         );
+        read_back(f.api, f.c, mirror.c)
+            .map_err(|e| TestCaseError::fail(format!("after {c:?}: {e}: {:?}", take_log())))?;
+        take_log();
         if !matches!(c, Call::DoStep(_)) {
             // a reset, a restored state or new parameters start a new run
             prev = None;
@@ -169,6 +178,14 @@ fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call]) -> Result<(), Tes
                 outputs(s, &mut f).ok_or_else(|| TestCaseError::fail("outputs after a step"))?;
             let tau = last_time(f.api, f.c) - start;
             (s.invariants)(&now, prev.as_deref(), tau, true).map_err(TestCaseError::fail)?;
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            let there = outputs(s, &mut mirror)
+                .ok_or_else(|| TestCaseError::fail("outputs of the state read back"))?;
+            prop_assert_eq!(
+                bits(&now),
+                bits(&there),
+                "the outputs of the state read back"
+            );
             prev = Some(now);
         }
     }
@@ -260,7 +277,7 @@ fn random_call_sequences_never_crash_parachute_force_and_keep_its_invariants() {
 
 mod fmi3 {
     use super::{step, value, Counts, OK};
-    use crate::common::calls3::{time_of, Call3};
+    use crate::common::calls3::{read_back3, time_of, Call3};
     use crate::common::host3::{take_log, Fmu3};
     use crate::common::subject::Subject;
     use parachute::fmi3::state::Func;
@@ -343,6 +360,8 @@ mod fmi3 {
 
     fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call3]) -> Result<(), TestCaseError> {
         let mut f = Fmu3::new(&s.api3, me);
+        // where every state `f` writes is read back, after every call
+        let mut mirror = Fmu3::new(&s.api3, me);
         let mut prev: Option<Vec<f64>> = None;
         for c in calls {
             let st = c.run(s, f.c);
@@ -359,6 +378,8 @@ mod fmi3 {
                 st == OK || !log.is_empty(),
                 "{c:?}: status {st} and nothing logged"
             );
+            read_back3(s, f.c, mirror.c)
+                .map_err(|e| TestCaseError::fail(format!("after {c:?}: {e}: {:?}", take_log())))?;
             let mut now = vec![0.0; s.outputs.len()];
             let read = f.get_float64s(s.outputs, &mut now) == OK;
             take_log();
@@ -370,6 +391,14 @@ mod fmi3 {
             prop_assert!(read, "outputs after a step");
             let tau = time_of(s, f.c);
             (s.invariants)(&now, prev.as_deref(), tau, true).map_err(TestCaseError::fail)?;
+            let mut there = vec![0.0; s.outputs.len()];
+            prop_assert_eq!(mirror.get_float64s(s.outputs, &mut there), OK);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(
+                bits(&now),
+                bits(&there),
+                "the outputs of the state read back"
+            );
             prev = Some(now);
         }
         Ok(())

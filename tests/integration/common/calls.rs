@@ -282,3 +282,47 @@ pub fn serialize(e: &Api, c: *mut c_void) -> Vec<u8> {
         buf
     }
 }
+
+/// A state `c` wrote, read back: `c`'s FMU state now, got, serialized, deserialized into
+/// `mirror` (another instance of the same model and interface) and set there, where it
+/// serializes to the same bytes. Ok(false) if `c` refuses to give a state where it is
+/// (nothing to read back); Err names the first call that failed after it gave one.
+pub fn read_back(e: &Api, c: *mut c_void, mirror: *mut c_void) -> Result<bool, String> {
+    let (mut s, mut s2, mut n): (*mut c_void, *mut c_void, usize) =
+        (ptr::null_mut(), ptr::null_mut(), 0);
+    // SAFETY: `c` and `mirror` are live instances of the model whose functions `e` are; the
+    // handles and size are live locals; `buf` has the size the FMU reported.
+    unsafe {
+        if (e.get_fmu_state)(c, &mut s) != 0 {
+            return Ok(false);
+        }
+        let check = |st: i32, what: &str| {
+            if st == 0 {
+                Ok(())
+            } else {
+                Err(format!("{what}: status {st}"))
+            }
+        };
+        check(
+            (e.serialized_fmu_state_size)(c, s, &mut n),
+            "fmi2SerializedFMUstateSize",
+        )?;
+        let mut buf = vec![0u8; n];
+        check(
+            (e.serialize_fmu_state)(c, s, buf.as_mut_ptr().cast(), n),
+            "fmi2SerializeFMUstate",
+        )?;
+        check((e.free_fmu_state)(c, &mut s), "fmi2FreeFMUstate")?;
+        check(
+            (e.deserialize_fmu_state)(mirror, buf.as_ptr().cast(), n, &mut s2),
+            "fmi2DeSerializeFMUstate",
+        )?;
+        let set = (e.set_fmu_state)(mirror, s2);
+        check(
+            (e.free_fmu_state)(mirror, &mut s2),
+            "fmi2FreeFMUstate (mirror)",
+        )?;
+        check(set, "fmi2SetFMUstate (mirror)")?;
+    }
+    Ok(true)
+}

@@ -64,6 +64,64 @@ unsafe fn state_round_trip(s: &Subject, c: *mut c_void) -> c_int {
     }
 }
 
+/// The serialized bytes of `c`'s FMU state now (None if `c` refuses to give one); Err names
+/// the call that failed after it gave one.
+///
+/// # Safety
+/// `c` is a live instance of `s`.
+unsafe fn state_bytes(s: &Subject, c: *mut c_void) -> Result<Option<Vec<u8>>, String> {
+    let e = &s.api3;
+    let (mut h, mut n): (*mut c_void, usize) = (ptr::null_mut(), 0);
+    let check = |st: c_int, what: &str| match st {
+        0 => Ok(()),
+        _ => Err(format!("{what}: status {st}")),
+    };
+    // SAFETY: forwarded contract; the handle and size are live locals, `buf` has `n` bytes.
+    unsafe {
+        if (e.get_fmu_state)(c, &mut h) != 0 {
+            return Ok(None);
+        }
+        check(
+            (e.serialized_fmu_state_size)(c, h, &mut n),
+            "fmi3SerializedFMUStateSize",
+        )?;
+        let mut buf = vec![0u8; n];
+        check(
+            (e.serialize_fmu_state)(c, h, buf.as_mut_ptr(), n),
+            "fmi3SerializeFMUState",
+        )?;
+        check((e.free_fmu_state)(c, &mut h), "fmi3FreeFMUState")?;
+        Ok(Some(buf))
+    }
+}
+
+/// A state `c` wrote, read back: its bytes deserialized into `mirror` (another instance of
+/// `s`, instantiated alike) and set there, where they serialize to the same bytes. Ok(false)
+/// if `c` refuses to give a state where it is.
+pub fn read_back3(s: &Subject, c: *mut c_void, mirror: *mut c_void) -> Result<bool, String> {
+    let e = &s.api3;
+    // SAFETY: `c` and `mirror` are live instances of `s`; `bytes` has its length; the
+    // handle is a live local.
+    unsafe {
+        let Some(bytes) = state_bytes(s, c)? else {
+            return Ok(false);
+        };
+        let mut h = ptr::null_mut();
+        if (e.deserialize_fmu_state)(mirror, bytes.as_ptr(), bytes.len(), &mut h) != 0 {
+            return Err("fmi3DeserializeFMUState refuses the state".into());
+        }
+        let set = (e.set_fmu_state)(mirror, h);
+        let free = (e.free_fmu_state)(mirror, &mut h);
+        if (set, free) != (0, 0) {
+            return Err(format!("fmi3SetFMUState {set}, fmi3FreeFMUState {free}"));
+        }
+        match state_bytes(s, mirror)? {
+            Some(again) if again == bytes => Ok(true),
+            _ => Err("the state read back serializes to other bytes".into()),
+        }
+    }
+}
+
 impl Call3 {
     /// A plausible call of `func` on `s` (valid arguments): the variables of the function's
     /// type that `s` has, a step of 10 ms, the state functions as one round trip.
