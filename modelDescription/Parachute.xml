@@ -85,167 +85,167 @@
 
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time; line stretch is at the experiment's start time">
+    <ScalarVariable name="time" valueReference="1" causality="independent" variability="continuous" description="Simulation time; line stretch is at the experiment's start time">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="canopy" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Canopy type (Table 1): gives CD0 (middle of its range), n and beta unless use_CD0, use_n or use_beta override them">
+    <ScalarVariable name="canopy" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Canopy type (Table 1): gives CD0 (middle of its range), n and beta unless use_CD0, use_n or use_beta override them">
       <Enumeration declaredType="Canopy" start="3"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="m" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Total recovery mass m (> 0)">
+    <ScalarVariable name="m" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Total recovery mass m (> 0)">
       <Real unit="kg" start="100" min="1e-3" max="1e7"/>
     </ScalarVariable>
     <!-- 4 -->
-    <ScalarVariable name="V0" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Velocity at line stretch V0 (> 0, downwards), Eq. 7">
+    <ScalarVariable name="V0" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Velocity at line stretch V0 (> 0, downwards), Eq. 7">
       <Real unit="m/s" start="100" min="1e-2" max="1e4"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="V_s" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Design steady descent velocity V_s (> 0): sizes D0 by Eq. 8 unless use_D0 is true">
+    <ScalarVariable name="V_s" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Design steady descent velocity V_s (> 0): sizes D0 by Eq. 8 unless use_D0 is true">
       <Real unit="m/s" start="10" min="1e-2" max="1e3"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="rho" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Air density rho (> 0), constant over the descent">
+    <ScalarVariable name="rho" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Air density rho (> 0), constant over the descent">
       <Real unit="kg/m3" start="1.2" min="1e-5" max="1e2"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="g" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Gravity acceleration g (> 0)">
+    <ScalarVariable name="g" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Gravity acceleration g (> 0)">
       <Real unit="m/s2" start="9.81" min="1e-3" max="1e3"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="SF" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Steady factor SF (> 1): the descent is steady from the first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1">
+    <ScalarVariable name="SF" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Steady factor SF (> 1): the descent is steady from the first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1">
       <Real unit="1" start="1.01" max="10"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="use_D0" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="true: the nominal diameter is D0_user; false: D0 is sized by Eq. 8 from m, g, rho, CD0 and V_s">
+    <ScalarVariable name="use_D0" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="true: the nominal diameter is D0_user; false: D0 is sized by Eq. 8 from m, g, rho, CD0 and V_s">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="D0_user" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Nominal diameter D0 given by the user (> 0); used only when use_D0 is true">
+    <ScalarVariable name="D0_user" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Nominal diameter D0 given by the user (> 0); used only when use_D0 is true">
       <Real unit="m" start="10" min="1e-3" max="1e3"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="use_CD0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="true: the drag coefficient is CD0_user; false: the middle of the canopy's Table 1 range">
+    <ScalarVariable name="use_CD0" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="true: the drag coefficient is CD0_user; false: the middle of the canopy's Table 1 range">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="CD0_user" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Drag coefficient CD0 given by the user (> 0); used only when use_CD0 is true">
+    <ScalarVariable name="CD0_user" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Drag coefficient CD0 given by the user (> 0); used only when use_CD0 is true">
       <Real unit="1" start="0.8" min="1e-3" max="10"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="use_n" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="true: the filling parameter is n_user; false: the canopy's Table 1 value">
+    <ScalarVariable name="use_n" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="true: the filling parameter is n_user; false: the canopy's Table 1 value">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="n_user" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Filling parameter n given by the user (> 0, Eq. 2); used only when use_n is true">
+    <ScalarVariable name="n_user" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Filling parameter n given by the user (> 0, Eq. 2); used only when use_n is true">
       <Real unit="1" start="8" min="1e-2" max="1e3"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="use_beta" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="true: the inflation exponent is beta_user (e.g. 0.5 reefed, 6 after Doherr); false: 1 for slotted and cross, 2 for solid textile">
+    <ScalarVariable name="use_beta" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="true: the inflation exponent is beta_user (e.g. 0.5 reefed, 6 after Doherr); false: 1 for slotted and cross, 2 for solid textile">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="beta_user" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent beta given by the user (> 0, Eq. 3); used only when use_beta is true">
+    <ScalarVariable name="beta_user" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent beta given by the user (> 0, Eq. 3); used only when use_beta is true">
       <Real unit="1" start="2" min="0.1" max="20"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="CDA_i" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Drag area already present at line stretch (CDA)_i (vehicle, pilot chute; &gt;= 0 and &lt;= (CDA)0); 0 in the paper">
+    <ScalarVariable name="CDA_i" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="Drag area already present at line stretch (CDA)_i (vehicle, pilot chute; &gt;= 0 and &lt;= (CDA)0); 0 in the paper">
       <Real unit="m2" start="0" min="0" max="1e6"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="D0" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective nominal diameter D0 (Eq. 8, or D0_user)">
+    <ScalarVariable name="D0" valueReference="18" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective nominal diameter D0 (Eq. 8, or D0_user)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="CD0" valueReference="21" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective drag coefficient CD0">
+    <ScalarVariable name="CD0" valueReference="19" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective drag coefficient CD0">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="n" valueReference="22" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective filling parameter n">
+    <ScalarVariable name="n" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective filling parameter n">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="beta" valueReference="23" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective inflation exponent beta">
+    <ScalarVariable name="beta" valueReference="21" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective inflation exponent beta">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="CDA0" valueReference="24" causality="calculatedParameter" variability="fixed" initial="calculated" description="Full drag area (CDA)0 = CD0*pi*D0^2/4">
+    <ScalarVariable name="CDA0" valueReference="22" causality="calculatedParameter" variability="fixed" initial="calculated" description="Full drag area (CDA)0 = CD0*pi*D0^2/4">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="t_f" valueReference="25" causality="calculatedParameter" variability="fixed" initial="calculated" description="Filling time t_f = n*D0/V0 (Eq. 2)">
+    <ScalarVariable name="t_f" valueReference="23" causality="calculatedParameter" variability="fixed" initial="calculated" description="Filling time t_f = n*D0/V0 (Eq. 2)">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="V_t" valueReference="26" causality="calculatedParameter" variability="fixed" initial="calculated" description="Terminal velocity with the full drag area, sqrt(2*m*g/(rho*(CDA)0))">
+    <ScalarVariable name="V_t" valueReference="24" causality="calculatedParameter" variability="fixed" initial="calculated" description="Terminal velocity with the full drag area, sqrt(2*m*g/(rho*(CDA)0))">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="R_m" valueReference="27" causality="calculatedParameter" variability="fixed" initial="calculated" description="Mass ratio R_m = rho*(CDA)0^1.5/m">
+    <ScalarVariable name="R_m" valueReference="25" causality="calculatedParameter" variability="fixed" initial="calculated" description="Mass ratio R_m = rho*(CDA)0^1.5/m">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="V" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Velocity V (downwards)">
+    <ScalarVariable name="V" valueReference="26" causality="output" variability="continuous" initial="calculated" description="Velocity V (downwards)">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="x" valueReference="31" causality="output" variability="continuous" initial="calculated" description="Distance travelled since line stretch x">
+    <ScalarVariable name="x" valueReference="27" causality="output" variability="continuous" initial="calculated" description="Distance travelled since line stretch x">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="F_D" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Drag force F_D = 0.5*rho*(CDA)(t)*V^2 (Eq. 4)">
+    <ScalarVariable name="F_D" valueReference="28" causality="output" variability="continuous" initial="calculated" description="Drag force F_D = 0.5*rho*(CDA)(t)*V^2 (Eq. 4)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="a" valueReference="33" causality="output" variability="continuous" initial="calculated" description="Acceleration dV/dt = g - F_D/m (downwards positive; negative while decelerating)">
+    <ScalarVariable name="a" valueReference="29" causality="output" variability="continuous" initial="calculated" description="Acceleration dV/dt = g - F_D/m (downwards positive; negative while decelerating)">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="CDA" valueReference="34" causality="output" variability="continuous" initial="calculated" description="Drag area (CDA)(t) (Eq. 3)">
+    <ScalarVariable name="CDA" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Drag area (CDA)(t) (Eq. 3)">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="F_max" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Opening shock: the running maximum of F_D since line stretch, located exactly (not sampled)">
+    <ScalarVariable name="F_max" valueReference="31" causality="output" variability="continuous" initial="calculated" description="Opening shock: the running maximum of F_D since line stretch, located exactly (not sampled)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="t_O" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Instant of F_max, measured from line stretch">
+    <ScalarVariable name="t_O" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Instant of F_max, measured from line stretch">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="a_max_g" valueReference="37" causality="output" variability="continuous" initial="calculated" description="Maximum deceleration so far in multiples of g: F_max/(m*g) - 1 (the paper's 'maximum acceleration, g')">
+    <ScalarVariable name="a_max_g" valueReference="33" causality="output" variability="continuous" initial="calculated" description="Maximum deceleration so far in multiples of g: F_max/(m*g) - 1 (the paper's 'maximum acceleration, g')">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="steady" valueReference="210" causality="output" variability="discrete" initial="calculated" description="true from the steady instant t_steady on">
+    <ScalarVariable name="steady" valueReference="34" causality="output" variability="discrete" initial="calculated" description="true from the steady instant t_steady on">
       <Boolean/>
     </ScalarVariable>
     <!-- 35 -->
-    <ScalarVariable name="t_steady" valueReference="38" causality="output" variability="discrete" initial="calculated" description="Steady instant since line stretch (first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1), exact; 0 until reached">
+    <ScalarVariable name="t_steady" valueReference="35" causality="output" variability="discrete" initial="calculated" description="Steady instant since line stretch (first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1), exact; 0 until reached">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 36 -->
-    <ScalarVariable name="x_steady" valueReference="39" causality="output" variability="discrete" initial="calculated" description="Steady distance: x at t_steady (the paper's 'steady distance'); 0 until reached">
+    <ScalarVariable name="x_steady" valueReference="36" causality="output" variability="discrete" initial="calculated" description="Steady distance: x at t_steady (the paper's 'steady distance'); 0 until reached">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="der(V)" valueReference="40" causality="local" variability="continuous" initial="calculated" description="Derivative of the state V: dV/dt = g - 0.5*rho*(CDA)(t)*V^2/m (Eq. 5)">
+    <ScalarVariable name="der(V)" valueReference="37" causality="local" variability="continuous" initial="calculated" description="Derivative of the state V: dV/dt = g - 0.5*rho*(CDA)(t)*V^2/m (Eq. 5)">
       <Real unit="m/s2" derivative="26"/>
     </ScalarVariable>
     <!-- 38 -->
-    <ScalarVariable name="der(x)" valueReference="41" causality="local" variability="continuous" initial="calculated" description="Derivative of the state x: dx/dt = V">
+    <ScalarVariable name="der(x)" valueReference="38" causality="local" variability="continuous" initial="calculated" description="Derivative of the state x: dx/dt = V">
       <Real unit="m/s" derivative="27"/>
     </ScalarVariable>
     <!-- 39 -->
-    <ScalarVariable name="canopy_no" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Canopy type as a plain Integer (Table 1 row 1..16), for importers that do not show Enumerations (Ecos): when not 0 it overrides canopy; 0 = use canopy">
+    <ScalarVariable name="canopy_no" valueReference="39" causality="parameter" variability="fixed" initial="exact" description="Canopy type as a plain Integer (Table 1 row 1..16), for importers that do not show Enumerations (Ecos): when not 0 it overrides canopy; 0 = use canopy">
       <Integer start="0" min="0" max="16"/>
     </ScalarVariable>
     <!-- 40 -->
-    <ScalarVariable name="z_shock" valueReference="42" causality="local" variability="continuous" initial="calculated" description="Event indicator 1 (Model Exchange): dF_D/dt scaled, whose fall through 0 is the opening-shock peak; from t_f on -1 or 1, the sign it had there (nothing left to find). Co-Simulation gives the same function of its descent">
+    <ScalarVariable name="z_shock" valueReference="40" causality="local" variability="continuous" initial="calculated" description="Event indicator 1 (Model Exchange): dF_D/dt scaled, whose fall through 0 is the opening-shock peak; from t_f on -1 or 1, the sign it had there (nothing left to find). Co-Simulation gives the same function of its descent">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 41 -->
-    <ScalarVariable name="z_steady" valueReference="43" causality="local" variability="continuous" initial="calculated" description="Event indicator 2 (Model Exchange): the steady criterion SF - 1 - |V/V_t - 1| from t_f on (-1 before), whose rise through 0 is the steady instant; once steady, -1 or 1 (nothing left to find)">
+    <ScalarVariable name="z_steady" valueReference="41" causality="local" variability="continuous" initial="calculated" description="Event indicator 2 (Model Exchange): the steady criterion SF - 1 - |V/V_t - 1| from t_f on (-1 before), whose rise through 0 is the steady instant; once steady, -1 or 1 (nothing left to find)">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>

@@ -87,139 +87,139 @@
 
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time">
+    <ScalarVariable name="time" valueReference="1" causality="independent" variability="continuous" description="Simulation time">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 2 -->
-    <ScalarVariable name="canopy" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Canopy type (Table 1): gives CD0 (middle of its range), n and beta unless use_CD0, use_n or use_beta override them">
+    <ScalarVariable name="canopy" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Canopy type (Table 1): gives CD0 (middle of its range), n and beta unless use_CD0, use_n or use_beta override them">
       <Enumeration declaredType="Canopy" start="3"/>
     </ScalarVariable>
     <!-- 3 -->
-    <ScalarVariable name="canopy_no" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Canopy type as a plain Integer (Table 1 row 1..16), for importers that do not show Enumerations (Ecos, libcosim): when not 0 it overrides canopy; 0 = use canopy">
+    <ScalarVariable name="canopy_no" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Canopy type as a plain Integer (Table 1 row 1..16), for importers that do not show Enumerations (Ecos, libcosim): when not 0 it overrides canopy; 0 = use canopy">
       <Integer start="0" min="0" max="16"/>
     </ScalarVariable>
     <!-- 4 -->
-    <ScalarVariable name="m" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Suspended mass m (&gt; 0) that Eq. 8 sizes the canopy for">
+    <ScalarVariable name="m" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Suspended mass m (&gt; 0) that Eq. 8 sizes the canopy for">
       <Real unit="kg" start="100" min="1e-3" max="1e7"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="V_s" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Design steady descent velocity V_s (&gt; 0): sizes D0 by Eq. 8 unless use_D0 is true">
+    <ScalarVariable name="V_s" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Design steady descent velocity V_s (&gt; 0): sizes D0 by Eq. 8 unless use_D0 is true">
       <Real unit="m/s" start="10" min="1e-2" max="1e3"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="rho_s" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Air density rho_s (&gt; 0) that Eq. 8 sizes the canopy for (the input rho drives the force)">
+    <ScalarVariable name="rho_s" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Air density rho_s (&gt; 0) that Eq. 8 sizes the canopy for (the input rho drives the force)">
       <Real unit="kg/m3" start="1.2" min="1e-5" max="1e2"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="g" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Gravity acceleration g (&gt; 0) that Eq. 8 sizes the canopy for">
+    <ScalarVariable name="g" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Gravity acceleration g (&gt; 0) that Eq. 8 sizes the canopy for">
       <Real unit="m/s2" start="9.81" min="1e-3" max="1e3"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="use_D0" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="true: the nominal diameter is D0_user; false: D0 is sized by Eq. 8 from m, g, rho_s, CD0 and V_s">
+    <ScalarVariable name="use_D0" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="true: the nominal diameter is D0_user; false: D0 is sized by Eq. 8 from m, g, rho_s, CD0 and V_s">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="D0_user" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Nominal diameter D0 given by the user (&gt; 0); used only when use_D0 is true">
+    <ScalarVariable name="D0_user" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Nominal diameter D0 given by the user (&gt; 0); used only when use_D0 is true">
       <Real unit="m" start="10" min="1e-3" max="1e3"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="use_CD0" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="true: the drag coefficient is CD0_user; false: the middle of the canopy's Table 1 range">
+    <ScalarVariable name="use_CD0" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="true: the drag coefficient is CD0_user; false: the middle of the canopy's Table 1 range">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="CD0_user" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Drag coefficient CD0 given by the user (&gt; 0); used only when use_CD0 is true">
+    <ScalarVariable name="CD0_user" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Drag coefficient CD0 given by the user (&gt; 0); used only when use_CD0 is true">
       <Real unit="1" start="0.8" min="1e-3" max="10"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="use_n" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="true: the filling parameter is n_user; false: the canopy's Table 1 value">
+    <ScalarVariable name="use_n" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="true: the filling parameter is n_user; false: the canopy's Table 1 value">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="n_user" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Filling parameter n given by the user (&gt; 0, Eq. 2); used only when use_n is true">
+    <ScalarVariable name="n_user" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Filling parameter n given by the user (&gt; 0, Eq. 2); used only when use_n is true">
       <Real unit="1" start="8" min="1e-2" max="1e3"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="use_beta" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="true: the inflation exponent is beta_user (e.g. 0.5 reefed, 6 after Doherr); false: 1 for slotted and cross, 2 for solid textile">
+    <ScalarVariable name="use_beta" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="true: the inflation exponent is beta_user (e.g. 0.5 reefed, 6 after Doherr); false: 1 for slotted and cross, 2 for solid textile">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="beta_user" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent beta given by the user (&gt; 0, Eq. 3); used only when use_beta is true">
+    <ScalarVariable name="beta_user" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent beta given by the user (&gt; 0, Eq. 3); used only when use_beta is true">
       <Real unit="1" start="2" min="0.1" max="20"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="CDA_i" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Drag area present at line stretch (CDA)_i (pilot chute; &gt;= 0 and &lt;= (CDA)0); 0 in the paper. Before line stretch the element pulls nothing">
+    <ScalarVariable name="CDA_i" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="Drag area present at line stretch (CDA)_i (pilot chute; &gt;= 0 and &lt;= (CDA)0); 0 in the paper. Before line stretch the element pulls nothing">
       <Real unit="m2" start="0" min="0" max="1e6"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="D0" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective nominal diameter D0 (Eq. 8, or D0_user)">
+    <ScalarVariable name="D0" valueReference="17" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective nominal diameter D0 (Eq. 8, or D0_user)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="CD0" valueReference="21" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective drag coefficient CD0">
+    <ScalarVariable name="CD0" valueReference="18" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective drag coefficient CD0">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="n" valueReference="22" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective filling parameter n">
+    <ScalarVariable name="n" valueReference="19" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective filling parameter n">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="beta" valueReference="23" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective inflation exponent beta">
+    <ScalarVariable name="beta" valueReference="20" causality="calculatedParameter" variability="fixed" initial="calculated" description="Effective inflation exponent beta">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="CDA0" valueReference="24" causality="calculatedParameter" variability="fixed" initial="calculated" description="Full drag area (CDA)0 = CD0*pi*D0^2/4">
+    <ScalarVariable name="CDA0" valueReference="21" causality="calculatedParameter" variability="fixed" initial="calculated" description="Full drag area (CDA)0 = CD0*pi*D0^2/4">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="v_x" valueReference="50" causality="input" variability="continuous" description="Air-relative velocity of the attachment point, x component, in the master's right-handed frame">
+    <ScalarVariable name="v_x" valueReference="22" causality="input" variability="continuous" description="Air-relative velocity of the attachment point, x component, in the master's right-handed frame">
       <Real unit="m/s" start="0" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="v_y" valueReference="51" causality="input" variability="continuous" description="Air-relative velocity of the attachment point, y component">
+    <ScalarVariable name="v_y" valueReference="23" causality="input" variability="continuous" description="Air-relative velocity of the attachment point, y component">
       <Real unit="m/s" start="0" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="v_z" valueReference="52" causality="input" variability="continuous" description="Air-relative velocity of the attachment point, z component (the start value is the paper's drop at V0 = 100 m/s with z downwards)">
+    <ScalarVariable name="v_z" valueReference="24" causality="input" variability="continuous" description="Air-relative velocity of the attachment point, z component (the start value is the paper's drop at V0 = 100 m/s with z downwards)">
       <Real unit="m/s" start="100" min="-1e4" max="1e4"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="rho" valueReference="53" causality="input" variability="continuous" description="Air density at the canopy (&gt;= 0; 0 pulls nothing), e.g. from an atmosphere model">
+    <ScalarVariable name="rho" valueReference="25" causality="input" variability="continuous" description="Air density at the canopy (&gt;= 0; 0 pulls nothing), e.g. from an atmosphere model">
       <Real unit="kg/m3" start="1.2" min="0" max="1e2"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="deploy" valueReference="220" causality="input" variability="discrete" description="Deployment trigger: line stretch is the first instant at which deploy is true and the airspeed |v| is not 0 (start true: line stretch at the start time); once deployed the canopy stays deployed and a later false changes nothing">
+    <ScalarVariable name="deploy" valueReference="26" causality="input" variability="discrete" description="Deployment trigger: line stretch is the first instant at which deploy is true and the airspeed |v| is not 0 (start true: line stretch at the start time); once deployed the canopy stays deployed and a later false changes nothing">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="F_x" valueReference="60" causality="output" variability="continuous" initial="calculated" description="Drag force on the vehicle, x component: F = -0.5*rho*(CDA)(t)*|v|*v">
+    <ScalarVariable name="F_x" valueReference="27" causality="output" variability="continuous" initial="calculated" description="Drag force on the vehicle, x component: F = -0.5*rho*(CDA)(t)*|v|*v">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="F_y" valueReference="61" causality="output" variability="continuous" initial="calculated" description="Drag force on the vehicle, y component">
+    <ScalarVariable name="F_y" valueReference="28" causality="output" variability="continuous" initial="calculated" description="Drag force on the vehicle, y component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="F_z" valueReference="62" causality="output" variability="continuous" initial="calculated" description="Drag force on the vehicle, z component">
+    <ScalarVariable name="F_z" valueReference="29" causality="output" variability="continuous" initial="calculated" description="Drag force on the vehicle, z component">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="F_D" valueReference="32" causality="output" variability="continuous" initial="calculated" description="Magnitude of the drag force F_D = 0.5*rho*(CDA)(t)*|v|^2 (Eq. 4)">
+    <ScalarVariable name="F_D" valueReference="30" causality="output" variability="continuous" initial="calculated" description="Magnitude of the drag force F_D = 0.5*rho*(CDA)(t)*|v|^2 (Eq. 4)">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="CDA" valueReference="34" causality="output" variability="continuous" initial="calculated" description="Drag area (CDA)(t) (Eq. 3); 0 while stowed">
+    <ScalarVariable name="CDA" valueReference="31" causality="output" variability="continuous" initial="calculated" description="Drag area (CDA)(t) (Eq. 3); 0 while stowed">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="phase" valueReference="110" causality="output" variability="discrete" initial="calculated" description="0 stowed, 1 filling, 2 inflated">
+    <ScalarVariable name="phase" valueReference="32" causality="output" variability="discrete" initial="calculated" description="0 stowed, 1 filling, 2 inflated">
       <Integer/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="t_ls" valueReference="63" causality="output" variability="discrete" initial="calculated" description="Instant of line stretch t_ls; 0 while stowed">
+    <ScalarVariable name="t_ls" valueReference="33" causality="output" variability="discrete" initial="calculated" description="Instant of line stretch t_ls; 0 while stowed">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="t_f" valueReference="25" causality="output" variability="discrete" initial="calculated" description="Filling time t_f = n*D0/|v(t_ls)| (Eq. 2); 0 while stowed">
+    <ScalarVariable name="t_f" valueReference="34" causality="output" variability="discrete" initial="calculated" description="Filling time t_f = n*D0/|v(t_ls)| (Eq. 2); 0 while stowed">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 35 -->

@@ -4,7 +4,7 @@
 
 use super::fail;
 use super::fmi3;
-use super::variables::ident;
+use super::variables::{check_position, ident};
 use super::xml::{Md, ScalarVariable};
 use serde::Deserialize;
 use std::collections::HashSet;
@@ -56,7 +56,10 @@ pub(super) fn array_views(md: &Md, ext: Fmi3Extensions) -> Vec<fmi3::Array> {
     let mut taken: HashSet<u32> = vars.iter().map(|v| v.value_reference).collect();
     ext.arrays
         .into_iter()
-        .map(|a| {
+        .enumerate()
+        .map(|(k, a)| {
+            // after the scalars, in order
+            check_position(&a.name, a.value_reference, vars.len() + k + 1);
             let elements: Vec<&ScalarVariable> = a
                 .elements
                 .split_whitespace()

@@ -112,6 +112,7 @@ impl Variables {
         let (ty, el, rust_ty) = base_type(v);
         let initial = initial_of(v, causality, el);
         check_variable(v, ty, el, initial, causality);
+        check_position(&v.name, v.value_reference, i + 1);
         if !self.seen.insert((ty, v.value_reference)) {
             fail(format!(
                 "{}: value reference {} of type {ty} used twice",
@@ -348,6 +349,21 @@ fn params_items(params: &[Param]) -> String {
 }
 
 /// The rules of the standard (and of fmpy's validator) for one variable.
+/// Every variable's value reference is its 1-based `position` in ModelVariables, and an
+/// FMI 3.0 array's follows the scalars in the order declared. FMI 3.0 lists ModelStructure
+/// dependencies by value reference; OMSimulator reads them as positions and refuses an FMU
+/// where the two differ (or links the wrong variables where they happen to be in range).
+/// With the two equal, both readings agree; FMI 2.0 allows any value references, so the
+/// same numbers serve both versions.
+pub(super) fn check_position(name: &str, vr: u32, position: usize) {
+    if vr as usize != position {
+        fail(format!(
+            "{name}: value reference {vr} must be its 1-based position {position} \
+             (FMI 3.0 dependencies, read as positions by OMSimulator)"
+        ));
+    }
+}
+
 fn check_variable(v: &ScalarVariable, ty: &str, el: &Typed, initial: &str, causality: &str) {
     if ty != "Real" && v.variability.is_none() {
         fail(format!(
