@@ -7,9 +7,8 @@
 //! bound.
 
 use crate::host::{Instance, Library};
-use parachute::parachute_description::vr;
-use parachute::parachute_force_description as force;
 use parachute::physics::CANOPIES;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -19,43 +18,68 @@ const BOUND: f64 = 1e-13;
 /// Gravity in every case: the start value of g \[m/s2\].
 const G: f64 = parachute::parachute_description::start::g;
 
-/// Parachute's outputs compared, by name.
-const OUTPUTS: [(&str, u32); 11] = [
-    ("V", vr::V),
-    ("x", vr::x),
-    ("F_D", vr::F_D),
-    ("a", vr::a),
-    ("CDA", vr::CDA),
-    ("F_max", vr::F_max),
-    ("t_O", vr::t_O),
-    ("a_max_g", vr::a_max_g),
-    ("t_steady", vr::t_steady),
-    ("x_steady", vr::x_steady),
-    ("t_f", vr::t_f),
+/// Parachute's outputs compared.
+const OUTPUTS: [&str; 11] = [
+    "V", "x", "F_D", "a", "CDA", "F_max", "t_O", "a_max_g", "t_steady", "x_steady", "t_f",
 ];
 
-/// ParachuteForce's outputs compared, by name (F_D, the scale of F's components, first).
-const FORCE_OUTPUTS: [(&str, u32); 9] = [
-    ("F_D", force::vr::F_D),
-    ("F_x", force::vr::F_x),
-    ("F_y", force::vr::F_y),
-    ("F_z", force::vr::F_z),
-    ("CDA", force::vr::CDA),
-    ("F_max", force::vr::F_max),
-    ("t_O", force::vr::t_O),
-    ("t_ls", force::vr::t_ls),
-    ("t_f", force::vr::t_f),
+/// ParachuteForce's outputs compared (F_D, the scale of F's components, first).
+const FORCE_OUTPUTS: [&str; 9] = [
+    "F_D", "F_x", "F_y", "F_z", "CDA", "F_max", "t_O", "t_ls", "t_f",
 ];
+
+/// One build of one model: its library and its value references by variable name, read
+/// from that build's own modelDescription (a revision may number them otherwise).
+struct Model<'a> {
+    lib: &'a Library,
+    vrs: HashMap<String, u32>,
+}
+
+impl Model<'_> {
+    /// The value reference of variable `name`.
+    fn vr(&self, name: &str) -> Result<u32, String> {
+        self.vrs
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("no variable {name} in this build's modelDescription"))
+    }
+
+    fn vrs(&self, names: &[&str]) -> Result<Vec<u32>, String> {
+        names.iter().map(|n| self.vr(n)).collect()
+    }
+}
+
+/// Every ScalarVariable's (name, valueReference) in the first of `files` that exists.
+fn value_references(files: &[PathBuf]) -> Result<HashMap<String, u32>, String> {
+    let file = files
+        .iter()
+        .find(|f| f.exists())
+        .ok_or_else(|| format!("none of {files:?} exists"))?;
+    let xml = std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?;
+    let attr = |tag: &str, name: &str| {
+        let start = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(tag[start..].split('"').next()?.to_string())
+    };
+    let mut out = HashMap::new();
+    for tag in xml.split("<ScalarVariable").skip(1) {
+        let tag = tag.split('>').next().unwrap_or("");
+        if let (Some(n), Some(v)) = (attr(tag, "name"), attr(tag, "valueReference")) {
+            let vr = v.parse().map_err(|_| format!("{n}: valueReference {v}"))?;
+            out.insert(n, vr);
+        }
+    }
+    Ok(out)
+}
 
 /// One case: its name, the canopy, and Real parameters set before initialization (with
 /// beta_user, use_beta is set too).
 struct Case {
     name: String,
     canopy: i32,
-    reals: Vec<(u32, f64)>,
+    reals: Vec<(&'static str, f64)>,
 }
 
-fn case(name: &str, canopy: i32, reals: &[(u32, f64)]) -> Case {
+fn case(name: &str, canopy: i32, reals: &[(&'static str, f64)]) -> Case {
     Case {
         name: name.into(),
         canopy,
@@ -73,17 +97,13 @@ fn canopies() -> impl Iterator<Item = Case> {
 fn cases() -> Vec<Case> {
     let mut out: Vec<Case> = canopies().collect();
     out.extend([
-        case("m = 0.01 kg", 1, &[(vr::m, 0.01)]),
-        case("m = 1e5 kg", 1, &[(vr::m, 1e5)]),
-        case("V0 = 1 m/s", 1, &[(vr::V0, 1.0)]),
-        case("V0 = 300 m/s", 1, &[(vr::V0, 300.0)]),
-        case("beta = 0.5", 5, &[(vr::beta_user, 0.5)]),
-        case("beta = 6", 9, &[(vr::beta_user, 6.0)]),
-        case(
-            "m = 1e5 kg, V0 = 300 m/s",
-            12,
-            &[(vr::m, 1e5), (vr::V0, 300.0)],
-        ),
+        case("m = 0.01 kg", 1, &[("m", 0.01)]),
+        case("m = 1e5 kg", 1, &[("m", 1e5)]),
+        case("V0 = 1 m/s", 1, &[("V0", 1.0)]),
+        case("V0 = 300 m/s", 1, &[("V0", 300.0)]),
+        case("beta = 0.5", 5, &[("beta_user", 0.5)]),
+        case("beta = 6", 9, &[("beta_user", 6.0)]),
+        case("m = 1e5 kg, V0 = 300 m/s", 12, &[("m", 1e5), ("V0", 300.0)]),
     ]);
     out
 }
@@ -92,43 +112,35 @@ fn cases() -> Vec<Case> {
 /// exponents of the reefed and of Doherr's canopies, and a pilot chute's (CDA)_i.
 fn force_cases() -> Vec<Case> {
     let mut out: Vec<Case> = canopies().collect();
-    let r = force::vr::m;
     out.extend([
-        case("m = 0.01 kg", 1, &[(r, 0.01)]),
-        case("m = 1e5 kg", 1, &[(r, 1e5)]),
-        case("V_s = 1 m/s", 3, &[(force::vr::V_s, 1.0)]),
-        case("beta = 0.5", 5, &[(force::vr::beta_user, 0.5)]),
-        case("beta = 6", 9, &[(force::vr::beta_user, 6.0)]),
-        case("CDA_i = 0.05 m2", 3, &[(force::vr::CDA_i, 0.05)]),
+        case("m = 0.01 kg", 1, &[("m", 0.01)]),
+        case("m = 1e5 kg", 1, &[("m", 1e5)]),
+        case("V_s = 1 m/s", 3, &[("V_s", 1.0)]),
+        case("beta = 0.5", 5, &[("beta_user", 0.5)]),
+        case("beta = 6", 9, &[("beta_user", 6.0)]),
+        case("CDA_i = 0.05 m2", 3, &[("CDA_i", 0.05)]),
     ]);
     out
 }
 
-/// An instance of `lib` with `case`'s parameters (`use_beta` is the Boolean that goes
-/// with `beta_user`), initialized; `before` sets what else the model needs first.
+/// An instance of `m` with `case`'s parameters (with `beta_user`, `use_beta` is set
+/// true), initialized; `before` sets what else the model needs first.
 fn start<'a>(
-    lib: &'a Library,
+    m: &Model<'a>,
     case: &Case,
-    (canopy, beta_user, use_beta): (u32, u32, u32),
     before: impl FnOnce(&mut Instance<'a>) -> Result<(), String>,
 ) -> Result<Instance<'a>, String> {
-    let mut f = lib.instantiate()?;
-    f.set_integer(&[canopy], &[case.canopy])?;
-    for (r, v) in &case.reals {
-        if *r == beta_user {
-            f.set_boolean(use_beta, true)?;
+    let mut f = m.lib.instantiate()?;
+    f.set_integer(&[m.vr("canopy")?], &[case.canopy])?;
+    for (name, v) in &case.reals {
+        if *name == "beta_user" {
+            f.set_boolean(m.vr("use_beta")?, true)?;
         }
-        f.set_real(&[*r], &[*v])?;
+        f.set_real(&[m.vr(name)?], &[*v])?;
     }
     before(&mut f)?;
     f.initialize(1e12)?;
     Ok(f)
-}
-
-fn start_parachute<'a>(lib: &'a Library, case: &Case) -> Result<Instance<'a>, String> {
-    start(lib, case, (vr::canopy, vr::beta_user, vr::use_beta), |_| {
-        Ok(())
-    })
 }
 
 /// The communication points of a case: 24 odd-sized steps through filling, then 150 to
@@ -142,9 +154,9 @@ fn grid(t_f: f64, t_steady: f64) -> Vec<f64> {
 }
 
 /// Every output of a Parachute case at every communication point.
-fn run(lib: &Library, case: &Case, points: &[f64]) -> Result<Vec<Vec<f64>>, String> {
-    let vrs = OUTPUTS.map(|o| o.1);
-    let mut f = start_parachute(lib, case)?;
+fn run(m: &Model<'_>, case: &Case, points: &[f64]) -> Result<Vec<Vec<f64>>, String> {
+    let vrs = m.vrs(&OUTPUTS)?;
+    let mut f = start(m, case, |_| Ok(()))?;
     let mut t = 0.0;
     let mut rows = Vec::new();
     for &te in points {
@@ -166,16 +178,11 @@ fn force_v(t: f64) -> [f64; 3] {
 /// Every output of a ParachuteForce case along the input path: deployed at 0.5 s, then
 /// held inputs over 800 steps of 0.0123 s (about 10 s: filling, its peaks, the inflated
 /// canopy), the density falling from 1.225 to 1.1 kg/m3.
-fn run_force(lib: &Library, case: &Case) -> Result<Vec<Vec<f64>>, String> {
-    let ids = (force::vr::canopy, force::vr::beta_user, force::vr::use_beta);
-    let mut f = start(lib, case, ids, |f| f.set_boolean(force::vr::deploy, false))?;
-    let vrs = FORCE_OUTPUTS.map(|o| o.1);
-    let inputs = [
-        force::vr::v_x,
-        force::vr::v_y,
-        force::vr::v_z,
-        force::vr::rho,
-    ];
+fn run_force(m: &Model<'_>, case: &Case) -> Result<Vec<Vec<f64>>, String> {
+    let deploy = m.vr("deploy")?;
+    let mut f = start(m, case, |f| f.set_boolean(deploy, false))?;
+    let vrs = m.vrs(&FORCE_OUTPUTS)?;
+    let inputs = m.vrs(&["v_x", "v_y", "v_z", "rho"])?;
     let h = 0.0123;
     let mut rows = Vec::new();
     for k in 0..800 {
@@ -183,7 +190,7 @@ fn run_force(lib: &Library, case: &Case) -> Result<Vec<Vec<f64>>, String> {
         let [v_x, v_y, v_z] = force_v(t);
         f.set_real(&inputs, &[v_x, v_y, v_z, 1.225 - 0.0125 * t])?;
         if t >= 0.5 {
-            f.set_boolean(force::vr::deploy, true)?;
+            f.set_boolean(deploy, true)?;
         }
         f.do_step(t, h)?;
         let mut row = vec![0.0; vrs.len()];
@@ -206,7 +213,7 @@ fn rel(a: f64, b: f64, scale: f64) -> f64 {
 /// F_max/(m·g) - 1 are differences that pass through zero (at the steady descent, for a
 /// shock of 1 g): their change is relative to the larger of their two terms.
 fn scale(k: usize, b: f64) -> f64 {
-    match OUTPUTS[k].0 {
+    match OUTPUTS[k] {
         "a" => b.abs().max((b - G).abs()),
         "a_max_g" => b.abs().max((b + 1.0).abs()),
         _ => b.abs(),
@@ -216,7 +223,7 @@ fn scale(k: usize, b: f64) -> f64 {
 /// The scale of ParachuteForce's output `k` in `row`: F's components pass through zero
 /// with the velocity's, so their change is relative to the force's magnitude F_D.
 fn force_scale(k: usize, row: &[f64]) -> f64 {
-    match FORCE_OUTPUTS[k].0 {
+    match FORCE_OUTPUTS[k] {
         "F_x" | "F_y" | "F_z" => row[0].abs(),
         _ => row[k].abs(),
     }
@@ -229,9 +236,9 @@ struct Worst {
 }
 
 impl Worst {
-    fn new(outputs: &[(&'static str, u32)]) -> Worst {
+    fn new(outputs: &[&'static str]) -> Worst {
         Worst {
-            names: outputs.iter().map(|o| o.0).collect(),
+            names: outputs.to_vec(),
             worst: vec![(0.0, String::new()); outputs.len()],
         }
     }
@@ -324,12 +331,12 @@ fn build_head() -> Result<[PathBuf; 2], String> {
 }
 
 /// Parachute: every case on the grid of its own filling time and steady instant.
-fn compare_parachute(base: &Library, head: &Library, rev: &str) -> Result<f64, String> {
+fn compare_parachute(base: &Model<'_>, head: &Model<'_>, rev: &str) -> Result<f64, String> {
     let mut w = Worst::new(&OUTPUTS);
     for case in cases() {
-        let mut f = start_parachute(base, &case)?;
+        let mut f = start(base, &case, |_| Ok(()))?;
         let mut tv = [0.0; 2];
-        f.get_real(&[vr::t_f, vr::t_steady], &mut tv)?;
+        f.get_real(&base.vrs(&["t_f", "t_steady"])?, &mut tv)?;
         drop(f);
         let points = grid(tv[0], tv[1]);
         let (a, b) = (run(head, &case, &points)?, run(base, &case, &points)?);
@@ -339,7 +346,7 @@ fn compare_parachute(base: &Library, head: &Library, rev: &str) -> Result<f64, S
 }
 
 /// ParachuteForce: every case along the same input path.
-fn compare_force(base: &Library, head: &Library, rev: &str) -> Result<f64, String> {
+fn compare_force(base: &Model<'_>, head: &Model<'_>, rev: &str) -> Result<f64, String> {
     let mut w = Worst::new(&FORCE_OUTPUTS);
     for case in force_cases() {
         let (a, b) = (run_force(head, &case)?, run_force(base, &case)?);
@@ -351,10 +358,39 @@ fn compare_force(base: &Library, head: &Library, rev: &str) -> Result<f64, Strin
 /// The task: compare the work tree's outputs with those of `rev`.
 pub fn run_task(rev: &str) -> Result<(), String> {
     let ([base_p, base_f], [head_p, head_f]) = (build_base(rev)?, build_head()?);
-    let max_p = compare_parachute(&Library::open(&base_p)?, &Library::open(&head_p)?, rev)?;
+    let base_xml = crate::target_dir().join("drift/src/modelDescription");
+    let head_xml = PathBuf::from("modelDescription");
+    // the XML of each model, under its name now and (Parachute) before it was renamed
+    let xml = |dir: &Path, id: &str| {
+        let mut files = vec![dir.join(format!("{id}.xml"))];
+        files.extend((id == "Parachute").then(|| dir.join("modelDescription.xml")));
+        value_references(&files)
+    };
+    let (lib_bp, lib_hp) = (Library::open(&base_p)?, Library::open(&head_p)?);
+    let base = Model {
+        lib: &lib_bp,
+        vrs: xml(&base_xml, "Parachute")?,
+    };
+    let head = Model {
+        lib: &lib_hp,
+        vrs: xml(&head_xml, "Parachute")?,
+    };
+    let max_p = compare_parachute(&base, &head, rev)?;
     println!();
-    let open_force = |so: &Path| Library::open_model(so, force::GUID);
-    let max_f = compare_force(&open_force(&base_f)?, &open_force(&head_f)?, rev)?;
+    let guid = parachute::parachute_force_description::GUID;
+    let (lib_bf, lib_hf) = (
+        Library::open_model(&base_f, guid)?,
+        Library::open_model(&head_f, guid)?,
+    );
+    let base = Model {
+        lib: &lib_bf,
+        vrs: xml(&base_xml, "ParachuteForce")?,
+    };
+    let head = Model {
+        lib: &lib_hf,
+        vrs: xml(&head_xml, "ParachuteForce")?,
+    };
+    let max_f = compare_force(&base, &head, rev)?;
     let max = max_p.max(max_f);
     if max <= BOUND {
         println!("\nlargest {max:.1e} <= {BOUND:e}");
