@@ -113,7 +113,7 @@ fn main() -> ExitCode {
             if flag("--require-win64") {
                 std::env::set_var("PARACHUTE_REQUIRE_WIN64", "1");
             }
-            fmu::build().map(|p| println!("wrote {}", p.display()))
+            fmu::written().map(|lines| lines.iter().for_each(|l| println!("{l}")))
         }
         Some("demo") => demo::run(),
         Some("test") => prereq::ensure().and_then(|()| {

@@ -9,7 +9,7 @@ use crate::{root, run};
 use parachute::fmi::vars::{Causality, VarInfo};
 use parachute::physics::{CanopyClass, CANOPIES};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use zip::write::SimpleFileOptions;
 
@@ -292,11 +292,21 @@ pub fn packaged_xml(src: &str, date: Option<&str>) -> Result<String, String> {
 /// Builds and packages every FMU (once per xtask run: the demo, report, bench and test
 /// tasks all ask for it); returns the path of Parachute.fmu.
 pub fn build() -> Result<PathBuf, String> {
-    static BUILT: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    built().map(|(path, _)| path)
+}
+
+/// What [`build`] wrote: one line per FMU (its path, FMI version, interfaces, platforms).
+pub fn written() -> Result<Vec<String>, String> {
+    built().map(|(_, lines)| lines)
+}
+
+fn built() -> Result<(PathBuf, Vec<String>), String> {
+    type Built = Result<(PathBuf, Vec<String>), String>;
+    static BUILT: std::sync::OnceLock<Built> = std::sync::OnceLock::new();
     BUILT.get_or_init(build_and_package).clone()
 }
 
-fn build_and_package() -> Result<PathBuf, String> {
+fn build_and_package() -> Result<(PathBuf, Vec<String>), String> {
     let cargo = crate::cargo();
     eprintln!("[fmu 1/3] linux64 release build");
     build_packages(&cargo, None)?;
@@ -304,12 +314,33 @@ fn build_and_package() -> Result<PathBuf, String> {
     let dlls = build_windows(&cargo)?;
     eprintln!("[fmu 3/3] packaging");
     let date = generation_date();
+    let mut lines = Vec::new();
     for (k, p) in PRODUCTS.iter().enumerate() {
         let dll = dlls.as_ref().map(|d| &d[k][..]);
-        package(p, Fmi::V2, date.as_deref(), dll)?;
-        package(p, Fmi::V3, date.as_deref(), dll)?;
+        lines.push(package(p, Fmi::V2, date.as_deref(), dll)?);
+        lines.push(package(p, Fmi::V3, date.as_deref(), dll)?);
     }
-    Ok(product("Parachute").path())
+    Ok((product("Parachute").path(), lines))
+}
+
+/// One line of what was written: the FMU's path, FMI version, interfaces and platforms.
+fn listing(p: &Product, v: Fmi, out: &Path, platforms: &[&str]) -> String {
+    let d = p.description;
+    let interfaces = [
+        (d.co_simulation, "Co-Simulation"),
+        (d.model_exchange, "Model Exchange"),
+    ];
+    let interfaces: Vec<&str> = interfaces.iter().filter(|i| i.0).map(|i| i.1).collect();
+    let version = match v {
+        Fmi::V2 => "2.0",
+        Fmi::V3 => "3.0",
+    };
+    format!(
+        "wrote {}: FMI {version}, {}, {}",
+        out.display(),
+        interfaces.join(" + "),
+        platforms.join(" + ")
+    )
 }
 
 /// The FMI 3.0 package's documentation/index.html: the model's, with what FMI 3.0 changes
@@ -352,7 +383,8 @@ enum Fmi {
 
 /// Writes one product's FMU of one FMI version (one binary serves both: it exports the
 /// fmi2 and the fmi3 functions).
-fn package(p: &Product, v: Fmi, date: Option<&str>, dll: Option<&[u8]>) -> Result<(), String> {
+/// Writes one FMU; returns its [`listing`] line.
+fn package(p: &Product, v: Fmi, date: Option<&str>, dll: Option<&[u8]>) -> Result<String, String> {
     let lib = p.linux_library();
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     let (src, out, [linux, windows]) = match v {
@@ -383,13 +415,15 @@ fn package(p: &Product, v: Fmi, date: Option<&str>, dll: Option<&[u8]>) -> Resul
         (format!("binaries/{linux}/{}.so", p.id), &binary),
         ("documentation/index.html".into(), doc.as_bytes()),
     ];
+    let mut platforms = vec![linux];
     if let Some(dll) = dll {
         entries.push((format!("binaries/{windows}/{}.dll", p.id), dll));
+        platforms.push(windows);
     }
     for (name, data) in entries {
         zip.start_file(name, opts).map_err(|e| e.to_string())?;
         zip.write_all(data).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
-    Ok(())
+    Ok(listing(p, v, &out, &platforms))
 }
