@@ -61,16 +61,19 @@ pub fn run() -> std::result::Result<(), String> {
     let path = fmu::build()?;
     let lib = Library::load(&path, &crate::target_dir().join("demo"))?;
     let rows: Vec<_> = paper::rows().into_iter().filter(|r| r.table == 2).collect();
+    // before the table: in a log that merges stdout and stderr, its line comes first
+    let mut progress = Progress::new("demo", rows.len());
     println!(
         "Table 2 (m = 100 kg, V0 = 100 m/s, V_s = 10 m/s, rho = 1.2 kg/m3, g = 9.81 m/s2, CD0 = middle of Table 1's range)"
     );
     println!(
-        "through {} (its linux64 binary), h = 0.01 s\n",
+        "through {} (its linux64 binary), h = 0.01 s; canopy: Table 1's number, the value of the FMU's canopy parameter\n",
         path.display()
     );
     println!(
-        "{:<22} {:>9} {:>9} {:>7} | {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} | {:>6} {:>6} | verdict",
+        "{:>6} {:<22} {:>9} {:>9} {:>7} | {:>7} {:>7} {:>7} | {:>7} {:>7} {:>7} | {:>6} {:>6} | verdict",
         "canopy",
+        "name",
         "x_s paper",
         "x_s FMU",
         "dev %",
@@ -85,7 +88,6 @@ pub fn run() -> std::result::Result<(), String> {
     );
     let mut csv = String::from("canopy_no,canopy,x_steady_paper_m,x_steady_fmu_m,t_f_paper_s,t_f_fmu_s,a_max_paper_g,a_max_fmu_g,t_O_paper_s,t_O_fmu_s,verdict\n");
     let (mut ok, mut outliers, mut bad) = (0, 0, 0);
-    let mut progress = Progress::new("demo", rows.len());
     for r in &rows {
         progress.step(&r.name);
         let f = run_case(&lib, r.canopy, r.m, r.V0, 0.01)?;
@@ -102,8 +104,8 @@ pub fn run() -> std::result::Result<(), String> {
         }
         progress.clear();
         println!(
-            "{:<22} {:>9.2} {:>9.2} {:>+7.2} | {:>7.3} {:>7.3} {:>+7.2} | {:>7.2} {:>7.2} {:>+7.2} | {:>6.3} {:>6.3} | {v}",
-            r.name, r.x_steady, f.x_steady, 100.0 * dx, r.t_f, f.t_f, 100.0 * dt, r.a_max_g, f.a_max_g, 100.0 * da, r.t_O, f.t_O
+            "{:>6} {:<22} {:>9.2} {:>9.2} {:>+7.2} | {:>7.3} {:>7.3} {:>+7.2} | {:>7.2} {:>7.2} {:>+7.2} | {:>6.3} {:>6.3} | {v}",
+            r.canopy, r.name, r.x_steady, f.x_steady, 100.0 * dx, r.t_f, f.t_f, 100.0 * dt, r.a_max_g, f.a_max_g, 100.0 * da, r.t_O, f.t_O
         );
         writeln!(
             csv,
