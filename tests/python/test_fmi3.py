@@ -365,9 +365,12 @@ def test_the_readmes_fmi3_examples_run(fmu3, force_fmu3, monkeypatch, capsys):
         code = code.replace("target/fmu/3.0/ParachuteForce.fmu", force_fmu3)
         exec(compile(code, "README.md", "exec"), {})
     printed = capsys.readouterr().out.splitlines()
+    assert not [line for line in printed if "Warning" in line], printed
     events = eval(printed[1])
     assert len(events) == 3 and all(0 < t < 10 for t in events), printed
     assert float(printed[0].split()[0]) > 0, "F_max of the first example"
+    F_z, F_max = eval(printed[2])
+    assert F_z < 0 < F_max and abs(F_z) <= F_max, printed
 
 
 def test_the_fmi3_documentation_says_what_fmi3_changes(pair):
