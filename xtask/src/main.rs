@@ -116,6 +116,7 @@ fn main() -> ExitCode {
             fmu::written().map(|lines| lines.iter().for_each(|l| println!("{l}")))
         }
         Some("demo") => demo::run(),
+        Some("prereqs") => prereq::list(),
         Some("test") => prereq::ensure().and_then(|()| {
             // the whole suite ships the Windows binary and tests it
             std::env::set_var("PARACHUTE_REQUIRE_WIN64", "1");
@@ -129,7 +130,7 @@ fn main() -> ExitCode {
             None => Err("usage: cargo xtask drift REV".into()),
         },
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] | demo | test | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB] | drift REV>"
+            "usage: cargo xtask <fmu [--require-win64] | demo | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB] | drift REV>"
                 .into(),
         ),
     };
