@@ -13,6 +13,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use zip::write::SimpleFileOptions;
 
+mod variables;
+
 /// One FMU the project builds: one per `modelDescription/<id>.xml` (`parachute::with_models!`),
 /// each found by convention: its binary is the cdylib of `fmus/<snake id>/` (package
 /// `<snake id>-fmu`, with `-` for `_`), its documentation the template
@@ -105,27 +107,8 @@ fn esc(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-fn rows(vars: &[&VarInfo]) -> String {
-    vars.iter()
-        .map(|v| {
-            format!(
-                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                esc(v.name),
-                esc(v.unit),
-                esc(v.start),
-                v.vr,
-                esc(v.description)
-            )
-        })
-        .collect()
-}
-
-/// The header row of a variable table.
-const HEAD: &str =
-    "<tr><th>name</th><th>unit</th><th>start</th><th>value reference</th><th>description</th></tr>";
-
 /// The variables of causality `c`.
-fn variables(table: &'static [VarInfo], c: Causality) -> Vec<&'static VarInfo> {
+fn of_causality(table: &'static [VarInfo], c: Causality) -> Vec<&'static VarInfo> {
     table.iter().filter(|v| v.causality == c).collect()
 }
 
@@ -155,9 +138,9 @@ fn canopy_rows() -> String {
 /// documentation/index.html: the product's template with the variable tables (from the XML
 /// via the generated table) and Table 1 (from the physics crate) filled in.
 pub fn documentation(p: &Product) -> String {
-    let group = |c: Causality| rows(&variables(p.description.variables, c));
+    let group = |c: Causality| variables::html_rows(&of_causality(p.description.variables, c));
     p.documentation
-        .replace("{head}", HEAD)
+        .replace("{head}", variables::HTML_HEAD)
         .replace("{inputs}", &group(Causality::Input))
         .replace("{parameters}", &group(Causality::Parameter))
         .replace("{calculated}", &group(Causality::CalculatedParameter))
@@ -313,6 +296,7 @@ fn build_and_package() -> Result<(PathBuf, Vec<String>), String> {
     eprintln!("[fmu 2/3] win64 release build ({WINDOWS_TARGET})");
     let dlls = build_windows(&cargo)?;
     eprintln!("[fmu 3/3] packaging");
+    variables::write()?;
     let date = generation_date();
     let mut lines = Vec::new();
     for (k, p) in PRODUCTS.iter().enumerate() {
