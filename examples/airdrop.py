@@ -6,8 +6,12 @@ x along the flight path; still air, so the air-relative velocity is the vehicle'
     python examples/airdrop.py [--h 0.001] [--delay 1.0] [--out target/airdrop]
 
 Writes airdrop.csv (t, x, altitude, v_x, v_z, the canopy's air-relative velocity, F_x, F_z,
-F_D, g-load, phase) and airdrop.png
-(the trajectory, the force and the g-load) and prints the landing point and speed.
+F_D, the drag over weight F_D/(m·g), phase) and airdrop.png (the trajectory, the force and
+the drag over weight) and prints the landing point and speed.
+
+A drone drop is slow: the lines stretch at about 26 m/s, below the 46 to 152 m/s Eq. 2 (the
+filling time) is validated for. The FMU says so (a warning in logStatusWarning,
+in_validity_range = false) and computes Eq. 2 extrapolated; the example prints it.
 """
 
 import argparse
@@ -24,8 +28,8 @@ ctypes.CDLL(os.path.join(sys.prefix, "lib", "libtbb.so.12"), mode=ctypes.RTLD_GL
 from ecospy import EcosSimulation, EcosSimulationStructure  # noqa: E402
 
 # va: the air-relative velocity the canopy was given for its last step
-COLUMNS = ["t", "x", "altitude", "v_x", "v_z", "va_x", "va_z", "F_x", "F_z", "F_D", "g_load",
-           "phase"]
+COLUMNS = ["t", "x", "altitude", "v_x", "v_z", "va_x", "va_z", "F_x", "F_z", "F_D", "drag_over_weight",
+           "phase", "in_validity_range"]
 
 
 def point_mass():
@@ -59,7 +63,8 @@ def drop(force_fmu, vehicle_fmu, h=1e-3, delay=1.0, altitude=120.0, speed=25.0, 
         F_D = get("chute::F_D")
         rows.append([t, get("body::x"), altitude - get("body::z"), get("body::v_x"),
                      get("body::v_z"), get("chute::v_x"), get("chute::v_z"), get("chute::F_x"),
-                     get("chute::F_z"), F_D, F_D / (m * g), sim.get_integer("chute::phase")])
+                     get("chute::F_z"), F_D, F_D / (m * g), sim.get_integer("chute::phase"),
+                     int(sim.get_bool("chute::in_validity_range"))])
         if progress and len(rows) % 2000 == 0:
             progress(t, rows[-1][2])
         if rows[-1][2] <= 0.0:
@@ -86,8 +91,8 @@ def plot(rows, path):
     ax[0].set_aspect("equal", adjustable="datalim")
     ax[1].plot(col["t"], col["F_D"])
     ax[1].set(xlabel="t [s]", ylabel="F_D [N]", title="drag force")
-    ax[2].plot(col["t"], col["g_load"])
-    ax[2].set(xlabel="t [s]", ylabel="F_D/(m g) [1]", title="g-load")
+    ax[2].plot(col["t"], col["drag_over_weight"])
+    ax[2].set(xlabel="t [s]", ylabel="F_D/(m g) [1]", title="drag over weight")
     for a in ax:
         a.grid(True)
     fig.tight_layout()
@@ -116,6 +121,9 @@ def main():
     F_D = COLUMNS.index("F_D")
     print(f"landed at t = {last[0]:.2f} s, x = {last[1]:.1f} m, vertical speed {last[4]:.2f} m/s; "
           f"peak force {max(r[F_D] for r in rows):.0f} N; wrote {out}/airdrop.csv and airdrop.png")
+    if not last[COLUMNS.index("in_validity_range")]:
+        print("the line stretch was outside the 46 to 152 m/s Eq. 2 is validated for "
+              "(in_validity_range = false): the filling time is Eq. 2 extrapolated")
 
 
 if __name__ == "__main__":

@@ -248,6 +248,10 @@
     <ScalarVariable name="z_steady" valueReference="41" causality="local" variability="continuous" initial="calculated" description="Event indicator 2 (Model Exchange): the steady criterion SF - 1 - |V/V_t - 1| from t_f on (-1 before), whose rise through 0 is the steady instant; once steady, -1 or 1 (nothing left to find)">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="in_validity_range" valueReference="42" causality="output" variability="discrete" initial="calculated" description="true if the descent lies where Eq. 2 is validated: V0 from 46 to 152 m/s and the mass ratio R_m up to 10; if not, a warning in logStatusWarning at initialization says which, and the model computes the same">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -264,6 +268,7 @@
       <Unknown index="34" dependencies="" dependenciesKind=""/>
       <Unknown index="35" dependencies="" dependenciesKind=""/>
       <Unknown index="36" dependencies="" dependenciesKind=""/>
+      <Unknown index="42" dependencies="" dependenciesKind=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="37" dependencies="26" dependenciesKind="dependent"/>
@@ -291,6 +296,7 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="42"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -230,6 +230,10 @@
     <ScalarVariable name="t_O" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Instant at which F_max was reached, measured from line stretch; 0 while stowed">
       <Real unit="s"/>
     </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="in_validity_range" valueReference="37" causality="output" variability="discrete" initial="calculated" description="true unless the canopy left the range Eq. 2 is validated for: a line stretch at an airspeed outside 46 to 152 m/s, or a design mass ratio rho_s*(CDA)0^1.5/m above 10; a warning in logStatusWarning says which when it happens (at initialization, at line stretch), and the model computes the same">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -247,6 +251,7 @@
       <Unknown index="34" dependencies="22 23 24 26" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="35" dependencies="22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="36" dependencies="22 23 24 25" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="17"/>
@@ -264,6 +269,7 @@
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
+      <Unknown index="37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -16,6 +16,7 @@ use crate::parachute_description::{vr, Params, Value, DESCRIPTION};
 use crate::physics::derivatives::{partials, shock_indicator, time_derivs, At, Known, TimeDerivs};
 use crate::physics::params::{non_negative, positive, steady_factor, ParamError};
 use crate::physics::trajectory::DEFAULT_RTOL;
+use crate::physics::validity;
 use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process (tests,
@@ -170,25 +171,54 @@ fn indicators_on(tr: &Trajectory, s: &Sample) -> [f64; 2] {
 
 /// The texts of the events both interfaces report (logEvents).
 mod event_text {
-    use crate::fmi::model::EventSink;
+    use crate::fmi::model::{EventSink, Report};
+    use crate::physics::validity::{mass_ratio_in_range, speed_in_range, R_M_MAX, V_MAX, V_MIN};
+    use crate::physics::Parachute;
+
+    /// Warnings for what of `p` lies outside Eq. 2's validated range (logStatusWarning).
+    pub fn validity(events: EventSink<'_>, p: &Parachute) {
+        if !speed_in_range(p.V0) {
+            events(Report::Warning, format_args!(
+                "line stretch at V0 = {} m/s, outside the {V_MIN} to {V_MAX} m/s Eq. 2 (the filling time) is validated for: the results extrapolate it",
+                p.V0
+            ));
+        }
+        if !mass_ratio_in_range(p.R_m) {
+            events(Report::Warning, format_args!(
+                "mass ratio R_m = {} above the {R_M_MAX} Eq. 2 is stated for: the results extrapolate it",
+                p.R_m
+            ));
+        }
+    }
 
     pub fn peak(events: EventSink<'_>, F_D: f64, t: f64) {
-        events(format_args!(
-            "drag force peak F_D = {F_D} N at t = {t} s after line stretch"
-        ));
+        events(
+            Report::Event,
+            format_args!("drag force peak F_D = {F_D} N at t = {t} s after line stretch"),
+        );
     }
 
     pub fn filled(events: EventSink<'_>, t_f: f64) {
-        events(format_args!(
-            "canopy filled at t_f = {t_f} s after line stretch"
-        ));
+        events(
+            Report::Event,
+            format_args!("canopy filled at t_f = {t_f} s after line stretch"),
+        );
     }
 
     pub fn steady(events: EventSink<'_>, t: f64, x: f64) {
-        events(format_args!(
-            "steady descent at t = {t} s after line stretch, steady distance x = {x} m"
-        ));
+        events(
+            Report::Event,
+            format_args!(
+                "steady descent at t = {t} s after line stretch, steady distance x = {x} m"
+            ),
+        );
     }
+}
+
+/// Whether the descent of `p` lies where Eq. 2 is validated (line-stretch velocity V0 and
+/// mass ratio R_m).
+fn in_validity_range(p: &Parachute) -> bool {
+    validity::speed_in_range(p.V0) && validity::mass_ratio_in_range(p.R_m)
 }
 
 /// The FMU's model: parameters, experiment and phase.
@@ -498,6 +528,7 @@ impl Model for ParachuteModel {
         match self.params.boolean(r) {
             Some(v) => Ok(v),
             None if r == vr::steady => Ok(self.point()?.steady),
+            None if r == vr::in_validity_range => Ok(in_validity_range(&self.parachute()?)),
             None => Err(Error::NoValue(VarType::Boolean, r)),
         }
     }
@@ -533,12 +564,17 @@ impl Model for ParachuteModel {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error> {
+    fn exit_initialization_mode(
+        &mut self,
+        interface: Interface,
+        events: EventSink<'_>,
+    ) -> Result<(), Error> {
         let start = self.start_time;
         self.phase = match interface {
             Interface::CoSimulation => Phase::Cs(Cs::new(self.take_trajectory()?, start, start)),
             Interface::ModelExchange => Phase::Me(Me::new(self.params.parachute()?, start)),
         };
+        event_text::validity(events, &self.parachute()?);
         Ok(())
     }
 

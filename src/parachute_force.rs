@@ -10,13 +10,13 @@
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
-    load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
+    load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange, Report,
 };
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_force_description::{lookup, start, vr, Params, Value, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch, Stage};
 use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError, Sizing};
-use crate::physics::Canopy;
+use crate::physics::{validity, Canopy};
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process. The
 /// FMU binary (fmus/parachute_force) exports the same functions under their C names.
@@ -182,17 +182,48 @@ fn no_value(r: u32) -> Error {
 }
 
 fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
-    events(format_args!(
-        "line stretch at t = {} s with airspeed {} m/s: filling time t_f = {} s",
-        ls.t_ls, ls.V, ls.t_f
-    ));
+    events(
+        Report::Event,
+        format_args!(
+            "line stretch at t = {} s with airspeed {} m/s: filling time t_f = {} s",
+            ls.t_ls, ls.V, ls.t_f
+        ),
+    );
+    if !validity::speed_in_range(ls.V) {
+        events(Report::Warning, format_args!(
+            "line stretch at t = {} s with airspeed {} m/s, outside the {} to {} m/s Eq. 2 (the filling time) is validated for: the results extrapolate it",
+            ls.t_ls, ls.V, validity::V_MIN, validity::V_MAX
+        ));
+    }
+}
+
+/// The design mass ratio R_m = rho_s·(CDA)0^1.5/m \[1\] of the canopy `s` sized for `p`.
+fn design_mass_ratio(p: &Params, s: &Sizing) -> f64 {
+    p.rho_s * s.CDA0.powf(1.5) / p.m
 }
 
 fn log_filled(events: EventSink<'_>, ls: &LineStretch) {
-    events(format_args!("canopy filled at t = {} s", ls.t_ls + ls.t_f));
+    events(
+        Report::Event,
+        format_args!("canopy filled at t = {} s", ls.t_ls + ls.t_f),
+    );
 }
 
 impl ParachuteForceModel {
+    /// Whether the canopy stays where Eq. 2 is validated: its design mass ratio, and the
+    /// airspeed of the line stretch it has had (none before it).
+    fn in_validity_range(&self) -> Result<bool, Error> {
+        let (sizing, ls) = match &self.running {
+            Some((_, el)) => (el.sizing, el.deployed),
+            None => (self.params.sizing()?, None),
+        };
+        let R_m = design_mass_ratio(&self.params, &sizing);
+        Ok(
+            validity::mass_ratio_in_range(R_m)
+                && ls.is_none_or(|ls| validity::speed_in_range(ls.V)),
+        )
+    }
+
     /// The values at the current time: the element as it stands, with a pending line
     /// stretch (deploy true, still stowed) applied in a copy in `slot`, not committed.
     #[inline]
@@ -212,7 +243,7 @@ impl ParachuteForceModel {
             Some((_, el)) => *el,
             None => ForceElement::new(self.params.sizing()?),
         };
-        Self::settle(&mut el, self.t, &self.drive, &mut |_| {})?;
+        Self::settle(&mut el, self.t, &self.drive, &mut |_, _| {})?;
         Ok(el)
     }
 
@@ -475,6 +506,7 @@ impl Model for ParachuteForceModel {
         match self.params.boolean(r) {
             Some(v) => Ok(v),
             None if r == vr::deploy => Ok(self.drive.deploy),
+            None if r == vr::in_validity_range => self.in_validity_range(),
             None => Err(Error::NoValue(VarType::Boolean, r)),
         }
     }
@@ -528,8 +560,20 @@ impl Model for ParachuteForceModel {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error> {
-        self.running = Some((interface, ForceElement::new(self.params.sizing()?)));
+    fn exit_initialization_mode(
+        &mut self,
+        interface: Interface,
+        events: EventSink<'_>,
+    ) -> Result<(), Error> {
+        let sizing = self.params.sizing()?;
+        let R_m = design_mass_ratio(&self.params, &sizing);
+        if !validity::mass_ratio_in_range(R_m) {
+            events(Report::Warning, format_args!(
+                "design mass ratio rho_s*(CDA)0^1.5/m = {R_m} above the {} Eq. 2 is stated for: the results extrapolate it",
+                validity::R_M_MAX
+            ));
+        }
+        self.running = Some((interface, ForceElement::new(sizing)));
         Ok(())
     }
 

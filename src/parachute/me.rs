@@ -138,7 +138,7 @@ impl Me {
 }
 
 /// Whether every output at velocity `V` \[m/s\] is finite whatever the drag area: the drag
-/// force of the full canopy (Eq. 4), the acceleration (Eq. 5), the g-load and V·dV/dt (the
+/// force of the full canopy (Eq. 4), the acceleration (Eq. 5), a_max_g and V·dV/dt (the
 /// shock indicator's term).
 pub(super) fn velocity_in_range(p: &Parachute, V: f64) -> bool {
     let F = p.F_D(p.CDA0, V);

@@ -52,7 +52,7 @@ fn indicators_along_a_descent(set: &[(u32, f64)]) -> [f64; 2] {
             m.get_real(vr::z_steady).unwrap(),
         ]
     };
-    let sink = &mut |_: std::fmt::Arguments<'_>| {};
+    let sink = &mut |_: crate::fmi::model::Report, _: std::fmt::Arguments<'_>| {};
     let model = |kind| {
         let mut m = ParachuteModel::new();
         for &(r, v) in set {
@@ -63,7 +63,7 @@ fn indicators_along_a_descent(set: &[(u32, f64)]) -> [f64; 2] {
         }
         m.setup_experiment(0.0, None).unwrap();
         let before = z(&mut m);
-        m.exit_initialization_mode(kind).unwrap();
+        m.exit_initialization_mode(kind, &mut |_, _| {}).unwrap();
         (m, before)
     };
     let (mut cs, before) = model(Interface::CoSimulation);
@@ -101,7 +101,7 @@ fn a_failed_descent_is_built_once_and_remembered() {
     assert!(matches!(&m.phase, Phase::Setup(Some(Err(e))) if *e == first));
     assert_eq!(m.get_real(vr::x).unwrap_err(), first);
     assert_eq!(
-        m.exit_initialization_mode(Interface::CoSimulation)
+        m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
             .unwrap_err(),
         first
     );
@@ -121,7 +121,7 @@ fn the_start_values_are_the_physics_defaults() {
 fn me_from(start: f64) -> ParachuteModel {
     let mut m = ParachuteModel::new();
     m.setup_experiment(start, None).unwrap();
-    m.exit_initialization_mode(Interface::ModelExchange)
+    m.exit_initialization_mode(Interface::ModelExchange, &mut |_, _| {})
         .unwrap();
     m
 }
@@ -133,7 +133,7 @@ fn visit(m: &mut ParachuteModel, tau: f64, y: [f64; 2]) -> ([f64; 2], [f64; 2]) 
     m.set_continuous_states(&y).unwrap();
     let (mut before, mut after) = ([0.0; 2], [0.0; 2]);
     m.event_indicators(&mut before).unwrap();
-    m.event_update(&mut |_| {}).unwrap();
+    m.event_update(&mut |_, _| {}).unwrap();
     m.event_indicators(&mut after).unwrap();
     (before, after)
 }
@@ -177,7 +177,8 @@ fn co_simulation_reads_agree_on_the_hot_path_and_the_general_one() {
     let mut m = ParachuteModel::new();
     m.set_integer(vr::canopy_no, 5).unwrap();
     assert_eq!(m.get_integer(vr::canopy_no), Ok(5));
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     let Phase::Cs(cs) = &m.phase else {
         unreachable!()
     };
@@ -186,7 +187,7 @@ fn co_simulation_reads_agree_on_the_hot_path_and_the_general_one() {
     let hot = [vr::CDA, vr::V, vr::x, vr::F_D, vr::a, vr::V];
     for t in [0.0, 0.5 * t_steady, 2.0 * t_steady] {
         if t > 0.0 {
-            m.do_step(t, &mut |_| {}).unwrap();
+            m.do_step(t, &mut |_, _| {}).unwrap();
         }
         let mut values = [0.0; 6];
         assert!(m.cached_reals(&hot, &mut values));
@@ -221,7 +222,7 @@ fn a_descent_that_is_not_finite_is_named_with_its_time_and_values() {
 fn only_a_co_simulation_instance_keeps_values_ready() {
     let mut m = ParachuteModel::new();
     assert!(!m.cached_reals(&[vr::V], &mut [0.0]));
-    m.exit_initialization_mode(Interface::ModelExchange)
+    m.exit_initialization_mode(Interface::ModelExchange, &mut |_, _| {})
         .unwrap();
     assert!(!m.cached_reals(&[vr::V], &mut [0.0]));
     // what a co-simulation instance keeps ready are Reals of the model
@@ -236,7 +237,8 @@ fn only_a_co_simulation_instance_keeps_values_ready() {
 #[test]
 fn model_exchange_functions_refuse_a_co_simulation_instance() {
     let mut m = ParachuteModel::new();
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     assert_eq!(m.set_time(1.0), Err(Error::Phase("not in Model Exchange")));
     assert_eq!(m.event_indicators(&mut [0.0; 2]), Err(not_me()));
 }
@@ -260,7 +262,8 @@ fn co_simulation_reports_each_event_once_in_the_step_that_contains_it() {
     for start in [0.0, 64.0] {
         let mut m = ParachuteModel::new();
         m.setup_experiment(start, None).unwrap();
-        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+        m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+            .unwrap();
         let (t_f, t_steady, peaks) = events_of(&m);
         assert!(!peaks.is_empty());
         // steps that end exactly at t_f and at t_steady, and steps that start there
@@ -268,7 +271,7 @@ fn co_simulation_reports_each_event_once_in_the_step_that_contains_it() {
         let mut t0 = start;
         for t1 in ends.map(|tau| start + tau) {
             let mut said = Vec::new();
-            m.do_step(t1, &mut |a| said.push(a.to_string())).unwrap();
+            m.do_step(t1, &mut |_, a| said.push(a.to_string())).unwrap();
             // the instants since line stretch that the step covers
             let inside = |tau: f64| t0 - start < tau && tau <= t1 - start;
             let count = |what: &str| said.iter().filter(|s| s.contains(what)).count();
@@ -284,11 +287,12 @@ fn co_simulation_reports_each_event_once_in_the_step_that_contains_it() {
 /// Over 200 steps of filling: how often dF_D/dt > 0 was seen below the running maximum
 /// and at it, asserting dF_max/dt is 0 in the first case and dF_D/dt in the second.
 fn shock_slopes(mut m: ParachuteModel) -> (usize, usize) {
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     let (t_f, _, _) = events_of(&m);
     let (mut below, mut at) = (0, 0);
     for k in 1..=200 {
-        m.do_step(k as f64 * t_f / 200.0, &mut |_| {}).unwrap();
+        m.do_step(k as f64 * t_f / 200.0, &mut |_, _| {}).unwrap();
         let dF_D = m.output_derivative(vr::F_D, 1).unwrap();
         let dF_max = m.output_derivative(vr::F_max, 1).unwrap();
         let (F_D, F_max) = (m.get_real(vr::F_D).unwrap(), m.get_real(vr::F_max).unwrap());
@@ -330,7 +334,8 @@ fn output_derivatives_are_the_outputs_differentiated() {
         vr::a_max_g,
     ];
     let mut m = ParachuteModel::new();
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     let (t_f, _, _) = events_of(&m);
     // central differences with h = 1e-4 t_f: the descent changes on a time scale of about
     // t_f/10, so their truncation errors are about (h/(t_f/10))^2 = 1e-6 of the scale
@@ -339,12 +344,12 @@ fn output_derivatives_are_the_outputs_differentiated() {
     let read = |m: &mut ParachuteModel| OUTPUTS.map(|r| m.get_real(r).unwrap());
     // while filling, F_D rising through new maxima and falling after its peak, and after
     for t in [0.05 * t_f, 0.5 * t_f, 2.0 * t_f] {
-        m.do_step(t - h, &mut |_| {}).unwrap();
+        m.do_step(t - h, &mut |_, _| {}).unwrap();
         let before = read(&mut m);
-        m.do_step(t, &mut |_| {}).unwrap();
+        m.do_step(t, &mut |_, _| {}).unwrap();
         let now = read(&mut m);
         let d = [1, 2].map(|k| OUTPUTS.map(|r| m.output_derivative(r, k).unwrap()));
-        m.do_step(t + h, &mut |_| {}).unwrap();
+        m.do_step(t + h, &mut |_, _| {}).unwrap();
         let after = read(&mut m);
         for i in 0..OUTPUTS.len() {
             let fd = [
@@ -386,7 +391,7 @@ fn a_completed_integrator_step_takes_its_point_into_the_opening_shock() {
         m.get_real(vr::F_D).unwrap()
     };
     let F_A = at(&mut m, 0.5 * t_f, 100.0);
-    assert_eq!(m.completed_integrator_step(&mut |_| {}), Ok(false));
+    assert_eq!(m.completed_integrator_step(&mut |_, _| {}), Ok(false));
     // a later point with less drag (1.2 times the drag area, a quarter of V^2)
     let F_B = at(&mut m, 0.6 * t_f, 50.0);
     assert!(F_B < F_A);
@@ -398,7 +403,8 @@ fn a_completed_integrator_step_takes_its_point_into_the_opening_shock() {
 fn inputs_cannot_be_interpolated() {
     // canInterpolateInputs="false": the layer's default answer
     let mut m = ParachuteModel::new();
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     assert!(m.set_input_derivative(vr::m, 1, 1.0).is_err());
 }
 

@@ -24,13 +24,14 @@ fn at(t_ls: Option<f64>, t: f64, v: [f64; 3], rho: f64) -> super::ParachuteForce
     use crate::parachute_force_description::vr;
     let mut m = super::ParachuteForceModel::new();
     m.set_boolean(vr::deploy, t_ls == Some(0.0)).unwrap();
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     for (r, x) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(v) {
         m.set_real(r, x).unwrap();
     }
     m.set_real(vr::rho, rho).unwrap();
     if t > m.time() {
-        m.do_step(t, &mut |_| {}).unwrap();
+        m.do_step(t, &mut |_, _| {}).unwrap();
     }
     if t_ls.is_some_and(|t| t > 0.0) {
         m.set_boolean(vr::deploy, true).unwrap();
@@ -75,7 +76,7 @@ fn output_derivatives_are_the_outputs_rates() {
         let start = m.clone();
         let later = |u: u32, h: f64| {
             let mut n = start.clone();
-            n.do_step(t + h, &mut |_| {}).unwrap();
+            n.do_step(t + h, &mut |_, _| {}).unwrap();
             n.get_real(u).unwrap()
         };
         for u in outputs {
@@ -192,25 +193,27 @@ fn line_stretch_and_the_end_of_filling_are_reported_as_events() {
     let mut m = super::ParachuteForceModel::new();
     m.setup_experiment(1.0, None).unwrap();
     m.set_boolean(vr::deploy, false).unwrap();
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     assert_eq!(m.time(), 1.0, "the experiment's start time");
     let mut seen = Vec::new();
-    m.do_step(1.5, &mut |a| seen.push(a.to_string())).unwrap();
+    m.do_step(1.5, &mut |_, a| seen.push(a.to_string()))
+        .unwrap();
     assert!(seen.is_empty(), "stowed: {seen:?}");
     m.set_boolean(vr::deploy, true).unwrap();
     let t_f = m.get_real(vr::t_f).unwrap();
-    m.do_step(1.5 + t_f / 2.0, &mut |a| seen.push(a.to_string()))
+    m.do_step(1.5 + t_f / 2.0, &mut |_, a| seen.push(a.to_string()))
         .unwrap();
     assert_eq!(seen.len(), 1, "{seen:?}");
     assert!(seen[0].starts_with("line stretch at t = 1.5 s with airspeed "));
     assert!(seen[0].ends_with(&format!(": filling time t_f = {t_f} s")));
     // a step that ends exactly at the end of filling reports it, the next one does not,
     // also when it follows its inputs along a slope (a held one is not followed at all)
-    m.do_step(1.5 + t_f, &mut |a| seen.push(a.to_string()))
+    m.do_step(1.5 + t_f, &mut |_, a| seen.push(a.to_string()))
         .unwrap();
     assert_eq!(seen[1..], [format!("canopy filled at t = {} s", 1.5 + t_f)]);
     m.set_input_derivative(vr::v_z, 1, -1.0).unwrap();
-    m.do_step(1.5 + 2.0 * t_f, &mut |a| seen.push(a.to_string()))
+    m.do_step(1.5 + 2.0 * t_f, &mut |_, a| seen.push(a.to_string()))
         .unwrap();
     assert_eq!(seen.len(), 2, "{seen:?}");
 }
@@ -235,11 +238,12 @@ fn one_value_read_alone_equals_the_batch_read() {
     // two code paths: the layer reads one value at a time when the time is asked for too
     use crate::fmi::model::{CoSimulation, Interface, Model};
     let mut m = super::ParachuteForceModel::new();
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     let t_f = m
         .get_real(crate::parachute_force_description::vr::t_f)
         .unwrap();
-    m.do_step(t_f / 3.0, &mut |_| {}).unwrap();
+    m.do_step(t_f / 3.0, &mut |_, _| {}).unwrap();
     let reals: Vec<u32> = VARIABLES
         .iter()
         .filter(|v| v.ty == VarType::Real)
@@ -285,7 +289,8 @@ fn the_outputs_are_read_without_the_lookup_once_the_element_runs() {
     // before initialization, and with a line stretch pending: the general way
     let mut m = super::ParachuteForceModel::new();
     assert!(!m.cached_reals(&hot, &mut values));
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     m.set_boolean(vr::deploy, true).unwrap();
     assert!(!m.cached_reals(&hot, &mut values));
     // while filling and inflated: every one, in any order, as get_real reads it
@@ -307,7 +312,8 @@ fn each_input_follows_its_own_derivative_over_a_step() {
     use crate::fmi::model::{CoSimulation, Interface, Model};
     use crate::parachute_force_description::vr;
     let mut m = super::ParachuteForceModel::new();
-    m.exit_initialization_mode(Interface::CoSimulation).unwrap();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
     let inputs = [vr::v_x, vr::v_y, vr::v_z, vr::rho];
     let before = inputs.map(|r| m.get_real(r).unwrap());
     // slopes that are exact in binary, over a step of 0.25 s
@@ -315,12 +321,12 @@ fn each_input_follows_its_own_derivative_over_a_step() {
     for (r, s) in inputs.iter().zip(slopes) {
         m.set_input_derivative(*r, 1, s).unwrap();
     }
-    m.do_step(0.25, &mut |_| {}).unwrap();
+    m.do_step(0.25, &mut |_, _| {}).unwrap();
     for ((r, b), s) in inputs.iter().zip(before).zip(slopes) {
         assert_eq!(m.get_real(*r), Ok(b + 0.25 * s), "vr {r}");
     }
     // the derivatives held for that step only
-    m.do_step(0.5, &mut |_| {}).unwrap();
+    m.do_step(0.5, &mut |_, _| {}).unwrap();
     for ((r, b), s) in inputs.iter().zip(before).zip(slopes) {
         assert_eq!(m.get_real(*r), Ok(b + 0.25 * s), "vr {r}");
     }
@@ -335,13 +341,14 @@ fn after_filling_a_slope_of_any_one_input_is_followed() {
     use crate::parachute_force_description::vr;
     for r in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
         let mut m = super::ParachuteForceModel::new();
-        m.exit_initialization_mode(Interface::CoSimulation).unwrap();
-        m.do_step(10.0, &mut |_| {}).unwrap();
+        m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+            .unwrap();
+        m.do_step(10.0, &mut |_, _| {}).unwrap();
         assert_eq!(m.get_integer(vr::phase), Ok(2), "inflated");
         let before = m.get_real(r).unwrap();
         // exact in binary over a step of 0.25 s
         m.set_input_derivative(r, 1, -0.5).unwrap();
-        m.do_step(10.25, &mut |_| {}).unwrap();
+        m.do_step(10.25, &mut |_, _| {}).unwrap();
         assert_eq!(m.get_real(r), Ok(before - 0.125), "vr {r}");
     }
 }

@@ -149,7 +149,7 @@ fn declared_dependencies_are_the_sparsity_of_the_jacobian() {
         (3.0, 11.0, 75.0),
     ];
     let states: Vec<u32> = STATES.iter().map(|s| s.0).collect();
-    assert_eq!(DEPENDENCIES.len(), 13, "11 outputs and 2 derivatives");
+    assert_eq!(DEPENDENCIES.len(), 14, "12 outputs and 2 derivatives");
     for (unknown, knowns, kinds) in DEPENDENCIES {
         if lookup(VarType::Real, *unknown).is_none() {
             assert!(

@@ -166,10 +166,10 @@ fn outputs(f: &mut Fmu) -> Vec<(u32, f64)> {
     DEPENDENCIES
         .iter()
         .map(|(o, _, _)| {
-            let v = if *o == vr::phase {
-                f.get_integer(*o) as f64
-            } else {
-                f.get_real(*o)
+            let v = match *o {
+                vr::phase => f.get_integer(*o) as f64,
+                vr::in_validity_range => f64::from(u8::from(f.get_boolean(*o))),
+                _ => f.get_real(*o),
             };
             (*o, v)
         })

@@ -29,4 +29,5 @@ mod reference;
 mod signatures;
 mod state_fuzz;
 mod threads;
+mod validity;
 mod windows;

@@ -47,6 +47,6 @@ def point_mass(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def load_cell(tmp_path_factory):
-    """LoadCell.fmu, a second FMU with a Real input F (a payload load cell and g-load
+    """LoadCell.fmu, a second FMU with a Real input F (a payload load cell and drag-over-weight
     monitor), built from tests/python/fmus/LoadCell.py by pythonfmu."""
     return pythonfmu_build(tmp_path_factory, "LoadCell")

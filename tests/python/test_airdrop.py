@@ -69,3 +69,11 @@ def test_the_script_writes_the_csv_and_the_png(force_fmu, tmp_path):
     assert table[0] == airdrop.COLUMNS and len(table) > 1000
     png = (tmp_path / "airdrop.png").read_bytes()
     assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
+
+
+def test_the_slow_line_stretch_is_flagged_outside_eq_2s_range(rows):
+    # a drone drop at 25 m/s: the lines stretch far below Eq. 2's 46 m/s
+    flags = col(rows, "in_validity_range")
+    phase = col(rows, "phase")
+    assert all(f == 1 for f, p in zip(flags, phase) if p == 0), "in range while stowed"
+    assert flags[-1] == 0, "flagged from line stretch on"

@@ -94,7 +94,7 @@ def test_canopy_no_in_ecos_changes_the_canopy(fmu_path):
 
 def test_parachute_drives_a_load_cell_fmu(fmu_path, load_cell):
     """Two FMUs: chute::F_D -> cell::F. The load cell echoes the force it saw in its last
-    doStep (F_seen, at t_seen) and computes its g-load n = F/(m*g)."""
+    doStep (F_seen, at t_seen) and computes the drag over weight n = F/(m*g)."""
     h, stop, m, g = 0.02, 8.0, 150.0, 9.81
     ss = EcosSimulationStructure()
     ss.add_model("chute", fmu_path)

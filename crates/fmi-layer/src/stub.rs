@@ -81,7 +81,11 @@ macro_rules! stub {
                 self.t = start_time;
                 Ok(())
             }
-            fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error> {
+            fn exit_initialization_mode(
+                &mut self,
+                interface: Interface,
+                _: EventSink<'_>,
+            ) -> Result<(), Error> {
                 self.initialized = Some(interface);
                 Ok(())
             }

@@ -8,6 +8,7 @@
 //! - [`force`]: the canopy as a force element on a vehicle (ParachuteForce).
 //! - [`derivatives`]: analytic time and parameter derivatives (output and directional
 //!   derivatives, event indicators).
+//! - [`validity`]: where Eq. 2 is validated (line-stretch velocity, mass ratio).
 #![forbid(unsafe_code)]
 // Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).
 #![allow(non_snake_case)]
@@ -19,6 +20,7 @@ pub mod dopri;
 pub mod force;
 pub mod params;
 pub mod trajectory;
+pub mod validity;
 
 pub use canopy::{Canopy, CanopyClass, CANOPIES};
 pub use params::{Inputs, Parachute, ParamError};

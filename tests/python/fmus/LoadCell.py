@@ -2,14 +2,14 @@ from pythonfmu import Fmi2Causality, Fmi2Initial, Fmi2Slave, Fmi2Variability, In
 
 
 class LoadCell(Fmi2Slave):
-    """A payload load cell and g-load monitor: reads the riser force F [N].
+    """A payload load cell and drag-over-weight monitor: reads the riser force F [N].
 
     The outputs are initial="exact" (their start values are the initial values): pythonfmu
     writes no ModelStructure/InitialUnknowns, which outputs with the default initial
     ("calculated") would need, and fmpy's validation would refuse the FMU."""
 
     author = "parachute tests"
-    description = "Payload load cell: g-load n = F/(m*g), peak force, step counter"
+    description = "Payload load cell: drag over weight n = F/(m*g), peak force, step counter"
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)

@@ -4,7 +4,9 @@
 //! version's C ABI turns pointers into the slices and strings this module takes.
 
 use super::bytes::{self, Reader, Writer};
-use super::model::{lookup, CoSimulation, Error, EventInfo, Interface, Model, ModelExchange};
+use super::model::{
+    lookup, CoSimulation, Error, EventInfo, Interface, Model, ModelExchange, Report,
+};
 use super::vars::{Causality, LogCategory, VarInfo, VarType};
 use std::fmt::{self, Debug};
 
@@ -287,7 +289,8 @@ impl<M: Model, V: Version> Instance<M, V> {
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        self.model.exit_initialization_mode(self.kind)?;
+        let kind = self.kind;
+        self.with_events(|model, sink| model.exit_initialization_mode(kind, sink))?;
         self.state = V::initialized(self.kind);
         self.me_floor = None;
         Ok(Done::Ok)
@@ -611,11 +614,18 @@ impl<M: Model, V: Version> Instance<M, V> {
         &mut self,
         f: impl FnOnce(&mut M, crate::fmi::model::EventSink<'_>) -> R,
     ) -> R {
-        let on = self.category_on(LogCategory::Events);
+        let on = [
+            self.category_on(LogCategory::Events),
+            self.category_on(LogCategory::StatusWarning),
+        ];
         let Instance { model, log, .. } = self;
-        let mut sink = |args: fmt::Arguments<'_>| {
-            if on {
-                log(Status::Ok, LogCategory::Events.name(), &args.to_string());
+        let mut sink = |report: Report, args: fmt::Arguments<'_>| {
+            let (status, category) = match report {
+                Report::Event => (Status::Ok, LogCategory::Events),
+                Report::Warning => (Status::Warning, LogCategory::StatusWarning),
+            };
+            if on[usize::from(report == Report::Warning)] {
+                log(status, category.name(), &args.to_string());
             }
         };
         f(model, &mut sink)

@@ -11,8 +11,18 @@ use super::bytes::{ReadError, Reader, Writer};
 use super::vars::{Description, VarType};
 use std::fmt;
 
-/// Something the model reports while it computes (only formatted if the category is on).
-pub type EventSink<'a> = &'a mut dyn FnMut(fmt::Arguments<'_>);
+/// What kind of thing a model reports through an [`EventSink`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Report {
+    /// An event it passed (logged with status OK in logEvents).
+    Event,
+    /// The computation goes on, but outside the range the model is validated for (logged
+    /// with status Warning in logStatusWarning; never an error).
+    Warning,
+}
+
+/// Something the model reports while it computes (only formatted if its category is on).
+pub type EventSink<'a> = &'a mut dyn FnMut(Report, fmt::Arguments<'_>);
 
 /// What an event update reports (FMI 2.0 fmi2EventInfo).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -123,8 +133,13 @@ pub trait Model: Clone + Sized + 'static {
     /// The experiment: start time and, if given, the relative tolerance.
     fn setup_experiment(&mut self, start_time: f64, tolerance: Option<f64>) -> Result<(), Error>;
     /// End of initialization: the parameters are final; compute what depends on them for
-    /// the interface the instance runs as.
-    fn exit_initialization_mode(&mut self, interface: Interface) -> Result<(), Error>;
+    /// the interface the instance runs as (and report, for example, parameters outside
+    /// the model's validated range).
+    fn exit_initialization_mode(
+        &mut self,
+        interface: Interface,
+        events: EventSink<'_>,
+    ) -> Result<(), Error>;
     /// Current time \[s\].
     fn time(&self) -> f64;
     /// The interface initialization was completed for, or None before that.
