@@ -3,7 +3,9 @@ speed, its parachute deployed after a delay, simulated in Ecos with ParachuteFor
 on a 3-DoF point mass (tests/python/fmus/PointMass.py, built here by pythonfmu; z downwards,
 x along the flight path; still air, so the air-relative velocity is the vehicle's).
 
+    cargo xtask examples                     # installs examples/requirements.txt, runs both examples
     python examples/airdrop.py [--h 0.001] [--delay 1.0] [--out target/airdrop]
+                                             # with those packages (see the README's Examples)
 
 Writes airdrop.csv (t, x, altitude, v_x, v_z, the canopy's air-relative velocity, F_x, F_z,
 F_D, the drag over weight F_D/(m·g), phase) and airdrop.png (the trajectory, the force and

@@ -28,6 +28,7 @@ mod bench;
 mod cross_check;
 mod demo;
 mod drift;
+mod examples;
 mod fmu;
 mod host;
 mod mutants;
@@ -117,6 +118,7 @@ fn main() -> ExitCode {
         }
         Some("demo") => demo::run(),
         Some("prereqs") => prereq::list(),
+        Some("examples") => examples::run(flag("--quick")),
         Some("test") => prereq::ensure().and_then(|()| {
             // the whole suite ships the Windows binary and tests it
             std::env::set_var("PARACHUTE_REQUIRE_WIN64", "1");
@@ -130,7 +132,7 @@ fn main() -> ExitCode {
             None => Err("usage: cargo xtask drift REV".into()),
         },
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] | demo | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB] | drift REV>"
+            "usage: cargo xtask <fmu [--require-win64] | demo | examples [--quick] | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB] | drift REV>"
                 .into(),
         ),
     };

@@ -204,9 +204,10 @@ pub fn run() -> Result<(), String> {
     crate::cross_check::run(&[])?;
     stage(
         6,
-        "Python tests (fmpy, fmutool, Ecos, container, cross-check, Dask; FMI 3.0: fmpy, fmi-sim)",
+        "Python tests (fmpy, fmutool, Ecos, container, cross-check, Dask; FMI 3.0: fmpy, fmi-sim), then the examples from their own install",
     );
     run_python_tests()?;
+    crate::examples::run(true)?;
     stage(7, "valgrind memcheck");
     memcheck()?;
     // the committed docs/validation/ must be what the code produces
