@@ -425,6 +425,10 @@ fn a_velocity_whose_drag_force_overflows_is_refused_where_it_is_set_and_in_a_sta
     let (V_ok, V_bad) = (1e100, 1e200);
     assert!(velocity_in_range(&p, V_ok) && velocity_in_range(&p, -V_ok));
     assert!(!velocity_in_range(&p, V_bad) && !velocity_in_range(&p, -V_bad));
+    // between the two: the drag force and dV/dt are finite, V·dV/dt is not
+    let F = p.F_D(p.CDA0, 1e120);
+    assert!(F.is_finite() && p.accel_of(F).is_finite() && !(1e120 * p.accel_of(F)).is_finite());
+    assert!(!velocity_in_range(&p, 1e120));
     let e = m.set_continuous_states(&[V_bad, 0.0]).unwrap_err();
     assert!(e.to_string().contains("V = 1e200 m/s is beyond"), "{e}");
     assert_eq!(m.get_real(vr::V), Ok(p.V0), "a refused state is not taken");

@@ -363,3 +363,18 @@ fn a_boolean_it_does_not_have_is_refused() {
     assert!(m.set_boolean(9999, !start::deploy).is_err());
     assert_eq!(m.get_boolean(vr::deploy), Ok(start::deploy));
 }
+
+#[test]
+fn the_design_mass_ratio_is_parachutes_r_m_for_the_same_canopy() {
+    use crate::physics::{Inputs, Parachute};
+    // Parachute sizes the same canopy for the same m, g, density and V_s (its rho is
+    // ParachuteForce's rho_s)
+    for m in [1.0, 100.0, 2e4] {
+        let mut f = <super::ParachuteForceModel as crate::fmi::model::Model>::new();
+        crate::fmi::model::Model::set_real(&mut f, super::vr::m, m).unwrap();
+        let sizing = f.params.sizing().unwrap();
+        let p = Parachute::new(&Inputs { m, ..Inputs::default() }).unwrap();
+        let R_m = super::design_mass_ratio(&f.params, &sizing);
+        assert!((R_m / p.R_m - 1.0).abs() < 1e-15, "m = {m}: {R_m} against {}", p.R_m);
+    }
+}
