@@ -373,8 +373,16 @@ fn the_design_mass_ratio_is_parachutes_r_m_for_the_same_canopy() {
         let mut f = <super::ParachuteForceModel as crate::fmi::model::Model>::new();
         crate::fmi::model::Model::set_real(&mut f, super::vr::m, m).unwrap();
         let sizing = f.params.sizing().unwrap();
-        let p = Parachute::new(&Inputs { m, ..Inputs::default() }).unwrap();
+        let p = Parachute::new(&Inputs {
+            m,
+            ..Inputs::default()
+        })
+        .unwrap();
         let R_m = super::design_mass_ratio(&f.params, &sizing);
-        assert!((R_m / p.R_m - 1.0).abs() < 1e-15, "m = {m}: {R_m} against {}", p.R_m);
+        assert!(
+            (R_m / p.R_m - 1.0).abs() < 1e-15,
+            "m = {m}: {R_m} against {}",
+            p.R_m
+        );
     }
 }

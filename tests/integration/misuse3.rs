@@ -441,21 +441,6 @@ fn a_velocity_beyond_the_models_range_is_refused_where_it_is_set() {
     assert_eq!(n, 1, "Parachute has the states");
 }
 
-/// The serialized FMU state of `f` now.
-fn serialized(f: &Fmu3) -> Vec<u8> {
-    let e = f.api;
-    let (mut h, mut n) = (ptr::null_mut(), 0);
-    // SAFETY: a live instance; live handle and size slots; `buf` has the size reported.
-    unsafe {
-        assert_eq!((e.get_fmu_state)(f.c, &mut h), OK);
-        assert_eq!((e.serialized_fmu_state_size)(f.c, h, &mut n), OK);
-        let mut buf = vec![0u8; n];
-        assert_eq!((e.serialize_fmu_state)(f.c, h, buf.as_mut_ptr(), n), OK);
-        assert_eq!((e.free_fmu_state)(f.c, &mut h), OK);
-        buf
-    }
-}
-
 #[test]
 fn an_event_mode_state_is_refused_by_an_instance_without_event_mode() {
     for s in Subject::all() {
@@ -463,7 +448,7 @@ fn an_event_mode_state_is_refused_by_an_instance_without_event_mode() {
         with.enter_initialization();
         // SAFETY: a live instance; no pointers.
         assert_eq!(unsafe { (s.api3.exit_initialization_mode)(with.c) }, OK);
-        let in_event_mode = serialized(&with);
+        let in_event_mode = crate::state_fuzz::fmi3::serialize(&with);
         let mut without = s.instance3(false);
         without.initialize(false);
         take_log();

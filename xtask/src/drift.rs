@@ -355,26 +355,28 @@ fn compare_force(base: &Model<'_>, head: &Model<'_>, rev: &str) -> Result<f64, S
     Ok(w.report("ParachuteForce", rev))
 }
 
+/// The base and head builds of model `id`: each library with the value references of its
+/// own XML in `dirs`, found under the model's name or (Parachute) its name before the
+/// rename, modelDescription.xml.
+fn pair<'a>(libs: [&'a Library; 2], dirs: [&Path; 2], id: &str) -> Result<[Model<'a>; 2], String> {
+    let model = |lib, dir: &Path| -> Result<Model<'a>, String> {
+        let mut files = vec![dir.join(format!("{id}.xml"))];
+        files.extend((id == "Parachute").then(|| dir.join("modelDescription.xml")));
+        Ok(Model {
+            lib,
+            vrs: value_references(&files)?,
+        })
+    };
+    Ok([model(libs[0], dirs[0])?, model(libs[1], dirs[1])?])
+}
+
 /// The task: compare the work tree's outputs with those of `rev`.
 pub fn run_task(rev: &str) -> Result<(), String> {
     let ([base_p, base_f], [head_p, head_f]) = (build_base(rev)?, build_head()?);
     let base_xml = crate::target_dir().join("drift/src/modelDescription");
-    let head_xml = PathBuf::from("modelDescription");
-    // the XML of each model, under its name now and (Parachute) before it was renamed
-    let xml = |dir: &Path, id: &str| {
-        let mut files = vec![dir.join(format!("{id}.xml"))];
-        files.extend((id == "Parachute").then(|| dir.join("modelDescription.xml")));
-        value_references(&files)
-    };
+    let head_xml = crate::root().join("modelDescription");
     let (lib_bp, lib_hp) = (Library::open(&base_p)?, Library::open(&head_p)?);
-    let base = Model {
-        lib: &lib_bp,
-        vrs: xml(&base_xml, "Parachute")?,
-    };
-    let head = Model {
-        lib: &lib_hp,
-        vrs: xml(&head_xml, "Parachute")?,
-    };
+    let [base, head] = pair([&lib_bp, &lib_hp], [&base_xml, &head_xml], "Parachute")?;
     let max_p = compare_parachute(&base, &head, rev)?;
     println!();
     let guid = parachute::parachute_force_description::GUID;
@@ -382,14 +384,7 @@ pub fn run_task(rev: &str) -> Result<(), String> {
         Library::open_model(&base_f, guid)?,
         Library::open_model(&head_f, guid)?,
     );
-    let base = Model {
-        lib: &lib_bf,
-        vrs: xml(&base_xml, "ParachuteForce")?,
-    };
-    let head = Model {
-        lib: &lib_hf,
-        vrs: xml(&head_xml, "ParachuteForce")?,
-    };
+    let [base, head] = pair([&lib_bf, &lib_hf], [&base_xml, &head_xml], "ParachuteForce")?;
     let max_f = compare_force(&base, &head, rev)?;
     let max = max_p.max(max_f);
     if max <= BOUND {
