@@ -1,10 +1,13 @@
 //! A host program for valgrind memcheck (`cargo xtask test` runs it under valgrind): loads the
 //! FMU's shared library and loops over instantiate, initialize, run, FMU states (get, set,
 //! serialize, deserialize, free), directional and output derivatives, Model Exchange calls,
-//! a refused call with its reset, and free.
+//! a refused call with its reset, and free. Every other round is a reefed design (1 to 3
+//! reefed stages at the XML's default ratios and cut times), whose runs cross cuts and fill
+//! ends and whose states carry the stages.
 //!
 //! The same for ParachuteForce's library when it is given: steps along input paths (held and
-//! with input derivatives), FMU states, a refused call and reset, Model Exchange events.
+//! with input derivatives), the reefed designs, a release, FMU states, a refused call and
+//! reset, Model Exchange events.
 //!
 //! Then both libraries' FMI 3.0 functions (each binary exports both versions): Co-Simulation
 //! steps, directional and adjoint derivatives, FMU states, a refused call and reset, Model
@@ -31,6 +34,7 @@ fn main() {
         let mut f = Fmu::new(&api);
         f.set_integer(vr::canopy, 1 + (k % 16) as i32);
         f.set_real(vr::m, 50.0 + k as f64);
+        f.set_integer(vr::reef_stages, reef_stages(k));
         f.initialize(Some(1e-10));
         let mut out = [0.0; 3];
         for s in 0..200 {
@@ -38,6 +42,9 @@ fn main() {
             assert_eq!(f.get_reals(&[vr::V, vr::x, vr::F_D], &mut out), 0);
         }
         checksum += out[1] + f.partial(vr::F_D, vr::V) + f.output_derivative(vr::V, 2);
+        // a reefed design has cut its first reefing line by t = 4 s
+        assert_eq!(f.get_integer(vr::stage) > 1, reef_stages(k) > 0);
+        checksum += f.get_real(vr::F_max_2);
         f.fmu_state_round_trip();
         // a refused call, then reset and run again
         let mut v = [0.0];
@@ -48,10 +55,15 @@ fn main() {
         drop(f);
         // Model Exchange
         let mut m = Fmu::new_me(&api);
+        m.set_integer(vr::reef_stages, reef_stages(k));
         m.initialize(None);
         m.enter_continuous_time();
         m.set_point(0.3, [90.0, 25.0]);
         checksum += m.derivatives()[0] + m.partial(vr::der_V, vr::m);
+        // the first cut (reef_time_1's default, 2 s) as the time event it is announced as
+        m.event_at(2.0, [60.0, 150.0]);
+        assert_eq!(m.get_integer(vr::stage), 1 + i32::from(reef_stages(k) > 0));
+        checksum += m.derivatives()[0];
         m.fmu_state_round_trip();
     }
     let force = args.next();
@@ -89,9 +101,12 @@ fn force_rounds(lib: &str, rounds: usize) -> f64 {
     for k in 0..rounds {
         let mut f = Fmu::new(&api);
         f.set_real(vr::m, 50.0 + k as f64);
+        f.set_integer(vr::reef_stages, reef_stages(k));
         f.initialize(None);
         let mut out = [0.0; 4];
         for s in 0..200 {
+            // a reefed round cuts the canopy away after 3 s
+            assert_eq!(f.set_boolean(vr::release, k % 2 == 1 && s >= 150), 0);
             f.set_real(vr::v_x, 3.0);
             f.set_real(vr::v_z, 100.0 - s as f64 * 0.4);
             assert_eq!(f.set_input_slopes(&[vr::v_z], &[-20.0]), 0);
@@ -101,6 +116,7 @@ fn force_rounds(lib: &str, rounds: usize) -> f64 {
                 0
             );
         }
+        assert_eq!(f.get_integer(vr::phase) == 4, k % 2 == 1);
         checksum += out[3];
         f.fmu_state_round_trip();
         let mut v = [0.0];
@@ -110,12 +126,22 @@ fn force_rounds(lib: &str, rounds: usize) -> f64 {
         assert_eq!(f.do_step(0.0, 1.0), 0);
         drop(f);
         let mut m = Fmu::new_me(&api);
+        m.set_integer(vr::reef_stages, reef_stages(k));
         m.initialize(None);
         m.enter_continuous_time();
         checksum += m.get_real(vr::t_f);
         m.fmu_state_round_trip();
     }
     checksum
+}
+
+/// Round `k`'s number of reefed stages: 0 in even rounds, 1 to 3 in odd ones.
+fn reef_stages(k: usize) -> i32 {
+    if k % 2 == 0 {
+        0
+    } else {
+        1 + (k / 2 % 3) as i32
+    }
 }
 
 /// The FMI 3.0 functions of the library with instantiation token `token`, `rounds` times;
@@ -128,16 +154,17 @@ fn fmi3_rounds(
 ) -> f64 {
     use host3::{Api3, Fmu3};
     let api = Api3::load(library, token);
-    let (m, out, known) = if payload {
-        (vr::m, parachute::parachute_description::vr::F_D, vr::V)
+    let (m, out, known, reef) = if payload {
+        (vr::m, vr::F_D, vr::V, vr::reef_stages)
     } else {
         use parachute::parachute_force_description::vr as f;
-        (f::m, f::F_D, f::v_z)
+        (f::m, f::F_D, f::v_z, f::reef_stages)
     };
     let mut checksum = 0.0;
     for k in 0..rounds {
         let mut f = Fmu3::new(&api, false);
         assert_eq!(f.set_float64(m, 50.0 + k as f64), 0);
+        assert_eq!(f.set_int32(reef, reef_stages(k)), 0);
         f.initialize(false);
         for s in 0..200 {
             assert_eq!(f.do_step(s as f64 * 0.02, 0.02), 0);
