@@ -163,23 +163,50 @@ def test_libcosim_runs_the_same_loop_as_ecos(force_fmu, point_mass):
     np.testing.assert_allclose(osp_rows[:, 1:], ecos_rows[:, 1:], rtol=1e-12)
 
 
-@pytest.fixture(scope="module")
-def ssp(force_fmu, point_mass, tmp_path_factory):
+def write(force_fmu, point_mass, tmp_path_factory, name):
     from ssp import write_ssp
 
-    return str(write_ssp(force_fmu, point_mass, tmp_path_factory.mktemp("ssp") / "ChuteOnVehicle.ssp"))
+    path = tmp_path_factory.mktemp("ssp") / f"ChuteOnVehicle-{name}.ssp"
+    return str(write_ssp(force_fmu, point_mass, path, name))
 
 
-def test_the_ssp_archive_is_valid_ssp_1_0(ssp):
+@pytest.fixture(scope="module")
+def ssp(force_fmu, point_mass, tmp_path_factory):
+    return write(force_fmu, point_mass, tmp_path_factory, "drop")
+
+
+@pytest.fixture(scope="module")
+def reefed_ssp(force_fmu, point_mass, tmp_path_factory):
+    return write(force_fmu, point_mass, tmp_path_factory, "reefed")
+
+
+def parameter_set(ssp):
+    """The archive's parameter set as fmpy's SSP master takes it: both components' .ssv
+    files, names qualified by the component."""
+    from fmpy.ssp.ssd import read_ssv
+    from ssp import qualified
+
+    sets = [qualified(read_ssv(ssp, resource=f"resources/{c}.ssv"), c) for c in ("chute", "body")]
+    sets[0].parameters += sets[1].parameters
+    return sets[0]
+
+
+@pytest.mark.parametrize("name", ["drop", "reefed"])
+def test_the_ssp_archive_is_valid_ssp_1_0(name, request):
     from fmpy.ssp.ssd import read_ssd, read_ssv
+    from ssp import PARAMETER_SETS
 
+    ssp = request.getfixturevalue({"drop": "ssp", "reefed": "reefed_ssp"}[name])
     # fmpy validates against the SSP 1.0 schemas it bundles (SystemStructureDescription.xsd,
     # SystemStructureParameterValues.xsd) and raises on any violation
     ssd = read_ssd(ssp, validate=True)
     assert [c.name for c in ssd.system.elements] == ["chute", "body"]
     assert len(ssd.system.connections) == 6
-    ps = read_ssv(ssp, resource="resources/drop.ssv", validate=True)
-    assert {p.name: float(p.value) for p in ps.parameters} == {"chute.m": M, "body.m": M}
+    for c in ("chute", "body"):
+        ps = read_ssv(ssp, resource=f"resources/{c}.ssv", validate=True)
+        assert ps.name == name
+    assert {p.name: (p.type, float(p.value)) for p in parameter_set(ssp).parameters} == {
+        n: ("Integer" if isinstance(v, int) else "Real", v) for n, v in PARAMETER_SETS[name].items()}
 
 
 def test_fmpy_and_ecos_simulate_the_ssp_and_converge_to_parachute(ssp, exact):
@@ -188,9 +215,8 @@ def test_fmpy_and_ecos_simulate_the_ssp_and_converge_to_parachute(ssp, exact):
     term. Both masters converge to Parachute's F_max at order 1 (Ecos as in the structure
     built by hand above)."""
     from fmpy.ssp.simulation import simulate_ssp
-    from fmpy.ssp.ssd import read_ssv
 
-    ps = read_ssv(ssp, resource="resources/drop.ssv")
+    ps = parameter_set(ssp)
     err = {"fmpy": [], "ecos": []}
     for h in (1e-3, 1e-4):
         r = simulate_ssp(ssp, stop_time=STOP, step_size=h, parameter_set=ps)
@@ -206,3 +232,39 @@ def test_fmpy_and_ecos_simulate_the_ssp_and_converge_to_parachute(ssp, exact):
     for master, e in err.items():
         order = math.log10(e[0] / e[1])
         assert 0.8 <= order <= 1.2, (master, e, order)
+
+
+def test_the_reefed_parameter_set_converges_to_parachute_stage_by_stage(reefed_ssp, fmu_path):
+    """The SSP's second parameter set opens the canopy through two reefed stages; in fmpy's
+    SSP master and in Ecos every stage's peak converges to Parachute.fmu's with the same
+    stages, at order 1 as the unreefed loop does (the cut times count from line stretch, so
+    fmpy's one-step-late stretch is again an O(h) term)."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from ssp import part
+
+    ssp, design = reefed_ssp, part("reefed", "chute")
+    peaks = [f"F_max_{k}" for k in (1, 2, 3)]
+    r = simulate_fmu(fmu_path, fmi_type="CoSimulation", stop_time=STOP, output_interval=0.5,
+                     start_values=design, output=peaks)
+    exact = {n: r[n][-1] for n in peaks}
+    assert exact["F_max_1"] < exact["F_max_2"] and exact["F_max_3"] > 0
+    ps = parameter_set(ssp)
+    err = {"fmpy": [], "ecos": []}
+    for h in (1e-3, 1e-4):
+        r = simulate_ssp(ssp, stop_time=STOP, step_size=h, parameter_set=ps)
+        err["fmpy"].append([abs(r[f"chute.{n}"][-1] - exact[n]) for n in peaks])
+        sim = EcosSimulation(step_size=h, ssp_path=ssp)
+        assert sim.init(parameter_set="reefed")
+        for _ in range(round(STOP / h)):
+            sim.step()
+        err["ecos"].append([abs(sim.get_real(f"chute::{n}") - exact[n]) for n in peaks])
+        assert sim.get_integer("chute::stage") == 3
+        sim.terminate()
+        sim.free()
+    # the two-step estimate of an order-1 error c1·h + c2·h² is 1 + log10((1 + r)/(1 + r/10)),
+    # r = c2·h/c1 at h = 1e-3: measured 1.00, 1.04 and 1.23 for the three stages in both
+    # masters, so r is about 0.8 for the full canopy, whose stage starts 2.5 s after line
+    # stretch; 1.3 allows r up to 1.3, a zeroth-order error (no convergence) gives 0
+    for master, (e1, e2) in err.items():
+        orders = [math.log10(a / b) for a, b in zip(e1, e2)]
+        assert all(0.9 <= o <= 1.3 for o in orders), (master, e1, e2, orders)
