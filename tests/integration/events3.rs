@@ -173,6 +173,90 @@ fn a_reefed_parachutes_steps_end_at_every_stage_event() {
     }
 }
 
+/// A reefed ParachuteForce at a held airspeed (two reefed stages cut at 1 s and 1.3 s, the
+/// first filling before its cut): a step ends early exactly where the canopy's phase or stage
+/// changes and nowhere else; each event is what it claims (a cut at t_ls + reef_time_k that
+/// starts the next stage, or a fill end where the stage's drag area reaches its target), and
+/// at the regular points it is the run without events bit for bit.
+#[test]
+fn a_reefed_force_elements_steps_end_at_every_cut_and_fill_end() {
+    use parachute_force_description::vr;
+    let s = Subject::force();
+    let out = [vr::F_D, vr::F_max, vr::CDA, vr::F_max_1, vr::F_max_2];
+    let reefed = |f: &mut Fmu3| {
+        assert_eq!(f.set_int32(vr::reef_stages, 2), OK);
+        for (r, v) in [
+            (vr::reef_time_1, 1.0),
+            (vr::reef_time_2, 1.3),
+            (vr::reef_n_1, 3.0),
+        ] {
+            assert_eq!(f.set_float64(r, v), OK);
+        }
+        f.initialize(false);
+    };
+    // (t, phase, stage) after every step; the step that reported an event
+    let mut f = Fmu3::with_event_mode(&s.api3, true);
+    reefed(&mut f);
+    let (t_f, cda0, ratio_1) = (
+        f.get_float64(vr::t_f),
+        f.get_float64(vr::CDA0),
+        f.get_float64(vr::reef_ratio_1),
+    );
+    assert_eq!(f.get_float64(vr::t_ls), 0.0);
+    let (mut t, mut was, mut events, mut ends) = (0.0_f64, (1, 1), Vec::new(), Vec::new());
+    while t < 4.0 - 1e-9 {
+        let next = ((t / 0.5 + 1e-9).floor() + 1.0) * 0.5;
+        let (st, event, early, last) = f.do_step_flags(t, next - t);
+        assert_eq!((st, early), (OK, last < next), "{:?}", take_log());
+        t = last;
+        let now = (f.get_int32(vr::phase), f.get_int32(vr::stage));
+        assert_eq!(event, now != was, "an event at {t} iff {was:?} -> {now:?}");
+        let mut v = vec![0.0; out.len()];
+        assert_eq!(f.get_float64s(&out, &mut v), OK);
+        if event {
+            events.push((t, now, v[2]));
+            // SAFETY: a live instance; no pointers.
+            assert_eq!(unsafe { (f.api.enter_event_mode)(f.c) }, OK);
+            f.update_discrete_states();
+            // SAFETY: as above.
+            assert_eq!(unsafe { (f.api.enter_step_mode)(f.c) }, OK);
+        }
+        was = now;
+        ends.push((t, v));
+    }
+    // stage 1 fills at t_f to ratio_1·(CDA)0 and holds; the cuts at 1 s and 1.3 s; the full
+    // canopy's fill end last
+    assert!(t_f < 1.0, "{t_f}");
+    let [first, cut_1, cut_2, .., full] = events[..] else {
+        panic!("{events:?}")
+    };
+    assert!(close(first.0, t_f) && first.1 == (3, 1), "{first:?}");
+    assert!(
+        close(first.2, ratio_1 * cda0),
+        "{first:?} vs {}",
+        ratio_1 * cda0
+    );
+    assert_eq!((cut_1.0, cut_1.1 .1, cut_2.0, cut_2.1 .1), (1.0, 2, 1.3, 3));
+    assert_eq!((full.1, full.2), ((2, 3), cda0), "{full:?}");
+    assert_eq!(
+        events.len(),
+        4,
+        "the second stage is cut while it fills: {events:?}"
+    );
+    // the regular points: the run without events
+    let mut plain = s.instance3(false);
+    reefed(&mut plain);
+    let none = |_: &mut Fmu3, _: f64| {};
+    let (no_events, regular) = run(&mut plain, 0.5, 4.0, &out, &none);
+    assert!(no_events.is_empty());
+    let grid: Vec<&Row> = ends.iter().filter(|e| (e.0 / 0.5).fract() == 0.0).collect();
+    assert_eq!(grid.len(), regular.len());
+    for (a, b) in grid.iter().zip(&regular) {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!((a.0, bits(&a.1)), (b.0, bits(&b.1)));
+    }
+}
+
 #[test]
 fn a_step_that_ends_at_an_event_is_not_an_early_return() {
     use parachute_description::vr;

@@ -347,6 +347,15 @@ impl<'a> Fmu3<'a> {
         unsafe { (self.api.set_float64)(self.c, &vr, 1, &v, 1) }
     }
 
+    /// fmi3GetInt32 of one variable.
+    pub fn get_int32(&mut self, vr: u32) -> i32 {
+        let mut v = 0;
+        // SAFETY: one value reference and one output, both live for the call.
+        let st = unsafe { (self.api.get_int32)(self.c, &vr, 1, &mut v, 1) };
+        ok(st, "fmi3GetInt32");
+        v
+    }
+
     /// fmi3SetInt32; returns the status.
     pub fn set_int32(&mut self, vr: u32, v: i32) -> c_int {
         // SAFETY: one value reference and one value, both live for the call.
