@@ -398,6 +398,16 @@ fn crafted_states_are_refused() {
 /// An ME instance started at `start`, moved through event mode to each (t, [V, x]) of
 /// `points` in turn, with the test host's logger.
 fn me_at(start: f64, points: &[(f64, [f64; 2])]) -> *mut c_void {
+    me_with(start, &[], &[], points)
+}
+
+/// [`me_at`] with the Integer and Real parameters `ints` and `reals` set first.
+fn me_with(
+    start: f64,
+    ints: &[(u32, i32)],
+    reals: &[(u32, f64)],
+    points: &[(f64, [f64; 2])],
+) -> *mut c_void {
     let guid = CString::new(GUID).unwrap();
     let mut info = parachute::fmi2::abi::EventInfoC::default();
     // SAFETY: static callbacks and live locals; then a live instance.
@@ -412,6 +422,12 @@ fn me_at(start: f64, points: &[(f64, [f64; 2])]) -> *mut c_void {
             0,
         );
         assert!(!c.is_null());
+        for (r, v) in ints {
+            assert_eq!(e::fmi2SetInteger(c, r, 1, v), OK);
+        }
+        for (r, v) in reals {
+            assert_eq!(e::fmi2SetReal(c, r, 1, v), OK);
+        }
         assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, start, 0, 0.0), OK);
         assert_eq!(e::fmi2EnterInitializationMode(c), OK);
         assert_eq!(e::fmi2ExitInitializationMode(c), OK);
@@ -518,6 +534,78 @@ fn crafted_model_exchange_states_break_one_rule_each() {
         e::fmi2FreeInstance(from_0);
         e::fmi2FreeInstance(steady);
     }
+}
+
+/// A reefed descent in its second stage (one reefed stage cut at 0.5 s): each rule on the
+/// stages' starts and peaks on its own. Stage 2's start must be an area stage 1 can reach
+/// (0 to reef_ratio_1·(CDA)0) with an airspeed in (0, the largest the outputs allow), and
+/// each stage's peak must lie in its interval with F >= 0. Not under Miri: the rules are
+/// logic, and the C ABI's handling of a refused state is what the tests above check there.
+#[test]
+#[cfg_attr(miri, ignore)]
+fn crafted_stage_starts_and_peaks_break_one_rule_each() {
+    let c = me_with(
+        0.0,
+        &[(vr::reef_stages, 1)],
+        &[(vr::reef_time_1, 0.5)],
+        &[(0.2, [95.0, 19.0]), (0.5, [90.0, 46.0])],
+    );
+    let mut cda0 = 0.0;
+    // SAFETY: a live instance; one value reference and one output.
+    unsafe { assert_eq!(e::fmi2GetReal(c, &vr::CDA0, 1, &mut cda0), OK) };
+    let state = serialize(&api("Parachute"), c);
+    let p = bytes::unframe(GUID, &state).unwrap();
+    let u32_at =
+        |off: usize| u32::from_le_bytes(p[PHASE + off..PHASE + off + 4].try_into().unwrap());
+    assert_eq!(u32_at(79), 1, "the second stage (index 1) after the cut");
+    assert_eq!(restore(c, &state), OK, "a second stage's state restores");
+    let f64_at = |off: usize, v: f64| {
+        move |p: &mut Vec<u8>| p[PHASE + off..PHASE + off + 8].copy_from_slice(&v.to_le_bytes())
+    };
+    // stage k's start (area, airspeed) and peak (F, t since line stretch)
+    let (start, peak) = (|k: usize| 83 + 16 * k, |k: usize| 147 + 16 * k);
+    let starts = "initial drag area or airspeed";
+    let peaks = "peak outside the stage";
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "a negative start area",
+            crafted(&state, f64_at(start(1), -1e-3)),
+            starts,
+        ),
+        (
+            "a start area above reefed stage 1's",
+            crafted(&state, f64_at(start(1), 0.1 * cda0 * 1.01)),
+            starts,
+        ),
+        (
+            "a start at rest",
+            crafted(&state, f64_at(start(1) + 8, 0.0)),
+            starts,
+        ),
+        (
+            "a start airspeed beyond the outputs' range",
+            crafted(&state, f64_at(start(1) + 8, 1e200)),
+            starts,
+        ),
+        (
+            "a negative peak",
+            crafted(&state, f64_at(peak(1), -1.0)),
+            peaks,
+        ),
+        (
+            "stage 2's peak before its start",
+            crafted(&state, f64_at(peak(1) + 8, 0.4)),
+            peaks,
+        ),
+        (
+            "stage 1's peak after now",
+            crafted(&state, f64_at(peak(0) + 8, 0.6)),
+            peaks,
+        ),
+    ];
+    all_refused(c, cases);
+    // SAFETY: a live instance.
+    unsafe { e::fmi2FreeInstance(c) };
 }
 
 #[test]
