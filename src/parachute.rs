@@ -822,7 +822,6 @@ impl Model for ParachuteModel {
             }
         };
         let at = At {
-            t: pt.tau - pt.law.start,
             V: pt.V,
             CDA: pt.CDA,
             F_D: pt.F_D,
@@ -1008,12 +1007,19 @@ impl CoSimulation for ParachuteModel {
                 pt.tau
             ))
         })?;
-        // F_max follows F_D while F_D rises through a new maximum, and is constant otherwise
+        // while F_D rises through a new maximum, F_max follows F_D and t_O is the time;
+        // otherwise both are constant
         let rising = |F_max: f64| pt.F_D >= F_max && F_D[1] > 0.0;
-        let F_max = if rising(pt.F_max) { F_D[k] } else { 0.0 };
+        let follow = |rising: bool| match (rising, k) {
+            (false, _) => (0.0, 0.0),
+            (true, 1) => (F_D[1], 1.0),
+            (true, _) => (F_D[k], 0.0),
+        };
+        let (F_max, t_O) = follow(rising(pt.F_max));
         if let Some((j, peak)) = stage_output(r) {
             let now = j + 1 == pt.stage && rising(pt.stage_peaks[j].0);
-            return Ok(if peak && now { F_D[k] } else { 0.0 });
+            let (F_max_j, t_O_j) = follow(now);
+            return Ok(if peak { F_max_j } else { t_O_j });
         }
         Ok(match r {
             vr::V => V[k],
@@ -1023,7 +1029,8 @@ impl CoSimulation for ParachuteModel {
             vr::CDA => CDA[k],
             vr::F_max => F_max,
             vr::a_max_g => F_max / (pt.p.m * pt.p.g),
-            _ => 0.0, // t_O, t_steady, x_steady: piecewise constant
+            vr::t_O => t_O,
+            _ => 0.0, // t_steady, x_steady: piecewise constant
         })
     }
 }

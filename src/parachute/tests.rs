@@ -388,6 +388,74 @@ fn co_simulation_reports_each_event_once_in_the_step_that_contains_it() {
     }
 }
 
+/// A reefed design (two reefed stages: the first fills before its cut at 1.5 s, the second is
+/// cut while filling at 1.8 s) stepped from event to event, and to each event and the
+/// midpoints between:
+/// every step logs each cut, each stage's fill end (with the stage's number), each peak and
+/// the steady instant that lie in it, once.
+#[test]
+fn co_simulation_reports_each_stage_event_once_in_the_step_that_contains_it() {
+    let reefed = || {
+        let mut m = ParachuteModel::new();
+        m.set_integer(vr::reef_stages, 2).unwrap();
+        set_param(&mut m, vr::reef_time_1, 1.5);
+        set_param(&mut m, vr::reef_time_2, 1.8);
+        m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+            .unwrap();
+        m
+    };
+    let mut m = reefed();
+    let Phase::Cs(cs) = &m.phase else {
+        unreachable!()
+    };
+    let tr = cs.traj.clone();
+    let laws: Vec<_> = tr.stages().iter().map(|s| s.law).collect();
+    assert!(laws[0].fills() && !laws[1].fills() && laws[2].fills());
+    let mut events: Vec<f64> = tr.event_times().collect();
+    events.sort_by(f64::total_cmp);
+    // steps from event to event, then the same design again with midpoints between
+    let mut ends = events.clone();
+    ends.push(0.0);
+    for pair in events.windows(2) {
+        ends.extend([0.5 * (pair[0] + pair[1]), pair[1]]);
+    }
+    let (mut t0, mut said_all) = (0.0, 0);
+    for t1 in ends {
+        if t1 == 0.0 {
+            assert_eq!(said_all, events.len(), "every event, once");
+            m = reefed();
+            (t0, said_all) = (0.0, 0);
+            continue;
+        }
+        let mut said = Vec::new();
+        m.do_step(t1, &mut |_, a| said.push(a.to_string())).unwrap();
+        let inside = |tau: f64| t0 < tau && tau <= t1;
+        let count = |what: &str| said.iter().filter(|s| s.contains(what)).count();
+        for (k, law) in laws.iter().enumerate().skip(1) {
+            let cut = format!("reefing line {k} cut");
+            assert_eq!(
+                count(&cut),
+                inside(law.start) as usize,
+                "({t0}, {t1}]: {said:?}"
+            );
+        }
+        for (k, law) in laws.iter().enumerate() {
+            let filled = match k + 1 {
+                3 => "canopy filled".to_string(),
+                stage => format!("reefed stage {stage} filled"),
+            };
+            let want = law.fills() && inside(law.fill_end());
+            assert_eq!(count(&filled), want as usize, "({t0}, {t1}]: {said:?}");
+        }
+        let peaks = tr.peaks().iter().filter(|pk| inside(pk.t)).count();
+        assert_eq!(count("peak"), peaks, "({t0}, {t1}]: {said:?}");
+        assert_eq!(count("steady"), inside(tr.t_steady) as usize);
+        said_all += said.len();
+        t0 = t1;
+    }
+    assert_eq!(said_all, events.len(), "every event, once");
+}
+
 /// Over 200 steps of filling: how often dF_D/dt > 0 was seen below the running maximum
 /// and at it, asserting dF_max/dt is 0 in the first case and dF_D/dt in the second.
 fn shock_slopes(mut m: ParachuteModel) -> (usize, usize) {
@@ -426,43 +494,40 @@ fn the_opening_shock_rises_with_F_D_only_through_a_new_maximum() {
     assert!(below > 0 && at > 0, "{below} {at}");
 }
 
-#[test]
-fn output_derivatives_are_the_outputs_differentiated() {
-    const OUTPUTS: [u32; 7] = [
-        vr::V,
-        vr::x,
-        vr::F_D,
-        vr::a,
-        vr::CDA,
-        vr::F_max,
-        vr::a_max_g,
-    ];
-    let mut m = ParachuteModel::new();
-    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
-        .unwrap();
-    let (t_f, _, _) = events_of(&m);
-    // central differences with h = 1e-4 t_f: the descent changes on a time scale of about
-    // t_f/10, so their truncation errors are about (h/(t_f/10))^2 = 1e-6 of the scale
-    // f/t_f^k; rounding adds eps f/h^k, below 1e-7 of it. 1e-4 leaves room for both.
+/// Asserts that the first and second output derivatives of `outputs` of `m` (initialized in
+/// Co-Simulation) at each instant of `times` are central differences of the outputs, with
+/// h = 1e-4·`t_f`: the descent changes on a time scale of about t_f/10, so their truncation
+/// errors are about (h/(t_f/10))^2 = 1e-6 of the scale f/t_f^k; rounding adds eps f/h^k,
+/// below 1e-7 of it. 1e-4 leaves room for both. No instant lies within h of an event.
+fn check_output_derivatives(m: &mut ParachuteModel, outputs: &[u32], t_f: f64, times: &[f64]) {
     let h = 1e-4 * t_f;
-    let read = |m: &mut ParachuteModel| OUTPUTS.map(|r| m.get_real(r).unwrap());
-    // while filling, F_D rising through new maxima and falling after its peak, and after
-    for t in [0.05 * t_f, 0.5 * t_f, 2.0 * t_f] {
+    let read = |m: &mut ParachuteModel| {
+        outputs
+            .iter()
+            .map(|r| m.get_real(*r).unwrap())
+            .collect::<Vec<_>>()
+    };
+    for &t in times {
         m.do_step(t - h, &mut |_, _| {}).unwrap();
-        let before = read(&mut m);
+        let before = read(m);
         m.do_step(t, &mut |_, _| {}).unwrap();
-        let now = read(&mut m);
-        let d = [1, 2].map(|k| OUTPUTS.map(|r| m.output_derivative(r, k).unwrap()));
+        let now = read(m);
+        let d = [1, 2].map(|k| {
+            outputs
+                .iter()
+                .map(|r| m.output_derivative(*r, k).unwrap())
+                .collect::<Vec<_>>()
+        });
         m.do_step(t + h, &mut |_, _| {}).unwrap();
-        let after = read(&mut m);
-        for i in 0..OUTPUTS.len() {
+        let after = read(m);
+        for i in 0..outputs.len() {
             let fd = [
                 (after[i] - before[i]) / (2.0 * h),
                 (after[i] - 2.0 * now[i] + before[i]) / (h * h),
             ];
             for k in 0..2 {
                 let scale = d[k][i].abs().max(now[i].abs() / t_f.powi(k as i32 + 1));
-                let what = format!("d^{}/dt^{} of {} at t = {t}", k + 1, k + 1, OUTPUTS[i]);
+                let what = format!("d^{}/dt^{} of {} at t = {t}", k + 1, k + 1, outputs[i]);
                 assert!(
                     (d[k][i] - fd[k]).abs() <= 1e-4 * scale,
                     "{what}: {} vs {}",
@@ -472,6 +537,58 @@ fn output_derivatives_are_the_outputs_differentiated() {
             }
         }
     }
+}
+
+/// Every output with a time derivative; t_O follows the time while F_D rises through a new
+/// maximum.
+const DIFFERENTIABLE: [u32; 8] = [
+    vr::V,
+    vr::x,
+    vr::F_D,
+    vr::a,
+    vr::CDA,
+    vr::F_max,
+    vr::a_max_g,
+    vr::t_O,
+];
+
+#[test]
+fn output_derivatives_are_the_outputs_differentiated() {
+    let mut m = ParachuteModel::new();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
+    let (t_f, _, _) = events_of(&m);
+    // while filling, F_D rising through new maxima and falling after its peak, and after
+    let times = [0.05 * t_f, 0.5 * t_f, 2.0 * t_f];
+    check_output_derivatives(&mut m, &DIFFERENTIABLE, t_f, &times);
+}
+
+/// A reefed canopy (one reefed stage, filled before its cut at 1.5 s): the same in each stage,
+/// and for each stage's peak and its instant (constant once the stage is over).
+#[test]
+fn a_reefed_canopys_output_derivatives_are_its_outputs_differentiated() {
+    let mut m = ParachuteModel::new();
+    m.set_integer(vr::reef_stages, 1).unwrap();
+    set_param(&mut m, vr::reef_time_1, 1.5);
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
+    let Phase::Cs(cs) = &m.phase else {
+        unreachable!()
+    };
+    let [first, second] = [0, 1].map(|k| cs.traj.stages()[k].law);
+    assert!(first.fills() && second.fills(), "{first:?} {second:?}");
+    let (t_f1, t_f2) = (first.fill_end(), second.fill_end() - second.start);
+    let mut outputs = DIFFERENTIABLE.to_vec();
+    outputs.extend([vr::F_max_1, vr::t_O_1, vr::F_max_2, vr::t_O_2]);
+    let times = [
+        0.05 * t_f1,
+        0.5 * t_f1,
+        1.5 * t_f1,
+        1.5 + 0.05 * t_f2,
+        1.5 + 0.5 * t_f2,
+        1.5 + 2.0 * t_f2,
+    ];
+    check_output_derivatives(&mut m, &outputs, t_f1.min(t_f2), &times);
 }
 
 #[test]
@@ -519,6 +636,18 @@ fn a_boolean_it_does_not_have_is_refused() {
     let mut m = ParachuteModel::new();
     assert!(m.get_boolean(9999).is_err());
     assert!(m.set_boolean(9999, true).is_err());
+}
+
+/// The same for an Integer, also once a descent exists (whose stage is the one Integer
+/// output).
+#[test]
+fn an_integer_it_does_not_have_is_refused() {
+    let mut m = ParachuteModel::new();
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
+    assert_eq!(m.get_integer(vr::stage), Ok(1));
+    assert!(m.get_integer(9999).is_err());
+    assert!(m.get_integer(vr::V).is_err());
 }
 
 #[test]

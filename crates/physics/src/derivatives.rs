@@ -189,8 +189,6 @@ pub struct Partials {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct At {
-    /// Time since line stretch \[s\].
-    pub t: f64,
     pub V: f64,
     pub CDA: f64,
     pub F_D: f64,
