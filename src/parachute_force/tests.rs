@@ -386,3 +386,85 @@ fn the_design_mass_ratio_is_parachutes_r_m_for_the_same_canopy() {
         );
     }
 }
+
+/// A reefed element (two reefed stages cut 1.5 s and 1.8 s after a line stretch at the
+/// start time, 1 s, at a held airspeed: the first fills before its cut, the second is cut
+/// while filling). Co-Simulation stepped to each of its events (`next_event`) and to the
+/// midpoints between logs each fill end and cut once, in the step that ends there, with
+/// its time, stage and (for a cut) the drag area the next stage opens from; Model Exchange
+/// taking the same events as time events logs the same cuts.
+#[test]
+fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
+    use crate::fmi::model::{CoSimulation, Interface, Model, ModelExchange};
+    use crate::parachute_force_description::vr;
+    let reefed = |interface| {
+        let mut m = super::ParachuteForceModel::new();
+        m.setup_experiment(1.0, None).unwrap();
+        m.set_integer(vr::reef_stages, 2).unwrap();
+        m.set_real(vr::reef_time_1, 1.5).unwrap();
+        m.set_real(vr::reef_time_2, 1.8).unwrap();
+        m.exit_initialization_mode(interface, &mut |_, _| {})
+            .unwrap();
+        m
+    };
+    let mut cs = reefed(Interface::CoSimulation);
+    let t_f = cs.get_real(vr::t_f).unwrap();
+    let (mut t, mut cs_log, mut between) = (1.0, Vec::new(), Vec::new());
+    while let Some(te) = cs.next_event(t, 100.0) {
+        cs.do_step(0.5 * (t + te), &mut |_, a| between.push(a.to_string()))
+            .unwrap();
+        let mut said = Vec::new();
+        cs.do_step(te, &mut |_, a| said.push(a.to_string()))
+            .unwrap();
+        let cda = cs.get_real(vr::CDA).unwrap();
+        cs_log.push((te, said, cda));
+        t = te;
+    }
+    assert_eq!(
+        between.len(),
+        1,
+        "only the line stretch between events: {between:?}"
+    );
+    assert!(between[0].starts_with("line stretch at t = 1 s"));
+    let times: Vec<f64> = cs_log.iter().map(|e| e.0).collect();
+    assert_eq!(times.len(), 4, "{cs_log:?}");
+    let (t1, t4) = (1.0 + t_f, 2.8 + t_f);
+    assert!((times[0] - t1).abs() < 1e-12 && (times[3] - t4).abs() < 1e-12);
+    assert_eq!(times[1..3], [2.5, 2.8]);
+    let want = [
+        format!("reefed stage 1 filled at t = {} s", times[0]),
+        format!(
+            "reefing line 1 cut at t = 2.5 s: stage 2 opens from CDA = {} m2",
+            cs_log[1].2
+        ),
+        format!(
+            "reefing line 2 cut at t = 2.8 s: stage 3 opens from CDA = {} m2",
+            cs_log[2].2
+        ),
+        format!("canopy filled at t = {} s", times[3]),
+    ];
+    for ((_, said, _), w) in cs_log.iter().zip(&want) {
+        assert_eq!(said, &[w.clone()]);
+    }
+    let mut me = reefed(Interface::ModelExchange);
+    let mut me_log = Vec::new();
+    let mut next = me.event_update(&mut |_, _| {}).unwrap().next_event_time;
+    while let Some(te) = next {
+        me.set_time(te).unwrap();
+        let mut said = Vec::new();
+        next = me
+            .event_update(&mut |_, a| said.push(a.to_string()))
+            .unwrap()
+            .next_event_time;
+        me_log.push((te, said));
+    }
+    // the same instants; the cuts with the same texts (Model Exchange logs no fill end)
+    assert_eq!(me_log.iter().map(|e| e.0).collect::<Vec<_>>(), times);
+    for k in [1, 2] {
+        assert_eq!(me_log[k].1, cs_log[k].1);
+    }
+    assert!(
+        me_log[0].1.is_empty() && me_log[3].1.is_empty(),
+        "{me_log:?}"
+    );
+}

@@ -891,6 +891,13 @@ fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
     let seeds = force_seeds(&api);
     let (stowed, inflated) = (&seeds[1].0, &seeds[3].0); // inflated: line stretch at 0.5 s, now 3.8 s
     assert_eq!(deserialized(&api, stowed).0, 0, "a stowed state restores");
+    // reefed, released at 3.1 s after a line stretch at 0 (start time 0), now 3.6 s
+    let released = &seeds[10].0;
+    assert_eq!(
+        deserialized(&api, released).0,
+        0,
+        "a released state restores"
+    );
     // the fields from the end: when released (1), released (2), each stage's peak and
     // instant (stage 1's at 10 and 9, ..., stage 4's at 4 and 3), each stage's start area
     // and airspeed (stage 1's at 18 and 17, stage 2's at 16 and 15, ...), the stage (19),
@@ -914,6 +921,8 @@ fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
         (stowed, 10, 5.0, "a stage before line stretch"),
         (inflated, 1, 1.0, "a release time without release"),
         (inflated, 2, 1.0, "a release before line stretch"),
+        (released, 1, 3.7, "a release outside [start time, t]"),
+        (released, 1, -0.5, "a release outside [start time, t]"),
         // the fields before the element: the interface code (25: 1 is Model Exchange), t (26)
         (inflated, 25, 1.0, "cannot be in"),
         (inflated, 26, -1.0, "before its start time"),
