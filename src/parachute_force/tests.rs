@@ -20,9 +20,25 @@ fn the_generated_lookup_agrees_with_the_table() {
 /// A model at `t` with inputs `v`, `rho`, initialized for Co-Simulation at 0 with a line
 /// stretch at `t_ls` (None: deploy stays false; a later one is pending at `t_ls`).
 fn at(t_ls: Option<f64>, t: f64, v: [f64; 3], rho: f64) -> super::ParachuteForceModel {
+    at_design(None, t_ls, t, v, rho)
+}
+
+/// [`at`] for a canopy with one reefed stage cut `cut` seconds after line stretch (None:
+/// no reefing).
+fn at_design(
+    cut: Option<f64>,
+    t_ls: Option<f64>,
+    t: f64,
+    v: [f64; 3],
+    rho: f64,
+) -> super::ParachuteForceModel {
     use crate::fmi::model::{CoSimulation, Interface, Model};
     use crate::parachute_force_description::vr;
     let mut m = super::ParachuteForceModel::new();
+    if let Some(cut) = cut {
+        m.set_integer(vr::reef_stages, 1).unwrap();
+        m.set_real(vr::reef_time_1, cut).unwrap();
+    }
     m.set_boolean(vr::deploy, t_ls == Some(0.0)).unwrap();
     m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
         .unwrap();
@@ -117,28 +133,49 @@ fn partial_derivatives_are_central_differences() {
         vr::t_O,
         vr::D0,
         vr::CDA0,
+        vr::F_max_1,
+        vr::t_O_1,
+        vr::F_max_2,
+        vr::t_O_2,
     ];
     let (v, rho) = ([12.0, -7.0, 60.0], 1.1);
-    // (what, line stretch, t, v at t)
+    // (what, reefing line cut, line stretch, t, v at t); the reefed stage is cut while it
+    // fills, so that stage 2 starts at its predecessor's peak
     let cases = [
         (
             "filling, above the maximum",
+            None,
             Some(0.0),
             0.02,
             [12.0, -7.0, 61.0],
         ),
         (
             "inflated, below the maximum",
+            None,
             Some(0.0),
             5.0,
             [12.0, -7.0, 50.0],
         ),
-        ("line stretch pending", Some(0.5), 0.5, v),
-        ("stowed", None, 0.3, v),
+        ("line stretch pending", None, Some(0.5), 0.5, v),
+        ("stowed", None, None, 0.3, v),
+        (
+            "stage 2 filling, above both peaks",
+            Some(0.5),
+            Some(0.0),
+            0.52,
+            [12.0, -7.0, 61.0],
+        ),
+        (
+            "stage 2 filling, below its peak",
+            Some(0.5),
+            Some(0.0),
+            0.52,
+            [12.0, -7.0, 50.0],
+        ),
     ];
-    for (what, t_ls, t, v_now) in cases {
+    for (what, cut, t_ls, t, v_now) in cases {
         let now = |known: u32, x: f64| {
-            let mut m = at(t_ls, t, v, rho);
+            let mut m = at_design(cut, t_ls, t, v, rho);
             for (r, c) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(v_now) {
                 m.set_real(r, c).unwrap();
             }
