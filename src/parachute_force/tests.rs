@@ -481,7 +481,7 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
         format!("canopy filled at t = {} s", times[3]),
     ];
     for ((_, said, _), w) in cs_log.iter().zip(&want) {
-        assert_eq!(said, &[w.clone()]);
+        assert_eq!(said, std::slice::from_ref(w));
     }
     let mut me = reefed(Interface::ModelExchange);
     let mut me_log = Vec::new();

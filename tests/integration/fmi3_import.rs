@@ -332,56 +332,6 @@ fn what_is_not_provided_is_refused() {
     fmi::traits::FmiInstance::reset(&mut i).unwrap();
 }
 
-/// ParachuteForce's velocity as the FMI 3.0 array v: setting it is setting v_x, v_y, v_z
-/// (the same forces bit for bit), it reads back as its three elements, a wrong nValues is
-/// refused, and the Jacobian with respect to v is the one with respect to the scalars.
-#[test]
-fn the_velocity_array_is_its_three_scalars() {
-    use parachute_force_description::vr;
-    let Some((_, three)) = imports("ParachuteForce") else {
-        return;
-    };
-    let outs = [vr::F_x, vr::F_y, vr::F_z, vr::F_D];
-    let run = |as_array: bool| {
-        let mut i = three
-            .instantiate_cs("v", false, false, false, false, &[])
-            .unwrap();
-        initialize(&mut i);
-        let mut got = Vec::new();
-        for k in 0..150 {
-            let v = [3.0, -4.0, 95.0 - 0.3 * k as f64];
-            if as_array {
-                i.set_float64(&[vr::v], &v).unwrap();
-            } else {
-                i.set_float64(&[vr::v_x, vr::v_y, vr::v_z], &v).unwrap();
-            }
-            let (mut e, mut s, mut r, mut last) = (false, false, false, 0.0);
-            i.do_step(
-                k as f64 * 0.01,
-                0.01,
-                true,
-                &mut e,
-                &mut s,
-                &mut r,
-                &mut last,
-            )
-            .unwrap();
-            let mut f = [0.0; 4];
-            i.get_float64(&outs, &mut f).unwrap();
-            got.extend(f.map(f64::to_bits));
-        }
-        let mut v = [0.0; 3];
-        i.get_float64(&[vr::v], &mut v).unwrap();
-        assert_eq!(v, [3.0, -4.0, 95.0 - 0.3 * 149.0]);
-        assert!(
-            i.get_float64(&[vr::v], &mut [0.0]).is_err(),
-            "nValues 1 for 3 values"
-        );
-        got
-    };
-    assert_eq!(run(true), run(false));
-}
-
 /// A Co-Simulation run with event mode: steps of `h` to `t_end`; with `early`, each step
 /// that passes an event ends there. Returns (the event instants, with `out` there; `out` at
 /// every step's end).

@@ -444,7 +444,6 @@ mod fmi3 {
 /// The generated descriptions as the layer reads them.
 mod descriptions {
     use parachute::fmi::vars::*;
-    use std::borrow::Cow;
 
     #[test]
     fn a_description_declares_exactly_its_log_categories() {
@@ -456,33 +455,6 @@ mod descriptions {
         for c in ["logEvent", "logEventsX", "logevents", ""] {
             assert!(!d.declares(c), "{c}");
         }
-    }
-
-    #[test]
-    fn an_array_expands_into_its_elements_in_place() {
-        let d = parachute::parachute_force_description::DESCRIPTION;
-        use parachute::parachute_force_description::vr;
-        assert_eq!(d.arrays.len(), 1);
-        let plain = [vr::F_D, vr::rho];
-        assert!(matches!(d.expand(&plain), Cow::Borrowed(_)));
-        let mixed = [vr::rho, vr::v, vr::F_D, vr::v];
-        assert_eq!(
-            *d.expand(&mixed),
-            [
-                vr::rho,
-                vr::v_x,
-                vr::v_y,
-                vr::v_z,
-                vr::F_D,
-                vr::v_x,
-                vr::v_y,
-                vr::v_z
-            ]
-        );
-        assert_eq!(*d.expand(&[]), []);
-        assert!(parachute::parachute_description::DESCRIPTION
-            .arrays
-            .is_empty());
     }
 
     #[test]

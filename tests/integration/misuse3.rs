@@ -517,30 +517,24 @@ fn a_step_checks_its_arguments_before_it_runs() {
     }
 }
 
+/// A write of ParachuteForce's velocity, its three scalars in one fmi3SetFloat64, with a NaN
+/// in the middle is refused and changes none of them.
 #[test]
-fn a_refused_array_write_changes_nothing() {
-    let mut tested = 0;
-    for s in Subject::all() {
-        for a in s.description.arrays {
-            tested += 1;
-            let mut f = s.instance3(false);
-            f.initialize(false);
-            let n = a.elements.len();
-            let good: Vec<f64> = (0..n).map(|i| 4.0 + i as f64).collect();
-            let mut bad: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
-            bad[n / 2] = f64::NAN;
-            let set = |v: &[f64]| {
-                // SAFETY: a live instance; one value reference, `v` has the array's length.
-                unsafe { (s.api3.set_float64)(f.c, &a.vr, 1, v.as_ptr(), v.len()) }
-            };
-            assert_eq!(set(&good), OK, "{}: {}", s.name, a.name);
-            take_log();
-            refused(set(&bad), "NaN", &format!("{}: {}", s.name, a.name));
-            let mut now = vec![0.0; n];
-            // SAFETY: as above, to be written.
-            let st = unsafe { (s.api3.get_float64)(f.c, &a.vr, 1, now.as_mut_ptr(), n) };
-            assert_eq!((st, now), (OK, good), "{}: {}", s.name, a.name);
-        }
-    }
-    assert!(tested > 0, "ParachuteForce has the array v");
+fn a_refused_velocity_write_changes_nothing() {
+    use parachute::parachute_force_description::vr;
+    let s = Subject::force();
+    let mut f = s.instance3(false);
+    f.initialize(false);
+    let v = [vr::v_x, vr::v_y, vr::v_z];
+    let set = |x: [f64; 3]| {
+        // SAFETY: a live instance; three value references and three values.
+        unsafe { (s.api3.set_float64)(f.c, v.as_ptr(), 3, x.as_ptr(), 3) }
+    };
+    assert_eq!(set([4.0, 5.0, 6.0]), OK);
+    take_log();
+    refused(set([1.0, f64::NAN, 3.0]), "NaN", "v");
+    let mut now = [0.0; 3];
+    // SAFETY: as above, to be written.
+    let st = unsafe { (s.api3.get_float64)(f.c, v.as_ptr(), 3, now.as_mut_ptr(), 3) };
+    assert_eq!((st, now), (OK, [4.0, 5.0, 6.0]));
 }

@@ -59,10 +59,10 @@ def test_the_fmi3_description_is_the_fmi2_one_under_fmi3_names(pair):
           for v in md2.modelVariables]
     # FMI 3.0: the unit comes through the variable's declared Float64Type (see crates/fmi-layer/src/generate/fmi3.rs)
     unit3 = lambda v: v.unit or (v.declaredType.unit if v.declaredType is not None else None)
-    # the arrays are FMI 3.0's own (views of scalars, checked in the array test below)
+    # every variable a scalar, as in FMI 2.0: OMSimulator reads each Float64 as one value
+    assert not any(v.dimensions for v in md3.modelVariables)
     v3 = [(v.name, v.valueReference, v.type, v.causality, v.variability,
-           unit3(v) if v.type == "Float64" else v.unit, v.start) for v in md3.modelVariables
-          if not v.dimensions]
+           unit3(v) if v.type == "Float64" else v.unit, v.start) for v in md3.modelVariables]
     assert v2 == v3
     assert len(md3.eventIndicators) == md2.numberOfEventIndicators
     assert [u.variable.name for u in md3.outputs] == [u.variable.name for u in md2.outputs]
@@ -199,31 +199,6 @@ def test_directional_and_adjoint_derivatives_are_one_jacobian(force_fmu3):
         s.freeFMUState(state)
     finally:
         s.terminate()
-        s.freeInstance()
-        shutil.rmtree(d, ignore_errors=True)
-
-
-def test_the_velocity_array_is_the_three_scalars(force_fmu3):
-    md = read_model_description(force_fmu3)
-    v = next(x for x in md.modelVariables if x.name == "v")
-    assert (v.causality, [d.start for d in v.dimensions], v.start) == ("input", [3], "0 0 100")
-    s, vr, d = instantiated(force_fmu3)
-    try:
-        s.setFloat64([vr["v"]], [3.0, -4.0, 90.0])
-        assert s.getFloat64([vr["v_x"], vr["v_y"], vr["v_z"]]) == [3.0, -4.0, 90.0]
-        s.doStep(0.0, 0.1)
-        f = s.getFloat64([vr["F_x"], vr["F_y"], vr["F_z"], vr["F_D"]])
-        assert f[3] > 0 and np.isclose(np.linalg.norm(f[:3]), f[3], rtol=1e-14)
-        # the Jacobian with respect to the array is the one with respect to its elements
-        unknowns = [vr["F_x"], vr["F_y"], vr["F_z"]]
-        by_array = s.getDirectionalDerivative(unknowns, [vr["v"]], [0.2, -1.0, 0.5], 3)
-        by_scalars = s.getDirectionalDerivative(unknowns, [vr["v_x"], vr["v_y"], vr["v_z"]],
-                                                [0.2, -1.0, 0.5], 3)
-        assert by_array == by_scalars
-        adjoint = s.getAdjointDerivative(unknowns, [vr["v"]], [1.0, 0.0, 0.0], 3)
-        assert adjoint == s.getAdjointDerivative(unknowns, [vr["v_x"], vr["v_y"], vr["v_z"]],
-                                                 [1.0, 0.0, 0.0], 3)
-    finally:
         s.freeInstance()
         shutil.rmtree(d, ignore_errors=True)
 
@@ -380,7 +355,6 @@ def test_the_fmi3_documentation_says_what_fmi3_changes(pair):
     with zipfile.ZipFile(fmu2) as z:
         page2 = z.read("documentation/index.html").decode("utf-8")
     assert "This is the FMI 3.0 FMU" in page and "This is the FMI 3.0 FMU" not in page2
-    for words in ("Int64", "eventModeUsed", "fmi3GetAdjointDerivative", "Terminated"):
+    for words in ("Int64", "eventModeUsed", "fmi3GetAdjointDerivative", "Terminated",
+                  "Every variable is a scalar"):
         assert words in page, words
-    if "Force" in fmu3:
-        assert "<code>v</code> (dimension 3) is v_x, v_y, v_z" in page

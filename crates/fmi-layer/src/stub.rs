@@ -32,7 +32,6 @@ const fn description(co_simulation: bool, model_exchange: bool) -> Description {
         n_states: 0,
         n_event_indicators: 0,
         independent: None,
-        arrays: &[],
     }
 }
 

@@ -328,33 +328,13 @@ fn listing(p: &Product, v: Fmi, out: &Path, platforms: &[&str]) -> String {
 }
 
 /// The FMI 3.0 package's documentation/index.html: the model's, with what FMI 3.0 changes
-/// (fmi3.html) after its title, and the model's array variables.
+/// (fmi3.html) after its title.
 fn fmi3_documentation(p: &Product) -> String {
-    let d = p.description;
-    let name = |vr: &u32| {
-        d.variables
-            .iter()
-            .find(|v| v.vr == *vr)
-            .map_or("?", |v| v.name)
-    };
-    let arrays: String = d
-        .arrays
-        .iter()
-        .map(|a| {
-            let elements: Vec<&str> = a.elements.iter().map(name).collect();
-            format!(
-                "<li>The input array <code>{}</code> (dimension {}) is {}: setting either sets the same input.</li>\n",
-                a.name,
-                elements.len(),
-                elements.join(", ")
-            )
-        })
-        .collect();
-    let fmi3 = include_str!("fmi3.html").replace("{arrays}", &arrays);
+    let fmi3 = include_str!("fmi3.html");
     let doc = documentation(p);
     match doc.find("</h1>") {
         Some(at) => format!("{}{fmi3}{}", &doc[..at + 5], &doc[at + 5..]),
-        None => doc + &fmi3,
+        None => doc + fmi3,
     }
 }
 

@@ -4,8 +4,7 @@
 //! runs inside its guard (reentrancy refused, panics caught, a deferred free).
 //!
 //! What the models have: Float64 (Real), Int32 (Integer), Int64 (Enumeration, section
-//! 2.4.7.3 of the standard) and Boolean variables, scalars, and Float64 arrays that are
-//! views of scalars (an array's values are its elements', in order). The functions of the other
+//! 2.4.7.3 of the standard) and Boolean variables, all scalars. The functions of the other
 //! types answer fmi3OK for no value references and fmi3Error naming the first one
 //! otherwise; those of what the FMUs do not declare (clocks, Configuration Mode,
 //! Scheduled Execution, intermediate update) are refused with fmi3Error. Co-Simulation has
@@ -17,7 +16,6 @@ use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, required, writ
 use crate::fmi::ffi::{FmuState, Shell};
 use crate::fmi::instance::{CallResult, CsOptions, Done, LogFn, Status};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
-use std::borrow::Cow;
 use std::ffi::{c_char, c_int, c_void};
 use std::panic::catch_unwind;
 use std::ptr;
@@ -376,26 +374,15 @@ pub unsafe extern "C" fn fmi3Reset<M: Model>(c: Fmi3Instance) -> Fmi3Status {
     unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
 }
 
-/// Every variable of these types is a scalar: nValues must be nValueReferences.
+/// Every variable is a scalar: nValues must be nValueReferences.
 fn scalars(nvr: usize, n_values: usize) -> Result<usize, String> {
-    values_of(nvr, nvr, n_values)
-}
-
-/// nValues must be the number of values of the variables (`want`: arrays counted by their
-/// elements).
-fn values_of(nvr: usize, want: usize, n_values: usize) -> Result<usize, String> {
-    if n_values == want {
-        Ok(want)
+    if n_values == nvr {
+        Ok(nvr)
     } else {
         Err(format!(
-            "nValues = {n_values}, but the {nvr} variables have {want} values"
+            "nValues = {n_values}, but the {nvr} variables have {nvr} values"
         ))
     }
-}
-
-/// The value references with every array replaced by its elements (Float64 only).
-fn elements<M: Model>(vrs: &[u32]) -> Cow<'_, [u32]> {
-    M::DESCRIPTION.expand(vrs)
 }
 
 // ------------------------------------------------------------------------------------------
@@ -538,12 +525,12 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetDirectionalDerivative, |i| {
-            let unknowns = elements::<M>(in_slice(unknowns, n_unknowns, "unknowns[]")?);
-            let knowns = elements::<M>(in_slice(knowns, n_knowns, "knowns[]")?);
+            let unknowns = in_slice(unknowns, n_unknowns, "unknowns[]")?;
+            let knowns = in_slice(knowns, n_knowns, "knowns[]")?;
             partial_lengths(n_seed, knowns.len(), n_sensitivity, unknowns.len())?;
             i.directional_derivative(
-                &unknowns,
-                &knowns,
+                unknowns,
+                knowns,
                 in_slice(seed, n_seed, "seed[]")?,
                 out_slice(sensitivity, n_sensitivity, "sensitivity[]")?,
             )
@@ -574,12 +561,12 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::GetAdjointDerivative, |i| {
-            let unknowns = elements::<M>(in_slice(unknowns, n_unknowns, "unknowns[]")?);
-            let knowns = elements::<M>(in_slice(knowns, n_knowns, "knowns[]")?);
+            let unknowns = in_slice(unknowns, n_unknowns, "unknowns[]")?;
+            let knowns = in_slice(knowns, n_knowns, "knowns[]")?;
             partial_lengths(n_seed, unknowns.len(), n_sensitivity, knowns.len())?;
             i.adjoint_derivative(
-                &unknowns,
-                &knowns,
+                unknowns,
+                knowns,
                 in_slice(seed, n_seed, "seed[]")?,
                 out_slice(sensitivity, n_sensitivity, "sensitivity[]")?,
             )

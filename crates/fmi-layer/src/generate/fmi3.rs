@@ -22,21 +22,9 @@ pub struct Context<'a> {
     /// which the variables name as their declaredType. (FMI 3.0 allows the unit on the
     /// variable too, but the `fmi` crate's schema, and so fmi-sim, refuses it there.)
     pub units: &'a [String],
-    /// The array variables, each a view of scalar Real variables.
-    pub arrays: &'a [Array],
     /// Whether the model has Model Exchange: Co-Simulation's Event Mode runs its event
     /// update, so only then does the CoSimulation element say hasEventMode="true".
     pub model_exchange: bool,
-}
-
-/// An FMI 3.0 array variable made of scalar variables of the FMI 2.0 file: an input (its
-/// elements' dependents depend on it too; the generator refuses an output array).
-pub struct Array {
-    pub name: String,
-    pub vr: u32,
-    pub description: String,
-    /// The elements' value references, in order.
-    pub elements: Vec<u32>,
 }
 
 /// The name of the Float64Type of `unit`: not the unit itself, which may be a variable's
@@ -45,9 +33,6 @@ pub struct Array {
 pub fn unit_type(unit: &str) -> String {
     format!("Float64 [{unit}]")
 }
-
-/// An element's attributes, in order.
-type Attrs = Vec<(String, String)>;
 
 /// A ModelStructure entry's dependencies and their kinds (None: not given).
 type Deps = (Option<Vec<String>>, Option<Vec<String>>);
@@ -137,8 +122,6 @@ struct Writer<'a> {
     var: Option<Var>,
     /// The ModelStructure list being read (the FMI 3.0 element name of its entries).
     list: Option<&'static str>,
-    /// Each variable's FMI 3.0 element name and attributes, by value reference.
-    written: Vec<(u32, &'static str, Attrs)>,
 }
 
 impl Writer<'_> {
@@ -244,9 +227,6 @@ impl Writer<'_> {
             }
         }
         let vr = vr.ok_or("Unknown without index")?;
-        if let (Some(deps), Some(kinds)) = (deps.as_mut(), kinds.as_mut()) {
-            extend_with_arrays(self.cx.arrays, deps, kinds);
-        }
         self.entry(el, vr, &(deps, kinds));
         Ok(())
     }
@@ -261,63 +241,6 @@ impl Writer<'_> {
             a.push(("dependenciesKind".into(), k.join(" ")));
         }
         self.line(4, &format!("<{el}{}/>", attrs_text(&a)));
-    }
-
-    /// The array variables, after the scalar ones: an element's attributes with the array's
-    /// name, value reference and description, and the elements' start values in order.
-    fn arrays(&mut self) -> Result<(), String> {
-        for array in self.cx.arrays {
-            let of = |vr: u32| self.written.iter().find(|w| w.0 == vr).cloned();
-            let elements: Vec<_> = array
-                .elements
-                .iter()
-                .map(|vr| of(*vr))
-                .collect::<Option<_>>()
-                .ok_or_else(|| format!("{}: an element is not a variable", array.name))?;
-            let (_, ty, first) = &elements[0];
-            let shared = |attrs: &[(String, String)]| -> Vec<(String, String)> {
-                let own = ["name", "valueReference", "description", "start"];
-                attrs
-                    .iter()
-                    .filter(|(k, _)| !own.contains(&k.as_str()))
-                    .cloned()
-                    .collect()
-            };
-            if elements
-                .iter()
-                .any(|(_, t, a)| t != ty || shared(a) != shared(first))
-            {
-                return Err(format!(
-                    "{}: its elements differ in type or attributes",
-                    array.name
-                ));
-            }
-            let starts: Vec<&str> = elements
-                .iter()
-                .filter_map(|(_, _, a)| {
-                    a.iter()
-                        .find(|(k, _)| k == "start")
-                        .map(|(_, v)| v.as_str())
-                })
-                .collect();
-            let mut a = vec![
-                ("name".to_string(), array.name.clone()),
-                ("valueReference".into(), array.vr.to_string()),
-                ("description".into(), array.description.clone()),
-            ];
-            a.extend(shared(first));
-            let ty = *ty;
-            if !starts.is_empty() {
-                a.push(("start".into(), starts.join(" ")));
-            }
-            self.line(4, &format!("<{ty}{}>", attrs_text(&a)));
-            self.line(
-                6,
-                &format!("<Dimension start=\"{}\"/>", array.elements.len()),
-            );
-            self.line(4, &format!("</{ty}>"));
-        }
-        Ok(())
     }
 
     /// A whole variable, at the end of its ScalarVariable.
@@ -341,12 +264,6 @@ impl Writer<'_> {
             }
         }
         self.line(4, &format!("<{ty}{}/>", attrs_text(&a)));
-        let vr = a
-            .iter()
-            .find(|(k, _)| k == "valueReference")
-            .and_then(|(_, v)| v.parse().ok())
-            .ok_or("a variable without valueReference")?;
-        self.written.push((vr, ty, a));
         Ok(())
     }
 
@@ -364,10 +281,7 @@ impl Writer<'_> {
             }
             "Enumeration" if self.var.is_none() => self.line(4, "</EnumerationType>"),
             "fmiModelDescription" => self.line(0, "</fmiModelDescription>"),
-            "ModelVariables" => {
-                self.arrays()?;
-                self.line(2, "</ModelVariables>");
-            }
+            "ModelVariables" => self.line(2, "</ModelVariables>"),
             "UnitDefinitions" | "TypeDefinitions" | "LogCategories" => {
                 self.line(2, &format!("</{name}>"))
             }
@@ -387,7 +301,6 @@ pub fn convert(src: &str, cx: &Context<'_>) -> Result<String, String> {
         simple_type: None,
         var: None,
         list: None,
-        written: Vec::new(),
     };
     w.line(0, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     w.line(
@@ -410,18 +323,4 @@ pub fn convert(src: &str, cx: &Context<'_>) -> Result<String, String> {
         }
     }
     Ok(w.out)
-}
-
-/// Adds to a dependency list every array that has an element in it (as the kind of its
-/// first element there).
-fn extend_with_arrays(arrays: &[Array], deps: &mut Vec<String>, kinds: &mut Vec<String>) {
-    for array in arrays {
-        let at = deps
-            .iter()
-            .position(|d| array.elements.iter().any(|e| e.to_string() == *d));
-        if let Some(i) = at {
-            deps.push(array.vr.to_string());
-            kinds.push(kinds[i].clone());
-        }
-    }
 }

@@ -120,19 +120,16 @@ fn describe(xml: PathBuf, out_dir: &Path) -> Model {
         fail(format!("the file of model {id} is named {id}.xml"));
     }
     check_type_names(&md);
-    let mut vars = Variables::collect(&md);
+    let vars = Variables::collect(&md);
     structure::check_structure(&md, &vars);
     let ext = Fmi3Extensions::read(&xml.with_extension("fmi3.xml"));
     let indicators = extensions::event_indicators(&md, &ext);
-    let arrays = extensions::array_views(&md, ext);
-    vars.vrs.push_str(&extensions::array_vrs(&arrays));
     let mut out = header(&xml, &md, &id);
     out.push_str(&structure::structure_items(&md));
     out.push_str(&vars.items());
-    out.push_str(&extensions::array_items(&arrays));
     out.push_str(DESCRIPTION);
     let fmi3_name = format!("{id}.fmi3.xml");
-    write_fmi3(&md, &indicators, &arrays, &xml, &out_dir.join(&fmi3_name));
+    write_fmi3(&md, &indicators, &xml, &out_dir.join(&fmi3_name));
     writeln!(
         out,
         "/// The value references of the event indicators, in order.
@@ -160,7 +157,7 @@ pub mod {snake}_description {{
     /// The modelDescription this module is generated from.
     pub const XML_PATH: &str = {xml:?};
     use {layer}::fmi::bytes::{{ReadError, Reader, Writer}};
-    use {layer}::fmi::vars::{{ArrayView, Causality, Description, Initial, VarInfo, VarType, Variability}};
+    use {layer}::fmi::vars::{{Causality, Description, Initial, VarInfo, VarType, Variability}};
     use {layer}::fmi2::state::settable_in as fmi2_settable;
     use {layer}::fmi3::state::settable_in as fmi3_settable;
     include!(concat!(env!(\"OUT_DIR\"), \"/{id}.rs\"));
@@ -190,10 +187,9 @@ macro_rules! with_models {{
 }
 
 /// Writes the FMI 3.0 modelDescription and checks what it lists against the FMI 2.0 one.
-fn write_fmi3(md: &Md, indicators: &[u32], arrays: &[fmi3::Array], xml: &Path, dest: &Path) {
+fn write_fmi3(md: &Md, indicators: &[u32], xml: &Path, dest: &Path) {
     let src = std::fs::read_to_string(xml).unwrap_or_else(|e| fail(format!("cannot read: {e}")));
     let cx = fmi3::Context {
-        arrays,
         units: &units(md),
         vrs: &md
             .model_variables
@@ -206,7 +202,7 @@ fn write_fmi3(md: &Md, indicators: &[u32], arrays: &[fmi3::Array], xml: &Path, d
         model_exchange: md.model_exchange.is_some(),
     };
     let out = fmi3::convert(&src, &cx).unwrap_or_else(|e| fail(format!("FMI 3.0: {e}")));
-    check_fmi3(md, &out, indicators.len(), cx.vrs.len() + arrays.len());
+    check_fmi3(md, &out, indicators.len(), cx.vrs.len());
     std::fs::write(dest, out).unwrap();
 }
 
@@ -243,7 +239,7 @@ fn units(md: &Md) -> Vec<String> {
 }
 
 /// The FMI 3.0 file `out` lists as many variables, outputs, derivatives, initial unknowns
-/// and event indicators as the FMI 2.0 one and the arrays give.
+/// and event indicators as the FMI 2.0 one.
 fn check_fmi3(md: &Md, out: &str, indicators: usize, variables: usize) {
     let count = |pat: &str| out.matches(pat).count();
     let ms = &md.model_structure;
@@ -272,7 +268,7 @@ fn check_fmi3(md: &Md, out: &str, indicators: usize, variables: usize) {
     ] {
         if fmi2 != fmi3 {
             fail(format!(
-                "FMI 3.0: {fmi3} {what}, not the {fmi2} that the FMI 2.0 file and the arrays give"
+                "FMI 3.0: {fmi3} {what}, not the {fmi2} that the FMI 2.0 file gives"
             ));
         }
     }
@@ -292,7 +288,6 @@ pub const DESCRIPTION: Description = Description {
     n_states: STATES.len(),
     n_event_indicators: NUMBER_OF_EVENT_INDICATORS,
     independent: INDEPENDENT,
-    arrays: &ARRAYS,
 };
 ";
 

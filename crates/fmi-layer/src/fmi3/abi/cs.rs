@@ -39,22 +39,8 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
         guard::<M>(c, Func::GetOutputDerivatives, |i| {
             let vrs = in_slice(vr, nvr, "valueReferences[]")?;
             let orders = in_slice(orders, nvr, "orders[]")?;
-            if let Cow::Borrowed(_) = elements::<M>(vrs) {
-                let n = scalars(nvr, n_values)?;
-                return i.output_derivatives(vrs, orders, out_slice(values, n, "values[]")?);
-            }
-            // an array's order applies to each of its elements
-            let mut each = Vec::with_capacity(nvr);
-            for (vr, order) in vrs.iter().zip(orders) {
-                each.extend(
-                    elements::<M>(std::slice::from_ref(vr))
-                        .iter()
-                        .map(|e| (*e, *order)),
-                );
-            }
-            let (vrs, orders): (Vec<u32>, Vec<i32>) = each.into_iter().unzip();
-            let n = values_of(nvr, vrs.len(), n_values)?;
-            i.output_derivatives(&vrs, &orders, out_slice(values, n, "values[]")?)
+            let n = scalars(nvr, n_values)?;
+            i.output_derivatives(vrs, orders, out_slice(values, n, "values[]")?)
         })
     }
 }

@@ -9,12 +9,6 @@ pub trait Values: Copy + 'static {
     const GET: Func;
     const SET: Func;
 
-    /// The value references with every array replaced by its elements: only Float64 has
-    /// arrays; the other types' variables are scalars.
-    fn elements<M: Model>(vrs: &[u32]) -> Cow<'_, [u32]> {
-        Cow::Borrowed(vrs)
-    }
-
     /// The values of the variables `vrs`, one per element of `values`.
     fn get<M: Model>(i: &mut Instance<M>, vrs: &[u32], values: &mut [Self]) -> CallResult;
 
@@ -22,13 +16,10 @@ pub trait Values: Copy + 'static {
     fn set<M: Model>(i: &mut Instance<M>, vrs: &[u32], values: &[Self]) -> CallResult;
 }
 
-/// Float64: the Real variables, and the arrays made of them.
+/// Float64: the Real variables.
 impl Values for f64 {
     const GET: Func = Func::GetFloat64;
     const SET: Func = Func::SetFloat64;
-    fn elements<M: Model>(vrs: &[u32]) -> Cow<'_, [u32]> {
-        M::DESCRIPTION.expand(vrs)
-    }
     fn get<M: Model>(i: &mut Instance<M>, vrs: &[u32], values: &mut [f64]) -> CallResult {
         i.get_real(vrs, values)
     }
@@ -73,8 +64,7 @@ impl Values for Fmi3Boolean {
     }
 }
 
-/// `fmi3Get<T>`: the values of `nvr` variables, `n_values` of them (arrays by their
-/// elements).
+/// `fmi3Get<T>`: the values of `nvr` variables (`n_values` must be `nvr`).
 ///
 /// # Safety
 /// The caller guarantees:
@@ -93,14 +83,14 @@ pub unsafe fn get_values<M: Model, T: Values>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, T::GET, |i| {
-            let vrs = T::elements::<M>(in_slice(vr, nvr, "valueReferences[]")?);
-            let n = values_of(nvr, vrs.len(), n_values)?;
-            T::get(i, &vrs, out_slice(values, n, "values[]")?)
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            let n = scalars(nvr, n_values)?;
+            T::get(i, vrs, out_slice(values, n, "values[]")?)
         })
     }
 }
 
-/// `fmi3Set<T>`: sets `nvr` variables from `n_values` values (arrays by their elements).
+/// `fmi3Set<T>`: sets `nvr` variables from `n_values` values (`n_values` must be `nvr`).
 ///
 /// # Safety
 /// As [`get_values`]'s, with `values` NULL or valid for `n_values` values of `T` to be read.
@@ -115,9 +105,9 @@ pub unsafe fn set_values<M: Model, T: Values>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, T::SET, |i| {
-            let vrs = T::elements::<M>(in_slice(vr, nvr, "valueReferences[]")?);
-            let n = values_of(nvr, vrs.len(), n_values)?;
-            T::set(i, &vrs, in_slice(values, n, "values[]")?)
+            let vrs = in_slice(vr, nvr, "valueReferences[]")?;
+            let n = scalars(nvr, n_values)?;
+            T::set(i, vrs, in_slice(values, n, "values[]")?)
         })
     }
 }
