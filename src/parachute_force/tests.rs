@@ -59,7 +59,8 @@ fn at_design(
 /// same input slopes, Richardson-extrapolated from steps of h = 1e-4 s and h/2
 /// (error O(h²): |f‴|·h² is below 1e-7 of F/t_f here; rounding 1e-16·F/h is 1e-9 of it):
 /// tolerance 1e-6 of the derivative's scale. While filling with rising inputs (F_max and
-/// t_O follow), inflated and held, inflated and slowing (F_max stays), stowed.
+/// t_O follow), inflated and held, inflated and slowing (F_max stays), stowed; and a reefed
+/// canopy in each stage, where the stage's own peak follows.
 #[test]
 fn output_derivatives_are_the_outputs_rates() {
     use crate::fmi::model::{CoSimulation, Model};
@@ -75,16 +76,24 @@ fn output_derivatives_are_the_outputs_rates() {
         vr::t_f,
         vr::F_max,
         vr::t_O,
+        vr::F_max_1,
+        vr::t_O_1,
+        vr::F_max_2,
+        vr::t_O_2,
     ];
-    // (what, line stretch, t, dv, drho)
+    // (what, reefing line cut, line stretch, t, dv, drho); the reefed stage is cut while it
+    // fills at 0.5 s
     let cases = [
-        ("filling, rising", Some(0.0), 0.02, [0.5, 0.0, 20.0], 0.01),
-        ("inflated, held", Some(0.0), 5.0, [0.0; 3], 0.0),
-        ("inflated, slowing", Some(0.0), 5.0, [0.0, 1.0, -3.0], -0.02),
-        ("stowed", None, 0.3, [1.0, 2.0, 3.0], 0.0),
+        ("filling, rising", None, Some(0.0), 0.02, [0.5, 0.0, 20.0], 0.01),
+        ("inflated, held", None, Some(0.0), 5.0, [0.0; 3], 0.0),
+        ("inflated, slowing", None, Some(0.0), 5.0, [0.0, 1.0, -3.0], -0.02),
+        ("stowed", None, None, 0.3, [1.0, 2.0, 3.0], 0.0),
+        ("stage 1 filling, rising", Some(0.5), Some(0.0), 0.02, [0.5, 0.0, 20.0], 0.01),
+        ("stage 2 filling, rising", Some(0.5), Some(0.0), 0.52, [0.5, 0.0, 20.0], 0.01),
+        ("stage 2 filling, slowing", Some(0.5), Some(0.0), 0.52, [0.0, 0.0, -30.0], 0.0),
     ];
-    for (what, t_ls, t, dv, drho) in cases {
-        let mut m = at(t_ls, t, v, rho);
+    for (what, cut, t_ls, t, dv, drho) in cases {
+        let mut m = at_design(cut, t_ls, t, v, rho);
         for (r, c) in [vr::v_x, vr::v_y, vr::v_z].into_iter().zip(dv) {
             m.set_input_derivative(r, 1, c).unwrap();
         }
