@@ -260,6 +260,68 @@ fn model_exchange_measures_every_instant_from_the_start_time() {
     }
 }
 
+/// A reefed descent (one reefed stage, filled before its cut at 1.5 s) in Model Exchange from
+/// start times 0 and 64, visited on its exact trajectory: the same outputs at the same
+/// instants since line stretch (to the rounding of the start time), stage 2's peak starting at its cut (t_O_2 = 1.5 s), and a
+/// completed integrator step past stage 2's peak logs it (the stage starts rising).
+#[test]
+fn a_reefed_model_exchange_measures_its_stages_from_the_start_time() {
+    let reefed = |start: f64| {
+        let mut m = ParachuteModel::new();
+        m.set_integer(vr::reef_stages, 1).unwrap();
+        set_param(&mut m, vr::reef_time_1, 1.5);
+        m.setup_experiment(start, None).unwrap();
+        m.exit_initialization_mode(Interface::ModelExchange, &mut |_, _| {})
+            .unwrap();
+        m
+    };
+    let (mut a, mut b) = (reefed(0.0), reefed(64.0));
+    let Phase::Me(me) = &a.phase else {
+        unreachable!()
+    };
+    let tr = Trajectory::new(me.p, 1e-12).unwrap();
+    let second = tr.stages()[1].law;
+    let peak_2 = tr.peaks().iter().find(|pk| pk.stage == 1).unwrap().t;
+    let at = |tau: f64| {
+        let s = tr.sample(tau, &mut 0);
+        [s.V, s.x]
+    };
+    let outputs = [
+        vr::V,
+        vr::F_D,
+        vr::F_max_1,
+        vr::t_O_1,
+        vr::F_max_2,
+        vr::t_O_2,
+    ];
+    for tau in [tr.stages()[0].law.fill_end(), second.start] {
+        let (y, read) = (at(tau), |m: &mut ParachuteModel| {
+            outputs.map(|r| m.get_real(r).unwrap())
+        });
+        visit(&mut a, tau, y);
+        visit(&mut b, tau, y);
+        // 64 + tau - 64 is tau to within an ulp of 64 (1.4e-14 s)
+        for (x, z) in read(&mut a).into_iter().zip(read(&mut b)) {
+            assert!(
+                (x - z).abs() <= 1e-13 * x.abs().max(1.0),
+                "tau = {tau}: {x} vs {z}"
+            );
+        }
+    }
+    for m in [&mut a, &mut b] {
+        assert_eq!(m.get_integer(vr::stage), Ok(2));
+        assert_eq!(m.get_real(vr::t_O_2), Ok(1.5));
+        let after = 0.5 * (peak_2 + second.fill_end());
+        assert!(peak_2 < after && after < second.fill_end());
+        m.set_time(m.start_time + after).unwrap();
+        m.set_continuous_states(&at(after)).unwrap();
+        let mut said = Vec::new();
+        m.completed_integrator_step(&mut |_, a| said.push(a.to_string()))
+            .unwrap();
+        assert!(said.iter().any(|s| s.contains("peak")), "{said:?}");
+    }
+}
+
 #[test]
 fn the_steady_indicator_keeps_the_sign_the_importer_last_saw() {
     let p = me_from(0.0).parachute().unwrap();

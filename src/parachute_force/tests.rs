@@ -84,13 +84,48 @@ fn output_derivatives_are_the_outputs_rates() {
     // (what, reefing line cut, line stretch, t, dv, drho); the reefed stage is cut while it
     // fills at 0.5 s
     let cases = [
-        ("filling, rising", None, Some(0.0), 0.02, [0.5, 0.0, 20.0], 0.01),
+        (
+            "filling, rising",
+            None,
+            Some(0.0),
+            0.02,
+            [0.5, 0.0, 20.0],
+            0.01,
+        ),
         ("inflated, held", None, Some(0.0), 5.0, [0.0; 3], 0.0),
-        ("inflated, slowing", None, Some(0.0), 5.0, [0.0, 1.0, -3.0], -0.02),
+        (
+            "inflated, slowing",
+            None,
+            Some(0.0),
+            5.0,
+            [0.0, 1.0, -3.0],
+            -0.02,
+        ),
         ("stowed", None, None, 0.3, [1.0, 2.0, 3.0], 0.0),
-        ("stage 1 filling, rising", Some(0.5), Some(0.0), 0.02, [0.5, 0.0, 20.0], 0.01),
-        ("stage 2 filling, rising", Some(0.5), Some(0.0), 0.52, [0.5, 0.0, 20.0], 0.01),
-        ("stage 2 filling, slowing", Some(0.5), Some(0.0), 0.52, [0.0, 0.0, -30.0], 0.0),
+        (
+            "stage 1 filling, rising",
+            Some(0.5),
+            Some(0.0),
+            0.02,
+            [0.5, 0.0, 20.0],
+            0.01,
+        ),
+        (
+            "stage 2 filling, rising",
+            Some(0.5),
+            Some(0.0),
+            0.52,
+            [0.5, 0.0, 20.0],
+            0.01,
+        ),
+        (
+            "stage 2 filling, slowing",
+            Some(0.5),
+            Some(0.0),
+            0.52,
+            [0.0, 0.0, -30.0],
+            0.0,
+        ),
     ];
     for (what, cut, t_ls, t, dv, drho) in cases {
         let mut m = at_design(cut, t_ls, t, v, rho);

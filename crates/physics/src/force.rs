@@ -1013,7 +1013,9 @@ mod tests {
             assert_eq!(F, 0.5 * 1.2 * law.CDA_target * 80.0 * 80.0, "stage {k}");
         }
         let mut f = ForceElement::new(reefed(2.0));
+        assert_eq!(f.stage_law(0), None, "stowed: no stage has started");
         f.line_stretch(0.25, v, 1.2).unwrap();
+        assert!(f.stage_law(0).is_some() && f.stage_law(1).is_none());
         let fill_1 = 0.25 + f.law.fill_end();
         assert_eq!(f.next_breakpoint(0.25), Some(fill_1));
         assert_eq!(f.next_breakpoint(fill_1), Some(0.75));
