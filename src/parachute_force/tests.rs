@@ -490,7 +490,19 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
     };
     let mut cs = reefed(Interface::CoSimulation);
     let t_f = cs.get_real(vr::t_f).unwrap();
+    // every peak and its instant: each stage's, and the whole opening's
+    const PEAKS: [u32; 8] = [
+        vr::F_max_1,
+        vr::t_O_1,
+        vr::F_max_2,
+        vr::t_O_2,
+        vr::F_max_3,
+        vr::t_O_3,
+        vr::F_max,
+        vr::t_O,
+    ];
     let (mut t, mut cs_log, mut between) = (1.0, Vec::new(), Vec::new());
+    let mut cs_peaks = Vec::new();
     while let Some(te) = cs.next_event(t, 100.0) {
         cs.do_step(0.5 * (t + te), &mut |_, a| between.push(a.to_string()))
             .unwrap();
@@ -499,6 +511,7 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
             .unwrap();
         let cda = cs.get_real(vr::CDA).unwrap();
         cs_log.push((te, said, cda));
+        cs_peaks.push(PEAKS.map(|r| cs.get_real(r).unwrap()));
         t = te;
     }
     assert_eq!(
@@ -528,7 +541,7 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
         assert_eq!(said, std::slice::from_ref(w));
     }
     let mut me = reefed(Interface::ModelExchange);
-    let mut me_log = Vec::new();
+    let (mut me_log, mut me_peaks) = (Vec::new(), Vec::new());
     let mut next = me.event_update(&mut |_, _| {}).unwrap().next_event_time;
     while let Some(te) = next {
         me.set_time(te).unwrap();
@@ -538,7 +551,12 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
             .unwrap()
             .next_event_time;
         me_log.push((te, said));
+        me_peaks.push(PEAKS.map(|r| me.get_real(r).unwrap()));
     }
+    // the peaks Model Exchange records at its time events are Co-Simulation's; a cut
+    // starts its stage's peak at the cut (t_O_k since line stretch)
+    assert_eq!(me_peaks, cs_peaks);
+    assert_eq!((me_peaks[1][3], me_peaks[2][5]), (2.5 - 1.0, 2.8 - 1.0));
     // the same instants; the cuts with the same texts (Model Exchange logs no fill end)
     assert_eq!(me_log.iter().map(|e| e.0).collect::<Vec<_>>(), times);
     for k in [1, 2] {

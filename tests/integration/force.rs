@@ -893,6 +893,14 @@ fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
     assert_eq!(deserialized(&api, stowed).0, 0, "a stowed state restores");
     // reefed, released at 3.1 s after a line stretch at 0 (start time 0), now 3.6 s
     let released = &seeds[10].0;
+    // reefed, in stage 2 (cut at 0.5 s), now 0.7 s; stage 1 reached reef_ratio_1·(CDA)0
+    let second = &seeds[7].0;
+    assert_eq!(
+        deserialized(&api, second).0,
+        0,
+        "a second stage's state restores"
+    );
+    let reach = 0.1 * initialized(&api).get_real(vr::CDA0);
     assert_eq!(
         deserialized(&api, released).0,
         0,
@@ -921,6 +929,8 @@ fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
         (stowed, 10, 5.0, "a stage before line stretch"),
         (inflated, 1, 1.0, "a release time without release"),
         (inflated, 2, 1.0, "a release before line stretch"),
+        (second, 16, 1.01 * reach, "initial drag area or airspeed"),
+        (second, 15, 0.0, "initial drag area or airspeed"),
         (released, 1, 3.7, "a release outside [start time, t]"),
         (released, 1, -0.5, "a release outside [start time, t]"),
         // the fields before the element: the interface code (25: 1 is Model Exchange), t (26)
