@@ -1097,7 +1097,11 @@ mod tests {
             .to_string()
             .contains("stage 2 starts at t = 0.5 s at zero airspeed"));
         assert_eq!(f, before);
-        assert!(f.catch_up(0.5, &[0.0; 3], 1.2).is_err());
+        assert_eq!(
+            f.catch_up(0.5, &[0.0; 3], 1.2),
+            Err(ForceError::StillAir { t: 0.5, stage: 2 })
+        );
+        assert_eq!(f, before);
         assert!(f.cut_due(0.5) && !f.cut_due(0.49));
     }
 
