@@ -152,6 +152,14 @@ fn output_derivatives_are_the_outputs_rates() {
         }
         assert!(m.output_derivative(vr::F_x, 2).is_err(), "order 2");
     }
+    // released while filling: the canopy is gone, nothing changes any more
+    let mut m = at(Some(0.0), 0.02, v, rho);
+    m.set_boolean(vr::release, true).unwrap();
+    m.do_step(0.03, &mut |_, _| {}).unwrap();
+    assert_eq!(m.get_real(vr::CDA), Ok(0.0));
+    for u in [vr::CDA, vr::F_D, vr::F_z, vr::F_max] {
+        assert_eq!(m.output_derivative(u, 1), Ok(0.0), "d{u}/dt once released");
+    }
 }
 
 /// Every partial derivative against a central difference of the output, the inputs
