@@ -997,6 +997,21 @@ mod tests {
         let (a, b) = (run(0.5), run(0.013));
         assert_eq!(a.stage_peaks, b.stage_peaks);
         assert_eq!((a.F_max, a.t_O), (b.F_max, b.t_O));
+        // one step over all seven breakpoints (four fill ends, three cuts) and the piece
+        // after them, along a rising airspeed: F_D rises to the step's end
+        let rising = InputPath {
+            t0: 0.25,
+            v,
+            dv: [0.0, 0.0, 2.0],
+            rho: 1.2,
+            drho: 0.0,
+        };
+        let mut c = ForceElement::new(reefed(2.0));
+        c.line_stretch(0.25, v, 1.2).unwrap();
+        c.advance(&rising, 4.0).unwrap();
+        let (v1, rho1) = rising.at(4.0);
+        assert_eq!(c.stage, 3);
+        assert_eq!((c.F_max, c.t_O), (c.F_D(4.0, &v1, rho1), 4.0 - 0.25));
         assert_eq!(
             (a.stage, a.stage_number(), a.phase(4.0)),
             (3, 4, Phase::Inflated)
