@@ -1112,6 +1112,14 @@ mod tests {
             .to_string()
             .contains("stage 2 starts at t = 0.5 s at zero airspeed"));
         assert_eq!(f, before);
+        // a step that ends at that cut is refused the same; one that ends before it runs
+        let mut g = before;
+        assert_eq!(
+            g.advance(&path, 0.5),
+            Err(ForceError::StillAir { t: 0.5, stage: 2 })
+        );
+        assert_eq!(g, before);
+        assert!(g.advance(&path, 0.4).is_ok());
         assert_eq!(
             f.catch_up(0.5, &[0.0; 3], 1.2),
             Err(ForceError::StillAir { t: 0.5, stage: 2 })
