@@ -132,6 +132,19 @@ fn check_at(tr: &Trajectory, r: &StagedReference, t: f64, what: &str) {
             "{tag}: {got:?} {want:?}"
         );
     }
+    // the whole opening's peak is the largest stage's (the first such stage on a tie)
+    let want = (0..4)
+        .filter_map(|k| r.stage_peak(k, t))
+        .fold(None, |best: Option<(f64, f64)>, pk| match best {
+            Some(b) if b.0 >= pk.F_max => Some(b),
+            _ => Some((pk.F_max, pk.t_O)),
+        })
+        .unwrap();
+    let got = tr.shock(&s);
+    assert!(
+        close(got.F_max, want.0, 1e-9, 0.0) && close(got.t_O, want.1, 1e-6, p.t_f),
+        "{what} F_max at {t}: {got:?} vs {want:?}"
+    );
 }
 
 #[test]
