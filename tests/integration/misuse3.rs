@@ -226,18 +226,21 @@ fn a_null_instance_and_bad_instantiations_are_refused() {
         let me = unsafe { (e.instantiate_me)(name, bad.as_ptr(), path, 0, 0, env, Some(LOGGER)) };
         assert!(me.is_null());
         refused(ERROR, "instantiationToken", "ME: a wrong token");
-        let se = (e.instantiate_se)(
-            name,
-            token.as_ptr(),
-            path,
-            0,
-            0,
-            env,
-            Some(LOGGER),
-            ptr::null(),
-            ptr::null(),
-            ptr::null(),
-        );
+        // SAFETY: as above; the callbacks, never called, may be NULL.
+        let se = unsafe {
+            (e.instantiate_se)(
+                name,
+                token.as_ptr(),
+                path,
+                0,
+                0,
+                env,
+                Some(LOGGER),
+                ptr::null(),
+                ptr::null(),
+                ptr::null(),
+            )
+        };
         assert!(
             se.is_null(),
             "{}: Scheduled Execution is not provided",

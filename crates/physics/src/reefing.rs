@@ -396,7 +396,10 @@ mod tests {
         // (4 - 1)·2/t_f·(t/t_f) at t = t_f/2 after its start, and at the fill end the left
         // limit 2·3/t_f, the right one 0
         let t_f = law.t_f;
-        assert_eq!(law.dCDA_dt(2.0 + 0.5 * t_f, Side::Right), 3.0 * 2.0 / t_f * 0.5);
+        assert_eq!(
+            law.dCDA_dt(2.0 + 0.5 * t_f, Side::Right),
+            3.0 * 2.0 / t_f * 0.5
+        );
         assert_eq!(law.dCDA_dt(law.fill_end(), Side::Left), 3.0 * 2.0 / t_f);
         assert_eq!(law.dCDA_dt(law.fill_end(), Side::Right), 0.0);
     }

@@ -88,7 +88,7 @@ macro_rules! fmi3_functions {
         instantiate_cs: fmi3InstantiateCoSimulation: unsafe extern "C" fn(
             S, S, S, B, B, B, B, Vr, usize, *mut c_void, Option<LogMessageFn>, *const c_void,
         ) -> I;
-        instantiate_se: fmi3InstantiateScheduledExecution: extern "C" fn(
+        instantiate_se: fmi3InstantiateScheduledExecution: unsafe extern "C" fn(
             S, S, S, B, B, *mut c_void, Option<LogMessageFn>, *const c_void, *const c_void,
             *const c_void,
         ) -> I;

@@ -1,7 +1,16 @@
 //! The pieces both export macros ([`export_fmi2!`](crate::export_fmi2),
-//! [`export_fmi3!`](crate::export_fmi3)) are made of: one wrapper per C function, which
-//! forwards its arguments to the generic function of the same name in the version's `abi`
-//! module, or refuses the call.
+//! [`export_fmi3!`](crate::export_fmi3)) are made of. Each version lists its functions once,
+//! with their C signatures, in a table macro (`__fmi2_functions!`, `__fmi3_functions!`),
+//! which hands the list to a macro given to it:
+//! - [`__fmi_fns!`](crate::__fmi_fns) makes one C wrapper per function, which forwards its
+//!   arguments to the generic function of the same name in the version's `abi` module, or
+//!   refuses the call;
+//! - [`__fmi_args!`](crate::__fmi_args) makes the argument types the generic functions take,
+//!   so that they spell no C signature of their own and the compiler ties them to the list.
+//!
+//! A table entry is `group Func => cName(arg: Type, ...) -> Ret;`, where the group says who
+//! provides the function: `platform` (no instance), `common` (every model), `cs` or `me`
+//! (a model with that interface), or `none` (refused: what the layer does not provide).
 
 /// Whether an interface is named (`cs`, `me`) or not (`no_cs`, `no_me`).
 #[doc(hidden)]
@@ -21,21 +30,21 @@ macro_rules! __fmi_flag {
     };
 }
 
-/// Wrappers of one group of functions of FMI version `$v` (`fmi2`, `fmi3`): each forwards
-/// to the generic function of its name (`yes`, `cs`, `me`), or, for an interface the model
-/// lacks (`no_cs`, `no_me`) or what the layer does not provide (`no`), refuses the call
-/// with the version's error status.
+/// The C wrappers of FMI version `$v` (`fmi2`, `fmi3`) for model `$M` with interfaces `$cs`,
+/// `$me`, from the version's table (see the module documentation).
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi_fns {
-    ($v:ident $mode:ident [$a:meta] $M:ty; $($func:ident => $name:ident($first:ident: $t0:ty $(, $arg:ident: $ty:ty)*) -> $ret:ty;)*) => {
+    ($v:ident [$a:meta] $M:ty, $cs:ident, $me:ident;
+     $($group:ident $func:ident => $name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
         $(
             #[$a]
-            #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments, unused_variables)]
-            pub unsafe extern "C" fn $name($first: $t0 $(, $arg: $ty)*) -> $ret {
+            #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
+            #[allow(clippy::too_many_arguments, unused_variables, unused_unsafe)]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
                 // SAFETY: the host's arguments, passed on unchanged; the contract is the
                 // standard's.
-                unsafe { $crate::__fmi_body!($v $mode $M, $func, $name($first $(, $arg)*)) }
+                unsafe { $crate::__fmi_body!($v $group $cs $me $M; $func, $name($($arg),*)) }
             }
         )*
     };
@@ -45,16 +54,39 @@ macro_rules! __fmi_fns {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi_body {
-    ($v:ident no_cs $M:ty, $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
+    ($v:ident platform $cs:ident $me:ident $M:ty; $func:ident, $name:ident()) => {
+        $crate::$v::abi::$name()
+    };
+    ($v:ident common $cs:ident $me:ident $M:ty; $func:ident, $name:ident($($arg:ident),*)) => {
+        $crate::$v::abi::$name::<$M>(($($arg,)*))
+    };
+    ($v:ident cs cs $me:ident $M:ty; $func:ident, $name:ident($($arg:ident),*)) => {
+        $crate::$v::abi::$name::<$M>(($($arg,)*))
+    };
+    ($v:ident me $cs:ident me $M:ty; $func:ident, $name:ident($($arg:ident),*)) => {
+        $crate::$v::abi::$name::<$M>(($($arg,)*))
+    };
+    ($v:ident cs no_cs $me:ident $M:ty; $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
         $crate::$v::abi::refused::<$M>($first, $crate::$v::state::Func::$func)
     };
-    ($v:ident no_me $M:ty, $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
+    ($v:ident me $cs:ident no_me $M:ty; $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
         $crate::$v::abi::refused::<$M>($first, $crate::$v::state::Func::$func)
     };
-    ($v:ident no $M:ty, $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
+    ($v:ident none $cs:ident $me:ident $M:ty; $func:ident, $name:ident($first:ident $(, $arg:ident)*)) => {
         $crate::$v::abi::refused::<$M>($first, $crate::$v::state::Func::$func)
     };
-    ($v:ident $mode:ident $M:ty, $func:ident, $name:ident($($arg:ident),*)) => {
-        $crate::$v::abi::$name::<$M>($($arg),*)
+}
+
+/// The argument types of the generic functions: for each C function `cName` of a table,
+/// `args::cName` is the tuple of its parameter types (see the module documentation).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi_args {
+    ($($group:ident $func:ident => $name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
+        $(
+            #[allow(non_camel_case_types)]
+            #[doc = concat!("The parameter types of ", stringify!($name), ".")]
+            pub type $name = ($($ty,)*);
+        )*
     };
 }

@@ -24,6 +24,14 @@ pub type Fmi2Boolean = c_int;
 pub type ValueReference = c_uint;
 pub use crate::fmi::ffi::FmuState;
 
+/// The parameter types of each function, from the one list of C signatures
+/// ([`__fmi2_functions!`](crate::__fmi2_functions)): `args::cName` is what the generic function
+/// `cName` takes, as a tuple.
+pub mod args {
+    use super::*;
+    crate::__fmi2_functions!(__fmi_args!());
+}
+
 mod cs;
 mod me;
 pub use cs::*;
@@ -140,11 +148,11 @@ pub unsafe fn refused<M: Model>(c: Component, func: Func) -> Fmi2Status {
 // Platform, creation and destruction
 // ------------------------------------------------------------------------------------------
 
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
@@ -229,14 +237,8 @@ unsafe fn instantiate<M: Model>(
 /// - `_fmu_resource_location` is NULL or a NUL-terminated string.
 /// - `functions` is NULL or points to an fmi2CallbackFunctions whose `logger`, if not NULL,
 ///   is a function of the header's fmi2CallbackLogger type.
-pub unsafe extern "C" fn fmi2Instantiate<M: Model>(
-    instance_name: Fmi2String,
-    fmu_type: c_int,
-    fmu_guid: Fmi2String,
-    _fmu_resource_location: Fmi2String,
-    functions: *const CallbackFunctions,
-    _visible: Fmi2Boolean,
-    logging_on: Fmi2Boolean,
+pub unsafe fn fmi2Instantiate<M: Model>(
+    (instance_name, fmu_type, fmu_guid, _fmu_resource_location, functions, _visible, logging_on): args::fmi2Instantiate,
 ) -> Component {
     catch_unwind(|| {
         // SAFETY: forwarded contract.
@@ -255,7 +257,7 @@ pub unsafe extern "C" fn fmi2Instantiate<M: Model>(
 
 /// # Safety
 /// `c` is NULL or a live component of this `M`; it is not used after this call.
-pub unsafe extern "C" fn fmi2FreeInstance<M: Model>(c: Component) {
+pub unsafe fn fmi2FreeInstance<M: Model>((c,): args::fmi2FreeInstance) {
     // SAFETY: forwarded contract.
     unsafe { ffi::free::<M, Fmi2>(c) }
 }
@@ -265,11 +267,8 @@ pub unsafe extern "C" fn fmi2FreeInstance<M: Model>(c: Component) {
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `categories` is NULL or valid for `n_categories` values of `Fmi2String` to be read.
-pub unsafe extern "C" fn fmi2SetDebugLogging<M: Model>(
-    c: Component,
-    logging_on: Fmi2Boolean,
-    n_categories: usize,
-    categories: *const Fmi2String,
+pub unsafe fn fmi2SetDebugLogging<M: Model>(
+    (c, logging_on, n_categories, categories): args::fmi2SetDebugLogging,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -293,13 +292,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging<M: Model>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2SetupExperiment<M: Model>(
-    c: Component,
-    tolerance_defined: Fmi2Boolean,
-    tolerance: f64,
-    start_time: f64,
-    stop_time_defined: Fmi2Boolean,
-    stop_time: f64,
+pub unsafe fn fmi2SetupExperiment<M: Model>(
+    (c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time): args::fmi2SetupExperiment,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -318,7 +312,9 @@ pub unsafe extern "C" fn fmi2SetupExperiment<M: Model>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2EnterInitializationMode<M: Model>(c: Component) -> Fmi2Status {
+pub unsafe fn fmi2EnterInitializationMode<M: Model>(
+    (c,): args::fmi2EnterInitializationMode,
+) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -332,7 +328,9 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode<M: Model>(c: Component) -> 
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2ExitInitializationMode<M: Model>(c: Component) -> Fmi2Status {
+pub unsafe fn fmi2ExitInitializationMode<M: Model>(
+    (c,): args::fmi2ExitInitializationMode,
+) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -346,7 +344,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode<M: Model>(c: Component) -> F
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2Terminate<M: Model>(c: Component) -> Fmi2Status {
+pub unsafe fn fmi2Terminate<M: Model>((c,): args::fmi2Terminate) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Terminate, |i| i.terminate()) }
@@ -356,7 +354,7 @@ pub unsafe extern "C" fn fmi2Terminate<M: Model>(c: Component) -> Fmi2Status {
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2Reset<M: Model>(c: Component) -> Fmi2Status {
+pub unsafe fn fmi2Reset<M: Model>((c,): args::fmi2Reset) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
@@ -372,12 +370,7 @@ pub unsafe extern "C" fn fmi2Reset<M: Model>(c: Component) -> Fmi2Status {
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `f64` to be written.
-pub unsafe extern "C" fn fmi2GetReal<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *mut f64,
-) -> Fmi2Status {
+pub unsafe fn fmi2GetReal<M: Model>((c, vr, nvr, value): args::fmi2GetReal) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -396,12 +389,7 @@ pub unsafe extern "C" fn fmi2GetReal<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `c_int` to be written.
-pub unsafe extern "C" fn fmi2GetInteger<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *mut c_int,
-) -> Fmi2Status {
+pub unsafe fn fmi2GetInteger<M: Model>((c, vr, nvr, value): args::fmi2GetInteger) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -420,12 +408,7 @@ pub unsafe extern "C" fn fmi2GetInteger<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `Fmi2Boolean` to be written.
-pub unsafe extern "C" fn fmi2GetBoolean<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *mut Fmi2Boolean,
-) -> Fmi2Status {
+pub unsafe fn fmi2GetBoolean<M: Model>((c, vr, nvr, value): args::fmi2GetBoolean) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -444,12 +427,7 @@ pub unsafe extern "C" fn fmi2GetBoolean<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `Fmi2String` to be written.
-pub unsafe extern "C" fn fmi2GetString<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *mut Fmi2String,
-) -> Fmi2Status {
+pub unsafe fn fmi2GetString<M: Model>((c, vr, nvr, value): args::fmi2GetString) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -466,12 +444,7 @@ pub unsafe extern "C" fn fmi2GetString<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `f64` to be read.
-pub unsafe extern "C" fn fmi2SetReal<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *const f64,
-) -> Fmi2Status {
+pub unsafe fn fmi2SetReal<M: Model>((c, vr, nvr, value): args::fmi2SetReal) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -487,12 +460,7 @@ pub unsafe extern "C" fn fmi2SetReal<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `c_int` to be read.
-pub unsafe extern "C" fn fmi2SetInteger<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *const c_int,
-) -> Fmi2Status {
+pub unsafe fn fmi2SetInteger<M: Model>((c, vr, nvr, value): args::fmi2SetInteger) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -508,12 +476,7 @@ pub unsafe extern "C" fn fmi2SetInteger<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `Fmi2Boolean` to be read.
-pub unsafe extern "C" fn fmi2SetBoolean<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *const Fmi2Boolean,
-) -> Fmi2Status {
+pub unsafe fn fmi2SetBoolean<M: Model>((c, vr, nvr, value): args::fmi2SetBoolean) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -529,12 +492,7 @@ pub unsafe extern "C" fn fmi2SetBoolean<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `value` is NULL or valid for `nvr` values of `Fmi2String` to be read.
-pub unsafe extern "C" fn fmi2SetString<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    value: *const Fmi2String,
-) -> Fmi2Status {
+pub unsafe fn fmi2SetString<M: Model>((c, vr, nvr, value): args::fmi2SetString) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -554,10 +512,7 @@ pub unsafe extern "C" fn fmi2SetString<M: Model>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` is NULL or valid for one `FmuState` to be written.
-pub unsafe extern "C" fn fmi2GetFMUstate<M: Model>(
-    c: Component,
-    state: *mut FmuState,
-) -> Fmi2Status {
+pub unsafe fn fmi2GetFMUstate<M: Model>((c, state): args::fmi2GetFMUstate) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::GetFMUstate, |i| ffi::get_fmu_state(i, state)) }
@@ -568,7 +523,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate<M: Model>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
-pub unsafe extern "C" fn fmi2SetFMUstate<M: Model>(c: Component, state: FmuState) -> Fmi2Status {
+pub unsafe fn fmi2SetFMUstate<M: Model>((c, state): args::fmi2SetFMUstate) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetFMUstate, |i| ffi::set_fmu_state(i, state)) }
@@ -579,10 +534,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate<M: Model>(c: Component, state: FmuState
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` is NULL or valid for one `FmuState` to be written.
-pub unsafe extern "C" fn fmi2FreeFMUstate<M: Model>(
-    c: Component,
-    state: *mut FmuState,
-) -> Fmi2Status {
+pub unsafe fn fmi2FreeFMUstate<M: Model>((c, state): args::fmi2FreeFMUstate) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::FreeFMUstate, |i| ffi::free_fmu_state(i, state)) }
@@ -594,10 +546,8 @@ pub unsafe extern "C" fn fmi2FreeFMUstate<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
 /// - `size` is NULL or valid for one `usize` to be written.
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: Model>(
-    c: Component,
-    state: FmuState,
-    size: *mut usize,
+pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
+    (c, state, size): args::fmi2SerializedFMUstateSize,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -614,11 +564,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
 /// - `serialized` is NULL or valid for `size` values of `c_char` to be written.
-pub unsafe extern "C" fn fmi2SerializeFMUstate<M: Model>(
-    c: Component,
-    state: FmuState,
-    serialized: *mut c_char,
-    size: usize,
+pub unsafe fn fmi2SerializeFMUstate<M: Model>(
+    (c, state, serialized, size): args::fmi2SerializeFMUstate,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -635,11 +582,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `serialized` is NULL or valid for `size` values of `c_char` to be read.
 /// - `state` is NULL or valid for one `FmuState` to be written.
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: Model>(
-    c: Component,
-    serialized: *const c_char,
-    size: usize,
-    state: *mut FmuState,
+pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
+    (c, serialized, size, state): args::fmi2DeSerializeFMUstate,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -658,14 +602,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate<M: Model>(
 /// - `v_known_ref` is NULL or valid for `n_known` values of `ValueReference` to be read.
 /// - `dv_known` is NULL or valid for `n_known` values of `f64` to be read.
 /// - `dv_unknown` is NULL or valid for `n_unknown` values of `f64` to be written.
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative<M: Model>(
-    c: Component,
-    v_unknown_ref: *const ValueReference,
-    n_unknown: usize,
-    v_known_ref: *const ValueReference,
-    n_known: usize,
-    dv_known: *const f64,
-    dv_unknown: *mut f64,
+pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
+    (c, v_unknown_ref, n_unknown, v_known_ref, n_known, dv_known, dv_unknown): args::fmi2GetDirectionalDerivative,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).

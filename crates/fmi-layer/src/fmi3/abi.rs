@@ -12,8 +12,8 @@
 
 use super::state::{Fmi3, Func};
 use super::Instance;
+use crate::fmi::ffi::Shell;
 use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, required, write_out};
-use crate::fmi::ffi::{FmuState, Shell};
 use crate::fmi::instance::{CallResult, CsOptions, Done, LogFn, Status};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
 use std::ffi::{c_char, c_int, c_void};
@@ -28,6 +28,14 @@ pub type Fmi3String = *const c_char;
 pub type Fmi3Boolean = u8;
 pub type ValueReference = u32;
 pub use crate::fmi::ffi::FmuState as Fmi3FmuState;
+
+/// The parameter types of each function, from the one list of C signatures
+/// ([`__fmi3_functions!`](crate::__fmi3_functions)): `args::cName` is what the generic function
+/// `cName` takes, as a tuple.
+pub mod args {
+    use super::*;
+    crate::__fmi3_functions!(__fmi_args!());
+}
 
 mod cs;
 mod me;
@@ -97,7 +105,7 @@ pub unsafe fn refused<M: Model>(c: Fmi3Instance, func: Func) -> Fmi3Status {
     }
 }
 
-pub extern "C" fn fmi3GetVersion() -> *const c_char {
+pub fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
@@ -179,14 +187,16 @@ unsafe fn instantiate<M: Model>(
 /// - `_resource_path` is NULL or a NUL-terminated string.
 /// - `instance_environment` may be any pointer: it is only passed back to `log_message`.
 /// - `log_message` is None or a function of the header's fmi3LogMessageCallback type.
-pub unsafe extern "C" fn fmi3InstantiateModelExchange<M: Model>(
-    instance_name: Fmi3String,
-    instantiation_token: Fmi3String,
-    _resource_path: Fmi3String,
-    _visible: Fmi3Boolean,
-    logging_on: Fmi3Boolean,
-    instance_environment: *mut c_void,
-    log_message: Option<LogMessageFn>,
+pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
+    (
+        instance_name,
+        instantiation_token,
+        _resource_path,
+        _visible,
+        logging_on,
+        instance_environment,
+        log_message,
+    ): args::fmi3InstantiateModelExchange,
 ) -> Fmi3Instance {
     catch_unwind(|| {
         // SAFETY: forwarded contract.
@@ -214,19 +224,21 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange<M: Model>(
 /// - `instance_environment` may be any pointer: it is only passed back to `log_message`.
 /// - `log_message` is None or a function of the header's fmi3LogMessageCallback type.
 /// - `_intermediate_update` may be anything: it is never called.
-pub unsafe extern "C" fn fmi3InstantiateCoSimulation<M: Model>(
-    instance_name: Fmi3String,
-    instantiation_token: Fmi3String,
-    _resource_path: Fmi3String,
-    _visible: Fmi3Boolean,
-    logging_on: Fmi3Boolean,
-    event_mode_used: Fmi3Boolean,
-    early_return_allowed: Fmi3Boolean,
-    _required_intermediate_variables: *const ValueReference,
-    n_required_intermediate_variables: usize,
-    instance_environment: *mut c_void,
-    log_message: Option<LogMessageFn>,
-    _intermediate_update: *const c_void,
+pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
+    (
+        instance_name,
+        instantiation_token,
+        _resource_path,
+        _visible,
+        logging_on,
+        event_mode_used,
+        early_return_allowed,
+        _required_intermediate_variables,
+        n_required_intermediate_variables,
+        instance_environment,
+        log_message,
+        _intermediate_update,
+    ): args::fmi3InstantiateCoSimulation,
 ) -> Fmi3Instance {
     let cs = CsArgs {
         options: CsOptions {
@@ -253,24 +265,15 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation<M: Model>(
 }
 
 /// Scheduled Execution is not provided: no instance (the standard's answer is NULL).
-pub extern "C" fn fmi3InstantiateScheduledExecution<M: Model>(
-    _instance_name: Fmi3String,
-    _instantiation_token: Fmi3String,
-    _resource_path: Fmi3String,
-    _visible: Fmi3Boolean,
-    _logging_on: Fmi3Boolean,
-    _instance_environment: *mut c_void,
-    _log_message: Option<LogMessageFn>,
-    _clock_update: *const c_void,
-    _lock_preemption: *const c_void,
-    _unlock_preemption: *const c_void,
+pub fn fmi3InstantiateScheduledExecution<M: Model>(
+    _: args::fmi3InstantiateScheduledExecution,
 ) -> Fmi3Instance {
     ptr::null_mut()
 }
 
 /// # Safety
 /// `c` is NULL or a live instance of this `M`; it is not used after this call.
-pub unsafe extern "C" fn fmi3FreeInstance<M: Model>(c: Fmi3Instance) {
+pub unsafe fn fmi3FreeInstance<M: Model>((c,): args::fmi3FreeInstance) {
     // SAFETY: forwarded contract.
     unsafe { ffi::free::<M, Fmi3>(c) }
 }
@@ -280,11 +283,8 @@ pub unsafe extern "C" fn fmi3FreeInstance<M: Model>(c: Fmi3Instance) {
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `categories` is NULL or valid for `n_categories` values of `Fmi3String` to be read.
-pub unsafe extern "C" fn fmi3SetDebugLogging<M: Model>(
-    c: Fmi3Instance,
-    logging_on: Fmi3Boolean,
-    n_categories: usize,
-    categories: *const Fmi3String,
+pub unsafe fn fmi3SetDebugLogging<M: Model>(
+    (c, logging_on, n_categories, categories): args::fmi3SetDebugLogging,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -306,13 +306,8 @@ pub unsafe extern "C" fn fmi3SetDebugLogging<M: Model>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3EnterInitializationMode<M: Model>(
-    c: Fmi3Instance,
-    tolerance_defined: Fmi3Boolean,
-    tolerance: f64,
-    start_time: f64,
-    stop_time_defined: Fmi3Boolean,
-    stop_time: f64,
+pub unsafe fn fmi3EnterInitializationMode<M: Model>(
+    (c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time): args::fmi3EnterInitializationMode,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -332,7 +327,9 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode<M: Model>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3ExitInitializationMode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe fn fmi3ExitInitializationMode<M: Model>(
+    (c,): args::fmi3ExitInitializationMode,
+) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -348,7 +345,7 @@ pub unsafe extern "C" fn fmi3ExitInitializationMode<M: Model>(c: Fmi3Instance) -
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3EnterEventMode<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe fn fmi3EnterEventMode<M: Model>((c,): args::fmi3EnterEventMode) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::EnterEventMode, |i| i.enter_event_mode3()) }
@@ -358,7 +355,7 @@ pub unsafe extern "C" fn fmi3EnterEventMode<M: Model>(c: Fmi3Instance) -> Fmi3St
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3Terminate<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe fn fmi3Terminate<M: Model>((c,): args::fmi3Terminate) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Terminate, |i| i.terminate()) }
@@ -368,7 +365,7 @@ pub unsafe extern "C" fn fmi3Terminate<M: Model>(c: Fmi3Instance) -> Fmi3Status 
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3Reset<M: Model>(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe fn fmi3Reset<M: Model>((c,): args::fmi3Reset) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
@@ -394,10 +391,7 @@ fn scalars(nvr: usize, n_values: usize) -> Result<usize, String> {
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` is NULL or valid for one `FmuState` to be written.
-pub unsafe extern "C" fn fmi3GetFMUState<M: Model>(
-    c: Fmi3Instance,
-    state: *mut FmuState,
-) -> Fmi3Status {
+pub unsafe fn fmi3GetFMUState<M: Model>((c, state): args::fmi3GetFMUState) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::GetFMUState, |i| ffi::get_fmu_state(i, state)) }
@@ -408,7 +402,7 @@ pub unsafe extern "C" fn fmi3GetFMUState<M: Model>(
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
-pub unsafe extern "C" fn fmi3SetFMUState<M: Model>(c: Fmi3Instance, state: FmuState) -> Fmi3Status {
+pub unsafe fn fmi3SetFMUState<M: Model>((c, state): args::fmi3SetFMUState) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetFMUState, |i| ffi::set_fmu_state(i, state)) }
@@ -419,10 +413,7 @@ pub unsafe extern "C" fn fmi3SetFMUState<M: Model>(c: Fmi3Instance, state: FmuSt
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` is NULL or valid for one `FmuState` to be written.
-pub unsafe extern "C" fn fmi3FreeFMUState<M: Model>(
-    c: Fmi3Instance,
-    state: *mut FmuState,
-) -> Fmi3Status {
+pub unsafe fn fmi3FreeFMUState<M: Model>((c, state): args::fmi3FreeFMUState) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::FreeFMUState, |i| ffi::free_fmu_state(i, state)) }
@@ -434,10 +425,8 @@ pub unsafe extern "C" fn fmi3FreeFMUState<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
 /// - `size` is NULL or valid for one `usize` to be written.
-pub unsafe extern "C" fn fmi3SerializedFMUStateSize<M: Model>(
-    c: Fmi3Instance,
-    state: FmuState,
-    size: *mut usize,
+pub unsafe fn fmi3SerializedFMUStateSize<M: Model>(
+    (c, state, size): args::fmi3SerializedFMUStateSize,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -454,11 +443,8 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `state` may be any value: FMU states are handles, looked up and never dereferenced.
 /// - `serialized` is NULL or valid for `size` values of `u8` to be written.
-pub unsafe extern "C" fn fmi3SerializeFMUState<M: Model>(
-    c: Fmi3Instance,
-    state: FmuState,
-    serialized: *mut u8,
-    size: usize,
+pub unsafe fn fmi3SerializeFMUState<M: Model>(
+    (c, state, serialized, size): args::fmi3SerializeFMUState,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -475,11 +461,8 @@ pub unsafe extern "C" fn fmi3SerializeFMUState<M: Model>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `serialized` is NULL or valid for `size` values of `u8` to be read.
 /// - `state` is NULL or valid for one `FmuState` to be written.
-pub unsafe extern "C" fn fmi3DeserializeFMUState<M: Model>(
-    c: Fmi3Instance,
-    serialized: *const u8,
-    size: usize,
-    state: *mut FmuState,
+pub unsafe fn fmi3DeserializeFMUState<M: Model>(
+    (c, serialized, size, state): args::fmi3DeserializeFMUState,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -510,16 +493,8 @@ fn partial_lengths(n_seed: usize, want_seed: usize, n_sens: usize, want_sens: us
 /// - `knowns` is NULL or valid for `n_knowns` values of `ValueReference` to be read.
 /// - `seed` is NULL or valid for `n_seed` values of `f64` to be read.
 /// - `sensitivity` is NULL or valid for `n_sensitivity` values of `f64` to be written.
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
-    c: Fmi3Instance,
-    unknowns: *const ValueReference,
-    n_unknowns: usize,
-    knowns: *const ValueReference,
-    n_knowns: usize,
-    seed: *const f64,
-    n_seed: usize,
-    sensitivity: *mut f64,
-    n_sensitivity: usize,
+pub unsafe fn fmi3GetDirectionalDerivative<M: Model>(
+    (c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sensitivity, n_sensitivity): args::fmi3GetDirectionalDerivative,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -546,16 +521,8 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative<M: Model>(
 /// - `knowns` is NULL or valid for `n_knowns` values of `ValueReference` to be read.
 /// - `seed` is NULL or valid for `n_seed` values of `f64` to be read.
 /// - `sensitivity` is NULL or valid for `n_sensitivity` values of `f64` to be written.
-pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
-    c: Fmi3Instance,
-    unknowns: *const ValueReference,
-    n_unknowns: usize,
-    knowns: *const ValueReference,
-    n_knowns: usize,
-    seed: *const f64,
-    n_seed: usize,
-    sensitivity: *mut f64,
-    n_sensitivity: usize,
+pub unsafe fn fmi3GetAdjointDerivative<M: Model>(
+    (c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sensitivity, n_sensitivity): args::fmi3GetAdjointDerivative,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -584,14 +551,16 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative<M: Model>(
 /// - `values_changed` is NULL or valid for one `Fmi3Boolean` to be written.
 /// - `next_event_time_defined` is NULL or valid for one `Fmi3Boolean` to be written.
 /// - `next_event_time` is NULL or valid for one `f64` to be written.
-pub unsafe extern "C" fn fmi3UpdateDiscreteStates<M: ModelExchange>(
-    c: Fmi3Instance,
-    discrete_states_need_update: *mut Fmi3Boolean,
-    terminate_simulation: *mut Fmi3Boolean,
-    nominals_changed: *mut Fmi3Boolean,
-    values_changed: *mut Fmi3Boolean,
-    next_event_time_defined: *mut Fmi3Boolean,
-    next_event_time: *mut f64,
+pub unsafe fn fmi3UpdateDiscreteStates<M: ModelExchange>(
+    (
+        c,
+        discrete_states_need_update,
+        terminate_simulation,
+        nominals_changed,
+        values_changed,
+        next_event_time_defined,
+        next_event_time,
+    ): args::fmi3UpdateDiscreteStates,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).

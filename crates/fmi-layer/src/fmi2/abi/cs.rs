@@ -14,12 +14,8 @@ use super::*;
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `order` is NULL or valid for `nvr` values of `c_int` to be read.
 /// - `value` is NULL or valid for `nvr` values of `f64` to be read.
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: CoSimulation>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    order: *const c_int,
-    value: *const f64,
+pub unsafe fn fmi2SetRealInputDerivatives<M: CoSimulation>(
+    (c, vr, nvr, order, value): args::fmi2SetRealInputDerivatives,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -41,12 +37,8 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives<M: CoSimulation>(
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `order` is NULL or valid for `nvr` values of `c_int` to be read.
 /// - `value` is NULL or valid for `nvr` values of `f64` to be written.
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: CoSimulation>(
-    c: Component,
-    vr: *const ValueReference,
-    nvr: usize,
-    order: *const c_int,
-    value: *mut f64,
+pub unsafe fn fmi2GetRealOutputDerivatives<M: CoSimulation>(
+    (c, vr, nvr, order, value): args::fmi2GetRealOutputDerivatives,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -65,11 +57,13 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives<M: CoSimulation>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2DoStep<M: CoSimulation>(
-    c: Component,
-    current_communication_point: f64,
-    communication_step_size: f64,
-    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+pub unsafe fn fmi2DoStep<M: CoSimulation>(
+    (
+        c,
+        current_communication_point,
+        communication_step_size,
+        _no_set_fmu_state_prior_to_current_point,
+    ): args::fmi2DoStep,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -84,7 +78,7 @@ pub unsafe extern "C" fn fmi2DoStep<M: CoSimulation>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2CancelStep<M: CoSimulation>(c: Component) -> Fmi2Status {
+pub unsafe fn fmi2CancelStep<M: CoSimulation>((c,): args::fmi2CancelStep) -> Fmi2Status {
     // Only allowed in StepInProgress, which this synchronous layer never enters.
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -96,10 +90,8 @@ pub unsafe extern "C" fn fmi2CancelStep<M: CoSimulation>(c: Component) -> Fmi2St
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `_value` may be anything: it is not read.
-pub unsafe extern "C" fn fmi2GetStatus<M: CoSimulation>(
-    c: Component,
-    _kind: c_int,
-    _value: *mut Fmi2Status,
+pub unsafe fn fmi2GetStatus<M: CoSimulation>(
+    (c, _kind, _value): args::fmi2GetStatus,
 ) -> Fmi2Status {
     // fmi2DoStepStatus and fmi2PendingStatus exist only after fmi2Pending, never returned.
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
@@ -112,10 +104,8 @@ pub unsafe extern "C" fn fmi2GetStatus<M: CoSimulation>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `value` is NULL or valid for one `f64` to be written.
-pub unsafe extern "C" fn fmi2GetRealStatus<M: CoSimulation>(
-    c: Component,
-    kind: c_int,
-    value: *mut f64,
+pub unsafe fn fmi2GetRealStatus<M: CoSimulation>(
+    (c, kind, value): args::fmi2GetRealStatus,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -133,10 +123,8 @@ pub unsafe extern "C" fn fmi2GetRealStatus<M: CoSimulation>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `_value` may be anything: it is not read.
-pub unsafe extern "C" fn fmi2GetIntegerStatus<M: CoSimulation>(
-    c: Component,
-    _kind: c_int,
-    _value: *mut c_int,
+pub unsafe fn fmi2GetIntegerStatus<M: CoSimulation>(
+    (c, _kind, _value): args::fmi2GetIntegerStatus,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -148,10 +136,8 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus<M: CoSimulation>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `value` is NULL or valid for one `Fmi2Boolean` to be written.
-pub unsafe extern "C" fn fmi2GetBooleanStatus<M: CoSimulation>(
-    c: Component,
-    kind: c_int,
-    value: *mut Fmi2Boolean,
+pub unsafe fn fmi2GetBooleanStatus<M: CoSimulation>(
+    (c, kind, value): args::fmi2GetBooleanStatus,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -169,10 +155,8 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus<M: CoSimulation>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `_value` may be anything: it is not read.
-pub unsafe extern "C" fn fmi2GetStringStatus<M: CoSimulation>(
-    c: Component,
-    _kind: c_int,
-    _value: *mut Fmi2String,
+pub unsafe fn fmi2GetStringStatus<M: CoSimulation>(
+    (c, _kind, _value): args::fmi2GetStringStatus,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).

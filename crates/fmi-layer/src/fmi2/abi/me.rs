@@ -11,7 +11,7 @@ use super::*;
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2EnterEventMode<M: ModelExchange>(c: Component) -> Fmi2Status {
+pub unsafe fn fmi2EnterEventMode<M: ModelExchange>((c,): args::fmi2EnterEventMode) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::EnterEventMode, |i| i.enter_event_mode()) }
@@ -22,9 +22,8 @@ pub unsafe extern "C" fn fmi2EnterEventMode<M: ModelExchange>(c: Component) -> F
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `event_info` is NULL or valid for one `EventInfoC` to be written.
-pub unsafe extern "C" fn fmi2NewDiscreteStates<M: ModelExchange>(
-    c: Component,
-    event_info: *mut EventInfoC,
+pub unsafe fn fmi2NewDiscreteStates<M: ModelExchange>(
+    (c, event_info): args::fmi2NewDiscreteStates,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -44,7 +43,9 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates<M: ModelExchange>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2EnterContinuousTimeMode<M: ModelExchange>(c: Component) -> Fmi2Status {
+pub unsafe fn fmi2EnterContinuousTimeMode<M: ModelExchange>(
+    (c,): args::fmi2EnterContinuousTimeMode,
+) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe {
@@ -60,11 +61,8 @@ pub unsafe extern "C" fn fmi2EnterContinuousTimeMode<M: ModelExchange>(c: Compon
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `enter_event_mode` is NULL or valid for one `Fmi2Boolean` to be written.
 /// - `terminate_simulation` is NULL or valid for one `Fmi2Boolean` to be written.
-pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: ModelExchange>(
-    c: Component,
-    _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
-    enter_event_mode: *mut Fmi2Boolean,
-    terminate_simulation: *mut Fmi2Boolean,
+pub unsafe fn fmi2CompletedIntegratorStep<M: ModelExchange>(
+    (c, _no_set_fmu_state_prior_to_current_point, enter_event_mode, terminate_simulation): args::fmi2CompletedIntegratorStep,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -88,7 +86,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep<M: ModelExchange>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi2SetTime<M: ModelExchange>(c: Component, time: f64) -> Fmi2Status {
+pub unsafe fn fmi2SetTime<M: ModelExchange>((c, time): args::fmi2SetTime) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetTime, |i| i.set_time(time)) }
@@ -99,10 +97,8 @@ pub unsafe extern "C" fn fmi2SetTime<M: ModelExchange>(c: Component, time: f64) 
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `x` is NULL or valid for `nx` values of `f64` to be read.
-pub unsafe extern "C" fn fmi2SetContinuousStates<M: ModelExchange>(
-    c: Component,
-    x: *const f64,
-    nx: usize,
+pub unsafe fn fmi2SetContinuousStates<M: ModelExchange>(
+    (c, x, nx): args::fmi2SetContinuousStates,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -118,10 +114,8 @@ pub unsafe extern "C" fn fmi2SetContinuousStates<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `derivatives` is NULL or valid for `nx` values of `f64` to be written.
-pub unsafe extern "C" fn fmi2GetDerivatives<M: ModelExchange>(
-    c: Component,
-    derivatives: *mut f64,
-    nx: usize,
+pub unsafe fn fmi2GetDerivatives<M: ModelExchange>(
+    (c, derivatives, nx): args::fmi2GetDerivatives,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -137,10 +131,8 @@ pub unsafe extern "C" fn fmi2GetDerivatives<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `event_indicators` is NULL or valid for `ni` values of `f64` to be written.
-pub unsafe extern "C" fn fmi2GetEventIndicators<M: ModelExchange>(
-    c: Component,
-    event_indicators: *mut f64,
-    ni: usize,
+pub unsafe fn fmi2GetEventIndicators<M: ModelExchange>(
+    (c, event_indicators, ni): args::fmi2GetEventIndicators,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -156,10 +148,8 @@ pub unsafe extern "C" fn fmi2GetEventIndicators<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `x` is NULL or valid for `nx` values of `f64` to be written.
-pub unsafe extern "C" fn fmi2GetContinuousStates<M: ModelExchange>(
-    c: Component,
-    x: *mut f64,
-    nx: usize,
+pub unsafe fn fmi2GetContinuousStates<M: ModelExchange>(
+    (c, x, nx): args::fmi2GetContinuousStates,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -175,10 +165,8 @@ pub unsafe extern "C" fn fmi2GetContinuousStates<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi2Instantiate returned and fmi2FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `x_nominal` is NULL or valid for `nx` values of `f64` to be written.
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates<M: ModelExchange>(
-    c: Component,
-    x_nominal: *mut f64,
-    nx: usize,
+pub unsafe fn fmi2GetNominalsOfContinuousStates<M: ModelExchange>(
+    (c, x_nominal, nx): args::fmi2GetNominalsOfContinuousStates,
 ) -> Fmi2Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).

@@ -11,7 +11,7 @@ use super::*;
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3EnterStepMode<M: CoSimulation>(c: Fmi3Instance) -> Fmi3Status {
+pub unsafe fn fmi3EnterStepMode<M: CoSimulation>((c,): args::fmi3EnterStepMode) -> Fmi3Status {
     // only from Event Mode (the table), which Co-Simulation has with eventModeUsed
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -25,13 +25,8 @@ pub unsafe extern "C" fn fmi3EnterStepMode<M: CoSimulation>(c: Fmi3Instance) -> 
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `orders` is NULL or valid for `nvr` values of `i32` to be read.
 /// - `values` is NULL or valid for `n_values` values of `f64` to be written.
-pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
-    c: Fmi3Instance,
-    vr: *const ValueReference,
-    nvr: usize,
-    orders: *const i32,
-    values: *mut f64,
-    n_values: usize,
+pub unsafe fn fmi3GetOutputDerivatives<M: CoSimulation>(
+    (c, vr, nvr, orders, values, n_values): args::fmi3GetOutputDerivatives,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -56,15 +51,17 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives<M: CoSimulation>(
 /// - `terminate_simulation` is NULL or valid for one `Fmi3Boolean` to be written.
 /// - `early_return` is NULL or valid for one `Fmi3Boolean` to be written.
 /// - `last_successful_time` is NULL or valid for one `f64` to be written.
-pub unsafe extern "C" fn fmi3DoStep<M: CoSimulation>(
-    c: Fmi3Instance,
-    current_communication_point: f64,
-    communication_step_size: f64,
-    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
-    event_handling_needed: *mut Fmi3Boolean,
-    terminate_simulation: *mut Fmi3Boolean,
-    early_return: *mut Fmi3Boolean,
-    last_successful_time: *mut f64,
+pub unsafe fn fmi3DoStep<M: CoSimulation>(
+    (
+        c,
+        current_communication_point,
+        communication_step_size,
+        _no_set_fmu_state_prior_to_current_point,
+        event_handling_needed,
+        terminate_simulation,
+        early_return,
+        last_successful_time,
+    ): args::fmi3DoStep,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).

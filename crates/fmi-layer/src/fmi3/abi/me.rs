@@ -11,8 +11,8 @@ use super::*;
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3EnterContinuousTimeMode<M: ModelExchange>(
-    c: Fmi3Instance,
+pub unsafe fn fmi3EnterContinuousTimeMode<M: ModelExchange>(
+    (c,): args::fmi3EnterContinuousTimeMode,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -29,11 +29,8 @@ pub unsafe extern "C" fn fmi3EnterContinuousTimeMode<M: ModelExchange>(
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `enter_event_mode` is NULL or valid for one `Fmi3Boolean` to be written.
 /// - `terminate_simulation` is NULL or valid for one `Fmi3Boolean` to be written.
-pub unsafe extern "C" fn fmi3CompletedIntegratorStep<M: ModelExchange>(
-    c: Fmi3Instance,
-    _no_set_fmu_state_prior_to_current_point: Fmi3Boolean,
-    enter_event_mode: *mut Fmi3Boolean,
-    terminate_simulation: *mut Fmi3Boolean,
+pub unsafe fn fmi3CompletedIntegratorStep<M: ModelExchange>(
+    (c, _no_set_fmu_state_prior_to_current_point, enter_event_mode, terminate_simulation): args::fmi3CompletedIntegratorStep,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -57,7 +54,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep<M: ModelExchange>(
 /// The caller guarantees:
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
-pub unsafe extern "C" fn fmi3SetTime<M: ModelExchange>(c: Fmi3Instance, time: f64) -> Fmi3Status {
+pub unsafe fn fmi3SetTime<M: ModelExchange>((c, time): args::fmi3SetTime) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::SetTime, |i| i.set_time(time)) }
@@ -68,10 +65,8 @@ pub unsafe extern "C" fn fmi3SetTime<M: ModelExchange>(c: Fmi3Instance, time: f6
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `x` is NULL or valid for `nx` values of `f64` to be read.
-pub unsafe extern "C" fn fmi3SetContinuousStates<M: ModelExchange>(
-    c: Fmi3Instance,
-    x: *const f64,
-    nx: usize,
+pub unsafe fn fmi3SetContinuousStates<M: ModelExchange>(
+    (c, x, nx): args::fmi3SetContinuousStates,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -87,10 +82,8 @@ pub unsafe extern "C" fn fmi3SetContinuousStates<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `derivatives` is NULL or valid for `nx` values of `f64` to be written.
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives<M: ModelExchange>(
-    c: Fmi3Instance,
-    derivatives: *mut f64,
-    nx: usize,
+pub unsafe fn fmi3GetContinuousStateDerivatives<M: ModelExchange>(
+    (c, derivatives, nx): args::fmi3GetContinuousStateDerivatives,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -106,10 +99,8 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `event_indicators` is NULL or valid for `ni` values of `f64` to be written.
-pub unsafe extern "C" fn fmi3GetEventIndicators<M: ModelExchange>(
-    c: Fmi3Instance,
-    event_indicators: *mut f64,
-    ni: usize,
+pub unsafe fn fmi3GetEventIndicators<M: ModelExchange>(
+    (c, event_indicators, ni): args::fmi3GetEventIndicators,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -125,10 +116,8 @@ pub unsafe extern "C" fn fmi3GetEventIndicators<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `x` is NULL or valid for `nx` values of `f64` to be written.
-pub unsafe extern "C" fn fmi3GetContinuousStates<M: ModelExchange>(
-    c: Fmi3Instance,
-    x: *mut f64,
-    nx: usize,
+pub unsafe fn fmi3GetContinuousStates<M: ModelExchange>(
+    (c, x, nx): args::fmi3GetContinuousStates,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -144,10 +133,8 @@ pub unsafe extern "C" fn fmi3GetContinuousStates<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `nominals` is NULL or valid for `nx` values of `f64` to be written.
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates<M: ModelExchange>(
-    c: Fmi3Instance,
-    nominals: *mut f64,
-    nx: usize,
+pub unsafe fn fmi3GetNominalsOfContinuousStates<M: ModelExchange>(
+    (c, nominals, nx): args::fmi3GetNominalsOfContinuousStates,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -163,9 +150,8 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `n` is NULL or valid for one `usize` to be written.
-pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators<M: ModelExchange>(
-    c: Fmi3Instance,
-    n: *mut usize,
+pub unsafe fn fmi3GetNumberOfEventIndicators<M: ModelExchange>(
+    (c, n): args::fmi3GetNumberOfEventIndicators,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -182,9 +168,8 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators<M: ModelExchange>(
 /// - `c` is NULL or an instance that this FMU's fmi3Instantiate* returned and fmi3FreeInstance
 ///   has not freed, and no other call on that instance runs at the same time.
 /// - `n` is NULL or valid for one `usize` to be written.
-pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates<M: ModelExchange>(
-    c: Fmi3Instance,
-    n: *mut usize,
+pub unsafe fn fmi3GetNumberOfContinuousStates<M: ModelExchange>(
+    (c, n): args::fmi3GetNumberOfContinuousStates,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).

@@ -112,7 +112,7 @@ pub unsafe fn set_values<M: Model, T: Values>(
     }
 }
 
-/// The C functions of [`get_values`] and [`set_values`], one pair per type the models have.
+/// The functions of [`get_values`] and [`set_values`], one pair per type the models have.
 macro_rules! get_and_set {
     ($($get:ident, $set:ident: $t:ty;)*) => {
         $(
@@ -120,12 +120,8 @@ macro_rules! get_and_set {
             ///
             /// # Safety
             /// As [`get_values`]'s.
-            pub unsafe extern "C" fn $get<M: Model>(
-                c: Fmi3Instance,
-                vr: *const ValueReference,
-                nvr: usize,
-                values: *mut $t,
-                n_values: usize,
+            pub unsafe fn $get<M: Model>(
+                (c, vr, nvr, values, n_values): args::$get,
             ) -> Fmi3Status {
                 // SAFETY: the caller meets get_values's `# Safety`, which is this function's.
                 unsafe { get_values::<M, $t>(c, vr, nvr, values, n_values) }
@@ -135,12 +131,8 @@ macro_rules! get_and_set {
             ///
             /// # Safety
             /// As [`set_values`]'s.
-            pub unsafe extern "C" fn $set<M: Model>(
-                c: Fmi3Instance,
-                vr: *const ValueReference,
-                nvr: usize,
-                values: *const $t,
-                n_values: usize,
+            pub unsafe fn $set<M: Model>(
+                (c, vr, nvr, values, n_values): args::$set,
             ) -> Fmi3Status {
                 // SAFETY: the caller meets set_values's `# Safety`, which is this function's.
                 unsafe { set_values::<M, $t>(c, vr, nvr, values, n_values) }
@@ -159,20 +151,15 @@ get_and_set! {
 /// Getters and setters of the types the models have no variable of (String included):
 /// fmi3OK for no value references, else fmi3Error naming the first.
 macro_rules! no_variables {
-    ($($name:ident, $func:ident, $what:literal: $values:ty;)*) => {
+    ($($name:ident, $func:ident, $what:literal;)*) => {
         $(
             /// # Safety
             /// The caller guarantees: `c` is NULL or a live instance of this FMU that no
             /// other call is using; `vr` is NULL or valid for `nvr` value references to be
-            /// read. `values` is not read.
-            pub unsafe extern "C" fn $name<M: Model>(
-                c: Fmi3Instance,
-                vr: *const ValueReference,
-                nvr: usize,
-                values: $values,
-                n_values: usize,
+            /// read. The values are not read.
+            pub unsafe fn $name<M: Model>(
+                (c, vr, nvr, _, n_values): args::$name,
             ) -> Fmi3Status {
-                let _ = values;
                 // SAFETY: the caller meets the `# Safety` above: what guard and the
                 // pointer helpers need (they check NULL and lengths first).
                 unsafe {
@@ -187,22 +174,22 @@ macro_rules! no_variables {
 }
 
 no_variables! {
-    fmi3GetFloat32, GetFloat32, "Float32": *mut f32;
-    fmi3GetInt8, GetInt8, "Int8": *mut i8;
-    fmi3GetUInt8, GetUInt8, "UInt8": *mut u8;
-    fmi3GetInt16, GetInt16, "Int16": *mut i16;
-    fmi3GetUInt16, GetUInt16, "UInt16": *mut u16;
-    fmi3GetUInt32, GetUInt32, "UInt32": *mut u32;
-    fmi3GetUInt64, GetUInt64, "UInt64": *mut u64;
-    fmi3GetString, GetString, "String": *mut Fmi3String;
-    fmi3SetFloat32, SetFloat32, "Float32": *const f32;
-    fmi3SetInt8, SetInt8, "Int8": *const i8;
-    fmi3SetUInt8, SetUInt8, "UInt8": *const u8;
-    fmi3SetInt16, SetInt16, "Int16": *const i16;
-    fmi3SetUInt16, SetUInt16, "UInt16": *const u16;
-    fmi3SetUInt32, SetUInt32, "UInt32": *const u32;
-    fmi3SetUInt64, SetUInt64, "UInt64": *const u64;
-    fmi3SetString, SetString, "String": *const Fmi3String;
+    fmi3GetFloat32, GetFloat32, "Float32";
+    fmi3GetInt8, GetInt8, "Int8";
+    fmi3GetUInt8, GetUInt8, "UInt8";
+    fmi3GetInt16, GetInt16, "Int16";
+    fmi3GetUInt16, GetUInt16, "UInt16";
+    fmi3GetUInt32, GetUInt32, "UInt32";
+    fmi3GetUInt64, GetUInt64, "UInt64";
+    fmi3GetString, GetString, "String";
+    fmi3SetFloat32, SetFloat32, "Float32";
+    fmi3SetInt8, SetInt8, "Int8";
+    fmi3SetUInt8, SetUInt8, "UInt8";
+    fmi3SetInt16, SetInt16, "Int16";
+    fmi3SetUInt16, SetUInt16, "UInt16";
+    fmi3SetUInt32, SetUInt32, "UInt32";
+    fmi3SetUInt64, SetUInt64, "UInt64";
+    fmi3SetString, SetString, "String";
 }
 
 /// # Safety
@@ -212,13 +199,8 @@ no_variables! {
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `_value_sizes` is NULL or valid for `n_values` values of `usize` to be written.
 /// - `_values` is NULL or valid for `n_values` values of `*const u8` to be written.
-pub unsafe extern "C" fn fmi3GetBinary<M: Model>(
-    c: Fmi3Instance,
-    vr: *const ValueReference,
-    nvr: usize,
-    _value_sizes: *mut usize,
-    _values: *mut *const u8,
-    n_values: usize,
+pub unsafe fn fmi3GetBinary<M: Model>(
+    (c, vr, nvr, _value_sizes, _values, n_values): args::fmi3GetBinary,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
@@ -237,13 +219,8 @@ pub unsafe extern "C" fn fmi3GetBinary<M: Model>(
 /// - `vr` is NULL or valid for `nvr` values of `ValueReference` to be read.
 /// - `_value_sizes` is NULL or valid for `n_values` values of `usize` to be read.
 /// - `_values` is NULL or valid for `n_values` values of `*const u8` to be read.
-pub unsafe extern "C" fn fmi3SetBinary<M: Model>(
-    c: Fmi3Instance,
-    vr: *const ValueReference,
-    nvr: usize,
-    _value_sizes: *const usize,
-    _values: *const *const u8,
-    n_values: usize,
+pub unsafe fn fmi3SetBinary<M: Model>(
+    (c, vr, nvr, _value_sizes, _values, n_values): args::fmi3SetBinary,
 ) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
