@@ -22,6 +22,10 @@ use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::validity;
 use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
 
+mod event_text;
+mod me;
+mod state;
+
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process (tests,
 /// benchmarks). The FMU binary (fmus/parachute) exports the same functions under their C
 /// names with `export_fmi2!(ParachuteModel: CoSimulation, ModelExchange)`.
@@ -232,80 +236,6 @@ fn reported_sign(tr: &Trajectory, k: usize) -> f64 {
     z_sign
 }
 
-/// The texts of the events both interfaces report (logEvents).
-mod event_text {
-    use crate::fmi::model::{EventSink, Report};
-    use crate::physics::validity::{mass_ratio_in_range, speed_in_range, R_M_MAX, V_MAX, V_MIN};
-    use crate::physics::Parachute;
-
-    /// Warnings for what of `p` lies outside Eq. 2's validated range (logStatusWarning).
-    pub fn validity(events: EventSink<'_>, p: &Parachute) {
-        if !speed_in_range(p.V0) {
-            events(Report::Warning, format_args!(
-                "line stretch at V0 = {} m/s, outside the {V_MIN} to {V_MAX} m/s Eq. 2 (the filling time) is validated for: the results extrapolate it",
-                p.V0
-            ));
-        }
-        if !mass_ratio_in_range(p.R_m) {
-            events(Report::Warning, format_args!(
-                "mass ratio R_m = {} above the {R_M_MAX} Eq. 2 is stated for: the results extrapolate it",
-                p.R_m
-            ));
-        }
-    }
-
-    pub fn peak(events: EventSink<'_>, F_D: f64, t: f64) {
-        events(
-            Report::Event,
-            format_args!("drag force peak F_D = {F_D} N at t = {t} s after line stretch"),
-        );
-    }
-
-    pub fn filled(events: EventSink<'_>, t_f: f64) {
-        events(
-            Report::Event,
-            format_args!("canopy filled at t_f = {t_f} s after line stretch"),
-        );
-    }
-
-    /// Reefed stage `k` (1-based) has filled to its drag area.
-    pub fn stage_filled(events: EventSink<'_>, k: usize, t: f64) {
-        events(
-            Report::Event,
-            format_args!("reefed stage {k} filled at t = {t} s after line stretch"),
-        );
-    }
-
-    /// Reefing line `k` is cut: stage k + 1 starts.
-    pub fn cut(events: EventSink<'_>, k: usize, t: f64, CDA: f64) {
-        events(
-            Report::Event,
-            format_args!(
-                "reefing line {k} cut at t = {t} s after line stretch: stage {} opens from CDA = {CDA} m2",
-                k + 1
-            ),
-        );
-    }
-
-    /// The end of stage `k`'s (1-based) filling, of `stages` stages.
-    pub fn fill_end(events: EventSink<'_>, k: usize, stages: usize, t: f64) {
-        if k == stages {
-            filled(events, t)
-        } else {
-            stage_filled(events, k, t)
-        }
-    }
-
-    pub fn steady(events: EventSink<'_>, t: f64, x: f64) {
-        events(
-            Report::Event,
-            format_args!(
-                "steady descent at t = {t} s after line stretch, steady distance x = {x} m"
-            ),
-        );
-    }
-}
-
 /// Whether the descent of `p` lies where Eq. 2 is validated (line-stretch velocity V0 and
 /// mass ratio R_m).
 fn in_validity_range(p: &Parachute) -> bool {
@@ -510,138 +440,6 @@ impl ParachuteModel {
     fn invalidate(&mut self) {
         self.phase = Phase::Setup(None);
     }
-
-    /// Reads the Model Exchange block of a serialized state and checks it against the run
-    /// that could have written it.
-    fn load_me(&self, r: &mut Reader<'_>) -> Result<Me, ReadError> {
-        let p = self.params.parachute()?;
-        let start = self.start_time;
-        let mut me = Me::new(p, start);
-        let mut f = |name: &str| -> Result<f64, ReadError> { Ok(finite(name, r.f64()?)?) };
-        me.t = f("Model Exchange time")?;
-        me.y = [f("V")?, f("x")?];
-        me.F_max = f("F_max")?;
-        me.t_O = f("t_O")?;
-        me.z_shock_after = f("shock indicator")?;
-        me.t_steady = f("t_steady")?;
-        me.x_steady = f("x_steady")?;
-        me.z_steady_after = f("steady indicator")?;
-        me.rising = r.bool()?;
-        me.t_f_done = r.bool()?;
-        me.steady = r.bool()?;
-        me.stage = r.u32()? as usize;
-        for start in &mut me.starts {
-            *start = (
-                finite("stage start", r.f64()?)?,
-                finite("stage start", r.f64()?)?,
-            );
-        }
-        for peak in &mut me.stage_peaks {
-            *peak = (
-                finite("stage peak", r.f64()?)?,
-                finite("stage peak", r.f64()?)?,
-            );
-        }
-        me.z_sign = r.f64()?;
-        let tau = me.t - start;
-        let Some(law) = self.check_stage(&me, tau)? else {
-            return Err(
-                "serialized FMU state is inconsistent: a stage the design does not have".into(),
-            );
-        };
-        me.law = law;
-        let t_full = if me.full() {
-            law.fill_end()
-        } else {
-            f64::INFINITY
-        };
-        let checks = [
-            (tau >= 0.0, "time before the start time"),
-            (
-                me::velocity_in_range(&p, me.y[0]),
-                "a velocity V beyond the model's range",
-            ),
-            (me.F_max >= 0.0, "negative F_max"),
-            ((0.0..=tau).contains(&me.t_O), "t_O outside [0, t]"),
-            (
-                !me.t_f_done || (law.fills() && me.t >= start + law.fill_end()),
-                "t_f passed before t_f",
-            ),
-            (
-                me.stage_peaks.iter().all(|pk| pk.0 <= me.F_max),
-                "a stage's peak above F_max",
-            ),
-            (
-                me.z_sign.abs() == 1.0 && (me.stage > 0 || me.z_sign == 1.0),
-                "a shock indicator's sign other than 1 (or -1 after a cut)",
-            ),
-            (
-                !me.t_f_done || me.z_shock_after.abs() == 1.0,
-                "a shock indicator other than -1 or 1 after t_f",
-            ),
-            (!me.steady || me.full(), "steady before t_f"),
-            (
-                me.steady || (me.t_steady == 0.0 && me.x_steady == 0.0),
-                "a steady instant without steady descent",
-            ),
-            (
-                !me.steady || (t_full <= me.t_steady && me.t_steady <= tau),
-                "t_steady outside [t_f, t]",
-            ),
-            (
-                !me.steady || me.z_steady_after.abs() == 1.0,
-                "a steady indicator other than -1 or 1",
-            ),
-        ];
-        match checks.iter().find(|(ok, _)| !ok) {
-            None => Ok(me),
-            Some((_, what)) => Err(format!("serialized FMU state is inconsistent: {what}")),
-        }
-    }
-
-    /// The law of the stage a serialized Model Exchange state is in, checked against the
-    /// design: the stage exists and has started, each stage so far started from a drag area
-    /// and airspeed the stages before can give (line stretch's for the first; (0, 0) for
-    /// those to come), and each stage's peak lies in its interval (0 for the stages to
-    /// come). `None` for a stage beyond the last.
-    fn check_stage(&self, me: &Me, tau: f64) -> Result<Option<StageLaw>, ReadError> {
-        let p = &me.p;
-        let (A, V) = me.starts.get(me.stage).copied().unwrap_or_default();
-        let Some(law) = p.stage_law(me.stage, A, V) else {
-            return Ok(None);
-        };
-        let stages = p.stages.as_slice();
-        let start_ok = |k: usize, (A, V): (f64, f64)| match k.checked_sub(1) {
-            _ if k > me.stage => (A, V) == (0.0, 0.0),
-            None => (A, V) == (p.CDA_i, p.V0),
-            Some(j) => {
-                let reachable = p.CDA_i <= A && A <= stages[j].ratio * p.CDA0;
-                reachable && V > 0.0 && me::velocity_in_range(p, V)
-            }
-        };
-        let peak_ok = |k: usize, (F, t): (f64, f64)| match stages.get(k) {
-            Some(s) if k <= me.stage => F >= 0.0 && s.start <= t && t <= tau,
-            _ => (F, t) == (0.0, 0.0),
-        };
-        let checks = [
-            (tau >= law.start, "a stage before its start"),
-            (
-                me.starts.iter().enumerate().all(|(k, &s)| start_ok(k, s)),
-                "a stage's initial drag area or airspeed the stages before cannot give",
-            ),
-            (
-                me.stage_peaks
-                    .iter()
-                    .enumerate()
-                    .all(|(k, &pk)| peak_ok(k, pk)),
-                "a stage's peak outside the stage",
-            ),
-        ];
-        match checks.iter().find(|(ok, _)| !ok) {
-            None => Ok(Some(law)),
-            Some((_, what)) => Err(format!("serialized FMU state is inconsistent: {what}")),
-        }
-    }
 }
 
 /// The physics' rule for the value of Real parameter `r` (the layer has checked the XML's
@@ -677,11 +475,6 @@ fn checked_integer(r: u32, v: i32) -> Result<i32, Error> {
         _ => Ok(v),
     }
 }
-
-/// Phase codes of the serialized state.
-const SETUP: u32 = 0;
-const CS: u32 = 1;
-const ME: u32 = 2;
 
 impl Model for ParachuteModel {
     const DESCRIPTION: &'static Description = &DESCRIPTION;
@@ -859,73 +652,11 @@ impl Model for ParachuteModel {
     }
 
     fn save(&self, w: &mut Writer) {
-        self.params.save(w);
-        w.f64(self.start_time);
-        w.f64(self.tolerance);
-        match &self.phase {
-            // what Setup caches is derived from the above again on load
-            Phase::Setup(_) => w.u32(SETUP),
-            Phase::Cs(cs) => {
-                w.u32(CS);
-                w.f64(cs.t);
-            }
-            Phase::Me(me) => {
-                w.u32(ME);
-                for v in [me.t, me.y[0], me.y[1], me.F_max, me.t_O, me.z_shock_after] {
-                    w.f64(v);
-                }
-                for v in [me.t_steady, me.x_steady, me.z_steady_after] {
-                    w.f64(v);
-                }
-                for b in [me.rising, me.t_f_done, me.steady] {
-                    w.bool(b);
-                }
-                // at most 3
-                w.u32(me.stage as u32);
-                for (a, b) in me.starts.into_iter().chain(me.stage_peaks) {
-                    w.f64(a);
-                    w.f64(b);
-                }
-                w.f64(me.z_sign);
-            }
-        }
+        self.save_state(w)
     }
 
     fn load(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
-        let mut m = ParachuteModel::new();
-        Params::load(r, |vr, v| match v {
-            Value::Real(x) => load_real(&mut m, vr, x),
-            Value::Integer(i) => Ok(m.set_integer(vr, i)?),
-            Value::Boolean(b) => Ok(m.set_boolean(vr, b)?),
-        })?;
-        m.start_time = finite("startTime", r.f64()?)?;
-        m.tolerance = r.f64()?;
-        if !(m.tolerance.is_finite() && m.tolerance > 0.0) {
-            return Err(format!(
-                "serialized FMU state has an invalid tolerance {}",
-                m.tolerance
-            ));
-        }
-        let start = m.start_time;
-        m.phase = match (r.u32()?, interface) {
-            (SETUP, _) => Phase::Setup(None),
-            (CS, Interface::CoSimulation) => {
-                let t = finite("time", r.f64()?)?;
-                if t < start {
-                    return Err(format!(
-                        "serialized FMU state has time {t} before its start time {start}"
-                    ));
-                }
-                Phase::Cs(Cs::new(m.params.trajectory()?, start, t))
-            }
-            (ME, Interface::ModelExchange) => Phase::Me(m.load_me(r)?),
-            (code, _) => {
-                return Err(format!(
-                    "serialized FMU state has phase {code}, which a {interface:?} instance cannot be in"
-                ))
-            }
-        };
-        Ok(m)
+        Self::load_state(r, interface)
     }
 }
 
@@ -1035,7 +766,6 @@ impl CoSimulation for ParachuteModel {
     }
 }
 
-mod me;
 use me::Me;
 
 #[cfg(test)]

@@ -1,0 +1,67 @@
+//! The texts of the events ParachuteForce reports (logEvents).
+
+use super::*;
+
+pub(super) fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
+    events(
+        Report::Event,
+        format_args!(
+            "line stretch at t = {} s with airspeed {} m/s: filling time t_f = {} s",
+            ls.t_ls, ls.V, ls.t_f
+        ),
+    );
+    if !validity::speed_in_range(ls.V) {
+        events(Report::Warning, format_args!(
+            "line stretch at t = {} s with airspeed {} m/s, outside the {} to {} m/s Eq. 2 (the filling time) is validated for: the results extrapolate it",
+            ls.t_ls, ls.V, validity::V_MIN, validity::V_MAX
+        ));
+    }
+}
+
+fn log_filled(events: EventSink<'_>, t: f64, stage: usize, last: bool) {
+    if last {
+        events(Report::Event, format_args!("canopy filled at t = {t} s"));
+    } else {
+        events(
+            Report::Event,
+            format_args!("reefed stage {stage} filled at t = {t} s"),
+        );
+    }
+}
+
+pub(super) fn log_cut(events: EventSink<'_>, t: f64, line: usize, CDA: f64) {
+    events(
+        Report::Event,
+        format_args!(
+            "reefing line {line} cut at t = {t} s: stage {} opens from CDA = {CDA} m2",
+            line + 1
+        ),
+    );
+}
+
+/// Logs the fill ends and cuts the element passed from `before` (its state at `t0`) to
+/// `after` (at `t1`).
+pub(super) fn log_stages(
+    events: EventSink<'_>,
+    before: &ForceElement,
+    after: &ForceElement,
+    t0: f64,
+    t1: f64,
+) {
+    let Some(ls) = after.deployed else {
+        return;
+    };
+    let n = after.sizing.stages.as_slice().len();
+    let passed = |t: f64| t0 < t && t <= t1;
+    for k in before.stage..=after.stage {
+        let Some(law) = after.stage_law(k) else {
+            continue;
+        };
+        if k > before.stage && passed(ls.t_ls + law.start) {
+            log_cut(events, ls.t_ls + law.start, k, law.CDA_start);
+        }
+        if law.fills() && passed(ls.t_ls + law.fill_end()) {
+            log_filled(events, ls.t_ls + law.fill_end(), k + 1, k + 1 == n);
+        }
+    }
+}
