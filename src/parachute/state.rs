@@ -55,10 +55,10 @@ impl ParachuteModel {
         m.start_time = finite("startTime", r.f64()?)?;
         m.tolerance = r.f64()?;
         if !(m.tolerance.is_finite() && m.tolerance > 0.0) {
-            return Err(format!(
-                "serialized FMU state has an invalid tolerance {}",
+            return Err(ReadError::Value(format!(
+                "an invalid tolerance {}",
                 m.tolerance
-            ));
+            )));
         }
         let start = m.start_time;
         m.phase = match (r.u32()?, interface) {
@@ -66,17 +66,17 @@ impl ParachuteModel {
             (CS, Interface::CoSimulation) => {
                 let t = finite("time", r.f64()?)?;
                 if t < start {
-                    return Err(format!(
-                        "serialized FMU state has time {t} before its start time {start}"
-                    ));
+                    return Err(ReadError::Value(format!(
+                        "time {t} before its start time {start}"
+                    )));
                 }
                 Phase::Cs(Cs::new(m.params.trajectory()?, start, t))
             }
             (ME, Interface::ModelExchange) => Phase::Me(m.load_me(r)?),
             (code, _) => {
-                return Err(format!(
-                    "serialized FMU state has phase {code}, which a {interface:?} instance cannot be in"
-                ))
+                return Err(ReadError::Value(format!(
+                    "phase {code}, which a {interface:?} instance cannot be in"
+                )))
             }
         };
         Ok(m)
@@ -88,9 +88,7 @@ impl ParachuteModel {
         let mut me = self.read_me(r)?;
         let tau = me.t - self.start_time;
         let Some(law) = self.check_stage(&me, tau)? else {
-            return Err(
-                "serialized FMU state is inconsistent: a stage the design does not have".into(),
-            );
+            return Err(inconsistent("a stage the design does not have"));
         };
         me.law = law;
         check_me(&me, self.start_time)?;
@@ -169,7 +167,7 @@ impl ParachuteModel {
         ];
         match checks.iter().find(|(ok, _)| !ok) {
             None => Ok(Some(law)),
-            Some((_, what)) => Err(format!("serialized FMU state is inconsistent: {what}")),
+            Some((_, what)) => Err(inconsistent(what)),
         }
     }
 }
@@ -223,6 +221,11 @@ fn check_me(me: &Me, start: f64) -> Result<(), ReadError> {
     ];
     match checks.iter().find(|(ok, _)| !ok) {
         None => Ok(()),
-        Some((_, what)) => Err(format!("serialized FMU state is inconsistent: {what}")),
+        Some((_, what)) => Err(inconsistent(what)),
     }
+}
+
+/// A state whose values no run of the design reaches together (`what`: the rule broken).
+fn inconsistent(what: &str) -> ReadError {
+    ReadError::Inconsistent(what.into())
 }

@@ -129,7 +129,8 @@ fn a_turned_indicator_sign_reads_back() {
     let mut w = Writer::default();
     me.save(&mut w);
     let e = ParachuteModel::load(&mut Reader::new(&w.buf), Interface::ModelExchange).unwrap_err();
-    assert!(e.contains("shock indicator's sign"), "{e}");
+    let rule = "a shock indicator's sign other than 1 (or -1 after a cut)";
+    assert_eq!(e, ReadError::Inconsistent(rule.into()));
 }
 
 /// Sets parameter `r` to `v`: Booleans as 0/1, Integers rounded.
@@ -732,5 +733,6 @@ fn a_velocity_whose_drag_force_overflows_is_refused_where_it_is_set_and_in_a_sta
     let mut w = Writer::default();
     m.save(&mut w);
     let e = ParachuteModel::load(&mut Reader::new(&w.buf), Interface::ModelExchange).unwrap_err();
-    assert!(e.contains("a velocity V beyond the model's range"), "{e}");
+    let rule = "a velocity V beyond the model's range";
+    assert_eq!(e, ReadError::Inconsistent(rule.into()));
 }

@@ -63,7 +63,7 @@ impl ParachuteForceModel {
         for s in &mut slopes {
             *s = r.f64()?;
             if !s.is_finite() {
-                return Err("serialized FMU state has a non-finite input derivative".into());
+                return Err(ReadError::Value("a non-finite input derivative".into()));
             }
         }
         m.drive.dv = [slopes[0], slopes[1], slopes[2]];
@@ -73,10 +73,10 @@ impl ParachuteForceModel {
         m.setup_experiment(r.f64()?, None)?;
         m.t = r.f64()?;
         if !(m.t.is_finite() && m.t >= m.start_time) {
-            return Err(format!(
-                "serialized FMU state has time {} before its start time {}",
+            return Err(ReadError::Value(format!(
+                "time {} before its start time {}",
                 m.t, m.start_time
-            ));
+            )));
         }
         match (r.u32()?, interface_code(Some(interface))) {
             (0, _) => {}
@@ -85,9 +85,9 @@ impl ParachuteForceModel {
                 m.running = Some((interface, el));
             }
             (code, _) => {
-                return Err(format!(
-                    "serialized FMU state has interface code {code}, which a {interface:?} instance cannot be in"
-                ))
+                return Err(ReadError::Value(format!(
+                    "interface code {code}, which a {interface:?} instance cannot be in"
+                )))
             }
         }
         Ok(m)
@@ -101,7 +101,7 @@ impl ParachuteForceModel {
             if v.is_finite() {
                 Ok(v)
             } else {
-                Err(format!("serialized FMU state has a non-finite {name}"))
+                Err(ReadError::Value(format!("a non-finite {name}")))
             }
         };
         let deployed = r.bool()?;
@@ -163,10 +163,10 @@ impl ParachuteForceModel {
             ),
         ];
         if let Some((_, what)) = checks.iter().find(|(ok, _)| !ok) {
-            return Err(format!("serialized FMU state is inconsistent: {what}"));
+            return Err(ReadError::Inconsistent((*what).into()));
         }
         el.resume(stage, as_array(starts), as_array(peaks), self.t)
-            .map_err(|what| format!("serialized FMU state is inconsistent: {what}"))?;
+            .map_err(|what| ReadError::Inconsistent(what.into()))?;
         Ok(el)
     }
 }

@@ -2,6 +2,9 @@
 //! by a magic number, a format version, the GUID and an FNV-1a 64-bit checksum, so that
 //! random, truncated, oversized or foreign bytes are rejected instead of misread.
 
+use super::model::Error;
+use std::fmt;
+
 /// Appends fields to a buffer.
 #[derive(Default, Debug)]
 pub struct Writer {
@@ -33,8 +36,69 @@ pub struct Reader<'a> {
     data: &'a [u8],
 }
 
-/// Why bytes are not a valid state.
-pub type ReadError = String;
+/// Why bytes are not a state this FMU can take. Its `Display` is the message the host's
+/// logger receives.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ReadError {
+    /// The bytes do not start with this layer's magic number.
+    BadMagic,
+    /// The checksum does not match the bytes before it.
+    Corrupt,
+    /// A frame of another layout version.
+    FormatVersion(u32),
+    /// A state of an FMU with another GUID.
+    OtherGuid,
+    /// The bytes end before the state does.
+    Truncated,
+    /// A Boolean byte other than 0 or 1.
+    BadBoolean(u8),
+    /// Bytes left over after the state (how many).
+    TrailingBytes(usize),
+    /// A value no instance of the model takes: what it is, with the value, in words.
+    Value(String),
+    /// Values no run of the design reaches together: the rule broken, in words.
+    Inconsistent(String),
+    /// A value the model's own rules refuse (a parameter read back), with its error.
+    Model(Error),
+}
+
+impl fmt::Display for ReadError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        const S: &str = "serialized FMU state";
+        match self {
+            ReadError::BadMagic => write!(f, "bytes are not a {S} of this FMU (bad magic)"),
+            ReadError::Corrupt => write!(f, "{S} is corrupt (checksum mismatch)"),
+            ReadError::FormatVersion(v) => {
+                write!(
+                    f,
+                    "{S} has format version {v}, this FMU reads {FORMAT_VERSION}"
+                )
+            }
+            ReadError::OtherGuid => write!(f, "{S} comes from an FMU with another GUID"),
+            ReadError::Truncated => write!(f, "{S} is truncated"),
+            ReadError::BadBoolean(b) => write!(f, "{S} has a bad Boolean byte {b}"),
+            ReadError::TrailingBytes(n) => write!(f, "{S} has {n} unexpected trailing bytes"),
+            ReadError::Value(what) => write!(f, "{S} has {what}"),
+            ReadError::Inconsistent(what) => write!(f, "{S} is inconsistent: {what}"),
+            ReadError::Model(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ReadError {}
+
+impl From<Error> for ReadError {
+    fn from(e: Error) -> ReadError {
+        ReadError::Model(e)
+    }
+}
+
+/// The layer's messages are text.
+impl From<ReadError> for String {
+    fn from(e: ReadError) -> String {
+        e.to_string()
+    }
+}
 
 impl<'a> Reader<'a> {
     pub fn new(data: &'a [u8]) -> Self {
@@ -42,7 +106,7 @@ impl<'a> Reader<'a> {
     }
     fn take(&mut self, n: usize) -> Result<&'a [u8], ReadError> {
         if self.data.len() < n {
-            return Err("serialized FMU state is truncated".into());
+            return Err(ReadError::Truncated);
         }
         let (head, tail) = self.data.split_at(n);
         self.data = tail;
@@ -52,7 +116,7 @@ impl<'a> Reader<'a> {
         let (head, tail) = self
             .data
             .split_first_chunk::<N>()
-            .ok_or("serialized FMU state is truncated")?;
+            .ok_or(ReadError::Truncated)?;
         self.data = tail;
         Ok(*head)
     }
@@ -69,7 +133,7 @@ impl<'a> Reader<'a> {
         match self.take(1)?[0] {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(format!("serialized FMU state has a bad Boolean byte {b}")),
+            b => Err(ReadError::BadBoolean(b)),
         }
     }
     pub fn bytes(&mut self) -> Result<&'a [u8], ReadError> {
@@ -81,10 +145,7 @@ impl<'a> Reader<'a> {
         if self.data.is_empty() {
             Ok(())
         } else {
-            Err(format!(
-                "serialized FMU state has {} unexpected trailing bytes",
-                self.data.len()
-            ))
+            Err(ReadError::TrailingBytes(self.data.len()))
         }
     }
 }
@@ -119,22 +180,20 @@ pub fn frame(guid: &str, payload: &[u8]) -> Vec<u8> {
 /// Checks a frame and returns its payload.
 pub fn unframe<'a>(guid: &str, data: &'a [u8]) -> Result<&'a [u8], ReadError> {
     if data.len() < MAGIC.len() + 8 || &data[..MAGIC.len()] != MAGIC {
-        return Err("bytes are not a serialized FMU state of this FMU (bad magic)".into());
+        return Err(ReadError::BadMagic);
     }
     let (body, sum) = data.split_at(data.len() - 8);
     if fnv1a64(body).to_le_bytes() != sum {
-        return Err("serialized FMU state is corrupt (checksum mismatch)".into());
+        return Err(ReadError::Corrupt);
     }
     let mut r = Reader::new(&body[MAGIC.len()..]);
     let version = r.u32()?;
     if version != FORMAT_VERSION {
-        return Err(format!(
-            "serialized FMU state has format version {version}, this FMU reads {FORMAT_VERSION}"
-        ));
+        return Err(ReadError::FormatVersion(version));
     }
     let g = r.bytes()?;
     if g != guid.as_bytes() {
-        return Err("serialized FMU state comes from an FMU with another GUID".into());
+        return Err(ReadError::OtherGuid);
     }
     let payload = r.bytes()?;
     r.finish()?;
@@ -151,18 +210,15 @@ mod tests {
         // the reader finds no version
         let mut data = MAGIC.to_vec();
         data.extend_from_slice(&fnv1a64(MAGIC).to_le_bytes());
-        assert_eq!(
-            unframe("g", &data).unwrap_err(),
-            "serialized FMU state is truncated"
-        );
-        assert!(unframe("g", &data[..15]).unwrap_err().contains("bad magic"));
+        assert_eq!(unframe("g", &data).unwrap_err(), ReadError::Truncated);
+        assert_eq!(unframe("g", &data[..15]).unwrap_err(), ReadError::BadMagic);
     }
 
     #[test]
     fn frames_round_trip_and_reject_damage() {
         let f = frame("{g}", b"hello");
         assert_eq!(unframe("{g}", &f).unwrap(), b"hello");
-        assert!(unframe("{other}", &f).unwrap_err().contains("GUID"));
+        assert_eq!(unframe("{other}", &f).unwrap_err(), ReadError::OtherGuid);
         for i in 0..f.len() {
             let mut d = f.clone();
             d[i] ^= 0x40;

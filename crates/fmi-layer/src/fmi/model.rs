@@ -76,7 +76,7 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// The layer's messages (and a serialized state's [`ReadError`]) are text.
+/// The layer's messages are text.
 impl From<Error> for String {
     fn from(e: Error) -> String {
         e.to_string()
@@ -220,11 +220,13 @@ pub fn lookup<M: Model>(ty: VarType, vr: u32) -> Option<&'static super::vars::Va
 pub fn load_real<M: Model>(m: &mut M, vr: u32, v: f64) -> Result<(), ReadError> {
     match lookup::<M>(VarType::Real, vr) {
         Some(var) if var.in_range(v) => Ok(m.set_real(vr, v)?),
-        Some(var) => Err(format!(
-            "serialized FMU state has {} = {v}, outside its range",
+        Some(var) => Err(ReadError::Value(format!(
+            "{} = {v}, outside its range",
             var.name
-        )),
-        None => Err(format!("value reference {vr} is not a Real")),
+        ))),
+        None => Err(ReadError::Value(format!(
+            "value reference {vr}, which is not a Real"
+        ))),
     }
 }
 
