@@ -136,6 +136,10 @@ pub struct ParachuteForceModel {
     t: f64,
     /// After initialization: the interface and the element.
     running: Option<(Interface, ForceElement)>,
+    /// Model Exchange: the time \[s\] up to which its commits have logged the fill ends
+    /// (none yet: -inf; not in the serialized state: a restored instance logs from its
+    /// own time on).
+    logged_to: f64,
 }
 
 /// The values at the current instant.
@@ -323,6 +327,19 @@ impl ParachuteForceModel {
         Ok(())
     }
 
+    /// [`ParachuteForceModel::commit`] in Model Exchange, which also logs the fill end of
+    /// the stage in progress once, at the first commit at or after it (its time event): the
+    /// cuts are logged as they are taken.
+    fn commit_me(&mut self, events: EventSink<'_>) -> Result<(), Error> {
+        self.commit(events)?;
+        if let Some((_, el)) = &self.running {
+            // the same stage before and after: only its fill end can be logged
+            log_stages(events, el, el, self.logged_to, self.t);
+        }
+        self.logged_to = self.t;
+        Ok(())
+    }
+
     /// The cuts at or before `t` not yet taken (Model Exchange's time events), logged.
     #[cold]
     fn catch_up(
@@ -383,6 +400,7 @@ impl Model for ParachuteForceModel {
             start_time: 0.0,
             t: 0.0,
             running: None,
+            logged_to: f64::NEG_INFINITY,
         }
     }
 
@@ -742,7 +760,7 @@ impl ModelExchange for ParachuteForceModel {
     }
 
     fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, Error> {
-        self.commit(events)?;
+        self.commit_me(events)?;
         let next = match &self.running {
             Some((_, el)) => el.next_breakpoint(self.t),
             None => None,
@@ -754,7 +772,7 @@ impl ModelExchange for ParachuteForceModel {
     }
 
     fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error> {
-        self.commit(events)?;
+        self.commit_me(events)?;
         Ok(false)
     }
 }

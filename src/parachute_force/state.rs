@@ -72,6 +72,7 @@ impl ParachuteForceModel {
         m.drive.release = r.bool()?;
         m.setup_experiment(r.f64()?, None)?;
         m.t = r.f64()?;
+        m.logged_to = m.t;
         if !(m.t.is_finite() && m.t >= m.start_time) {
             return Err(ReadError::Value(format!(
                 "time {} before its start time {}",

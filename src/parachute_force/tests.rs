@@ -481,7 +481,7 @@ fn the_design_mass_ratio_is_parachutes_r_m_for_the_same_canopy() {
 /// while filling). Co-Simulation stepped to each of its events (`next_event`) and to the
 /// midpoints between logs each fill end and cut once, in the step that ends there, with
 /// its time, stage and (for a cut) the drag area the next stage opens from; Model Exchange
-/// taking the same events as time events logs the same cuts.
+/// taking the same events as time events logs the same texts, each once.
 #[test]
 fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
     use crate::fmi::model::{CoSimulation, Interface, Model, ModelExchange};
@@ -565,13 +565,38 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
     // starts its stage's peak at the cut (t_O_k since line stretch)
     assert_eq!(me_peaks, cs_peaks);
     assert_eq!((me_peaks[1][3], me_peaks[2][5]), (2.5 - 1.0, 2.8 - 1.0));
-    // the same instants; the cuts with the same texts (Model Exchange logs no fill end)
+    // the same instants, the same texts: the fill ends and the cuts
     assert_eq!(me_log.iter().map(|e| e.0).collect::<Vec<_>>(), times);
-    for k in [1, 2] {
-        assert_eq!(me_log[k].1, cs_log[k].1);
+    for (m, c) in me_log.iter().zip(&cs_log) {
+        assert_eq!(m.1, c.1, "at t = {}", m.0);
     }
-    assert!(
-        me_log[0].1.is_empty() && me_log[3].1.is_empty(),
-        "{me_log:?}"
-    );
+    // once: a completed integrator step at a fill end, then its event update and another
+    // at the same instant log it at the first only
+    let mut me = reefed(Interface::ModelExchange);
+    me.event_update(&mut |_, _| {}).unwrap();
+    me.set_time(0.5 * (1.0 + times[0])).unwrap();
+    let mut said = Vec::new();
+    me.completed_integrator_step(&mut |_, a| said.push(a.to_string()))
+        .unwrap();
+    assert!(said.is_empty(), "nothing before the fill end: {said:?}");
+    me.set_time(times[0]).unwrap();
+    me.completed_integrator_step(&mut |_, a| said.push(a.to_string()))
+        .unwrap();
+    for _ in 0..2 {
+        me.event_update(&mut |_, a| said.push(a.to_string()))
+            .unwrap();
+    }
+    assert_eq!(said, cs_log[0].1);
+    // a state restored after the fill end does not log it again
+    let mut w = crate::fmi::bytes::Writer::default();
+    me.save(&mut w);
+    let mut back = super::ParachuteForceModel::load(
+        &mut crate::fmi::bytes::Reader::new(&w.buf),
+        Interface::ModelExchange,
+    )
+    .unwrap();
+    let mut again = Vec::new();
+    back.event_update(&mut |_, a| again.push(a.to_string()))
+        .unwrap();
+    assert!(again.is_empty(), "{again:?}");
 }
