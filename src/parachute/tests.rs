@@ -321,6 +321,20 @@ fn a_reefed_model_exchange_measures_its_stages_from_the_start_time() {
             .unwrap();
         assert!(said.iter().any(|s| s.contains("peak")), "{said:?}");
     }
+    // a state whose first stage peaked after its own instant is refused: the stages' times
+    // are measured from the start time (64 here) when a state is read back too
+    let start = b.start_time;
+    let Phase::Me(me) = &mut b.phase else {
+        unreachable!()
+    };
+    me.stage_peaks[0].1 = me.t - start + 1.0;
+    let mut w = Writer::default();
+    b.save(&mut w);
+    let e = ParachuteModel::load(&mut Reader::new(&w.buf), Interface::ModelExchange).unwrap_err();
+    assert_eq!(
+        e,
+        ReadError::Inconsistent("a stage's peak outside the stage".into())
+    );
 }
 
 #[test]
