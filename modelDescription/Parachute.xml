@@ -249,7 +249,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="in_validity_range" valueReference="42" causality="output" variability="discrete" initial="calculated" description="true if the descent lies where Eq. 2 is validated: V0 from 46 to 152 m/s and the mass ratio R_m up to 10; if not, a warning in logStatusWarning at initialization says which, and the model computes the same">
+    <ScalarVariable name="in_validity_range" valueReference="42" causality="output" variability="discrete" initial="calculated" description="true while the descent lies where Eq. 2 is validated: V0 from 46 to 152 m/s, the mass ratio R_m up to 10, and each later reefed stage started (at its cut) at an airspeed from 46 to 152 m/s; if not, a warning in logStatusWarning says which when it happens (at initialization, at the cut), and the model computes the same">
       <Boolean/>
     </ScalarVariable>
     <!-- 43 -->

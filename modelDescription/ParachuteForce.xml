@@ -231,7 +231,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 37 -->
-    <ScalarVariable name="in_validity_range" valueReference="37" causality="output" variability="discrete" initial="calculated" description="true unless the canopy left the range Eq. 2 is validated for: a line stretch at an airspeed outside 46 to 152 m/s, or a design mass ratio rho_s*(CDA)0^1.5/m above 10; a warning in logStatusWarning says which when it happens (at initialization, at line stretch), and the model computes the same">
+    <ScalarVariable name="in_validity_range" valueReference="37" causality="output" variability="discrete" initial="calculated" description="true unless the canopy left the range Eq. 2 is validated for: a line stretch or a later reefed stage's start (its cut) at an airspeed outside 46 to 152 m/s, or a design mass ratio rho_s*(CDA)0^1.5/m above 10; a warning in logStatusWarning says which when it happens (at initialization, at line stretch, at the cut), and the model computes the same">
       <Boolean/>
     </ScalarVariable>
     <!-- 38 -->

@@ -236,8 +236,8 @@ fn reported_sign(tr: &Trajectory, k: usize) -> f64 {
     z_sign
 }
 
-/// Whether the descent of `p` lies where Eq. 2 is validated (line-stretch velocity V0 and
-/// mass ratio R_m).
+/// Whether the design `p` lies where Eq. 2 is validated (line-stretch velocity V0 and mass
+/// ratio R_m).
 fn in_validity_range(p: &Parachute) -> bool {
     validity::speed_in_range(p.V0) && validity::mass_ratio_in_range(p.R_m)
 }
@@ -429,6 +429,21 @@ impl ParachuteModel {
         Ok(z[usize::from(r == vr::z_steady)])
     }
 
+    /// Whether the descent so far lies where Eq. 2 is validated: the design (V0 and R_m), and
+    /// the airspeed each later stage started with.
+    fn in_validity_range(&mut self) -> Result<bool, Error> {
+        let in_range = |V: &f64| validity::speed_in_range(*V);
+        let stages = match &self.phase {
+            Phase::Setup(_) => true,
+            Phase::Cs(cs) => cs.traj.stages()[1..]
+                .iter()
+                .filter(|st| st.law.start <= cs.s.t)
+                .all(|st| in_range(&st.V_start)),
+            Phase::Me(me) => me.starts[1..=me.stage].iter().all(|(_, V)| in_range(V)),
+        };
+        Ok(stages && in_validity_range(&self.parachute()?))
+    }
+
     fn me(&mut self) -> Result<&mut Me, Error> {
         match &mut self.phase {
             Phase::Me(me) => Ok(me),
@@ -535,7 +550,7 @@ impl Model for ParachuteModel {
         match self.params.boolean(r) {
             Some(v) => Ok(v),
             None if r == vr::steady => Ok(self.point()?.steady),
-            None if r == vr::in_validity_range => Ok(in_validity_range(&self.parachute()?)),
+            None if r == vr::in_validity_range => self.in_validity_range(),
             None => Err(Error::NoValue(VarType::Boolean, r)),
         }
     }
@@ -670,6 +685,7 @@ fn report_events(tr: &Trajectory, tau0: f64, tau1: f64, events: EventSink<'_>) {
         let law = &st.law;
         if k > 0 && passed(law.start) {
             event_text::cut(events, k, law.start, law.CDA_start);
+            event_text::stage_validity(events, k + 1, law.start, st.V_start);
         }
         for pk in tr.peaks().iter().filter(|pk| pk.stage == k && passed(pk.t)) {
             event_text::peak(events, pk.F_D, pk.t);

@@ -237,18 +237,25 @@ fn design_mass_ratio(p: &Params, s: &Sizing) -> f64 {
 }
 
 impl ParachuteForceModel {
-    /// Whether the canopy stays where Eq. 2 is validated: its design mass ratio, and the
-    /// airspeed of the line stretch it has had (none before it).
+    /// Whether the canopy stays where Eq. 2 is validated: its design mass ratio, the airspeed
+    /// of the line stretch it has had (none before it) and that of each later stage's start.
     fn in_validity_range(&self) -> Result<bool, Error> {
-        let (sizing, ls) = match &self.running {
-            Some((_, el)) => (el.sizing, el.deployed),
-            None => (self.params.sizing()?, None),
+        let (sizing, speeds) = match &self.running {
+            Some((_, el)) => {
+                let starts = el.starts[1..=el.stage].iter().map(|s| s.1);
+                let stretch = el.deployed.map(|ls| ls.V);
+                (
+                    el.sizing,
+                    stretch
+                        .into_iter()
+                        .chain(starts)
+                        .all(validity::speed_in_range),
+                )
+            }
+            None => (self.params.sizing()?, true),
         };
         let R_m = design_mass_ratio(&self.params, &sizing);
-        Ok(
-            validity::mass_ratio_in_range(R_m)
-                && ls.is_none_or(|ls| validity::speed_in_range(ls.V)),
-        )
+        Ok(validity::mass_ratio_in_range(R_m) && speeds)
     }
 
     /// The values at the current time: the element as it stands, with a pending line
@@ -353,7 +360,7 @@ impl ParachuteForceModel {
         let t_ls = el.deployed.map_or(t, |ls| ls.t_ls);
         for k in before + 1..=el.stage {
             if let Some(law) = el.stage_law(k) {
-                log_cut(events, t_ls + law.start, k, law.CDA_start);
+                log_cut(events, t_ls + law.start, k, law.CDA_start, el.starts[k].1);
             }
         }
         Ok(())

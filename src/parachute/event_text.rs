@@ -20,6 +20,16 @@ pub fn validity(events: EventSink<'_>, p: &Parachute) {
     }
 }
 
+/// A warning if stage `stage` (1-based) starts, at the cut `t` \[s\] after line stretch, with
+/// an airspeed `V` \[m/s\] outside the range Eq. 2 (its filling time) is validated for.
+pub fn stage_validity(events: EventSink<'_>, stage: usize, t: f64, V: f64) {
+    if !speed_in_range(V) {
+        events(Report::Warning, format_args!(
+            "stage {stage} starts at t = {t} s after line stretch with airspeed {V} m/s, outside the {V_MIN} to {V_MAX} m/s Eq. 2 (its filling time) is validated for: the results extrapolate it"
+        ));
+    }
+}
+
 pub fn peak(events: EventSink<'_>, F_D: f64, t: f64) {
     events(
         Report::Event,

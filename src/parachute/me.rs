@@ -209,6 +209,7 @@ impl Me {
         self.z_sign = seen * sign(z);
         self.rising = z > 0.0;
         event_text::cut(events, self.stage, law.start, CDA);
+        event_text::stage_validity(events, self.stage + 1, law.start, self.y[0]);
     }
 }
 

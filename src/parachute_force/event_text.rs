@@ -29,14 +29,22 @@ fn log_filled(events: EventSink<'_>, t: f64, stage: usize, last: bool) {
     }
 }
 
-pub(super) fn log_cut(events: EventSink<'_>, t: f64, line: usize, CDA: f64) {
+/// Reefing line `line` cut at `t` \[s\]: stage line + 1 opens from drag area `CDA` \[m2\]
+/// at airspeed `V` \[m/s\], with a warning if that is outside Eq. 2's validated range.
+pub(super) fn log_cut(events: EventSink<'_>, t: f64, line: usize, CDA: f64, V: f64) {
+    let stage = line + 1;
     events(
         Report::Event,
         format_args!(
-            "reefing line {line} cut at t = {t} s: stage {} opens from CDA = {CDA} m2",
-            line + 1
+            "reefing line {line} cut at t = {t} s: stage {stage} opens from CDA = {CDA} m2"
         ),
     );
+    if !validity::speed_in_range(V) {
+        events(Report::Warning, format_args!(
+            "stage {stage} starts at t = {t} s with airspeed {V} m/s, outside the {} to {} m/s Eq. 2 (its filling time) is validated for: the results extrapolate it",
+            validity::V_MIN, validity::V_MAX
+        ));
+    }
 }
 
 /// Logs the fill ends and cuts the element passed from `before` (its state at `t0`) to
@@ -58,7 +66,13 @@ pub(super) fn log_stages(
             continue;
         };
         if k > before.stage && passed(ls.t_ls + law.start) {
-            log_cut(events, ls.t_ls + law.start, k, law.CDA_start);
+            log_cut(
+                events,
+                ls.t_ls + law.start,
+                k,
+                law.CDA_start,
+                after.starts[k].1,
+            );
         }
         if law.fills() && passed(ls.t_ls + law.fill_end()) {
             log_filled(events, ls.t_ls + law.fill_end(), k + 1, k + 1 == n);

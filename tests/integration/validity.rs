@@ -107,3 +107,79 @@ fn parachute_force_warns_at_a_line_stretch_outside_eq_2s_airspeeds() {
     assert!(warnings().iter().any(|m| m.contains("design mass ratio")));
     assert!(!f.get_boolean(force::in_validity_range));
 }
+
+/// Eq. 2 gives each reefed stage its filling time from the airspeed it starts with, so a
+/// stage that starts outside 46 to 152 m/s is warned about at its cut, and
+/// `in_validity_range` turns false from then on: in Co-Simulation in the step that holds
+/// the cut, in Model Exchange at the cut's time event. A cut at a validated airspeed says
+/// nothing.
+#[test]
+fn a_reefed_stage_that_starts_outside_eq_2s_airspeeds_is_warned_about_at_its_cut() {
+    let api = api("Parachute");
+    let reefed = |f: &mut Fmu, t_cut: f64| {
+        f.logging(&[]);
+        f.set_integer(vr::reef_stages, 1);
+        f.set_real(vr::reef_time_1, t_cut);
+    };
+    for (t_cut, inside) in [(3.0, false), (0.05, true)] {
+        let mut cs = Fmu::new(&api);
+        reefed(&mut cs, t_cut);
+        cs.initialize(None);
+        assert_eq!(cs.do_step(0.0, t_cut - 0.01), OK);
+        assert!(cs.get_boolean(vr::in_validity_range), "before the cut");
+        let x_before = [cs.get_real(vr::V), cs.get_real(vr::x)];
+        take_log();
+        assert_eq!(cs.do_step(t_cut - 0.01, 0.02), OK);
+        let said = warnings();
+        let words = format!("stage 2 starts at t = {t_cut} s after line stretch with airspeed");
+        let warned = said
+            .iter()
+            .any(|m| m.contains(&words) && m.contains("outside the 46"));
+        assert_eq!(warned, !inside, "cut at {t_cut}: {said:?}");
+        assert_eq!(cs.get_boolean(vr::in_validity_range), inside);
+        // Model Exchange, at the states of the Co-Simulation run
+        let mut cs_at_cut = Fmu::new(&api);
+        reefed(&mut cs_at_cut, t_cut);
+        cs_at_cut.initialize(None);
+        assert_eq!(cs_at_cut.do_step(0.0, t_cut), OK);
+        let x_cut = [cs_at_cut.get_real(vr::V), cs_at_cut.get_real(vr::x)];
+        let mut me = Fmu::new_me(&api);
+        reefed(&mut me, t_cut);
+        me.initialize(None);
+        me.enter_continuous_time();
+        me.set_point(t_cut - 0.01, x_before);
+        assert!(me.get_boolean(vr::in_validity_range), "before the cut");
+        take_log();
+        me.event_at(t_cut, x_cut);
+        assert_eq!(warnings(), said, "cut at {t_cut}");
+        assert_eq!(me.get_boolean(vr::in_validity_range), inside);
+    }
+}
+
+#[test]
+fn parachute_force_warns_at_a_cut_outside_eq_2s_airspeeds() {
+    let api = api("ParachuteForce");
+    for (v_z, inside) in [(30.0, false), (100.0, true)] {
+        let mut f = Fmu::new(&api);
+        f.logging(&[]);
+        f.set_integer(force::reef_stages, 1);
+        f.set_real(force::reef_time_1, 1.0);
+        f.set_real(force::v_z, 100.0);
+        f.initialize(None);
+        assert_eq!(f.do_step(0.0, 0.5), OK);
+        // the airspeed falls to v_z before the cut (the element is driven, not the payload)
+        f.set_real(force::v_z, v_z);
+        assert_eq!(f.do_step(0.5, 0.4), OK);
+        assert!(f.get_boolean(force::in_validity_range), "before the cut");
+        take_log();
+        assert_eq!(f.do_step(0.9, 0.2), OK);
+        let said = warnings();
+        let words = format!("stage 2 starts at t = 1 s with airspeed {v_z} m/s, outside the 46");
+        assert_eq!(said.iter().any(|m| m.contains(&words)), !inside, "{said:?}");
+        assert_eq!(
+            f.get_boolean(force::in_validity_range),
+            inside,
+            "v_z = {v_z}"
+        );
+    }
+}

@@ -88,6 +88,8 @@ pub struct Peak {
 pub struct StagePath {
     /// The stage's drag-area law.
     pub law: StageLaw,
+    /// Airspeed at the stage's start \[m/s\] (V0 for the first): the V of its Eq. 2.
+    pub V_start: f64,
     /// The accepted nodes of its filling, in the time since the stage started (first 0, last
     /// its filling time or its cut).
     nodes: Vec<Node>,
@@ -171,6 +173,7 @@ impl StagePath {
         let CDA_end = law.CDA(law.end);
         Ok(StagePath {
             law,
+            V_start: y0[0],
             nodes,
             motion,
             held,
