@@ -9,10 +9,10 @@
 
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
-    load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
+    CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::parachute_description::{vr, Params, Value, DESCRIPTION};
+use crate::parachute_description::{vr, Params, DESCRIPTION};
 use crate::physics::derivatives::{
     partials, shock_indicator, staged_dCDA_dparams, time_derivs, At, Known, TimeDerivs,
 };

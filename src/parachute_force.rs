@@ -13,7 +13,7 @@ use crate::fmi::model::{
     load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange, Report,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::parachute_force_description::{lookup, start, vr, Params, Value, DESCRIPTION};
+use crate::parachute_force_description::{lookup, start, vr, Params, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch, Phase, STAGES};
 use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError, Sizing};
 use crate::physics::reefing::Reefing;

@@ -47,11 +47,7 @@ impl ParachuteModel {
     /// checking each value against what a run could have reached.
     pub(super) fn load_state(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
         let mut m = ParachuteModel::new();
-        Params::load(r, |vr, v| match v {
-            Value::Real(x) => load_real(&mut m, vr, x),
-            Value::Integer(i) => Ok(m.set_integer(vr, i)?),
-            Value::Boolean(b) => Ok(m.set_boolean(vr, b)?),
-        })?;
+        Params::load_into(r, &mut m)?;
         m.start_time = finite("startTime", r.f64()?)?;
         m.tolerance = r.f64()?;
         if !(m.tolerance.is_finite() && m.tolerance > 0.0) {

@@ -51,11 +51,7 @@ impl ParachuteForceModel {
     /// `interface`, checking each value against what a run could have reached.
     pub(super) fn load_state(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
         let mut m = ParachuteForceModel::new();
-        Params::load(r, |vr, v| match v {
-            Value::Real(x) => load_real(&mut m, vr, x),
-            Value::Integer(i) => Ok(m.set_integer(vr, i)?),
-            Value::Boolean(b) => Ok(m.set_boolean(vr, b)?),
-        })?;
+        Params::load_into(r, &mut m)?;
         for v in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
             load_real(&mut m, v, r.f64()?)?;
         }

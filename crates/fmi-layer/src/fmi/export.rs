@@ -30,6 +30,53 @@ macro_rules! __fmi_flag {
     };
 }
 
+/// What [`export_fmi2!`](crate::export_fmi2) and [`export_fmi3!`](crate::export_fmi3) expand
+/// to, for version `$v` with table `$table`: the wrappers live in module `$module`, which
+/// imports the table's C type names `$types` from the version's `abi` and sees the model as
+/// `super::$alias`; they are re-exported from where the macro is invoked. `in_process` gives
+/// them without C names; the interfaces named are checked against the model's XML.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi_export {
+    ($v:ident $table:ident $alias:ident $module:ident $types:tt in_process $M:ty: $($i:ident),+) => {
+        $crate::__fmi_export!(@ [inline] $v $table $alias $module $types $M: $($i),+);
+    };
+    ($v:ident $table:ident $alias:ident $module:ident $types:tt $M:ty: $($i:ident),+) => {
+        $crate::__fmi_export!(@ [no_mangle] $v $table $alias $module $types $M: $($i),+);
+    };
+    (@ [$a:meta] $v:ident $table:ident $alias:ident $module:ident $types:tt $M:ty: CoSimulation, ModelExchange) => {
+        $crate::__fmi_export!(@@ [$a] $v $table $alias $module $types $M, cs, me);
+    };
+    (@ [$a:meta] $v:ident $table:ident $alias:ident $module:ident $types:tt $M:ty: CoSimulation) => {
+        $crate::__fmi_export!(@@ [$a] $v $table $alias $module $types $M, cs, no_me);
+    };
+    (@ [$a:meta] $v:ident $table:ident $alias:ident $module:ident $types:tt $M:ty: ModelExchange) => {
+        $crate::__fmi_export!(@@ [$a] $v $table $alias $module $types $M, no_cs, me);
+    };
+    (@@ [$a:meta] $v:ident $table:ident $alias:ident $module:ident {$($types:ident),*} $M:ty, $cs:ident, $me:ident) => {
+        #[doc(hidden)]
+        #[allow(non_camel_case_types)]
+        type $alias = $M;
+        #[allow(unused_imports)]
+        pub use $module::*;
+        #[doc(hidden)]
+        mod $module {
+            #[allow(unused_imports)]
+            use $crate::$v::abi::{$($types),*};
+            #[allow(unused_imports)]
+            use ::std::ffi::{c_char, c_int, c_void};
+            type M = super::$alias;
+            const _: () = $crate::fmi::vars::check(<M as $crate::fmi::model::Model>::DESCRIPTION);
+            const _: () = assert!(
+                <M as $crate::fmi::model::Model>::DESCRIPTION.co_simulation == $crate::__fmi_flag!($cs)
+                    && <M as $crate::fmi::model::Model>::DESCRIPTION.model_exchange == $crate::__fmi_flag!($me),
+                "the interfaces given to the export macro differ from those modelDescription.xml declares"
+            );
+            $crate::$table!(__fmi_fns!($v [$a] M, $cs, $me;));
+        }
+    };
+}
+
 /// The C wrappers of FMI version `$v` (`fmi2`, `fmi3`) for model `$M` with interfaces `$cs`,
 /// `$me`, from the version's table (see the module documentation).
 #[doc(hidden)]

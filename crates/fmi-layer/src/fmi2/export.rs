@@ -17,40 +17,12 @@
 /// Exports the FMI 2.0 functions of a model (see the module documentation).
 #[macro_export]
 macro_rules! export_fmi2 {
-    ($M:ty: CoSimulation, ModelExchange) => { $crate::__fmi2!([no_mangle] $M, cs, me); };
-    ($M:ty: CoSimulation) => { $crate::__fmi2!([no_mangle] $M, cs, no_me); };
-    ($M:ty: ModelExchange) => { $crate::__fmi2!([no_mangle] $M, no_cs, me); };
-    (in_process $M:ty: CoSimulation, ModelExchange) => { $crate::__fmi2!([inline] $M, cs, me); };
-    (in_process $M:ty: CoSimulation) => { $crate::__fmi2!([inline] $M, cs, no_me); };
-    (in_process $M:ty: ModelExchange) => { $crate::__fmi2!([inline] $M, no_cs, me); };
-}
-
-/// The wrappers live in a module of their own, which imports the table's C type names, and
-/// are re-exported from where the macro is invoked.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi2 {
-    ([$a:meta] $M:ty, $cs:ident, $me:ident) => {
-        #[doc(hidden)]
-        #[allow(non_camel_case_types)]
-        type __fmi2_model = $M;
-        #[allow(unused_imports)]
-        pub use __fmi2_exports::*;
-        #[doc(hidden)]
-        mod __fmi2_exports {
-            #[allow(unused_imports)]
-            use $crate::fmi2::abi::{CallbackFunctions, Component, EventInfoC, Fmi2Boolean, Fmi2Status, Fmi2String, FmuState, ValueReference};
-            #[allow(unused_imports)]
-            use ::std::ffi::{c_char, c_int, c_void};
-            type M = super::__fmi2_model;
-            const _: () = $crate::fmi::vars::check(<M as $crate::fmi::model::Model>::DESCRIPTION);
-            const _: () = assert!(
-                <M as $crate::fmi::model::Model>::DESCRIPTION.co_simulation == $crate::__fmi_flag!($cs)
-                    && <M as $crate::fmi::model::Model>::DESCRIPTION.model_exchange == $crate::__fmi_flag!($me),
-                "the interfaces given to export_fmi2! differ from those modelDescription.xml declares"
-            );
-            $crate::__fmi2_functions!(__fmi_fns!(fmi2 [$a] M, $cs, $me;));
-        }
+    ($($model:tt)*) => {
+        $crate::__fmi_export!(
+            fmi2 __fmi2_functions __fmi2_model __fmi2_exports
+            {CallbackFunctions, Component, EventInfoC, Fmi2Boolean, Fmi2Status, Fmi2String, FmuState, ValueReference}
+            $($model)*
+        );
     };
 }
 

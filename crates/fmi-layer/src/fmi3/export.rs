@@ -15,40 +15,12 @@
 /// Exports the FMI 3.0 functions of a model (see the module documentation).
 #[macro_export]
 macro_rules! export_fmi3 {
-    ($M:ty: CoSimulation, ModelExchange) => { $crate::__fmi3!([no_mangle] $M, cs, me); };
-    ($M:ty: CoSimulation) => { $crate::__fmi3!([no_mangle] $M, cs, no_me); };
-    ($M:ty: ModelExchange) => { $crate::__fmi3!([no_mangle] $M, no_cs, me); };
-    (in_process $M:ty: CoSimulation, ModelExchange) => { $crate::__fmi3!([inline] $M, cs, me); };
-    (in_process $M:ty: CoSimulation) => { $crate::__fmi3!([inline] $M, cs, no_me); };
-    (in_process $M:ty: ModelExchange) => { $crate::__fmi3!([inline] $M, no_cs, me); };
-}
-
-/// The wrappers live in a module of their own, which imports the table's C type names, and
-/// are re-exported from where the macro is invoked.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi3 {
-    ([$a:meta] $M:ty, $cs:ident, $me:ident) => {
-        #[doc(hidden)]
-        #[allow(non_camel_case_types)]
-        type __fmi3_model = $M;
-        #[allow(unused_imports)]
-        pub use __fmi3_exports::*;
-        #[doc(hidden)]
-        mod __fmi3_exports {
-            #[allow(unused_imports)]
-            use $crate::fmi3::abi::{Fmi3Boolean, Fmi3FmuState, Fmi3Instance, Fmi3Status, Fmi3String, LogMessageFn, ValueReference};
-            #[allow(unused_imports)]
-            use ::std::ffi::{c_char, c_int, c_void};
-            type M = super::__fmi3_model;
-            const _: () = $crate::fmi::vars::check(<M as $crate::fmi::model::Model>::DESCRIPTION);
-            const _: () = assert!(
-                <M as $crate::fmi::model::Model>::DESCRIPTION.co_simulation == $crate::__fmi_flag!($cs)
-                    && <M as $crate::fmi::model::Model>::DESCRIPTION.model_exchange == $crate::__fmi_flag!($me),
-                "the interfaces given to export_fmi3! differ from those modelDescription.xml declares"
-            );
-            $crate::__fmi3_functions!(__fmi_fns!(fmi3 [$a] M, $cs, $me;));
-        }
+    ($($model:tt)*) => {
+        $crate::__fmi_export!(
+            fmi3 __fmi3_functions __fmi3_model __fmi3_exports
+            {Fmi3Boolean, Fmi3FmuState, Fmi3Instance, Fmi3Status, Fmi3String, LogMessageFn, ValueReference}
+            $($model)*
+        );
     };
 }
 

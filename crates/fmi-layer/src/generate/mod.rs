@@ -157,6 +157,7 @@ pub mod {snake}_description {{
     /// The modelDescription this module is generated from.
     pub const XML_PATH: &str = {xml:?};
     use {layer}::fmi::bytes::{{ReadError, Reader, Writer}};
+    use {layer}::fmi::model::{{load_real, Model}};
     use {layer}::fmi::vars::{{Causality, Description, Initial, VarInfo, VarType, Variability}};
     use {layer}::fmi2::state::settable_in as fmi2_settable;
     use {layer}::fmi3::state::settable_in as fmi3_settable;

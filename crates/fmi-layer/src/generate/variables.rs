@@ -278,6 +278,16 @@ impl Params {
     ) -> Result<(), ReadError> {
 @LOAD@        Ok(())
     }
+
+    /// [`Params::load`] into the model `m`: each parameter set as a host would set it (a
+    /// Real within its XML range first), so the model's own rules check it.
+    pub fn load_into<M: Model>(r: &mut Reader<'_>, m: &mut M) -> Result<(), ReadError> {
+        Self::load(r, |vr, v| match v {
+            Value::Real(x) => load_real(m, vr, x),
+            Value::Integer(i) => Ok(m.set_integer(vr, i)?),
+            Value::Boolean(b) => Ok(m.set_boolean(vr, b)?),
+        })
+    }
 }
 ";
 
