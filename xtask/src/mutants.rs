@@ -332,17 +332,21 @@ fn write_doc(args: &[String]) -> Result<(), String> {
     writeln!(md, "| module | recorded | caught | missed | equivalent | timed out | unviable | score |\n|---|---:|---:|---:|---:|---:|---:|---:|").unwrap();
     let mut unrecorded = 0;
     for (m, [c, mi, eq, t, u]) in &per {
-        let score = 100.0 * (*c + *t) as f64 / ((*c + *mi + *t).max(1)) as f64;
+        // a module whose every mutant is equivalent or unviable has no score to give
+        let score = match c + mi + t {
+            0 => "–".to_string(),
+            n => format!("{:.1} %", 100.0 * (c + t) as f64 / n as f64),
+        };
         let of = total.get(m).copied().unwrap_or(0);
         unrecorded += of.saturating_sub(c + mi + eq + t + u);
         writeln!(
             md,
-            "| {m} | {} of {of} | {c} | {mi} | {eq} | {t} | {u} | {score:.1} % |",
+            "| {m} | {} of {of} | {c} | {mi} | {eq} | {t} | {u} | {score} |",
             c + mi + eq + t + u,
         )
         .unwrap();
     }
-    writeln!(md, "\nScore: caught and timed-out mutants (a hang counts as caught) over all but the equivalent and unviable ones (those do not compile).\n\n## Surviving mutants\n").unwrap();
+    writeln!(md, "\nScore: caught and timed-out mutants (a hang counts as caught) over all but the equivalent and unviable ones (those do not compile); – where none is left.\n\n## Surviving mutants\n").unwrap();
     let mut unexplained = Vec::new();
     for l in &missed {
         match equivalent.iter().find(|(k, _)| *k == key(l)) {
