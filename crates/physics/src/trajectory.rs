@@ -136,6 +136,52 @@ fn terminal_velocity(p: &Parachute, CDA: f64) -> f64 {
 }
 
 #[allow(non_snake_case)]
+/// Illinois (modified regula falsi): where `f` changes sign from + at `a` to - at `b` (`fa`,
+/// `fb` their values), to a bracket of 4 ulps. Each step takes the secant point, or the
+/// midpoint when the secant leaves the bracket and every 8th step (so it cannot stall); an
+/// end kept twice in a row has its value halved. Returns the end with the smaller |f|, or a
+/// point where f is exactly 0.
+fn illinois(
+    f: impl Fn(f64) -> f64,
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+) -> f64 {
+    let mut side = 0i8;
+    for it in 0..200 {
+        if b - a <= 4.0 * f64::EPSILON * b.abs() {
+            break;
+        }
+        let mut c = (a * fb - b * fa) / (fb - fa);
+        // fall back to bisection when the secant leaves the bracket or stalls
+        if !(c > a && c < b) || it % 8 == 7 {
+            c = 0.5 * (a + b);
+        }
+        let fc = f(c);
+        if fc > 0.0 {
+            a = c;
+            fa = fc;
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        } else if fc < 0.0 {
+            b = c;
+            fb = fc;
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            return c;
+        }
+    }
+    if fa.abs() < fb.abs() {
+        a
+    } else {
+        b
+    }
+}
+
 impl StagePath {
     /// Integrates the stage `law` from the state `y0` it starts with.
     fn new(
@@ -247,44 +293,11 @@ impl StagePath {
         }
     }
 
-    /// Illinois (modified regula falsi) on the shock indicator inside node interval `n`.
+    /// The peak inside node interval `n`: the shock indicator's sign change from + (`e_a0`
+    /// at the interval's start) to - (`e_b0` at its end), by [`illinois`].
     fn locate_peak(&self, p: &Parachute, n: usize, e_a0: f64, e_b0: f64) -> f64 {
-        let (mut a, mut b) = (self.nodes[n].t, self.nodes[n + 1].t);
-        let (mut fa, mut fb) = (e_a0, e_b0);
-        let mut side = 0i8;
-        for it in 0..200 {
-            if b - a <= 4.0 * f64::EPSILON * b.abs() {
-                break;
-            }
-            let mut c = (a * fb - b * fa) / (fb - fa);
-            // fall back to bisection when the secant leaves the bracket or stalls
-            if !(c > a && c < b) || it % 8 == 7 {
-                c = 0.5 * (a + b);
-            }
-            let fc = self.shock_indicator(p, c, self.dense(n, c)[0]);
-            if fc > 0.0 {
-                a = c;
-                fa = fc;
-                if side == 1 {
-                    fb *= 0.5;
-                }
-                side = 1;
-            } else if fc < 0.0 {
-                b = c;
-                fb = fc;
-                if side == -1 {
-                    fa *= 0.5;
-                }
-                side = -1;
-            } else {
-                return c;
-            }
-        }
-        if fa.abs() < fb.abs() {
-            a
-        } else {
-            b
-        }
+        let e = |c: f64| self.shock_indicator(p, c, self.dense(n, c)[0]);
+        illinois(e, (self.nodes[n].t, e_a0), (self.nodes[n + 1].t, e_b0))
     }
 
     /// The state at `tau` \[s\] into the stage's filling (see [`Trajectory::sample`]).
@@ -654,6 +667,37 @@ mod tests {
                 tr.stages[0].shock_indicator_at_start(&tr.p) > 0.0,
                 "beta = {beta}"
             );
+        }
+    }
+
+    /// Illinois is superlinear where the function is smooth: each root below is found to
+    /// its 4-ulp bracket in under half the 52 evaluations bisection needs over a unit
+    /// bracket (an accuracy test alone cannot see a secant step made useless: the bisection
+    /// fallback still finds the root).
+    #[test]
+    fn illinois_finds_a_smooth_sign_change_in_few_evaluations() {
+        let roots: [(fn(f64) -> f64, f64, f64, f64); 3] = [
+            (f64::cos, 1.0, 2.0, std::f64::consts::FRAC_PI_2),
+            (|x| 2.0 - x * x, 1.0, 2.0, std::f64::consts::SQRT_2),
+            (
+                |x| (-8.0 * x).exp() - 0.5,
+                0.0,
+                1.0,
+                std::f64::consts::LN_2 / 8.0,
+            ),
+        ];
+        for (g, a, b, root) in roots {
+            let calls = std::cell::Cell::new(0);
+            let f = |x: f64| {
+                calls.set(calls.get() + 1);
+                g(x)
+            };
+            let t = illinois(f, (a, g(a)), (b, g(b)));
+            assert!(
+                (t - root).abs() <= 4.0 * f64::EPSILON * root,
+                "{t} vs {root}"
+            );
+            assert!(calls.get() < 26, "root {root}: {} evaluations", calls.get());
         }
     }
 
