@@ -676,7 +676,9 @@ mod tests {
     /// fallback still finds the root).
     #[test]
     fn illinois_finds_a_smooth_sign_change_in_few_evaluations() {
-        let roots: [(fn(f64) -> f64, f64, f64, f64); 3] = [
+        // the function, the bracket, the root
+        type Root = (fn(f64) -> f64, f64, f64, f64);
+        let roots: [Root; 3] = [
             (f64::cos, 1.0, 2.0, std::f64::consts::FRAC_PI_2),
             (|x| 2.0 - x * x, 1.0, 2.0, std::f64::consts::SQRT_2),
             (
