@@ -45,6 +45,17 @@ fn package_args() -> Vec<&'static str> {
         .collect()
 }
 
+/// cargo-mutants' `--test-package` arguments: every mutant runs the tests of all of
+/// [`MUTATED`]. Given on the command line because cargo-mutants 27 ignores the config's
+/// `test_package` and tests only the packages the run's mutants are in (a run of physics
+/// mutants alone ran the physics crate's unit tests, not the FMUs' integration tests).
+fn test_package_args() -> Vec<&'static str> {
+    MUTATED
+        .iter()
+        .flat_map(|(p, _)| ["--test-package", *p])
+        .collect()
+}
+
 fn installed() -> bool {
     Command::new(crate::cargo())
         .args(["mutants", "--version"])
@@ -78,6 +89,7 @@ fn mutate(args: &[String]) -> Result<(), String> {
     let status = Command::new(crate::cargo())
         .arg("mutants")
         .args(package_args())
+        .args(test_package_args())
         .args(["--no-shuffle", "--output"])
         .arg(&out)
         .arg(format!("--test-tool={tool}"))
