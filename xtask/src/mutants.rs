@@ -46,8 +46,8 @@ fn package_args() -> Vec<&'static str> {
 }
 
 /// cargo-mutants' `--test-package` arguments: every mutant runs the tests of all of
-/// [`MUTATED`]. Given on the command line because cargo-mutants 27 ignores the config's
-/// `test_package` and tests only the packages the run's mutants are in (a run of physics
+/// [`MUTATED`]. Given on the command line because cargo-mutants 27 does not apply the
+/// config's `test_package` to a run whose mutants are all in one package (a run of physics
 /// mutants alone ran the physics crate's unit tests, not the FMUs' integration tests).
 fn test_package_args() -> Vec<&'static str> {
     MUTATED
@@ -90,6 +90,9 @@ fn mutate(args: &[String]) -> Result<(), String> {
         .arg("mutants")
         .args(package_args())
         .args(test_package_args())
+        // the baseline runs only the mutated packages' tests, and the timeout it sets would
+        // cut a mutant's run of all three short (a hang still counts as caught)
+        .args(["--minimum-test-timeout", "120"])
         .args(["--no-shuffle", "--output"])
         .arg(&out)
         .arg(format!("--test-tool={tool}"))
