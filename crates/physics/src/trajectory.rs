@@ -671,9 +671,12 @@ mod tests {
     }
 
     /// Illinois is superlinear where the function is smooth: each root below is found to
-    /// its 4-ulp bracket in under half the 52 evaluations bisection needs over a unit
-    /// bracket (an accuracy test alone cannot see a secant step made useless: the bisection
-    /// fallback still finds the root).
+    /// its 4-ulp bracket in at most 13 evaluations. Its order 1.44 takes a first secant's
+    /// error of about 5 % to 1e-15 in 7; with the first secant, the midpoint forced at the
+    /// 8th step and up to 3 steps closing the far end, 12; one more as margin (measured 5,
+    /// 10, 12). Plain regula falsi (no halving) needs 19 and 25, bisection 52: an accuracy
+    /// test alone cannot see a secant step or a halving made useless, since the bisection
+    /// fallback still finds the root.
     #[test]
     fn illinois_finds_a_smooth_sign_change_in_few_evaluations() {
         // the function, the bracket, the root
@@ -699,7 +702,11 @@ mod tests {
                 (t - root).abs() <= 4.0 * f64::EPSILON * root,
                 "{t} vs {root}"
             );
-            assert!(calls.get() < 26, "root {root}: {} evaluations", calls.get());
+            assert!(
+                calls.get() <= 13,
+                "root {root}: {} evaluations",
+                calls.get()
+            );
         }
     }
 
