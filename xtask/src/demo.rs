@@ -1,13 +1,16 @@
 //! `cargo xtask demo`, the main job: builds the FMU, runs Table 2's 16 canopies through the
-//! packaged FMU's binary (loaded by this task's own small host, so a bare Rust toolchain
-//! suffices), prints them beside the paper with the deviations, and writes
-//! target/demo/table2.csv.
+//! packaged FMU's binary (loaded by the project's test host, which needs no bindgen, so a
+//! bare Rust toolchain suffices), prints them beside the paper with the deviations, and
+//! writes target/demo/table2.csv.
 
-use crate::host::Library;
 use crate::{fmu, progress::Progress};
+use fmu_test_host::host::{open_library, Api, Fmu};
 use parachute::parachute_description::vr;
+use parachute::parachute_description::DESCRIPTION;
 use parachute_validation::paper;
 use std::fmt::Write as _;
+use std::io::Read;
+use std::path::{Path, PathBuf};
 
 /// What the FMU reports for one case.
 pub struct Result {
@@ -20,31 +23,34 @@ pub struct Result {
 /// Runs one (canopy, m, V0) case through the packaged FMU at communication step `h` until
 /// the FMU reports the steady instant.
 pub fn run_case(
-    lib: &Library,
+    api: &Api,
     canopy: i32,
     m: f64,
     V0: f64,
     h: f64,
 ) -> std::result::Result<Result, String> {
-    let mut inst = lib.instantiate()?;
-    inst.set_integer(&[vr::canopy], &[canopy])?;
-    inst.set_real(&[vr::m, vr::V0], &[m, V0])?;
+    let mut inst = Fmu::new(api);
+    inst.set_integer(vr::canopy, canopy);
+    inst.set_real(vr::m, m);
+    inst.set_real(vr::V0, V0);
+    inst.initialize(None);
     let stop = 60.0;
-    inst.initialize(stop)?;
     let mut n = 0u32;
     loop {
         let t = n as f64 * h;
         if t >= stop {
-            return Err("no steady descent before the stop time".into());
+            return Err("no steady descent before 60 s".into());
         }
-        inst.do_step(t, h)?;
+        if inst.do_step(t, h) != 0 {
+            return Err(format!("fmi2DoStep failed at t = {t}"));
+        }
         n += 1;
-        if inst.get_boolean(vr::steady)? {
+        if inst.get_boolean(vr::steady) {
             break;
         }
     }
-    let mut v = [0.0; 4];
-    inst.get_real(&[vr::t_f, vr::x_steady, vr::a_max_g, vr::t_O], &mut v)?;
+    let vrs = [vr::t_f, vr::x_steady, vr::a_max_g, vr::t_O];
+    let v = vrs.map(|r| inst.get_real(r));
     Ok(Result {
         t_f: v[0],
         x_steady: v[1],
@@ -53,13 +59,30 @@ pub fn run_case(
     })
 }
 
+/// Extracts `binaries/linux64/<id>.so` from the FMU `fmu` into `dir`; its path.
+fn extract_binary(fmu: &Path, dir: &Path) -> std::result::Result<PathBuf, String> {
+    let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
+    let entry = format!("binaries/linux64/{}.so", DESCRIPTION.model_identifier);
+    let mut bytes = Vec::new();
+    zip.by_name(&entry)
+        .map_err(|e| format!("{entry}: {e}"))?
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    let so = dir.join(format!("{}.so", DESCRIPTION.model_identifier));
+    std::fs::write(&so, bytes).map_err(|e| format!("{}: {e}", so.display()))?;
+    Ok(so)
+}
+
 fn rel(a: f64, b: f64) -> f64 {
     a / b - 1.0
 }
 
 pub fn run() -> std::result::Result<(), String> {
     let path = fmu::build()?;
-    let lib = Library::load(&path, &crate::target_dir().join("demo"))?;
+    let lib = open_library(&extract_binary(&path, &crate::target_dir().join("demo"))?)?;
+    let api = Api::load_model(&lib, DESCRIPTION.guid);
     let rows: Vec<_> = paper::rows().into_iter().filter(|r| r.table == 2).collect();
     // before the table: in a log that merges stdout and stderr, its line comes first
     let mut progress = Progress::new("demo", rows.len());
@@ -90,7 +113,7 @@ pub fn run() -> std::result::Result<(), String> {
     let (mut ok, mut outliers, mut bad) = (0, 0, 0);
     for r in &rows {
         progress.step(&r.name);
-        let f = run_case(&lib, r.canopy, r.m, r.V0, 0.01)?;
+        let f = run_case(&api, r.canopy, r.m, r.V0, 0.01)?;
         let dx = rel(f.x_steady, r.x_steady);
         let dt = rel(f.t_f, r.t_f);
         let da = rel(f.a_max_g, r.a_max_g);

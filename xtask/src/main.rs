@@ -30,7 +30,6 @@ mod demo;
 mod drift;
 mod examples;
 mod fmu;
-mod host;
 mod mutants;
 mod prereq;
 mod progress;

@@ -259,6 +259,13 @@ macro_rules! api_from {
     };
 }
 
+/// Loads a shared library: an FMU's binary (its own or a cdylib of this project's).
+pub fn open_library(path: &std::path::Path) -> Result<libloading::Library, String> {
+    // SAFETY: the library is an FMU binary, whose loading runs no initializers beyond its
+    // language runtime's; the caller keeps it loaded while it uses any Api made from it.
+    unsafe { libloading::Library::new(path) }.map_err(|e| format!("{}: {e}", path.display()))
+}
+
 impl Api {
     /// The exports of the shared library of the model with `guid`.
     #[allow(dead_code)] // benches/perf.rs loads ParachuteForce's .so
@@ -487,6 +494,50 @@ impl Fmu<'_> {
             "fmi2EnterEventMode",
         );
         self.enter_continuous_time();
+    }
+
+    /// fmi2NewDiscreteStates until no new discrete states are needed; the last EventInfo.
+    pub fn event_iteration(&mut self) -> EventInfo {
+        loop {
+            let mut info = EventInfo::default();
+            // SAFETY: `info` is a live fmi2EventInfo.
+            let st = unsafe { (self.api.new_discrete_states)(self.c, &mut info) };
+            ok(st, "fmi2NewDiscreteStates");
+            if info.new_discrete_states_needed == 0 {
+                return info;
+            }
+        }
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) {
+        // SAFETY: no pointers.
+        ok(
+            unsafe { (self.api.enter_event_mode)(self.c) },
+            "fmi2EnterEventMode",
+        );
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) {
+        // SAFETY: no pointers.
+        let st = unsafe { (self.api.enter_continuous_time_mode)(self.c) };
+        ok(st, "fmi2EnterContinuousTimeMode");
+    }
+
+    /// fmi2CompletedIntegratorStep (no state set in between); whether an event is due.
+    pub fn completed_integrator_step(&mut self) -> bool {
+        let (mut event, mut stop) = (0, 0);
+        // SAFETY: two live outputs.
+        let st = unsafe { (self.api.completed_integrator_step)(self.c, 1, &mut event, &mut stop) };
+        ok(st, "fmi2CompletedIntegratorStep");
+        event != 0
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) {
+        // SAFETY: no pointers.
+        ok(unsafe { (self.api.set_time)(self.c, t) }, "fmi2SetTime");
     }
 
     /// fmi2GetDerivatives.

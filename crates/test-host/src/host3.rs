@@ -347,6 +347,13 @@ impl<'a> Fmu3<'a> {
         unsafe { (self.api.set_float64)(self.c, &vr, 1, &v, 1) }
     }
 
+    /// fmi3SetBoolean of one variable; returns the status.
+    pub fn set_bool(&mut self, vr: u32, v: bool) -> c_int {
+        let v = B::from(v);
+        // SAFETY: one value reference and one value, both live for the call.
+        unsafe { (self.api.set_boolean)(self.c, &vr, 1, &v, 1) }
+    }
+
     /// fmi3GetInt32 of one variable.
     pub fn get_int32(&mut self, vr: u32) -> i32 {
         let mut v = 0;
