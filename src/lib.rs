@@ -14,6 +14,7 @@
 // Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).
 #![allow(non_snake_case)]
 
+pub mod canopy;
 pub mod parachute;
 pub mod parachute_force;
 

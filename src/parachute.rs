@@ -7,20 +7,21 @@
 //! importer's states). Each phase holds exactly what it needs, so no path has to assume that
 //! something exists, and a deserialized state can only be one of these.
 
+use crate::canopy;
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
     CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::parachute_description::{vr, Params, DESCRIPTION};
+use crate::parachute_description::{block_vr, vr, Params, DESCRIPTION};
 use crate::physics::derivatives::{
     partials, shock_indicator, staged_dCDA_dparams, time_derivs, At, Known, TimeDerivs,
 };
-use crate::physics::params::{non_negative, positive, steady_factor, ParamError};
-use crate::physics::reefing::{Reefing, StageLaw};
+use crate::physics::params::{steady_factor, ParamError};
+use crate::physics::reefing::StageLaw;
 use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::validity;
-use crate::physics::{Canopy, Inputs, Parachute, Sample, Trajectory};
+use crate::physics::{Inputs, Parachute, Sample, Trajectory};
 
 mod event_text;
 mod me;
@@ -41,34 +42,15 @@ pub mod fmi3 {
 /// What the parameters (the generated record, as the user set them) give the physics.
 impl Params {
     fn inputs(&self) -> Inputs {
-        Inputs {
-            canopy: if self.canopy_no != 0 {
-                self.canopy_no
-            } else {
-                self.canopy
-            },
-            m: self.m,
-            V0: self.V0,
-            V_s: self.V_s,
-            rho: self.rho,
-            g: self.g,
-            SF: self.SF,
-            D0: self.use_D0.then_some(self.D0_user),
-            CD0: self.use_CD0.then_some(self.CD0_user),
-            n: self.use_n.then_some(self.n_user),
-            beta: self.use_beta.then_some(self.beta_user),
-            CDA_i: self.CDA_i,
-            reefing: self.reefing(),
-        }
-    }
-
-    fn reefing(&self) -> Reefing {
-        Reefing::from_parameters(
-            self.reef_stages,
-            [self.reef_ratio_1, self.reef_ratio_2, self.reef_ratio_3],
-            [self.reef_time_1, self.reef_time_2, self.reef_time_3],
-            [self.reef_n_1, self.reef_n_2, self.reef_n_3],
-            [self.reef_beta_1, self.reef_beta_2, self.reef_beta_3],
+        let c = self.canopy_block();
+        Inputs::new(
+            &c.choice(),
+            self.m,
+            self.V0,
+            c.V_s,
+            self.rho,
+            self.g,
+            self.SF,
         )
     }
 
@@ -462,32 +444,10 @@ impl ParachuteModel {
 fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
     match r {
         vr::SF => steady_factor(v),
-        vr::CDA_i => non_negative("CDA_i", v),
-        // 0 stands for the canopy's value
-        vr::reef_n_1
-        | vr::reef_n_2
-        | vr::reef_n_3
-        | vr::reef_beta_1
-        | vr::reef_beta_2
-        | vr::reef_beta_3 => non_negative(
-            (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name),
-            v,
-        ),
-        _ => positive(
-            (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name),
-            v,
-        ),
-    }
-}
-
-/// The rule for the value of Integer parameter `r`: `canopy` is a Table 1 number,
-/// `canopy_no` one too or 0 (use `canopy`); reef_stages is checked with the other reefing
-/// parameters when the descent is built.
-fn checked_integer(r: u32, v: i32) -> Result<i32, Error> {
-    match r {
-        vr::canopy => Canopy::checked(v).map_err(Error::Invalid),
-        vr::canopy_no => Canopy::checked_no(v).map_err(Error::Invalid),
-        _ => Ok(v),
+        _ => {
+            let name = (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name);
+            canopy::checked_real(&[block_vr::canopy], r, name, v)
+        }
     }
 }
 
@@ -565,7 +525,8 @@ impl Model for ParachuteModel {
 
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), Error> {
         let slot = self.params.integer_mut(r);
-        *slot.ok_or(Error::NotSettable(VarType::Integer, r))? = checked_integer(r, v)?;
+        *slot.ok_or(Error::NotSettable(VarType::Integer, r))? =
+            canopy::checked_integer(&[block_vr::canopy], r, v)?;
         self.invalidate();
         Ok(())
     }

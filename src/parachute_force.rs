@@ -8,16 +8,16 @@
 //! integrator step); until then the outputs already show the canopy as if line stretch were
 //! now, so that they are a direct feedthrough of the inputs at every instant.
 
+use crate::canopy;
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
     load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange, Report,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::parachute_force_description::{lookup, start, vr, Params, DESCRIPTION};
+use crate::parachute_force_description::{block_vr, lookup, start, vr, Params, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch, Phase, STAGES};
-use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError, Sizing};
-use crate::physics::reefing::Reefing;
-use crate::physics::{validity, Canopy};
+use crate::physics::params::{non_negative, ParamError, Sizing};
+use crate::physics::validity;
 
 mod event_text;
 mod state;
@@ -37,26 +37,8 @@ pub mod fmi3 {
 /// What the parameters (the generated record, as the user set them) give the physics.
 impl Params {
     fn sizing(&self) -> Result<Sizing, Error> {
-        let c = CanopyChoice {
-            canopy: if self.canopy_no != 0 {
-                self.canopy_no
-            } else {
-                self.canopy
-            },
-            D0: self.use_D0.then_some(self.D0_user),
-            CD0: self.use_CD0.then_some(self.CD0_user),
-            n: self.use_n.then_some(self.n_user),
-            beta: self.use_beta.then_some(self.beta_user),
-            CDA_i: self.CDA_i,
-            reefing: Reefing::from_parameters(
-                self.reef_stages,
-                [self.reef_ratio_1, self.reef_ratio_2, self.reef_ratio_3],
-                [self.reef_time_1, self.reef_time_2, self.reef_time_3],
-                [self.reef_n_1, self.reef_n_2, self.reef_n_3],
-                [self.reef_beta_1, self.reef_beta_2, self.reef_beta_3],
-            ),
-        };
-        Sizing::new(&c, self.m, self.g, self.rho_s, self.V_s).map_err(Error::physics)
+        let c = self.canopy_block();
+        Sizing::new(&c.choice(), self.m, self.g, self.rho_s, c.V_s).map_err(Error::physics)
     }
 }
 
@@ -383,18 +365,8 @@ impl ParachuteForceModel {
 /// The physics' rule for the value of Real parameter `r` (the layer has checked the XML's
 /// range, which cannot say "> 0").
 fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
-    let name = || (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name);
-    match r {
-        vr::CDA_i => non_negative("CDA_i", v),
-        // 0 stands for the canopy's value
-        vr::reef_n_1
-        | vr::reef_n_2
-        | vr::reef_n_3
-        | vr::reef_beta_1
-        | vr::reef_beta_2
-        | vr::reef_beta_3 => non_negative(name(), v),
-        _ => positive(name(), v),
-    }
+    let name = (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name);
+    canopy::checked_real(&[block_vr::canopy], r, name, v)
 }
 
 impl Model for ParachuteForceModel {
@@ -571,11 +543,8 @@ impl Model for ParachuteForceModel {
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), Error> {
         let slot = self.params.integer_mut(r);
         // reef_stages is checked with the other reefing parameters at initialization
-        *slot.ok_or(Error::NotSettable(VarType::Integer, r))? = match r {
-            vr::canopy => Canopy::checked(v).map_err(Error::Invalid)?,
-            vr::canopy_no => Canopy::checked_no(v).map_err(Error::Invalid)?,
-            _ => v,
-        };
+        *slot.ok_or(Error::NotSettable(VarType::Integer, r))? =
+            canopy::checked_integer(&[block_vr::canopy], r, v)?;
         Ok(())
     }
 

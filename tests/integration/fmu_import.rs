@@ -6,7 +6,6 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;
 use parachute::parachute_description::vr;
-use std::path::PathBuf;
 
 use crate::common::artifact::fmu_path;
 
@@ -183,17 +182,15 @@ fn bad_input_is_an_error_and_reset_recovers() {
 }
 
 #[test]
-fn the_packaged_model_description_is_the_source_xml() {
+fn the_packaged_model_description_is_the_assembled_xml() {
     let Some(path) = fmu_path() else { return };
     let f = std::fs::File::open(path).unwrap();
     let mut z = zip::ZipArchive::new(f).unwrap();
     let mut xml = String::new();
     std::io::Read::read_to_string(&mut z.by_name("modelDescription.xml").unwrap(), &mut xml)
         .unwrap();
-    let src = std::fs::read_to_string(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription/Parachute.xml"),
-    )
-    .unwrap();
+    // the generator's assembly of modelDescription/Parachute.xml and its canopy block
+    let src = parachute::parachute_description::XML;
     // the build adds one attribute, generationDateAndTime (xs:dateTime, UTC, from the commit)
     let line = xml
         .lines()

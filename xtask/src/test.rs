@@ -190,11 +190,21 @@ pub fn run() -> Result<(), String> {
     assert!(Path::new(&path).exists());
     stage(
         2,
-        "cargo tests (physics, FMI layer, importers, fuzzing, Windows DLL under wine)",
+        "cargo tests (physics, FMI layer, generator, importers, fuzzing, Windows DLL under wine)",
     );
     sh(Command::new(crate::cargo())
         .args(["test", "--workspace"])
         .env("PARACHUTE_REQUIRE_FMU", "1"))?;
+    // the generator's own tests (its feature is a build script's, which the workspace's
+    // test build does not enable): the assembler and the blocks on a two-canopy stub
+    sh(Command::new(crate::cargo()).args([
+        "test",
+        "-p",
+        "fmi-layer",
+        "--features",
+        "generate",
+        "--lib",
+    ]))?;
     stage(3, "the C-ABI tests under Miri");
     miri()?;
     stage(4, "the C-ABI tests and fuzzers under AddressSanitizer");

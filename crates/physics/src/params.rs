@@ -422,6 +422,27 @@ impl Sizing {
 }
 
 impl Inputs {
+    /// The inputs of the canopy `c` on a descent with mass `m` \[kg\], velocity at line
+    /// stretch `V0` \[m/s\], design steady velocity `V_s` \[m/s\] (Eq. 8), density `rho`
+    /// \[kg/m3\], gravity `g` \[m/s2\] and steady factor `SF` \[1\].
+    pub fn new(c: &CanopyChoice, m: f64, V0: f64, V_s: f64, rho: f64, g: f64, SF: f64) -> Inputs {
+        Inputs {
+            canopy: c.canopy,
+            m,
+            V0,
+            V_s,
+            rho,
+            g,
+            SF,
+            D0: c.D0,
+            CD0: c.CD0,
+            n: c.n,
+            beta: c.beta,
+            CDA_i: c.CDA_i,
+            reefing: c.reefing,
+        }
+    }
+
     /// The canopy part of the inputs.
     pub fn choice(&self) -> CanopyChoice {
         CanopyChoice {

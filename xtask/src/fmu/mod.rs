@@ -24,9 +24,10 @@ pub struct Product {
     pub id: &'static str,
     /// The snake_case id: the module of its binding and the directory of its cdylib.
     pub snake: &'static str,
-    /// Its modelDescription, from the workspace root.
-    pub xml: &'static str,
-    /// Its FMI 3.0 modelDescription, which the generator writes from `xml`.
+    /// Its complete FMI 2.0 modelDescription, which the generator assembles from its source
+    /// XML and the blocks that includes.
+    pub fmi2_xml: &'static str,
+    /// Its FMI 3.0 modelDescription, which the generator writes from `fmi2_xml`.
     pub fmi3_xml: &'static str,
     /// What the FMI layer knows of it (generated from `xml`).
     pub description: &'static parachute::fmi::vars::Description,
@@ -44,7 +45,7 @@ macro_rules! products {
         pub const PRODUCTS: &[Product] = &[$(Product {
             id: stringify!($id),
             snake: stringify!($binding),
-            xml: parachute::$description::XML_PATH,
+            fmi2_xml: parachute::$description::XML,
             fmi3_xml: parachute::$description::FMI3_XML,
             description: &parachute::$description::DESCRIPTION,
             documentation: include_str!(concat!(stringify!($id), ".html")),
@@ -352,12 +353,7 @@ fn package(p: &Product, v: Fmi, date: Option<&str>, dll: Option<&[u8]>) -> Resul
     let lib = p.linux_library();
     let binary = std::fs::read(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     let (src, out, [linux, windows]) = match v {
-        Fmi::V2 => {
-            let xml_path = root().join(p.xml);
-            let src = std::fs::read_to_string(&xml_path)
-                .map_err(|e| format!("{}: {e}", xml_path.display()))?;
-            (src, p.path(), ["linux64", "win64"])
-        }
+        Fmi::V2 => (p.fmi2_xml.to_string(), p.path(), ["linux64", "win64"]),
         Fmi::V3 => (
             p.fmi3_xml.to_string(),
             p.fmi3_path(),

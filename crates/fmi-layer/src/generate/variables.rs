@@ -48,7 +48,7 @@ struct Param {
 }
 
 /// The base type, its element and the Rust type of a variable's values.
-fn base_type(v: &ScalarVariable) -> (&'static str, &Typed, &'static str) {
+pub(super) fn base_type(v: &ScalarVariable) -> (&'static str, &Typed, &'static str) {
     match (&v.real, &v.integer, &v.boolean, &v.string, &v.enumeration) {
         (Some(e), None, None, None, None) => ("Real", e, "f64"),
         (None, Some(e), None, None, None) => ("Integer", e, "i32"),

@@ -1,0 +1,80 @@
+//! The canopy block (modelDescription/blocks/Canopy.xml) as the physics reads it: one path
+//! for every model that includes it, whatever its prefix and value references.
+
+use crate::blocks::{Canopy, CanopyVrs};
+use crate::fmi::model::Error;
+use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError};
+use crate::physics::reefing::Reefing;
+use crate::physics::Canopy as Table1;
+
+impl Canopy {
+    /// The canopy chosen: Table 1's row `canopy_no` (when not 0) or `canopy`, with each
+    /// override that is switched on, and the reefed stages.
+    pub fn choice(&self) -> CanopyChoice {
+        CanopyChoice {
+            canopy: if self.canopy_no != 0 {
+                self.canopy_no
+            } else {
+                self.canopy
+            },
+            D0: self.use_D0.then_some(self.D0_user),
+            CD0: self.use_CD0.then_some(self.CD0_user),
+            n: self.use_n.then_some(self.n_user),
+            beta: self.use_beta.then_some(self.beta_user),
+            CDA_i: self.CDA_i,
+            reefing: Reefing::from_parameters(
+                self.reef_stages,
+                [self.reef_ratio_1, self.reef_ratio_2, self.reef_ratio_3],
+                [self.reef_time_1, self.reef_time_2, self.reef_time_3],
+                [self.reef_n_1, self.reef_n_2, self.reef_n_3],
+                [self.reef_beta_1, self.reef_beta_2, self.reef_beta_3],
+            ),
+        }
+    }
+}
+
+impl CanopyVrs {
+    /// Whether the block's Real `r` may be 0: (CDA)_i (none, as in the paper), and each
+    /// reefed stage's n and beta (0 stands for the canopy's own).
+    fn zero_allowed(&self, r: u32) -> bool {
+        [
+            self.CDA_i,
+            self.reef_n_1,
+            self.reef_n_2,
+            self.reef_n_3,
+            self.reef_beta_1,
+            self.reef_beta_2,
+            self.reef_beta_3,
+        ]
+        .contains(&r)
+    }
+}
+
+/// The rule for the value `v` of a Real parameter `r` (named `name` in messages) of a model
+/// with the canopy blocks `canopies`, beyond its XML range: >= 0 where a canopy allows 0,
+/// > 0 for every other (the models' own Reals with a rule of their own match them first).
+pub fn checked_real(
+    canopies: &[CanopyVrs],
+    r: u32,
+    name: &'static str,
+    v: f64,
+) -> Result<f64, ParamError> {
+    if canopies.iter().any(|c| c.zero_allowed(r)) {
+        non_negative(name, v)
+    } else {
+        positive(name, v)
+    }
+}
+
+/// The rule for the value `v` of an Integer parameter `r` of a model with the canopy blocks
+/// `canopies`: a canopy is a Table 1 number, `canopy_no` one too or 0 (use `canopy`);
+/// reef_stages is checked with the other reefing parameters when the descent is built.
+pub fn checked_integer(canopies: &[CanopyVrs], r: u32, v: i32) -> Result<i32, Error> {
+    if canopies.iter().any(|c| c.canopy == r) {
+        Table1::checked(v).map_err(Error::Invalid)
+    } else if canopies.iter().any(|c| c.canopy_no == r) {
+        Table1::checked_no(v).map_err(Error::Invalid)
+    } else {
+        Ok(v)
+    }
+}
