@@ -3,8 +3,9 @@
 
 use crate::blocks::{Canopy, CanopyVrs};
 use crate::fmi::model::Error;
-use crate::physics::params::{non_negative, positive, CanopyChoice, ParamError};
+use crate::physics::params::CanopyChoice;
 use crate::physics::reefing::Reefing;
+use crate::physics::rules::{non_negative, positive, ParamError};
 use crate::physics::Canopy as Table1;
 
 impl Canopy {

@@ -17,8 +17,8 @@ use crate::parachute_description::{block_vr, vr, Params, DESCRIPTION};
 use crate::physics::derivatives::{
     partials, shock_indicator, staged_dCDA_dparams, time_derivs, At, Known, TimeDerivs,
 };
-use crate::physics::params::{steady_factor, ParamError};
 use crate::physics::reefing::StageLaw;
+use crate::physics::rules::{steady_factor, ParamError};
 use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::validity;
 use crate::physics::{Inputs, Parachute, Sample, Trajectory};

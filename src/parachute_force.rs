@@ -16,7 +16,8 @@ use crate::fmi::model::{
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_force_description::{block_vr, lookup, start, vr, Params, DESCRIPTION};
 use crate::physics::force::{ForceElement, InputPath, LineStretch, Phase, STAGES};
-use crate::physics::params::{non_negative, ParamError, Sizing};
+use crate::physics::params::Sizing;
+use crate::physics::rules::{non_negative, ParamError};
 use crate::physics::validity;
 
 mod event_text;

@@ -4,7 +4,8 @@
 //! is the right-hand limit (the canopy is full from t_f on), which is the value a master needs
 //! to extrapolate over the next step.
 
-use super::params::{ratio_pow, Parachute, Side};
+use super::filling::{ratio_pow, Side};
+use super::params::Parachute;
 use super::reefing::StageLaw;
 
 /// d^k(CDA)/dt^k for k = 0, 1, 2 at `t` \[s\] since line stretch (right-hand limits), or `None`

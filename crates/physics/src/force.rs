@@ -16,8 +16,10 @@
 //! stage's fill end and start as breakpoints and every interior peak located by bisection
 //! on dF_D/dt.
 
-use super::params::{positive, ParamError, Side, Sizing};
+use super::filling::Side;
+use super::params::Sizing;
 use super::reefing::{StageLaw, MAX_REEF};
+use super::rules::{positive, ParamError};
 use std::fmt;
 
 /// Bisection halvings that locate an interior peak: 2^-64 of a sub-interval is below the

@@ -18,12 +18,15 @@ pub mod canopy;
 pub mod closed_form;
 pub mod derivatives;
 pub mod dopri;
+pub mod filling;
 pub mod force;
 pub mod params;
 pub mod reefing;
+pub mod rules;
 pub mod trajectory;
 pub mod validity;
 
 pub use canopy::{Canopy, CanopyClass, CANOPIES};
-pub use params::{Inputs, Parachute, ParamError};
+pub use params::{Inputs, Parachute};
+pub use rules::ParamError;
 pub use trajectory::{Sample, Shock, Trajectory};

@@ -1,9 +1,10 @@
 //! Parameters of one descent and the quantities derived from them (Eqs. 2, 3 and 8).
 
 use super::canopy::Canopy;
+use super::filling::{filling_CDA, ratio_pow, Power, Side};
 use super::reefing::{Reefing, StageLaw, Stages};
+use super::rules::{non_negative, positive, steady_factor, ParamError};
 use std::f64::consts::PI;
-use std::fmt;
 
 /// What the user chooses. Every value is SI. The `Option` overrides replace the
 /// canopy's Table 1 values (a custom or reefed canopy); `None` keeps Table 1.
@@ -59,154 +60,6 @@ impl Default for Inputs {
     }
 }
 
-/// Why a set of inputs describes no descent.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ParamError {
-    /// The canopy number is not in Table 1.
-    UnknownCanopy(i32),
-    /// A value that must be finite and > 0 is not.
-    NotPositive(&'static str, f64),
-    /// A value that must be finite and >= 0 is not.
-    Negative(&'static str, f64),
-    /// SF must be finite and > 1.
-    SteadyFactor(f64),
-    /// The drag area at line stretch exceeds the full drag area.
-    InitialDragArea { CDA_i: f64, CDA0: f64 },
-    /// reef_stages is not 0..=3.
-    ReefStages(i32),
-    /// A value that must lie in (0, 1) does not.
-    NotAFraction(&'static str, f64),
-    /// A stage's value does not exceed the one of the stage before.
-    NotIncreasing {
-        name: &'static str,
-        v: f64,
-        before: &'static str,
-        prev: f64,
-    },
-    /// The drag area at line stretch exceeds the first reefed stage's.
-    FirstStageArea { CDA_i: f64, CDA_1: f64 },
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ParamError::UnknownCanopy(no) => {
-                write!(f, "canopy = {no} is not a Table 1 canopy (1..16)")
-            }
-            ParamError::NotPositive(name, v) => {
-                write!(f, "{name} = {v} must be finite and > 0")
-            }
-            ParamError::Negative(name, v) => write!(f, "{name} = {v} must be finite and >= 0"),
-            ParamError::SteadyFactor(v) => write!(f, "SF = {v} must be finite and > 1"),
-            ParamError::InitialDragArea { CDA_i, CDA0 } => write!(
-                f,
-                "CDA_i = {CDA_i} m2 exceeds the full drag area (CDA)0 = {CDA0} m2"
-            ),
-            ParamError::ReefStages(k) => {
-                write!(f, "reef_stages = {k} must be 0, 1, 2 or 3")
-            }
-            ParamError::NotAFraction(name, v) => {
-                write!(f, "{name} = {v} must lie strictly between 0 and 1")
-            }
-            ParamError::NotIncreasing {
-                name,
-                v,
-                before,
-                prev,
-            } => write!(f, "{name} = {v} must exceed {before} = {prev}"),
-            ParamError::FirstStageArea { CDA_i, CDA_1 } => write!(
-                f,
-                "CDA_i = {CDA_i} m2 exceeds the first reefed stage's drag area \
-                 reef_ratio_1*(CDA)0 = {CDA_1} m2"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for ParamError {}
-
-/// Checks that `v` is finite and > 0.
-pub fn positive(name: &'static str, v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(ParamError::NotPositive(name, v))
-    }
-}
-
-/// Checks that `v` is finite and >= 0.
-pub fn non_negative(name: &'static str, v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(ParamError::Negative(name, v))
-    }
-}
-
-/// Checks that the steady factor is finite and > 1.
-pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
-    if v.is_finite() && v > 1.0 {
-        Ok(v)
-    } else {
-        Err(ParamError::SteadyFactor(v))
-    }
-}
-
-/// r^e for the filling law (Eq. 3), r = t/t_f in \[0, 1\]. The exponents of Table 1 (beta = 1
-/// or 2, and beta - 1) are done as products: `powf` is the costliest part of Eq. 6.
-#[inline]
-pub fn ratio_pow(r: f64, e: f64) -> f64 {
-    Power::of(e).apply(r)
-}
-
-/// The exponent e of r^e by its case (see [`ratio_pow`]): a caller that evaluates the
-/// filling law many times picks the case once.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Power {
-    /// e = 0: r^e = 1.
-    Zero,
-    /// e = 1: r.
-    One,
-    /// e = 2: r·r.
-    Two,
-    /// Any other e: `powf`.
-    Real(f64),
-}
-
-impl Power {
-    #[inline]
-    pub fn of(e: f64) -> Power {
-        if e == 0.0 {
-            Power::Zero
-        } else if e == 1.0 {
-            Power::One
-        } else if e == 2.0 {
-            Power::Two
-        } else {
-            Power::Real(e)
-        }
-    }
-
-    /// r^e.
-    #[inline(always)]
-    pub fn apply(self, r: f64) -> f64 {
-        match self {
-            Power::Zero => 1.0,
-            Power::One => r,
-            Power::Two => r * r,
-            Power::Real(e) => r.powf(e),
-        }
-    }
-}
-
-/// Drag area while filling, Eq. 3 with (CDA)_i: (CDA)_i + ((CDA)0 - (CDA)_i)·r^beta \[m2\] at
-/// the fraction `r` = t/t_f of the filling time.
-#[allow(non_snake_case)]
-#[inline(always)]
-pub(crate) fn filling_CDA(CDA_i: f64, CDA0: f64, r: f64, beta: Power) -> f64 {
-    CDA_i + (CDA0 - CDA_i) * beta.apply(r)
-}
-
 /// Eq. 6 divided by m, dV/dt = g - (½·rho/m)·(CDA)(t)·V² \[m/s2\], with its constants folded:
 /// the integrator's inner loop evaluates it six times per step, and the two divisions of
 /// the plain form (t/t_f and F_D/m) were the longest latencies on its critical path.
@@ -254,15 +107,6 @@ impl Motion {
             filling_CDA(self.CDA_i, self.CDA0, t.max(0.0) * self.inv_t_f, beta)
         }
     }
-}
-
-/// Which one-sided limit a quantity that jumps at t_f takes there.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Side {
-    /// From before t_f: the filling law.
-    Left,
-    /// From after t_f: the full canopy (what a master extrapolating over the next step needs).
-    Right,
 }
 
 /// One fully determined descent: the effective values the equations use.

@@ -9,7 +9,8 @@
 //! starts. A stage cut before it has filled hands on the area it reached. With K = 0 this is
 //! Eqs. 2 and 3 exactly.
 
-use super::params::{filling_CDA, positive, ratio_pow, ParamError, Power, Side};
+use super::filling::{filling_CDA, ratio_pow, Power, Side};
+use super::rules::{positive, ParamError};
 
 /// The most reefed stages a canopy may have.
 pub const MAX_REEF: usize = 3;

@@ -9,7 +9,8 @@
 
 use super::closed_form::{ConstantDragDescent, VX};
 use super::dopri::{self, Node, SolverError, Tolerance, Y};
-use super::params::{ratio_pow, Motion, Parachute, Power};
+use super::filling::{ratio_pow, Power};
+use super::params::{Motion, Parachute};
 use super::reefing::StageLaw;
 
 /// `$body` with `$rhs` bound to Eq. 6 as a first-order system (V', x') = (dV/dt, V) of the

@@ -2,7 +2,7 @@
 //! by a magic number, a format version, the GUID and an FNV-1a 64-bit checksum, so that
 //! random, truncated, oversized or foreign bytes are rejected instead of misread.
 
-use super::model::Error;
+use super::error::Error;
 use std::fmt;
 
 /// Appends fields to a buffer.

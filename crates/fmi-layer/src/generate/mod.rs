@@ -17,6 +17,7 @@ mod assemble;
 mod blocks;
 mod extensions;
 mod fmi3;
+mod lookup;
 mod structure;
 mod variables;
 mod xml;

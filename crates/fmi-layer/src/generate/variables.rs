@@ -1,7 +1,7 @@
 //! The variable list: each variable checked against the standard's rules, and what is
 //! generated from it (VARIABLES, vr::, start::, Params).
 
-use super::structure::lookup_items;
+use super::lookup::lookup_items;
 use super::xml::{Md, ScalarVariable, Typed};
 use super::{camel, fail};
 use std::collections::{BTreeMap, BTreeSet, HashSet};

@@ -1,0 +1,97 @@
+//! The rules a parameter's value must follow, and why a set of inputs describes no
+//! descent: what every module that takes parameters shares.
+
+use std::fmt;
+
+/// Why a set of inputs describes no descent.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamError {
+    /// The canopy number is not in Table 1.
+    UnknownCanopy(i32),
+    /// A value that must be finite and > 0 is not.
+    NotPositive(&'static str, f64),
+    /// A value that must be finite and >= 0 is not.
+    Negative(&'static str, f64),
+    /// SF must be finite and > 1.
+    SteadyFactor(f64),
+    /// The drag area at line stretch exceeds the full drag area.
+    InitialDragArea { CDA_i: f64, CDA0: f64 },
+    /// reef_stages is not 0..=3.
+    ReefStages(i32),
+    /// A value that must lie in (0, 1) does not.
+    NotAFraction(&'static str, f64),
+    /// A stage's value does not exceed the one of the stage before.
+    NotIncreasing {
+        name: &'static str,
+        v: f64,
+        before: &'static str,
+        prev: f64,
+    },
+    /// The drag area at line stretch exceeds the first reefed stage's.
+    FirstStageArea { CDA_i: f64, CDA_1: f64 },
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParamError::UnknownCanopy(no) => {
+                write!(f, "canopy = {no} is not a Table 1 canopy (1..16)")
+            }
+            ParamError::NotPositive(name, v) => {
+                write!(f, "{name} = {v} must be finite and > 0")
+            }
+            ParamError::Negative(name, v) => write!(f, "{name} = {v} must be finite and >= 0"),
+            ParamError::SteadyFactor(v) => write!(f, "SF = {v} must be finite and > 1"),
+            ParamError::InitialDragArea { CDA_i, CDA0 } => write!(
+                f,
+                "CDA_i = {CDA_i} m2 exceeds the full drag area (CDA)0 = {CDA0} m2"
+            ),
+            ParamError::ReefStages(k) => {
+                write!(f, "reef_stages = {k} must be 0, 1, 2 or 3")
+            }
+            ParamError::NotAFraction(name, v) => {
+                write!(f, "{name} = {v} must lie strictly between 0 and 1")
+            }
+            ParamError::NotIncreasing {
+                name,
+                v,
+                before,
+                prev,
+            } => write!(f, "{name} = {v} must exceed {before} = {prev}"),
+            ParamError::FirstStageArea { CDA_i, CDA_1 } => write!(
+                f,
+                "CDA_i = {CDA_i} m2 exceeds the first reefed stage's drag area \
+                 reef_ratio_1*(CDA)0 = {CDA_1} m2"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Checks that `v` is finite and > 0.
+pub fn positive(name: &'static str, v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::NotPositive(name, v))
+    }
+}
+
+/// Checks that `v` is finite and >= 0.
+pub fn non_negative(name: &'static str, v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::Negative(name, v))
+    }
+}
+
+/// Checks that the steady factor is finite and > 1.
+pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() && v > 1.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::SteadyFactor(v))
+    }
+}
