@@ -35,6 +35,18 @@ impl Canopy {
 }
 
 impl CanopyVrs {
+    /// The stage peak `r` (F_max_k or t_O_k): the stage (0 for the first) and whether it is
+    /// the force (or its instant); None for any other variable.
+    #[inline]
+    pub fn stage_output(&self, r: u32) -> Option<(usize, bool)> {
+        let F = [self.F_max_1, self.F_max_2, self.F_max_3, self.F_max_4];
+        let T = [self.t_O_1, self.t_O_2, self.t_O_3, self.t_O_4];
+        let at = |list: [u32; 4]| list.iter().position(|&x| x == r);
+        at(F)
+            .map(|k| (k, true))
+            .or_else(|| at(T).map(|k| (k, false)))
+    }
+
     /// Whether the block's Real `r` may be 0: (CDA)_i (none, as in the paper), and each
     /// reefed stage's n and beta (0 stands for the canopy's own).
     fn zero_allowed(&self, r: u32) -> bool {

@@ -15,9 +15,8 @@ use crate::fmi::model::{
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_description::{block_vr, vr, Params, DESCRIPTION};
 use crate::physics::derivatives::{
-    partials, shock_indicator, staged_dCDA_dparams, time_derivs, At, Known, TimeDerivs,
+    partials, staged_dCDA_dparams, time_derivs, At, Known, TimeDerivs,
 };
-use crate::physics::reefing::StageLaw;
 use crate::physics::rules::{steady_factor, ParamError};
 use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::validity;
@@ -25,7 +24,14 @@ use crate::physics::{Inputs, Parachute, Sample, Trajectory};
 
 mod event_text;
 mod me;
+mod outputs;
 mod state;
+
+use me::Me;
+use outputs::{
+    cached, calculated, finite, in_validity_range, indicators_on, is_calculated, not_finite,
+    on_stack, output, point_of, stage_output, velocity_in_range, Point, CACHED,
+};
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process (tests,
 /// benchmarks). The FMU binary (fmus/parachute) exports the same functions under their C
@@ -110,120 +116,6 @@ impl Cs {
     }
 }
 
-/// The most stages a design has (three reefed and the full canopy).
-const STAGES: usize = 4;
-
-/// One instant's values, from either interface.
-#[derive(Clone, Copy)]
-struct Point {
-    p: Parachute,
-    /// The law of the stage in progress, and its number (1 from line stretch).
-    law: StageLaw,
-    stage: usize,
-    /// Each stage's running peak of F_D and its instant (0, 0 before it starts).
-    stage_peaks: [(f64, f64); STAGES],
-    tau: f64,
-    V: f64,
-    x: f64,
-    CDA: f64,
-    F_D: f64,
-    a: f64,
-    F_max: f64,
-    t_O: f64,
-    a_max_g: f64,
-    steady: bool,
-    t_steady: f64,
-    x_steady: f64,
-}
-
-fn point_of(tr: &Trajectory, s: &Sample) -> Point {
-    let shock = tr.shock(s);
-    let stage_peaks = std::array::from_fn(|k| {
-        tr.stage_shock(k, s)
-            .map_or((0.0, 0.0), |sh| (sh.F_max, sh.t_O))
-    });
-    Point {
-        p: tr.p,
-        law: tr.stage_at(s.t).law,
-        stage: tr.stage_number(s.t),
-        stage_peaks,
-        tau: s.t,
-        V: s.V,
-        x: s.x,
-        CDA: s.CDA,
-        F_D: s.F_D,
-        a: s.a,
-        F_max: shock.F_max,
-        t_O: shock.t_O,
-        a_max_g: shock.a_max_g,
-        steady: s.t >= tr.t_steady,
-        t_steady: tr.t_steady,
-        x_steady: tr.x_steady,
-    }
-}
-
-/// The two event indicators at sample `s` of descent `tr`, as [`Me::indicators`] gives them
-/// on it: the shock indicator of the stage filling, then the sign it had at the stage's
-/// fill end; the steady criterion once the canopy is full, then -1 if the descent was
-/// steady when it filled and 1 if it became so later.
-fn indicators_on(tr: &Trajectory, s: &Sample) -> [f64; 2] {
-    let law = &tr.stage_at(s.t).law;
-    let z_sign = reported_sign(tr, tr.stage_number(s.t) - 1);
-    let t_f = law.fill_end();
-    if s.t < t_f {
-        let view = tr.p.stage_view(law);
-        return [z_sign * shock_indicator(&view, s.t - law.start, s.V), -1.0];
-    }
-    let z_shock = frozen(tr, law, z_sign, t_f);
-    if t_f < tr.t_filled() {
-        return [z_shock, -1.0];
-    }
-    let p = &tr.p;
-    let z_steady = match (s.t >= tr.t_steady, tr.t_steady <= t_f) {
-        (false, _) => p.steady_margin(s.V),
-        (true, true) => -1.0,
-        (true, false) => 1.0,
-    };
-    [z_shock, z_steady]
-}
-
-/// The stage's dF_D/dt at `t` \[s\] since line stretch, scaled: the shock indicator before its
-/// reported sign (the filling law's left limit at the fill end).
-fn dF_D_sign(tr: &Trajectory, law: &StageLaw, t: f64) -> f64 {
-    let V = tr.sample(t, &mut 0).V;
-    shock_indicator(&tr.p.stage_view(law), t - law.start, V)
-}
-
-/// The shock indicator frozen at `t` (a fill end or a cut): the sign it has there, reported
-/// with `z_sign`.
-fn frozen(tr: &Trajectory, law: &StageLaw, z_sign: f64, t: f64) -> f64 {
-    me::sign(z_sign * dF_D_sign(tr, law, t))
-}
-
-/// The sign stage `k`'s dF_D/dt is reported with in Model Exchange (`Me::z_sign`), on the
-/// exact descent: at each cut, the one that keeps the sign the indicator had before it.
-fn reported_sign(tr: &Trajectory, k: usize) -> f64 {
-    let stages = tr.stages();
-    let mut z_sign = 1.0;
-    // k is a stage of the design (the stage number less 1)
-    for pair in stages[..=k].windows(2) {
-        let (old, new) = (&pair[0].law, &pair[1].law);
-        let seen = if old.fills() {
-            frozen(tr, old, z_sign, old.fill_end())
-        } else {
-            frozen(tr, old, z_sign, old.end)
-        };
-        z_sign = seen * me::sign(dF_D_sign(tr, new, new.start));
-    }
-    z_sign
-}
-
-/// Whether the design `p` lies where Eq. 2 is validated (line-stretch velocity V0 and mass
-/// ratio R_m).
-fn in_validity_range(p: &Parachute) -> bool {
-    validity::speed_in_range(p.V0) && validity::mass_ratio_in_range(p.R_m)
-}
-
 /// The FMU's model: parameters, experiment and phase.
 #[derive(Clone, Debug)]
 pub struct ParachuteModel {
@@ -235,112 +127,6 @@ pub struct ParachuteModel {
     /// DEFAULT_RTOL, so Co-Simulation gives the same values whatever an importer passes.
     tolerance: f64,
     phase: Phase,
-}
-
-fn finite(name: &str, v: f64) -> Result<f64, Error> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(Error::Invalid(format!("{name} = {v} must be finite")))
-    }
-}
-
-/// The calculated parameters of `p` by value reference.
-fn calculated(p: &Parachute) -> [(u32, f64); 8] {
-    [
-        (vr::D0, p.D0),
-        (vr::CD0, p.CD0),
-        (vr::n, p.n),
-        (vr::beta, p.beta),
-        (vr::CDA0, p.CDA0),
-        (vr::t_f, p.t_f),
-        (vr::V_t, p.V_t),
-        (vr::R_m, p.R_m),
-    ]
-}
-
-/// Whether `r` is a calculated parameter.
-fn is_calculated(r: u32) -> bool {
-    matches!(
-        r,
-        vr::D0 | vr::CD0 | vr::n | vr::beta | vr::CDA0 | vr::t_f | vr::V_t | vr::R_m
-    )
-}
-
-/// The outputs a co-simulation step leaves ready, in value-reference order: a master's
-/// reads of them take no lookup ([`Model::cached_reals`]).
-const CACHED: [u32; 5] = [vr::V, vr::x, vr::F_D, vr::a, vr::CDA];
-// consecutive, as the XML numbers them (checked at compile time)
-const _: () = assert!(CACHED[1] == CACHED[0] + 1);
-const _: () = assert!(CACHED[2] == CACHED[0] + 2);
-const _: () = assert!(CACHED[3] == CACHED[0] + 3);
-const _: () = assert!(CACHED[4] == CACHED[0] + 4);
-
-/// The values of [`CACHED`] in a sample.
-#[inline]
-fn cached(s: &Sample) -> [f64; 5] {
-    [s.V, s.x, s.F_D, s.a, s.CDA]
-}
-
-/// An output (or a state derivative) at a point.
-fn output(pt: &Point, r: u32) -> Result<f64, Error> {
-    Ok(match r {
-        vr::V | vr::der_x => pt.V,
-        vr::x => pt.x,
-        vr::F_D => pt.F_D,
-        vr::a | vr::der_V => pt.a,
-        vr::CDA => pt.CDA,
-        vr::F_max => pt.F_max,
-        vr::t_O => pt.t_O,
-        _ if stage_output(r).is_some() => {
-            let (k, peak) = stage_output(r).unwrap_or_default();
-            let (F, t) = pt.stage_peaks[k];
-            if peak {
-                F
-            } else {
-                t
-            }
-        }
-        vr::a_max_g => pt.a_max_g,
-        vr::t_steady | vr::x_steady if !pt.steady => 0.0,
-        vr::t_steady => pt.t_steady,
-        vr::x_steady => pt.x_steady,
-        _ => return Err(Error::NoValue(VarType::Real, r)),
-    })
-}
-
-/// The first [`STAGES`] laws of `laws` in an array, and how many there are (no allocation:
-/// directional derivatives run in an integrator's Jacobian).
-fn on_stack(laws: impl IntoIterator<Item = StageLaw>) -> ([StageLaw; STAGES], usize) {
-    let mut out = [StageLaw::default(); STAGES];
-    let mut n = 0;
-    for (slot, law) in out.iter_mut().zip(laws) {
-        *slot = law;
-        n += 1;
-    }
-    (out, n)
-}
-
-/// F_max_k and t_O_k by value reference: the stage (0 for the first) and whether it is the
-/// force (or its instant).
-fn stage_output(r: u32) -> Option<(usize, bool)> {
-    const F: [u32; STAGES] = [vr::F_max_1, vr::F_max_2, vr::F_max_3, vr::F_max_4];
-    const T: [u32; STAGES] = [vr::t_O_1, vr::t_O_2, vr::t_O_3, vr::t_O_4];
-    let at = |list: [u32; STAGES]| list.iter().position(|&x| x == r);
-    at(F)
-        .map(|k| (k, true))
-        .or_else(|| at(T).map(|k| (k, false)))
-}
-
-/// The error of a step whose descent is not finite. Out of line and by value: formatting
-/// the sample's fields in place kept the sample in memory on the normal path, where the
-/// step's copy into the instance read it back in pieces the stores could not forward.
-#[cold]
-#[inline(never)]
-fn not_finite(t: f64, V: f64, x: f64) -> Error {
-    Error::Physics(format!(
-        "the descent at t = {t} s is not finite (V = {V}, x = {x}): the step leaves the model's range"
-    ))
 }
 
 fn not_me() -> Error {
@@ -636,6 +422,69 @@ impl Model for ParachuteModel {
     }
 }
 
+/// Phase codes of the serialized state.
+const SETUP: u32 = 0;
+const CS: u32 = 1;
+const ME: u32 = 2;
+
+/// The serialized state: the parameters, the experiment and the phase.
+impl ParachuteModel {
+    fn save_state(&self, w: &mut Writer) {
+        self.params.save(w);
+        w.f64(self.start_time);
+        w.f64(self.tolerance);
+        match &self.phase {
+            // what Setup caches is derived from the above again on load
+            Phase::Setup(_) => w.u32(SETUP),
+            Phase::Cs(cs) => {
+                w.u32(CS);
+                w.f64(cs.t);
+            }
+            Phase::Me(me) => {
+                w.u32(ME);
+                state::save_me(me, w);
+            }
+        }
+    }
+
+    /// Reads a serialized state that [`ParachuteModel::save_state`] wrote for `interface`,
+    /// checking each value against what a run could have reached.
+    fn load_state(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
+        let mut m = ParachuteModel::new();
+        Params::load_into(r, &mut m)?;
+        m.start_time = finite("startTime", r.f64()?)?;
+        m.tolerance = r.f64()?;
+        if !(m.tolerance.is_finite() && m.tolerance > 0.0) {
+            return Err(ReadError::Value(format!(
+                "an invalid tolerance {}",
+                m.tolerance
+            )));
+        }
+        let start = m.start_time;
+        m.phase = match (r.u32()?, interface) {
+            (SETUP, _) => Phase::Setup(None),
+            (CS, Interface::CoSimulation) => {
+                let t = finite("time", r.f64()?)?;
+                if t < start {
+                    return Err(ReadError::Value(format!(
+                        "time {t} before its start time {start}"
+                    )));
+                }
+                Phase::Cs(Cs::new(m.params.trajectory()?, start, t))
+            }
+            (ME, Interface::ModelExchange) => {
+                Phase::Me(state::load_me(r, m.params.parachute()?, start)?)
+            }
+            (code, _) => {
+                return Err(ReadError::Value(format!(
+                    "phase {code}, which a {interface:?} instance cannot be in"
+                )))
+            }
+        };
+        Ok(m)
+    }
+}
+
 /// Logs the events of `tr` in the step (tau0, tau1] (times since line stretch \[s\]).
 // always: it runs in every filling step, where a call costs more than its body
 #[inline(always)]
@@ -743,7 +592,68 @@ impl CoSimulation for ParachuteModel {
     }
 }
 
-use me::Me;
+impl ModelExchange for ParachuteModel {
+    fn set_time(&mut self, t: f64) -> Result<(), Error> {
+        self.me()?.t = t;
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error> {
+        let me = self.me()?;
+        if !velocity_in_range(&me.p, x[0]) {
+            return Err(Error::Invalid(format!(
+                "V = {:?} m/s is beyond the model's range: the drag force of the full canopy, \
+                 ½·rho·(CDA)0·V², or the deceleration it gives would not be finite",
+                x[0]
+            )));
+        }
+        me.y = [x[0], x[1]];
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Error> {
+        x.copy_from_slice(&self.me()?.y);
+        Ok(())
+    }
+
+    fn nominals(&mut self, x: &mut [f64]) -> Result<(), Error> {
+        // before initialization: from the start values
+        let p = match &self.phase {
+            Phase::Me(me) => me.p,
+            _ => self.params.parachute()?,
+        };
+        // The smaller velocity scale: importers take the absolute tolerance as rtol·nominal,
+        // and near the steady descent V is V_t.
+        x.copy_from_slice(&[p.V0.min(p.V_t), (p.V_t * p.t_f).max(1.0)]);
+        Ok(())
+    }
+
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), Error> {
+        let start = self.start_time;
+        let pt = self.me()?.point(start);
+        dx.copy_from_slice(&[pt.a, pt.V]);
+        Ok(())
+    }
+
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), Error> {
+        let start = self.start_time;
+        z.copy_from_slice(&self.me()?.indicators(start));
+        Ok(())
+    }
+
+    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, Error> {
+        let start = self.start_time;
+        let me = self.me()?;
+        me.record(start, events);
+        Ok(me.event_update(start, events))
+    }
+
+    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error> {
+        let start = self.start_time;
+        self.me()?.record(start, events);
+        Ok(false)
+    }
+}
 
 #[cfg(test)]
 mod tests;

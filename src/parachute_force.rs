@@ -14,15 +14,20 @@ use crate::fmi::model::{
     load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange, Report,
 };
 use crate::fmi::vars::{Description, VarType};
-use crate::parachute_force_description::{block_vr, lookup, start, vr, Params, DESCRIPTION};
-use crate::physics::force::{ForceElement, InputPath, LineStretch, Phase, STAGES};
+use crate::parachute_force_description::{block_vr, vr, Params, DESCRIPTION};
+use crate::physics::force::{ForceElement, Phase};
 use crate::physics::params::Sizing;
 use crate::physics::rules::{non_negative, ParamError};
 use crate::physics::validity;
 
+mod drive;
 mod event_text;
+mod now;
 mod state;
+
+use drive::{check_path, pending, release_pending, stretch_pending, Drive};
 use event_text::{log_cut, log_line_stretch, log_stages};
+use now::{stage_output, Now};
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process. The
 /// FMU binary (fmus/parachute_force) exports the same functions under their C names.
@@ -43,72 +48,6 @@ impl Params {
     }
 }
 
-/// The inputs: air-relative velocity v \[m/s\], density rho \[kg/m3\], the triggers, and
-/// the first-order derivatives of v and rho for the next step
-/// (fmi2SetRealInputDerivatives).
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Drive {
-    v: [f64; 3],
-    rho: f64,
-    deploy: bool,
-    release: bool,
-    dv: [f64; 3],
-    drho: f64,
-}
-
-impl Drive {
-    fn start() -> Self {
-        Drive {
-            v: [start::v_x, start::v_y, start::v_z],
-            rho: start::rho,
-            deploy: start::deploy,
-            release: start::release,
-            dv: [0.0; 3],
-            drho: 0.0,
-        }
-    }
-
-    /// The input path of a step from `t0`.
-    fn path(&self, t0: f64) -> InputPath {
-        InputPath {
-            t0,
-            v: self.v,
-            dv: self.dv,
-            rho: self.rho,
-            drho: self.drho,
-        }
-    }
-}
-
-/// Ok if every input stays within its declared range over the step to `t_end` \[s\] along
-/// the slopes set (straight lines, so at both ends); else an error naming the input.
-fn check_path(d: &Drive, t: f64, t_end: f64) -> Result<(), Error> {
-    let path = d.path(t);
-    if path.is_held() {
-        return Ok(());
-    }
-    let (v, rho) = path.at(t_end);
-    let ends = [
-        (vr::v_x, v[0]),
-        (vr::v_y, v[1]),
-        (vr::v_z, v[2]),
-        (vr::rho, rho),
-    ];
-    for (r, x) in ends {
-        let Some(info) = lookup(VarType::Real, r) else {
-            continue;
-        };
-        if !info.in_range(x) {
-            return Err(Error::Invalid(format!(
-                "along the derivative set, {} would reach {x:?} at the end of the step \
-                 (t = {t_end}), outside its range [{:?}, {:?}]: the step is refused",
-                info.name, info.min, info.max
-            )));
-        }
-    }
-    Ok(())
-}
-
 /// The FMU's model.
 #[derive(Clone, Debug)]
 pub struct ParachuteForceModel {
@@ -123,90 +62,6 @@ pub struct ParachuteForceModel {
     /// (none yet: -inf; not in the serialized state: a restored instance logs from its
     /// own time on).
     logged_to: f64,
-}
-
-/// The values at the current instant.
-struct Now<'a> {
-    /// The element, with a pending line stretch applied (then a copy).
-    el: &'a ForceElement,
-    t: f64,
-    /// The drag force and its magnitude of the current inputs.
-    F: [f64; 3],
-    F_D: f64,
-}
-
-impl<'a> Now<'a> {
-    /// The values of element `el` at `t` with the inputs `d`.
-    #[inline]
-    fn new(el: &'a ForceElement, t: f64, d: &Drive) -> Self {
-        let (F, F_D) = el.drag(t, &d.v, d.rho);
-        Now { el, t, F, F_D }
-    }
-
-    /// Output or calculated parameter `r` (None: `r` is neither).
-    #[inline(always)]
-    fn output(&self, r: u32) -> Option<f64> {
-        let el = self.el;
-        // Only t_ls and t_f read the line stretch (zeros while stowed), so it is read in
-        // their arms: copied out of its Option before the match, it would be copied for
-        // every value asked for, the outputs of a master's hot path (F_x, F_y, F_z, F_D)
-        // among them.
-        let ls = |field: fn(&LineStretch) -> f64| el.deployed.as_ref().map_or(0.0, field);
-        Some(match r {
-            vr::F_x => self.F[0],
-            vr::F_y => self.F[1],
-            vr::F_z => self.F[2],
-            vr::F_D => self.F_D,
-            vr::CDA => el.CDA(self.t),
-            vr::t_ls => ls(|l| l.t_ls),
-            vr::t_f => ls(|l| l.t_f),
-            // the opening shock with the current F_D taken in
-            vr::F_max => el.shock_with(self.t, self.F_D).0,
-            vr::t_O => el.shock_with(self.t, self.F_D).1,
-            _ if stage_output(r).is_some() => {
-                let (k, peak) = stage_output(r).unwrap_or_default();
-                let (F, t) = el.stage_shock_with(k, self.t, self.F_D);
-                if peak {
-                    F
-                } else {
-                    t
-                }
-            }
-            vr::D0 => el.sizing.D0,
-            vr::CD0 => el.sizing.CD0,
-            vr::n => el.sizing.n,
-            vr::beta => el.sizing.beta,
-            vr::CDA0 => el.sizing.CDA0,
-            _ => return None,
-        })
-    }
-}
-
-/// F_max_k and t_O_k by value reference: the stage (0 for the first) and whether it is the
-/// force (or its instant).
-fn stage_output(r: u32) -> Option<(usize, bool)> {
-    const F: [u32; STAGES] = [vr::F_max_1, vr::F_max_2, vr::F_max_3, vr::F_max_4];
-    const T: [u32; STAGES] = [vr::t_O_1, vr::t_O_2, vr::t_O_3, vr::t_O_4];
-    let at = |list: [u32; STAGES]| list.iter().position(|&x| x == r);
-    at(F)
-        .map(|k| (k, true))
-        .or_else(|| at(T).map(|k| (k, false)))
-}
-
-/// Whether a release is pending: release is true and the canopy not yet released.
-fn release_pending(el: &ForceElement, d: &Drive) -> bool {
-    d.release && el.released.is_none()
-}
-
-/// Whether a line stretch is pending: deploy is true, the canopy still stowed and not
-/// released (a release pending with it comes first: the canopy never opens).
-fn stretch_pending(el: &ForceElement, d: &Drive) -> bool {
-    d.deploy && el.deployed.is_none() && el.released.is_none() && !d.release
-}
-
-/// Whether the element has something pending: a release, a line stretch.
-fn pending(el: &ForceElement, d: &Drive) -> bool {
-    release_pending(el, d) || stretch_pending(el, d)
 }
 
 #[cold]
@@ -602,6 +457,78 @@ impl Model for ParachuteForceModel {
 
     fn load(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
         Self::load_state(r, interface)
+    }
+}
+
+/// Interface codes of the serialized state (0: not initialized).
+fn interface_code(i: Option<Interface>) -> u32 {
+    match i {
+        None => 0,
+        Some(Interface::ModelExchange) => 1,
+        Some(Interface::CoSimulation) => 2,
+    }
+}
+
+/// The serialized state: the parameters, the drive, the time and the element.
+impl ParachuteForceModel {
+    /// Writes the serialized state: the parameters, the drive, the time and the element.
+    fn save_state(&self, w: &mut Writer) {
+        self.params.save(w);
+        let d = &self.drive;
+        for v in d.v.iter().chain([&d.rho]).chain(&d.dv).chain([&d.drho]) {
+            w.f64(*v);
+        }
+        w.bool(d.deploy);
+        w.bool(d.release);
+        w.f64(self.start_time);
+        w.f64(self.t);
+        w.u32(interface_code(self.initialized()));
+        if let Some((_, el)) = &self.running {
+            state::save_element(el, w);
+        }
+    }
+
+    /// Reads a serialized state that [`ParachuteForceModel::save_state`] wrote for
+    /// `interface`, checking each value against what a run could have reached.
+    fn load_state(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
+        let mut m = ParachuteForceModel::new();
+        Params::load_into(r, &mut m)?;
+        for v in [vr::v_x, vr::v_y, vr::v_z, vr::rho] {
+            load_real(&mut m, v, r.f64()?)?;
+        }
+        let mut slopes = [0.0; 4];
+        for s in &mut slopes {
+            *s = r.f64()?;
+            if !s.is_finite() {
+                return Err(ReadError::Value("a non-finite input derivative".into()));
+            }
+        }
+        m.drive.dv = [slopes[0], slopes[1], slopes[2]];
+        m.drive.drho = slopes[3];
+        m.drive.deploy = r.bool()?;
+        m.drive.release = r.bool()?;
+        m.setup_experiment(r.f64()?, None)?;
+        m.t = r.f64()?;
+        m.logged_to = m.t;
+        if !(m.t.is_finite() && m.t >= m.start_time) {
+            return Err(ReadError::Value(format!(
+                "time {} before its start time {}",
+                m.t, m.start_time
+            )));
+        }
+        match (r.u32()?, interface_code(Some(interface))) {
+            (0, _) => {}
+            (code, want) if code == want => {
+                let el = state::load_element(r, m.params.sizing()?, m.start_time, m.t)?;
+                m.running = Some((interface, el));
+            }
+            (code, _) => {
+                return Err(ReadError::Value(format!(
+                    "interface code {code}, which a {interface:?} instance cannot be in"
+                )))
+            }
+        }
+        Ok(m)
     }
 }
 

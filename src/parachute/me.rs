@@ -2,7 +2,12 @@
 //! stage's start and fill end) and the state events (the peaks of the opening shock, the
 //! steady instant), kept in [`Me`].
 
-use super::*;
+use super::event_text;
+use super::outputs::{sign, Point, STAGES};
+use crate::fmi::model::{EventInfo, EventSink};
+use crate::physics::derivatives::shock_indicator;
+use crate::physics::reefing::StageLaw;
+use crate::physics::Parachute;
 
 /// Model Exchange after initialization: the importer's time and states, and the events.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -139,7 +144,7 @@ impl Me {
 
     /// Takes the current point into the running maximum of F_D, and reports a peak of F_D
     /// if the shock indicator has turned from rising to falling since the last point.
-    fn record(&mut self, start_time: f64, events: EventSink<'_>) {
+    pub(super) fn record(&mut self, start_time: f64, events: EventSink<'_>) {
         let pt = self.point(start_time);
         self.F_max = pt.F_max;
         self.t_O = pt.t_O;
@@ -155,7 +160,7 @@ impl Me {
 
     /// The event update at the current point: the time events (the stage's fill end, the
     /// next stage's start), and the steady instant.
-    fn event_update(&mut self, start_time: f64, events: EventSink<'_>) -> EventInfo {
+    pub(super) fn event_update(&mut self, start_time: f64, events: EventSink<'_>) -> EventInfo {
         let p = self.p;
         let at_t_f =
             !self.t_f_done && self.law.fills() && self.t >= start_time + self.law.fill_end();
@@ -210,86 +215,5 @@ impl Me {
         self.rising = z > 0.0;
         event_text::cut(events, self.stage, law.start, CDA);
         event_text::stage_validity(events, self.stage + 1, law.start, self.y[0]);
-    }
-}
-
-/// 1 for a positive `z`, else -1: the sign an indicator is frozen with.
-pub(super) fn sign(z: f64) -> f64 {
-    if z > 0.0 {
-        1.0
-    } else {
-        -1.0
-    }
-}
-
-/// Whether every output at velocity `V` \[m/s\] is finite whatever the drag area: the drag
-/// force of the full canopy (Eq. 4), the acceleration (Eq. 5), a_max_g and V·dV/dt (the
-/// shock indicator's term).
-pub(super) fn velocity_in_range(p: &Parachute, V: f64) -> bool {
-    let F = p.F_D(p.CDA0, V);
-    let a = p.accel_of(F);
-    [F, a, p.a_max_g(F), V * a].iter().all(|v| v.is_finite())
-}
-
-impl ModelExchange for ParachuteModel {
-    fn set_time(&mut self, t: f64) -> Result<(), Error> {
-        self.me()?.t = t;
-        Ok(())
-    }
-
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error> {
-        let me = self.me()?;
-        if !velocity_in_range(&me.p, x[0]) {
-            return Err(Error::Invalid(format!(
-                "V = {:?} m/s is beyond the model's range: the drag force of the full canopy, \
-                 ½·rho·(CDA)0·V², or the deceleration it gives would not be finite",
-                x[0]
-            )));
-        }
-        me.y = [x[0], x[1]];
-        Ok(())
-    }
-
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), Error> {
-        x.copy_from_slice(&self.me()?.y);
-        Ok(())
-    }
-
-    fn nominals(&mut self, x: &mut [f64]) -> Result<(), Error> {
-        // before initialization: from the start values
-        let p = match &self.phase {
-            Phase::Me(me) => me.p,
-            _ => self.params.parachute()?,
-        };
-        // The smaller velocity scale: importers take the absolute tolerance as rtol·nominal,
-        // and near the steady descent V is V_t.
-        x.copy_from_slice(&[p.V0.min(p.V_t), (p.V_t * p.t_f).max(1.0)]);
-        Ok(())
-    }
-
-    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), Error> {
-        let start = self.start_time;
-        let pt = self.me()?.point(start);
-        dx.copy_from_slice(&[pt.a, pt.V]);
-        Ok(())
-    }
-
-    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), Error> {
-        let start = self.start_time;
-        z.copy_from_slice(&self.me()?.indicators(start));
-        Ok(())
-    }
-
-    fn event_update(&mut self, events: EventSink<'_>) -> Result<EventInfo, Error> {
-        let start = self.start_time;
-        let me = self.me()?;
-        me.record(start, events);
-        Ok(me.event_update(start, events))
-    }
-
-    fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error> {
-        let start = self.start_time;
-        self.me()?.record(start, events);
-        Ok(false)
     }
 }

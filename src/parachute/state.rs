@@ -1,170 +1,118 @@
-//! The serialized state of ParachuteModel: what each phase writes, and the checks that a
-//! state read back is one a run of this design could have reached.
+//! The Model Exchange block of ParachuteModel's serialized state: what [`Me`] writes, and
+//! the checks that a block read back is one a run of this design could have reached.
 
-use super::*;
+use super::me::Me;
+use super::outputs::{finite, velocity_in_range};
+use crate::fmi::bytes::{ReadError, Reader, Writer};
+use crate::physics::reefing::StageLaw;
+use crate::physics::Parachute;
 
-/// Phase codes of the serialized state.
-const SETUP: u32 = 0;
-const CS: u32 = 1;
-const ME: u32 = 2;
-
-impl ParachuteModel {
-    /// Writes the serialized state: the parameters, the experiment and the phase.
-    pub(super) fn save_state(&self, w: &mut Writer) {
-        self.params.save(w);
-        w.f64(self.start_time);
-        w.f64(self.tolerance);
-        match &self.phase {
-            // what Setup caches is derived from the above again on load
-            Phase::Setup(_) => w.u32(SETUP),
-            Phase::Cs(cs) => {
-                w.u32(CS);
-                w.f64(cs.t);
-            }
-            Phase::Me(me) => {
-                w.u32(ME);
-                for v in [me.t, me.y[0], me.y[1], me.F_max, me.t_O, me.z_shock_after] {
-                    w.f64(v);
-                }
-                for v in [me.t_steady, me.x_steady, me.z_steady_after] {
-                    w.f64(v);
-                }
-                for b in [me.rising, me.t_f_done, me.steady] {
-                    w.bool(b);
-                }
-                // at most 3
-                w.u32(me.stage as u32);
-                for (a, b) in me.starts.into_iter().chain(me.stage_peaks) {
-                    w.f64(a);
-                    w.f64(b);
-                }
-                w.f64(me.z_sign);
-            }
-        }
+/// Writes `me`: the time and states, the running maxima, the events found, the stages.
+pub(super) fn save_me(me: &Me, w: &mut Writer) {
+    for v in [me.t, me.y[0], me.y[1], me.F_max, me.t_O, me.z_shock_after] {
+        w.f64(v);
     }
-
-    /// Reads a serialized state that [`ParachuteModel::save_state`] wrote for `interface`,
-    /// checking each value against what a run could have reached.
-    pub(super) fn load_state(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
-        let mut m = ParachuteModel::new();
-        Params::load_into(r, &mut m)?;
-        m.start_time = finite("startTime", r.f64()?)?;
-        m.tolerance = r.f64()?;
-        if !(m.tolerance.is_finite() && m.tolerance > 0.0) {
-            return Err(ReadError::Value(format!(
-                "an invalid tolerance {}",
-                m.tolerance
-            )));
-        }
-        let start = m.start_time;
-        m.phase = match (r.u32()?, interface) {
-            (SETUP, _) => Phase::Setup(None),
-            (CS, Interface::CoSimulation) => {
-                let t = finite("time", r.f64()?)?;
-                if t < start {
-                    return Err(ReadError::Value(format!(
-                        "time {t} before its start time {start}"
-                    )));
-                }
-                Phase::Cs(Cs::new(m.params.trajectory()?, start, t))
-            }
-            (ME, Interface::ModelExchange) => Phase::Me(m.load_me(r)?),
-            (code, _) => {
-                return Err(ReadError::Value(format!(
-                    "phase {code}, which a {interface:?} instance cannot be in"
-                )))
-            }
-        };
-        Ok(m)
+    for v in [me.t_steady, me.x_steady, me.z_steady_after] {
+        w.f64(v);
     }
-
-    /// Reads the Model Exchange block of a serialized state and checks it against the run
-    /// that could have written it.
-    fn load_me(&self, r: &mut Reader<'_>) -> Result<Me, ReadError> {
-        let mut me = self.read_me(r)?;
-        let tau = me.t - self.start_time;
-        let Some(law) = self.check_stage(&me, tau)? else {
-            return Err(inconsistent("a stage the design does not have"));
-        };
-        me.law = law;
-        check_me(&me, self.start_time)?;
-        Ok(me)
+    for b in [me.rising, me.t_f_done, me.steady] {
+        w.bool(b);
     }
-
-    /// The values of a serialized Model Exchange block, each finite (the stage's law is
-    /// the first stage's until [`ParachuteModel::check_stage`] has found it).
-    fn read_me(&self, r: &mut Reader<'_>) -> Result<Me, ReadError> {
-        let mut me = Me::new(self.params.parachute()?, self.start_time);
-        let mut f = |name: &str| -> Result<f64, ReadError> { Ok(finite(name, r.f64()?)?) };
-        me.t = f("Model Exchange time")?;
-        me.y = [f("V")?, f("x")?];
-        me.F_max = f("F_max")?;
-        me.t_O = f("t_O")?;
-        me.z_shock_after = f("shock indicator")?;
-        me.t_steady = f("t_steady")?;
-        me.x_steady = f("x_steady")?;
-        me.z_steady_after = f("steady indicator")?;
-        me.rising = r.bool()?;
-        me.t_f_done = r.bool()?;
-        me.steady = r.bool()?;
-        me.stage = r.u32()? as usize;
-        for start in &mut me.starts {
-            *start = (
-                finite("stage start", r.f64()?)?,
-                finite("stage start", r.f64()?)?,
-            );
-        }
-        for peak in &mut me.stage_peaks {
-            *peak = (
-                finite("stage peak", r.f64()?)?,
-                finite("stage peak", r.f64()?)?,
-            );
-        }
-        me.z_sign = r.f64()?;
-        Ok(me)
+    // at most 3
+    w.u32(me.stage as u32);
+    for (a, b) in me.starts.into_iter().chain(me.stage_peaks) {
+        w.f64(a);
+        w.f64(b);
     }
-    /// The law of the stage a serialized Model Exchange state is in, checked against the
-    /// design: the stage exists and has started, each stage so far started from a drag area
-    /// and airspeed the stages before can give (line stretch's for the first; (0, 0) for
-    /// those to come), and each stage's peak lies in its interval (0 for the stages to
-    /// come). `None` for a stage beyond the last.
-    fn check_stage(&self, me: &Me, tau: f64) -> Result<Option<StageLaw>, ReadError> {
-        let p = &me.p;
-        let (A, V) = me.starts.get(me.stage).copied().unwrap_or_default();
-        let Some(law) = p.stage_law(me.stage, A, V) else {
-            return Ok(None);
-        };
-        let stages = p.stages.as_slice();
-        let start_ok = |k: usize, (A, V): (f64, f64)| match k.checked_sub(1) {
-            _ if k > me.stage => (A, V) == (0.0, 0.0),
-            None => (A, V) == (p.CDA_i, p.V0),
-            Some(j) => {
-                let reachable = p.CDA_i <= A && A <= stages[j].ratio * p.CDA0;
-                reachable && V > 0.0 && me::velocity_in_range(p, V)
-            }
-        };
-        let peak_ok = |k: usize, (F, t): (f64, f64)| match stages.get(k) {
-            Some(s) if k <= me.stage => F >= 0.0 && s.start <= t && t <= tau,
-            _ => (F, t) == (0.0, 0.0),
-        };
-        let checks = [
-            (tau >= law.start, "a stage before its start"),
-            (
-                me.starts.iter().enumerate().all(|(k, &s)| start_ok(k, s)),
-                "a stage's initial drag area or airspeed the stages before cannot give",
-            ),
-            (
-                me.stage_peaks
-                    .iter()
-                    .enumerate()
-                    .all(|(k, &pk)| peak_ok(k, pk)),
-                "a stage's peak outside the stage",
-            ),
-        ];
-        match checks.iter().find(|(ok, _)| !ok) {
-            None => Ok(Some(law)),
-            Some((_, what)) => Err(inconsistent(what)),
+    w.f64(me.z_sign);
+}
+
+/// Reads the Model Exchange block of a serialized state of design `p` started at
+/// `start_time` \[s\] and checks it against the run that could have written it.
+pub(super) fn load_me(r: &mut Reader<'_>, p: Parachute, start_time: f64) -> Result<Me, ReadError> {
+    let mut me = read_me(r, p, start_time)?;
+    let tau = me.t - start_time;
+    let Some(law) = check_stage(&me, tau)? else {
+        return Err(inconsistent("a stage the design does not have"));
+    };
+    me.law = law;
+    check_me(&me, start_time)?;
+    Ok(me)
+}
+
+/// The values of a serialized Model Exchange block, each finite (the stage's law is the
+/// first stage's until [`check_stage`] has found it).
+fn read_me(r: &mut Reader<'_>, p: Parachute, start_time: f64) -> Result<Me, ReadError> {
+    let mut me = Me::new(p, start_time);
+    let mut f = |name: &str| -> Result<f64, ReadError> { Ok(finite(name, r.f64()?)?) };
+    me.t = f("Model Exchange time")?;
+    me.y = [f("V")?, f("x")?];
+    me.F_max = f("F_max")?;
+    me.t_O = f("t_O")?;
+    me.z_shock_after = f("shock indicator")?;
+    me.t_steady = f("t_steady")?;
+    me.x_steady = f("x_steady")?;
+    me.z_steady_after = f("steady indicator")?;
+    me.rising = r.bool()?;
+    me.t_f_done = r.bool()?;
+    me.steady = r.bool()?;
+    me.stage = r.u32()? as usize;
+    for start in &mut me.starts {
+        *start = (
+            finite("stage start", r.f64()?)?,
+            finite("stage start", r.f64()?)?,
+        );
+    }
+    for peak in &mut me.stage_peaks {
+        *peak = (
+            finite("stage peak", r.f64()?)?,
+            finite("stage peak", r.f64()?)?,
+        );
+    }
+    me.z_sign = r.f64()?;
+    Ok(me)
+}
+/// The law of the stage a serialized Model Exchange state is in, checked against the
+/// design: the stage exists and has started, each stage so far started from a drag area
+/// and airspeed the stages before can give (line stretch's for the first; (0, 0) for
+/// those to come), and each stage's peak lies in its interval (0 for the stages to
+/// come). `None` for a stage beyond the last.
+fn check_stage(me: &Me, tau: f64) -> Result<Option<StageLaw>, ReadError> {
+    let p = &me.p;
+    let (A, V) = me.starts.get(me.stage).copied().unwrap_or_default();
+    let Some(law) = p.stage_law(me.stage, A, V) else {
+        return Ok(None);
+    };
+    let stages = p.stages.as_slice();
+    let start_ok = |k: usize, (A, V): (f64, f64)| match k.checked_sub(1) {
+        _ if k > me.stage => (A, V) == (0.0, 0.0),
+        None => (A, V) == (p.CDA_i, p.V0),
+        Some(j) => {
+            let reachable = p.CDA_i <= A && A <= stages[j].ratio * p.CDA0;
+            reachable && V > 0.0 && velocity_in_range(p, V)
         }
+    };
+    let peak_ok = |k: usize, (F, t): (f64, f64)| match stages.get(k) {
+        Some(s) if k <= me.stage => F >= 0.0 && s.start <= t && t <= tau,
+        _ => (F, t) == (0.0, 0.0),
+    };
+    let checks = [
+        (tau >= law.start, "a stage before its start"),
+        (
+            me.starts.iter().enumerate().all(|(k, &s)| start_ok(k, s)),
+            "a stage's initial drag area or airspeed the stages before cannot give",
+        ),
+        (
+            me.stage_peaks
+                .iter()
+                .enumerate()
+                .all(|(k, &pk)| peak_ok(k, pk)),
+            "a stage's peak outside the stage",
+        ),
+    ];
+    match checks.iter().find(|(ok, _)| !ok) {
+        None => Ok(Some(law)),
+        Some((_, what)) => Err(inconsistent(what)),
     }
 }
 
@@ -180,7 +128,7 @@ fn check_me(me: &Me, start: f64) -> Result<(), ReadError> {
     let checks = [
         (tau >= 0.0, "time before the start time"),
         (
-            me::velocity_in_range(p, me.y[0]),
+            velocity_in_range(p, me.y[0]),
             "a velocity V beyond the model's range",
         ),
         (me.F_max >= 0.0, "negative F_max"),

@@ -1,6 +1,6 @@
 //! ParachuteModel's unit tests: the binding's value references, phases, events and state.
 
-use super::me::velocity_in_range;
+use super::outputs::{reported_sign, velocity_in_range};
 use super::*;
 use crate::fmi::vars::{lookup, VarType};
 use crate::parachute_description::{lookup as generated, VARIABLES};

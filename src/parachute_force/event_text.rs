@@ -1,6 +1,8 @@
 //! The texts of the events ParachuteForce reports (logEvents).
 
-use super::*;
+use crate::fmi::model::{EventSink, Report};
+use crate::physics::force::{ForceElement, LineStretch};
+use crate::physics::validity;
 
 pub(super) fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
     events(

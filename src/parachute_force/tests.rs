@@ -1,7 +1,7 @@
 //! ParachuteForceModel's unit tests: the binding's value references, line stretch, events and state.
 
 use crate::fmi::vars::{lookup, VarType};
-use crate::parachute_force_description::{lookup as generated, VARIABLES};
+use crate::parachute_force_description::{lookup as generated, start, VARIABLES};
 
 #[test]
 fn the_generated_lookup_agrees_with_the_table() {
