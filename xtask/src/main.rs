@@ -9,11 +9,11 @@
 //! - `bench`: benchmarks and docs/performance.md (`--quick`: a short smoke run)
 //! - `cross-check`: the FMU, reference results and ReadMe in the FMI cross-check layout
 //!   (`--out DIR`, default target/cross-check)
-//! - `mutants`: mutation testing with cargo-mutants, written to docs/testing.md (`--in-diff
-//!   REV`: only the mutants of what changed since REV; `--since REV`: the same, recorded into
-//!   the record taken at REV; `--file GLOB`: only those files)
+//! - `mutants`: mutation testing with cargo-mutants; the modules it runs get their rows in
+//!   docs/testing.md (`--file GLOB`: only those files; `--in-diff REV`: only the mutants of
+//!   what changed since REV, a verdict without rows; `--ci`: what CI runs)
 //! - `drift REV`: how far both FMUs' outputs moved since commit REV (largest relative change
-//!   over the 16 canopies and the extreme cases; fails above 1e-13)
+//!   in FMI 2.0 and 3.0 Co-Simulation and in Model Exchange; fails above 1e-13)
 //!
 //! `fmu`, `demo` and `bench` need only a Rust toolchain (and a C linker). `report`,
 //! `cross-check` and `test` drive the FMU through the `fmi` crate's importer, whose bindgen
@@ -131,7 +131,7 @@ fn main() -> ExitCode {
             None => Err("usage: cargo xtask drift REV".into()),
         },
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] | demo | examples [--quick] | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--in-diff REV | --since REV] [--file GLOB] | drift REV>"
+            "usage: cargo xtask <fmu [--require-win64] | demo | examples [--quick] | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--file GLOB] [--in-diff REV] [--ci] | drift REV>"
                 .into(),
         ),
     };

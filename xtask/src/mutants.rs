@@ -1,18 +1,16 @@
-//! `cargo xtask mutants [--in-diff REV | --since REV | --file GLOB ... [--re REGEX]] [-j N]` (or `--ci`:
-//! what CI runs, see [`ci`]; or `--no-run`:
-//! docs/testing.md again from the record, after docs/mutants-equivalent.txt changed): mutation testing with cargo-mutants
-//! (installed from the crates registry on first use) over the models' src/, the FMI layer's
-//! and the physics crate's sources ([`MUTATED`]), and
-//! docs/testing.md written from its outcomes: the score per module and every surviving mutant,
-//! each either killed since or listed in docs/mutants-equivalent.txt with why it is
-//! equivalent. `--in-diff REV` tests only the mutants of what changed since REV (what CI
-//! runs); without it all of them (the full run; docs/testing.md says how long it took).
-//! `--since REV` records an edit made after the record was taken at REV: the record and the
-//! equivalents are carried through `git diff REV` (a mutant of an unchanged line keeps its
-//! outcome under its new line number, one of a changed line is dropped), then the mutants of
-//! the changed lines run and are recorded. An unchanged line's outcome is carried on the
-//! assumption cargo-mutants' own `--in-diff` makes: that an edit elsewhere does not change
-//! whether the suite catches it; a whole-file run re-checks that.
+//! `cargo xtask mutants [--file GLOB ...] [--in-diff REV] [-j N]` (or `--ci`, what CI runs:
+//! see [`ci`]): mutation testing with cargo-mutants (installed from the crates registry on
+//! first use) over the models' src/, the FMI layer's and the physics crate's sources
+//! ([`MUTATED`]). cargo-mutants' own lists of the run stay in target/mutants/mutants.out.
+//!
+//! The repository keeps the evidence, not the log: docs/testing.md has each module's score
+//! with the commit it was measured at, and every surviving mutant with the reason it is
+//! equivalent, from docs/mutants-equivalent.txt. A run over whole modules (no `--in-diff`;
+//! all of them without `--file`) replaces those modules' rows; a run of a change's mutants
+//! (`--in-diff REV`, and CI's) gives only its verdict. Either fails if a mutant survives
+//! that docs/mutants-equivalent.txt does not explain: its lines name a mutant by file,
+//! function and mutation text (`src/x.rs: replace > with >= in f | why`), not by line and
+//! column, so an edit elsewhere in the file does not move it.
 //!
 //! The suite each mutant runs is the crate's unit tests and the integration binary, with the
 //! two fuzzers shortened (PARACHUTE_FUZZ_SEQUENCES, PARACHUTE_STATE_FUZZ_CASES): a mutant
@@ -20,7 +18,6 @@
 
 use crate::{root, run as sh};
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::process::Command;
 
 /// The cargo-mutants release the project is measured with.
@@ -128,9 +125,9 @@ fn module(line: &str) -> String {
     line.split(':').next().unwrap_or("").to_string()
 }
 
-/// The surviving mutants shown equivalent: "file:line:column: description | reason" lines,
-/// as cargo-mutants names them (a line moved by an edit must be recorded again). The last
-/// " | " ends the mutant: a description may hold one ("replace | with ^"), a reason may not.
+/// The surviving mutants shown equivalent: "file: description | reason" lines (see the
+/// module's documentation). The last " | " ends the mutant: a description may hold one
+/// ("replace | with ^"), a reason may not.
 fn equivalents() -> Vec<(String, String)> {
     let text =
         std::fs::read_to_string(root().join("docs/mutants-equivalent.txt")).unwrap_or_default();
@@ -143,130 +140,36 @@ fn equivalents() -> Vec<(String, String)> {
         .collect()
 }
 
-/// A mutant's name as cargo-mutants lists it: "src/x.rs:12:5: replace f -> bool with true".
+/// The key of a mutant as cargo-mutants lists it ("src/x.rs:12:5: replace f -> bool with
+/// true"): its file and description, without line and column ("src/x.rs: replace f -> bool
+/// with true").
 fn key(line: &str) -> String {
-    line.trim().to_string()
-}
-
-/// The current outcome of every recorded mutant: docs/mutants-outcomes.txt, lines
-/// `<outcome> <mutant>`. A run replaces the lines of the modules it tested, so runs over
-/// different files add up; the record keeps outcomes, not the runs that produced them.
-const OUTCOMES: &str = "docs/mutants-outcomes.txt";
-const KINDS: [&str; 4] = ["caught", "missed", "timeout", "unviable"];
-
-/// Merges the last run's outcomes into the record; returns the merged record.
-fn merge(args: &[String]) -> Result<String, String> {
-    let path = root().join(OUTCOMES);
-    let old = std::fs::read_to_string(&path).unwrap_or_default();
-    let mut fresh: Vec<String> = Vec::new();
-    for kind in KINDS {
-        fresh.extend(listed(kind).iter().map(|l| format!("{kind} {}", key(l))));
-    }
-    let tested: std::collections::BTreeSet<String> = fresh
-        .iter()
-        .map(|l| module(l.split_once(' ').map_or("", |x| x.1)))
-        .collect();
-    // a run of some mutants (--re) replaces their lines, and drops the tested modules'
-    // lines of mutants the source no longer has (moved by an edit); a run of whole files
-    // replaces the files' lines
-    let some = args.iter().any(|a| a == "--re" || a == "--since");
-    let mutants: std::collections::BTreeSet<&str> = fresh
-        .iter()
-        .filter_map(|l| l.split_once(' '))
-        .map(|x| x.1)
-        .collect();
-    let current = if some {
-        existing(&tested)?
-    } else {
-        Default::default()
-    };
-    let mut lines: Vec<String> = old
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.is_empty() && !l.starts_with("run "))
-        .filter(|l| {
-            let m = l.split_once(' ').map_or("", |x| x.1);
-            if some {
-                !mutants.contains(m) && (!tested.contains(&module(m)) || current.contains(m))
-            } else {
-                !tested.contains(&module(m))
-            }
-        })
-        .map(str::to_string)
-        .collect();
-    lines.extend(fresh);
-    lines.sort();
-    // two runs of the same command (one waiting on the other's lock) leave one line
-    lines.dedup();
-    let text = format!(
-        "# Generated by cargo xtask mutants: every recorded mutant's outcome. Do not edit by hand.\n{}\n",
-        lines.join("\n")
-    );
-    std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(text)
-}
-
-/// Every mutant that cargo-mutants finds in `modules` as the source stands.
-fn existing(
-    modules: &std::collections::BTreeSet<String>,
-) -> Result<std::collections::BTreeSet<String>, String> {
-    let mut list = Command::new(crate::cargo());
-    list.args(["mutants", "--list"])
-        .args(package_args())
-        .current_dir(root());
-    for m in modules {
-        list.args(["--file", m]);
-    }
-    let out = list
-        .output()
-        .map_err(|e| format!("cargo mutants --list: {e}"))?;
-    if !out.status.success() {
-        return Err(format!("cargo mutants --list failed ({})", out.status));
-    }
-    Ok(String::from_utf8_lossy(&out.stdout)
-        .lines()
-        .map(key)
-        .collect())
-}
-
-/// The mutated sources: every .rs file under [`MUTATED`]'s folders.
-fn sources() -> Vec<String> {
-    fn walk(dir: &std::path::Path, out: &mut Vec<String>) {
-        for e in std::fs::read_dir(dir).into_iter().flatten().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|x| x == "rs") {
-                out.push(p.strip_prefix(root()).unwrap_or(&p).display().to_string());
-            }
+    let line = line.trim();
+    let mut parts = line.splitn(4, ':');
+    match (parts.next(), parts.next(), parts.next(), parts.next()) {
+        (Some(file), Some(l), Some(c), Some(rest))
+            if l.parse::<u32>().is_ok() && c.parse::<u32>().is_ok() =>
+        {
+            format!("{file}:{rest}")
         }
+        _ => line.to_string(),
     }
-    let mut out = Vec::new();
-    for (_, dir) in MUTATED {
-        walk(&root().join(dir), &mut out);
-    }
-    let excluded = excluded_dirs();
-    out.retain(|f| !excluded.iter().any(|d| f.starts_with(d)));
-    out.sort();
-    out
 }
 
-/// The folders .cargo/mutants.toml's `exclude_globs` leave out (each glob `<dir>/**`).
-fn excluded_dirs() -> Vec<String> {
-    let toml = std::fs::read_to_string(root().join(".cargo/mutants.toml")).unwrap_or_default();
-    let Some(line) = toml.lines().find(|l| l.starts_with("exclude_globs")) else {
-        return Vec::new();
-    };
-    line.split('"')
-        .skip(1)
-        .step_by(2)
-        .filter_map(|g| g.strip_suffix("**"))
-        .map(str::to_string)
+/// The missed mutants of the last run that docs/mutants-equivalent.txt does not explain.
+fn unexplained() -> Vec<String> {
+    let equivalent = equivalents();
+    let listed_equivalent = |k: &String| equivalent.iter().any(|(e, _)| e == k);
+    listed("missed")
+        .iter()
+        .map(|l| key(l))
+        .filter(|k| !listed_equivalent(k))
         .collect()
 }
 
-/// The bytes a run's outcomes and their merge depend on: the sources, tests/ and the record. A run
-/// refuses to merge if they changed while cargo-mutants ran (an edit, a stash), which would
-/// record outcomes of one tree under the line numbers of another.
+/// The bytes a run's verdict depends on: the sources and tests/. A run refuses to record if
+/// they changed while cargo-mutants ran (an edit, a stash), which would record the outcomes
+/// of one tree as another's.
 fn snapshot() -> Vec<u8> {
     fn walk(dir: &std::path::Path, out: &mut Vec<u8>) {
         let mut entries: Vec<_> = std::fs::read_dir(dir)
@@ -286,135 +189,98 @@ fn snapshot() -> Vec<u8> {
         }
     }
     let mut out = Vec::new();
-    for d in [
-        "src",
-        "crates",
-        "tests",
-        "docs/mutants-outcomes.txt",
-        "docs/mutants-equivalent.txt",
-    ] {
-        let p = root().join(d);
-        if p.is_dir() {
-            walk(&p, &mut out);
-        } else {
-            out.extend(std::fs::read(&p).unwrap_or_default());
-        }
+    for d in ["src", "crates", "tests"] {
+        walk(&root().join(d), &mut out);
     }
     out
 }
 
-/// docs/testing.md from the merged record; fails if a missed mutant is not a listed
-/// equivalent.
-fn write_doc(args: &[String]) -> Result<(), String> {
-    let record = match args.first().map(String::as_str) {
-        // --no-run: only the page from the record as it stands
-        Some("--record") => {
-            std::fs::read_to_string(root().join(OUTCOMES)).map_err(|e| e.to_string())?
-        }
-        _ => merge(args)?,
+/// The commit the tree is at, with "+" if the mutated sources or tests differ from it.
+fn measured_at() -> String {
+    let git = |args: &[&str]| {
+        Command::new("git")
+            .args(args)
+            .current_dir(root())
+            .output()
+            .ok()
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
-    let of = |kind: &str| -> Vec<String> {
-        record
-            .lines()
-            .filter_map(|l| l.strip_prefix(kind).and_then(|r| r.strip_prefix(' ')))
-            .map(str::to_string)
-            .collect()
-    };
-    let (caught, missed, timeout, unviable) =
-        (of("caught"), of("missed"), of("timeout"), of("unviable"));
-    let equivalent = equivalents();
-    let is_equivalent = |l: &String| equivalent.iter().any(|(k, _)| *k == key(l));
-    // caught, missed (not equivalent), equivalent, timed out, unviable
-    let mut per: BTreeMap<String, [usize; 5]> = BTreeMap::new();
-    for l in &caught {
-        per.entry(module(l)).or_default()[0] += 1;
+    let head = git(&["rev-parse", "--short=7", "HEAD"]).unwrap_or_default();
+    let mut diff = vec!["status", "--porcelain", "--"];
+    diff.extend(MUTATED.map(|(_, dir)| dir));
+    diff.push("tests");
+    let dirty = git(&diff).is_some_and(|d| !d.is_empty());
+    if dirty {
+        head + "+"
+    } else {
+        head
     }
-    for l in &missed {
-        per.entry(module(l)).or_default()[if is_equivalent(l) { 2 } else { 1 }] += 1;
-    }
-    for (k, list) in [(3, &timeout), (4, &unviable)] {
-        for l in list.iter() {
-            per.entry(module(l)).or_default()[k] += 1;
-        }
-    }
-    // every mutant the source has now: how much of each module the record covers
-    let now = existing(&sources().into_iter().collect())?;
-    let mut total: BTreeMap<String, usize> = BTreeMap::new();
-    for k in &now {
-        *total.entry(module(k)).or_default() += 1;
-    }
-    let mut md = String::from("# Testing: the mutation score\n\nGenerated by `cargo xtask mutants` (cargo-mutants over src/, crates/fmi-layer/src/ and crates/physics/src/; see xtask/src/mutants.rs) from docs/mutants-outcomes.txt, the current outcome of every recorded mutant. Do not edit by hand.\n\n");
-    writeln!(md, "| module | recorded | caught | missed | equivalent | timed out | unviable | score |\n|---|---:|---:|---:|---:|---:|---:|---:|").unwrap();
-    let mut unrecorded = 0;
-    for (m, [c, mi, eq, t, u]) in &per {
+}
+
+/// One module's row: caught, equivalent, timed out, unviable (a missed mutant that is not
+/// equivalent fails the run, so no row has one).
+#[derive(Default)]
+struct Row {
+    counts: [usize; 4],
+}
+
+impl Row {
+    fn line(&self, module: &str, at: &str) -> String {
+        let [c, eq, t, u] = self.counts;
         // a module whose every mutant is equivalent or unviable has no score to give
-        let score = match c + mi + t {
+        let score = match c + t {
             0 => "–".to_string(),
-            n => format!("{:.1} %", 100.0 * (c + t) as f64 / n as f64),
+            _ => "100.0 %".to_string(),
         };
-        let of = total.get(m).copied().unwrap_or(0);
-        unrecorded += of.saturating_sub(c + mi + eq + t + u);
-        writeln!(
-            md,
-            "| {m} | {} of {of} | {c} | {mi} | {eq} | {t} | {u} | {score} |",
-            c + mi + eq + t + u,
-        )
-        .unwrap();
-    }
-    writeln!(md, "\nScore: caught and timed-out mutants (a hang counts as caught) over all but the equivalent and unviable ones (those do not compile); – where none is left.\n\n## Surviving mutants\n").unwrap();
-    let mut unexplained = Vec::new();
-    for l in &missed {
-        match equivalent.iter().find(|(k, _)| *k == key(l)) {
-            Some((_, why)) => writeln!(md, "- `{}`: equivalent: {why}", key(l)).unwrap(),
-            None => {
-                writeln!(md, "- `{}`: **not killed, not shown equivalent**", key(l)).unwrap();
-                unexplained.push(key(l));
-            }
-        }
-    }
-    if missed.is_empty() {
-        writeln!(md, "None.").unwrap();
-    }
-    let (mut missing, mut none) = (Vec::new(), Vec::new());
-    for f in sources().into_iter().filter(|f| !per.contains_key(f)) {
-        match total.get(&f) {
-            Some(n) => {
-                unrecorded += n;
-                missing.push(format!("`{f}` ({n})"));
-            }
-            None => none.push(format!("`{f}`")),
-        }
-    }
-    let where_ = if missing.is_empty() {
-        "no other module".to_string()
-    } else {
-        missing.join(", ")
-    };
-    let summary = if unrecorded == 0 {
         format!(
-            "None: every one of the {} mutants that the sources have now is recorded.",
-            now.len()
+            "| {module} | {at} | {} | {c} | {eq} | {t} | {u} | {score} |",
+            c + eq + t + u
         )
-    } else {
-        format!("{unrecorded} of the {} mutants that the sources have now: the rest of the partly recorded modules above, and {where_}.", now.len())
-    };
-    writeln!(md, "\n## Not recorded yet\n\n{summary} `cargo xtask mutants --file FILE` records a module; with no arguments it runs the whole of src/, crates/fmi-layer/src/ and crates/physics/src/ (the validation crate, the test oracles, is not mutated).\n\nNo mutants at all (declarations only): {}.", none.join(", ")).unwrap();
-    std::fs::write(root().join("docs/testing.md"), md).map_err(|e| e.to_string())?;
-    if unexplained.is_empty() {
-        Ok(())
-    } else {
-        Err(format!(
-            "{} surviving mutants are neither killed nor listed as equivalent:\n{}",
-            unexplained.len(),
-            unexplained.join("\n")
-        ))
     }
+}
+
+/// The table's head in docs/testing.md.
+const TABLE_HEAD: &str = "| module | measured at | mutants | caught | equivalent | timed out | unviable | score |\n|---|---|---:|---:|---:|---:|---:|---:|";
+
+/// docs/testing.md's rows of the modules the last run tested replaced by its outcomes (the
+/// others kept as they are), and the surviving mutants from docs/mutants-equivalent.txt.
+fn write_doc() -> Result<(), String> {
+    let path = root().join("docs/testing.md");
+    let old = std::fs::read_to_string(&path).unwrap_or_default();
+    let mut rows: BTreeMap<String, String> = old
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| module"))
+        .filter_map(|l| Some((l[2..].split(" |").next()?.to_string(), l.to_string())))
+        .collect();
+    let mut fresh: BTreeMap<String, Row> = BTreeMap::new();
+    // a missed mutant here is an equivalent one (an unexplained one fails the run first)
+    for (k, kind) in ["caught", "missed", "timeout", "unviable"]
+        .iter()
+        .enumerate()
+    {
+        for l in listed(kind) {
+            fresh.entry(module(&l)).or_default().counts[k] += 1;
+        }
+    }
+    let at = measured_at();
+    for (m, row) in &fresh {
+        rows.insert(m.clone(), row.line(m, &at));
+    }
+    let mut md = String::from(include_str!("mutants.md"));
+    let table: Vec<&str> = rows.values().map(String::as_str).collect();
+    let survivors: String = equivalents()
+        .iter()
+        .map(|(m, why)| format!("- `{m}`: {why}\n"))
+        .collect();
+    md = md
+        .replace("{table}", &format!("{TABLE_HEAD}\n{}", table.join("\n")))
+        .replace("{survivors}", survivors.trim_end());
+    std::fs::write(&path, md).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// `git diff REV` of the mutated sources with `context` lines around each change. Renames
 /// are followed (`-M`): a file moved between the mutated folders shows only its changed
-/// lines, under its new path, which is what cargo-mutants' `--in-diff` and the record's
-/// carry read (the record names mutants by their new paths).
+/// lines, under its new path, which is what cargo-mutants' `--in-diff` reads.
 fn git_diff(rev: &str, context: &str) -> Result<String, String> {
     let out = Command::new("git")
         .args(["diff", "-M", context, rev, "--"])
@@ -428,202 +294,20 @@ fn git_diff(rev: &str, context: &str) -> Result<String, String> {
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// `--in-diff REV` and `--since REV` become cargo-mutants' `--in-diff FILE` with
-/// `git diff REV` of the mutated sources.
+/// `--in-diff REV` becomes cargo-mutants' `--in-diff FILE` with `git diff REV` of the
+/// mutated sources.
 fn diff_args(args: &[String]) -> Result<Vec<String>, String> {
-    let Some(i) = args.iter().position(|a| a == "--in-diff" || a == "--since") else {
+    let Some(i) = args.iter().position(|a| a == "--in-diff") else {
         return Ok(args.to_vec());
     };
-    let rev = args
-        .get(i + 1)
-        .ok_or("--in-diff and --since need a revision")?;
+    let rev = args.get(i + 1).ok_or("--in-diff needs a revision")?;
     let dir = crate::target_dir().join("mutants");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let file = dir.join("change.diff");
     std::fs::write(&file, git_diff(rev, "-U3")?).map_err(|e| e.to_string())?;
     let mut v = args.to_vec();
-    v[i] = "--in-diff".into();
     v[i + 1] = file.display().to_string();
     Ok(v)
-}
-
-/// The hunks of a `git diff -U0`, per file by its old path: its new path (another if the
-/// diff renames it) and its hunks (old start, old length, new start, new length).
-type Hunks = BTreeMap<String, (String, Vec<[u32; 4]>)>;
-
-fn hunks(diff: &str) -> Hunks {
-    let mut out = Hunks::new();
-    let mut old = String::new();
-    // "-a,b" or "-a" (length 1)
-    let range = |r: &str| -> Option<[u32; 2]> {
-        let (a, b) = r.split_once(',').unwrap_or((r, "1"));
-        Some([a.parse().ok()?, b.parse().ok()?])
-    };
-    for l in diff.lines() {
-        // "--- /dev/null" (a new file) and "+++ /dev/null" (a deleted one) keep that name
-        let path = |f: &str, side: &str| f.strip_prefix(side).unwrap_or(f).to_string();
-        if let Some(f) = l.strip_prefix("--- ").or(l.strip_prefix("rename from ")) {
-            old = path(f, "a/");
-        } else if let Some(f) = l.strip_prefix("+++ ").or(l.strip_prefix("rename to ")) {
-            out.entry(old.clone()).or_default().0 = path(f, "b/");
-        } else if let Some(h) = l.strip_prefix("@@ -") {
-            let mut parts = h.split(' ');
-            let was = parts.next().and_then(range);
-            let now = parts
-                .next()
-                .and_then(|r| r.strip_prefix('+'))
-                .and_then(range);
-            if let (Some([a, b]), Some([c, d])) = (was, now) {
-                out.entry(old.clone()).or_default().1.push([a, b, c, d]);
-            }
-        }
-    }
-    out
-}
-
-/// Where old line `line` is after the change `hunks` (in order): None if it changed.
-fn carry_line(hunks: &[[u32; 4]], line: u32) -> Option<u32> {
-    let mut new = line;
-    for &[a, b, c, d] in hunks {
-        if b > 0 && (a..a + b).contains(&line) {
-            return None;
-        }
-        // the first old and new lines after the hunk (a length of 0 names the line before)
-        let old_end = if b > 0 { a + b } else { a + 1 };
-        let new_end = if d > 0 { c + d } else { c + 1 };
-        if line >= old_end {
-            new = line + new_end - old_end;
-        }
-    }
-    Some(new)
-}
-
-/// A record or equivalents line carried through the change: its mutant "file:line:col:"
-/// renumbered, or None if that line changed. Lines naming no mutant stay as they are.
-fn carry(hunks: &Hunks, l: &str) -> Option<String> {
-    let at = MUTATED
-        .iter()
-        .filter_map(|(_, dir)| l.find(&format!("{dir}/")))
-        .min()
-        .unwrap_or(l.len());
-    let (head, rest) = l.split_at(at);
-    let mut it = rest.splitn(3, ':');
-    let (Some(file), Some(line), Some(tail)) = (it.next(), it.next(), it.next()) else {
-        return Some(l.to_string());
-    };
-    let (Some((new, h)), Ok(n)) = (hunks.get(file), line.parse::<u32>()) else {
-        return Some(l.to_string());
-    };
-    carry_line(h, n).map(|n| format!("{head}{new}:{n}:{tail}"))
-}
-
-/// `--since REV`: the record and the equivalents carried from REV to the working tree: each
-/// line renumbered through the diff, or, where the diff removed its line, carried to where the
-/// code moved as it was ([`moves`]). Returns the mutants carried by a move, which the run then
-/// leaves out (the diff shows their lines as new).
-fn carry_record(rev: &str) -> Result<Vec<String>, String> {
-    let h = hunks(&git_diff(rev, "-U0")?);
-    let files = [OUTCOMES, "docs/mutants-equivalent.txt"];
-    let mut texts = Vec::new();
-    let mut dropped = Vec::new();
-    for f in files {
-        let text = std::fs::read_to_string(root().join(f)).map_err(|e| format!("{f}: {e}"))?;
-        for l in text.lines().filter(|l| carry(&h, l).is_none()) {
-            dropped.push(mutant_of(l).to_string());
-        }
-        texts.push(text);
-    }
-    let moved = moves(rev, &dropped)?;
-    for (f, text) in files.iter().zip(texts) {
-        let kept: Vec<String> = text
-            .lines()
-            .filter_map(|l| match carry(&h, l) {
-                Some(l) => Some(l),
-                None => moved
-                    .get(mutant_of(l))
-                    .map(|new| l.replacen(mutant_of(l), new, 1)),
-            })
-            .collect();
-        std::fs::write(root().join(f), kept.join("\n") + "\n").map_err(|e| format!("{f}: {e}"))?;
-    }
-    Ok(moved.into_values().collect())
-}
-
-/// The mutant a record line (`caught <mutant>`) or an equivalents line (`<mutant> | why`)
-/// names.
-fn mutant_of(line: &str) -> &str {
-    let m = line.rsplit_once(" | ").map_or(line, |(m, _)| m);
-    match m.split_once(' ') {
-        Some((kind, rest)) if KINDS.contains(&kind) => rest,
-        _ => m,
-    }
-}
-
-/// "file:line:col: description" -> (file, line, col, description).
-fn parts(mutant: &str) -> Option<(&str, usize, &str, &str)> {
-    let mut it = mutant.splitn(4, ':');
-    let (file, line, col, desc) = (it.next()?, it.next()?, it.next()?, it.next()?);
-    Some((file, line.parse().ok()?, col, desc))
-}
-
-/// Mutants the change moved as they were (a function from one file to another): each of
-/// `dropped` (mutants of REV whose line the diff removed) matched to the working tree's
-/// mutant with the same description and column, on a line of the same text, not matched
-/// already. Old name -> new name.
-fn moves(rev: &str, dropped: &[String]) -> Result<BTreeMap<String, String>, String> {
-    let mut old_files: BTreeMap<String, Vec<String>> = BTreeMap::new();
-    let mut new_files: BTreeMap<String, Vec<String>> = BTreeMap::new();
-    let line_of =
-        |files: &mut BTreeMap<String, Vec<String>>, at: Option<&str>, file: &str, n: usize| {
-            let lines = files.entry(file.to_string()).or_insert_with(|| {
-                let text = match at {
-                    Some(rev) => Command::new("git")
-                        .args(["show", &format!("{rev}:{file}")])
-                        .current_dir(root())
-                        .output()
-                        .map(|o| String::from_utf8_lossy(&o.stdout).into_owned())
-                        .unwrap_or_default(),
-                    None => std::fs::read_to_string(root().join(file)).unwrap_or_default(),
-                };
-                text.lines().map(|l| l.trim().to_string()).collect()
-            });
-            lines.get(n.wrapping_sub(1)).cloned().unwrap_or_default()
-        };
-    let mut candidates: BTreeMap<(String, String, String), Vec<String>> = BTreeMap::new();
-    for m in existing(&Default::default())? {
-        if let Some((file, n, col, desc)) = parts(&m) {
-            let text = line_of(&mut new_files, None, file, n);
-            candidates
-                .entry((desc.into(), col.into(), text))
-                .or_default()
-                .push(m.clone());
-        }
-    }
-    let mut out = BTreeMap::new();
-    for m in dropped {
-        let Some((file, n, col, desc)) = parts(m) else {
-            continue;
-        };
-        let text = line_of(&mut old_files, Some(rev), file, n);
-        if let Some(new) = candidates.get_mut(&(desc.into(), col.into(), text)) {
-            if !new.is_empty() {
-                out.insert(m.clone(), new.remove(0));
-            }
-        }
-    }
-    Ok(out)
-}
-
-/// `^name$` as a regular expression (cargo-mutants' `--exclude-re`).
-fn exact(name: &str) -> String {
-    let mut re = String::from("^");
-    for c in name.chars() {
-        if "\\.+*?()|[]{}^$".contains(c) {
-            re.push('\\');
-        }
-        re.push(c);
-    }
-    re + "$"
 }
 
 /// At most this many mutants in CI's run: about 10 s each at -j 2 on the CI machine, after a
@@ -682,54 +366,32 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if args.iter().any(|a| a == "--ci") {
         return ci();
     }
-    if args.iter().any(|a| a == "--no-run") {
-        // docs/testing.md from the record as it stands (after editing the equivalents)
-        return write_doc(&["--record".into()]);
-    }
-    let mut mutate_args = diff_args(args)?;
-    if let Some(i) = args.iter().position(|a| a == "--since") {
-        let moved = carry_record(args.get(i + 1).ok_or("--since needs a revision")?)?;
-        eprintln!(
-            "xtask: {} recorded mutants moved with their code",
-            moved.len()
-        );
-        for m in moved {
-            mutate_args.extend(["--exclude-re".into(), exact(&m)]);
-        }
-    }
     let before = snapshot();
-    mutate(&mutate_args)?;
+    mutate(&diff_args(args)?)?;
     if snapshot() != before {
-        return Err("the sources, tests/ or the record changed while cargo-mutants ran: nothing is recorded (run again on an unchanged tree)".into());
-    }
-    if args.iter().any(|a| a == "--in-diff") {
-        // a partial run: only the verdict, no rewrite of the full run's record
-        let missed: Vec<String> = listed("missed").iter().map(|l| key(l)).collect();
-        let equivalent = equivalents();
-        let bad: Vec<&String> = missed
-            .iter()
-            .filter(|m| !equivalent.iter().any(|(k, _)| k == *m))
-            .collect();
-        return if bad.is_empty() {
-            eprintln!(
-                "xtask: mutants of the change: {} caught, {} missed (all listed equivalent)",
-                listed("caught").len(),
-                missed.len()
-            );
-            Ok(())
-        } else {
-            Err(format!(
-                "mutants of the change that the suite misses:\n{}",
-                bad.iter()
-                    .map(|b| b.as_str())
-                    .collect::<Vec<_>>()
-                    .join("\n")
-            ))
-        };
+        return Err("the sources or tests/ changed while cargo-mutants ran: nothing is recorded (run again on an unchanged tree)".into());
     }
     let minutes = started.elapsed().as_secs_f64() / 60.0;
-    eprintln!("xtask: mutants ran {minutes:.1} min");
-    write_doc(args)
+    let bad = unexplained();
+    eprintln!(
+        "xtask: mutants ran {minutes:.1} min: {} caught, {} missed ({} of them not listed equivalent), {} timed out, {} unviable",
+        listed("caught").len(),
+        listed("missed").len(),
+        bad.len(),
+        listed("timeout").len(),
+        listed("unviable").len()
+    );
+    if !bad.is_empty() {
+        return Err(format!(
+            "mutants that the suite misses and docs/mutants-equivalent.txt does not explain:\n{}",
+            bad.join("\n")
+        ));
+    }
+    if args.iter().any(|a| a == "--in-diff") {
+        // the mutants of a change, not whole modules: a verdict, no rows
+        return Ok(());
+    }
+    write_doc()
 }
 
 #[cfg(test)]
@@ -737,73 +399,25 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_line_is_carried_past_insertions_deletions_and_changes() {
-        // old 3 replaced by two lines; after old 6, one line inserted; old 9-10 deleted
-        let diff =
-            "--- a/src/a.rs\n+++ b/src/a.rs\n@@ -3 +3,2 @@\n@@ -6,0 +8 @@\n@@ -9,2 +10,0 @@\n";
-        let h = hunks(diff);
-        let a = &h["src/a.rs"].1;
-        let moved: Vec<Option<u32>> = (1..=12).map(|l| carry_line(a, l)).collect();
-        let want = [1, 2, 0, 5, 6, 7, 9, 10, 0, 0, 11, 12].map(|l| (l > 0).then_some(l));
-        assert_eq!(moved, want);
-        let kept = |l: &str| carry(&h, l);
-        assert_eq!(
-            kept("caught src/a.rs:7:5: replace f -> bool with true").as_deref(),
-            Some("caught src/a.rs:9:5: replace f -> bool with true")
-        );
-        assert_eq!(kept("missed src/a.rs:3:9: replace + with -"), None);
-        // another file (one under crates/ whose path ends like the changed one's too) and a
-        // comment are kept as they are
-        for l in [
-            "caught src/b.rs:3:1: x",
-            "caught crates/physics/src/a.rs:7:5: x",
-            "# src/a.rs:3",
+    fn a_mutant_is_keyed_by_file_and_text_not_by_line() {
+        for (listed, want) in [
+            (
+                "src/a.rs:3:9: replace + with - in f",
+                "src/a.rs: replace + with - in f",
+            ),
+            (
+                "crates/x/src/b.rs:120:33: replace | with ^ in <impl T for U>::g",
+                "crates/x/src/b.rs: replace | with ^ in <impl T for U>::g",
+            ),
+            (
+                "src/a.rs: replace f -> bool with true",
+                "src/a.rs: replace f -> bool with true",
+            ),
         ] {
-            assert_eq!(kept(l).as_deref(), Some(l));
+            assert_eq!(key(listed), want);
         }
-    }
-
-    #[test]
-    fn a_mutant_name_is_read_off_either_file_and_matched_exactly() {
-        let m = "src/a.rs:3:9: replace + with - in f";
-        for l in [
-            format!("caught {m}"),
-            format!("{m} | why | not"),
-            m.to_string(),
-        ] {
-            assert_eq!(
-                mutant_of(&l),
-                if l.contains("| not") {
-                    "src/a.rs:3:9: replace + with - in f | why"
-                } else {
-                    m
-                }
-            );
-        }
-        assert_eq!(
-            parts(m),
-            Some(("src/a.rs", 3, "9", " replace + with - in f"))
-        );
-        assert_eq!(exact("a.rs:1: x + (y)"), r"^a\.rs:1: x \+ \(y\)$");
-    }
-
-    #[test]
-    fn a_line_follows_its_file_when_the_diff_renames_it() {
-        // renamed with a change (old 2 replaced by two lines), and renamed as it is
-        let diff = "diff --git a/src/a.rs b/src/c.rs\nrename from src/a.rs\nrename to src/c.rs\n\
-                    --- a/src/a.rs\n+++ b/src/c.rs\n@@ -2 +2,2 @@\n\
-                    diff --git a/src/b.rs b/src/d.rs\nsimilarity index 100%\n\
-                    rename from src/b.rs\nrename to src/d.rs\n";
-        let h = hunks(diff);
-        let kept = |l: &str| carry(&h, l);
-        assert_eq!(
-            kept("caught src/a.rs:5:1: x").as_deref(),
-            Some("caught src/c.rs:6:1: x")
-        );
-        assert_eq!(kept("caught src/a.rs:2:1: x"), None);
-        assert_eq!(
-            kept("caught src/b.rs:5:1: x").as_deref(),
-            Some("caught src/d.rs:5:1: x")
-        );
+        // the same mutation of the same function on another line is the same key
+        assert_eq!(key("src/a.rs:3:9: x in f"), key("src/a.rs:40:2: x in f"));
+        assert_ne!(key("src/a.rs:3:9: x in f"), key("src/b.rs:3:9: x in f"));
     }
 }
