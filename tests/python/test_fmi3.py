@@ -328,8 +328,8 @@ def test_fmi_sim_model_exchange_converges_to_fmpys_at_order_one(fmu3, tmp_path):
 
 
 def test_the_readmes_fmi3_examples_run(fmu3, force_fmu3, monkeypatch, capsys):
-    # the README's FMI 3.0 section, as a user would paste it (its paths from the root)
-    text = (ROOT / "README.md").read_text()
+    # docs/importers.md's FMI 3.0 section, as a user would paste it (its paths from the root)
+    text = (ROOT / "docs" / "importers.md").read_text()
     section = text.split("## FMI 3.0 (target/fmu/3.0/)")[1].split("\n## ")[0]
     blocks = section.split("```python\n")[1:]
     assert blocks, "the section shows how to use the FMI 3.0 FMUs from fmpy"

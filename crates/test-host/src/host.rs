@@ -1,6 +1,7 @@
-//! A minimal FMI 2.0 Co-Simulation host for Rust tests and benchmarks: the fmi2 function
-//! pointers either from the packaged shared library (dlopen, as a master loads it) or from this
-//! crate's own exports (in-process, so a test's global allocator sees every allocation).
+//! A minimal FMI 2.0 host (Co-Simulation and Model Exchange) for the tests, benchmarks,
+//! examples and xtask: the fmi2 function pointers either from a shared library (dlopen, as a
+//! master loads it: [`Api::load_model`]) or from a model's in-process exports (through
+//! [`crate::api_from!`], so a test's global allocator sees every allocation).
 //! Calling C function pointers is unsafe by nature; each call states why it is sound.
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CString};

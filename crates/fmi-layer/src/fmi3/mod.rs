@@ -63,8 +63,8 @@ impl<M: Model> Instance<M> {
 }
 
 impl<M: CoSimulation> Instance<M> {
-    /// fmi3DoStep: with eventModeUsed, whether the model passes an event in the step (its
-    /// end of filling, opening shock, steady instant) and, with earlyReturnAllowed, the
+    /// fmi3DoStep: with eventModeUsed, whether the model passes an event in the step (one
+    /// its `CoSimulation::next_event` names) and, with earlyReturnAllowed, the
     /// step ends at the first one. Events at the current time (a step that returned early
     /// to it, to rounding) are behind.
     pub fn do_step3(&mut self, t: f64, h: f64) -> Result<StepEnd, String> {

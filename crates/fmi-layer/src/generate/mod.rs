@@ -2,9 +2,10 @@
 //! modelDescription in a directory is a model, checked and turned into the Rust the layer
 //! reads, so that a model's code names its variables and writes none of their plumbing.
 //!
-//! For `<dir>/<id>.xml` (its file name is its modelIdentifier) and, if there is one,
-//! `<dir>/<id>.fmi3.xml` (what only FMI 3.0 says: array views and the names of the event
-//! indicators), [`generate`] writes `$OUT_DIR/<id>.rs`: the GUID, the model identifier,
+//! For `<dir>/<id>.xml` (its file name is its modelIdentifier; the blocks it includes are in
+//! `<dir>/blocks/`, see `assemble`) and, if there is one, `<dir>/<id>.fmi3.xml` (what only
+//! FMI 3.0 says: the names of the event indicators), [`generate`] writes `$OUT_DIR/<id>.xml`,
+//! the complete FMI 2.0 modelDescription, and `$OUT_DIR/<id>.rs`: the GUID, the model identifier,
 //! the log categories, the variable table, one value reference and one start value
 //! constant per variable (`vr::m`, `start::m`), the parameters as one record (`Params`:
 //! fields, start values, get and set by value reference, their part of the serialized
