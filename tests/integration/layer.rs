@@ -76,7 +76,8 @@ mod fmi2 {
             (None, 0.0, Some(f64::INFINITY), "stopTime"),
         ] {
             let e = i().setup_experiment(tol, start, stop).unwrap_err();
-            assert!(e.contains(words), "{tol:?} {start} {stop:?}: {e}");
+            let argument = matches!(&e, CallError::Argument(m) if m.contains(words));
+            assert!(argument, "{tol:?} {start} {stop:?}: {e:?}");
         }
         // the smallest tolerance and a stop time equal to the start time are accepted
         let mut ok = i();
@@ -166,7 +167,8 @@ mod fmi2 {
         assert_eq!(categories(&logged), ["logEvents"], "the steady instant");
         // errors are logged in any case, and move the instance to Error
         i.set_debug_logging(false, &[]).unwrap();
-        assert_eq!(i.call(Func::DoStep, |_| Err("no".into())), Status::Error);
+        let no = |_: &mut _| Err(CallError::Argument("no".into()));
+        assert_eq!(i.call(Func::DoStep, no), Status::Error);
         let error = (
             Status::Error,
             String::from("logStatusError"),
@@ -178,7 +180,8 @@ mod fmi2 {
         i.set_debug_logging(true, &[]).unwrap();
         assert!(i.category_on(LogCategory::Events) && i.category_on(LogCategory::Calls));
         let e = i.set_debug_logging(true, &["logNothing"]).unwrap_err();
-        assert!(e.contains("logNothing") && e.contains("logCalls"), "{e}");
+        let named = |m: &str| m.contains("logNothing") && m.contains("logCalls");
+        assert!(matches!(&e, CallError::Argument(m) if named(m)), "{e:?}");
     }
 
     #[test]
@@ -195,7 +198,7 @@ mod fmi2 {
         let mut out = [0.0; 3];
         let e = i.get_real(&[f::v_x, f::F_y, f::F_D], &mut out).unwrap_err();
         let want = "F_y = -inf is not finite: the parameters, inputs or states are outside the model's range";
-        assert_eq!(e, want);
+        assert_eq!(e, CallError::Variable(want.into()));
     }
 
     #[test]
@@ -230,20 +233,25 @@ mod fmi2 {
     fn arrays_of_states_and_indicators_must_have_the_models_length() {
         let mut i = running::<ParachuteModel>(Interface::ModelExchange, 0.0, None);
         let mut three = [0.0; 3];
-        let e = "nx: 3 elements given, the model has 2";
-        assert_eq!(i.continuous_states(&mut three), Err(e.into()));
-        assert_eq!(i.nominals(&mut three), Err(e.into()));
-        assert_eq!(i.derivatives(&mut three), Err(e.into()));
-        assert_eq!(i.set_continuous_states(&three), Err(e.into()));
+        let e = Err(CallError::Argument(
+            "nx: 3 elements given, the model has 2".into(),
+        ));
+        assert_eq!(i.continuous_states(&mut three), e);
+        assert_eq!(i.nominals(&mut three), e);
+        assert_eq!(i.derivatives(&mut three), e);
+        assert_eq!(i.set_continuous_states(&three), e);
         let n = ParachuteModel::DESCRIPTION.n_event_indicators;
         let e = format!("ni: {} elements given, the model has {n}", n + 1);
-        assert_eq!(i.event_indicators(&mut vec![0.0; n + 1]), Err(e));
+        assert_eq!(
+            i.event_indicators(&mut vec![0.0; n + 1]),
+            Err(CallError::Argument(e))
+        );
         assert!(i.continuous_states(&mut [0.0; 2]).is_ok());
     }
 }
 
 mod fmi3 {
-    use parachute::fmi::instance::{Done, Status};
+    use parachute::fmi::instance::{CallError, Done, Status};
     use parachute::fmi::model::{Interface, Model};
     use parachute::fmi2::state::Func as Func2;
     use parachute::fmi3::state::{Func, State};
@@ -399,7 +407,8 @@ mod fmi3 {
         let mut i =
             Instance::<ParachuteForceModel>::new(Interface::CoSimulation, Box::new(log), false);
         assert_eq!(i.call(Func::DoStep, |i| i.do_step(0.0, 1.0)), Status::Error);
-        assert_eq!(i.call(Func::Reset, |_| Err("why".into())), Status::Error);
+        let why = |_: &mut _| Err(CallError::Argument("why".into()));
+        assert_eq!(i.call(Func::Reset, why), Status::Error);
         let logged = logged.lock().unwrap();
         assert_eq!(
             *logged,

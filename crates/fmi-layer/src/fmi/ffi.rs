@@ -8,6 +8,7 @@
 //!   to an instance can exist; it catches every panic; errors go to the logger.
 //! - Freeing an instance from inside a call on it is deferred until that call returns.
 
+use super::call::CallError;
 use super::instance::{CallResult, Done, Handle, Instance, LogFn, Status, Version};
 use super::model::Model;
 use std::cell::UnsafeCell;
@@ -25,19 +26,19 @@ pub fn c_string(s: &str) -> CString {
 ///
 /// # Safety
 /// `p` is NULL or points to a NUL-terminated string that stays valid for `'a`.
-pub unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
+pub unsafe fn c_str<'a>(p: *const c_char, what: &str) -> Result<&'a str, CallError> {
     if p.is_null() {
-        return Err(format!("{what} is NULL"));
+        return Err(CallError::Argument(format!("{what} is NULL")));
     }
     // SAFETY: non-NULL, and NUL-terminated and valid for 'a by this function's contract.
     unsafe { CStr::from_ptr(p) }
         .to_str()
-        .map_err(|_| format!("{what} is not UTF-8"))
+        .map_err(|_| CallError::Argument(format!("{what} is not UTF-8")))
 }
 
-fn check_len<T>(n: usize, what: &str) -> Result<(), String> {
+fn check_len<T>(n: usize, what: &str) -> Result<(), CallError> {
     if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        Err(impossible_length(what, n))
+        Err(CallError::Argument(impossible_length(what, n)))
     } else {
         Ok(())
     }
@@ -57,12 +58,12 @@ fn null_array(what: &str, n: usize) -> String {
 ///
 /// # Safety
 /// `p` is NULL or points to `n` initialized elements that stay valid and unmodified for `'a`.
-pub unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], CallError> {
     if n == 0 {
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(null_array(what, n));
+        return Err(CallError::Argument(null_array(what, n)));
     }
     check_len::<T>(n, what)?;
     // SAFETY: non-NULL, n elements valid for 'a by this function's contract, and n·size
@@ -74,12 +75,12 @@ pub unsafe fn in_slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [
 ///
 /// # Safety
 /// `p` is NULL or points to `n` writable elements that nothing else accesses for `'a`.
-pub unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], CallError> {
     if n == 0 {
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(null_array(what, n));
+        return Err(CallError::Argument(null_array(what, n)));
     }
     check_len::<T>(n, what)?;
     // SAFETY: non-NULL, n writable elements with no other access for 'a by this function's
@@ -91,9 +92,9 @@ pub unsafe fn out_slice<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mu
 ///
 /// # Safety
 /// `p` is NULL or points to writable storage for a `T`.
-pub unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), String> {
+pub unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), CallError> {
     if p.is_null() {
-        return Err(format!("{what} is NULL"));
+        return Err(CallError::Argument(format!("{what} is NULL")));
     }
     // SAFETY: non-NULL and writable by this function's contract.
     unsafe { p.write(v) };
@@ -102,9 +103,9 @@ pub unsafe fn write_out<T>(p: *mut T, v: T, what: &str) -> Result<(), String> {
 
 /// Ok if the output pointer `p` is not NULL: a function checks every output it will write
 /// before it does anything, so a NULL output never follows a call that has already acted.
-pub fn required<T>(p: *mut T, what: &str) -> Result<(), String> {
+pub fn required<T>(p: *mut T, what: &str) -> Result<(), CallError> {
     if p.is_null() {
-        Err(format!("{what} is NULL"))
+        Err(CallError::Argument(format!("{what} is NULL")))
     } else {
         Ok(())
     }
@@ -117,9 +118,9 @@ pub type FmuState = *mut c_void;
 ///
 /// # Safety
 /// `state` is NULL or points to a readable FMU-state pointer.
-pub unsafe fn existing(state: *mut FmuState) -> Result<Option<Handle>, String> {
+pub unsafe fn existing(state: *mut FmuState) -> Result<Option<Handle>, CallError> {
     if state.is_null() {
-        return Err("FMUstate pointer is NULL".into());
+        return Err(CallError::FmuState("FMUstate pointer is NULL".into()));
     }
     // SAFETY: non-NULL and readable by this function's contract.
     let h = unsafe { state.read() }.addr();
@@ -276,7 +277,7 @@ pub unsafe fn get_fmu_state<M: Model, V: Version>(
 /// SetFMUstate.
 pub fn set_fmu_state<M: Model, V: Version>(i: &mut Instance<M, V>, state: FmuState) -> CallResult {
     if state.is_null() {
-        return Err("the FMU state is NULL".into());
+        return Err(CallError::FmuState("the FMU state is NULL".into()));
     }
     i.set_fmu_state(state.addr())
 }
@@ -327,10 +328,10 @@ pub unsafe fn serialize<M: Model, V: Version>(
 ) -> CallResult {
     let bytes = i.serialize_fmu_state(state.addr())?;
     if size < bytes.len() {
-        return Err(format!(
+        return Err(CallError::Argument(format!(
             "size = {size} is smaller than the state's {} bytes",
             bytes.len()
-        ));
+        )));
     }
     // SAFETY: forwarded contract; bytes.len() <= size.
     unsafe { out_slice(out, bytes.len(), "serializedState[]")? }.copy_from_slice(&bytes);

@@ -4,6 +4,7 @@
 //! version's C ABI turns pointers into the slices and strings this module takes.
 
 use super::bytes::{self, Reader, Writer};
+pub use super::call::{CallError, CallResult, Done};
 use super::model::{
     lookup, CoSimulation, Error, EventInfo, Interface, Model, ModelExchange, Report,
 };
@@ -59,15 +60,6 @@ pub enum Status {
     Pending = 5,
 }
 
-/// What a call that did not fail answers (an error is the `Err` of [`CallResult`], so that
-/// no successful path can report fmi2Error without moving to the Error state).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Done {
-    Ok,
-    /// fmi2Discard: the information asked for is not available (status functions).
-    Discard,
-}
-
 impl From<Done> for Status {
     fn from(d: Done) -> Status {
         match d {
@@ -76,9 +68,6 @@ impl From<Done> for Status {
         }
     }
 }
-
-/// The result of an instance call: success, or an error message for the logger.
-pub type CallResult = Result<Done, String>;
 
 /// Where log messages go: (status, category, message). Built by the C layer around the
 /// importer's logger callback.
@@ -238,10 +227,10 @@ impl<M: Model, V: Version> Instance<M, V> {
         let declared = M::DESCRIPTION.log_categories;
         for name in categories {
             if !declared.contains(name) {
-                return Err(format!(
+                return Err(CallError::Argument(format!(
                     "unknown log category {name:?} (declared: {})",
                     declared.join(", ")
-                ));
+                )));
             }
             // a declared category the layer never logs in is accepted and has no effect
             if let Some(c) = LogCategory::ALL.iter().find(|c| c.name() == *name) {
@@ -262,18 +251,22 @@ impl<M: Model, V: Version> Instance<M, V> {
         stop: Option<f64>,
     ) -> CallResult {
         if !start.is_finite() {
-            return Err(format!("startTime = {start} must be finite"));
+            return Err(CallError::Argument(format!(
+                "startTime = {start} must be finite"
+            )));
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return Err(format!("tolerance = {tol} must be finite and > 0"));
+                return Err(CallError::Argument(format!(
+                    "tolerance = {tol} must be finite and > 0"
+                )));
             }
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return Err(format!(
+                return Err(CallError::Argument(format!(
                     "stopTime = {stop} must be finite and >= startTime = {start}"
-                ));
+                )));
             }
         }
         self.model.setup_experiment(start, tolerance)?;
@@ -312,8 +305,8 @@ impl<M: Model, V: Version> Instance<M, V> {
     }
 
     #[inline]
-    fn var(&self, ty: VarType, vr: u32) -> Result<&'static VarInfo, String> {
-        lookup::<M>(ty, vr).ok_or_else(|| Self::no_var(ty, vr))
+    fn var(&self, ty: VarType, vr: u32) -> Result<&'static VarInfo, CallError> {
+        lookup::<M>(ty, vr).ok_or_else(|| CallError::Variable(Self::no_var(ty, vr)))
     }
 
     #[cold]
@@ -329,11 +322,11 @@ impl<M: Model, V: Version> Instance<M, V> {
 
     /// Ok if variable `v` may be set in the current state (FMI 2.0 section 4.2.4).
     #[inline]
-    pub(crate) fn check_settable(&self, v: &VarInfo) -> Result<(), String> {
+    pub(crate) fn check_settable(&self, v: &VarInfo) -> Result<(), CallError> {
         if self.settable(v) {
             Ok(())
         } else {
-            Err(self.not_settable(v))
+            Err(CallError::Variable(self.not_settable(v)))
         }
     }
 
@@ -385,7 +378,7 @@ impl<M: Model, V: Version> Instance<M, V> {
         if values.iter().all(|v| v.is_finite()) {
             Ok(Done::Ok)
         } else {
-            Err(Self::non_finite(vrs, values))
+            Err(CallError::Variable(Self::non_finite(vrs, values)))
         }
     }
 
@@ -421,14 +414,14 @@ impl<M: Model, V: Version> Instance<M, V> {
     }
 
     /// An Integer variable, an Enumeration or either (see [`Self::get_int`]).
-    fn int_var(&self, vr: u32, enumeration: Option<bool>) -> Result<&'static VarInfo, String> {
+    fn int_var(&self, vr: u32, enumeration: Option<bool>) -> Result<&'static VarInfo, CallError> {
         let v = self.var(VarType::Integer, vr)?;
         match enumeration {
-            Some(e) if e != v.declared_type.is_some() => Err(format!(
+            Some(e) if e != v.declared_type.is_some() => Err(CallError::Variable(format!(
                 "value reference {vr} is {}, not of type {}",
                 v.name,
                 if e { "Enumeration" } else { "Integer" }
-            )),
+            ))),
             _ => Ok(v),
         }
     }
@@ -451,7 +444,9 @@ impl<M: Model, V: Version> Instance<M, V> {
         for vr in vrs {
             self.var(VarType::String, *vr)?;
         }
-        Err("String variables are not supported by this model".into())
+        Err(CallError::Variable(
+            "String variables are not supported by this model".into(),
+        ))
     }
 
     /// A getter or setter of a type (`what`) the model has no variable of: nothing to do
@@ -459,9 +454,9 @@ impl<M: Model, V: Version> Instance<M, V> {
     pub fn no_variables(&self, what: &str, vrs: &[u32]) -> CallResult {
         match vrs.first() {
             None => Ok(Done::Ok),
-            Some(vr) => Err(format!(
+            Some(vr) => Err(CallError::Variable(format!(
                 "value reference {vr}: this model has no {what} variables"
-            )),
+            ))),
         }
     }
 
@@ -472,7 +467,7 @@ impl<M: Model, V: Version> Instance<M, V> {
                 let v = i.var(VarType::Real, *vr)?;
                 i.check_settable(v)?;
                 if !v.in_range(*value) {
-                    return Err(Self::out_of_range(v, *value));
+                    return Err(CallError::Variable(Self::out_of_range(v, *value)));
                 }
                 i.model.set_real(*vr, *value)?;
             }
@@ -535,7 +530,10 @@ impl<M: Model, V: Version> Instance<M, V> {
                 let v = i.int_var(*vr, enumeration)?;
                 i.check_settable(v)?;
                 let Ok(x) = (*value).try_into() else {
-                    return Err(format!("{} = {value} is not one of its values", v.name));
+                    return Err(CallError::Variable(format!(
+                        "{} = {value} is not one of its values",
+                        v.name
+                    )));
                 };
                 i.model.set_integer(*vr, x)?;
             }
@@ -603,7 +601,7 @@ impl<M: Model, V: Version> Instance<M, V> {
             self.var(VarType::Real, *vr)?;
         }
         match seed.iter().find(|v| !v.is_finite()) {
-            Some(v) => Err(format!("the seed contains {v}")),
+            Some(v) => Err(CallError::Variable(format!("the seed contains {v}"))),
             None => Ok(Done::Ok),
         }
     }
@@ -631,12 +629,14 @@ impl<M: Model, V: Version> Instance<M, V> {
         f(model, &mut sink)
     }
 
-    fn find_snapshot(&self, h: Handle) -> Result<usize, String> {
+    fn find_snapshot(&self, h: Handle) -> Result<usize, CallError> {
         self.snapshots
             .iter()
             .position(|(k, _)| *k == h)
             .ok_or_else(|| {
-                format!("FMU state {h:#x} does not belong to this instance (or was freed)")
+                CallError::FmuState(format!(
+                    "FMU state {h:#x} does not belong to this instance (or was freed)"
+                ))
             })
     }
 
@@ -644,7 +644,7 @@ impl<M: Model, V: Version> Instance<M, V> {
         &mut self,
         existing: Option<Handle>,
         snap: Snapshot<M, V::State>,
-    ) -> Result<Handle, String> {
+    ) -> Result<Handle, CallError> {
         if let Some(h) = existing {
             let i = self.find_snapshot(h)?;
             self.snapshots[i].1 = snap;
@@ -657,7 +657,7 @@ impl<M: Model, V: Version> Instance<M, V> {
     }
 
     /// fmi2GetFMUstate: a new state, or `existing` overwritten.
-    pub fn get_fmu_state(&mut self, existing: Option<Handle>) -> Result<Handle, String> {
+    pub fn get_fmu_state(&mut self, existing: Option<Handle>) -> Result<Handle, CallError> {
         let snap = Snapshot {
             model: self.model.clone(),
             state: self.state,
@@ -683,7 +683,7 @@ impl<M: Model, V: Version> Instance<M, V> {
     }
 
     /// The bytes of a state (fmi2SerializedFMUstateSize and fmi2SerializeFMUstate).
-    pub fn serialize_fmu_state(&self, h: Handle) -> Result<Vec<u8>, String> {
+    pub fn serialize_fmu_state(&self, h: Handle) -> Result<Vec<u8>, CallError> {
         let snap = &self.snapshots[self.find_snapshot(h)?].1;
         let mut w = Writer::default();
         w.u32(self.kind as u32);
@@ -698,37 +698,40 @@ impl<M: Model, V: Version> Instance<M, V> {
         &mut self,
         data: &[u8],
         existing: Option<Handle>,
-    ) -> Result<Handle, String> {
+    ) -> Result<Handle, CallError> {
         let payload = bytes::unframe(M::DESCRIPTION.guid, data)?;
         let mut r = Reader::new(payload);
         let kind = r.u32()?;
         if kind != self.kind as u32 {
-            return Err(format!(
+            return Err(CallError::FmuState(format!(
                 "serialized FMU state is of interface {kind}, this instance is {:?} ({})",
                 self.kind, self.kind as u32
-            ));
+            )));
         }
         let code = r.u32()?;
-        let state = V::from_code(code)
-            .ok_or_else(|| format!("serialized FMU state has an invalid instance state {code}"))?;
+        let state = V::from_code(code).ok_or_else(|| {
+            CallError::FmuState(format!(
+                "serialized FMU state has an invalid instance state {code}"
+            ))
+        })?;
         let model = M::load(&mut r, self.kind)?;
         r.finish()?;
         if !V::consistent(state, self.kind, model.initialized()) {
-            return Err(format!(
+            return Err(CallError::FmuState(format!(
                 "serialized FMU state is inconsistent: instance state {state:?} with a model {}",
                 match model.initialized() {
                     Some(i) => format!("initialized for {i:?}"),
                     None => "not initialized".into(),
                 }
-            ));
+            )));
         }
         let event_mode = state == V::EVENT_MODE && self.kind == Interface::CoSimulation;
         if event_mode && !self.cs_options.event_mode_used {
-            return Err(
+            return Err(CallError::FmuState(
                 "serialized FMU state is in Event Mode, which this Co-Simulation \
                  instance cannot enter (it was instantiated without eventModeUsed)"
                     .into(),
-            );
+            ));
         }
         self.store_snapshot(existing, Snapshot { model, state })
     }

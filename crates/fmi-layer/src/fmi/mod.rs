@@ -4,6 +4,7 @@
 //! the serialized FMU-state format ([`bytes`]). Nothing here names a model or a C type.
 
 pub mod bytes;
+pub mod call;
 pub mod error;
 mod export;
 #[allow(unsafe_code)]

@@ -9,7 +9,7 @@
 //!   to an instance can exist; it catches every panic; errors go to the logger with "%s".
 //! - fmi2FreeInstance from inside a call is deferred until that call returns.
 
-use super::instance::{CallResult, Done, Instance, LogFn, Status};
+use super::instance::{CallError, CallResult, Done, Instance, LogFn, Status};
 use super::state::{Fmi2, Func};
 use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, required, write_out, Shell};
 use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
@@ -139,7 +139,9 @@ pub unsafe fn refused<M: Model>(c: Component, func: Func) -> Fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, func, |_| {
-            Err("the model does not provide this interface".into())
+            Err(CallError::Call(
+                "the model does not provide this interface".into(),
+            ))
         })
     }
 }
@@ -216,7 +218,7 @@ unsafe fn instantiate<M: Model>(
                 d.guid
             ))
         }
-        Err(e) => return fail(&e),
+        Err(e) => return fail(&e.to_string()),
     }
     let kind = match fmu_type {
         FMI2_CO_SIMULATION if d.co_simulation => Interface::CoSimulation,

@@ -2,7 +2,7 @@
 //! 2.0's state machine, and what only FMI 2.0 has (the status functions).
 
 use super::state::Fmi2;
-pub use crate::fmi::instance::{CallResult, Done, Handle, LogFn, Snapshot, Status};
+pub use crate::fmi::instance::{CallError, CallResult, Done, Handle, LogFn, Snapshot, Status};
 use crate::fmi::model::Model;
 
 /// An FMI 2.0 instance of model `M`.
@@ -33,20 +33,24 @@ impl StatusKind {
 
 impl<M: Model> Instance<M> {
     /// fmi2GetRealStatus: only fmi2LastSuccessfulTime is available.
-    pub fn get_real_status(&self, kind: i32) -> Result<(Done, f64), String> {
+    pub fn get_real_status(&self, kind: i32) -> Result<(Done, f64), CallError> {
         match StatusKind::from_c(kind) {
             Some(StatusKind::LastSuccessfulTime) => Ok((Done::Ok, self.model.time())),
             Some(_) => Ok((Done::Discard, 0.0)),
-            None => Err(format!("unknown fmi2StatusKind {kind}")),
+            None => Err(CallError::Argument(format!(
+                "unknown fmi2StatusKind {kind}"
+            ))),
         }
     }
 
     /// fmi2GetBooleanStatus: only fmi2Terminated is available; never true.
-    pub fn get_boolean_status(&self, kind: i32) -> Result<(Done, bool), String> {
+    pub fn get_boolean_status(&self, kind: i32) -> Result<(Done, bool), CallError> {
         match StatusKind::from_c(kind) {
             Some(StatusKind::Terminated) => Ok((Done::Ok, false)),
             Some(_) => Ok((Done::Discard, false)),
-            None => Err(format!("unknown fmi2StatusKind {kind}")),
+            None => Err(CallError::Argument(format!(
+                "unknown fmi2StatusKind {kind}"
+            ))),
         }
     }
 }
@@ -138,7 +142,11 @@ mod tests {
             assert_eq!(kinds.map(|k| i.settable(&k)), want, "{st:?}");
             for k in kinds.iter().filter(|k| !i.settable(k)) {
                 let e = i.check_settable(k).unwrap_err();
-                assert!(e.contains(&format!("cannot be set in state {st:?}")), "{e}");
+                let want = format!("cannot be set in state {st:?}");
+                assert!(
+                    matches!(&e, CallError::Variable(m) if m.contains(&want)),
+                    "{e:?}"
+                );
             }
         }
     }

@@ -12,6 +12,7 @@
 
 use super::state::{Fmi3, Func};
 use super::Instance;
+use crate::fmi::call::CallError;
 use crate::fmi::ffi::Shell;
 use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, required, write_out};
 use crate::fmi::instance::{CallResult, CsOptions, Done, LogFn, Status};
@@ -100,7 +101,9 @@ pub unsafe fn refused<M: Model>(c: Fmi3Instance, func: Func) -> Fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, func, |_| {
-            Err("not provided by this FMU (see its modelDescription.xml)".into())
+            Err(CallError::Argument(
+                "not provided by this FMU (see its modelDescription.xml)".into(),
+            ))
         })
     }
 }
@@ -143,7 +146,7 @@ unsafe fn instantiate<M: Model>(
     let d = M::DESCRIPTION;
     // SAFETY: instanceName and instantiationToken are C strings by the standard.
     if let Err(e) = unsafe { c_str(instance_name, "instanceName") } {
-        return fail(&e);
+        return fail(&e.to_string());
     }
     // SAFETY: as above.
     match unsafe { c_str(token, "instantiationToken") } {
@@ -154,7 +157,7 @@ unsafe fn instantiate<M: Model>(
                 d.guid
             ))
         }
-        Err(e) => return fail(&e),
+        Err(e) => return fail(&e.to_string()),
     }
     let declared = match kind {
         Interface::CoSimulation => d.co_simulation,
@@ -372,13 +375,13 @@ pub unsafe fn fmi3Reset<M: Model>((c,): args::fmi3Reset) -> Fmi3Status {
 }
 
 /// Every variable is a scalar: nValues must be nValueReferences.
-fn scalars(nvr: usize, n_values: usize) -> Result<usize, String> {
+fn scalars(nvr: usize, n_values: usize) -> Result<usize, CallError> {
     if n_values == nvr {
         Ok(nvr)
     } else {
-        Err(format!(
+        Err(CallError::Argument(format!(
             "nValues = {n_values}, but the {nvr} variables have {nvr} values"
-        ))
+        )))
     }
 }
 
@@ -479,9 +482,9 @@ fn partial_lengths(n_seed: usize, want_seed: usize, n_sens: usize, want_sens: us
     if n_seed == want_seed && n_sens == want_sens {
         Ok(Done::Ok)
     } else {
-        Err(format!(
+        Err(CallError::Argument(format!(
             "nSeed = {n_seed} and nSensitivity = {n_sens} must be {want_seed} and {want_sens}"
-        ))
+        )))
     }
 }
 
@@ -637,7 +640,11 @@ mod tests {
     #[test]
     fn lengths_are_checked_before_any_pointer_is_read() {
         assert_eq!(scalars(3, 3), Ok(3));
-        assert!(scalars(3, 2).unwrap_err().contains("nValues = 2"));
+        let e = scalars(3, 2).unwrap_err();
+        assert!(
+            matches!(&e, CallError::Argument(m) if m.contains("nValues = 2")),
+            "{e:?}"
+        );
         assert!(partial_lengths(2, 2, 1, 1).is_ok());
         assert!(partial_lengths(2, 1, 1, 1).is_err());
         assert!(partial_lengths(1, 1, 2, 1).is_err());

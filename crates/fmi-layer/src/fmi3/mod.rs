@@ -10,6 +10,7 @@ pub mod abi;
 mod export;
 pub mod state;
 
+use crate::fmi::call::CallError;
 use crate::fmi::instance::{time_slack, CallResult, Done};
 use crate::fmi::model::{CoSimulation, Interface, Model};
 use state::State;
@@ -47,9 +48,9 @@ impl<M: Model> Instance<M> {
     /// fmi3EnterEventMode: Model Exchange's, and Co-Simulation's with eventModeUsed.
     pub fn enter_event_mode3(&mut self) -> CallResult {
         if self.interface() == Interface::CoSimulation && !self.cs_event_mode() {
-            return Err(
+            return Err(CallError::Call(
                 "this Co-Simulation instance has no event mode (eventModeUsed = false)".into(),
-            );
+            ));
         }
         self.state = State::EventMode;
         Ok(Done::Ok)
@@ -67,7 +68,7 @@ impl<M: CoSimulation> Instance<M> {
     /// its `CoSimulation::next_event` names) and, with earlyReturnAllowed, the
     /// step ends at the first one. Events at the current time (a step that returned early
     /// to it, to rounding) are behind.
-    pub fn do_step3(&mut self, t: f64, h: f64) -> Result<StepEnd, String> {
+    pub fn do_step3(&mut self, t: f64, h: f64) -> Result<StepEnd, CallError> {
         // the step the master passed is checked before an early end shortens it
         self.check_step(t, h)?;
         let opts = self.cs_options;

@@ -16,30 +16,30 @@ impl<M: CoSimulation, V: Version> Instance<M, V> {
     /// The end of the step (t, h) the master passed, if the step is one this instance can
     /// take (see [`Self::do_step`]).
     #[inline]
-    pub(crate) fn check_step(&self, t: f64, h: f64) -> Result<f64, String> {
+    pub(crate) fn check_step(&self, t: f64, h: f64) -> Result<f64, CallError> {
         let t_end = t + h;
         if !(t_end.is_finite() && h > 0.0) {
-            return Err(format!(
+            return Err(CallError::Step(format!(
                 "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, h > 0, and end at a finite time"
-            ));
+            )));
         }
         if t_end == t {
-            return Err(format!(
+            return Err(CallError::Step(format!(
                 "communicationStepSize = {h:?} does not advance the time: {t} + h rounds to {t}"
-            ));
+            )));
         }
         let now = self.model.time();
         // a master that adds h as the FMU does passes the FMU's time exactly
         if t != now && (t - now).abs() > time_slack(t, now) {
-            return Err(format!(
+            return Err(CallError::Step(format!(
                 "currentCommunicationPoint = {t} is not the FMU's current time {now}"
-            ));
+            )));
         }
         if let Some(stop) = self.stop_time {
             if t_end > stop + time_slack(t_end, stop) {
-                return Err(format!(
+                return Err(CallError::Step(format!(
                     "the step to {t_end} passes the defined stopTime = {stop}"
-                ));
+                )));
             }
         }
         Ok(t_end)
@@ -55,7 +55,7 @@ impl<M: CoSimulation, V: Version> Instance<M, V> {
         for ((vr, order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
             let v = self.var(VarType::Real, *vr)?;
             if v.causality != Causality::Output {
-                return Err(format!("{} is not an output", v.name));
+                return Err(CallError::Variable(format!("{} is not an output", v.name)));
             }
             *out = self.model.output_derivative(*vr, *order)?;
         }
@@ -72,13 +72,13 @@ impl<M: CoSimulation, V: Version> Instance<M, V> {
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
             let v = self.var(VarType::Real, *vr)?;
             if v.causality != Causality::Input {
-                return Err(format!("{} is not an input", v.name));
+                return Err(CallError::Step(format!("{} is not an input", v.name)));
             }
             if !value.is_finite() {
-                return Err(format!(
+                return Err(CallError::Step(format!(
                     "the derivative of {} must be finite, not {value}",
                     v.name
-                ));
+                )));
             }
             self.model.set_input_derivative(*vr, *order, *value)?;
         }

@@ -9,14 +9,14 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
     /// rejects a step sets an earlier time than its last attempt, never an earlier one.
     pub fn set_time(&mut self, t: f64) -> CallResult {
         if !t.is_finite() {
-            return Err(format!("time = {t} must be finite"));
+            return Err(CallError::Argument(format!("time = {t} must be finite")));
         }
         let floor = self.me_floor.unwrap_or_else(|| self.model.time());
         if t < floor {
-            return Err(format!(
+            return Err(CallError::Argument(format!(
                 "time = {t} is before {floor}, the last accepted point (start time, \
                  completed integrator step, event or restored state)"
-            ));
+            )));
         }
         self.model.set_time(t)?;
         self.me_floor = Some(floor);
@@ -28,11 +28,13 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
         self.me_floor = Some(self.model.time());
     }
 
-    fn check_nx(n: usize, want: usize, what: &str) -> Result<(), String> {
+    fn check_nx(n: usize, want: usize, what: &str) -> Result<(), CallError> {
         if n == want {
             Ok(())
         } else {
-            Err(format!("{what}: {n} elements given, the model has {want}"))
+            Err(CallError::Argument(format!(
+                "{what}: {n} elements given, the model has {want}"
+            )))
         }
     }
 
@@ -40,7 +42,9 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
     pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
         Self::check_nx(x.len(), M::DESCRIPTION.n_states, "nx")?;
         if let Some(v) = x.iter().find(|v| !v.is_finite()) {
-            return Err(format!("continuous state value {v} must be finite"));
+            return Err(CallError::Argument(format!(
+                "continuous state value {v} must be finite"
+            )));
         }
         self.model.set_continuous_states(x)?;
         Ok(Done::Ok)
@@ -58,7 +62,10 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
         f(&mut self.model, x)?;
         match x.iter().position(|v| !v.is_finite()) {
             None => Ok(Done::Ok),
-            Some(i) => Err(format!("{what}: element {i} is {} (not finite)", x[i])),
+            Some(i) => Err(CallError::Argument(format!(
+                "{what}: element {i} is {} (not finite)",
+                x[i]
+            ))),
         }
     }
 
@@ -100,14 +107,14 @@ impl<M: ModelExchange, V: Version> Instance<M, V> {
     }
 
     /// fmi2NewDiscreteStates.
-    pub fn new_discrete_states(&mut self) -> Result<EventInfo, String> {
+    pub fn new_discrete_states(&mut self) -> Result<EventInfo, CallError> {
         let info = self.with_events(|model, sink| model.event_update(sink))?;
         self.accept();
         Ok(info)
     }
 
     /// fmi2CompletedIntegratorStep: (enterEventMode, terminateSimulation).
-    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), String> {
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), CallError> {
         let enter = self.with_events(|model, sink| model.completed_integrator_step(sink))?;
         self.accept();
         Ok((enter, false))

@@ -30,7 +30,7 @@ pub unsafe fn fmi2NewDiscreteStates<M: ModelExchange>(
     unsafe {
         guard::<M>(c, Func::NewDiscreteStates, |i| {
             if event_info.is_null() {
-                return Err("fmi2EventInfo is NULL".into());
+                return Err(CallError::Argument("fmi2EventInfo is NULL".into()));
             }
             let e = i.new_discrete_states()?;
             write_out(event_info, e.into(), "fmi2EventInfo")?;
