@@ -195,16 +195,19 @@ fn snapshot() -> Vec<u8> {
     out
 }
 
+/// What `git args` prints in the project's root, trimmed; None if it fails.
+fn git(args: &[&str]) -> Option<String> {
+    Command::new("git")
+        .args(args)
+        .current_dir(root())
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+}
+
 /// The commit the tree is at, with "+" if the mutated sources or tests differ from it.
 fn measured_at() -> String {
-    let git = |args: &[&str]| {
-        Command::new("git")
-            .args(args)
-            .current_dir(root())
-            .output()
-            .ok()
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
     let head = git(&["rev-parse", "--short=7", "HEAD"]).unwrap_or_default();
     let mut diff = vec!["status", "--porcelain", "--"];
     diff.extend(MUTATED.map(|(_, dir)| dir));
@@ -320,15 +323,6 @@ const CI_MUTANTS: usize = 30;
 /// [`CI_MUTANTS`] mutants runs its first shard of that size (cargo-mutants' `--shard`).
 /// `cargo xtask mutants --ci` runs the same.
 pub fn ci() -> Result<(), String> {
-    let git = |args: &[&str]| {
-        Command::new("git")
-            .args(args)
-            .current_dir(root())
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-    };
     let mut log = vec!["log", "-1", "--format=%H", "--"];
     log.extend(MUTATED.map(|(_, dir)| dir));
     let last = git(&log).unwrap_or_default();
