@@ -14,9 +14,7 @@ use crate::fmi::model::{
 };
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_description::{block_vr, vr, Params, DESCRIPTION};
-use crate::physics::derivatives::{
-    partials, staged_dCDA_dparams, time_derivs, At, Known, TimeDerivs,
-};
+use crate::physics::derivatives::{partials, staged_dCDA_dparams, At, Known};
 use crate::physics::rules::{steady_factor, ParamError};
 use crate::physics::trajectory::DEFAULT_RTOL;
 use crate::physics::validity;
@@ -30,7 +28,7 @@ mod state;
 use me::Me;
 use outputs::{
     cached, calculated, finite, in_validity_range, indicators_on, is_calculated, not_finite,
-    on_stack, output, point_of, stage_output, velocity_in_range, Point, CACHED,
+    on_stack, output, point_of, stage_output, time_derivative, velocity_in_range, Point, CACHED,
 };
 
 /// The model's FMI 2.0 functions without C names, for hosts that link it in-process (tests,
@@ -556,39 +554,16 @@ impl CoSimulation for ParachuteModel {
             )));
         }
         let k = order as usize;
-        let view = pt.p.stage_view(&pt.law);
-        let TimeDerivs { V, x, F_D, CDA } = time_derivs(&view, pt.tau - pt.law.start, pt.V, pt.x)
-            .ok_or_else(|| {
-            Error::Physics(format!(
-                "d^{k}/dt^{k} is infinite at t = {} (beta < 2)",
-                pt.tau
-            ))
-        })?;
-        // while F_D rises through a new maximum, F_max follows F_D and t_O is the time;
-        // otherwise both are constant
-        let rising = |F_max: f64| pt.F_D >= F_max && F_D[1] > 0.0;
-        let follow = |rising: bool| match (rising, k) {
-            (false, _) => (0.0, 0.0),
-            (true, 1) => (F_D[1], 1.0),
-            (true, _) => (F_D[k], 0.0),
-        };
-        let (F_max, t_O) = follow(rising(pt.F_max));
-        if let Some((j, peak)) = stage_output(r) {
-            let now = j + 1 == pt.stage && rising(pt.stage_peaks[j].0);
-            let (F_max_j, t_O_j) = follow(now);
-            return Ok(if peak { F_max_j } else { t_O_j });
+        let d = time_derivative(&pt, r, k);
+        if d.is_finite() {
+            return Ok(d);
         }
-        Ok(match r {
-            vr::V => V[k],
-            vr::x => x[k],
-            vr::F_D => F_D[k],
-            vr::a => -F_D[k] / pt.p.m,
-            vr::CDA => CDA[k],
-            vr::F_max => F_max,
-            vr::a_max_g => F_max / (pt.p.m * pt.p.g),
-            vr::t_O => t_O,
-            _ => 0.0, // t_steady, x_steady: piecewise constant
-        })
+        let name = (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |v| v.name);
+        Err(Error::Physics(format!(
+            "d^{k}({name})/dt^{k} is not finite at t = {} s since line stretch: the stage's \
+             drag area grows as r^beta with beta = {} < 2 from its start",
+            pt.tau, pt.law.beta
+        )))
     }
 }
 

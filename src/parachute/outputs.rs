@@ -4,7 +4,7 @@
 use crate::fmi::model::Error;
 use crate::fmi::vars::VarType;
 use crate::parachute_description::{block_vr, vr};
-use crate::physics::derivatives::shock_indicator;
+use crate::physics::derivatives::{shock_indicator, time_derivs, TimeDerivs};
 use crate::physics::reefing::StageLaw;
 use crate::physics::{validity, Parachute, Sample, Trajectory};
 
@@ -240,4 +240,37 @@ pub(super) fn velocity_in_range(p: &Parachute, V: f64) -> bool {
     let F = p.F_D(p.CDA0, V);
     let a = p.accel_of(F);
     [F, a, p.a_max_g(F), V * a].iter().all(|v| v.is_finite())
+}
+
+/// d^k/dt^k (k = 1 or 2) of output `r` at the point `pt`, along the solution (Eq. 5 and Eq.
+/// 3 differentiated); infinite (or not a number) where (CDA)(t)'s derivative is, at the start
+/// of a stage with beta < 2.
+pub(super) fn time_derivative(pt: &Point, r: u32, k: usize) -> f64 {
+    let view = pt.p.stage_view(&pt.law);
+    let TimeDerivs { V, x, F_D, CDA } = time_derivs(&view, pt.tau - pt.law.start, pt.V, pt.x);
+    // while F_D rises through a new maximum, F_max follows F_D and t_O is the time;
+    // otherwise both are constant
+    let rising = |F_max: f64| pt.F_D >= F_max && F_D[1] > 0.0;
+    let follow = |rising: bool| match (rising, k) {
+        (false, _) => (0.0, 0.0),
+        (true, 1) => (F_D[1], 1.0),
+        (true, _) => (F_D[k], 0.0),
+    };
+    let (F_max, t_O) = follow(rising(pt.F_max));
+    if let Some((j, peak)) = stage_output(r) {
+        let now = j + 1 == pt.stage && rising(pt.stage_peaks[j].0);
+        let (F_max_j, t_O_j) = follow(now);
+        return if peak { F_max_j } else { t_O_j };
+    }
+    match r {
+        vr::V => V[k],
+        vr::x => x[k],
+        vr::F_D => F_D[k],
+        vr::a => -F_D[k] / pt.p.m,
+        vr::CDA => CDA[k],
+        vr::F_max => F_max,
+        vr::a_max_g => F_max / (pt.p.m * pt.p.g),
+        vr::t_O => t_O,
+        _ => 0.0, // t_steady, x_steady: piecewise constant
+    }
 }

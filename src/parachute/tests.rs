@@ -750,3 +750,35 @@ fn a_velocity_whose_drag_force_overflows_is_refused_where_it_is_set_and_in_a_sta
     let rule = "a velocity V beyond the model's range";
     assert_eq!(e, ReadError::Inconsistent(rule.into()));
 }
+
+/// With 1 < beta < 2 the second time derivative of (CDA)(t) is infinite where a stage starts
+/// (r^(beta - 2) at r = 0) and every first derivative is finite: at line stretch and at a
+/// cut, order 1 answers (dV/dt = g - F_D/m, dCDA/dt = 0 from zero drag area at line
+/// stretch) and only the infinite second derivatives are refused, naming the output.
+#[test]
+fn only_an_infinite_output_derivative_is_refused() {
+    let mut m = ParachuteModel::new();
+    m.set_boolean(vr::use_beta, true).unwrap();
+    set_param(&mut m, vr::beta_user, 1.5);
+    m.set_integer(vr::reef_stages, 1).unwrap();
+    set_param(&mut m, vr::reef_time_1, 0.5);
+    m.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+        .unwrap();
+    let g = m.get_real(vr::g).unwrap();
+    assert_eq!(m.output_derivative(vr::V, 1), Ok(g));
+    assert_eq!(m.output_derivative(vr::CDA, 1), Ok(0.0));
+    assert_eq!(m.output_derivative(vr::F_D, 1), Ok(0.0));
+    assert_eq!(m.output_derivative(vr::x, 2), Ok(g), "d²x/dt² = dV/dt");
+    for r in [vr::CDA, vr::F_D] {
+        let e = m.output_derivative(r, 2).unwrap_err().to_string();
+        assert!(e.contains("is not finite"), "{e}");
+    }
+    // at the cut, stage 2 starts filling from the area stage 1 reached
+    m.do_step(0.5, &mut |_, _| {}).unwrap();
+    assert_eq!(m.get_integer(vr::stage), Ok(2));
+    for r in [vr::V, vr::CDA, vr::F_D, vr::F_max_2] {
+        let d = m.output_derivative(r, 1).unwrap();
+        assert!(d.is_finite(), "{r}: {d}");
+    }
+    assert!(m.output_derivative(vr::CDA, 2).is_err());
+}

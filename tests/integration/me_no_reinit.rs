@@ -355,7 +355,7 @@ fn extrema_while_filling(tr: &Trajectory) -> usize {
         .map(|k| {
             let t = tr.p.t_f * k as f64 / n as f64;
             let s = tr.sample(t, &mut c);
-            let d = time_derivs(&tr.p, t, s.V, s.x).unwrap();
+            let d = time_derivs(&tr.p, t, s.V, s.x);
             d.F_D[1] > 0.0
         })
         .collect();
@@ -437,7 +437,7 @@ fn staged_extrema(tr: &Trajectory) -> usize {
             .map(|k| {
                 let tau = end * k as f64 / n as f64;
                 let s = tr.sample(law.start + tau, &mut 0);
-                time_derivs(&view, tau, s.V, s.x).unwrap().F_D[1] > 0.0
+                time_derivs(&view, tau, s.V, s.x).F_D[1] > 0.0
             })
             .collect();
         count += signs.windows(2).filter(|w| w[0] != w[1]).count();

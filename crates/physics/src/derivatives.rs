@@ -8,12 +8,12 @@ use super::filling::{ratio_pow, Side};
 use super::params::Parachute;
 use super::reefing::StageLaw;
 
-/// d^k(CDA)/dt^k for k = 0, 1, 2 at `t` \[s\] since line stretch (right-hand limits), or `None`
-/// where a derivative is infinite (t = 0 with beta < 2, beta ≠ 1).
+/// d^k(CDA)/dt^k for k = 0, 1, 2 at `t` \[s\] since line stretch (right-hand limits); at
+/// t = 0 the second is infinite for beta < 2 (beta ≠ 1), and the first too for beta < 1.
 #[allow(non_snake_case)]
-pub fn CDA_derivs(p: &Parachute, t: f64) -> Option<[f64; 3]> {
+pub fn CDA_derivs(p: &Parachute, t: f64) -> [f64; 3] {
     if t >= p.t_f {
-        return Some([p.CDA0, 0.0, 0.0]);
+        return [p.CDA0, 0.0, 0.0];
     }
     let t = t.max(0.0);
     let r = t / p.t_f;
@@ -25,8 +25,7 @@ pub fn CDA_derivs(p: &Parachute, t: f64) -> Option<[f64; 3]> {
     } else {
         dA * b * (b - 1.0) / (p.t_f * p.t_f) * ratio_pow(r, b - 2.0)
     };
-    let out = [p.CDA(t), d1, d2];
-    out.iter().all(|v| v.is_finite()).then_some(out)
+    [p.CDA(t), d1, d2]
 }
 
 /// The outputs and their first two time derivatives at one instant.
@@ -45,21 +44,23 @@ pub struct TimeDerivs {
 
 /// The time derivatives along the solution through (t, V, x): dV/dt = a by Eq. 5, and
 /// dF_D/dt = ½·rho·(CDA'·V² + 2·CDA·V·a), differentiated once more for the second order.
+/// Where (CDA)(t) has an infinite derivative (see [`CDA_derivs`]), so have those built on
+/// it (not a number where infinity meets 0); the others stay finite.
 #[allow(non_snake_case)]
-pub fn time_derivs(p: &Parachute, t: f64, V: f64, x: f64) -> Option<TimeDerivs> {
-    let c = CDA_derivs(p, t)?;
+pub fn time_derivs(p: &Parachute, t: f64, V: f64, x: f64) -> TimeDerivs {
+    let c = CDA_derivs(p, t);
     let q = 0.5 * p.rho;
     let F = p.F_D(c[0], V);
     let a = p.accel_of(F);
     let dF = q * (c[1] * V * V + 2.0 * c[0] * V * a);
     let da = -dF / p.m;
     let d2F = q * (c[2] * V * V + 4.0 * c[1] * V * a + 2.0 * c[0] * (a * a + V * da));
-    Some(TimeDerivs {
+    TimeDerivs {
         V: [V, a, da],
         x: [x, V, a],
         F_D: [F, dF, d2F],
         CDA: c,
-    })
+    }
 }
 
 /// Partial derivatives of (CDA)(t) at fixed t with respect to m and V0 \[m2/kg, m2/(m/s)\].
@@ -251,7 +252,7 @@ mod tests {
             });
             let t = 0.37 * p.t_f;
             let h = 1e-5 * p.t_f;
-            let c = CDA_derivs(&p, t).unwrap();
+            let c = CDA_derivs(&p, t);
             let d1 = (p.CDA(t + h) - p.CDA(t - h)) / (2.0 * h);
             let d2 = (p.CDA(t + h) - 2.0 * p.CDA(t) + p.CDA(t - h)) / (h * h);
             assert!((c[1] - d1).abs() < 1e-8 * d1.abs().max(1.0), "{beta}");
@@ -390,7 +391,7 @@ mod tests {
             let tr = Trajectory::new(p, DEFAULT_RTOL).unwrap();
             let d = |t: f64| {
                 let s = tr.sample(t, &mut 0);
-                time_derivs(&p, t, s.V, s.x).unwrap()
+                time_derivs(&p, t, s.V, s.x)
             };
             // |analytic second derivative - central difference of the first| of V and F_D
             let errors = |t: f64, h: f64| {
@@ -432,7 +433,7 @@ mod tests {
                 (0.7 * p.t_f, 40.0),
                 (0.7 * p.t_f, 15.0),
             ] {
-                let dF = time_derivs(&p, t, V, 0.0).unwrap().F_D[1];
+                let dF = time_derivs(&p, t, V, 0.0).F_D[1];
                 let mut z = dF / (0.5 * p.rho * p.CDA0 * p.V0 * p.V0 / p.t_f);
                 if divided {
                     z /= (t / p.t_f).powf(p.beta - 1.0);
