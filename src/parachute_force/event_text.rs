@@ -50,7 +50,7 @@ pub(super) fn log_cut(events: EventSink<'_>, t: f64, line: usize, CDA: f64, V: f
 }
 
 /// Logs the fill ends and cuts the element passed from `before` (its state at `t0`) to
-/// `after` (at `t1`).
+/// `after` (at `t1`), those before its release only.
 pub(super) fn log_stages(
     events: EventSink<'_>,
     before: &ForceElement,
@@ -62,7 +62,9 @@ pub(super) fn log_stages(
         return;
     };
     let n = after.sizing.stages.as_slice().len();
-    let passed = |t: f64| t0 < t && t <= t1;
+    // a canopy cut away neither fills nor opens a stage any more
+    let gone = after.released.unwrap_or(f64::INFINITY);
+    let passed = |t: f64| t0 < t && t <= t1 && t < gone;
     for k in before.stage..=after.stage {
         let Some(law) = after.stage_law(k) else {
             continue;

@@ -600,3 +600,42 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
         .unwrap();
     assert!(again.is_empty(), "{again:?}");
 }
+
+/// A canopy cut away while it fills logs no later fill end or cut: released at 0.6 s (set at
+/// 0.5 s, taken by the next step or event; one reefed stage, its fill end at 1.29 s and its
+/// cut at 2.25 s still ahead), the steps to 5.1 s log nothing, in Co-Simulation and in Model
+/// Exchange (which logged "reefed stage 1 filled"), while the canopy is released (phase 4,
+/// no drag area).
+#[test]
+fn a_released_canopy_logs_no_later_fill_end_or_cut() {
+    use crate::fmi::model::{CoSimulation, Interface, Model, ModelExchange};
+    use crate::parachute_force_description::vr;
+    for kind in [Interface::CoSimulation, Interface::ModelExchange] {
+        let mut m = super::ParachuteForceModel::new();
+        m.set_integer(vr::reef_stages, 1).unwrap();
+        m.exit_initialization_mode(kind, &mut |_, _| {}).unwrap();
+        let mut seen = Vec::new();
+        let to = |m: &mut super::ParachuteForceModel, t: f64, seen: &mut Vec<String>| {
+            let mut log = |_, a: std::fmt::Arguments<'_>| seen.push(a.to_string());
+            if kind == Interface::CoSimulation {
+                m.do_step(t, &mut log).unwrap();
+            } else {
+                m.set_time(t).unwrap();
+                m.event_update(&mut log).unwrap();
+            }
+        };
+        to(&mut m, 0.25, &mut seen);
+        to(&mut m, 0.5, &mut seen);
+        let t_f = m.get_real(vr::t_f).unwrap();
+        assert!(t_f > 0.5, "stage 1 still fills at the release: t_f = {t_f}");
+        m.set_boolean(vr::release, true).unwrap();
+        to(&mut m, 0.6, &mut seen);
+        let before = seen.len();
+        for k in 1..=45 {
+            to(&mut m, 0.5 + k as f64 * 0.1, &mut seen);
+        }
+        assert_eq!(seen[before..], [] as [String; 0], "{kind:?}: {seen:?}");
+        assert_eq!(m.get_integer(vr::phase), Ok(4), "{kind:?}");
+        assert_eq!(m.get_real(vr::CDA), Ok(0.0), "{kind:?}");
+    }
+}
