@@ -162,21 +162,14 @@ impl Me {
     /// next stage's start), and the steady instant.
     pub(super) fn event_update(&mut self, start_time: f64, events: EventSink<'_>) -> EventInfo {
         let p = self.p;
-        let at_t_f =
-            !self.t_f_done && self.law.fills() && self.t >= start_time + self.law.fill_end();
-        if at_t_f {
-            // from here on the indicator keeps the sign the importer last saw (a host that
-            // does not re-evaluate the indicators after a time event sees no crossing); F_D
-            // can peak here only as the kink of the filled stage, which CS does not report
-            // as a peak either
-            self.z_shock_after = sign(self.indicators(start_time)[0]);
-            self.t_f_done = true;
-            self.rising = false;
-            let n = p.stages.as_slice().len();
-            event_text::fill_end(events, self.stage + 1, n, self.law.fill_end());
-        }
-        if self.t >= start_time + self.law.end {
-            self.next_stage(start_time, events);
+        // every time event due now, in order: a stage may fill at its own cut
+        let mut at_t_f = false;
+        loop {
+            let before = (self.stage, self.t_f_done);
+            at_t_f |= self.time_events(start_time, events);
+            if (self.stage, self.t_f_done) == before {
+                break;
+            }
         }
         let at_t_f = at_t_f && self.full();
         if self.full() && !self.steady && p.is_steady(self.y[0]) {
@@ -193,6 +186,28 @@ impl Me {
             next_event_time: next.is_finite().then_some(start_time + next),
             ..EventInfo::default()
         }
+    }
+
+    /// The stage's fill end and its cut, where due at the current point; whether the fill end
+    /// was.
+    fn time_events(&mut self, start_time: f64, events: EventSink<'_>) -> bool {
+        let at_t_f =
+            !self.t_f_done && self.law.fills() && self.t >= start_time + self.law.fill_end();
+        if at_t_f {
+            // from here on the indicator keeps the sign the importer last saw (a host that
+            // does not re-evaluate the indicators after a time event sees no crossing); F_D
+            // can peak here only as the kink of the filled stage, which CS does not report
+            // as a peak either
+            self.z_shock_after = sign(self.indicators(start_time)[0]);
+            self.t_f_done = true;
+            self.rising = false;
+            let n = self.p.stages.as_slice().len();
+            event_text::fill_end(events, self.stage + 1, n, self.law.fill_end());
+        }
+        if self.t >= start_time + self.law.end {
+            self.next_stage(start_time, events);
+        }
+        at_t_f
     }
 
     /// The cut at the end of the stage: the next starts from the drag area reached and the

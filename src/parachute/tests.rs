@@ -782,3 +782,36 @@ fn only_an_infinite_output_derivative_is_refused() {
     }
     assert!(m.output_derivative(vr::CDA, 2).is_err());
 }
+
+/// An event update handles every time event due at its instant: with reef_n_2 = 1e-300 the
+/// second stage fills at its own cut (t = 2 s), and the one update there takes the cut and
+/// that fill end, so that the next event time it announces is after the current time (a
+/// host that stops the event iteration when newDiscreteStatesNeeded is false, as fmpy does,
+/// would otherwise integrate from t to t).
+#[test]
+fn an_event_update_takes_every_time_event_due_at_its_instant() {
+    let mut m = ParachuteModel::new();
+    m.set_integer(vr::reef_stages, 2).unwrap();
+    set_param(&mut m, vr::reef_n_2, 1e-300);
+    m.exit_initialization_mode(Interface::ModelExchange, &mut |_, _| {})
+        .unwrap();
+    let mut t = 0.0;
+    let mut updates = 0;
+    while let Some(next) = m.event_update(&mut |_, _| {}).unwrap().next_event_time {
+        assert!(next > t, "announced {next} at t = {t}");
+        assert!(
+            !m.event_update(&mut |_, _| {})
+                .unwrap()
+                .new_discrete_states_needed
+        );
+        t = next;
+        m.set_time(t).unwrap();
+        updates += 1;
+        assert!(updates < 10, "the stages' events end");
+    }
+    assert_eq!(
+        m.get_integer(vr::stage),
+        Ok(3),
+        "the full canopy, after both cuts"
+    );
+}
