@@ -80,10 +80,10 @@
     <ScalarVariable name="g" causality="parameter" variability="fixed" initial="exact" description="Gravity acceleration g (> 0)">
       <Real unit="m/s2" start="9.81" min="1e-3" max="1e3"/>
     </ScalarVariable>
-    <ScalarVariable name="SF" causality="parameter" variability="fixed" initial="exact" description="Steady factor SF (> 1): the descent is steady from the first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1">
+    <ScalarVariable name="SF" causality="parameter" variability="fixed" initial="exact" description="Steady factor SF (> 1): the descent is steady from the first t at or after the full canopy has filled (the last stage's fill end; t_f without reefing) with |V/V_t - 1| &lt;= SF - 1">
       <Real unit="1" start="1.01" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="t_f" causality="calculatedParameter" variability="fixed" initial="calculated" description="Filling time t_f = n*D0/V0 (Eq. 2)">
+    <ScalarVariable name="t_f" causality="calculatedParameter" variability="fixed" initial="calculated" description="Filling time of the first stage t_f = n*D0/V0 (Eq. 2; with reefing, n is reef_n_1 when given), as in ParachuteForce">
       <Real unit="s"/>
     </ScalarVariable>
     <ScalarVariable name="V_t" causality="calculatedParameter" variability="fixed" initial="calculated" description="Terminal velocity with the full drag area, sqrt(2*m*g/(rho*(CDA)0))">
@@ -119,7 +119,7 @@
     <ScalarVariable name="steady" causality="output" variability="discrete" initial="calculated" description="true from the steady instant t_steady on">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="t_steady" causality="output" variability="discrete" initial="calculated" description="Steady instant since line stretch (first t &gt;= t_f with |V/V_t - 1| &lt;= SF - 1), exact; 0 until reached">
+    <ScalarVariable name="t_steady" causality="output" variability="discrete" initial="calculated" description="Steady instant since line stretch (the first t at or after the full canopy has filled with |V/V_t - 1| &lt;= SF - 1), exact; 0 until reached">
       <Real unit="s"/>
     </ScalarVariable>
     <ScalarVariable name="x_steady" causality="output" variability="discrete" initial="calculated" description="Steady distance: x at t_steady (the paper's 'steady distance'); 0 until reached">

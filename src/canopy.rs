@@ -91,3 +91,43 @@ pub fn checked_integer(canopies: &[CanopyVrs], r: u32, v: i32) -> Result<i32, Er
         Ok(v)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::fmi::model::{CoSimulation, Interface, Model};
+    use crate::parachute::ParachuteModel;
+    use crate::parachute_force::ParachuteForceModel;
+
+    /// Sets the same canopy on any model through its canopy block's value references.
+    fn reefed<M: Model>(m: &mut M, c: &crate::blocks::CanopyVrs, reef_n_1: f64) {
+        m.set_integer(c.canopy, 5).unwrap();
+        m.set_integer(c.reef_stages, 1).unwrap();
+        m.set_real(c.reef_n_1, reef_n_1).unwrap();
+    }
+
+    /// t_f is the first stage's fill time in both models: Eq. 2 with reef_n_1 when a reefed
+    /// design gives one, and with the canopy's n otherwise; the same design (100 kg sized at
+    /// 1.2 kg/m3 for 10 m/s, line stretch at 100 m/s) gives the same t_f in each.
+    #[test]
+    fn t_f_is_the_first_stages_fill_time_in_both_models() {
+        use crate::parachute_description::{block_vr as p_vr, vr as p};
+        use crate::parachute_force_description::{block_vr as f_vr, vr as f};
+        for reef_n_1 in [0.0, 3.0] {
+            let mut a = ParachuteModel::new();
+            reefed(&mut a, &p_vr::canopy, reef_n_1);
+            a.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+                .unwrap();
+            let mut b = ParachuteForceModel::new();
+            reefed(&mut b, &f_vr::canopy, reef_n_1);
+            b.set_real(f::v_z, 100.0).unwrap();
+            b.exit_initialization_mode(Interface::CoSimulation, &mut |_, _| {})
+                .unwrap();
+            b.do_step(1e-3, &mut |_, _| {}).unwrap();
+            let (D0, n) = (a.get_real(p::D0).unwrap(), a.get_real(p::n).unwrap());
+            let n_1 = if reef_n_1 > 0.0 { reef_n_1 } else { n };
+            let t_f = a.get_real(p::t_f).unwrap();
+            assert_eq!(t_f, n_1 * D0 / 100.0, "reef_n_1 = {reef_n_1}");
+            assert_eq!(b.get_real(f::t_f).unwrap(), t_f, "reef_n_1 = {reef_n_1}");
+        }
+    }
+}

@@ -138,7 +138,8 @@ pub(super) fn calculated(p: &Parachute) -> [(u32, f64); 8] {
         (vr::n, p.n),
         (vr::beta, p.beta),
         (vr::CDA0, p.CDA0),
-        (vr::t_f, p.t_f),
+        // the first stage's, as ParachuteForce's t_f (reef_n_1 when the design gives one)
+        (vr::t_f, p.first_stage().t_f),
         (vr::V_t, p.V_t),
         (vr::R_m, p.R_m),
     ]
