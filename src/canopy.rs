@@ -3,9 +3,10 @@
 
 use crate::blocks::{Canopy, CanopyVrs};
 use crate::fmi::model::Error;
+use crate::fmi::vars::{VarInfo, VarType};
 use crate::physics::params::CanopyChoice;
 use crate::physics::reefing::Reefing;
-use crate::physics::rules::{non_negative, positive, ParamError};
+use crate::physics::rules::{fraction, non_negative, positive, zero_or_at_least, ParamError};
 use crate::physics::Canopy as Table1;
 
 impl Canopy {
@@ -47,36 +48,53 @@ impl CanopyVrs {
             .or_else(|| at(T).map(|k| (k, false)))
     }
 
-    /// Whether the block's Real `r` may be 0: (CDA)_i (none, as in the paper), and each
-    /// reefed stage's n and beta (0 stands for the canopy's own).
-    fn zero_allowed(&self, r: u32) -> bool {
-        [
-            self.CDA_i,
-            self.reef_n_1,
-            self.reef_n_2,
-            self.reef_n_3,
-            self.reef_beta_1,
-            self.reef_beta_2,
-            self.reef_beta_3,
-        ]
-        .contains(&r)
+    /// The block's rule for its Real `r`, beyond the XML's range, if it has one of its own:
+    /// (CDA)_i may be 0; a reefed stage's n or beta is 0 (the canopy's own) or at least the
+    /// least n_user or beta_user the XML allows (so that no stage fills in a time that
+    /// underflows); a reefed stage's area ratio is below 1.
+    fn rule(
+        &self,
+        r: u32,
+        name: &'static str,
+        v: f64,
+        lookup: Lookup,
+    ) -> Option<Result<f64, ParamError>> {
+        let least = |of: u32| lookup(VarType::Real, of).map_or(0.0, |x| x.min);
+        let n = [self.reef_n_1, self.reef_n_2, self.reef_n_3];
+        let beta = [self.reef_beta_1, self.reef_beta_2, self.reef_beta_3];
+        let ratio = [self.reef_ratio_1, self.reef_ratio_2, self.reef_ratio_3];
+        Some(if r == self.CDA_i {
+            non_negative(name, v)
+        } else if n.contains(&r) {
+            zero_or_at_least(name, v, "the canopy's n", least(self.n_user))
+        } else if beta.contains(&r) {
+            zero_or_at_least(name, v, "the canopy's beta", least(self.beta_user))
+        } else if ratio.contains(&r) {
+            fraction(name, v)
+        } else {
+            return None;
+        })
     }
 }
 
-/// The rule for the value `v` of a Real parameter `r` (named `name` in messages) of a model
-/// with the canopy blocks `canopies`, beyond its XML range: >= 0 where a canopy allows 0,
-/// > 0 for every other (the models' own Reals with a rule of their own match them first).
+/// The value-reference lookup of a model's description (`Description::lookup`).
+pub type Lookup = fn(VarType, u32) -> Option<&'static VarInfo>;
+
+/// The rule for the value `v` of a Real parameter `r` of a model with the canopy blocks
+/// `canopies` (`lookup` its description's), beyond its XML range: a canopy's own rule
+/// where it has one (see [`CanopyVrs`]), > 0 for every other (the models' own Reals with a
+/// rule of their own match them first). Messages name the variable.
 pub fn checked_real(
     canopies: &[CanopyVrs],
+    lookup: Lookup,
     r: u32,
-    name: &'static str,
     v: f64,
 ) -> Result<f64, ParamError> {
-    if canopies.iter().any(|c| c.zero_allowed(r)) {
-        non_negative(name, v)
-    } else {
-        positive(name, v)
-    }
+    let name = lookup(VarType::Real, r).map_or("?", |x| x.name);
+    canopies
+        .iter()
+        .find_map(|c| c.rule(r, name, v, lookup))
+        .unwrap_or_else(|| positive(name, v))
 }
 
 /// The rule for the value `v` of an Integer parameter `r` of a model with the canopy blocks
@@ -129,5 +147,63 @@ mod tests {
             assert_eq!(t_f, n_1 * D0 / 100.0, "reef_n_1 = {reef_n_1}");
             assert_eq!(b.get_real(f::t_f).unwrap(), t_f, "reef_n_1 = {reef_n_1}");
         }
+    }
+
+    /// The extremes the layer and the models once treated two ways are refused where they
+    /// are set, the same in both models, naming the parameter: a cut or an area ratio below
+    /// the declared minimum, an area ratio of 1, a reefed stage's n or beta between 0 and
+    /// the least n_user or beta_user; 0 for n and beta (the canopy's) and the least values
+    /// are accepted and run.
+    #[test]
+    fn a_stages_extremes_are_refused_where_they_are_set_in_both_models() {
+        fn check<M: CoSimulation>(c: &crate::blocks::CanopyVrs, g: u32) {
+            use crate::fmi2::instance::Instance;
+            let fresh =
+                || Instance::<M>::new(Interface::CoSimulation, Box::new(|_, _, _| {}), false);
+            let named = |r: u32| {
+                (M::DESCRIPTION.lookup)(crate::fmi::vars::VarType::Real, r)
+                    .unwrap()
+                    .name
+            };
+            for (r, v) in [
+                (c.reef_time_1, 5e-324),
+                (c.reef_ratio_1, 1e-308),
+                (c.reef_ratio_2, 1.0),
+                (c.reef_n_1, 5e-324),
+                (c.reef_n_3, 1e-3),
+                (c.reef_beta_1, 1e-3),
+            ] {
+                let e = fresh().set_real(&[r], &[v]).unwrap_err().to_string();
+                assert!(e.contains(named(r)), "{}: {e}", named(r));
+            }
+            let mut i = fresh();
+            i.set_integer(&[c.reef_stages], &[2]).unwrap();
+            let least = |of: u32| {
+                (M::DESCRIPTION.lookup)(crate::fmi::vars::VarType::Real, of)
+                    .unwrap()
+                    .min
+            };
+            let lows = [
+                (c.reef_time_1, least(c.reef_time_1)),
+                (c.reef_ratio_1, least(c.reef_ratio_1)),
+                (c.reef_n_1, least(c.n_user)),
+                (c.reef_beta_1, least(c.beta_user)),
+                (c.reef_n_2, 0.0),
+            ];
+            for (r, v) in lows {
+                i.set_real(&[r], &[v]).unwrap();
+            }
+            i.setup_experiment(None, 0.0, None).unwrap();
+            i.enter_initialization_mode().unwrap();
+            i.exit_initialization_mode().unwrap();
+            i.do_step(0.0, 0.5).unwrap();
+            let mut out = [0.0];
+            i.get_real(&[g], &mut out).unwrap();
+            assert!(out[0].is_finite());
+        }
+        use crate::parachute_description::{block_vr as p_vr, vr as p};
+        use crate::parachute_force_description::{block_vr as f_vr, vr as f};
+        check::<ParachuteModel>(&p_vr::canopy, p::F_max_1);
+        check::<ParachuteForceModel>(&f_vr::canopy, f::F_max_1);
     }
 }

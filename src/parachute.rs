@@ -228,10 +228,7 @@ impl ParachuteModel {
 fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
     match r {
         vr::SF => steady_factor(v),
-        _ => {
-            let name = (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name);
-            canopy::checked_real(&[block_vr::canopy], r, name, v)
-        }
+        _ => canopy::checked_real(&[block_vr::canopy], DESCRIPTION.lookup, r, v),
     }
 }
 

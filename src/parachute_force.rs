@@ -221,8 +221,7 @@ impl ParachuteForceModel {
 /// The physics' rule for the value of Real parameter `r` (the layer has checked the XML's
 /// range, which cannot say "> 0").
 fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
-    let name = (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name);
-    canopy::checked_real(&[block_vr::canopy], r, name, v)
+    canopy::checked_real(&[block_vr::canopy], DESCRIPTION.lookup, r, v)
 }
 
 impl Model for ParachuteForceModel {

@@ -88,39 +88,39 @@
       <Integer start="0" min="0" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="reef_ratio_1" causality="parameter" variability="fixed" initial="exact" description="Drag area of reefed stage 1 over the full one, (CDA)/(CDA)0, strictly between 0 and 1; used when $reef_stages &gt;= 1">
-      <Real unit="1" start="0.1" min="0" max="1"/>
+      <Real unit="1" start="0.1" min="1e-6" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="reef_ratio_2" causality="parameter" variability="fixed" initial="exact" description="Drag area of reefed stage 2 over the full one, (CDA)/(CDA)0, strictly between 0 and 1 and above $reef_ratio_1; used when $reef_stages &gt;= 2">
-      <Real unit="1" start="0.3" min="0" max="1"/>
+      <Real unit="1" start="0.3" min="1e-6" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="reef_ratio_3" causality="parameter" variability="fixed" initial="exact" description="Drag area of reefed stage 3 over the full one, (CDA)/(CDA)0, strictly between 0 and 1 and above $reef_ratio_2; used when $reef_stages &gt;= 3">
-      <Real unit="1" start="0.6" min="0" max="1"/>
+      <Real unit="1" start="0.6" min="1e-6" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="reef_time_1" causality="parameter" variability="fixed" initial="exact" description="Cut of reefing line 1, after line stretch (&gt; 0): stage 2 starts then, from the drag area reached and with the airspeed then; used when $reef_stages &gt;= 1">
-      <Real unit="s" start="2" min="0" max="1e5"/>
+      <Real unit="s" start="2" min="1e-6" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="reef_time_2" causality="parameter" variability="fixed" initial="exact" description="Cut of reefing line 2, after line stretch (&gt; 0, and after $reef_time_1): stage 3 starts then, from the drag area reached and with the airspeed then; used when $reef_stages &gt;= 2">
-      <Real unit="s" start="4" min="0" max="1e5"/>
+      <Real unit="s" start="4" min="1e-6" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="reef_time_3" causality="parameter" variability="fixed" initial="exact" description="Cut of reefing line 3, after line stretch (&gt; 0, and after $reef_time_2): stage 4 starts then, from the drag area reached and with the airspeed then; used when $reef_stages &gt;= 3">
-      <Real unit="s" start="6" min="0" max="1e5"/>
+      <Real unit="s" start="6" min="1e-6" max="1e5"/>
     </ScalarVariable>
-    <ScalarVariable name="reef_n_1" causality="parameter" variability="fixed" initial="exact" description="Filling parameter of reefed stage 1: it fills in n*D0/V, V the airspeed at its start (Eq. 2 per stage); 0 = the canopy's n; used when $reef_stages &gt;= 1">
+    <ScalarVariable name="reef_n_1" causality="parameter" variability="fixed" initial="exact" description="Filling parameter of reefed stage 1: it fills in n*D0/V, V the airspeed at its start (Eq. 2 per stage); 0 = the canopy's n, else at least $n_user's minimum; used when $reef_stages &gt;= 1">
       <Real unit="1" start="0" min="0" max="1e3"/>
     </ScalarVariable>
-    <ScalarVariable name="reef_n_2" causality="parameter" variability="fixed" initial="exact" description="Filling parameter of reefed stage 2: it fills in n*D0/V, V the airspeed at its start (Eq. 2 per stage); 0 = the canopy's n; used when $reef_stages &gt;= 2">
+    <ScalarVariable name="reef_n_2" causality="parameter" variability="fixed" initial="exact" description="Filling parameter of reefed stage 2: it fills in n*D0/V, V the airspeed at its start (Eq. 2 per stage); 0 = the canopy's n, else at least $n_user's minimum; used when $reef_stages &gt;= 2">
       <Real unit="1" start="0" min="0" max="1e3"/>
     </ScalarVariable>
-    <ScalarVariable name="reef_n_3" causality="parameter" variability="fixed" initial="exact" description="Filling parameter of reefed stage 3: it fills in n*D0/V, V the airspeed at its start (Eq. 2 per stage); 0 = the canopy's n; used when $reef_stages &gt;= 3">
+    <ScalarVariable name="reef_n_3" causality="parameter" variability="fixed" initial="exact" description="Filling parameter of reefed stage 3: it fills in n*D0/V, V the airspeed at its start (Eq. 2 per stage); 0 = the canopy's n, else at least $n_user's minimum; used when $reef_stages &gt;= 3">
       <Real unit="1" start="0" min="0" max="1e3"/>
     </ScalarVariable>
-    <ScalarVariable name="reef_beta_1" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent of reefed stage 1 (Eq. 3 per stage); 0 = the canopy's beta; used when $reef_stages &gt;= 1">
+    <ScalarVariable name="reef_beta_1" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent of reefed stage 1 (Eq. 3 per stage); 0 = the canopy's beta, else at least $beta_user's minimum; used when $reef_stages &gt;= 1">
       <Real unit="1" start="0" min="0" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="reef_beta_2" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent of reefed stage 2 (Eq. 3 per stage); 0 = the canopy's beta; used when $reef_stages &gt;= 2">
+    <ScalarVariable name="reef_beta_2" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent of reefed stage 2 (Eq. 3 per stage); 0 = the canopy's beta, else at least $beta_user's minimum; used when $reef_stages &gt;= 2">
       <Real unit="1" start="0" min="0" max="20"/>
     </ScalarVariable>
-    <ScalarVariable name="reef_beta_3" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent of reefed stage 3 (Eq. 3 per stage); 0 = the canopy's beta; used when $reef_stages &gt;= 3">
+    <ScalarVariable name="reef_beta_3" causality="parameter" variability="fixed" initial="exact" description="Inflation exponent of reefed stage 3 (Eq. 3 per stage); 0 = the canopy's beta, else at least $beta_user's minimum; used when $reef_stages &gt;= 3">
       <Real unit="1" start="0" min="0" max="20"/>
     </ScalarVariable>
     <ScalarVariable name="stage" causality="output" variability="discrete" initial="calculated" description="Stage now filling or held: 0 before line stretch, 1 from line stretch (the first reefed stage, or the whole canopy without reefing) to $reef_stages + 1 (the full canopy); it keeps its value after a release">

@@ -783,19 +783,22 @@ fn only_an_infinite_output_derivative_is_refused() {
     assert!(m.output_derivative(vr::CDA, 2).is_err());
 }
 
-/// An event update handles every time event due at its instant: with reef_n_2 = 1e-300 the
-/// second stage fills at its own cut (t = 2 s), and the one update there takes the cut and
-/// that fill end, so that the next event time it announces is after the current time (a
-/// host that stops the event iteration when newDiscreteStatesNeeded is false, as fmpy does,
-/// would otherwise integrate from t to t).
+/// An event update handles every time event due at its instant: from a start time of 1e14 s
+/// (where one ulp is 0.016 s) the second stage's fill time, n·D0/V = 0.01·D0/V of a few
+/// milliseconds, ends at the instant of its own cut (2 s after line stretch), and the one
+/// update there takes the cut and that fill end, so that the next event time it announces
+/// is after the current time (a host that stops the event iteration when
+/// newDiscreteStatesNeeded is false, as fmpy does, would otherwise integrate from t to t).
 #[test]
 fn an_event_update_takes_every_time_event_due_at_its_instant() {
+    let start = 1e14;
     let mut m = ParachuteModel::new();
     m.set_integer(vr::reef_stages, 2).unwrap();
-    set_param(&mut m, vr::reef_n_2, 1e-300);
+    set_param(&mut m, vr::reef_n_2, 0.01);
+    m.setup_experiment(start, None).unwrap();
     m.exit_initialization_mode(Interface::ModelExchange, &mut |_, _| {})
         .unwrap();
-    let mut t = 0.0;
+    let mut t = start;
     let mut updates = 0;
     while let Some(next) = m.event_update(&mut |_, _| {}).unwrap().next_event_time {
         assert!(next > t, "announced {next} at t = {t}");

@@ -99,11 +99,10 @@ fn bad_parameter_values_are_errors() {
 /// first stage smaller than the drag area at line stretch.
 #[test]
 fn bad_reefing_is_refused_at_initialization() {
-    let cases: [(&str, &[(&str, f64)]); 5] = [
+    let cases: [(&str, &[(&str, f64)]); 4] = [
         ("reef_stages", &[]),
         ("reef_ratio_2", &[("reef_ratio_2", 0.05)]),
         ("reef_time_3", &[("reef_time_3", 4.0)]),
-        ("reef_ratio_1", &[("reef_ratio_1", 1.0)]),
         ("reef_ratio_1", &[("CDA_i", 10.0), ("reef_ratio_1", 1e-3)]),
     ];
     let reefed = Subject::all().into_iter();
@@ -122,6 +121,29 @@ fn bad_reefing_is_refused_at_initialization() {
                 f.set_real(s.vr(name), v);
             }
             initialize_refused(&s, &f, named);
+            recovers(&s, &mut f, false);
+        }
+    }
+}
+
+/// A reefed stage's values that no run can take are refused where they are set, through the
+/// C ABI, naming the parameter (its XML range, and the canopy block's rules beyond it), in
+/// every model with a canopy; the instance recovers.
+#[test]
+fn a_stages_extremes_are_refused_where_they_are_set() {
+    let cases = [
+        ("reef_time_1", 5e-324),
+        ("reef_ratio_1", 1e-308),
+        ("reef_ratio_1", 1.0),
+        ("reef_n_1", 5e-324),
+        ("reef_beta_2", 1e-3),
+    ];
+    let reefed = Subject::all().into_iter();
+    for s in reefed.filter(|s| s.description.variables.iter().any(|v| v.name == "reef_n_1")) {
+        for (name, v) in cases {
+            let mut f = s.instance(false);
+            let what = format!("{}: {name} = {v:e}", s.name);
+            refused(Call::SetReal(s.vr(name), v).run(&s, f.c), name, &what);
             recovers(&s, &mut f, false);
         }
     }

@@ -220,30 +220,29 @@ fn measured_at() -> String {
     }
 }
 
-/// One module's row: caught, equivalent, timed out, unviable (a missed mutant that is not
-/// equivalent fails the run, so no row has one).
+/// One module's row: caught, missed (not shown equivalent), equivalent, timed out, unviable.
 #[derive(Default)]
 struct Row {
-    counts: [usize; 4],
+    counts: [usize; 5],
 }
 
 impl Row {
     fn line(&self, module: &str, at: &str) -> String {
-        let [c, eq, t, u] = self.counts;
+        let [c, m, eq, t, u] = self.counts;
         // a module whose every mutant is equivalent or unviable has no score to give
-        let score = match c + t {
+        let score = match c + m + t {
             0 => "–".to_string(),
-            _ => "100.0 %".to_string(),
+            n => format!("{:.1} %", 100.0 * (c + t) as f64 / n as f64),
         };
         format!(
-            "| {module} | {at} | {} | {c} | {eq} | {t} | {u} | {score} |",
-            c + eq + t + u
+            "| {module} | {at} | {} | {c} | {m} | {eq} | {t} | {u} | {score} |",
+            c + m + eq + t + u
         )
     }
 }
 
 /// The table's head in docs/testing.md.
-const TABLE_HEAD: &str = "| module | measured at | mutants | caught | equivalent | timed out | unviable | score |\n|---|---|---:|---:|---:|---:|---:|---:|";
+const TABLE_HEAD: &str = "| module | measured at | mutants | caught | missed | equivalent | timed out | unviable | score |\n|---|---|---:|---:|---:|---:|---:|---:|---:|";
 
 /// docs/testing.md's rows of the modules the last run tested replaced by its outcomes (the
 /// others kept as they are), and the surviving mutants from docs/mutants-equivalent.txt.
@@ -256,13 +255,18 @@ fn write_doc() -> Result<(), String> {
         .filter_map(|l| Some((l[2..].split(" |").next()?.to_string(), l.to_string())))
         .collect();
     let mut fresh: BTreeMap<String, Row> = BTreeMap::new();
-    // a missed mutant here is an equivalent one (an unexplained one fails the run first)
+    let bad = unexplained();
     for (k, kind) in ["caught", "missed", "timeout", "unviable"]
         .iter()
         .enumerate()
     {
         for l in listed(kind) {
-            fresh.entry(module(&l)).or_default().counts[k] += 1;
+            let slot = match k {
+                1 if !bad.contains(&key(&l)) => 2,
+                1 => 1,
+                _ => k + 1,
+            };
+            fresh.entry(module(&l)).or_default().counts[slot] += 1;
         }
     }
     let at = measured_at();
@@ -271,9 +275,14 @@ fn write_doc() -> Result<(), String> {
     }
     let mut md = String::from(include_str!("mutants.md"));
     let table: Vec<&str> = rows.values().map(String::as_str).collect();
-    let survivors: String = equivalents()
+    let survivors: String = bad
         .iter()
-        .map(|(m, why)| format!("- `{m}`: {why}\n"))
+        .map(|m| format!("- `{m}`: **not killed, not shown equivalent**\n"))
+        .chain(
+            equivalents()
+                .iter()
+                .map(|(m, why)| format!("- `{m}`: {why}\n")),
+        )
         .collect();
     md = md
         .replace("{table}", &format!("{TABLE_HEAD}\n{}", table.join("\n")))
@@ -375,17 +384,19 @@ pub fn run(args: &[String]) -> Result<(), String> {
         listed("timeout").len(),
         listed("unviable").len()
     );
-    if !bad.is_empty() {
-        return Err(format!(
+    // a run over whole modules records its rows, survivors too, before its verdict; the
+    // mutants of a change (--in-diff, CI's) give the verdict only
+    if !args.iter().any(|a| a == "--in-diff") {
+        write_doc()?;
+    }
+    if bad.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
             "mutants that the suite misses and docs/mutants-equivalent.txt does not explain:\n{}",
             bad.join("\n")
-        ));
+        ))
     }
-    if args.iter().any(|a| a == "--in-diff") {
-        // the mutants of a change, not whole modules: a verdict, no rows
-        return Ok(());
-    }
-    write_doc()
 }
 
 #[cfg(test)]

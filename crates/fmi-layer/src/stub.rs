@@ -297,4 +297,20 @@ mod tests {
             me3::fmi3FreeInstance(c);
         }
     }
+
+    /// A model that keeps no values ready (the trait's default `cached_reals`) answers
+    /// fmi2GetReal through its variable table: the stub has no Real, so any value
+    /// reference is refused, however many are asked for.
+    #[test]
+    fn a_model_without_cached_values_answers_get_real_by_its_table() {
+        use crate::fmi::model::{Interface, Model};
+        use crate::fmi2::instance::Instance;
+        let mut i =
+            Instance::<super::CsStub>::new(Interface::CoSimulation, Box::new(|_, _, _| {}), false);
+        assert!(!i.model_mut().cached_reals(&[1], &mut [0.0]));
+        for vrs in [&[1][..], &[0, 7]] {
+            let mut out = vec![0.0; vrs.len()];
+            assert!(i.get_real(vrs, &mut out).is_err(), "{vrs:?}");
+        }
+    }
 }

@@ -20,6 +20,13 @@ pub enum ParamError {
     ReefStages(i32),
     /// A value that must lie in (0, 1) does not.
     NotAFraction(&'static str, f64),
+    /// A value that must be 0 (the default it stands for) or at least `min` is not.
+    ZeroOrAtLeast {
+        name: &'static str,
+        v: f64,
+        default: &'static str,
+        min: f64,
+    },
     /// A stage's value does not exceed the one of the stage before.
     NotIncreasing {
         name: &'static str,
@@ -49,6 +56,12 @@ impl fmt::Display for ParamError {
             ParamError::ReefStages(k) => {
                 write!(f, "reef_stages = {k} must be 0, 1, 2 or 3")
             }
+            ParamError::ZeroOrAtLeast {
+                name,
+                v,
+                default,
+                min,
+            } => write!(f, "{name} = {v:e} must be 0 ({default}) or at least {min}"),
             ParamError::NotAFraction(name, v) => {
                 write!(f, "{name} = {v} must lie strictly between 0 and 1")
             }
@@ -84,6 +97,34 @@ pub fn non_negative(name: &'static str, v: f64) -> Result<f64, ParamError> {
         Ok(v)
     } else {
         Err(ParamError::Negative(name, v))
+    }
+}
+
+/// Checks that `v` is 0 (standing for `default`) or finite and at least `min`.
+pub fn zero_or_at_least(
+    name: &'static str,
+    v: f64,
+    default: &'static str,
+    min: f64,
+) -> Result<f64, ParamError> {
+    if v == 0.0 || (v.is_finite() && v >= min) {
+        Ok(v)
+    } else {
+        Err(ParamError::ZeroOrAtLeast {
+            name,
+            v,
+            default,
+            min,
+        })
+    }
+}
+
+/// Checks that `v` lies strictly between 0 and 1.
+pub fn fraction(name: &'static str, v: f64) -> Result<f64, ParamError> {
+    if v > 0.0 && v < 1.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::NotAFraction(name, v))
     }
 }
 
