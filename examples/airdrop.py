@@ -3,7 +3,7 @@ speed, its parachute deployed after a delay, simulated in Ecos with ParachuteFor
 on a 3-DoF point mass (tests/python/fmus/PointMass.py, built here by pythonfmu; z downwards,
 x along the flight path; still air, so the air-relative velocity is the vehicle's).
 
-    cargo xtask examples                     # installs examples/requirements.txt, runs both examples
+    cargo xtask examples                     # installs examples/requirements.txt, runs every example
     python examples/airdrop.py [--h 0.001] [--delay 1.0] [--out target/airdrop]
                                              # with those packages (see the README's Examples)
 

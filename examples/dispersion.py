@@ -17,7 +17,7 @@ the same path, or pass --fmu to a shared path). Results do not depend on where o
 order the chunks run: the samples are drawn up front from one seeded generator, and the FMU's
 outputs do not depend on its communication step.
 
-    cargo xtask examples                                # installs examples/requirements.txt, runs both examples
+    cargo xtask examples                                # installs examples/requirements.txt, runs every example
     python examples/dispersion.py                       # 2000 samples, 2 local workers
     python examples/dispersion.py --samples 200 --workers 1
     python examples/dispersion.py --scheduler tcp://host:8786
