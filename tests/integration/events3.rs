@@ -358,3 +358,49 @@ fn a_step_after_a_line_stretch_just_set_ends_at_its_end_of_filling() {
     assert!(close(last, 0.5 + t_f), "{last} vs {}", 0.5 + t_f);
     assert_eq!(f.get_float64(vr::F_D), f.get_float64(vr::F_max));
 }
+
+/// A master that accumulates its time (t += 0.1) reaches 0.7999999999999999, one ulp before
+/// a cut at 0.8 s: the step from there must still report the cut, with an early return to
+/// 0.8 exactly, in every model with reefed stages; and a cut 1e-13 s ahead is the one the
+/// step returns at, not a later event. The slack of 1000 ulps is for accepting the master's
+/// own communication point, not for passing over the model's events.
+#[test]
+fn an_event_an_ulp_after_the_communication_point_is_reported() {
+    for s in Subject::all() {
+        if !s
+            .description
+            .variables
+            .iter()
+            .any(|v| v.name == "reef_time_1")
+        {
+            continue;
+        }
+        for (cut, name) in [(0.8, "0.8"), (0.7 + 0.1 + 1e-13, "0.8 + 1e-13")] {
+            let mut f = Fmu3::with_event_mode(&s.api3, true);
+            assert_eq!(f.set_int32(s.vr("reef_stages"), 1), OK);
+            assert_eq!(f.set_float64(s.vr("reef_time_1"), cut), OK);
+            f.initialize(false);
+            let (mut t, mut stops) = (0.0, Vec::new());
+            for _ in 0..9 {
+                let (st, event, early, last) = f.do_step_flags(t, 0.1);
+                assert_eq!(st, OK, "{:?}", take_log());
+                if event {
+                    stops.push((t, early, last));
+                    // SAFETY: a live instance; no pointers.
+                    assert_eq!(unsafe { (f.api.enter_event_mode)(f.c) }, OK);
+                    f.update_discrete_states();
+                    // SAFETY: as above.
+                    assert_eq!(unsafe { (f.api.enter_step_mode)(f.c) }, OK);
+                }
+                // the master's own accumulated time, unless the step ended early
+                t = if early { last } else { t + 0.1 };
+            }
+            let at_cut = stops.iter().find(|(_, early, last)| *early && *last == cut);
+            assert!(
+                at_cut.is_some(),
+                "{}: cut at {name}: no early return there: {stops:?}",
+                s.name
+            );
+        }
+    }
+}

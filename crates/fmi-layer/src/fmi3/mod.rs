@@ -11,7 +11,7 @@ mod export;
 pub mod state;
 
 use crate::fmi::call::CallError;
-use crate::fmi::instance::{time_slack, CallResult, Done};
+use crate::fmi::instance::{CallResult, Done};
 use crate::fmi::model::{CoSimulation, Interface, Model};
 use state::State;
 
@@ -65,24 +65,21 @@ impl<M: Model> Instance<M> {
 
 impl<M: CoSimulation> Instance<M> {
     /// fmi3DoStep: with eventModeUsed, whether the model passes an event in the step (one
-    /// its `CoSimulation::next_event` names) and, with earlyReturnAllowed, the
-    /// step ends at the first one. Events at the current time (a step that returned early
-    /// to it, to rounding) are behind.
+    /// its `CoSimulation::next_event` names) and, with earlyReturnAllowed, the step ends at
+    /// the first one, exactly. An event is one after the model's own time, however close
+    /// (an event at that time, where a step returned early, is behind); the slack for
+    /// rounding is only for accepting the master's communication point.
     pub fn do_step3(&mut self, t: f64, h: f64) -> Result<StepEnd, CallError> {
         // the step the master passed is checked before an early end shortens it
-        self.check_step(t, h)?;
+        let t_end = self.check_step(t, h)?;
         let opts = self.cs_options;
         let event = if opts.event_mode_used {
-            let now = self.model.time();
-            self.model.next_event(now + time_slack(now, now), t + h)
+            self.model.next_event(self.model.time(), t_end)
         } else {
             None
         };
-        let early = event.filter(|te| opts.early_return_allowed && *te < t + h);
-        match early {
-            Some(te) => self.do_step(t, te - t)?,
-            None => self.do_step(t, h)?,
-        };
+        let early = event.filter(|te| opts.early_return_allowed && *te < t_end);
+        self.step_to(early.unwrap_or(t_end))?;
         Ok(StepEnd {
             event_handling_needed: event.is_some(),
             early_return: early.is_some(),

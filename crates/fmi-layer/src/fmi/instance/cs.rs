@@ -9,6 +9,13 @@ impl<M: CoSimulation, V: Version> Instance<M, V> {
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         let t_end = self.check_step(t, h)?;
+        self.step_to(t_end)
+    }
+
+    /// The model's step to `t_end` \[s\], an end [`Self::check_step`] accepted or an event
+    /// within that step, exactly.
+    #[inline]
+    pub(crate) fn step_to(&mut self, t_end: f64) -> CallResult {
         self.with_events(|model, sink| model.do_step(t_end, sink))?;
         Ok(Done::Ok)
     }
