@@ -1,5 +1,6 @@
 //! `cargo xtask mutants [--file GLOB ...] [--in-diff REV] [-j N]` (or `--ci`, what CI runs:
-//! see [`ci`]): mutation testing with cargo-mutants (installed from the crates registry on
+//! see [`ci`]; or `--doc`, docs/testing.md again after docs/mutants-equivalent.txt changed):
+//! mutation testing with cargo-mutants (installed from the crates registry on
 //! first use) over the models' src/, the FMI layer's and the physics crate's sources
 //! ([`MUTATED`]). cargo-mutants' own lists of the run stay in target/mutants/mutants.out.
 //!
@@ -245,8 +246,9 @@ impl Row {
 const TABLE_HEAD: &str = "| module | measured at | mutants | caught | missed | equivalent | timed out | unviable | score |\n|---|---|---:|---:|---:|---:|---:|---:|---:|";
 
 /// docs/testing.md's rows of the modules the last run tested replaced by its outcomes (the
-/// others kept as they are), and the surviving mutants from docs/mutants-equivalent.txt.
-fn write_doc() -> Result<(), String> {
+/// others kept as they are; with `runs` false, every row kept: the page again after
+/// docs/mutants-equivalent.txt changed), and the surviving mutants from that file.
+fn write_doc(runs: bool) -> Result<(), String> {
     let path = root().join("docs/testing.md");
     let old = std::fs::read_to_string(&path).unwrap_or_default();
     let mut rows: BTreeMap<String, String> = old
@@ -255,11 +257,13 @@ fn write_doc() -> Result<(), String> {
         .filter_map(|l| Some((l[2..].split(" |").next()?.to_string(), l.to_string())))
         .collect();
     let mut fresh: BTreeMap<String, Row> = BTreeMap::new();
-    let bad = unexplained();
-    for (k, kind) in ["caught", "missed", "timeout", "unviable"]
-        .iter()
-        .enumerate()
-    {
+    let bad = if runs { unexplained() } else { Vec::new() };
+    let kinds = if runs {
+        &["caught", "missed", "timeout", "unviable"][..]
+    } else {
+        &[]
+    };
+    for (k, kind) in kinds.iter().enumerate() {
         for l in listed(kind) {
             let slot = match k {
                 1 if !bad.contains(&key(&l)) => 2,
@@ -369,6 +373,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
     if args.iter().any(|a| a == "--ci") {
         return ci();
     }
+    if args.iter().any(|a| a == "--doc") {
+        return write_doc(false);
+    }
     let before = snapshot();
     mutate(&diff_args(args)?)?;
     if snapshot() != before {
@@ -387,7 +394,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     // a run over whole modules records its rows, survivors too, before its verdict; the
     // mutants of a change (--in-diff, CI's) give the verdict only
     if !args.iter().any(|a| a == "--in-diff") {
-        write_doc()?;
+        write_doc(true)?;
     }
     if bad.is_empty() {
         Ok(())
