@@ -228,6 +228,19 @@ struct Row {
 }
 
 impl Row {
+    /// Counts one mutant from cargo-mutants' list `kind` (caught, missed, timeout,
+    /// unviable); a missed one that docs/mutants-equivalent.txt explains is `equivalent`.
+    fn add(&mut self, kind: &str, equivalent: bool) {
+        let slot = match kind {
+            "caught" => 0,
+            "missed" if equivalent => 2,
+            "missed" => 1,
+            "timeout" => 3,
+            _ => 4,
+        };
+        self.counts[slot] += 1;
+    }
+
     fn line(&self, module: &str, at: &str) -> String {
         let [c, m, eq, t, u] = self.counts;
         // a module whose every mutant is equivalent or unviable has no score to give
@@ -263,14 +276,10 @@ fn write_doc(runs: bool) -> Result<(), String> {
     } else {
         &[]
     };
-    for (k, kind) in kinds.iter().enumerate() {
+    for kind in kinds {
         for l in listed(kind) {
-            let slot = match k {
-                1 if !bad.contains(&key(&l)) => 2,
-                1 => 1,
-                _ => k + 1,
-            };
-            fresh.entry(module(&l)).or_default().counts[slot] += 1;
+            let equivalent = !bad.contains(&key(&l));
+            fresh.entry(module(&l)).or_default().add(kind, equivalent);
         }
     }
     let at = measured_at();
@@ -409,6 +418,32 @@ pub fn run(args: &[String]) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_row_counts_each_outcome_in_its_column_and_scores_the_rest() {
+        let mut row = Row::default();
+        for (kind, n, equivalent) in [
+            ("caught", 5, false),
+            ("missed", 1, false),
+            ("missed", 2, true),
+            ("timeout", 3, false),
+            ("unviable", 4, false),
+        ] {
+            for _ in 0..n {
+                row.add(kind, equivalent);
+            }
+        }
+        // 15 mutants: 5 caught, 1 missed, 2 equivalent, 3 timed out, 4 unviable; the score
+        // is (5 + 3) of (5 + 1 + 3)
+        assert_eq!(
+            row.line("src/a.rs", "abc1234"),
+            "| src/a.rs | abc1234 | 15 | 5 | 1 | 2 | 3 | 4 | 88.9 % |"
+        );
+        let mut none = Row::default();
+        none.add("unviable", false);
+        none.add("missed", true);
+        assert!(none.line("m", "c").ends_with("| 0 | 0 | 1 | 0 | 1 | – |"));
+    }
 
     #[test]
     fn a_mutant_is_keyed_by_file_and_text_not_by_line() {
