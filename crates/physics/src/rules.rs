@@ -136,3 +136,46 @@ pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
         Err(ParamError::SteadyFactor(v))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each rule at and beside its bounds, and its error naming the value.
+    #[test]
+    fn each_rule_holds_at_its_bounds() {
+        let tiny = f64::from_bits(1);
+        assert_eq!(positive("x", tiny), Ok(tiny));
+        for v in [0.0, -0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(positive("x", v).is_err(), "{v}");
+        }
+        assert_eq!(non_negative("x", 0.0), Ok(0.0));
+        assert!(non_negative("x", -tiny).is_err() && non_negative("x", f64::NAN).is_err());
+        assert!(non_negative("x", f64::INFINITY).is_err());
+        assert_eq!(steady_factor(1.0 + f64::EPSILON), Ok(1.0 + f64::EPSILON));
+        assert!(steady_factor(1.0).is_err() && steady_factor(f64::INFINITY).is_err());
+        for v in [tiny, 0.5, 1.0 - f64::EPSILON / 2.0] {
+            assert_eq!(fraction("r", v), Ok(v));
+        }
+        for v in [0.0, 1.0, -0.5, 2.0, f64::NAN] {
+            assert!(fraction("r", v).is_err(), "{v}");
+        }
+        assert_eq!(zero_or_at_least("n", 0.0, "the canopy's n", 0.01), Ok(0.0));
+        assert_eq!(
+            zero_or_at_least("n", 0.01, "the canopy's n", 0.01),
+            Ok(0.01)
+        );
+        for v in [5e-324, 0.009, -1.0, f64::INFINITY, f64::NAN] {
+            let e = zero_or_at_least("n", v, "the canopy's n", 0.01).unwrap_err();
+            assert!(
+                matches!(e, ParamError::ZeroOrAtLeast { min, .. } if min == 0.01),
+                "{v}"
+            );
+        }
+        let shown = zero_or_at_least("reef_n_1", 5e-324, "the canopy's n", 0.01).unwrap_err();
+        assert_eq!(
+            shown.to_string(),
+            "reef_n_1 = 5e-324 must be 0 (the canopy's n) or at least 0.01"
+        );
+    }
+}
