@@ -16,37 +16,20 @@ use crate::fmi::call::CallError;
 use crate::fmi::ffi::Shell;
 use crate::fmi::ffi::{self, c_str, c_string, in_slice, out_slice, required, write_out};
 use crate::fmi::instance::{CallResult, CsOptions, Done, LogFn, Status};
-use crate::fmi::model::{CoSimulation, EventInfo, Interface, Model, ModelExchange};
-use std::ffi::{c_char, c_int, c_void};
+use crate::fmi::model::{EventInfo, Interface, Model, ModelExchange};
+use std::ffi::{c_char, c_void};
 use std::panic::catch_unwind;
 use std::ptr;
 
-pub type Fmi3Instance = *mut c_void;
-pub type Fmi3Status = c_int;
-pub type Fmi3String = *const c_char;
-/// fmi3Boolean (C's bool), read as a byte: a host's byte other than 0 or 1 means true
-/// rather than undefined behaviour.
-pub type Fmi3Boolean = u8;
-pub type ValueReference = u32;
-pub use crate::fmi::ffi::FmuState as Fmi3FmuState;
-
-/// The parameter types of each function, from the one list of C signatures
-/// ([`__fmi3_functions!`](crate::__fmi3_functions)): `args::cName` is what the generic function
-/// `cName` takes, as a tuple.
-pub mod args {
-    use super::*;
-    crate::__fmi3_functions!(__fmi_args!());
-}
-
 mod cs;
+mod entry;
 mod me;
 mod values;
 pub use cs::*;
+use entry::guard;
+pub use entry::*;
 pub use me::*;
 pub use values::*;
-
-/// fmi3LogMessageCallback: (instanceEnvironment, status, category, message).
-pub type LogMessageFn = unsafe extern "C" fn(*mut c_void, Fmi3Status, Fmi3String, Fmi3String);
 
 /// The host's logger and its environment, kept by the instance.
 #[derive(Clone)]
@@ -74,37 +57,6 @@ impl Logger {
     fn boxed(&self) -> LogFn {
         let me = self.clone();
         Box::new(move |status, category, msg| me.log(status, category, msg))
-    }
-}
-
-/// [`ffi::guard`] with FMI 3.0's state machine, its status as the C value.
-///
-/// # Safety
-/// `c` is NULL or an instance returned by this module's instantiate functions for this
-/// `M` and not yet freed; calls on one instance are not concurrent (FMI 3.0 §2.2.1).
-#[inline(always)]
-unsafe fn guard<M: Model>(
-    c: Fmi3Instance,
-    func: Func,
-    f: impl FnOnce(&mut Instance<M>) -> CallResult,
-) -> Fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { ffi::guard::<M, Fmi3>(c, func, f) as Fmi3Status }
-}
-
-/// A function of what the model or this layer does not provide.
-///
-/// # Safety
-/// The caller guarantees what `guard` needs: `c` is NULL or a live instance of this `M`
-/// that no other call is using.
-pub unsafe fn refused<M: Model>(c: Fmi3Instance, func: Func) -> Fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe {
-        guard::<M>(c, func, |_| {
-            Err(CallError::Argument(
-                "not provided by this FMU (see its modelDescription.xml)".into(),
-            ))
-        })
     }
 }
 
@@ -372,17 +324,6 @@ pub unsafe fn fmi3Reset<M: Model>((c,): args::fmi3Reset) -> Fmi3Status {
     // SAFETY: the caller meets the `# Safety` above: what guard and the pointer helpers
     // need (they check NULL and lengths before they make a reference).
     unsafe { guard::<M>(c, Func::Reset, |i| i.reset()) }
-}
-
-/// Every variable is a scalar: nValues must be nValueReferences.
-fn scalars(nvr: usize, n_values: usize) -> Result<usize, CallError> {
-    if n_values == nvr {
-        Ok(nvr)
-    } else {
-        Err(CallError::Argument(format!(
-            "nValues = {n_values}, but the {nvr} variables have {nvr} values"
-        )))
-    }
 }
 
 // ------------------------------------------------------------------------------------------

@@ -1,7 +1,10 @@
 //! What an instance does in Co-Simulation: the step (its start, size and end checked),
 //! input and output derivatives.
 
-use super::*;
+use super::types::{Instance, Version};
+use crate::fmi::call::{CallError, CallResult, Done};
+use crate::fmi::model::CoSimulation;
+use crate::fmi::vars::{Causality, VarType};
 
 impl<M: CoSimulation, V: Version> Instance<M, V> {
     /// fmi2DoStep: the step must start at the FMU's time (to rounding), have h > 0, end at a
@@ -91,4 +94,9 @@ impl<M: CoSimulation, V: Version> Instance<M, V> {
         }
         Ok(Done::Ok)
     }
+}
+
+/// Time comparisons accept this many ulps of the larger magnitude (a master's t + h).
+fn time_slack(a: f64, b: f64) -> f64 {
+    1e3 * f64::EPSILON * a.abs().max(b.abs()).max(1.0)
 }

@@ -1,7 +1,9 @@
 //! What an instance does in Model Exchange: the importer's time and states, the model's
 //! derivatives and event indicators (checked finite), event updates.
 
-use super::*;
+use super::types::{Instance, Version};
+use crate::fmi::call::{CallError, CallResult, Done};
+use crate::fmi::model::{Error, EventInfo, ModelExchange};
 
 impl<M: ModelExchange, V: Version> Instance<M, V> {
     /// fmi2SetTime: never before the last accepted point (the start time, a completed

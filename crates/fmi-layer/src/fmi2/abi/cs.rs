@@ -1,7 +1,11 @@
 //! The FMI 2.0 Co-Simulation functions, generic over the model (a model without
 //! Co-Simulation never exports them: see export_fmi2!).
 
-use super::*;
+use super::entry::{args, guard, Fmi2Status};
+use crate::fmi::ffi::{in_slice, out_slice, write_out};
+use crate::fmi::model::CoSimulation;
+use crate::fmi2::instance::Done;
+use crate::fmi2::state::Func;
 
 // ------------------------------------------------------------------------------------------
 // Co-Simulation

@@ -1,7 +1,11 @@
 //! The FMI 2.0 Model Exchange functions, generic over the model (a model without Model
 //! Exchange never exports them: see export_fmi2!).
 
-use super::*;
+use super::entry::{args, guard, Fmi2Status};
+use crate::fmi::ffi::{in_slice, out_slice, required, write_out};
+use crate::fmi::model::ModelExchange;
+use crate::fmi2::instance::{CallError, Done};
+use crate::fmi2::state::Func;
 
 // ------------------------------------------------------------------------------------------
 // Model Exchange

@@ -1,7 +1,11 @@
 //! The FMI 3.0 Model Exchange functions, generic over the model (a model without Model
 //! Exchange never exports them: see export_fmi3!).
 
-use super::*;
+use super::entry::{args, guard, Fmi3Status};
+use crate::fmi::ffi::{in_slice, out_slice, required, write_out};
+use crate::fmi::instance::Done;
+use crate::fmi::model::ModelExchange;
+use crate::fmi3::state::Func;
 
 // ------------------------------------------------------------------------------------------
 // Model Exchange

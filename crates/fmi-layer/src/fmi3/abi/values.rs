@@ -1,6 +1,11 @@
 //! `fmi3Get<T>` and `fmi3Set<T>`: the values of variables by value reference.
 
-use super::*;
+use super::entry::{args, guard, scalars, Fmi3Boolean, Fmi3Instance, Fmi3Status, ValueReference};
+use crate::fmi::ffi::{in_slice, out_slice};
+use crate::fmi::instance::CallResult;
+use crate::fmi::model::Model;
+use crate::fmi3::state::Func;
+use crate::fmi3::Instance;
 
 /// A C type of the values `fmi3Get<T>` and `fmi3Set<T>` pass, with what the instance does
 /// with it: the one difference between the functions of each direction.
