@@ -2,7 +2,7 @@
 //! for every model that includes it, whatever its prefix and value references.
 
 use crate::blocks::{Canopy, CanopyVrs};
-use crate::fmi::model::Error;
+use crate::fmi::model::{Error, Reason};
 use crate::fmi::vars::{VarInfo, VarType};
 use crate::physics::params::CanopyChoice;
 use crate::physics::reefing::Reefing;
@@ -102,9 +102,9 @@ pub fn checked_real(
 /// reef_stages is checked with the other reefing parameters when the descent is built.
 pub fn checked_integer(canopies: &[CanopyVrs], r: u32, v: i32) -> Result<i32, Error> {
     if canopies.iter().any(|c| c.canopy == r) {
-        Table1::checked(v).map_err(Error::Invalid)
+        Table1::checked(v).map_err(|e| Error::invalid(Reason::text(e)))
     } else if canopies.iter().any(|c| c.canopy_no == r) {
-        Table1::checked_no(v).map_err(Error::Invalid)
+        Table1::checked_no(v).map_err(|e| Error::invalid(Reason::text(e)))
     } else {
         Ok(v)
     }

@@ -10,7 +10,7 @@
 use crate::canopy;
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
-    CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange,
+    CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange, Reason,
 };
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_description::{block_vr, vr, Params, DESCRIPTION};
@@ -253,10 +253,7 @@ impl Model for ParachuteModel {
             _ if is_calculated(r) => {
                 let p = self.parachute()?;
                 let found = calculated(&p).into_iter().find(|(v, _)| *v == r);
-                found.map_or_else(
-                    || Err(Error::Invalid(format!("{r} is not calculated"))),
-                    |(_, v)| Ok(v),
-                )?
+                found.map_or_else(|| Err(Error::NoValue(VarType::Real, r)), |(_, v)| Ok(v))?
             }
             vr::z_shock | vr::z_steady => self.indicator(r)?,
             _ => output(&self.point()?, r)?,
@@ -299,7 +296,7 @@ impl Model for ParachuteModel {
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), Error> {
         let slot = self.params.real_mut(r);
         *slot.ok_or(Error::NotSettable(VarType::Real, r))? =
-            checked_real(r, v).map_err(|e| Error::Invalid(e.to_string()))?;
+            checked_real(r, v).map_err(Error::invalid)?;
         self.invalidate();
         Ok(())
     }
@@ -366,9 +363,10 @@ impl Model for ParachuteModel {
             vr::m => Known::M,
             vr::V0 => Known::V0,
             _ => {
-                return Err(Error::Invalid(format!(
-                "value reference {known} is not a known of the partial derivatives (V, x, m, V0)"
-            )))
+                return Err(Error::NotOne(
+                    known,
+                    "a known of the partial derivatives (V, x, m, V0)",
+                ))
             }
         };
         let at = At {
@@ -399,11 +397,7 @@ impl Model for ParachuteModel {
                 // F_max_k follows F_D while the stage in progress is at its peak
                 Some((k, true)) if k + 1 == pt.stage && pt.F_D >= pt.stage_peaks[k].0 => d.F_D,
                 Some(_) => 0.0,
-                None => {
-                    return Err(Error::Invalid(format!(
-                        "value reference {unknown} is not an output or a state derivative"
-                    )))
-                }
+                None => return Err(Error::NotOne(unknown, "an output or a state derivative")),
             },
         })
     }
@@ -546,9 +540,7 @@ impl CoSimulation for ParachuteModel {
             return output(&pt, r);
         }
         if !(1..=2).contains(&order) {
-            return Err(Error::Invalid(format!(
-                "order {order} is not 1 or 2 (maxOutputDerivativeOrder = 2)"
-            )));
+            return Err(Error::Order(order, 2));
         }
         let k = order as usize;
         let d = time_derivative(&pt, r, k);
@@ -556,11 +548,11 @@ impl CoSimulation for ParachuteModel {
             return Ok(d);
         }
         let name = (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |v| v.name);
-        Err(Error::Physics(format!(
+        Err(Error::physics(Reason::text(format!(
             "d^{k}({name})/dt^{k} is not finite at t = {} s since line stretch: the stage's \
              drag area grows as r^beta with beta = {} < 2 from its start",
             pt.tau, pt.law.beta
-        )))
+        ))))
     }
 }
 
@@ -573,11 +565,11 @@ impl ModelExchange for ParachuteModel {
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), Error> {
         let me = self.me()?;
         if !velocity_in_range(&me.p, x[0]) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(Reason::text(format!(
                 "V = {:?} m/s is beyond the model's range: the drag force of the full canopy, \
                  ½·rho·(CDA)0·V², or the deceleration it gives would not be finite",
                 x[0]
-            )));
+            ))));
         }
         me.y = [x[0], x[1]];
         Ok(())

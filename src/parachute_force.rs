@@ -11,7 +11,8 @@
 use crate::canopy;
 use crate::fmi::bytes::{ReadError, Reader, Writer};
 use crate::fmi::model::{
-    load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange, Report,
+    load_real, CoSimulation, Error, EventInfo, EventSink, Interface, Model, ModelExchange, Reason,
+    Report,
 };
 use crate::fmi::vars::{Description, VarType};
 use crate::parachute_force_description::{block_vr, vr, Params, DESCRIPTION};
@@ -302,9 +303,10 @@ impl Model for ParachuteForceModel {
             vr::v_z => Some(2),
             vr::rho => None,
             _ => {
-                return Err(Error::Invalid(format!(
-                    "value reference {known} is not a known of the partial derivatives (v_x, v_y, v_z, rho)"
-                )))
+                return Err(Error::NotOne(
+                    known,
+                    "a known of the partial derivatives (v_x, v_y, v_z, rho)",
+                ))
             }
         };
         let d = self.drive;
@@ -340,11 +342,7 @@ impl Model for ParachuteForceModel {
             },
             vr::F_max | vr::t_f | vr::CDA | vr::t_ls | vr::t_O => 0.0,
             vr::D0 | vr::CD0 | vr::n | vr::beta | vr::CDA0 => 0.0,
-            _ => {
-                return Err(Error::Invalid(format!(
-                    "value reference {unknown} is not an output or calculated parameter"
-                )))
-            }
+            _ => return Err(Error::NotOne(unknown, "an output or calculated parameter")),
         })
     }
 
@@ -379,7 +377,7 @@ impl Model for ParachuteForceModel {
 
     #[inline(always)]
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), Error> {
-        let e = |e: ParamError| Error::Invalid(e.to_string());
+        let e = |e: ParamError| Error::invalid(e);
         let d = &mut self.drive;
         match r {
             vr::v_x => d.v[0] = v,
@@ -416,9 +414,7 @@ impl Model for ParachuteForceModel {
     fn setup_experiment(&mut self, start_time: f64, _tolerance: Option<f64>) -> Result<(), Error> {
         // the element is exact along its input path: there is nothing for a tolerance to drive
         if !start_time.is_finite() {
-            return Err(Error::Invalid(format!(
-                "startTime = {start_time} must be finite"
-            )));
+            return Err(Error::NotFinite("startTime", start_time));
         }
         self.start_time = start_time;
         self.t = start_time;
@@ -583,9 +579,7 @@ impl CoSimulation for ParachuteForceModel {
     /// (and t_O then grows at 1); t_ls, t_f and the calculated parameters are constant.
     fn output_derivative(&mut self, r: u32, order: i32) -> Result<f64, Error> {
         if order != 1 {
-            return Err(Error::Invalid(format!(
-                "order {order}: only first derivatives are provided (maxOutputDerivativeOrder = 1)"
-            )));
+            return Err(Error::Order(order, 1));
         }
         let d = self.drive;
         let mut slot = None;
@@ -616,9 +610,9 @@ impl CoSimulation for ParachuteForceModel {
 
     fn set_input_derivative(&mut self, r: u32, order: i32, value: f64) -> Result<(), Error> {
         if order != 1 {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(Reason::text(format!(
                 "order {order} is not 1: the inputs follow straight lines over a step"
-            )));
+            ))));
         }
         let d = &mut self.drive;
         match r {
@@ -626,11 +620,7 @@ impl CoSimulation for ParachuteForceModel {
             vr::v_y => d.dv[1] = value,
             vr::v_z => d.dv[2] = value,
             vr::rho => d.drho = value,
-            _ => {
-                return Err(Error::Invalid(format!(
-                    "value reference {r} is not a Real input"
-                )))
-            }
+            _ => return Err(Error::NotOne(r, "a Real input")),
         }
         Ok(())
     }

@@ -1,7 +1,7 @@
 //! Parachute's outputs at one instant, from either interface: the values of a [`Point`],
 //! what is read off it by value reference, and the event indicators on the exact descent.
 
-use crate::fmi::model::Error;
+use crate::fmi::model::{Error, Reason};
 use crate::fmi::vars::VarType;
 use crate::parachute_description::{block_vr, vr};
 use crate::physics::derivatives::{shock_indicator, time_derivs, TimeDerivs};
@@ -122,11 +122,11 @@ pub(super) fn in_validity_range(p: &Parachute) -> bool {
     validity::speed_in_range(p.V0) && validity::mass_ratio_in_range(p.R_m)
 }
 
-pub(super) fn finite(name: &str, v: f64) -> Result<f64, Error> {
+pub(super) fn finite(name: &'static str, v: f64) -> Result<f64, Error> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Error::Invalid(format!("{name} = {v} must be finite")))
+        Err(Error::NotFinite(name, v))
     }
 }
 
@@ -220,9 +220,9 @@ pub(super) fn stage_output(r: u32) -> Option<(usize, bool)> {
 #[cold]
 #[inline(never)]
 pub(super) fn not_finite(t: f64, V: f64, x: f64) -> Error {
-    Error::Physics(format!(
+    Error::physics(Reason::text(format!(
         "the descent at t = {t} s is not finite (V = {V}, x = {x}): the step leaves the model's range"
-    ))
+    )))
 }
 
 /// 1 for a positive `z`, else -1: the sign an indicator is frozen with.

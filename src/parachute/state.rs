@@ -44,7 +44,7 @@ pub(super) fn load_me(r: &mut Reader<'_>, p: Parachute, start_time: f64) -> Resu
 /// first stage's until [`check_stage`] has found it).
 fn read_me(r: &mut Reader<'_>, p: Parachute, start_time: f64) -> Result<Me, ReadError> {
     let mut me = Me::new(p, start_time);
-    let mut f = |name: &str| -> Result<f64, ReadError> { Ok(finite(name, r.f64()?)?) };
+    let mut f = |name: &'static str| -> Result<f64, ReadError> { Ok(finite(name, r.f64()?)?) };
     me.t = f("Model Exchange time")?;
     me.y = [f("V")?, f("x")?];
     me.F_max = f("F_max")?;

@@ -4,6 +4,7 @@ use super::outputs::{reported_sign, velocity_in_range};
 use super::*;
 use crate::fmi::vars::{lookup, VarType};
 use crate::parachute_description::{lookup as generated, VARIABLES};
+use crate::physics::dopri::SolverError;
 
 #[test]
 fn the_generated_lookup_agrees_with_the_table() {
@@ -200,7 +201,8 @@ fn a_failed_descent_is_built_once_and_remembered() {
     }
     let first = m.get_real(vr::F_D).unwrap_err();
     assert!(
-        matches!(&first, Error::Physics(e) if e.contains("steps")),
+        matches!(&first, Error::Physics(e)
+            if matches!(e.downcast_ref(), Some(SolverError::TooManySteps { .. }))),
         "{first}"
     );
     assert!(matches!(&m.phase, Phase::Setup(Some(Err(e))) if *e == first));

@@ -1,7 +1,7 @@
 //! ParachuteForce's inputs as the host drives them: the values, the triggers and the input
 //! derivatives of a step, their ranges along it, and what they leave pending.
 
-use crate::fmi::model::Error;
+use crate::fmi::model::{Error, Reason};
 use crate::fmi::vars::VarType;
 use crate::parachute_force_description::{lookup, start, vr};
 use crate::physics::force::{ForceElement, InputPath};
@@ -62,11 +62,11 @@ pub(super) fn check_path(d: &Drive, t: f64, t_end: f64) -> Result<(), Error> {
             continue;
         };
         if !info.in_range(x) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::invalid(Reason::text(format!(
                 "along the derivative set, {} would reach {x:?} at the end of the step \
                  (t = {t_end}), outside its range [{:?}, {:?}]: the step is refused",
                 info.name, info.min, info.max
-            )));
+            ))));
         }
     }
     Ok(())

@@ -40,7 +40,7 @@ fn lookup(_: VarType, _: u32) -> Option<&'static VarInfo> {
 }
 
 fn none<T>(vr: u32) -> Result<T, Error> {
-    Err(Error::Invalid(format!("the stub has no variable {vr}")))
+    Err(Error::NotOne(vr, "a variable of the stub"))
 }
 
 /// One stub type with its Model implementation: no variables, time its only state.

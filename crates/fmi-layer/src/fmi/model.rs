@@ -8,7 +8,7 @@
 //! is specific to FMI 2.0, so that an FMI 3.0 layer can drive the same models.
 
 use super::bytes::{ReadError, Reader, Writer};
-pub use super::error::Error;
+pub use super::error::{Error, Reason};
 use super::vars::{Description, VarType};
 use std::fmt;
 
@@ -130,9 +130,7 @@ pub trait CoSimulation: Model {
     /// Sets the `order`-th time derivative of a Real input, held over the next step.
     fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), Error> {
         let _ = (order, value);
-        Err(Error::Invalid(format!(
-            "value reference {vr} is not an input that can be interpolated"
-        )))
+        Err(Error::NotOne(vr, "an input that can be interpolated"))
     }
     /// The first instant `te` with `after < te <= t_end` \[s\] at which the model passes
     /// an event a master may want to handle (FMI 3.0 Co-Simulation's event mode), with the
@@ -220,7 +218,7 @@ pub fn check_read_back<M: Model>() {
 
 #[cfg(test)]
 mod tests {
-    use super::{Error, VarType};
+    use super::{Error, Reason, VarType};
 
     #[test]
     fn each_error_says_what_is_wrong() {
@@ -238,10 +236,25 @@ mod tests {
                 "not in Model Exchange",
             ),
             (
-                Error::Invalid("m = -1 must be > 0".into()),
+                Error::invalid(Reason::text("m = -1 must be > 0")),
                 "m = -1 must be > 0",
             ),
-            (Error::physics("too many steps"), "too many steps"),
+            (
+                Error::physics(Reason::text("too many steps")),
+                "too many steps",
+            ),
+            (
+                Error::NotOne(4, "a Real input"),
+                "value reference 4 is not a Real input",
+            ),
+            (
+                Error::Order(3, 2),
+                "order 3 is not provided: the orders are 1 to 2 (maxOutputDerivativeOrder)",
+            ),
+            (
+                Error::NotFinite("time", f64::NAN),
+                "time = NaN must be finite",
+            ),
             (
                 Error::Unsupported("no partial derivatives"),
                 "no partial derivatives",
@@ -250,7 +263,23 @@ mod tests {
         for (e, want) in says {
             assert_eq!(String::from(e.clone()), want, "{e:?}");
         }
-        assert_eq!(Error::physics(1.5), Error::Physics("1.5".into()));
+    }
+
+    /// The model's own error is kept with its type, and two reasons that say the same are
+    /// equal whatever their types.
+    #[test]
+    fn a_reason_keeps_the_error_and_its_type() {
+        use std::error::Error as _;
+        let e = Error::physics(std::fmt::Error);
+        let source = e.source().expect("the physics' error is the source");
+        assert!(source.downcast_ref::<std::fmt::Error>().is_some());
+        let Error::Physics(why) = &e else {
+            unreachable!()
+        };
+        assert!(why.downcast_ref::<std::fmt::Error>().is_some());
+        assert_eq!(e, Error::physics(Reason::text(std::fmt::Error.to_string())));
+        assert_ne!(e, Error::invalid(Reason::text("other")));
+        assert!(Error::Phase("x").source().is_none());
     }
 
     #[test]
@@ -266,10 +295,9 @@ mod tests {
             m.output_derivative(1, 1),
             no("this model provides no output derivatives")
         );
-        let input = "value reference 7 is not an input that can be interpolated";
         assert_eq!(
             m.set_input_derivative(7, 1, 0.5),
-            Err(Error::Invalid(input.into()))
+            Err(Error::NotOne(7, "an input that can be interpolated"))
         );
     }
 }

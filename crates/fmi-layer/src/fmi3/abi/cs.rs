@@ -45,7 +45,7 @@ pub unsafe fn fmi3GetOutputDerivatives<M: CoSimulation>(
 }
 
 /// fmi3DoStep: the whole step, or with earlyReturnAllowed up to the model's next event
-/// (see [`Instance::do_step3`]).
+/// (see [`crate::fmi3::Instance::do_step3`]).
 ///
 /// # Safety
 /// The caller guarantees:
