@@ -1,5 +1,6 @@
 //! Dormand–Prince 5(4) explicit Runge–Kutta pair with step-size control (Hairer, Nørsett &
-//! Wanner, *Solving ODEs I*, II.4–II.5), for the two states y = \[V, x\] of Eq. 6.
+//! Wanner, *Solving ODEs I*, II.4–II.5), for `N` states: the two y = \[V, x\] of Eq. 6 (the
+//! default), or the six of a descent in three dimensions.
 //!
 //! Output between accepted steps ("dense output") is produced by one more step of the
 //! 5th-order method from the last accepted node to the requested time. That step is shorter
@@ -8,6 +9,9 @@
 
 /// State vector [V, x]: velocity \[m/s\] and distance from line stretch \[m\].
 pub type Y = [f64; 2];
+
+/// A state vector of `N` components.
+pub type State<const N: usize> = [f64; N];
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -42,7 +46,7 @@ const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
 #[inline]
-fn comb(y: &Y, h: f64, terms: &[(f64, &Y)]) -> Y {
+fn comb<const N: usize>(y: &State<N>, h: f64, terms: &[(f64, &State<N>)]) -> State<N> {
     let Some(((a_last, k_last), earlier)) = terms.split_last() else {
         return *y;
     };
@@ -60,7 +64,13 @@ fn comb(y: &Y, h: f64, terms: &[(f64, &Y)]) -> Y {
 /// The 5th-order solution of one Dormand–Prince step of size `h` from (`t`, `y`), given the
 /// slope `k1` = f(t, y) (the node's, so it is not evaluated again), and the stages k1..k6.
 #[inline]
-fn solution<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, [Y; 6]) {
+fn solution<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
+    f: &F,
+    t: f64,
+    y: &State<N>,
+    k1: &State<N>,
+    h: f64,
+) -> (State<N>, [State<N>; 6]) {
     let k1 = *k1;
     let k2 = f(t + C2 * h, &comb(y, h, &[(A21, &k1)]));
     let k3 = f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)]));
@@ -90,17 +100,29 @@ fn solution<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, [Y
 
 /// The 5th-order solution of a step of size `h` from (`t`, `y`) with slope `k1` = f(t, y):
 /// five evaluations of `f`. Dense output uses it from the nearest accepted node.
-pub fn advance<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> Y {
+pub fn advance<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
+    f: &F,
+    t: f64,
+    y: &State<N>,
+    k1: &State<N>,
+    h: f64,
+) -> State<N> {
     solution(f, t, y, k1, h).0
 }
 
 /// One Dormand–Prince step of size `h` from (`t`, `y`) with slope `k1` = f(t, y): the
 /// 5th-order solution, the difference to the embedded 4th-order one (the local error
 /// estimate), and the slope at the new point (first same as last).
-pub fn step<F: Fn(f64, &Y) -> Y>(f: &F, t: f64, y: &Y, k1: &Y, h: f64) -> (Y, Y, Y) {
+pub fn step<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
+    f: &F,
+    t: f64,
+    y: &State<N>,
+    k1: &State<N>,
+    h: f64,
+) -> (State<N>, State<N>, State<N>) {
     let (y5, [k1, _, k3, k4, k5, k6]) = solution(f, t, y, k1, h);
     let k7 = f(t + h, &y5);
-    let mut err = [0.0; 2];
+    let mut err = [0.0; N];
     for (i, e) in err.iter_mut().enumerate() {
         *e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
     }
@@ -137,22 +159,22 @@ pub fn step_factor(err2: f64, lo: f64, hi: f64) -> f64 {
 
 /// One accepted point of the solution.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Node {
-    /// Time \[s\] since line stretch.
+pub struct Node<const N: usize = 2> {
+    /// Time \[s\] (since line stretch for Eq. 6).
     pub t: f64,
-    /// State \[V, x\] at `t`.
-    pub y: Y,
+    /// State at `t` (\[V, x\] for Eq. 6).
+    pub y: State<N>,
     /// Slope f(t, y) there.
-    pub dy: Y,
+    pub dy: State<N>,
 }
 
 /// Accuracy requested from the integrator.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Tolerance {
+pub struct Tolerance<const N: usize = 2> {
     /// Relative tolerance per step.
     pub rtol: f64,
     /// Absolute tolerance per component.
-    pub atol: Y,
+    pub atol: State<N>,
 }
 
 /// Why an integration could not finish.
@@ -183,71 +205,127 @@ impl std::error::Error for SolverError {}
 
 /// Integrates y' = f(t, y) from (`t0`, `y0`) to exactly `t_end` with adaptive steps and
 /// returns every accepted node, the first being (`t0`, `y0`) and the last exactly `t_end`.
-pub fn integrate<F: Fn(f64, &Y) -> Y>(
+pub fn integrate<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
     f: &F,
     t0: f64,
-    y0: Y,
+    y0: State<N>,
     t_end: f64,
-    tol: &Tolerance,
+    tol: &Tolerance<N>,
     max_steps: usize,
-) -> Result<Vec<Node>, SolverError> {
-    let mut nodes = vec![Node {
-        t: t0,
-        y: y0,
-        dy: f(t0, &y0),
-    }];
-    let span = t_end - t0;
-    let mut t = t0;
-    let mut y = y0;
-    let mut dy = nodes[0].dy;
-    // A small first step; the controller grows it quickly. It must be small because the
-    // right-hand side may be singular at t0 (beta < 1 gives an infinite d(CDA)/dt).
-    let mut h = span * 1e-4;
-    let mut rejected_last = false;
-    while t < t_end {
+) -> Result<Vec<Node<N>>, SolverError> {
+    let mut stepper = Stepper::new(f, t0, y0, t_end);
+    let mut nodes = vec![stepper.node()];
+    while !stepper.done() {
         if nodes.len() > max_steps {
             return Err(SolverError::TooManySteps {
-                t,
+                t: stepper.t,
                 steps: max_steps,
             });
         }
-        let last = t + h >= t_end;
-        if last {
-            h = t_end - t;
-        }
-        if h <= f64::EPSILON * t.abs().max(span) * 0.5 {
-            return Err(SolverError::StepSizeUnderflow { t });
-        }
-        let (y_new, e, dy_new) = step(f, t, &y, &dy, h);
-        let mut sum = 0.0;
-        for i in 0..2 {
-            let inv_sc = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs()));
-            sum += (e[i] * inv_sc).powi(2);
-        }
-        // err² of II.4 (4.11), the mean of the squares: its root is taken by step_factor
-        let err2 = sum / 2.0;
-        if !err2.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
-            h *= 0.1;
-            rejected_last = true;
-            continue;
-        }
-        if err2 <= 1.0 {
-            t = if last { t_end } else { t + h };
-            y = y_new;
-            dy = dy_new;
-            nodes.push(Node { t, y, dy });
-            let mut fac = step_factor(err2, 0.2, 5.0);
-            if rejected_last {
-                fac = fac.min(1.0);
-            }
-            rejected_last = false;
-            h *= fac;
-        } else {
-            h *= step_factor(err2, 0.1, 0.9);
-            rejected_last = true;
-        }
+        nodes.extend(stepper.step(f, tol)?);
     }
     Ok(nodes)
+}
+
+/// The adaptive integration from a node towards `t_end`, one accepted step at a time, so
+/// that a caller can stop it at an event between nodes (and start another from there).
+#[derive(Clone, Copy, Debug)]
+pub struct Stepper<const N: usize> {
+    t: f64,
+    y: State<N>,
+    dy: State<N>,
+    t_end: f64,
+    span: f64,
+    /// The next step size to try.
+    h: f64,
+    rejected_last: bool,
+}
+
+impl<const N: usize> Stepper<N> {
+    /// From (`t0`, `y0`) to `t_end`.
+    pub fn new<F: Fn(f64, &State<N>) -> State<N>>(
+        f: &F,
+        t0: f64,
+        y0: State<N>,
+        t_end: f64,
+    ) -> Stepper<N> {
+        let span = t_end - t0;
+        Stepper {
+            t: t0,
+            y: y0,
+            dy: f(t0, &y0),
+            t_end,
+            span,
+            // A small first step; the controller grows it quickly. It must be small because
+            // the right-hand side may be singular at t0 (beta < 1 gives an infinite
+            // d(CDA)/dt).
+            h: span * 1e-4,
+            rejected_last: false,
+        }
+    }
+
+    /// The last accepted node (the start before the first step).
+    pub fn node(&self) -> Node<N> {
+        Node {
+            t: self.t,
+            y: self.y,
+            dy: self.dy,
+        }
+    }
+
+    /// Whether `t_end` is reached.
+    pub fn done(&self) -> bool {
+        self.t >= self.t_end
+    }
+
+    /// The next accepted node, or None once `t_end` is reached.
+    pub fn step<F: Fn(f64, &State<N>) -> State<N>>(
+        &mut self,
+        f: &F,
+        tol: &Tolerance<N>,
+    ) -> Result<Option<Node<N>>, SolverError> {
+        let (t, t_end) = (self.t, self.t_end);
+        if t >= t_end {
+            return Ok(None);
+        }
+        loop {
+            let last = t + self.h >= t_end;
+            if last {
+                self.h = t_end - t;
+            }
+            let h = self.h;
+            if h <= f64::EPSILON * t.abs().max(self.span) * 0.5 {
+                return Err(SolverError::StepSizeUnderflow { t });
+            }
+            let (y_new, e, dy_new) = step(f, t, &self.y, &self.dy, h);
+            let mut sum = 0.0;
+            for i in 0..N {
+                let inv_sc = 1.0 / (tol.atol[i] + tol.rtol * self.y[i].abs().max(y_new[i].abs()));
+                sum += (e[i] * inv_sc).powi(2);
+            }
+            // err² of II.4 (4.11), the mean of the squares: its root is taken by step_factor
+            let err2 = sum / N as f64;
+            if !err2.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
+                self.h *= 0.1;
+                self.rejected_last = true;
+                continue;
+            }
+            if err2 <= 1.0 {
+                self.t = if last { t_end } else { t + h };
+                self.y = y_new;
+                self.dy = dy_new;
+                let mut fac = step_factor(err2, 0.2, 5.0);
+                if self.rejected_last {
+                    fac = fac.min(1.0);
+                }
+                self.rejected_last = false;
+                self.h *= fac;
+                return Ok(Some(self.node()));
+            }
+            self.h *= step_factor(err2, 0.1, 0.9);
+            self.rejected_last = true;
+        }
+    }
 }
 
 #[cfg(test)]
