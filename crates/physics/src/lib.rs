@@ -1,5 +1,6 @@
 //! The physics core: pure Rust, no FFI, nothing about FMI (this crate depends on nothing).
 //!
+//! - [`atmosphere`]: constant density, or the U.S. Standard Atmosphere 1976.
 //! - [`canopy`]: Table 1 of the paper.
 //! - [`params`]: inputs, validation, sizing (Eq. 8), filling time (Eq. 2), drag area (Eq. 3).
 //! - [`dopri`]: the Dormand–Prince 5(4) integrator.
@@ -10,10 +11,12 @@
 //!   derivatives, event indicators).
 //! - [`reefing`]: reefed stages, Eq. 2 and 3 per stage.
 //! - [`validity`]: where Eq. 2 is validated (line-stretch velocity, mass ratio).
+//! - [`wind`]: the horizontal wind as a profile in altitude.
 #![forbid(unsafe_code)]
 // Names follow the paper's nomenclature (V0, t_f, CD0, F_D, ...).
 #![allow(non_snake_case)]
 
+pub mod atmosphere;
 pub mod canopy;
 pub mod closed_form;
 pub mod derivatives;
@@ -25,6 +28,7 @@ pub mod reefing;
 pub mod rules;
 pub mod trajectory;
 pub mod validity;
+pub mod wind;
 
 pub use canopy::{Canopy, CanopyClass, CANOPIES};
 pub use params::{Inputs, Parachute};

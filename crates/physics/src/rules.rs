@@ -36,6 +36,15 @@ pub enum ParamError {
     },
     /// The drag area at line stretch exceeds the first reefed stage's.
     FirstStageArea { CDA_i: f64, CDA_1: f64 },
+    /// A value that must be finite and within \[min, max\] is not (`what`: the range's
+    /// meaning, for the message).
+    OutOfRange {
+        name: &'static str,
+        v: f64,
+        min: f64,
+        max: f64,
+        what: &'static str,
+    },
 }
 
 impl fmt::Display for ParamError {
@@ -76,6 +85,13 @@ impl fmt::Display for ParamError {
                 "CDA_i = {CDA_i} m2 exceeds the first reefed stage's drag area \
                  reef_ratio_1*(CDA)0 = {CDA_1} m2"
             ),
+            ParamError::OutOfRange {
+                name,
+                v,
+                min,
+                max,
+                what,
+            } => write!(f, "{name} = {v} must lie in [{min}, {max}] ({what})"),
         }
     }
 }
@@ -115,6 +131,27 @@ pub fn zero_or_at_least(
             v,
             default,
             min,
+        })
+    }
+}
+
+/// Checks that `v` is finite and within \[`min`, `max`\] (`what`: why, for the message).
+pub fn within(
+    name: &'static str,
+    v: f64,
+    min: f64,
+    max: f64,
+    what: &'static str,
+) -> Result<f64, ParamError> {
+    if v >= min && v <= max {
+        Ok(v)
+    } else {
+        Err(ParamError::OutOfRange {
+            name,
+            v,
+            min,
+            max,
+            what,
         })
     }
 }
@@ -176,6 +213,18 @@ mod tests {
         assert_eq!(
             shown.to_string(),
             "reef_n_1 = 5e-324 must be 0 (the canopy's n) or at least 0.01"
+        );
+        for v in [-1.0, 0.0, 2.0] {
+            assert_eq!(within("dT", v, -1.0, 2.0, "the day"), Ok(v));
+        }
+        for v in [-1.0 - f64::EPSILON, 2.0 + 2.0 * f64::EPSILON, f64::NAN] {
+            assert!(within("dT", v, -1.0, 2.0, "the day").is_err(), "{v}");
+        }
+        assert_eq!(
+            within("dT", 3.0, -1.0, 2.0, "the day")
+                .unwrap_err()
+                .to_string(),
+            "dT = 3 must lie in [-1, 2] (the day)"
         );
     }
 }
