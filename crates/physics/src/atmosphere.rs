@@ -6,9 +6,9 @@
 //! r0 = 6,356,766 m; in each layer b the molecular-scale temperature T = T_b + L_b·(H - H_b)
 //! and the hydrostatic pressure p = p_b·(T_b/T)^(g0·M0/(R*·L_b)) (or p_b·exp(-g0·M0·(H -
 //! H_b)/(R*·T_b)) where L_b = 0), g0 = 9.80665 m/s², R* = 8.31432 J/(mol·K), M0 =
-//! 0.0289644 kg/mol. The offset dT changes the temperature, not the pressure: ρ = p·M0/(R*·(T
-//! + dT)). Below 86 km the molecular-scale temperature gives the density exactly (the
-//! standard's M/M0 correction above 80 km changes the kinetic temperature only).
+//! 0.0289644 kg/mol. The offset dT changes the temperature, not the pressure:
+//! ρ = p·M0/(R*·(T + dT)). Below 86 km the molecular-scale temperature gives the density
+//! exactly (the standard's M/M0 correction above 80 km changes the kinetic temperature only).
 //!
 //! A layer's formula is smooth; the layer bases are kinks of ρ(h), which a solver steps
 //! across exactly: [`Atmosphere::layer`] picks the layer once, [`Atmosphere::rho_in`] extends
@@ -74,8 +74,14 @@ impl Layer {
     }
 }
 
-/// The standard's layers, each base's temperature and pressure from the one below.
-fn layers() -> [Layer; MAX_LAYERS] {
+/// The standard's layers, each base's temperature and pressure from the one below (worked
+/// out once per process).
+fn layers() -> &'static [Layer; MAX_LAYERS] {
+    static LAYERS76: std::sync::OnceLock<[Layer; MAX_LAYERS]> = std::sync::OnceLock::new();
+    LAYERS76.get_or_init(chained)
+}
+
+fn chained() -> [Layer; MAX_LAYERS] {
     let mut out = [Layer {
         H_b: 0.0,
         L: LAYERS[0].1,
@@ -108,16 +114,8 @@ pub enum Atmosphere {
     Constant { rho: f64 },
     /// The U.S. Standard Atmosphere 1976, the ground `h_ground` \[m\] above sea level, the
     /// temperature offset `dT` \[K\].
-    Us76 {
-        h_ground: f64,
-        dT: f64,
-        layers: [Layer76; MAX_LAYERS],
-    },
+    Us76 { h_ground: f64, dT: f64 },
 }
-
-/// A layer of the standard, as [`Atmosphere::Us76`] holds it (opaque).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Layer76(Layer);
 
 /// The hottest and coldest days the offset may describe \[K\] (the coldest layer, 186.9 K
 /// at 86 km, stays above 36.9 K).
@@ -138,11 +136,7 @@ impl Atmosphere {
         let what = "the U.S. Standard Atmosphere 1976's altitudes";
         within("h_ground", h_ground, Z_MIN, Z_MAX, what)?;
         within("dT", dT, DT_RANGE.0, DT_RANGE.1, "a day's offset")?;
-        Ok(Atmosphere::Us76 {
-            h_ground,
-            dT,
-            layers: layers().map(Layer76),
-        })
+        Ok(Atmosphere::Us76 { h_ground, dT })
     }
 
     /// The highest altitude above the ground \[m\] the model covers (infinite for a constant
@@ -185,14 +179,10 @@ impl Atmosphere {
     pub fn rho_slope_in(&self, b: usize, h: f64) -> (f64, f64) {
         match self {
             Atmosphere::Constant { rho } => (*rho, 0.0),
-            Atmosphere::Us76 {
-                h_ground,
-                dT,
-                layers,
-            } => {
+            Atmosphere::Us76 { h_ground, dT } => {
                 let z = h_ground + h;
                 let H = geopotential(z);
-                let l = &layers[b].0;
+                let l = &layers()[b];
                 let (T, p) = l.T_p(H);
                 let rho = p * M0 / (R_STAR * (T + dT));
                 let dH_dz = (R0 / (R0 + z)).powi(2);
