@@ -9,7 +9,7 @@
 //! the core integrates at rtol 1e-12, so states and peak forces agree to 1e-9; a peak's
 //! instant is known to about sqrt(1e-13) of its curvature by either search: 1e-6.
 
-use parachute::physics::reefing::{ReefInput, Reefing};
+use parachute::physics::reefing::{Overshoot, ReefInput, Reefing};
 use parachute::physics::{Inputs, Parachute, Trajectory};
 use parachute_validation::reference::staged::{ReefStage, StagedReference};
 use parachute_validation::reference::Params;
@@ -63,6 +63,7 @@ fn design(i: usize, rng: &mut Lcg) -> Inputs {
             time,
             n,
             beta,
+            over: Overshoot::NONE,
         };
     }
     Inputs { reefing, ..base }

@@ -302,12 +302,13 @@ mod tests {
     /// stages' areas; stage 2 (t_f,2 about 0.5 s) is always cut while filling.
     #[test]
     fn staged_parameter_partials_match_differences() {
-        use crate::reefing::{ReefInput, Reefing};
+        use crate::reefing::{Overshoot, ReefInput, Reefing};
         let stage = |ratio, time| ReefInput {
             ratio,
             time,
             n: Some(4.0),
             beta: Some(2.0),
+            over: Overshoot::NONE,
         };
         // the airspeeds each stage starts with, held
         let V = [100.0, 60.0, 40.0];
@@ -316,6 +317,7 @@ mod tests {
             let reefing = Reefing {
                 stages: 2,
                 reef: [stage(0.1, cut), stage(0.4, cut + 0.3), stage(0.9, 9.0)],
+                full: Overshoot::NONE,
             };
             let base = Inputs {
                 D0: (!sized).then_some(7.4),

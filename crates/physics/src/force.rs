@@ -956,12 +956,13 @@ mod tests {
     /// A sizing with three reefed stages cut at 0.5, 1 and 1.5 s after line stretch, each
     /// filling in n_k·D0/|v| with n_k = `n`.
     fn reefed(n: f64) -> Sizing {
-        use crate::reefing::{ReefInput, Reefing};
+        use crate::reefing::{Overshoot, ReefInput, Reefing};
         let stage = |ratio, time| ReefInput {
             ratio,
             time,
             n: Some(n),
             beta: None,
+            over: Overshoot::NONE,
         };
         let c = CanopyChoice {
             canopy: 3,
@@ -973,6 +974,7 @@ mod tests {
             reefing: Reefing {
                 stages: 3,
                 reef: [stage(0.1, 0.5), stage(0.2, 1.0), stage(0.4, 1.5)],
+                full: Overshoot::NONE,
             },
         };
         Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap()

@@ -8,9 +8,20 @@
 //! following Eq. 3 with the stage's exponent beta_k, and then holds it until the next stage
 //! starts. A stage cut before it has filled hands on the area it reached. With K = 0 this is
 //! Eqs. 2 and 3 exactly.
+//!
+//! Over-inflation (NASA's CPAS practice, which the paper's law lacks): a stage may overshoot
+//! its target. It then grows by Eq. 3 to C_x times its target at its fill end and returns
+//! linearly to the target over t_x ([`Overshoot`]); C_x = 1 is the paper's law. A cut
+//! during the return hands the area at the cut to the next stage, which grows (or shrinks)
+//! it to its own target by the same law. Typical values: CPAS fits C_x of about 1.1 to 1.4
+//! for the reefed main stages and about 1.1 to 1.2 for the full open main, t_x a fraction
+//! of a second to about a second (Ray and Machín, "Simulation of Parachute Inflation
+//! Dynamics Using an Eulerian Computational Framework for Fluid-Structure Interfaces
+//! Evolving in Time", and the CPAS model memo: Ray, E. S., "Reconstruction of Orion
+//! Engineering Development Unit Parachute Inflation Loads", AIAA 2013-1260).
 
 use super::filling::{filling_CDA, ratio_pow, Power, Side};
-use super::rules::{positive, ParamError};
+use super::rules::{non_negative, positive, ParamError};
 
 /// The most reefed stages a canopy may have.
 pub const MAX_REEF: usize = 3;
@@ -26,6 +37,48 @@ pub struct ReefInput {
     pub n: Option<f64>,
     /// Inflation exponent beta_k \[1\] (Eq. 3); `None`: the canopy's beta.
     pub beta: Option<f64>,
+    /// The stage's over-inflation.
+    pub over: Overshoot,
+}
+
+/// A stage's over-inflation: Eq. 3 grows the area to `Cx` times the stage's target at its
+/// fill end, then it returns linearly to the target over `t_x`.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Overshoot {
+    /// Over-inflation factor C_x \[1\] (>= 1; 1: none, the paper's law).
+    pub Cx: f64,
+    /// Time t_x \[s\] of the return to the target (>= 0; > 0 where C_x > 1).
+    pub t_x: f64,
+}
+
+impl Overshoot {
+    /// No over-inflation (the paper's law).
+    pub const NONE: Overshoot = Overshoot { Cx: 1.0, t_x: 0.0 };
+
+    /// Checks the rule: C_x finite and >= 1, t_x finite and >= 0, and t_x > 0 where
+    /// C_x > 1; `names` are (C_x's, t_x's) for the message.
+    fn checked(self, names: (&'static str, &'static str)) -> Result<Overshoot, ParamError> {
+        let Overshoot { Cx, t_x } = self;
+        non_negative(names.1, t_x)?;
+        if !(Cx.is_finite() && Cx >= 1.0) {
+            return Err(ParamError::Overshoot { name: names.0, Cx });
+        }
+        if Cx > 1.0 && t_x == 0.0 {
+            return Err(ParamError::NoReturn {
+                name: names.1,
+                Cx_name: names.0,
+                Cx,
+            });
+        }
+        Ok(self)
+    }
+}
+
+impl Default for Overshoot {
+    fn default() -> Self {
+        Overshoot::NONE
+    }
 }
 
 /// The reefing the user chose: the first `stages` entries of `reef` are used, the others
@@ -36,6 +89,8 @@ pub struct Reefing {
     pub stages: i32,
     /// The reefed stages in the order they open.
     pub reef: [ReefInput; MAX_REEF],
+    /// The full canopy's (last stage's) over-inflation.
+    pub full: Overshoot,
 }
 
 impl Default for Reefing {
@@ -46,10 +101,12 @@ impl Default for Reefing {
             time,
             n: None,
             beta: None,
+            over: Overshoot::NONE,
         };
         Reefing {
             stages: 0,
             reef: [stage(0.1, 2.0), stage(0.3, 4.0), stage(0.6, 6.0)],
+            full: Overshoot::NONE,
         }
     }
 }
@@ -73,8 +130,20 @@ impl Reefing {
                 time: time[k],
                 n: given(n[k]),
                 beta: given(beta[k]),
+                over: Overshoot::NONE,
             }),
+            full: Overshoot::NONE,
         }
+    }
+
+    /// The same with over-inflation: the full canopy's `full` and the reefed stages'
+    /// `reef` (C_x, t_x of each).
+    pub fn with_overshoot(mut self, full: Overshoot, reef: [Overshoot; MAX_REEF]) -> Reefing {
+        self.full = full;
+        for (r, o) in self.reef.iter_mut().zip(reef) {
+            r.over = o;
+        }
+        self
     }
 }
 
@@ -83,6 +152,8 @@ const RATIO: [&str; MAX_REEF] = ["reef_ratio_1", "reef_ratio_2", "reef_ratio_3"]
 const TIME: [&str; MAX_REEF] = ["reef_time_1", "reef_time_2", "reef_time_3"];
 const N: [&str; MAX_REEF] = ["reef_n_1", "reef_n_2", "reef_n_3"];
 const BETA: [&str; MAX_REEF] = ["reef_beta_1", "reef_beta_2", "reef_beta_3"];
+const CX: [&str; MAX_REEF] = ["reef_Cx_1", "reef_Cx_2", "reef_Cx_3"];
+const T_X: [&str; MAX_REEF] = ["reef_t_x_1", "reef_t_x_2", "reef_t_x_3"];
 
 /// One stage of the opening, with its effective values.
 #[allow(non_snake_case)]
@@ -98,6 +169,8 @@ pub struct Stage {
     pub n: f64,
     /// Inflation exponent beta_k \[1\].
     pub beta: f64,
+    /// Over-inflation.
+    pub over: Overshoot,
 }
 
 /// The validated stages of one canopy, K + 1 of them.
@@ -109,7 +182,7 @@ pub struct Stages {
 
 #[allow(non_snake_case)]
 impl Stages {
-    /// One unreefed stage: the canopy's `n` and `beta` (Eqs. 2 and 3).
+    /// One unreefed stage: the canopy's `n` and `beta` (Eqs. 2 and 3), no over-inflation.
     pub fn unreefed(n: f64, beta: f64) -> Stages {
         let full = Stage {
             ratio: 1.0,
@@ -117,6 +190,7 @@ impl Stages {
             end: f64::INFINITY,
             n,
             beta,
+            over: Overshoot::NONE,
         };
         Stages {
             len: 1,
@@ -139,6 +213,7 @@ impl Stages {
             .filter(|&K| K <= MAX_REEF)
             .ok_or(ParamError::ReefStages(r.stages))?;
         let mut s = Stages::unreefed(n, beta);
+        s.stage[K.min(MAX_REEF)].over = r.full.checked(("Cx", "t_x"))?;
         for (k, reef) in r.reef.iter().enumerate().take(K) {
             let ratio = reef.ratio;
             if !(ratio > 0.0 && ratio < 1.0) {
@@ -155,6 +230,7 @@ impl Stages {
                 end: time,
                 n: positive(N[k], reef.n.unwrap_or(n))?,
                 beta: positive(BETA[k], reef.beta.unwrap_or(beta))?,
+                over: reef.over.checked((CX[k], T_X[k]))?,
             };
             s.stage[k + 1].start = time;
         }
@@ -197,7 +273,8 @@ fn increasing(
 }
 
 /// One stage's drag-area law once it has started: Eq. 3 from the area found at its start to
-/// its target over its filling time (Eq. 2 with the airspeed at its start), then the target.
+/// C_x times its target over its filling time (Eq. 2 with the airspeed at its start), back
+/// to the target in a straight line over t_x, then the target.
 /// (The default, all zero, is a placeholder to be overwritten.)
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -214,6 +291,9 @@ pub struct StageLaw {
     pub CDA_target: f64,
     /// Inflation exponent beta_k \[1\].
     pub beta: f64,
+    /// Over-inflation factor C_x \[1\] (1: none) and the time of the return t_x \[s\].
+    pub Cx: f64,
+    pub t_x: f64,
 }
 
 #[allow(non_snake_case)]
@@ -228,7 +308,25 @@ impl StageLaw {
             CDA_start,
             CDA_target: s.ratio * CDA0,
             beta: s.beta,
+            Cx: s.over.Cx,
+            t_x: s.over.t_x,
         }
+    }
+
+    /// The instant the over-inflation has returned to the target \[s\] after line stretch
+    /// (the fill end without over-inflation; reached only if before [`StageLaw::end`]).
+    pub fn settle_end(&self) -> f64 {
+        self.fill_end() + self.t_x
+    }
+
+    /// Whether the stage returns to its target before the next one starts.
+    pub fn settles(&self) -> bool {
+        self.settle_end() < self.end
+    }
+
+    /// The drag area at the fill end \[m2\], C_x times the target.
+    pub fn CDA_peak(&self) -> f64 {
+        self.Cx * self.CDA_target
     }
 
     /// The instant the stage has filled \[s\] after line stretch (reached only if before
@@ -243,30 +341,36 @@ impl StageLaw {
     }
 
     /// d(CDA)/dt \[m2/s\] at `t` \[s\] after line stretch, inside the stage (Eq. 3
-    /// differentiated), with its one-sided limit at the fill end named: the filling law's
-    /// slope from the left, 0 (filled) from the right.
+    /// differentiated, then the return's slope), with its one-sided limits at the fill end
+    /// and at the return's end named: from the left the piece before, from the right the
+    /// piece after.
     pub fn dCDA_dt(&self, t: f64, side: Side) -> f64 {
-        let filled = match side {
-            Side::Left => t > self.fill_end(),
-            Side::Right => t >= self.fill_end(),
+        let past = |edge: f64| match side {
+            Side::Left => t > edge,
+            Side::Right => t >= edge,
         };
-        if filled {
+        if past(self.settle_end()) {
             0.0
+        } else if past(self.fill_end()) {
+            (1.0 - self.Cx) * self.CDA_target / self.t_x
         } else {
             let r = (t - self.start).max(0.0) / self.t_f;
-            (self.CDA_target - self.CDA_start) * self.beta / self.t_f
+            (self.CDA_peak() - self.CDA_start) * self.beta / self.t_f
                 * ratio_pow(r, self.beta - 1.0)
         }
     }
 
-    /// (CDA)(t) \[m2\] at `t` \[s\] after line stretch, inside the stage (Eq. 3 from its start,
-    /// then its target).
+    /// (CDA)(t) \[m2\] at `t` \[s\] after line stretch, inside the stage (Eq. 3 from its start
+    /// to C_x times the target, the straight return, then the target).
     pub fn CDA(&self, t: f64) -> f64 {
-        if t >= self.fill_end() {
+        if t >= self.settle_end() {
             self.CDA_target
+        } else if t >= self.fill_end() {
+            let back = (t - self.fill_end()) / self.t_x;
+            self.CDA_target * (self.Cx - (self.Cx - 1.0) * back)
         } else {
             let r = (t - self.start).max(0.0) / self.t_f;
-            filling_CDA(self.CDA_start, self.CDA_target, r, Power::of(self.beta))
+            filling_CDA(self.CDA_start, self.CDA_peak(), r, Power::of(self.beta))
         }
     }
 }
@@ -372,6 +476,7 @@ mod tests {
             time: -1.0,
             n: Some(0.0),
             beta: Some(f64::NAN),
+            over: Overshoot { Cx: 0.5, t_x: -1.0 },
         };
         assert_eq!(Stages::new(&r, 14.0, 1.0, 0.0, 10.0).unwrap().reefed(), 1);
     }
@@ -384,6 +489,7 @@ mod tests {
             end: 5.0,
             n: 4.0,
             beta: 2.0,
+            over: Overshoot::NONE,
         };
         let law = StageLaw::new(&s, 1.0, 80.0, 10.0, 8.0);
         assert_eq!(law.t_f, 4.0 * 10.0 / 80.0);
@@ -403,5 +509,121 @@ mod tests {
         );
         assert_eq!(law.dCDA_dt(law.fill_end(), Side::Left), 3.0 * 2.0 / t_f);
         assert_eq!(law.dCDA_dt(law.fill_end(), Side::Right), 0.0);
+    }
+
+    /// Over-inflation: Eq. 3 to C_x times the target at the fill end, a straight return to
+    /// the target over t_x, the slopes of each piece with their sides at both kinks.
+    #[test]
+    fn an_overshoot_grows_past_the_target_and_returns_in_a_line() {
+        let s = Stage {
+            ratio: 0.5,
+            start: 2.0,
+            end: 9.0,
+            n: 4.0,
+            beta: 2.0,
+            over: Overshoot { Cx: 1.25, t_x: 0.5 },
+        };
+        let law = StageLaw::new(&s, 1.0, 80.0, 10.0, 8.0);
+        let (t_f, fill, settle) = (law.t_f, law.fill_end(), law.settle_end());
+        assert_eq!((settle - fill, law.CDA_peak()), (0.5, 5.0));
+        assert!(law.fills() && law.settles());
+        assert_eq!(law.CDA(2.0 + 0.5 * t_f), 1.0 + 4.0 * 0.25);
+        assert_eq!(law.CDA(fill), 5.0);
+        assert_eq!(law.CDA(fill + 0.25), 4.0 * (1.25 - 0.25 * 0.5));
+        assert_eq!((law.CDA(settle), law.CDA(8.0)), (4.0, 4.0));
+        assert_eq!(law.dCDA_dt(fill, Side::Left), 4.0 * 2.0 / t_f);
+        assert_eq!(law.dCDA_dt(fill, Side::Right), -0.25 * 4.0 / 0.5);
+        assert_eq!(law.dCDA_dt(settle, Side::Left), -0.25 * 4.0 / 0.5);
+        assert_eq!(law.dCDA_dt(settle, Side::Right), 0.0);
+        // a stage that starts above its target shrinks to it by the same law
+        let shrink = StageLaw::new(
+            &Stage {
+                over: Overshoot::NONE,
+                ..s
+            },
+            6.0,
+            80.0,
+            10.0,
+            8.0,
+        );
+        assert_eq!(shrink.CDA(2.0 + 0.5 * t_f), 6.0 - 2.0 * 0.25);
+        assert!(shrink.dCDA_dt(2.0 + 0.5 * t_f, Side::Left) < 0.0);
+    }
+
+    /// C_x = 1 is the paper's law, whatever t_x: the same areas and slopes, bit for bit.
+    #[test]
+    fn no_overshoot_is_the_papers_law() {
+        let s = Stage {
+            ratio: 0.3,
+            start: 1.0,
+            end: 4.0,
+            n: 3.0,
+            beta: 1.5,
+            over: Overshoot::NONE,
+        };
+        let paper = StageLaw::new(&s, 0.5, 60.0, 9.0, 20.0);
+        let with_t_x = StageLaw::new(
+            &Stage {
+                over: Overshoot { Cx: 1.0, t_x: 0.7 },
+                ..s
+            },
+            0.5,
+            60.0,
+            9.0,
+            20.0,
+        );
+        for i in 0..=40 {
+            let t = 1.0 + 0.1 * f64::from(i);
+            assert_eq!(paper.CDA(t).to_bits(), with_t_x.CDA(t).to_bits(), "{t}");
+            for side in [Side::Left, Side::Right] {
+                let (a, b) = (paper.dCDA_dt(t, side), with_t_x.dCDA_dt(t, side));
+                assert_eq!(a.to_bits(), b.to_bits(), "{t} {side:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn an_overshoot_needs_a_factor_of_one_or_more_and_a_return() {
+        let with = |full: Overshoot, first: Overshoot| {
+            let mut r = reefing(1).with_overshoot(full, [Overshoot::NONE; MAX_REEF]);
+            r.reef[0].over = first;
+            Stages::new(&r, 14.0, 1.0, 0.0, 10.0).map(|s| s.as_slice().to_vec())
+        };
+        let ok = Overshoot { Cx: 1.2, t_x: 0.4 };
+        let stages = with(ok, Overshoot { Cx: 1.0, t_x: 0.3 }).unwrap();
+        assert_eq!((stages[0].over.t_x, stages[1].over), (0.3, ok));
+        for (full, first, says) in [
+            (
+                Overshoot { Cx: 0.9, t_x: 0.4 },
+                Overshoot::NONE,
+                "Cx = 0.9 must be finite and >= 1",
+            ),
+            (
+                Overshoot { Cx: 1.2, t_x: 0.0 },
+                Overshoot::NONE,
+                "t_x = 0, but Cx = 1.2 > 1",
+            ),
+            (
+                Overshoot { Cx: 1.2, t_x: -1.0 },
+                Overshoot::NONE,
+                "t_x = -1 must be finite",
+            ),
+            (
+                ok,
+                Overshoot {
+                    Cx: f64::NAN,
+                    t_x: 1.0,
+                },
+                "reef_Cx_1 = NaN",
+            ),
+            (
+                ok,
+                Overshoot { Cx: 1.5, t_x: 0.0 },
+                "reef_t_x_1 = 0, but reef_Cx_1 = 1.5",
+            ),
+        ] {
+            let e = with(full, first).unwrap_err().to_string();
+            assert!(e.starts_with(says), "{e}");
+        }
     }
 }

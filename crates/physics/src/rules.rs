@@ -36,6 +36,14 @@ pub enum ParamError {
     },
     /// The drag area at line stretch exceeds the first reefed stage's.
     FirstStageArea { CDA_i: f64, CDA_1: f64 },
+    /// An over-inflation factor that is not finite and >= 1.
+    Overshoot { name: &'static str, Cx: f64 },
+    /// An over-inflation factor > 1 with no time to return to the target.
+    NoReturn {
+        name: &'static str,
+        Cx_name: &'static str,
+        Cx: f64,
+    },
     /// A value that must be finite and within \[min, max\] is not (`what`: the range's
     /// meaning, for the message).
     OutOfRange {
@@ -84,6 +92,15 @@ impl fmt::Display for ParamError {
                 f,
                 "CDA_i = {CDA_i} m2 exceeds the first reefed stage's drag area \
                  reef_ratio_1*(CDA)0 = {CDA_1} m2"
+            ),
+            ParamError::Overshoot { name, Cx } => write!(
+                f,
+                "{name} = {Cx} must be finite and >= 1 (1: no over-inflation)"
+            ),
+            ParamError::NoReturn { name, Cx_name, Cx } => write!(
+                f,
+                "{name} = 0, but {Cx_name} = {Cx} > 1 needs a time > 0 to return to the \
+                 stage's drag area"
             ),
             ParamError::OutOfRange {
                 name,

@@ -756,13 +756,14 @@ mod tests {
     /// a stage cut while filling has no fill end, and the next starts from the area reached.
     #[test]
     fn stage_starts_and_fill_ends_are_events() {
-        use super::super::reefing::{ReefInput, Reefing};
+        use super::super::reefing::{Overshoot, ReefInput, Reefing};
         let t_f = traj(Inputs::default()).p.t_f;
         let stage = |ratio, time| ReefInput {
             ratio,
             time,
             n: Some(2.0),
             beta: None,
+            over: Overshoot::NONE,
         };
         // stage 1 fills (2·D0/V0 < 2 t_f), stage 2 is cut after 0.05 t_f
         let reefing = Reefing {
@@ -772,6 +773,7 @@ mod tests {
                 stage(0.4, 2.05 * t_f),
                 stage(0.6, 0.0),
             ],
+            full: Overshoot::NONE,
         };
         let tr = traj(Inputs {
             reefing,
