@@ -10,6 +10,7 @@
 mod c_abi;
 mod common;
 mod derivatives;
+mod descent;
 mod events3;
 mod extremes;
 mod fmi3_import;

@@ -14,23 +14,7 @@ use parachute::physics::{Inputs, Parachute, Trajectory};
 use parachute_validation::reference::staged::{ReefStage, StagedReference};
 use parachute_validation::reference::Params;
 
-/// A small deterministic generator (64-bit LCG, the top 53 bits): the designs are the same
-/// in every run.
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn between(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+use crate::common::rng::Lcg;
 
 /// Design `i`: canopy 1 + i mod 16, 1 + i mod 3 reefed stages.
 fn design(i: usize, rng: &mut Lcg) -> Inputs {

@@ -4,6 +4,8 @@
 //! - [`canopy`]: Table 1 of the paper.
 //! - [`params`]: inputs, validation, sizing (Eq. 8), filling time (Eq. 2), drag area (Eq. 3).
 //! - [`dopri`]: the Dormand–Prince 5(4) integrator.
+//! - [`descent`]: a descent in three dimensions from release to touchdown: a drogue and a
+//!   reefed main, triggers, the standard atmosphere, wind, over-inflation.
 //! - [`closed_form`]: the exact solution with constant drag area.
 //! - [`trajectory`]: one descent with its events.
 //! - [`force`]: the canopy as a force element on a vehicle (ParachuteForce).
@@ -20,6 +22,7 @@ pub mod atmosphere;
 pub mod canopy;
 pub mod closed_form;
 pub mod derivatives;
+pub mod descent;
 pub mod dopri;
 pub mod filling;
 pub mod force;

@@ -340,39 +340,76 @@ impl StageLaw {
         self.fill_end() < self.end
     }
 
-    /// d(CDA)/dt \[m2/s\] at `t` \[s\] after line stretch, inside the stage (Eq. 3
-    /// differentiated, then the return's slope), with its one-sided limits at the fill end
-    /// and at the return's end named: from the left the piece before, from the right the
-    /// piece after.
-    pub fn dCDA_dt(&self, t: f64, side: Side) -> f64 {
+    /// The piece of the law that holds `t` \[s\] after line stretch, inside the stage, with
+    /// the one-sided choice at the fill end and at the return's end: from the left the piece
+    /// before, from the right the piece after.
+    pub fn piece(&self, t: f64, side: Side) -> Piece {
         let past = |edge: f64| match side {
             Side::Left => t > edge,
             Side::Right => t >= edge,
         };
         if past(self.settle_end()) {
-            0.0
+            Piece::Held
         } else if past(self.fill_end()) {
-            (1.0 - self.Cx) * self.CDA_target / self.t_x
+            Piece::Returning
         } else {
-            let r = (t - self.start).max(0.0) / self.t_f;
-            (self.CDA_peak() - self.CDA_start) * self.beta / self.t_f
-                * ratio_pow(r, self.beta - 1.0)
+            Piece::Filling
         }
     }
 
-    /// (CDA)(t) \[m2\] at `t` \[s\] after line stretch, inside the stage (Eq. 3 from its start
-    /// to C_x times the target, the straight return, then the target).
-    pub fn CDA(&self, t: f64) -> f64 {
-        if t >= self.settle_end() {
-            self.CDA_target
-        } else if t >= self.fill_end() {
-            let back = (t - self.fill_end()) / self.t_x;
-            self.CDA_target * (self.Cx - (self.Cx - 1.0) * back)
-        } else {
-            let r = (t - self.start).max(0.0) / self.t_f;
-            filling_CDA(self.CDA_start, self.CDA_peak(), r, Power::of(self.beta))
+    /// (CDA)(t) \[m2\] at `t` \[s\] after line stretch by the formula of `piece` (extended
+    /// beyond it): Eq. 3 from the area found to C_x times the target, the straight return,
+    /// or the target.
+    pub fn CDA_on(&self, piece: Piece, t: f64) -> f64 {
+        match piece {
+            Piece::Held => self.CDA_target,
+            Piece::Returning => {
+                let back = (t - self.fill_end()) / self.t_x;
+                self.CDA_target * (self.Cx - (self.Cx - 1.0) * back)
+            }
+            Piece::Filling => {
+                let r = (t - self.start).max(0.0) / self.t_f;
+                filling_CDA(self.CDA_start, self.CDA_peak(), r, Power::of(self.beta))
+            }
         }
     }
+
+    /// d(CDA)/dt \[m2/s\] at `t` \[s\] after line stretch by the formula of `piece` (Eq. 3
+    /// differentiated, the return's slope, or 0).
+    pub fn dCDA_dt_on(&self, piece: Piece, t: f64) -> f64 {
+        match piece {
+            Piece::Held => 0.0,
+            Piece::Returning => (1.0 - self.Cx) * self.CDA_target / self.t_x,
+            Piece::Filling => {
+                let r = (t - self.start).max(0.0) / self.t_f;
+                (self.CDA_peak() - self.CDA_start) * self.beta / self.t_f
+                    * ratio_pow(r, self.beta - 1.0)
+            }
+        }
+    }
+
+    /// d(CDA)/dt \[m2/s\] at `t` \[s\] after line stretch, inside the stage, with its
+    /// one-sided limits at the kinks named (see [`StageLaw::piece`]).
+    pub fn dCDA_dt(&self, t: f64, side: Side) -> f64 {
+        self.dCDA_dt_on(self.piece(t, side), t)
+    }
+
+    /// (CDA)(t) \[m2\] at `t` \[s\] after line stretch, inside the stage (continuous: the
+    /// pieces meet at the kinks).
+    pub fn CDA(&self, t: f64) -> f64 {
+        self.CDA_on(self.piece(t, Side::Right), t)
+    }
+}
+
+/// The pieces of a stage's law, between its kinks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Piece {
+    /// Eq. 3, up to the fill end.
+    Filling,
+    /// The straight return from C_x times the target (over-inflation only).
+    Returning,
+    /// The target, held until the next stage.
+    Held,
 }
 
 #[cfg(test)]

@@ -6,11 +6,14 @@
 //!   Table 1 (the transcribed data, data/canopies.csv, is all it shares).
 //! - [`staged`]: the same kind of reference for reefed designs (stages, cuts, skipped
 //!   stages), with its own staged drag-area law and its own searches.
+//! - [`descent`]: the same kind of reference for the descent in three dimensions (drogue,
+//!   reefed main, triggers, the standard atmosphere, wind, over-inflation, touchdown).
 //! - [`fixed_step`]: the paper's own method (explicit integration at a fixed time step,
 //!   events sampled at the steps), kept plain as the baseline of benchmarks and reports.
 //!
 //! Pure Rust; nothing about FMI.
 
+pub mod descent;
 pub mod fixed_step;
 pub mod rk4;
 pub mod staged;
@@ -116,7 +119,7 @@ impl Case {
 
 /// This module's own reading of Table 1 (data/canopies.csv, the transcribed data): for
 /// canopy `no`, (CD0 at the middle of the range, n, beta by the class).
-fn table_1(no: i32) -> (f64, f64, f64) {
+pub(crate) fn table_1(no: i32) -> (f64, f64, f64) {
     let row = include_str!("../../../../data/canopies.csv")
         .lines()
         .filter(|l| !l.starts_with('#'))

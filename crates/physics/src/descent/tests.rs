@@ -1,0 +1,186 @@
+use super::*;
+use crate::atmosphere::Atmosphere;
+use crate::force::Phase;
+use crate::params::{CanopyChoice, Inputs, Parachute};
+use crate::reefing::{Overshoot, ReefInput, Reefing};
+use crate::trajectory::Trajectory;
+use crate::wind::{Level, Wind};
+
+const G: f64 = 9.80665;
+const RTOL: f64 = 1e-12;
+
+fn choice(canopy: i32, D0: Option<f64>, reefing: Reefing) -> CanopyChoice {
+    CanopyChoice {
+        canopy,
+        D0,
+        CD0: None,
+        n: None,
+        beta: None,
+        CDA_i: 0.0,
+        reefing,
+    }
+}
+
+fn stage(ratio: f64, time: f64) -> ReefInput {
+    ReefInput {
+        ratio,
+        time,
+        n: None,
+        beta: None,
+        over: Overshoot::NONE,
+    }
+}
+
+/// The reference descent of the descent model's documentation.
+pub(crate) fn reference() -> Design {
+    let m = 500.0;
+    let main_reefing = Reefing {
+        stages: 2,
+        reef: [stage(0.1, 3.0), stage(0.3, 6.0), stage(0.6, 9.0)],
+        full: Overshoot { Cx: 1.1, t_x: 0.5 },
+    };
+    let level = |h, east, north| Level { h, east, north };
+    Design {
+        m,
+        g: G,
+        CDA_v: 0.5,
+        h0: 3000.0,
+        v0: [80.0, 0.0, -10.0],
+        atmosphere: Atmosphere::us76(0.0, 0.0).unwrap(),
+        wind: Wind::new(&[
+            level(0.0, 3.0, 0.0),
+            level(500.0, 8.0, 2.0),
+            level(1500.0, 12.0, 4.0),
+            level(3000.0, 15.0, 6.0),
+        ])
+        .unwrap(),
+        drogue: Some(Drogue {
+            sizing: Sizing::new(&choice(2, Some(2.5), Reefing::default()), m, G, 1.225, 7.0)
+                .unwrap(),
+            t_ls: 1.0,
+            release: true,
+        }),
+        main: Main {
+            sizing: Sizing::new(&choice(5, None, main_reefing), m, G, 1.225, 7.0).unwrap(),
+            trigger: Trigger::Below(1500.0),
+            lag: 1.0,
+        },
+    }
+}
+
+/// The main alone, vertical, in still air of constant density, without over-inflation, is
+/// the paper's descent (Parachute): the same V(t) = -v_z, x(t) = h0 - h, the same peaks.
+#[test]
+fn the_main_alone_in_still_air_is_the_papers_descent() {
+    for K in 0..=2 {
+        let reefing = Reefing {
+            stages: K,
+            reef: [stage(0.15, 0.6), stage(0.4, 1.4), stage(0.7, 2.0)],
+            full: Overshoot::NONE,
+        };
+        let c = choice(8, None, reefing);
+        let (m, V0, rho) = (120.0, 60.0, 1.1);
+        let p = Parachute::new(&Inputs::new(&c, m, V0, 6.0, rho, G, 1.02)).unwrap();
+        let tr = Trajectory::new(p, RTOL).unwrap();
+        let d = Design {
+            m,
+            g: G,
+            CDA_v: 0.0,
+            h0: 5000.0,
+            v0: [0.0, 0.0, -V0],
+            atmosphere: Atmosphere::constant("rho", rho).unwrap(),
+            wind: Wind::still(),
+            drogue: None,
+            main: Main {
+                sizing: Sizing::new(&c, m, G, rho, 6.0).unwrap(),
+                trigger: Trigger::After(0.0),
+                lag: 0.0,
+            },
+        };
+        let dc = Descent::new(&d, RTOL).unwrap();
+        let mut cursor = 0;
+        for i in 0..=60 {
+            let t = 0.05 * f64::from(i);
+            let s = tr.sample(t, &mut cursor);
+            let y = dc.state(t);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-10 * b.abs().max(1.0);
+            assert!(
+                close(-y[5], s.V),
+                "K = {K}, t = {t}: V {} vs {}",
+                -y[5],
+                s.V
+            );
+            assert!(close(5000.0 - y[2], s.x), "K = {K}, t = {t}: x");
+            let now = dc.canopy_at(MAIN, t);
+            assert!(close(now.F_D, s.F_D), "K = {K}, t = {t}: F_D");
+            let shock = tr.shock(&s);
+            assert!(close(now.F_max, shock.F_max), "K = {K}, t = {t}: F_max");
+            assert!((now.t_O - shock.t_O).abs() < 1e-9, "K = {K}, t = {t}: t_O");
+        }
+        for k in 0..=K as usize {
+            let end = tr.sample(3.0, &mut cursor);
+            let want = tr.stage_shock(k, &end).unwrap();
+            let got = dc.canopy_at(MAIN, 3.0);
+            let rel = (got.F_max_k[k] / want.F_max - 1.0).abs();
+            assert!(rel < 1e-10, "K = {K}, stage {k}: {rel:e}");
+            assert!(
+                (got.t_O_k[k] - want.t_O).abs() < 1e-9,
+                "K = {K}, stage {k}: t_O"
+            );
+        }
+    }
+}
+
+/// The reference descent: the drogue from 1 s, the main triggered at 1500 m, the drogue
+/// cut away at the main's line stretch, both reefed stages and the full canopy, touchdown.
+#[test]
+fn the_reference_descent_opens_both_canopies_and_lands() {
+    let dc = Descent::new(&reference(), 1e-10).unwrap();
+    let [drogue, main] = &dc.canopy;
+    assert_eq!(drogue.t_ls, Some(1.0));
+    let t_trigger = dc.t_trigger.unwrap();
+    let y = dc.state(t_trigger);
+    assert!((y[2] - 1500.0).abs() < 1e-9, "h at the trigger: {}", y[2]);
+    assert_eq!(main.t_ls, Some(t_trigger + 1.0));
+    assert_eq!(drogue.released, main.t_ls);
+    assert_eq!(main.stage, 2);
+    let td = dc.touchdown;
+    assert!(td.y[2].abs() < 1e-9, "h at touchdown: {}", td.y[2]);
+    // the main's steady descent: about 7 m/s near the ground (sized for it)
+    assert!((-td.y[5] - 7.0).abs() < 0.5, "v_z at touchdown {}", td.y[5]);
+    // the drift: downwind, east and north
+    assert!(td.y[0] > 0.0 && td.y[1] > 0.0, "{:?}", td.y);
+    let now = dc.canopy_at(MAIN, td.t);
+    assert_eq!((now.phase, now.stage), (Phase::Inflated, 3));
+    for k in 0..3 {
+        assert!(now.F_max_k[k] > 0.0, "stage {k}");
+    }
+    assert!(now.F_max >= now.F_max_k.iter().fold(0.0, |a: f64, &b| a.max(b)));
+    let d = dc.canopy_at(DROGUE, td.t);
+    assert_eq!(d.phase, Phase::Released);
+    assert!(d.F_max > 0.0 && d.CDA == 0.0);
+}
+
+/// A trigger altitude at or above the release altitude, or a canopy whose line stretch
+/// finds still air, is refused with a message naming it.
+#[test]
+fn impossible_designs_are_refused() {
+    let mut d = reference();
+    d.h0 = 1500.0;
+    let e = Descent::new(&d, 1e-10).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("h0 = 1500 m must be above main_h_trigger"),
+        "{e}"
+    );
+    let mut d = reference();
+    d.v0 = [0.0; 3];
+    d.wind = Wind::still();
+    d.drogue.as_mut().unwrap().t_ls = 0.0;
+    let e = Descent::new(&d, 1e-10).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("the drogue canopy's line stretch at t = 0 s"),
+        "{e}"
+    );
+}
