@@ -8,7 +8,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="ParachuteForce"
-  guid="{62d6effd-a416-4c69-8317-0d9af5d7ae3d}"
+  guid="{209af2d3-e021-4515-8030-7a8e1317e4ad}"
   description="The canopy of Mohaghegh and Jahannama as a force element for a vehicle model: the air-relative velocity v of the attachment point and the density rho in, the drag force F = -0.5*rho*(CDA)(t)*|v|*v out. Line stretch t_ls is the first instant at which deploy is true (and |v| &gt; 0); t_f = n*D0/|v(t_ls)| (Eq. 2); (CDA)(t) = (CDA)_i + ((CDA)0 - (CDA)_i)*((t - t_ls)/t_f)^beta while filling (Eq. 3); D0 sized by Eq. 8 for m, g, rho_s and V_s."
   author="Parachute FMU developers"
   version="0.1.0"
@@ -70,6 +70,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <Include block="Canopy" prefix=""/>
+    <Include block="Overshoot" prefix=""/>
     <ScalarVariable name="m" causality="parameter" variability="fixed" initial="exact" description="Suspended mass m (&gt; 0) that Eq. 8 sizes the canopy for">
       <Real unit="kg" start="100" min="1e-3" max="1e7"/>
     </ScalarVariable>

@@ -1,11 +1,12 @@
 //! The canopy block (modelDescription/blocks/Canopy.xml) as the physics reads it: one path
-//! for every model that includes it, whatever its prefix and value references.
+//! for every model that includes it, whatever its prefix and value references; and the
+//! over-inflation block (blocks/Overshoot.xml) of the models whose canopies may overshoot.
 
-use crate::blocks::{Canopy, CanopyVrs};
+use crate::blocks::{Canopy, CanopyVrs, Overshoot, OvershootVrs};
 use crate::fmi::model::{Error, Reason};
 use crate::fmi::vars::{VarInfo, VarType};
 use crate::physics::params::CanopyChoice;
-use crate::physics::reefing::Reefing;
+use crate::physics::reefing::{Overshoot as Over, Reefing};
 use crate::physics::rules::{fraction, non_negative, positive, zero_or_at_least, ParamError};
 use crate::physics::Canopy as Table1;
 
@@ -31,6 +32,25 @@ impl Canopy {
                 [self.reef_n_1, self.reef_n_2, self.reef_n_3],
                 [self.reef_beta_1, self.reef_beta_2, self.reef_beta_3],
             ),
+        }
+    }
+}
+
+impl Overshoot {
+    /// The canopy chosen with `self`'s over-inflation: the full canopy's (Cx, t_x) and each
+    /// reefed stage's (reef_Cx_k, reef_t_x_k).
+    pub fn on(&self, c: CanopyChoice) -> CanopyChoice {
+        let over = |Cx, t_x| Over { Cx, t_x };
+        CanopyChoice {
+            reefing: c.reefing.with_overshoot(
+                over(self.Cx, self.t_x),
+                [
+                    over(self.reef_Cx_1, self.reef_t_x_1),
+                    over(self.reef_Cx_2, self.reef_t_x_2),
+                    over(self.reef_Cx_3, self.reef_t_x_3),
+                ],
+            ),
+            ..c
         }
     }
 }
@@ -71,6 +91,27 @@ impl CanopyVrs {
             zero_or_at_least(name, v, "the canopy's beta", least(self.beta_user))
         } else if ratio.contains(&r) {
             fraction(name, v)
+        } else {
+            return None;
+        })
+    }
+}
+
+impl OvershootVrs {
+    /// The rule for the value `v` of the Real parameter `r` (named `name`) if it is one of
+    /// this block's: a factor finite and >= 1, a time finite and >= 0 (that a factor > 1
+    /// has a time > 0 is checked when the stages are built).
+    pub fn rule(&self, r: u32, name: &'static str, v: f64) -> Option<Result<f64, ParamError>> {
+        let factors = [self.Cx, self.reef_Cx_1, self.reef_Cx_2, self.reef_Cx_3];
+        let times = [self.t_x, self.reef_t_x_1, self.reef_t_x_2, self.reef_t_x_3];
+        Some(if factors.contains(&r) {
+            if v.is_finite() && v >= 1.0 {
+                Ok(v)
+            } else {
+                Err(ParamError::Overshoot { name, Cx: v })
+            }
+        } else if times.contains(&r) {
+            non_negative(name, v)
         } else {
             return None;
         })

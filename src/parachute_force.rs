@@ -45,7 +45,8 @@ pub mod fmi3 {
 impl Params {
     fn sizing(&self) -> Result<Sizing, Error> {
         let c = self.canopy_block();
-        Sizing::new(&c.choice(), self.m, self.g, self.rho_s, c.V_s).map_err(Error::physics)
+        let choice = self.overshoot_block().on(c.choice());
+        Sizing::new(&choice, self.m, self.g, self.rho_s, c.V_s).map_err(Error::physics)
     }
 }
 
@@ -222,7 +223,11 @@ impl ParachuteForceModel {
 /// The physics' rule for the value of Real parameter `r` (the layer has checked the XML's
 /// range, which cannot say "> 0").
 fn checked_real(r: u32, v: f64) -> Result<f64, ParamError> {
-    canopy::checked_real(&[block_vr::canopy], DESCRIPTION.lookup, r, v)
+    let name = (DESCRIPTION.lookup)(VarType::Real, r).map_or("?", |x| x.name);
+    match block_vr::overshoot.rule(r, name, v) {
+        Some(checked) => checked,
+        None => canopy::checked_real(&[block_vr::canopy], DESCRIPTION.lookup, r, v),
+    }
 }
 
 impl Model for ParachuteForceModel {

@@ -59,16 +59,22 @@ fn initialize(s: &Subject, f: &Fmu, stop: Option<f64>) {
 fn bad_parameter_values_are_errors() {
     for s in Subject::all() {
         for (name, r) in s.real_parameters() {
-            // CDA_i = 0 is the paper's case, valid, and a reefed stage's n or beta 0 means
-            // the canopy's; SF must exceed 1.
+            // CDA_i = 0 is the paper's case, valid, a reefed stage's n or beta 0 means
+            // the canopy's, and no time to return from over-inflation is none; SF must
+            // exceed 1, and an over-inflation factor be at least 1.
             let mut bad = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -1e-300];
-            let zero_ok =
-                name == "CDA_i" || name.starts_with("reef_n_") || name.starts_with("reef_beta_");
+            let zero_ok = name == "CDA_i"
+                || ["reef_n_", "reef_beta_", "reef_t_x_", "t_x"]
+                    .iter()
+                    .any(|p| name.starts_with(p));
             if !zero_ok {
                 bad.push(0.0);
             }
             if name == "SF" {
                 bad.extend([1.0, 0.5]);
+            }
+            if name == "Cx" || name.starts_with("reef_Cx_") {
+                bad.push(1.0 - f64::EPSILON);
             }
             for v in bad {
                 let mut f = s.instance(false);
@@ -91,6 +97,20 @@ fn bad_parameter_values_are_errors() {
         let exit = Call::ExitInitializationMode.run(&s, f.c);
         refused(exit, "CDA_i", &format!("{}: CDA_i > CDA0", s.name));
         recovers(&s, &mut f, false);
+        // an over-inflation with no time to return is refused when the model is built
+        if s.description.variables.iter().any(|v| v.name == "Cx") {
+            let mut f = s.instance(false);
+            f.set_real(s.vr("Cx"), 1.2);
+            assert_eq!(setup.run(&s, f.c), OK);
+            assert_eq!(Call::EnterInitializationMode.run(&s, f.c), OK);
+            let exit = Call::ExitInitializationMode.run(&s, f.c);
+            refused(
+                exit,
+                "t_x = 0, but Cx = 1.2",
+                &format!("{}: Cx > 1, t_x = 0", s.name),
+            );
+            recovers(&s, &mut f, false);
+        }
     }
 }
 

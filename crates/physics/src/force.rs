@@ -18,7 +18,7 @@
 
 use super::filling::Side;
 use super::params::Sizing;
-use super::reefing::{StageLaw, MAX_REEF};
+use super::reefing::{Piece, StageLaw, MAX_REEF};
 use super::rules::{positive, ParamError};
 use std::fmt;
 
@@ -262,7 +262,12 @@ impl ForceElement {
             let (A, V) = starts[k];
             let ok = match stages.get(k) {
                 Some(_) if k <= stage => {
-                    let reach = stages[k - 1].ratio * self.sizing.CDA0;
+                    // the largest area the stages before can reach: a start, or an
+                    // over-inflated target
+                    let reach = stages[..k]
+                        .iter()
+                        .map(|s| s.ratio * self.sizing.CDA0 * s.over.Cx)
+                        .fold(self.sizing.CDA_i, f64::max);
                     let area = self.sizing.CDA_i <= A && A <= reach;
                     area && V > 0.0 && V.is_finite()
                 }
@@ -297,25 +302,39 @@ impl ForceElement {
         self.released.get_or_insert(t);
     }
 
-    /// The absolute instants \[s\] of the stage in progress's fill end (infinity if it is cut
-    /// first) and of its cut (infinity for the last), for line stretch `ls`.
-    fn breakpoints(&self, ls: &LineStretch) -> (f64, f64) {
+    /// The absolute instants \[s\] of the stage in progress's fill end and of the end of
+    /// its over-inflation (each infinity if it is cut first; the end of over-inflation also
+    /// without one) and of its cut (infinity for the last), for line stretch `ls`.
+    fn breakpoints(&self, ls: &LineStretch) -> (f64, f64, f64) {
         let l = &self.law;
-        let fill = if l.fills() {
-            ls.t_ls + l.fill_end()
-        } else {
-            f64::INFINITY
-        };
-        (fill, ls.t_ls + l.end)
+        let before_cut = |yes: bool, tau: f64| if yes { ls.t_ls + tau } else { f64::INFINITY };
+        let fill = before_cut(l.fills(), l.fill_end());
+        let settle = before_cut(l.settles() && l.t_x > 0.0, l.settle_end());
+        (fill, settle, ls.t_ls + l.end)
     }
 
     /// The next instant after `t` \[s\] at which the element changes law: the fill end of the
-    /// stage in progress or its cut (none while stowed, once released or after the last
-    /// stage has filled).
+    /// stage in progress, the end of its over-inflation or its cut (none while stowed, once
+    /// released or after the last stage has settled).
     pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
         let ls = self.deployed.filter(|_| self.released.is_none())?;
-        let (fill, cut) = self.breakpoints(&ls);
-        [fill, cut].into_iter().find(|&b| b > t && b.is_finite())
+        let (fill, settle, cut) = self.breakpoints(&ls);
+        [fill, settle, cut]
+            .into_iter()
+            .find(|&b| b > t && b.is_finite())
+    }
+
+    /// The piece of the stage in progress's law at `t` \[s\] (from the right), by its
+    /// absolute kinks t_ls + fill end and t_ls + end of over-inflation (the breakpoints
+    /// `advance` steps to: t - t_ls can round to just below them there).
+    fn piece(&self, ls: &LineStretch, t: f64) -> Piece {
+        if t >= ls.t_ls + self.law.settle_end() {
+            Piece::Held
+        } else if t >= ls.t_ls + self.law.fill_end() {
+            Piece::Returning
+        } else {
+            Piece::Filling
+        }
     }
 
     /// Whether the stage in progress has a cut at or before `t` \[s\] not yet taken.
@@ -356,10 +375,10 @@ impl ForceElement {
         match self.deployed {
             None => 0.0,
             Some(_) if self.released.is_some() => 0.0,
-            // filled from the end of filling as an instant, t_ls + t_f (the breakpoint that
-            // `advance` steps to): t - t_ls can round to just below t_f there
-            Some(ls) if t >= ls.t_ls + self.law.fill_end() => self.law.CDA_target,
-            Some(ls) => self.law.CDA(t - ls.t_ls),
+            Some(ls) => match self.piece(&ls, t) {
+                Piece::Filling => self.law.CDA(t - ls.t_ls),
+                piece => self.law.CDA_on(piece, t - ls.t_ls),
+            },
         }
     }
 
@@ -419,14 +438,16 @@ impl ForceElement {
     }
 
     /// d(CDA)/dt \[m2/s\] at `t` \[s\] from the right, the side a step from `t` follows
-    /// (Eq. 3 differentiated): 0 while stowed and from the end of filling, t_ls + t_f, on.
+    /// (Eq. 3 differentiated, the over-inflation's return): 0 while stowed, once released
+    /// and once the stage holds its area.
     pub fn dCDA_dt(&self, t: f64) -> f64 {
         match self.deployed {
             _ if self.released.is_some() => 0.0,
-            Some(ls) if t < ls.t_ls + self.law.fill_end() => {
-                self.law.dCDA_dt(t - ls.t_ls, Side::Right)
-            }
-            _ => 0.0,
+            Some(ls) => match self.piece(&ls, t) {
+                Piece::Filling => self.law.dCDA_dt(t - ls.t_ls, Side::Right),
+                piece => self.law.dCDA_dt_on(piece, t - ls.t_ls),
+            },
+            None => 0.0,
         }
     }
 
@@ -509,16 +530,16 @@ impl ForceElement {
             return Ok(());
         };
         let mut a = path.t0;
-        // each stage has a fill end and a cut: 2 breakpoints per stage, then t1
-        for _ in 0..2 * STAGES + 1 {
-            let (fill, cut) = self.breakpoints(&ls);
-            let b = if a < fill && fill <= t1 {
-                fill
-            } else {
-                cut.min(t1)
-            };
+        // each stage has a fill end, an end of over-inflation and a cut: 3 breakpoints per
+        // stage, then t1
+        for _ in 0..3 * STAGES + 1 {
+            let (fill, settle, cut) = self.breakpoints(&ls);
+            let b = [fill, settle]
+                .into_iter()
+                .find(|&k| a < k && k <= t1)
+                .unwrap_or(cut.min(t1));
             if b > a {
-                if may_peak(path, a < ls.t_ls + self.law.fill_end()) {
+                if may_peak(path, a < ls.t_ls + self.law.settle_end()) {
                     self.peaks(path, ls, a, b);
                 }
                 let (v, rho) = path.at(b);
@@ -594,11 +615,13 @@ impl ForceElement {
     }
 }
 
-/// Whether F_D can have an interior maximum on a piece of `path` that lies in filling
-/// (`filling`) or after it. With held inputs F_D follows (CDA)(t), which only grows; after
-/// filling with a held density F_D is |v(t)|² times a constant, a convex quadratic.
-fn may_peak(path: &InputPath, filling: bool) -> bool {
-    !(path.is_held() || (!filling && path.drho == 0.0))
+/// Whether F_D can have an interior maximum on a piece of `path` that lies in filling or in
+/// the over-inflation's return (`changing`: the area changes) or after them. With held
+/// inputs F_D follows (CDA)(t), which only grows while filling and falls in a line while
+/// returning; once the area holds, with a held density F_D is |v(t)|² times a constant, a
+/// convex quadratic.
+fn may_peak(path: &InputPath, changing: bool) -> bool {
+    !(path.is_held() || (!changing && path.drho == 0.0))
 }
 
 /// The zero of `d` in (lo, hi), where d(lo) > 0 > d(hi), to the spacing of doubles.
@@ -1175,5 +1198,77 @@ mod tests {
         let none = [(0.0, 0.0); STAGES];
         assert!(stowed.clone().resume(0, none, none, 1.0).is_ok());
         assert!(stowed.clone().resume(1, none, none, 1.0).is_err());
+    }
+
+    /// A full canopy (ribbon, sized as `reefed`'s) that overshoots by `Cx` and returns
+    /// over `t_x`.
+    fn overshooting(Cx: f64, t_x: f64) -> Sizing {
+        use crate::reefing::{Overshoot, Reefing};
+        let c = CanopyChoice {
+            canopy: 3,
+            D0: None,
+            CD0: None,
+            n: None,
+            beta: None,
+            CDA_i: 0.0,
+            reefing: Reefing::default()
+                .with_overshoot(Overshoot { Cx, t_x }, [Overshoot::NONE; MAX_REEF]),
+        };
+        Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap()
+    }
+
+    /// Over-inflation in the element: along held inputs the area reaches C_x·(CDA)0 at the
+    /// fill end (the peak), returns in a line to (CDA)0 at the end of over-inflation, a
+    /// breakpoint of its own; the phase is Inflated from the fill end.
+    #[test]
+    fn an_overshooting_canopy_peaks_at_its_fill_end_and_returns() {
+        let (v, rho) = ([0.0, 0.0, 80.0], 1.2);
+        let mut f = ForceElement::new(overshooting(1.25, 0.4));
+        f.line_stretch(0.0, v, rho).unwrap();
+        let (t_f, CDA0) = (f.law.t_f, f.sizing.CDA0);
+        assert_eq!(f.next_breakpoint(0.0), Some(t_f));
+        assert_eq!(f.next_breakpoint(t_f), Some(t_f + 0.4));
+        assert_eq!(f.next_breakpoint(t_f + 0.4), None);
+        let path = InputPath::held(0.0, v, rho);
+        f.advance(&path, t_f + 1.0).unwrap();
+        assert_eq!(f.CDA(t_f), 1.25 * CDA0);
+        assert_eq!(f.CDA(t_f + 0.2), CDA0 * (1.25 - 0.25 * 0.5));
+        assert_eq!((f.CDA(t_f + 0.4), f.CDA(t_f + 0.9)), (CDA0, CDA0));
+        assert_eq!(f.dCDA_dt(t_f), -0.25 * CDA0 / 0.4);
+        assert_eq!(f.dCDA_dt(t_f + 0.4), 0.0);
+        assert_eq!((f.F_max, f.t_O), (0.5 * rho * 1.25 * CDA0 * 6400.0, t_f));
+        assert_eq!(f.phase(t_f), Phase::Inflated);
+        assert_eq!(f.phase(t_f - 1e-9), Phase::Filling);
+    }
+
+    /// With the airspeed rising along a step, F_D may peak inside the return: with C_x =
+    /// 1.25, t_x = 2 s and |v| = 80 + 5·s m/s (s since the fill end), F_D ∝ (1.25 -
+    /// 0.125·s)·(80 + 5·s)² peaks at s = 4/3 s, above its value at the fill end.
+    #[test]
+    fn a_peak_inside_the_return_is_found() {
+        let rho = 1.2;
+        let mut f = ForceElement::new(overshooting(1.25, 2.0));
+        f.line_stretch(0.0, [0.0, 0.0, 80.0], rho).unwrap();
+        let (t_f, CDA0) = (f.law.t_f, f.sizing.CDA0);
+        f.advance(&InputPath::held(0.0, [0.0, 0.0, 80.0], rho), t_f)
+            .unwrap();
+        let path = InputPath {
+            t0: t_f,
+            v: [0.0, 0.0, 80.0],
+            dv: [0.0, 0.0, 5.0],
+            rho,
+            drho: 0.0,
+        };
+        f.advance(&path, t_f + 2.0).unwrap();
+        let s = 4.0 / 3.0;
+        let want = 0.5 * rho * CDA0 * (1.25 - 0.125 * s) * (80.0 + 5.0 * s).powi(2);
+        // bisection to the spacing of doubles; F_D is flat at its peak, so its value is
+        // exact to rounding and its instant to about sqrt(eps) of the step
+        assert!(
+            (f.F_max / want - 1.0).abs() < 1e-14,
+            "{} vs {want}",
+            f.F_max
+        );
+        assert!((f.t_O - (t_f + s)).abs() < 1e-7, "{} vs {}", f.t_O, t_f + s);
     }
 }
