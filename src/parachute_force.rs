@@ -416,6 +416,11 @@ impl Model for ParachuteForceModel {
         Ok(())
     }
 
+    /// A release or deploy set in Co-Simulation's Event Mode is taken there.
+    fn commit_instant(&mut self, events: EventSink<'_>) -> Result<(), Error> {
+        self.commit(events)
+    }
+
     fn setup_experiment(&mut self, start_time: f64, _tolerance: Option<f64>) -> Result<(), Error> {
         // the element is exact along its input path: there is nothing for a tolerance to drive
         if !start_time.is_finite() {

@@ -404,3 +404,47 @@ fn an_event_an_ulp_after_the_communication_point_is_reported() {
         }
     }
 }
+
+/// A discrete input seen in Co-Simulation's Event Mode is committed there: a `release`
+/// pulse (true in Event Mode, fmi3UpdateDiscreteStates, false again before Step Mode) cuts
+/// the canopy away for good, and a `deploy` pulse stretches its lines, as in Model Exchange.
+#[test]
+fn a_pulse_set_in_event_mode_is_committed_there() {
+    use parachute_force_description::vr;
+    let s = Subject::force();
+    let set_bool = |f: &Fmu3, r: u32, v: u8| {
+        // SAFETY: one value reference and one byte.
+        assert_eq!(unsafe { (f.api.set_boolean)(f.c, &r, 1, &v, 1) }, OK);
+    };
+    for pulse in [vr::deploy, vr::release] {
+        let mut f = Fmu3::with_event_mode(&s.api3, false);
+        // deployed from the start for the release pulse, stowed for the deploy pulse
+        set_bool(&f, vr::deploy, u8::from(pulse == vr::release));
+        f.initialize(false);
+        assert_eq!(f.set_float64(vr::v_z, 80.0), OK);
+        assert_eq!(f.do_step(0.0, 0.5), OK);
+        // SAFETY: a live instance; no pointers.
+        assert_eq!(unsafe { (f.api.enter_event_mode)(f.c) }, OK);
+        set_bool(&f, pulse, 1);
+        f.update_discrete_states();
+        set_bool(&f, pulse, 0);
+        // SAFETY: as above.
+        assert_eq!(unsafe { (f.api.enter_step_mode)(f.c) }, OK);
+        assert_eq!(f.do_step(0.5, 0.5), OK, "{:?}", take_log());
+        let mut v = [0.0; 3];
+        assert_eq!(f.get_float64s(&[vr::F_D, vr::t_ls, vr::CDA], &mut v), OK);
+        let mut phase = [-1i32];
+        // SAFETY: one value reference, one Int32.
+        let st = unsafe { (f.api.get_int32)(f.c, &vr::phase, 1, phase.as_mut_ptr(), 1) };
+        assert_eq!(st, OK);
+        if pulse == vr::release {
+            assert_eq!((phase[0], v[0]), (4, 0.0), "released for good: {v:?}");
+        } else {
+            assert_eq!(v[1], 0.5, "the line stretch at the event: {v:?}");
+            assert!(
+                v[0] > 0.0 && phase[0] != 0,
+                "deployed: {v:?} phase {phase:?}"
+            );
+        }
+    }
+}

@@ -504,6 +504,13 @@ impl<M: Model, V: Version> Instance<M, V> {
 
     /// The sink through which the model reports events: formatted and logged only when
     /// logEvents is on.
+    /// Co-Simulation's Event Mode update: the model takes the discrete inputs set at the
+    /// current instant ([`Model::commit_instant`]).
+    pub fn commit_instant(&mut self) -> Result<(), CallError> {
+        self.with_events(|model, sink| model.commit_instant(sink))?;
+        Ok(())
+    }
+
     fn with_events<R>(
         &mut self,
         f: impl FnOnce(&mut M, crate::fmi::model::EventSink<'_>) -> R,

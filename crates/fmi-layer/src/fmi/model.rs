@@ -93,6 +93,14 @@ pub trait Model: Clone + Sized + 'static {
         interface: Interface,
         events: EventSink<'_>,
     ) -> Result<(), Error>;
+    /// Co-Simulation's Event Mode (FMI 3.0's fmi3UpdateDiscreteStates): takes the discrete
+    /// inputs set at the current instant, so that a pulse set there and reset before Step
+    /// Mode is seen, as Model Exchange's event update sees it. The default: a model without
+    /// discrete inputs has nothing to take.
+    fn commit_instant(&mut self, events: EventSink<'_>) -> Result<(), Error> {
+        let _ = events;
+        Ok(())
+    }
     /// Current time \[s\].
     fn time(&self) -> f64;
     /// The interface initialization was completed for, or None before that.

@@ -522,9 +522,12 @@ pub unsafe fn fmi3UpdateDiscreteStates<M: ModelExchange>(
             }
             required(next_event_time, "nextEventTime")?;
             // Co-Simulation's events are instants the model passes: no discrete state to
-            // update there
+            // update there, but the discrete inputs set in Event Mode are taken
             let e = match i.interface() {
-                Interface::CoSimulation => EventInfo::default(),
+                Interface::CoSimulation => {
+                    i.commit_instant()?;
+                    EventInfo::default()
+                }
                 Interface::ModelExchange => i.new_discrete_states()?,
             };
             let flags = [
