@@ -212,10 +212,13 @@ fn parameters_outside_the_physical_range_are_refused() {
             3,
             "{r} = {v}"
         );
+        // the value as the shortest text that reads back (1e-310, not 310 digits)
+        let shown = format!("{v:?}");
+        let says = format!("= {} is outside its range", shown.trim_end_matches(".0"));
         let log = take_log();
         assert!(
-            log.iter().any(|(_, m)| m.contains("is outside its range")),
-            "{log:?}"
+            log.iter().any(|(_, m)| m.contains(&says)),
+            "{says}: {log:?}"
         );
     }
 }

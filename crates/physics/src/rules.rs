@@ -55,20 +55,38 @@ pub enum ParamError {
     },
 }
 
+/// A number as a message shows it: the shortest text that reads back as the same double,
+/// with an exponent where the plain decimal would run long (1e-300, not 300 digits), and no
+/// ".0" on whole numbers (2, 0.3, 1e-300, inf, NaN).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shortest(pub f64);
+
+impl fmt::Display for Shortest {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = format!("{:?}", self.0);
+        f.write_str(s.strip_suffix(".0").unwrap_or(&s))
+    }
+}
+
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let n = |x: &f64| Shortest(*x);
         match self {
             ParamError::UnknownCanopy(no) => {
                 write!(f, "canopy = {no} is not a Table 1 canopy (1..16)")
             }
             ParamError::NotPositive(name, v) => {
-                write!(f, "{name} = {v} must be finite and > 0")
+                write!(f, "{name} = {} must be finite and > 0", n(v))
             }
-            ParamError::Negative(name, v) => write!(f, "{name} = {v} must be finite and >= 0"),
-            ParamError::SteadyFactor(v) => write!(f, "SF = {v} must be finite and > 1"),
+            ParamError::Negative(name, v) => {
+                write!(f, "{name} = {} must be finite and >= 0", n(v))
+            }
+            ParamError::SteadyFactor(v) => write!(f, "SF = {} must be finite and > 1", n(v)),
             ParamError::InitialDragArea { CDA_i, CDA0 } => write!(
                 f,
-                "CDA_i = {CDA_i} m2 exceeds the full drag area (CDA)0 = {CDA0} m2"
+                "CDA_i = {} m2 exceeds the full drag area (CDA)0 = {} m2",
+                n(CDA_i),
+                n(CDA0)
             ),
             ParamError::ReefStages(k) => {
                 write!(f, "reef_stages = {k} must be 0, 1, 2 or 3")
@@ -78,29 +96,38 @@ impl fmt::Display for ParamError {
                 v,
                 default,
                 min,
-            } => write!(f, "{name} = {v:e} must be 0 ({default}) or at least {min}"),
+            } => write!(
+                f,
+                "{name} = {} must be 0 ({default}) or at least {}",
+                n(v),
+                n(min)
+            ),
             ParamError::NotAFraction(name, v) => {
-                write!(f, "{name} = {v} must lie strictly between 0 and 1")
+                write!(f, "{name} = {} must lie strictly between 0 and 1", n(v))
             }
             ParamError::NotIncreasing {
                 name,
                 v,
                 before,
                 prev,
-            } => write!(f, "{name} = {v} must exceed {before} = {prev}"),
+            } => write!(f, "{name} = {} must exceed {before} = {}", n(v), n(prev)),
             ParamError::FirstStageArea { CDA_i, CDA_1 } => write!(
                 f,
-                "CDA_i = {CDA_i} m2 exceeds the first reefed stage's drag area \
-                 reef_ratio_1*(CDA)0 = {CDA_1} m2"
+                "CDA_i = {} m2 exceeds the first reefed stage's drag area \
+                 reef_ratio_1*(CDA)0 = {} m2",
+                n(CDA_i),
+                n(CDA_1)
             ),
             ParamError::Overshoot { name, Cx } => write!(
                 f,
-                "{name} = {Cx} must be finite and >= 1 (1: no over-inflation)"
+                "{name} = {} must be finite and >= 1 (1: no over-inflation)",
+                n(Cx)
             ),
             ParamError::NoReturn { name, Cx_name, Cx } => write!(
                 f,
-                "{name} = 0, but {Cx_name} = {Cx} > 1 needs a time > 0 to return to the \
-                 stage's drag area"
+                "{name} = 0, but {Cx_name} = {} > 1 needs a time > 0 to return to the \
+                 stage's drag area",
+                n(Cx)
             ),
             ParamError::OutOfRange {
                 name,
@@ -108,7 +135,13 @@ impl fmt::Display for ParamError {
                 min,
                 max,
                 what,
-            } => write!(f, "{name} = {v} must lie in [{min}, {max}] ({what})"),
+            } => write!(
+                f,
+                "{name} = {} must lie in [{}, {}] ({what})",
+                n(v),
+                n(min),
+                n(max)
+            ),
         }
     }
 }

@@ -57,7 +57,7 @@ impl fmt::Display for Error {
                 "order {order} is not provided: the orders are 1 to {max} \
                  (maxOutputDerivativeOrder)"
             ),
-            Error::NotFinite(name, v) => write!(f, "{name} = {v} must be finite"),
+            Error::NotFinite(name, v) => write!(f, "{name} = {} must be finite", Shortest(*v)),
             Error::Phase(what) | Error::Unsupported(what) => f.write_str(what),
             Error::Invalid(why) | Error::Physics(why) => why.fmt(f),
         }
@@ -70,6 +70,19 @@ impl std::error::Error for Error {
             Error::Invalid(why) | Error::Physics(why) => Some(&*why.0),
             _ => None,
         }
+    }
+}
+
+/// A number as a message shows it: the shortest text that reads back as the same double,
+/// with an exponent where the plain decimal would run long (1e-300, not 300 digits), and no
+/// ".0" on whole numbers (2, 0.3, 1e-300, inf, NaN).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shortest(pub f64);
+
+impl fmt::Display for Shortest {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = format!("{:?}", self.0);
+        f.write_str(s.strip_suffix(".0").unwrap_or(&s))
     }
 }
 

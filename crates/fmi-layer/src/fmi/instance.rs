@@ -5,6 +5,7 @@
 
 use super::bytes::{self, Reader, Writer};
 pub use super::call::{CallError, CallResult, Done};
+use super::error::Shortest;
 use super::model::{lookup, Interface, Model, Report};
 use super::vars::{LogCategory, VarInfo, VarType};
 use std::fmt;
@@ -395,14 +396,15 @@ impl<M: Model, V: Version> Instance<M, V> {
     fn out_of_range(v: &VarInfo, value: f64) -> String {
         let show = |b: f64| {
             if b.is_finite() {
-                b.to_string()
+                Shortest(b).to_string()
             } else {
                 "-".into()
             }
         };
         format!(
-            "{} = {value} is outside its range [{}, {}] (modelDescription.xml min and max)",
+            "{} = {} is outside its range [{}, {}] (modelDescription.xml min and max)",
             v.name,
+            Shortest(value),
             show(v.min),
             show(v.max)
         )
