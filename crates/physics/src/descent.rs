@@ -22,6 +22,7 @@
 //! Each stage's peak drag force is the largest of its local maxima (roots of dF_D/dt) and
 //! its values at the ends of the segments it spans.
 
+pub mod course;
 pub mod motion;
 pub mod run;
 pub mod sample;
@@ -33,7 +34,8 @@ use super::rules::{non_negative, positive, ParamError};
 use super::wind::Wind;
 use std::fmt;
 
-pub use run::{CanopyRun, Descent, Segment, Touchdown};
+pub use course::{CanopyRun, Course, Event};
+pub use run::{Descent, Segment, Touchdown};
 pub use sample::CanopyNow;
 
 /// The relative tolerance at which a descent meets its validation against the independent

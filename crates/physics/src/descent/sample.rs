@@ -2,8 +2,9 @@
 //! before it, each canopy's phase, stage, drag and running peaks. At an event's instant the
 //! values after the event are given (the segment that starts there).
 
+use super::course::CanopyRun;
 use super::motion::{Motion, Y6};
-use super::run::{CanopyRun, Descent, Segment};
+use super::run::{Descent, Segment};
 use crate::dopri;
 use crate::force::{Phase, STAGES};
 use crate::reefing::Piece;
