@@ -4,6 +4,7 @@
 use super::me::Me;
 use super::outputs::{finite, velocity_in_range};
 use crate::fmi::bytes::{ReadError, Reader, Writer};
+use crate::physics::record::StageRecord;
 use crate::physics::reefing::StageLaw;
 use crate::physics::Parachute;
 
@@ -73,47 +74,42 @@ fn read_me(r: &mut Reader<'_>, p: Parachute, start_time: f64) -> Result<Me, Read
     Ok(me)
 }
 /// The law of the stage a serialized Model Exchange state is in, checked against the
-/// design: the stage exists and has started, each stage so far started from a drag area
-/// and airspeed the stages before can give (line stretch's for the first; (0, 0) for
-/// those to come), and each stage's peak lies in its interval (0 for the stages to
-/// come). `None` for a stage beyond the last.
+/// design: the first stage started at line stretch with (CDA)_i and V0, every later start
+/// within the model's velocity range, and the record of the stages one a run reaches
+/// ([`StageRecord`]). `None` for a stage beyond the last.
 fn check_stage(me: &Me, tau: f64) -> Result<Option<StageLaw>, ReadError> {
     let p = &me.p;
     let (A, V) = me.starts.get(me.stage).copied().unwrap_or_default();
     let Some(law) = p.stage_law(me.stage, A, V) else {
         return Ok(None);
     };
-    let stages = p.stages.as_slice();
-    let start_ok = |k: usize, (A, V): (f64, f64)| match k.checked_sub(1) {
-        _ if k > me.stage => (A, V) == (0.0, 0.0),
-        None => (A, V) == (p.CDA_i, p.V0),
-        Some(j) => {
-            let reachable = p.CDA_i <= A && A <= stages[j].ratio * p.CDA0;
-            reachable && V > 0.0 && velocity_in_range(p, V)
-        }
-    };
-    let peak_ok = |k: usize, (F, t): (f64, f64)| match stages.get(k) {
-        Some(s) if k <= me.stage => F >= 0.0 && s.start <= t && t <= tau,
-        _ => (F, t) == (0.0, 0.0),
-    };
-    let checks = [
-        (tau >= law.start, "a stage before its start"),
-        (
-            me.starts.iter().enumerate().all(|(k, &s)| start_ok(k, s)),
-            "a stage's initial drag area or airspeed the stages before cannot give",
-        ),
-        (
-            me.stage_peaks
-                .iter()
-                .enumerate()
-                .all(|(k, &pk)| peak_ok(k, pk)),
-            "a stage's peak outside the stage",
-        ),
-    ];
-    match checks.iter().find(|(ok, _)| !ok) {
-        None => Ok(Some(law)),
-        Some((_, what)) => Err(inconsistent(what)),
+    if me.starts[0] != (p.CDA_i, p.V0) {
+        return Err(inconsistent(
+            "a first stage that did not start at line stretch",
+        ));
     }
+    if !me.starts[1..=me.stage]
+        .iter()
+        .all(|s| velocity_in_range(p, s.1))
+    {
+        return Err(inconsistent(
+            "a stage starting at a velocity beyond the model's range",
+        ));
+    }
+    let record = StageRecord {
+        stages: p.stages.as_slice(),
+        D0: p.D0,
+        CDA0: p.CDA0,
+        stage: me.stage,
+        starts: me.starts,
+        peaks: me.stage_peaks,
+        F_max: me.F_max,
+        tau,
+        released: None,
+        rho: Some(p.rho),
+    };
+    record.check().map_err(inconsistent)?;
+    Ok(Some(law))
 }
 
 /// The rules a Model Exchange state read back must meet, once its stage's law is known:
@@ -136,10 +132,6 @@ fn check_me(me: &Me, start: f64) -> Result<(), ReadError> {
         (
             !me.t_f_done || (law.fills() && me.t >= start + law.fill_end()),
             "t_f passed before t_f",
-        ),
-        (
-            me.stage_peaks.iter().all(|pk| pk.0 <= me.F_max),
-            "a stage's peak above F_max",
         ),
         (
             me.z_sign.abs() == 1.0 && (me.stage > 0 || me.z_sign == 1.0),

@@ -502,12 +502,12 @@ fn crafted_model_exchange_states_break_one_rule_each() {
         (
             "a second stage's start before line stretch's",
             crafted(&early, f64_at(4 + 72 + 3 + 4 + 16, 1.0)),
-            "initial drag area or airspeed",
+            "a start or a peak of a stage to come",
         ),
         (
             "a peak of a stage to come",
             crafted(&early, f64_at(4 + 72 + 3 + 4 + 64 + 16, 5.0)),
-            "peak outside the stage",
+            "a start or a peak of a stage to come",
         ),
     ];
     all_refused(filling, early_cases);
@@ -537,9 +537,10 @@ fn crafted_model_exchange_states_break_one_rule_each() {
 }
 
 /// A reefed descent in its second stage (one reefed stage cut at 0.5 s): each rule on the
-/// stages' starts and peaks on its own. Stage 2's start must be an area stage 1 can reach
-/// (0 to reef_ratio_1·(CDA)0) with an airspeed in (0, the largest the outputs allow), and
-/// each stage's peak must lie in its interval with F >= 0. Not under Miri: the rules are
+/// stages' starts and peaks on its own (physics::record, the rules every model shares).
+/// Stage 2 starts from the area stage 1 had at its cut with an airspeed in (0, the largest
+/// the outputs allow); each stage's peak lies in its interval, is at least F_D at the
+/// stage's start, and F_max is the largest of them. Not under Miri: the rules are
 /// logic, and the C ABI's handling of a refused state is what the tests above check there.
 #[test]
 #[cfg_attr(miri, ignore)]
@@ -564,28 +565,49 @@ fn crafted_stage_starts_and_peaks_break_one_rule_each() {
     };
     // stage k's start (area, airspeed) and peak (F, t since line stretch)
     let (start, peak) = (|k: usize| 83 + 16 * k, |k: usize| 147 + 16 * k);
-    let starts = "initial drag area or airspeed";
+    let area = "another area than the one before had at its cut";
     let peaks = "peak outside the stage";
+    let f_max = "an F_max other than the largest stage peak";
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         (
             "a negative start area",
             crafted(&state, f64_at(start(1), -1e-3)),
-            starts,
+            area,
         ),
         (
             "a start area above reefed stage 1's",
             crafted(&state, f64_at(start(1), 0.1 * cda0 * 1.01)),
-            starts,
+            area,
+        ),
+        (
+            "stage 2 from less area than stage 1 reached",
+            crafted(&state, f64_at(start(1), 0.1 * cda0 * 0.99)),
+            area,
         ),
         (
             "a start at rest",
             crafted(&state, f64_at(start(1) + 8, 0.0)),
-            starts,
+            "without airspeed",
         ),
         (
             "a start airspeed beyond the outputs' range",
             crafted(&state, f64_at(start(1) + 8, 1e200)),
-            starts,
+            "a velocity beyond the model's range",
+        ),
+        (
+            "F_max = 1e300 above every stage peak",
+            crafted(&state, f64_at(28, 1e300)),
+            f_max,
+        ),
+        (
+            "a stage peak above F_max",
+            crafted(&state, f64_at(peak(1), 1e6)),
+            f_max,
+        ),
+        (
+            "stage 2's peak 0, below F_D at its start",
+            crafted(&state, f64_at(peak(1), 0.0)),
+            "below F_D at its start",
         ),
         (
             "a negative peak",

@@ -18,6 +18,7 @@
 
 use super::filling::Side;
 use super::params::Sizing;
+use super::record::StageRecord;
 use super::reefing::{Piece, StageLaw, MAX_REEF};
 use super::rules::{positive, ParamError};
 use std::fmt;
@@ -258,39 +259,22 @@ impl ForceElement {
         if starts[0] != self.starts[0] {
             return Err("a first stage that did not start at line stretch");
         }
-        for k in 1..STAGES {
-            let (A, V) = starts[k];
-            let ok = match stages.get(k) {
-                Some(_) if k <= stage => {
-                    // the largest area the stages before can reach: a start, or an
-                    // over-inflated target
-                    let reach = stages[..k]
-                        .iter()
-                        .map(|s| s.ratio * self.sizing.CDA0 * s.over.Cx)
-                        .fold(self.sizing.CDA_i, f64::max);
-                    let area = self.sizing.CDA_i <= A && A <= reach;
-                    area && V > 0.0 && V.is_finite()
-                }
-                _ => (A, V) == (0.0, 0.0),
-            };
-            if !ok {
-                return Err(
-                    "a stage's initial drag area or airspeed the stages before cannot give",
-                );
-            }
-            if k <= stage {
-                self.start_stage(k, A, V);
-            }
+        let tau = t - ls.t_ls;
+        StageRecord {
+            stages,
+            D0: self.sizing.D0,
+            CDA0: self.sizing.CDA0,
+            stage,
+            starts,
+            peaks,
+            F_max: self.F_max,
+            tau,
+            released: self.released.map(|r| r - ls.t_ls),
+            rho: None,
         }
-        if t < ls.t_ls + self.law.start {
-            return Err("a stage before its start");
-        }
-        let peak_ok = |k: usize, (F, t_O): (f64, f64)| match stages.get(k) {
-            Some(s) if k <= stage => F >= 0.0 && s.start <= t_O && t_O <= (t - ls.t_ls).max(0.0),
-            _ => (F, t_O) == (0.0, 0.0),
-        };
-        if !peaks.iter().enumerate().all(|(k, &pk)| peak_ok(k, pk)) {
-            return Err("a stage's peak outside the stage");
+        .check()?;
+        for (k, &(A, V)) in starts.iter().enumerate().take(stage + 1).skip(1) {
+            self.start_stage(k, A, V);
         }
         self.stage_peaks = peaks;
         Ok(())
@@ -1162,15 +1146,15 @@ mod tests {
         let mut f = ForceElement::new(reefed(2.0));
         f.line_stretch(0.0, v, 1.2).unwrap();
         f.advance(&InputPath::held(0.0, v, 1.2), 1.2).unwrap();
+        // the overall peak and the release are the caller's to restore, before the stages
         let fresh = || {
             let mut g = ForceElement::new(reefed(2.0));
             g.line_stretch(0.0, v, 1.2).unwrap();
+            (g.F_max, g.t_O) = (f.F_max, f.t_O);
             g
         };
         let mut g = fresh();
         g.resume(f.stage, f.starts, f.stage_peaks, 1.2).unwrap();
-        // the overall peak is the caller's to restore
-        (g.F_max, g.t_O) = (f.F_max, f.t_O);
         assert_eq!(g, f);
         let resumed = |stage: usize, starts, peaks, t| fresh().resume(stage, starts, peaks, t);
         assert!(resumed(4, f.starts, f.stage_peaks, 1.2)
@@ -1178,17 +1162,29 @@ mod tests {
             .contains("does not have"));
         assert!(resumed(2, f.starts, f.stage_peaks, 0.9)
             .unwrap_err()
-            .contains("before its start"));
+            .contains("started after the current time"));
         let mut starts = f.starts;
         starts[2].0 = 0.5 * f.sizing.CDA0; // above stage 2's 0.2·(CDA)0
         assert!(resumed(2, starts, f.stage_peaks, 1.2)
             .unwrap_err()
-            .contains("initial drag area"));
+            .contains("another area than the one before had at its cut"));
         starts = f.starts;
         starts[3] = (1.0, 80.0); // a stage to come
         assert!(resumed(2, starts, f.stage_peaks, 1.2)
             .unwrap_err()
-            .contains("initial drag area"));
+            .contains("a stage to come"));
+        let mut peaks = f.stage_peaks;
+        peaks[0].0 = 2.0 * f.F_max; // F_max_1 = 2·F_max
+        assert!(resumed(2, f.starts, peaks, 1.2)
+            .unwrap_err()
+            .contains("largest stage peak"));
+        // a release before two cuts that were taken
+        let mut early = fresh();
+        early.release(0.7);
+        assert!(early
+            .resume(2, f.starts, f.stage_peaks, 1.2)
+            .unwrap_err()
+            .contains("after the current time or the release"));
         let mut peaks = f.stage_peaks;
         peaks[1].1 = 0.2; // before stage 2 starts
         assert!(resumed(2, f.starts, peaks, 1.2)

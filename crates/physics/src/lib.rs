@@ -11,6 +11,7 @@
 //! - [`force`]: the canopy as a force element on a vehicle (ParachuteForce).
 //! - [`derivatives`]: analytic time and parameter derivatives (output and directional
 //!   derivatives, event indicators).
+//! - [`record`]: what a run's record of its stages satisfies (restored states are checked).
 //! - [`reefing`]: reefed stages, Eq. 2 and 3 per stage.
 //! - [`validity`]: where Eq. 2 is validated (line-stretch velocity, mass ratio).
 //! - [`wind`]: the horizontal wind as a profile in altitude.
@@ -27,6 +28,7 @@ pub mod dopri;
 pub mod filling;
 pub mod force;
 pub mod params;
+pub mod record;
 pub mod reefing;
 pub mod rules;
 pub mod trajectory;
