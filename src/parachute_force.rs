@@ -197,10 +197,9 @@ impl ParachuteForceModel {
     ) -> Result<(), Error> {
         let before = el.stage;
         el.catch_up(t, &d.v, d.rho).map_err(Error::physics)?;
-        let t_ls = el.deployed.map_or(t, |ls| ls.t_ls);
         for k in before + 1..=el.stage {
             if let Some(law) = el.stage_law(k) {
-                log_cut(events, t_ls + law.start, k, law.CDA_start, el.starts[k].1);
+                log_cut(events, law.start, k, law.CDA_start, el.starts[k].1);
             }
         }
         Ok(())

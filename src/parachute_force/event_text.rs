@@ -1,4 +1,6 @@
-//! The texts of the events ParachuteForce reports (logEvents).
+//! The texts of the events ParachuteForce reports (logEvents). Line stretch gives its
+//! instant; every later event counts from it, as Parachute's events and the t_O_k outputs
+//! do.
 
 use crate::fmi::model::{EventSink, Report};
 use crate::physics::force::{ForceElement, LineStretch};
@@ -20,30 +22,35 @@ pub(super) fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
     }
 }
 
+/// Stage `stage` (1-based; `last`: the full canopy) filled at `t` \[s\] after line stretch.
 fn log_filled(events: EventSink<'_>, t: f64, stage: usize, last: bool) {
     if last {
-        events(Report::Event, format_args!("canopy filled at t = {t} s"));
+        events(
+            Report::Event,
+            format_args!("canopy filled at t = {t} s after line stretch"),
+        );
     } else {
         events(
             Report::Event,
-            format_args!("reefed stage {stage} filled at t = {t} s"),
+            format_args!("reefed stage {stage} filled at t = {t} s after line stretch"),
         );
     }
 }
 
-/// Reefing line `line` cut at `t` \[s\]: stage line + 1 opens from drag area `CDA` \[m2\]
-/// at airspeed `V` \[m/s\], with a warning if that is outside Eq. 2's validated range.
+/// Reefing line `line` cut at `t` \[s\] after line stretch: stage line + 1 opens from drag
+/// area `CDA` \[m2\] at airspeed `V` \[m/s\], with a warning if that is outside Eq. 2's
+/// validated range.
 pub(super) fn log_cut(events: EventSink<'_>, t: f64, line: usize, CDA: f64, V: f64) {
     let stage = line + 1;
     events(
         Report::Event,
         format_args!(
-            "reefing line {line} cut at t = {t} s: stage {stage} opens from CDA = {CDA} m2"
+            "reefing line {line} cut at t = {t} s after line stretch: stage {stage} opens from CDA = {CDA} m2"
         ),
     );
     if !validity::speed_in_range(V) {
         events(Report::Warning, format_args!(
-            "stage {stage} starts at t = {t} s with airspeed {V} m/s, outside the {} to {} m/s Eq. 2 (its filling time) is validated for: the results extrapolate it",
+            "stage {stage} starts at t = {t} s after line stretch with airspeed {V} m/s, outside the {} to {} m/s Eq. 2 (its filling time) is validated for: the results extrapolate it",
             validity::V_MIN, validity::V_MAX
         ));
     }
@@ -70,16 +77,10 @@ pub(super) fn log_stages(
             continue;
         };
         if k > before.stage && passed(ls.t_ls + law.start) {
-            log_cut(
-                events,
-                ls.t_ls + law.start,
-                k,
-                law.CDA_start,
-                after.starts[k].1,
-            );
+            log_cut(events, law.start, k, law.CDA_start, after.starts[k].1);
         }
         if law.fills() && passed(ls.t_ls + law.fill_end()) {
-            log_filled(events, ls.t_ls + law.fill_end(), k + 1, k + 1 == n);
+            log_filled(events, law.fill_end(), k + 1, k + 1 == n);
         }
     }
 }

@@ -300,7 +300,10 @@ fn line_stretch_and_the_end_of_filling_are_reported_as_events() {
     // also when it follows its inputs along a slope (a held one is not followed at all)
     m.do_step(1.5 + t_f, &mut |_, a| seen.push(a.to_string()))
         .unwrap();
-    assert_eq!(seen[1..], [format!("canopy filled at t = {} s", 1.5 + t_f)]);
+    assert_eq!(
+        seen[1..],
+        [format!("canopy filled at t = {t_f} s after line stretch")]
+    );
     m.set_input_derivative(vr::v_z, 1, -1.0).unwrap();
     m.do_step(1.5 + 2.0 * t_f, &mut |_, a| seen.push(a.to_string()))
         .unwrap();
@@ -533,17 +536,18 @@ fn a_reefed_elements_fill_ends_and_cuts_are_logged_once_with_their_times() {
     let (t1, t4) = (1.0 + t_f, 2.8 + t_f);
     assert!((times[0] - t1).abs() < 1e-12 && (times[3] - t4).abs() < 1e-12);
     assert_eq!(times[1..3], [2.5, 2.8]);
+    // the times since line stretch (at the start time, 1 s), as Parachute's and t_O_k
     let want = [
-        format!("reefed stage 1 filled at t = {} s", times[0]),
+        format!("reefed stage 1 filled at t = {t_f} s after line stretch"),
         format!(
-            "reefing line 1 cut at t = 2.5 s: stage 2 opens from CDA = {} m2",
+            "reefing line 1 cut at t = 1.5 s after line stretch: stage 2 opens from CDA = {} m2",
             cs_log[1].2
         ),
         format!(
-            "reefing line 2 cut at t = 2.8 s: stage 3 opens from CDA = {} m2",
+            "reefing line 2 cut at t = 1.8 s after line stretch: stage 3 opens from CDA = {} m2",
             cs_log[2].2
         ),
-        format!("canopy filled at t = {} s", times[3]),
+        format!("canopy filled at t = {} s after line stretch", 1.8 + t_f),
     ];
     for ((_, said, _), w) in cs_log.iter().zip(&want) {
         assert_eq!(said, std::slice::from_ref(w));

@@ -929,7 +929,12 @@ fn a_serialized_line_stretch_outside_the_run_or_without_airspeed_is_refused() {
         (stowed, 10, 5.0, "a stage before line stretch"),
         (inflated, 1, 1.0, "a release time without release"),
         (inflated, 2, 1.0, "a release before line stretch"),
-        (second, 16, 1.01 * reach, "another area than the one before had at its cut"),
+        (
+            second,
+            16,
+            1.01 * reach,
+            "another area than the one before had at its cut",
+        ),
         (second, 15, 0.0, "without airspeed"),
         (released, 1, 3.7, "a release outside [start time, t]"),
         (released, 1, -0.5, "a release outside [start time, t]"),

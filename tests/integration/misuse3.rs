@@ -135,8 +135,12 @@ fn every_illegal_call_sequence_is_refused_and_reset_recovers() {
                         illegal += 1;
                         assert_eq!(st, ERROR, "{what}");
                         assert!(sequence, "{what}: {log:?}");
-                        // the message names the function called (each its own guard entry)
-                        let named = log.iter().any(|(_, m)| m.starts_with(call.func.name()));
+                        // the message names the instance, then the function called (each its
+                        // own guard entry): FMI 3.0's logger has no instance name of its own
+                        let named = log.iter().any(|(_, m)| {
+                            m.strip_prefix("host3: ")
+                                .is_some_and(|rest| rest.starts_with(call.func.name()))
+                        });
                         assert!(named, "{what}: {log:?}");
                         recovers(&s, &mut f, me);
                     }

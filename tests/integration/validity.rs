@@ -174,7 +174,9 @@ fn parachute_force_warns_at_a_cut_outside_eq_2s_airspeeds() {
         take_log();
         assert_eq!(f.do_step(0.9, 0.2), OK);
         let said = warnings();
-        let words = format!("stage 2 starts at t = 1 s with airspeed {v_z} m/s, outside the 46");
+        let words = format!(
+            "stage 2 starts at t = 1 s after line stretch with airspeed {v_z} m/s, outside the 46"
+        );
         assert_eq!(said.iter().any(|m| m.contains(&words)), !inside, "{said:?}");
         assert_eq!(
             f.get_boolean(force::in_validity_range),

@@ -31,17 +31,22 @@ pub use entry::*;
 pub use me::*;
 pub use values::*;
 
-/// The host's logger and its environment, kept by the instance.
+/// The host's logger and its environment, kept by the instance, and the instance's name.
 #[derive(Clone)]
 struct Logger {
     log_message: LogMessageFn,
     env: *mut c_void,
+    /// "<instanceName>: " (empty until the name is known): fmi3LogMessageCallback has no
+    /// instance name, so a drogue's message and a main's would look alike without it.
+    name: String,
 }
 
 impl Logger {
-    /// Calls the host's logger (FMI 3.0 passes the message itself; there is no format).
+    /// Calls the host's logger (FMI 3.0 passes the message itself; there is no format),
+    /// the message after the instance's name.
     fn log(&self, status: Status, category: &str, msg: &str) {
-        let (category, msg) = (c_string(category), c_string(msg));
+        let msg = format!("{}{msg}", self.name);
+        let (category, msg) = (c_string(category), c_string(&msg));
         // SAFETY: `log_message` is the host's fmi3LogMessageCallback (non-NULL, checked at
         // instantiation); both strings are NUL-terminated and outlive the call.
         unsafe {
@@ -89,7 +94,14 @@ unsafe fn instantiate<M: Model>(
     let Some(log_message) = log_message else {
         return ptr::null_mut();
     };
-    let logger = Logger { log_message, env };
+    // SAFETY: instanceName is a C string by the standard (checked again below).
+    let name =
+        unsafe { c_str(instance_name, "instanceName") }.map_or(String::new(), |n| format!("{n}: "));
+    let logger = Logger {
+        log_message,
+        env,
+        name,
+    };
     let fail = |msg: &str| {
         let msg = format!("fmi3Instantiate: {msg}");
         logger.log(Status::Error, "logStatusError", &msg);
