@@ -1071,9 +1071,10 @@ fn step_once<F>(
     if t.is_nan() {
         return Outcome::Accepted;
     }
+    // a Warning (a line stretch or cut outside Eq. 2's airspeeds) steps like OK
     let s = step(f, t);
-    assert!(s == 0 || s == 3, "status {s}");
-    if s == 0 && read(f) {
+    assert!(s <= 1 || s == 3, "status {s}");
+    if s <= 1 && read(f) {
         Outcome::Stepped
     } else {
         Outcome::Accepted

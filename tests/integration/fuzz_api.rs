@@ -20,6 +20,7 @@ use proptest::test_runner::{Config, TestRunner};
 use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
 
 const OK: i32 = 0;
+const WARNING: i32 = 1;
 
 /// Calls made, calls refused and successful steps, over all sequences of one model.
 #[derive(Default)]
@@ -143,13 +144,15 @@ fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call]) -> Result<(), Tes
     // the outputs after the last successful DoStep of an unbroken run
     let mut prev: Option<Vec<f64>> = None;
     for c in calls {
+        // OK, or Warning: the call did what it was asked
         let st = c.run(s, f.c);
+        let done = st == OK || st == WARNING;
         n.calls.fetch_add(1, Relaxed);
-        if st != OK {
+        if !done {
             n.refused.fetch_add(1, Relaxed);
         }
         match c {
-            Call::SetupExperiment { start: s, .. } if st == OK => start = *s,
+            Call::SetupExperiment { start: s, .. } if done => start = *s,
             Call::Reset => start = 0.0,
             _ => {}
         }
@@ -164,13 +167,13 @@ fn sequence(s: &Subject, n: &Counts, me: bool, calls: &[Call]) -> Result<(), Tes
         if !matches!(c, Call::DoStep(_)) {
             // a reset, a restored state or new parameters start a new run
             prev = None;
-            if st == OK && me {
+            if done && me {
                 if let Some(now) = outputs(s, &mut f) {
                     (s.invariants)(&now, None, f64::INFINITY, false)
                         .map_err(TestCaseError::fail)?;
                 }
             }
-        } else if st != OK {
+        } else if !done {
             prev = None;
         } else {
             n.steps.fetch_add(1, Relaxed);
@@ -276,7 +279,7 @@ fn random_call_sequences_never_crash_parachute_force_and_keep_its_invariants() {
 // ------------------------------------------------------------------------------------------
 
 mod fmi3 {
-    use super::{step, value, Counts, OK};
+    use super::{step, value, Counts, OK, WARNING};
     use crate::common::calls3::{read_back3, time_of, Call3};
     use crate::common::host3::{take_log, Fmu3};
     use crate::common::subject::Subject;
@@ -364,9 +367,11 @@ mod fmi3 {
         let mut mirror = Fmu3::new(&s.api3, me);
         let mut prev: Option<Vec<f64>> = None;
         for c in calls {
+            // OK, or Warning: the call did what it was asked
             let st = c.run(s, f.c);
+            let done = st == OK || st == WARNING;
             n.calls.fetch_add(1, Relaxed);
-            if st != OK {
+            if !done {
                 n.refused.fetch_add(1, Relaxed);
             }
             let log = take_log();
@@ -374,8 +379,9 @@ mod fmi3 {
                 !log.iter().any(|(_, m)| m.contains("internal error")),
                 "a panic: {log:?}"
             );
+            // a Warning is returned whether or not logStatusWarning is on
             prop_assert!(
-                st == OK || !log.is_empty(),
+                done || !log.is_empty(),
                 "{c:?}: status {st} and nothing logged"
             );
             read_back3(s, f.c, mirror.c)
@@ -383,7 +389,7 @@ mod fmi3 {
             let mut now = vec![0.0; s.outputs.len()];
             let read = f.get_float64s(s.outputs, &mut now) == OK;
             take_log();
-            if c.func != Func::DoStep || st != OK {
+            if c.func != Func::DoStep || !done {
                 prev = None;
                 continue;
             }

@@ -24,8 +24,9 @@ struct Me {
     c: *mut c_void,
 }
 
+/// OK, or Warning (a reefed stage that starts outside Eq. 2's validated airspeeds).
 fn ok(status: c_int, what: &str) {
-    assert_eq!(status, 0, "{what} returned {status}");
+    assert!(status <= 1, "{what} returned {status}");
 }
 
 impl Me {

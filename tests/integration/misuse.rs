@@ -586,7 +586,9 @@ fn reach<'a>(s: &'a Subject, me: bool, state: &str) -> Fmu<'a> {
             assert_eq!(setup.run(s, f.c), OK);
             assert_eq!(Call::EnterInitializationMode.run(s, f.c), OK);
         }
-        "StepComplete" | "EventMode" => f.initialize(None),
+        "StepComplete" | "EventMode" => {
+            f.initialize(None);
+        }
         "ContinuousTimeMode" => {
             f.initialize(None);
             f.enter_continuous_time();

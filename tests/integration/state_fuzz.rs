@@ -22,6 +22,8 @@ use std::ffi::{c_int, c_void, CString};
 use std::ptr;
 
 const OK: c_int = 0;
+/// The computation goes on outside the validated range (a reefed stage's airspeed).
+const WARNING: c_int = 1;
 const ERROR: c_int = 3;
 
 /// A field of the payload (see ParachuteModel::save and Instance::serialize_fmu_state).
@@ -179,11 +181,11 @@ fn seeds() -> Vec<Vec<u8>> {
             assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
             assert_eq!(e::fmi2EnterInitializationMode(c), OK);
             out.push(serialize(&api, c));
-            assert_eq!(e::fmi2ExitInitializationMode(c), OK);
+            assert!(e::fmi2ExitInitializationMode(c) <= WARNING, "OK or Warning");
             let mut t = 0.0;
             for h in [0.1, 0.2, 0.7, 4.0] {
                 out.push(serialize(&api, c));
-                assert_eq!(e::fmi2DoStep(c, t, h, 1), OK);
+                assert!(e::fmi2DoStep(c, t, h, 1) <= WARNING, "OK or Warning");
                 t += h;
             }
             out.push(serialize(&api, c));
@@ -198,10 +200,13 @@ fn seeds() -> Vec<Vec<u8>> {
         let c = instantiate(0);
         assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(e::fmi2EnterInitializationMode(c), OK);
-        assert_eq!(e::fmi2ExitInitializationMode(c), OK);
+        assert!(e::fmi2ExitInitializationMode(c) <= WARNING, "OK or Warning");
         out.push(serialize(&api, c));
         let mut info = EventInfoC::default();
-        assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
+        assert!(
+            e::fmi2NewDiscreteStates(c, &mut info) <= WARNING,
+            "OK or Warning"
+        );
         assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
         for (t, x) in [
             (0.2, [95.0, 19.0]),
@@ -211,7 +216,10 @@ fn seeds() -> Vec<Vec<u8>> {
             assert_eq!(e::fmi2SetTime(c, t), OK);
             assert_eq!(e::fmi2SetContinuousStates(c, x.as_ptr(), 2), OK);
             assert_eq!(e::fmi2EnterEventMode(c), OK);
-            assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
+            assert!(
+                e::fmi2NewDiscreteStates(c, &mut info) <= WARNING,
+                "OK or Warning"
+            );
             out.push(serialize(&api, c));
             assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
             out.push(serialize(&api, c));
@@ -236,10 +244,10 @@ fn reefed_seeds() -> Vec<Vec<u8>> {
         assert_eq!(e::fmi2SetInteger(c, &vr::reef_stages, 1, &2), OK);
         assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(e::fmi2EnterInitializationMode(c), OK);
-        assert_eq!(e::fmi2ExitInitializationMode(c), OK);
+        assert!(e::fmi2ExitInitializationMode(c) <= WARNING, "OK or Warning");
         let mut t = 0.0;
         for h in [1.0, 1.5, 2.0, 3.0] {
-            assert_eq!(e::fmi2DoStep(c, t, h, 1), OK);
+            assert!(e::fmi2DoStep(c, t, h, 1) <= WARNING, "OK or Warning");
             t += h;
             out.push(serialize(&api, c));
         }
@@ -248,9 +256,12 @@ fn reefed_seeds() -> Vec<Vec<u8>> {
         assert_eq!(e::fmi2SetInteger(c, &vr::reef_stages, 1, &1), OK);
         assert_eq!(e::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(e::fmi2EnterInitializationMode(c), OK);
-        assert_eq!(e::fmi2ExitInitializationMode(c), OK);
+        assert!(e::fmi2ExitInitializationMode(c) <= WARNING, "OK or Warning");
         let mut info = EventInfoC::default();
-        assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
+        assert!(
+            e::fmi2NewDiscreteStates(c, &mut info) <= WARNING,
+            "OK or Warning"
+        );
         assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
         for (t, x) in [
             (0.5, [80.0, 40.0]),
@@ -262,7 +273,10 @@ fn reefed_seeds() -> Vec<Vec<u8>> {
             assert_eq!(e::fmi2SetTime(c, t), OK);
             assert_eq!(e::fmi2SetContinuousStates(c, x.as_ptr(), 2), OK);
             assert_eq!(e::fmi2EnterEventMode(c), OK);
-            assert_eq!(e::fmi2NewDiscreteStates(c, &mut info), OK);
+            assert!(
+                e::fmi2NewDiscreteStates(c, &mut info) <= WARNING,
+                "OK or Warning"
+            );
             out.push(serialize(&api, c));
             assert_eq!(e::fmi2EnterContinuousTimeMode(c), OK);
         }
@@ -319,9 +333,9 @@ fn fresh_run(payload: &[u8], t: f64) -> *mut c_void {
             OK
         );
         assert_eq!(e::fmi2EnterInitializationMode(c), OK);
-        assert_eq!(e::fmi2ExitInitializationMode(c), OK);
+        assert!(e::fmi2ExitInitializationMode(c) <= WARNING, "OK or Warning");
         if t > 0.0 {
-            assert_eq!(e::fmi2DoStep(c, 0.0, t, 1), OK);
+            assert!(e::fmi2DoStep(c, 0.0, t, 1) <= WARNING, "OK or Warning");
         }
     }
     c
@@ -410,8 +424,8 @@ fn step_and_read(c: *mut c_void, t: f64, vrs: &[u32]) -> Option<Vec<f64>> {
     unsafe {
         for (t0, h) in [(t, 0.05), (t + 0.05, 0.7)] {
             let s = e::fmi2DoStep(c, t0, h, 1);
-            assert!(s == OK || s == ERROR);
-            if s != OK {
+            assert!(s == OK || s == WARNING || s == ERROR);
+            if s == ERROR {
                 return None;
             }
         }

@@ -1,7 +1,8 @@
 //! Where the model leaves the range Eq. 2 is validated for (line-stretch velocity 46 to
 //! 152 m/s, mass ratio up to 10), both FMUs warn through the logger (status Warning, in
 //! logStatusWarning, which a host can switch off) and say it in the Boolean output
-//! `in_validity_range`; the call itself succeeds.
+//! `in_validity_range`; the call itself succeeds with the status Warning (the standard's
+//! "the computation can continue"), whatever the logging.
 
 use crate::common::host::{api, take_log, Fmu};
 use parachute::parachute_description::vr;
@@ -20,20 +21,21 @@ fn warnings() -> Vec<String> {
         .collect()
 }
 
-/// Parachute initialized with `reals` set and logging on (for `categories`).
+/// Parachute initialized with `reals` set and logging on (for `categories`), with the
+/// status of fmi2ExitInitializationMode.
 fn parachute<'a>(
     api: &'a crate::common::host::Api,
     reals: &[(u32, f64)],
     categories: &[&std::ffi::CStr],
-) -> Fmu<'a> {
+) -> (Fmu<'a>, c_int) {
     let mut f = Fmu::new(api);
     f.logging(categories);
     for (r, v) in reals {
         f.set_real(*r, *v);
     }
     take_log();
-    f.initialize(None);
-    f
+    let st = f.initialize(None);
+    (f, st)
 }
 
 #[test]
@@ -50,26 +52,38 @@ fn parachute_warns_at_initialization_where_eq_2_is_not_validated() {
         (vec![(vr::V0, 152.0)], None),
         (vec![], None),
     ] {
-        let mut f = parachute(&api, &reals, &[]);
+        let (mut f, st) = parachute(&api, &reals, &[]);
         let said = warnings();
         match words {
             Some(w) => {
                 assert!(said.iter().any(|m| m.contains(w)), "{reals:?}: {said:?}");
                 assert!(!f.get_boolean(vr::in_validity_range), "{reals:?}");
+                assert_eq!(st, WARNING, "{reals:?}");
             }
             None => {
                 assert!(said.is_empty(), "{reals:?}: {said:?}");
                 assert!(f.get_boolean(vr::in_validity_range), "{reals:?}");
+                assert_eq!(st, OK, "{reals:?}");
             }
         }
         // the descent is computed all the same
         assert_eq!(f.do_step(0.0, 0.5), OK);
         assert!(f.get_real(vr::F_max) > 0.0);
     }
-    // a host that switches logStatusWarning off hears nothing; the output still says it
-    let mut f = parachute(&api, &[(vr::V0, 30.0)], &[c"logEvents"]);
+    // a host that logs logEvents only (the standard's fmi2SetDebugLogging with categories)
+    // hears no warning; the status and the output still say it
+    let (mut f, st) = parachute(&api, &[(vr::V0, 30.0)], &[c"logEvents"]);
     assert_eq!(warnings(), Vec::<String>::new());
     assert!(!f.get_boolean(vr::in_validity_range));
+    assert_eq!(st, WARNING);
+    // and one that logs warnings only hears the warning and nothing else
+    let (_, st) = parachute(&api, &[(vr::V0, 30.0)], &[c"logStatusWarning"]);
+    let log = take_log();
+    assert_eq!(st, WARNING);
+    assert!(
+        !log.is_empty() && log.iter().all(|(s, _)| *s == WARNING),
+        "{log:?}"
+    );
 }
 
 #[test]
@@ -85,7 +99,8 @@ fn parachute_force_warns_at_a_line_stretch_outside_eq_2s_airspeeds() {
         );
         f.set_real(force::v_z, v_z);
         take_log();
-        assert_eq!(f.do_step(0.0, 0.1), OK);
+        let st = f.do_step(0.0, 0.1);
+        assert_eq!(st, if inside { OK } else { WARNING }, "v_z = {v_z}");
         let said = warnings();
         assert_eq!(
             f.get_boolean(force::in_validity_range),
@@ -129,7 +144,8 @@ fn a_reefed_stage_that_starts_outside_eq_2s_airspeeds_is_warned_about_at_its_cut
         assert!(cs.get_boolean(vr::in_validity_range), "before the cut");
         let x_before = [cs.get_real(vr::V), cs.get_real(vr::x)];
         take_log();
-        assert_eq!(cs.do_step(t_cut - 0.01, 0.02), OK);
+        let st = cs.do_step(t_cut - 0.01, 0.02);
+        assert_eq!(st, if inside { OK } else { WARNING }, "cut at {t_cut}");
         let said = warnings();
         let words = format!("stage 2 starts at t = {t_cut} s after line stretch with airspeed");
         let warned = said
@@ -141,7 +157,7 @@ fn a_reefed_stage_that_starts_outside_eq_2s_airspeeds_is_warned_about_at_its_cut
         let mut cs_at_cut = Fmu::new(&api);
         reefed(&mut cs_at_cut, t_cut);
         cs_at_cut.initialize(None);
-        assert_eq!(cs_at_cut.do_step(0.0, t_cut), OK);
+        assert!(cs_at_cut.do_step(0.0, t_cut) <= WARNING);
         let x_cut = [cs_at_cut.get_real(vr::V), cs_at_cut.get_real(vr::x)];
         let mut me = Fmu::new_me(&api);
         reefed(&mut me, t_cut);
@@ -172,7 +188,8 @@ fn parachute_force_warns_at_a_cut_outside_eq_2s_airspeeds() {
         assert_eq!(f.do_step(0.5, 0.4), OK);
         assert!(f.get_boolean(force::in_validity_range), "before the cut");
         take_log();
-        assert_eq!(f.do_step(0.9, 0.2), OK);
+        let st = f.do_step(0.9, 0.2);
+        assert_eq!(st, if inside { OK } else { WARNING }, "v_z = {v_z}");
         let said = warnings();
         let words = format!(
             "stage 2 starts at t = 1 s after line stretch with airspeed {v_z} m/s, outside the 46"

@@ -289,8 +289,9 @@ pub struct Fmu<'a> {
     pub c: Component,
 }
 
+/// OK, or Warning (the computation goes on, outside the model's validated range).
 fn ok(status: c_int, what: &str) {
-    assert_eq!(status, 0, "{what} returned status {status}");
+    assert!(status <= 1, "{what} returned status {status}");
 }
 
 impl<'a> Fmu<'a> {
@@ -339,8 +340,9 @@ impl<'a> Fmu<'a> {
         );
     }
 
-    /// SetupExperiment (tolerance if given, start 0, no stop time) and initialization.
-    pub fn initialize(&mut self, tolerance: Option<f64>) {
+    /// SetupExperiment (tolerance if given, start 0, no stop time) and initialization;
+    /// the status of fmi2ExitInitializationMode (OK, or Warning outside the validated range).
+    pub fn initialize(&mut self, tolerance: Option<f64>) -> c_int {
         let (tol_on, tol) = (tolerance.is_some() as c_int, tolerance.unwrap_or(0.0));
         // SAFETY: `self.c` is a live instance; these take no pointers.
         unsafe {
@@ -352,10 +354,9 @@ impl<'a> Fmu<'a> {
                 (self.api.enter_initialization_mode)(self.c),
                 "fmi2EnterInitializationMode",
             );
-            ok(
-                (self.api.exit_initialization_mode)(self.c),
-                "fmi2ExitInitializationMode",
-            );
+            let st = (self.api.exit_initialization_mode)(self.c);
+            ok(st, "fmi2ExitInitializationMode");
+            st
         }
     }
 

@@ -196,10 +196,10 @@ macro_rules! fmi3_functions {
 
 fmi3_functions!(api3);
 
+/// OK, or Warning (the computation goes on, outside the model's validated range).
 fn ok(status: c_int, what: &str) {
-    assert_eq!(
-        status,
-        0,
+    assert!(
+        status <= 1,
         "{what} returned status {status}: {:?}",
         take_log()
     );

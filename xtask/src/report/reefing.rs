@@ -6,7 +6,7 @@ use super::{e, Report};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use parachute::parachute_description::vr;
-use parachute::physics::reefing::{ReefInput, Reefing};
+use parachute::physics::reefing::{Overshoot, ReefInput, Reefing};
 use parachute::physics::{Inputs, Parachute};
 use parachute_validation::reference::staged::{ReefStage, StagedReference};
 use parachute_validation::reference::Params;
@@ -23,6 +23,7 @@ fn design(cut_1: f64) -> Inputs {
         time,
         n: None,
         beta: None,
+        over: Overshoot::NONE,
     };
     Inputs {
         canopy: 5,
@@ -32,6 +33,7 @@ fn design(cut_1: f64) -> Inputs {
         reefing: Reefing {
             stages: 2,
             reef: [stage(0.06, cut_1), stage(0.2, 8.0), stage(0.6, 9.0)],
+            full: Overshoot::NONE,
         },
         ..Inputs::default()
     }

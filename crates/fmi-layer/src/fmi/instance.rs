@@ -30,6 +30,7 @@ impl<M: Model, V: Version> Instance<M, V> {
             last_handle: 0,
             cs_options: CsOptions::default(),
             me_floor: None,
+            warned: false,
         }
     }
 
@@ -108,7 +109,10 @@ impl<M: Model, V: Version> Instance<M, V> {
             );
             return self.fail(&msg);
         }
+        self.warned = false;
         match f(self) {
+            // the computation goes on outside the validated range: the standard's Warning
+            Ok(Done::Ok) if self.warned => Status::Warning,
             Ok(done) => done.into(),
             Err(msg) => self.fail(&format!("{}: {msg}", name())),
         }
@@ -122,20 +126,21 @@ impl<M: Model, V: Version> Instance<M, V> {
             return Ok(Done::Ok);
         }
         let declared = M::DESCRIPTION.log_categories;
+        if let Some(name) = categories.iter().find(|n| !declared.contains(n)) {
+            return Err(CallError::Argument(format!(
+                "unknown log category {name:?} (declared: {})",
+                declared.join(", ")
+            )));
+        }
+        // FMI 2.0 §2.1.5 (and FMI 3.0's fmi3SetDebugLogging): with loggingOn and
+        // categories, only those are logged; without loggingOn, all but those
+        self.logging_on = true;
+        self.categories = [!on; LogCategory::ALL.len()];
         for name in categories {
-            if !declared.contains(name) {
-                return Err(CallError::Argument(format!(
-                    "unknown log category {name:?} (declared: {})",
-                    declared.join(", ")
-                )));
-            }
             // a declared category the layer never logs in is accepted and has no effect
             if let Some(c) = LogCategory::ALL.iter().find(|c| c.name() == *name) {
                 self.categories[*c as usize] = on;
             }
-        }
-        if on {
-            self.logging_on = true;
         }
         Ok(Done::Ok)
     }
@@ -521,12 +526,16 @@ impl<M: Model, V: Version> Instance<M, V> {
             self.category_on(LogCategory::Events),
             self.category_on(LogCategory::StatusWarning),
         ];
-        let Instance { model, log, .. } = self;
+        let Instance {
+            model, log, warned, ..
+        } = self;
         let mut sink = |report: Report, args: fmt::Arguments<'_>| {
             let (status, category) = match report {
                 Report::Event => (Status::Ok, LogCategory::Events),
                 Report::Warning => (Status::Warning, LogCategory::StatusWarning),
             };
+            // a warning sets the call's status whether or not its category is logged
+            *warned |= report == Report::Warning;
             if on[usize::from(report == Report::Warning)] {
                 log(status, category.name(), &args.to_string());
             }

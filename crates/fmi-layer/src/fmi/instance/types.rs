@@ -90,6 +90,8 @@ pub struct Instance<M: Model, V: Version> {
     pub(super) snapshots: Vec<(Handle, Snapshot<M, V::State>)>,
     /// The last handle handed out.
     pub(super) last_handle: Handle,
+    /// Whether the call in progress reported a warning (its status is then Warning).
+    pub(super) warned: bool,
     /// FMI 3.0 Co-Simulation's instantiation options (FMI 2.0 has neither).
     pub(crate) cs_options: CsOptions,
     /// Model Exchange: the time of the last accepted point (a completed integrator step or
