@@ -137,7 +137,7 @@
     <ScalarVariable name="z_steady" causality="local" variability="continuous" initial="calculated" description="Event indicator 2 (Model Exchange): the steady criterion SF - 1 - |V/V_t - 1| from t_f on (-1 before), whose rise through 0 is the steady instant; once steady, -1 or 1 (nothing left to find)">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="in_validity_range" causality="output" variability="discrete" initial="calculated" description="true while the descent lies where Eq. 2 is validated: V0 from 46 to 152 m/s, the mass ratio R_m up to 10, and each later reefed stage started (at its cut) at an airspeed from 46 to 152 m/s; if not, a warning in logStatusWarning says which when it happens (at initialization, at the cut), and the model computes the same">
+    <ScalarVariable name="in_validity_range" causality="output" variability="discrete" initial="calculated" description="true if the opening lies where Eq. 2 is validated: V0 from 46 to 152 m/s and the mass ratio R_m up to 10 (if not, ExitInitializationMode returns Warning and says which in logStatusWarning); a later reefed stage that starts outside 46 to 152 m/s with the canopy's n is warned about at its cut (the step or event returns Warning) and leaves this flag as it is: a reefed design's fill constants are the user's, from tests. The model computes the same either way">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>

@@ -125,7 +125,7 @@
     <ScalarVariable name="t_O" causality="output" variability="continuous" initial="calculated" description="Instant at which F_max was reached, measured from line stretch; 0 while stowed">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="in_validity_range" causality="output" variability="discrete" initial="calculated" description="true unless the canopy left the range Eq. 2 is validated for: a line stretch or a later reefed stage's start (its cut) at an airspeed outside 46 to 152 m/s, or a design mass ratio rho_s*(CDA)0^1.5/m above 10; a warning in logStatusWarning says which when it happens (at initialization, at line stretch, at the cut), and the model computes the same">
+    <ScalarVariable name="in_validity_range" causality="output" variability="discrete" initial="calculated" description="true unless the opening left the range Eq. 2 is validated for: a line stretch at an airspeed outside 46 to 152 m/s, or a design mass ratio rho_s*(CDA)0^1.5/m above 10 (the call where it happens returns Warning and says which in logStatusWarning); a later reefed stage that starts outside 46 to 152 m/s with the canopy's n is warned about at its cut and leaves this flag as it is: a reefed design's fill constants are the user's, from tests. The model computes the same either way">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="release" causality="input" variability="discrete" description="Release (cut-away) trigger: from the first instant at which release is true the canopy is gone and the force is exactly 0 for good (once released, a later false changes nothing); released before line stretch, the canopy never opens. F_max and the stages' peaks keep what they saw">

@@ -17,7 +17,6 @@ use crate::parachute_description::{block_vr, vr, Params, DESCRIPTION};
 use crate::physics::derivatives::{partials, staged_dCDA_dparams, At, Known};
 use crate::physics::rules::{steady_factor, ParamError};
 use crate::physics::trajectory::DEFAULT_RTOL;
-use crate::physics::validity;
 use crate::physics::{Inputs, Parachute, Sample, Trajectory};
 
 mod event_text;
@@ -195,19 +194,11 @@ impl ParachuteModel {
         Ok(z[usize::from(r == vr::z_steady)])
     }
 
-    /// Whether the descent so far lies where Eq. 2 is validated: the design (V0 and R_m), and
-    /// the airspeed each later stage started with.
+    /// Whether the opening lies where Eq. 2 is validated: line stretch (V0) and the mass
+    /// ratio. A later stage's start outside it is warned about at its cut, and does not
+    /// change the flag: a reefed design's fill constants are the user's, from tests.
     fn in_validity_range(&mut self) -> Result<bool, Error> {
-        let in_range = |V: &f64| validity::speed_in_range(*V);
-        let stages = match &self.phase {
-            Phase::Setup(_) => true,
-            Phase::Cs(cs) => cs.traj.stages()[1..]
-                .iter()
-                .filter(|st| st.law.start <= cs.s.t)
-                .all(|st| in_range(&st.V_start)),
-            Phase::Me(me) => me.starts[1..=me.stage].iter().all(|(_, V)| in_range(V)),
-        };
-        Ok(stages && in_validity_range(&self.parachute()?))
+        Ok(in_validity_range(&self.parachute()?))
     }
 
     fn me(&mut self) -> Result<&mut Me, Error> {
@@ -484,7 +475,8 @@ fn report_events(tr: &Trajectory, tau0: f64, tau1: f64, events: EventSink<'_>) {
         let law = &st.law;
         if k > 0 && passed(law.start) {
             event_text::cut(events, k, law.start, law.CDA_start);
-            event_text::stage_validity(events, k + 1, law.start, st.V_start);
+            let design = &tr.p.stages.as_slice()[k];
+            event_text::stage_validity(events, design, k + 1, law.start, st.V_start);
         }
         for pk in tr.peaks().iter().filter(|pk| pk.stage == k && passed(pk.t)) {
             event_text::peak(events, pk.F_D, pk.t);

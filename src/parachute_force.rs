@@ -77,20 +77,16 @@ fn design_mass_ratio(p: &Params, s: &Sizing) -> f64 {
 }
 
 impl ParachuteForceModel {
-    /// Whether the canopy stays where Eq. 2 is validated: its design mass ratio, the airspeed
-    /// of the line stretch it has had (none before it) and that of each later stage's start.
+    /// Whether the opening lies where Eq. 2 is validated: the design mass ratio and the
+    /// airspeed of the line stretch the canopy has had (none before it).
     fn in_validity_range(&self) -> Result<bool, Error> {
         let (sizing, speeds) = match &self.running {
+            // the opening: a later stage's start outside the range is warned about at its
+            // cut and does not change the flag (a reefed design's fill constants are the
+            // user's, from tests)
             Some((_, el)) => {
-                let starts = el.starts[1..=el.stage].iter().map(|s| s.1);
-                let stretch = el.deployed.map(|ls| ls.V);
-                (
-                    el.sizing,
-                    stretch
-                        .into_iter()
-                        .chain(starts)
-                        .all(validity::speed_in_range),
-                )
+                let stretch = el.deployed.is_none_or(|ls| validity::speed_in_range(ls.V));
+                (el.sizing, stretch)
             }
             None => (self.params.sizing()?, true),
         };
@@ -199,7 +195,14 @@ impl ParachuteForceModel {
         el.catch_up(t, &d.v, d.rho).map_err(Error::physics)?;
         for k in before + 1..=el.stage {
             if let Some(law) = el.stage_law(k) {
-                log_cut(events, law.start, k, law.CDA_start, el.starts[k].1);
+                let design = &el.sizing.stages.as_slice()[k];
+                log_cut(
+                    events,
+                    design,
+                    (law.start, k),
+                    law.CDA_start,
+                    el.starts[k].1,
+                );
             }
         }
         Ok(())

@@ -1,6 +1,7 @@
 //! The texts of the events both interfaces report (logEvents).
 
 use crate::fmi::model::{EventSink, Report};
+use crate::physics::reefing::Stage;
 use crate::physics::validity::{mass_ratio_in_range, speed_in_range, R_M_MAX, V_MAX, V_MIN};
 use crate::physics::Parachute;
 
@@ -20,10 +21,12 @@ pub fn validity(events: EventSink<'_>, p: &Parachute) {
     }
 }
 
-/// A warning if stage `stage` (1-based) starts, at the cut `t` \[s\] after line stretch, with
-/// an airspeed `V` \[m/s\] outside the range Eq. 2 (its filling time) is validated for.
-pub fn stage_validity(events: EventSink<'_>, stage: usize, t: f64, V: f64) {
-    if !speed_in_range(V) {
+/// A warning if stage `stage` (1-based; `design` its stage) starts, at the cut `t` \[s\]
+/// after line stretch, with an airspeed `V` \[m/s\] outside the range Eq. 2 (its filling
+/// time) is validated for, and takes the canopy's n (a reefed stage's own reef_n_k is the
+/// user's).
+pub fn stage_validity(events: EventSink<'_>, design: &Stage, stage: usize, t: f64, V: f64) {
+    if !design.in_validity_range(V) {
         events(Report::Warning, format_args!(
             "stage {stage} starts at t = {t} s after line stretch with airspeed {V} m/s, outside the {V_MIN} to {V_MAX} m/s Eq. 2 (its filling time) is validated for: the results extrapolate it"
         ));

@@ -229,6 +229,7 @@ impl Me {
         self.z_sign = seen * sign(z);
         self.rising = z > 0.0;
         event_text::cut(events, self.stage, law.start, CDA);
-        event_text::stage_validity(events, self.stage + 1, law.start, self.y[0]);
+        let design = &self.p.stages.as_slice()[self.stage];
+        event_text::stage_validity(events, design, self.stage + 1, law.start, self.y[0]);
     }
 }

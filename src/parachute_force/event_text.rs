@@ -4,6 +4,7 @@
 
 use crate::fmi::model::{EventSink, Report};
 use crate::physics::force::{ForceElement, LineStretch};
+use crate::physics::reefing::Stage;
 use crate::physics::validity;
 
 pub(super) fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
@@ -37,10 +38,16 @@ fn log_filled(events: EventSink<'_>, t: f64, stage: usize, last: bool) {
     }
 }
 
-/// Reefing line `line` cut at `t` \[s\] after line stretch: stage line + 1 opens from drag
-/// area `CDA` \[m2\] at airspeed `V` \[m/s\], with a warning if that is outside Eq. 2's
-/// validated range.
-pub(super) fn log_cut(events: EventSink<'_>, t: f64, line: usize, CDA: f64, V: f64) {
+/// Reefing line `line` cut at `t` \[s\] after line stretch: stage line + 1 (`design`) opens
+/// from drag area `CDA` \[m2\] at airspeed `V` \[m/s\], with a warning if that is outside
+/// Eq. 2's validated range for a stage that takes the canopy's n.
+pub(super) fn log_cut(
+    events: EventSink<'_>,
+    design: &Stage,
+    (t, line): (f64, usize),
+    CDA: f64,
+    V: f64,
+) {
     let stage = line + 1;
     events(
         Report::Event,
@@ -48,7 +55,7 @@ pub(super) fn log_cut(events: EventSink<'_>, t: f64, line: usize, CDA: f64, V: f
             "reefing line {line} cut at t = {t} s after line stretch: stage {stage} opens from CDA = {CDA} m2"
         ),
     );
-    if !validity::speed_in_range(V) {
+    if !design.in_validity_range(V) {
         events(Report::Warning, format_args!(
             "stage {stage} starts at t = {t} s after line stretch with airspeed {V} m/s, outside the {} to {} m/s Eq. 2 (its filling time) is validated for: the results extrapolate it",
             validity::V_MIN, validity::V_MAX
@@ -77,7 +84,14 @@ pub(super) fn log_stages(
             continue;
         };
         if k > before.stage && passed(ls.t_ls + law.start) {
-            log_cut(events, law.start, k, law.CDA_start, after.starts[k].1);
+            let design = &after.sizing.stages.as_slice()[k];
+            log_cut(
+                events,
+                design,
+                (law.start, k),
+                law.CDA_start,
+                after.starts[k].1,
+            );
         }
         if law.fills() && passed(ls.t_ls + law.fill_end()) {
             log_filled(events, law.fill_end(), k + 1, k + 1 == n);

@@ -124,10 +124,10 @@ fn parachute_force_warns_at_a_line_stretch_outside_eq_2s_airspeeds() {
 }
 
 /// Eq. 2 gives each reefed stage its filling time from the airspeed it starts with, so a
-/// stage that starts outside 46 to 152 m/s is warned about at its cut, and
-/// `in_validity_range` turns false from then on: in Co-Simulation in the step that holds
-/// the cut, in Model Exchange at the cut's time event. A cut at a validated airspeed says
-/// nothing.
+/// stage that starts outside 46 to 152 m/s is warned about at its cut: in Co-Simulation in
+/// the step that holds the cut, in Model Exchange at the cut's time event. A cut at a
+/// validated airspeed says nothing. `in_validity_range` speaks of the opening (line stretch
+/// and the mass ratio) and stays true.
 #[test]
 fn a_reefed_stage_that_starts_outside_eq_2s_airspeeds_is_warned_about_at_its_cut() {
     let api = api("Parachute");
@@ -152,7 +152,7 @@ fn a_reefed_stage_that_starts_outside_eq_2s_airspeeds_is_warned_about_at_its_cut
             .iter()
             .any(|m| m.contains(&words) && m.contains("outside the 46"));
         assert_eq!(warned, !inside, "cut at {t_cut}: {said:?}");
-        assert_eq!(cs.get_boolean(vr::in_validity_range), inside);
+        assert!(cs.get_boolean(vr::in_validity_range), "the opening's flag");
         // Model Exchange, at the states of the Co-Simulation run
         let mut cs_at_cut = Fmu::new(&api);
         reefed(&mut cs_at_cut, t_cut);
@@ -168,7 +168,7 @@ fn a_reefed_stage_that_starts_outside_eq_2s_airspeeds_is_warned_about_at_its_cut
         take_log();
         me.event_at(t_cut, x_cut);
         assert_eq!(warnings(), said, "cut at {t_cut}");
-        assert_eq!(me.get_boolean(vr::in_validity_range), inside);
+        assert!(me.get_boolean(vr::in_validity_range), "the opening's flag");
     }
 }
 
@@ -195,10 +195,40 @@ fn parachute_force_warns_at_a_cut_outside_eq_2s_airspeeds() {
             "stage 2 starts at t = 1 s after line stretch with airspeed {v_z} m/s, outside the 46"
         );
         assert_eq!(said.iter().any(|m| m.contains(&words)), !inside, "{said:?}");
-        assert_eq!(
+        assert!(
             f.get_boolean(force::in_validity_range),
-            inside,
-            "v_z = {v_z}"
+            "v_z = {v_z}: the opening's flag"
         );
+    }
+}
+
+/// A reefed stage with its own filling constant (reef_n_k, from the user's tests) is the
+/// user's, not Eq. 2's: it starts at any airspeed without a warning, and the call is OK;
+/// the full canopy, which takes the canopy's n, is warned about at its low-airspeed cut.
+#[test]
+fn a_stage_with_its_own_filling_constant_is_not_eq_2s() {
+    let force_api = api("ParachuteForce");
+    for (own_n, want) in [(5.0, OK), (0.0, WARNING)] {
+        let mut f = Fmu::new(&force_api);
+        f.logging(&[]);
+        f.set_integer(force::reef_stages, 2);
+        f.set_real(force::reef_time_1, 1.0);
+        f.set_real(force::reef_time_2, 5.0);
+        f.set_real(force::reef_n_2, own_n);
+        f.set_real(force::v_z, 100.0);
+        assert_eq!(f.initialize(None), OK);
+        assert_eq!(f.do_step(0.0, 0.5), OK);
+        f.set_real(force::v_z, 20.0);
+        take_log();
+        // reefed stage 2 starts at 1 s at 20 m/s
+        assert_eq!(f.do_step(0.5, 1.0), want, "reef_n_2 = {own_n}");
+        assert_eq!(warnings().is_empty(), want == OK, "reef_n_2 = {own_n}");
+        assert!(
+            f.get_boolean(force::in_validity_range),
+            "the opening was validated"
+        );
+        // the full canopy at 5 s, with the canopy's n, at 20 m/s
+        assert_eq!(f.do_step(1.5, 4.0), WARNING);
+        assert!(f.get_boolean(force::in_validity_range));
     }
 }

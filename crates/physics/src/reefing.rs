@@ -171,6 +171,17 @@ pub struct Stage {
     pub beta: f64,
     /// Over-inflation.
     pub over: Overshoot,
+    /// Whether n_k is the stage's own (reef_n_k, from the user's tests) rather than the
+    /// canopy's: Eq. 2's validated airspeeds then say nothing about the stage.
+    pub own_n: bool,
+}
+
+impl Stage {
+    /// Whether Eq. 2's validated range covers this stage started at airspeed `V` \[m/s\]:
+    /// a stage with its own n_k is the user's, not Eq. 2's.
+    pub fn in_validity_range(&self, V: f64) -> bool {
+        self.own_n || super::validity::speed_in_range(V)
+    }
 }
 
 /// The validated stages of one canopy, K + 1 of them.
@@ -191,6 +202,7 @@ impl Stages {
             n,
             beta,
             over: Overshoot::NONE,
+            own_n: false,
         };
         Stages {
             len: 1,
@@ -231,6 +243,7 @@ impl Stages {
                 n: positive(N[k], reef.n.unwrap_or(n))?,
                 beta: positive(BETA[k], reef.beta.unwrap_or(beta))?,
                 over: reef.over.checked((CX[k], T_X[k]))?,
+                own_n: reef.n.is_some(),
             };
             s.stage[k + 1].start = time;
         }
@@ -464,6 +477,10 @@ mod tests {
             (c.ratio, c.start, c.end, c.n, c.beta),
             (1.0, 4.0, f64::INFINITY, 14.0, 1.0)
         );
+        // a stage with its own n is the user's: Eq. 2's airspeeds do not bound it
+        assert_eq!((a.own_n, b.own_n, c.own_n), (false, true, false));
+        assert!(b.in_validity_range(10.0) && !a.in_validity_range(10.0));
+        assert!(a.in_validity_range(50.0) && !c.in_validity_range(200.0));
     }
 
     #[test]
@@ -527,6 +544,7 @@ mod tests {
             n: 4.0,
             beta: 2.0,
             over: Overshoot::NONE,
+            own_n: false,
         };
         let law = StageLaw::new(&s, 1.0, 80.0, 10.0, 8.0);
         assert_eq!(law.t_f, 4.0 * 10.0 / 80.0);
@@ -559,6 +577,7 @@ mod tests {
             n: 4.0,
             beta: 2.0,
             over: Overshoot { Cx: 1.25, t_x: 0.5 },
+            own_n: false,
         };
         let law = StageLaw::new(&s, 1.0, 80.0, 10.0, 8.0);
         let (t_f, fill, settle) = (law.t_f, law.fill_end(), law.settle_end());
@@ -597,6 +616,7 @@ mod tests {
             n: 3.0,
             beta: 1.5,
             over: Overshoot::NONE,
+            own_n: false,
         };
         let paper = StageLaw::new(&s, 0.5, 60.0, 9.0, 20.0);
         let with_t_x = StageLaw::new(
