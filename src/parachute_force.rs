@@ -194,16 +194,7 @@ impl ParachuteForceModel {
         let before = el.stage;
         el.catch_up(t, &d.v, d.rho).map_err(Error::physics)?;
         for k in before + 1..=el.stage {
-            if let Some(law) = el.stage_law(k) {
-                let design = &el.sizing.stages.as_slice()[k];
-                log_cut(
-                    events,
-                    design,
-                    (law.start, k),
-                    law.CDA_start,
-                    el.starts[k].1,
-                );
-            }
+            log_cut(events, el, k);
         }
         Ok(())
     }

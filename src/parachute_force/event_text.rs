@@ -4,7 +4,6 @@
 
 use crate::fmi::model::{EventSink, Report};
 use crate::physics::force::{ForceElement, LineStretch};
-use crate::physics::reefing::Stage;
 use crate::physics::validity;
 
 pub(super) fn log_line_stretch(events: EventSink<'_>, ls: &LineStretch) {
@@ -38,21 +37,18 @@ fn log_filled(events: EventSink<'_>, t: f64, stage: usize, last: bool) {
     }
 }
 
-/// Reefing line `line` cut at `t` \[s\] after line stretch: stage line + 1 (`design`) opens
-/// from drag area `CDA` \[m2\] at airspeed `V` \[m/s\], with a warning if that is outside
-/// Eq. 2's validated range for a stage that takes the canopy's n.
-pub(super) fn log_cut(
-    events: EventSink<'_>,
-    design: &Stage,
-    (t, line): (f64, usize),
-    CDA: f64,
-    V: f64,
-) {
-    let stage = line + 1;
+/// Reefing line `k` of `el` cut (its stage k + 1 started): the stage opens from the drag
+/// area reached at the airspeed then, with a warning if that is outside Eq. 2's validated
+/// range for a stage that takes the canopy's n. Times since line stretch.
+pub(super) fn log_cut(events: EventSink<'_>, el: &ForceElement, k: usize) {
+    let (Some(law), Some(design)) = (el.stage_law(k), el.sizing.stages.as_slice().get(k)) else {
+        return;
+    };
+    let (t, stage, CDA, V) = (law.start, k + 1, law.CDA_start, el.starts[k].1);
     events(
         Report::Event,
         format_args!(
-            "reefing line {line} cut at t = {t} s after line stretch: stage {stage} opens from CDA = {CDA} m2"
+            "reefing line {k} cut at t = {t} s after line stretch: stage {stage} opens from CDA = {CDA} m2"
         ),
     );
     if !design.in_validity_range(V) {
@@ -84,14 +80,7 @@ pub(super) fn log_stages(
             continue;
         };
         if k > before.stage && passed(ls.t_ls + law.start) {
-            let design = &after.sizing.stages.as_slice()[k];
-            log_cut(
-                events,
-                design,
-                (law.start, k),
-                law.CDA_start,
-                after.starts[k].1,
-            );
+            log_cut(events, after, k);
         }
         if law.fills() && passed(ls.t_ls + law.fill_end()) {
             log_filled(events, law.fill_end(), k + 1, k + 1 == n);

@@ -26,7 +26,16 @@ fn run() -> (ForceElement, f64) {
             full: Overshoot::NONE,
         },
     };
-    let mut f = ForceElement::new(Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap());
+    (
+        reached(Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap(), 2.0),
+        2.0,
+    )
+}
+
+/// The element of `sizing` from line stretch at 80 m/s to `tau`, the airspeed falling at
+/// 20 m/s².
+fn reached(sizing: Sizing, tau: f64) -> ForceElement {
+    let mut f = ForceElement::new(sizing);
     f.line_stretch(0.0, [0.0, 0.0, 80.0], 1.2).unwrap();
     let path = InputPath {
         t0: 0.0,
@@ -35,8 +44,8 @@ fn run() -> (ForceElement, f64) {
         rho: 1.2,
         drho: 0.0,
     };
-    f.advance(&path, 2.0).unwrap();
-    (f, 2.0)
+    f.advance(&path, tau).unwrap();
+    f
 }
 
 fn record(f: &ForceElement, tau: f64) -> StageRecord<'_> {
@@ -61,17 +70,8 @@ fn a_record_a_run_reaches_passes() {
     assert_eq!(record(&f, tau).check(), Ok(()));
     // and at every instant of the run, with or without the density
     for i in 1..=20 {
-        let (f, tau) = (run().0, f64::from(i) * 0.1);
-        let mut g = ForceElement::new(f.sizing);
-        g.line_stretch(0.0, [0.0, 0.0, 80.0], 1.2).unwrap();
-        let path = InputPath {
-            t0: 0.0,
-            v: [0.0, 0.0, 80.0],
-            dv: [0.0, 0.0, -20.0],
-            rho: 1.2,
-            drho: 0.0,
-        };
-        g.advance(&path, tau).unwrap();
+        let tau = f64::from(i) * 0.1;
+        let g = reached(f.sizing, tau);
         assert_eq!(record(&g, tau).check(), Ok(()), "at {tau}");
         let without = StageRecord {
             rho: None,
