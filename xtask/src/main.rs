@@ -1,7 +1,8 @@
 //! Build automation: `cargo xtask <task>` (see README.md).
 //!
 //! - `fmu`:  build the release libraries and write target/fmu/Parachute.fmu (`--require-win64`:
-//!   fail rather than package linux64 only where the Windows cross toolchain is missing)
+//!   fail rather than package linux64 only where the Windows cross toolchain is missing;
+//!   `--twice`: build again and check that every package is the same, byte for byte)
 //! - `demo`: the main job: Table 2 through the packaged FMU, beside the paper
 //! - `test`: the whole test suite; checks (and where it may, installs) its prerequisites first
 //! - `report`: the whole paper through the FMU, into target/report/ and docs/validation/
@@ -113,7 +114,12 @@ fn main() -> ExitCode {
             if flag("--require-win64") {
                 std::env::set_var("PARACHUTE_REQUIRE_WIN64", "1");
             }
-            fmu::written().map(|lines| lines.iter().for_each(|l| println!("{l}")))
+            let written = fmu::written().map(|lines| lines.iter().for_each(|l| println!("{l}")));
+            if flag("--twice") {
+                written.and_then(|()| fmu::check_reproducible())
+            } else {
+                written
+            }
         }
         Some("demo") => demo::run(),
         Some("prereqs") => prereq::list(),
@@ -131,7 +137,7 @@ fn main() -> ExitCode {
             None => Err("usage: cargo xtask drift REV".into()),
         },
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] | demo | examples [--quick] | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--file GLOB] [--in-diff REV] [--ci] | drift REV>"
+            "usage: cargo xtask <fmu [--require-win64] [--twice] | demo | examples [--quick] | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--file GLOB] [--in-diff REV] [--ci] | drift REV>"
                 .into(),
         ),
     };

@@ -185,9 +185,13 @@ pub fn run() -> Result<(), String> {
         let m = started.elapsed().as_secs_f64() / 60.0;
         eprintln!("[test {k}/{stages}] {what} (at {m:.1} min)")
     };
-    stage(1, "build and package the FMU (linux64 and win64)");
+    stage(
+        1,
+        "build and package the FMU (linux64 and win64), then again: the same bytes",
+    );
     let path = fmu::build()?;
     assert!(Path::new(&path).exists());
+    fmu::check_reproducible()?;
     stage(
         2,
         "cargo tests (physics, FMI layer, generator, importers, fuzzing, Windows DLL under wine)",

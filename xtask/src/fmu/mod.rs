@@ -308,6 +308,79 @@ fn build_and_package() -> Result<(PathBuf, Vec<String>), String> {
     Ok((product("Parachute").path(), lines))
 }
 
+/// Builds every FMU a second time from the same sources (each binary linked again) and
+/// checks that every package is the same, byte for byte, as the first build's: the same
+/// sources and toolchain give the same FMU (no link timestamp, no build path, the zip's
+/// fixed dates), so a regression suite may pin binaries. Names the entries that differ.
+pub fn check_reproducible() -> Result<(), String> {
+    build()?;
+    let paths: Vec<PathBuf> = PRODUCTS
+        .iter()
+        .flat_map(|p| [p.path(), p.fmi3_path()])
+        .collect();
+    let read = |p: &PathBuf| std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()));
+    let first = paths.iter().map(read).collect::<Result<Vec<_>, _>>()?;
+    // each FMU crate's source is touched (not changed): cargo compiles and links it again
+    let fmus = root().join("fmus");
+    for dir in std::fs::read_dir(&fmus)
+        .map_err(|e| e.to_string())?
+        .flatten()
+    {
+        let lib = dir.path().join("lib.rs");
+        let f = std::fs::File::options().write(true).open(&lib);
+        f.and_then(|f| f.set_modified(std::time::SystemTime::now()))
+            .map_err(|e| format!("{}: {e}", lib.display()))?;
+    }
+    build_and_package()?;
+    let differ: Vec<String> = paths
+        .iter()
+        .zip(&first)
+        .filter_map(|(p, was)| {
+            let now = read(p).ok()?;
+            (now != *was).then(|| format!("{} ({})", p.display(), changed_entries(was, &now)))
+        })
+        .collect();
+    if differ.is_empty() {
+        eprintln!(
+            "xtask: a second build gives the same {} FMUs, byte for byte",
+            paths.len()
+        );
+        Ok(())
+    } else {
+        Err(format!(
+            "a second build from the same sources differs: {}",
+            differ.join("; ")
+        ))
+    }
+}
+
+/// The names of the entries whose contents differ between two zips.
+fn changed_entries(a: &[u8], b: &[u8]) -> String {
+    let crcs = |z: &[u8]| -> Vec<(String, u32)> {
+        let Ok(mut zip) = zip::ZipArchive::new(std::io::Cursor::new(z)) else {
+            return Vec::new();
+        };
+        (0..zip.len())
+            .filter_map(|i| {
+                zip.by_index(i)
+                    .ok()
+                    .map(|f| (f.name().to_string(), f.crc32()))
+            })
+            .collect()
+    };
+    let (a, b) = (crcs(a), crcs(b));
+    let names: Vec<&str> = a
+        .iter()
+        .filter(|e| !b.contains(e))
+        .map(|e| e.0.as_str())
+        .collect();
+    if names.is_empty() {
+        "the archive itself".into()
+    } else {
+        names.join(", ")
+    }
+}
+
 /// One line of what was written: the FMU's path, FMI version, interfaces and platforms.
 fn listing(p: &Product, v: Fmi, out: &Path, platforms: &[&str]) -> String {
     let d = p.description;
