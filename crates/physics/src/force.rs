@@ -19,7 +19,7 @@
 use super::filling::Side;
 use super::params::Sizing;
 use super::record::StageRecord;
-use super::reefing::{Piece, StageLaw, MAX_REEF};
+use super::reefing::{Piece, StageLaw};
 use super::rules::{positive, ParamError};
 use std::fmt;
 
@@ -32,12 +32,7 @@ const MAX_HALVINGS: usize = 64;
 /// within it) would be taken as one.
 const BRACKETS: usize = 16;
 
-/// The share by which F_D must exceed the recorded F_max to be a new maximum. F_D is computed
-/// to a few ulps, and a held input that a master reads back through its own interpolation
-/// (fmpy's of a constant CSV column) moves by an ulp: on the plateau of a full canopy such a
-/// rise would move t_O by seconds. F_max is the running maximum to this share, and t_O the
-/// instant it was reached.
-pub const RISE: f64 = 1e-12;
+pub use super::record::RISE;
 
 /// Why the element cannot go on.
 #[derive(Clone, Debug, PartialEq)]
@@ -122,8 +117,7 @@ pub struct LineStretch {
     pub V: f64,
 }
 
-/// The most stages a canopy has (the reefed ones and the full canopy).
-pub const STAGES: usize = MAX_REEF + 1;
+pub use super::reefing::STAGES;
 
 /// The state of the force element: the canopy, whether and when it deployed, its stage,
 /// whether it was released, and the opening shock so far.
@@ -1207,8 +1201,10 @@ mod tests {
             n: None,
             beta: None,
             CDA_i: 0.0,
-            reefing: Reefing::default()
-                .with_overshoot(Overshoot { Cx, t_x }, [Overshoot::NONE; MAX_REEF]),
+            reefing: Reefing::default().with_overshoot(
+                Overshoot { Cx, t_x },
+                [Overshoot::NONE; crate::reefing::MAX_REEF],
+            ),
         };
         Sizing::new(&c, 100.0, 9.81, 1.2, 10.0).unwrap()
     }

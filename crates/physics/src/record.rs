@@ -1,8 +1,14 @@
 //! What a run's record of one canopy's stages satisfies, written once for every model: a
 //! restored state (an FMU state read back, which is untrusted) is checked against it.
 
-use super::force::{RISE, STAGES};
-use super::reefing::{Stage, StageLaw};
+use super::reefing::{Stage, StageLaw, STAGES};
+
+/// The share by which F_D must exceed a recorded maximum to be a new one. F_D is computed
+/// to a few ulps, and a held input that a master reads back through its own interpolation
+/// (fmpy's of a constant CSV column) moves by an ulp: on the plateau of a full canopy such a
+/// rise would move t_O by seconds. F_max is the running maximum to this share, and t_O the
+/// instant it was reached.
+pub const RISE: f64 = 1e-12;
 
 /// One canopy's record of its stages at the current instant, times since line stretch.
 #[allow(non_snake_case)]

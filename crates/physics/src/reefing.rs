@@ -26,6 +26,9 @@ use super::rules::{non_negative, positive, ParamError};
 /// The most reefed stages a canopy may have.
 pub const MAX_REEF: usize = 3;
 
+/// The most stages a canopy has (the reefed ones and the full canopy).
+pub const STAGES: usize = MAX_REEF + 1;
+
 /// One reefed stage as the user states it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReefInput {
