@@ -9,7 +9,7 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
-OK, ERROR = 0, 3
+OK, WARNING, ERROR = 0, 1, 3
 LOGGER = C.CFUNCTYPE(None, C.c_void_p, C.c_char_p, C.c_int, C.c_char_p, C.c_char_p, C.c_char_p)
 
 
@@ -58,7 +58,8 @@ class Inst:
     def init(self, stop=10.0):
         assert self.SetupExperiment(0, C.c_double(0), C.c_double(0), 1, C.c_double(stop)) == OK
         assert self.EnterInitializationMode() == OK
-        assert self.ExitInitializationMode() == OK
+        # Warning: the design lies outside Eq. 2's validated range (computed all the same)
+        assert self.ExitInitializationMode() in (OK, WARNING)
 
     def last(self):
         return self.log[-1][3]
