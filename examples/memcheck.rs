@@ -21,6 +21,9 @@ use fmu_test_host::host3;
 use host::{Api, Fmu};
 use parachute::parachute_description::vr;
 
+/// OK, or Warning: a reefed stage that starts outside Eq. 2's validated airspeeds.
+const WARNING: i32 = 1;
+
 fn main() {
     let mut args = std::env::args().skip(1);
     let lib = args.next().expect("usage: memcheck LIBRARY [ROUNDS]");
@@ -38,7 +41,7 @@ fn main() {
         f.initialize(Some(1e-10));
         let mut out = [0.0; 3];
         for s in 0..200 {
-            assert_eq!(f.do_step(s as f64 * 0.02, 0.02), 0);
+            assert!(f.do_step(s as f64 * 0.02, 0.02) <= WARNING);
             assert_eq!(f.get_reals(&[vr::V, vr::x, vr::F_D], &mut out), 0);
         }
         checksum += out[1] + f.partial(vr::F_D, vr::V) + f.output_derivative(vr::V, 2);
@@ -51,7 +54,7 @@ fn main() {
         assert_eq!(f.get_reals(&[9999], &mut v), 3);
         f.reset();
         f.initialize(None);
-        assert_eq!(f.do_step(0.0, 1.0), 0);
+        assert!(f.do_step(0.0, 1.0) <= WARNING);
         drop(f);
         // Model Exchange
         let mut m = Fmu::new_me(&api);
@@ -110,7 +113,7 @@ fn force_rounds(lib: &str, rounds: usize) -> f64 {
             f.set_real(vr::v_x, 3.0);
             f.set_real(vr::v_z, 100.0 - s as f64 * 0.4);
             assert_eq!(f.set_input_slopes(&[vr::v_z], &[-20.0]), 0);
-            assert_eq!(f.do_step(s as f64 * 0.02, 0.02), 0);
+            assert!(f.do_step(s as f64 * 0.02, 0.02) <= WARNING);
             assert_eq!(
                 f.get_reals(&[vr::F_x, vr::F_y, vr::F_z, vr::F_max], &mut out),
                 0
@@ -123,7 +126,7 @@ fn force_rounds(lib: &str, rounds: usize) -> f64 {
         assert_eq!(f.get_reals(&[9999], &mut v), 3);
         f.reset();
         f.initialize(None);
-        assert_eq!(f.do_step(0.0, 1.0), 0);
+        assert!(f.do_step(0.0, 1.0) <= WARNING);
         drop(f);
         let mut m = Fmu::new_me(&api);
         m.set_integer(vr::reef_stages, reef_stages(k));
@@ -167,7 +170,7 @@ fn fmi3_rounds(
         assert_eq!(f.set_int32(reef, reef_stages(k)), 0);
         f.initialize(false);
         for s in 0..200 {
-            assert_eq!(f.do_step(s as f64 * 0.02, 0.02), 0);
+            assert!(f.do_step(s as f64 * 0.02, 0.02) <= WARNING);
         }
         let (d, a) = f.partials(out, known);
         checksum += f.get_float64(out) + d + a;
@@ -176,7 +179,7 @@ fn fmi3_rounds(
         assert_eq!(f.get_float64s(&[9999], &mut v), 3);
         assert_eq!(f.reset(), 0);
         f.initialize(false);
-        assert_eq!(f.do_step(0.0, 1.0), 0);
+        assert!(f.do_step(0.0, 1.0) <= WARNING);
         drop(f);
         let mut me = Fmu3::new(&api, true);
         me.initialize(true);

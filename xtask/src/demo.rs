@@ -41,7 +41,8 @@ pub fn run_case(
         if t >= stop {
             return Err("no steady descent before 60 s".into());
         }
-        if inst.do_step(t, h) != 0 {
+        // OK, or Warning (a design outside Eq. 2's validated range, computed all the same)
+        if inst.do_step(t, h) > 1 {
             return Err(format!("fmi2DoStep failed at t = {t}"));
         }
         n += 1;

@@ -154,11 +154,11 @@ impl Host for Fmu<'_> {
         Fmu::initialize(self, None);
     }
     fn step(&mut self, t: f64, h: f64) {
+        // OK, or Warning (a stage that starts outside Eq. 2's validated airspeeds)
         let st = self.do_step(t, h);
-        assert_eq!(
-            st,
-            0,
-            "fmi2DoStep at {t}: {:?}",
+        assert!(
+            st <= 1,
+            "fmi2DoStep at {t}: {st}, {:?}",
             fmu_test_host::host::take_log()
         );
     }
@@ -183,7 +183,7 @@ impl Host for Fmu3<'_> {
     }
     fn step(&mut self, t: f64, h: f64) {
         let st = self.do_step(t, h);
-        assert_eq!(st, 0, "fmi3DoStep at {t}");
+        assert!(st <= 1, "fmi3DoStep at {t}: {st}");
     }
     fn get(&mut self, vrs: &[u32]) -> Vec<f64> {
         let mut out = vec![0.0; vrs.len()];
