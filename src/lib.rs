@@ -16,6 +16,7 @@
 
 pub mod canopy;
 pub mod parachute;
+pub mod parachute_descent;
 pub mod parachute_force;
 
 include!(concat!(env!("OUT_DIR"), "/models.rs"));

@@ -24,6 +24,7 @@
 
 pub mod course;
 pub mod motion;
+pub mod restore;
 pub mod run;
 pub mod sample;
 
@@ -35,6 +36,7 @@ use super::wind::Wind;
 use std::fmt;
 
 pub use course::{CanopyRun, Course, Event};
+pub use restore::Saved;
 pub use run::{Descent, Segment, Touchdown};
 pub use sample::CanopyNow;
 

@@ -148,6 +148,61 @@ impl fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
+impl ParamError {
+    /// The same error with every parameter name it holds passed through `f` (a model with
+    /// two canopies names the drogue's `drogue_n` where the canopy's rule says `n`).
+    pub fn renamed(self, f: impl Fn(&'static str) -> &'static str) -> ParamError {
+        use ParamError as E;
+        match self {
+            E::NotPositive(name, v) => E::NotPositive(f(name), v),
+            E::Negative(name, v) => E::Negative(f(name), v),
+            E::NotAFraction(name, v) => E::NotAFraction(f(name), v),
+            E::ZeroOrAtLeast {
+                name,
+                v,
+                default,
+                min,
+            } => E::ZeroOrAtLeast {
+                name: f(name),
+                v,
+                default,
+                min,
+            },
+            E::NotIncreasing {
+                name,
+                v,
+                before,
+                prev,
+            } => E::NotIncreasing {
+                name: f(name),
+                v,
+                before: f(before),
+                prev,
+            },
+            E::Overshoot { name, Cx } => E::Overshoot { name: f(name), Cx },
+            E::NoReturn { name, Cx_name, Cx } => E::NoReturn {
+                name: f(name),
+                Cx_name: f(Cx_name),
+                Cx,
+            },
+            E::OutOfRange {
+                name,
+                v,
+                min,
+                max,
+                what,
+            } => E::OutOfRange {
+                name: f(name),
+                v,
+                min,
+                max,
+                what,
+            },
+            other => other,
+        }
+    }
+}
+
 /// Checks that `v` is finite and > 0.
 pub fn positive(name: &'static str, v: f64) -> Result<f64, ParamError> {
     if v.is_finite() && v > 0.0 {
@@ -227,6 +282,66 @@ pub fn steady_factor(v: f64) -> Result<f64, ParamError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every name an error holds is renamed, and nothing else changes.
+    #[test]
+    fn renamed_prefixes_every_name_an_error_holds() {
+        let main = |n: &'static str| -> &'static str {
+            match n {
+                "n" => "main_n",
+                "reef_ratio_1" => "main_reef_ratio_1",
+                "reef_ratio_2" => "main_reef_ratio_2",
+                "Cx" => "main_Cx",
+                "t_x" => "main_t_x",
+                other => other,
+            }
+        };
+        let says = |e: ParamError| e.renamed(main).to_string();
+        assert_eq!(
+            says(ParamError::NotPositive("n", -1.0)),
+            "main_n = -1 must be finite and > 0"
+        );
+        let not_increasing = ParamError::NotIncreasing {
+            name: "reef_ratio_2",
+            v: 0.1,
+            before: "reef_ratio_1",
+            prev: 0.2,
+        };
+        assert_eq!(
+            says(not_increasing),
+            "main_reef_ratio_2 = 0.1 must exceed main_reef_ratio_1 = 0.2"
+        );
+        let no_return = ParamError::NoReturn {
+            name: "t_x",
+            Cx_name: "Cx",
+            Cx: 1.5,
+        };
+        assert!(says(no_return).starts_with("main_t_x = 0, but main_Cx = 1.5"));
+        for e in [
+            ParamError::Negative("n", -1.0),
+            ParamError::NotAFraction("n", 2.0),
+            ParamError::Overshoot { name: "n", Cx: 0.5 },
+            ParamError::ZeroOrAtLeast {
+                name: "n",
+                v: 1e-9,
+                default: "the canopy's n",
+                min: 0.01,
+            },
+            ParamError::OutOfRange {
+                name: "n",
+                v: 9.0,
+                min: 0.0,
+                max: 1.0,
+                what: "x",
+            },
+        ] {
+            assert!(says(e.clone()).starts_with("main_n = "), "{e:?}");
+        }
+        assert_eq!(
+            ParamError::SteadyFactor(0.5).renamed(main),
+            ParamError::SteadyFactor(0.5)
+        );
+    }
 
     /// Each rule at and beside its bounds, and its error naming the value.
     #[test]

@@ -145,6 +145,13 @@ pub trait CoSimulation: Model {
     /// inputs held from the current time; None: there is none. (No default: a model says
     /// what its events are, or that it has none.)
     fn next_event(&mut self, after: f64, t_end: f64) -> Option<f64>;
+    /// Whether the model's simulation has ended (a descent's touchdown): the step that got
+    /// there stopped at that instant, its time, and no step goes further. FMI 2.0's layer
+    /// then answers that step with fmi2Discard and fmi2Terminated; FMI 3.0's with
+    /// terminateSimulation. The default: a model that runs for ever.
+    fn terminated(&self) -> bool {
+        false
+    }
 }
 
 /// A model whose continuous states the importer integrates.

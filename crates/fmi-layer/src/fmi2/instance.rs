@@ -3,7 +3,7 @@
 
 use super::state::Fmi2;
 pub use crate::fmi::instance::{CallError, CallResult, Done, Handle, LogFn, Snapshot, Status};
-use crate::fmi::model::Model;
+use crate::fmi::model::CoSimulation;
 
 /// An FMI 2.0 instance of model `M`.
 pub type Instance<M> = crate::fmi::instance::Instance<M, Fmi2>;
@@ -31,7 +31,20 @@ impl StatusKind {
     }
 }
 
-impl<M: Model> Instance<M> {
+impl<M: CoSimulation> Instance<M> {
+    /// fmi2DoStep: [`crate::fmi::instance::Instance::do_step`]; a step that ends the model's
+    /// simulation (it stopped at that instant, [`CoSimulation::terminated`]) returns
+    /// fmi2Discard and leaves the instance in StepFailed, where fmi2Terminated is true and
+    /// fmi2LastSuccessfulTime is the end (FMI 2.0 section 4.2.3).
+    pub fn do_step2(&mut self, t: f64, h: f64) -> CallResult {
+        let done = self.do_step(t, h)?;
+        if self.model.terminated() {
+            self.state = super::state::State::StepFailed;
+            return Ok(Done::Discard);
+        }
+        Ok(done)
+    }
+
     /// fmi2GetRealStatus: only fmi2LastSuccessfulTime is available.
     pub fn get_real_status(&self, kind: i32) -> Result<(Done, f64), CallError> {
         match StatusKind::from_c(kind) {
@@ -43,10 +56,11 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// fmi2GetBooleanStatus: only fmi2Terminated is available; never true.
+    /// fmi2GetBooleanStatus: only fmi2Terminated is available: true once the model's
+    /// simulation has ended.
     pub fn get_boolean_status(&self, kind: i32) -> Result<(Done, bool), CallError> {
         match StatusKind::from_c(kind) {
-            Some(StatusKind::Terminated) => Ok((Done::Ok, false)),
+            Some(StatusKind::Terminated) => Ok((Done::Ok, self.model.terminated())),
             Some(_) => Ok((Done::Discard, false)),
             None => Err(CallError::Argument(format!(
                 "unknown fmi2StatusKind {kind}"
@@ -60,7 +74,7 @@ mod tests {
     use super::super::state::{Fmi2, State};
     use super::*;
     use crate::fmi::instance::Version;
-    use crate::fmi::model::Interface;
+    use crate::fmi::model::{Interface, Model};
     use crate::fmi::vars::{Causality, Initial, VarInfo, VarType, Variability};
     use crate::stub::Stub;
 
@@ -156,12 +170,14 @@ mod tests {
         use Interface::{CoSimulation as Cs, ModelExchange as Me};
         // (interface, instance state, the model initialized for) that a run reaches:
         // before initialization nothing is initialized; afterwards the model is initialized
-        // for the instance's own interface; Error can come before or after; this layer never
-        // leaves a doStep pending and never reaches Fatal
+        // for the instance's own interface; Error can come before or after; StepFailed
+        // follows the step that ended a model's simulation; this layer never leaves a doStep
+        // pending and never reaches Fatal
         let reachable = [
             (Cs, State::Instantiated, None),
             (Cs, State::InitializationMode, None),
             (Cs, State::StepComplete, Some(Cs)),
+            (Cs, State::StepFailed, Some(Cs)),
             (Cs, State::Terminated, Some(Cs)),
             (Cs, State::Error, None),
             (Cs, State::Error, Some(Cs)),

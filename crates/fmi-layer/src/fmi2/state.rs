@@ -221,7 +221,8 @@ impl Version for Fmi2 {
         let running = initialized == Some(kind);
         match s {
             Instantiated | InitializationMode => initialized.is_none(),
-            StepComplete => kind == Interface::CoSimulation && running,
+            // StepFailed: after the step that ended the model's simulation (fmi2Discard)
+            StepComplete | StepFailed => kind == Interface::CoSimulation && running,
             EventMode | ContinuousTimeMode => kind == Interface::ModelExchange && running,
             Terminated => running,
             Error => running || initialized.is_none(),

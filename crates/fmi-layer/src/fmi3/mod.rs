@@ -27,6 +27,9 @@ pub struct StepEnd {
     pub early_return: bool,
     /// The FMU's time after the step \[s\].
     pub last_successful_time: f64,
+    /// The model's simulation ended in the step, at `last_successful_time`
+    /// ([`CoSimulation::terminated`]): the master is to call fmi3Terminate.
+    pub terminate_simulation: bool,
 }
 
 impl<M: Model> Instance<M> {
@@ -80,10 +83,16 @@ impl<M: CoSimulation> Instance<M> {
         };
         let early = event.filter(|te| opts.early_return_allowed && *te < t_end);
         self.step_to(early.unwrap_or(t_end))?;
+        let end = self.model.time();
+        let terminated = self.model.terminated();
+        // a simulation that ends inside the step returns early where the master allows it;
+        // without, the step is the master's and lastSuccessfulTime says where it ended
+        let ended_early = terminated && end < t_end && opts.early_return_allowed;
         Ok(StepEnd {
-            event_handling_needed: event.is_some(),
-            early_return: early.is_some(),
-            last_successful_time: self.model.time(),
+            event_handling_needed: event.is_some_and(|te| te <= end),
+            early_return: early.is_some() || ended_early,
+            last_successful_time: end,
+            terminate_simulation: terminated,
         })
     }
 }

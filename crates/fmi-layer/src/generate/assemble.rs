@@ -6,7 +6,9 @@
 //!   block `<dir>/blocks/B.xml` (a `<Block name="B">` with its `<ModelVariables>` and,
 //!   optionally, `<TypeDefinitions>`), each name with the prefix, and each `$name` in the
 //!   block's text (its descriptions) as the prefixed name; a block's types are added to the
-//!   model's TypeDefinitions once however often it is included;
+//!   model's TypeDefinitions once however often it is included; an include may give some
+//!   of its variables start values of their own (`start="canopy=5 V_s=7"`, unprefixed
+//!   names), so that each of two canopies has the model's default design;
 //! - no ScalarVariable has a valueReference: the generator numbers them by position (1, 2, ...;
 //!   see `variables::check_position`);
 //! - ModelStructure's `Unknown`s and a Real's `derivative` name variables (`name="F_D"`,
@@ -111,6 +113,27 @@ fn prefixed(b: &Block, block: &str, prefix: &str) -> String {
     expand_refs(&named, prefix, block)
 }
 
+/// The block's variables `text` with the start value of one of them replaced, as `set`
+/// (`name=value`, the name prefixed) says.
+fn with_start(text: &str, set: &str, block: &str) -> String {
+    let (name, value) = set
+        .split_once('=')
+        .unwrap_or_else(|| fail(format!("block {block}: start {set:?} is not name=value")));
+    let head = format!("<ScalarVariable name=\"{name}\"");
+    let at = text
+        .find(&head)
+        .unwrap_or_else(|| fail(format!("block {block}: start for {name}, which it lacks")));
+    let end = at + text[at..].find("</ScalarVariable>").unwrap_or(0);
+    let el = &text[at..end];
+    let key = " start=\"";
+    let from = el
+        .find(key)
+        .unwrap_or_else(|| fail(format!("block {block}: {name} has no start value")))
+        + key.len();
+    let to = from + el[from..].find('"').unwrap_or(0);
+    format!("{}{value}{}", &text[..at + from], &text[at + to..])
+}
+
 /// The `<Include .../>` elements of `vars` replaced by their blocks' variables; the blocks
 /// included, in order, with their types.
 fn expand_includes(dir: &Path, vars: &str, model_xml: &str) -> (String, Vec<Included>, String) {
@@ -137,7 +160,10 @@ fn expand_includes(dir: &Path, vars: &str, model_xml: &str) -> (String, Vec<Incl
             types.push_str(&b.types);
             read.insert(block.to_string(), b);
         }
-        let text = prefixed(&read[block], block, prefix);
+        let mut text = prefixed(&read[block], block, prefix);
+        for set in attr(tag, "start").unwrap_or("").split_whitespace() {
+            text = with_start(&text, &format!("{prefix}{set}"), block);
+        }
         includes.push(Included {
             block: block.to_string(),
             prefix: prefix.to_string(),

@@ -5,6 +5,7 @@
 //! importer's.
 
 use super::motion::{Config, Motion, Open, Y6};
+use super::sample::CanopyNow;
 use super::{DescentError, Design, Trigger, DROGUE, MAIN};
 use crate::filling::Side;
 use crate::force::STAGES;
@@ -22,6 +23,8 @@ pub struct CanopyRun {
     pub stage: usize,
     /// The laws of the stages started so far (0..=stage).
     pub laws: [StageLaw; STAGES],
+    /// The airspeed \[m/s\] each stage started with (0 for those to come).
+    pub V_start: [f64; STAGES],
     /// Release (cut-away) \[s\] since release of the vehicle.
     pub released: Option<f64>,
     /// Each stage's peak drag force \[N\] and its instant \[s\] since line stretch.
@@ -39,6 +42,7 @@ impl CanopyRun {
             V_ls: 0.0,
             stage: 0,
             laws: [StageLaw::default(); STAGES],
+            V_start: [0.0; STAGES],
             released: None,
             peaks: [(0.0, 0.0); STAGES],
             rises: Vec::new(),
@@ -142,21 +146,26 @@ impl Course {
     /// At release: nothing deployed, the kinks below and above h0 sorted out.
     pub fn new(d: &Design) -> Course {
         let y = [0.0, 0.0, d.h0, d.v0[0], d.v0[1], d.v0[2]];
+        Course::at(d, 0.0, y, d.v0[2] > 0.0)
+    }
+
+    /// At `t` \[s\] with the state `y`, nothing deployed yet, the kinks below and above the
+    /// vehicle sorted out (a kink at its altitude lies above it if it falls, below if it
+    /// still rises).
+    pub fn at(d: &Design, t: f64, y: Y6, rising: bool) -> Course {
         let mut kinks: Vec<(f64, Kink)> = d.wind.kinks().map(|h| (h, Kink::Wind)).collect();
         kinks.extend(d.atmosphere.kinks().map(|h| (h, Kink::Layer)));
         let under = [Kink::Wind, Kink::Layer]
             .map(|kind| kinks.iter().filter(|k| k.1 == kind && k.0 <= 0.0).count());
         kinks.retain(|k| k.0 > 0.0);
         kinks.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let rising = d.v0[2] > 0.0;
-        // a kink at h0 lies above a vehicle that falls from it, below one that rises
         let below = kinks
             .iter()
-            .filter(|k| k.0 < d.h0 || (rising && k.0 == d.h0))
+            .filter(|k| k.0 < y[2] || (rising && k.0 == y[2]))
             .count();
         Course {
             design: *d,
-            t: 0.0,
+            t,
             y,
             canopy: [CanopyRun::new(), CanopyRun::new()],
             kinks,
@@ -233,8 +242,13 @@ impl Course {
         Ok(())
     }
 
+    /// Whether the vehicle still rises (before its apex).
+    pub fn rising(&self) -> bool {
+        self.rising
+    }
+
     /// The main's trigger at `t`.
-    fn fire(&mut self, t: f64) {
+    pub(super) fn fire(&mut self, t: f64) {
         self.t_trigger = Some(t);
         self.main_ls = Some(t + self.design.main.lag);
     }
@@ -275,6 +289,7 @@ impl Course {
         run.h_ls = self.y[2];
         run.V_ls = V;
         run.laws[0] = law;
+        run.V_start[0] = V;
         Ok(())
     }
 
@@ -305,6 +320,7 @@ impl Course {
             let run = &mut self.canopy[c];
             run.stage = k;
             run.laws[k] = next;
+            run.V_start[k] = V;
         }
         Ok(())
     }
@@ -372,6 +388,21 @@ impl Course {
             }
         }
         Ok(false)
+    }
+
+    /// What pulls from the current instant on.
+    pub fn motion(&self) -> Motion<'_> {
+        Motion {
+            design: &self.design,
+            config: self.config(),
+        }
+    }
+
+    /// Canopy `c`'s outputs at the current instant.
+    pub fn canopy_now(&self, c: usize) -> CanopyNow {
+        let run = &self.canopy[c];
+        let stage = if run.t_ls.is_some() { run.stage + 1 } else { 0 };
+        CanopyNow::of(&self.motion(), c, run, stage, self.t, &self.y)
     }
 
     /// Records every pulling canopy's F_D at (`t`, `y`) under `m` in its stage's peak.

@@ -66,20 +66,26 @@ impl Descent {
     pub fn canopy_at(&self, c: usize, t: f64) -> CanopyNow {
         let t = t.clamp(0.0, self.touchdown.t);
         let run = &self.canopy[c];
-        let m = self.motion(t);
-        let y = self.state(t);
+        CanopyNow::of(&self.motion(t), c, run, stage_at(run, t), t, &self.state(t))
+    }
+}
+
+impl CanopyNow {
+    /// Canopy `c`'s outputs at `t` \[s\] with the state `y` under the motion `m` (what
+    /// pulls then), from its course `run` up to `t` and the `stage` in progress then
+    /// (1-based, 0 before line stretch).
+    pub fn of(m: &Motion<'_>, c: usize, run: &CanopyRun, stage: usize, t: f64, y: &Y6) -> Self {
         let open = m.config.canopy[c];
-        let stage = stage_at(run, t);
         let phase = match (run.t_ls, open) {
             (_, Some(o)) if o.piece == Piece::Filling => Phase::Filling,
-            (_, Some(_)) if stage < run_stages(&self.design, c) => Phase::Reefed,
+            (_, Some(_)) if stage < run_stages(m.design, c) => Phase::Reefed,
             (_, Some(_)) => Phase::Inflated,
             (Some(_), None) => Phase::Released,
             (None, None) if run.released.is_some_and(|r| r <= t) => Phase::Released,
             (None, None) => Phase::Stowed,
         };
         let (CDA, F_D) = match open {
-            Some(o) => (o.CDA(t), m.F_D(c, t, &y)),
+            Some(o) => (o.CDA(t), m.F_D(c, t, y)),
             None => (0.0, 0.0),
         };
         let now = open.map(|_| (F_D, stage));

@@ -73,7 +73,7 @@ pub unsafe fn fmi2DoStep<M: CoSimulation>(
     // need (they check NULL and lengths before they make a reference).
     unsafe {
         guard::<M>(c, Func::DoStep, |i| {
-            i.do_step(current_communication_point, communication_step_size)
+            i.do_step2(current_communication_point, communication_step_size)
         })
     }
 }

@@ -78,7 +78,8 @@ pub unsafe fn fmi3DoStep<M: CoSimulation>(
             let end = i.do_step3(current_communication_point, communication_step_size)?;
             let event = end.event_handling_needed.into();
             write_out(event_handling_needed, event, "eventHandlingNeeded")?;
-            write_out(terminate_simulation, 0, "terminateSimulation")?;
+            let terminate = end.terminate_simulation.into();
+            write_out(terminate_simulation, terminate, "terminateSimulation")?;
             write_out(early_return, end.early_return.into(), "earlyReturn")?;
             write_out(
                 last_successful_time,

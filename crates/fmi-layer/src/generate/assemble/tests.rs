@@ -223,3 +223,36 @@ fn a_prefix_used_twice_is_refused() {
     let model = MODEL.replace("prefix=\"main_\"", "prefix=\"drogue_\"");
     assemble(&model, &stub_dir("twice", &model));
 }
+
+/// An include's own start values replace the block's for that include only; a start for a
+/// variable the block lacks is refused.
+#[test]
+fn an_include_may_give_its_own_start_values() {
+    let model = MODEL.replace(
+        "prefix=\"main_\"/>",
+        "prefix=\"main_\" start=\"kind=2 CDA0=7.5\"/>",
+    );
+    let a = assemble(&model, &stub_dir("start", &model));
+    let md = parse(&a.xml);
+    let start = |name: &str| {
+        let v = md.model_variables.variables.iter().find(|v| v.name == name);
+        let el = &a.xml[a.xml.find(&format!("name=\"{name}\"")).unwrap()..];
+        assert!(v.is_some(), "{name}");
+        el[el.find("start=\"").unwrap() + 7..]
+            .split('"')
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(start("main_kind"), "2");
+    assert_eq!(start("main_CDA0"), "7.5");
+    assert_eq!(start("drogue_kind"), "1");
+    assert_eq!(start("drogue_CDA0"), "2");
+}
+
+#[test]
+#[should_panic(expected = "block Chute: start for main_mass, which it lacks")]
+fn a_start_for_no_variable_of_the_block_is_refused() {
+    let model = MODEL.replace("prefix=\"main_\"/>", "prefix=\"main_\" start=\"mass=1\"/>");
+    assemble(&model, &stub_dir("nostart", &model));
+}
