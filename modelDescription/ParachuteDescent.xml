@@ -207,7 +207,7 @@
       <Real unit="s" start="10" min="0" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="main_h_trigger" causality="parameter" variability="fixed" initial="exact" description="Trigger altitude above the ground of the main (&gt; 0) when main_trigger = 1">
-      <Real unit="m" start="1500" min="0" max="1e5"/>
+      <Real unit="m" start="1500" min="1e-3" max="1e5"/>
     </ScalarVariable>
     <ScalarVariable name="main_lag" causality="parameter" variability="fixed" initial="exact" description="Time from the main's trigger to its line stretch (&gt;= 0)">
       <Real unit="s" start="1" min="0" max="1e5"/>

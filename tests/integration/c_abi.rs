@@ -166,11 +166,33 @@ fn a_logger_that_reads_the_instance_while_an_error_is_logged_is_refused() {
         // SAFETY: `c` is live.
         unsafe {
             assert_eq!((e.get_real)(c, &m, 1, &mut v), OK);
-            assert_eq!(v, 100.0, "{}: m keeps its start value", s.name);
+            let start = s
+                .description
+                .variables
+                .iter()
+                .find(|v| v.vr == m)
+                .unwrap()
+                .start;
+            assert_eq!(
+                v,
+                start.parse::<f64>().unwrap(),
+                "{}: m keeps its start value",
+                s.name
+            );
             assert_eq!((e.reset)(c), OK);
             (e.free_instance)(c);
         }
         done(env);
+    }
+}
+
+/// A peak's instant and an instant at or after it that a 2 s step from the start values
+/// passes: t_O and t_f (the canopy's fill end); in the descent, the drogue's t_O (within its
+/// fill time of 0.44 s) and its line stretch 1 s after release.
+fn peak_and_end(s: &Subject) -> [u32; 2] {
+    match s.name {
+        "ParachuteDescent" => [s.vr("drogue_t_O"), s.vr("drogue_t_ls")],
+        _ => [s.vr("t_O"), s.vr("t_f")],
     }
 }
 
@@ -181,7 +203,7 @@ fn a_logger_that_resets_during_a_step_is_refused_and_the_step_completes() {
         let env = ctx(&s, Reenter::Reset);
         let c = instance(env);
         let mut x = [0.0; 2];
-        let vrs = [s.vr("t_O"), s.vr("t_f")];
+        let vrs = peak_and_end(&s);
         // SAFETY: `c` is live; two value references and two values.
         unsafe {
             initialize(e, c);
@@ -829,7 +851,7 @@ fn fmi3_a_logger_that_reads_the_instance_while_an_error_is_logged_is_refused() {
 fn fmi3_a_logger_that_resets_during_a_step_is_refused_and_the_step_completes() {
     for s in Subject::all() {
         let (c, env) = instance3(&s, Reenter::Reset);
-        let vrs = [s.vr("t_O"), s.vr("t_f")];
+        let vrs = peak_and_end(&s);
         let mut x = [0.0; 2];
         // SAFETY: `c` is live; two value references and two values.
         unsafe {

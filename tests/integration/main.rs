@@ -11,6 +11,7 @@ mod c_abi;
 mod common;
 mod derivatives;
 mod descent;
+mod descent_fmu;
 mod events3;
 mod extremes;
 mod fmi3_import;

@@ -30,7 +30,8 @@ fn recovers(s: &Subject, f: &mut Fmu, me: bool) {
         f.enter_continuous_time();
         assert!(f.get_real(s.progress).is_finite(), "{}", s.name);
         if s.description.n_states > 0 {
-            assert!(f.derivatives()[0].is_finite(), "{}", s.name);
+            let n = s.description.n_states;
+            assert!(f.derivatives_of(n)[0].is_finite(), "{}", s.name);
         }
     } else {
         assert_eq!(f.do_step(0.0, 0.5), OK, "{}", s.name);
@@ -59,21 +60,37 @@ fn initialize(s: &Subject, f: &Fmu, stop: Option<f64>) {
 fn bad_parameter_values_are_errors() {
     for s in Subject::all() {
         for (name, r) in s.real_parameters() {
-            // CDA_i = 0 is the paper's case, valid, a reefed stage's n or beta 0 means
-            // the canopy's, and no time to return from over-inflation is none; SF must
-            // exceed 1, and an over-inflation factor be at least 1.
-            let mut bad = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -1e-300];
-            let zero_ok = name == "CDA_i"
-                || ["reef_n_", "reef_beta_", "reef_t_x_", "t_x"]
-                    .iter()
-                    .any(|p| name.starts_with(p));
-            if !zero_ok {
+            // the XML's min says what the range holds: a parameter with min 0 may be 0
+            // (CDA_i = 0 is the paper's case, a reefed stage's n or beta 0 means the
+            // canopy's, a time 0 is none), one with a negative min may be negative (a
+            // velocity, the wind, the ground); SF must exceed 1, and an over-inflation
+            // factor be at least 1. The rules of a canopy's variables are the same with a
+            // prefix (a model with two canopies).
+            let min = s
+                .description
+                .variables
+                .iter()
+                .find(|v| v.vr == r)
+                .unwrap()
+                .min;
+            let base = ["drogue_", "main_"]
+                .iter()
+                .find_map(|p| name.strip_prefix(p))
+                .unwrap_or(name);
+            let mut bad = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+            let negative_ok = min < 0.0 && min.is_finite();
+            if negative_ok {
+                bad.push(min - 1.0);
+            } else {
+                bad.extend([-1.0, -1e-300]);
+            }
+            if !negative_ok && min != 0.0 {
                 bad.push(0.0);
             }
-            if name == "SF" {
+            if base == "SF" {
                 bad.extend([1.0, 0.5]);
             }
-            if name == "Cx" || name.starts_with("reef_Cx_") {
+            if base == "Cx" || base.starts_with("reef_Cx_") {
                 bad.push(1.0 - f64::EPSILON);
             }
             for v in bad {

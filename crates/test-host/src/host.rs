@@ -552,6 +552,17 @@ impl Fmu<'_> {
         );
         dx
     }
+
+    /// fmi2GetDerivatives of a model with `n` states.
+    pub fn derivatives_of(&mut self, n: usize) -> Vec<f64> {
+        let mut dx = vec![0.0; n];
+        // SAFETY: `n` live outputs.
+        ok(
+            unsafe { (self.api.get_derivatives)(self.c, dx.as_mut_ptr(), n) },
+            "fmi2GetDerivatives",
+        );
+        dx
+    }
 }
 
 #[allow(dead_code)] // used by examples/memcheck.rs

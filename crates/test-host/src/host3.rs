@@ -316,6 +316,14 @@ impl<'a> Fmu3<'a> {
     /// fmi3DoStep from `t` by `h`: (status, eventHandlingNeeded, earlyReturn,
     /// lastSuccessfulTime); terminateSimulation must be false.
     pub fn do_step_flags(&mut self, t: f64, h: f64) -> (c_int, bool, bool, f64) {
+        let (st, event, early, last, stop) = self.do_step_end(t, h);
+        assert!(!stop, "terminateSimulation");
+        (st, event, early, last)
+    }
+
+    /// fmi3DoStep from `t` by `h`: (status, eventHandlingNeeded, earlyReturn,
+    /// lastSuccessfulTime, terminateSimulation).
+    pub fn do_step_end(&mut self, t: f64, h: f64) -> (c_int, bool, bool, f64, bool) {
         let (mut event, mut stop, mut early, mut last) = (0, 0, 0, f64::NAN);
         // SAFETY: four live outputs.
         let st = unsafe {
@@ -323,8 +331,7 @@ impl<'a> Fmu3<'a> {
                 self.c, t, h, 1, &mut event, &mut stop, &mut early, &mut last,
             )
         };
-        assert_eq!(stop, 0, "terminateSimulation");
-        (st, event != 0, early != 0, last)
+        (st, event != 0, early != 0, last, stop != 0)
     }
 
     /// fmi3GetFloat64 into `out`; returns the status.

@@ -82,6 +82,30 @@ impl Subject {
         }
     }
 
+    /// ParachuteDescent.fmu: the whole descent under a drogue and a main.
+    pub fn descent() -> Subject {
+        use parachute::parachute_descent_description::vr;
+        Subject {
+            name: "ParachuteDescent",
+            api: api("ParachuteDescent"),
+            api3: api3("ParachuteDescent"),
+            description: &parachute::parachute_descent_description::DESCRIPTION,
+            progress: vr::x,
+            parameter: (vr::m, 250.0),
+            partial: None,
+            max_output_derivative_order: 0,
+            inputs: &[],
+            outputs: &[
+                vr::h,
+                vr::v_z,
+                vr::drogue_F_max,
+                vr::main_F_max,
+                vr::main_t_O,
+            ],
+            invariants: landing,
+        }
+    }
+
     /// Every model of modelDescription/ (`parachute::with_models!`): each with its facts
     /// below, or (a model not named there) with those [`Subject::read_off`] its description.
     pub fn all() -> Vec<Subject> {
@@ -90,6 +114,7 @@ impl Subject {
                 vec![$(match stringify!($id) {
                     "Parachute" => Subject::parachute(),
                     "ParachuteForce" => Subject::force(),
+                    "ParachuteDescent" => Subject::descent(),
                     id => Subject::read_off(id, &parachute::$description::DESCRIPTION),
                 }),*]
             };
@@ -140,11 +165,15 @@ impl Subject {
         self.of(|v| v.ty == ty)
     }
 
-    /// The value reference of the variable called `name`.
+    /// The value reference of the variable called `name`, or else of the canopy's (in a
+    /// model with two, the main's: `main_<name>`).
     pub fn vr(&self, name: &str) -> u32 {
+        let main = format!("main_{name}");
         let found = self.of(|v| v.name == name);
+        let canopy = self.of(|v| v.name == main);
         *found
             .first()
+            .or(canopy.first())
             .unwrap_or_else(|| panic!("{}: no {name}", self.name))
     }
 
@@ -262,4 +291,20 @@ fn each_subject_states_its_xmls_capabilities() {
             s.name
         );
     }
+}
+
+/// ParachuteDescent: [h, v_z, drogue_F_max, main_F_max, main_t_O], finite; h never below the
+/// ground (to rounding: the touchdown is located to the last double); the peaks never fall
+/// within an unbroken run.
+fn landing(now: &[f64], before: Option<&[f64]>, _tau: f64, _stepped: bool) -> Result<(), String> {
+    finite(now, before, 0.0, false)?;
+    if now[0] < -1e-9 {
+        return Err(format!("h = {} below the ground", now[0]));
+    }
+    if let Some(b) = before {
+        if now[2] < b[2] || now[3] < b[3] {
+            return Err(format!("a peak fell: {b:?} -> {now:?}"));
+        }
+    }
+    Ok(())
 }
