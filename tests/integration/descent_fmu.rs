@@ -111,3 +111,248 @@ fn fmi3_co_simulation_ends_at_touchdown_with_terminate_simulation() {
         }
     }
 }
+
+/// The states and indicators of ParachuteDescent.
+const N: usize = 6;
+const Z: usize = 8;
+
+/// A Model Exchange host: classical RK4 at a fixed step `dt`, stepping exactly onto each
+/// time event, locating each state event by 60 bisections on the indicators' signs,
+/// handling events until the FMU asks to terminate (the touchdown).
+struct MeHost<'a> {
+    f: Fmu<'a>,
+    events: usize,
+}
+
+impl MeHost<'_> {
+    fn set(&mut self, t: f64, y: &[f64; N]) {
+        // SAFETY: a live instance; N states.
+        unsafe {
+            assert_eq!((self.f.api.set_time)(self.f.c, t), OK);
+            let st = (self.f.api.set_continuous_states)(self.f.c, y.as_ptr(), N);
+            assert_eq!(st, OK);
+        }
+    }
+
+    fn rhs(&mut self, t: f64, y: &[f64; N]) -> [f64; N] {
+        self.set(t, y);
+        let dx = self.f.derivatives_of(N);
+        std::array::from_fn(|i| dx[i])
+    }
+
+    fn indicators(&mut self) -> [f64; Z] {
+        let mut z = [0.0; Z];
+        // SAFETY: Z live outputs.
+        let st = unsafe { (self.f.api.get_event_indicators)(self.f.c, z.as_mut_ptr(), Z) };
+        assert_eq!(st, OK);
+        z
+    }
+
+    /// One RK4 step of `h` from (t, y), left set in the FMU.
+    fn rk4(&mut self, t: f64, y: &[f64; N], h: f64) -> [f64; N] {
+        let at = |y: &[f64; N], k: &[f64; N], c: f64| std::array::from_fn(|i| y[i] + c * k[i]);
+        let k1 = self.rhs(t, y);
+        let k2 = self.rhs(t + h / 2.0, &at(y, &k1, h / 2.0));
+        let k3 = self.rhs(t + h / 2.0, &at(y, &k2, h / 2.0));
+        let k4 = self.rhs(t + h, &at(y, &k3, h));
+        let y1 = std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+        self.set(t + h, &y1);
+        y1
+    }
+
+    /// The event iteration at the current point; the next time event, or None once the
+    /// FMU asked to terminate.
+    fn event(&mut self) -> Option<f64> {
+        self.events += 1;
+        self.f.enter_event_mode();
+        let info = self.f.event_iteration();
+        if info.terminate_simulation != 0 {
+            return None;
+        }
+        self.f.enter_continuous_time_mode();
+        Some(match info.next_event_time_defined {
+            0 => f64::INFINITY,
+            _ => info.next_event_time,
+        })
+    }
+
+    /// Runs to touchdown.
+    fn run(&mut self, dt: f64) {
+        let mut next = {
+            let info = self.f.event_iteration();
+            self.f.enter_continuous_time_mode();
+            match info.next_event_time_defined {
+                0 => f64::INFINITY,
+                _ => info.next_event_time,
+            }
+        };
+        let mut y = [0.0; N];
+        // SAFETY: N live outputs.
+        unsafe { (self.f.api.get_continuous_states)(self.f.c, y.as_mut_ptr(), N) };
+        let (mut t, mut z) = (0.0, self.indicators());
+        let crossed = |a: &[f64; Z], b: &[f64; Z]| (0..Z).any(|k| (a[k] > 0.0) != (b[k] > 0.0));
+        loop {
+            let timed = t + dt >= next;
+            let h = if timed { next - t } else { dt };
+            let y0 = y;
+            y = self.rk4(t, &y0, h);
+            let z1 = self.indicators();
+            let mut t1 = if timed { next } else { t + h };
+            let hit = crossed(&z, &z1);
+            if hit {
+                let (mut a, mut b) = (0.0, h);
+                for _ in 0..60 {
+                    let c = 0.5 * (a + b);
+                    self.rk4(t, &y0, c);
+                    if crossed(&z, &self.indicators()) {
+                        b = c
+                    } else {
+                        a = c
+                    }
+                }
+                y = self.rk4(t, &y0, b);
+                t1 = t + b;
+            }
+            t = t1;
+            self.f.completed_integrator_step();
+            if timed || hit {
+                match self.event() {
+                    Some(te) => next = te,
+                    None => return,
+                }
+                // SAFETY: N live outputs.
+                unsafe { (self.f.api.get_continuous_states)(self.f.c, y.as_mut_ptr(), N) };
+            }
+            z = self.indicators();
+            assert!(t < 1e3, "no touchdown by {t} s");
+        }
+    }
+}
+
+/// Model Exchange under an RK4 host converges to Co-Simulation's exact descent at the
+/// method's fourth order: the touchdown's instant, place and speed and every stage's peak,
+/// from the start values (drogue, two reefed main stages with over-inflation, the US76
+/// layers and four wind levels as state events).
+#[test]
+fn model_exchange_converges_to_co_simulation_at_fourth_order() {
+    let (want, _) = run2(0.1);
+    let api = api("ParachuteDescent");
+    let err = |dt: f64| {
+        let mut host = MeHost {
+            f: Fmu::new_me(&api),
+            events: 0,
+        };
+        assert_eq!(host.f.initialize(None), OK);
+        host.run(dt);
+        let vrs = landed();
+        let mut got = vec![0.0; vrs.len()];
+        assert_eq!(host.f.get_reals(&vrs, &mut got), OK);
+        let rel = |k: usize| ((got[k] - want[k]) / want[k]).abs();
+        let errs: Vec<f64> = [0, 1, 2, 6, 8, 9, 10, 14].iter().map(|&k| rel(k)).collect();
+        // the speed at touchdown is the steady descent's, which forgets earlier errors (an
+        // attracting equilibrium): it stays at Co-Simulation's own accuracy
+        assert!(rel(3) < 1e-10, "v_td: {}", rel(3));
+        (errs, host.events)
+    };
+    // (at 0.01 s the errors reach 1e-12, Co-Simulation's own accuracy at DEFAULT_RTOL =
+    // 1e-11: the steps halved here keep them well above it, where the order shows)
+    let (coarse, _) = err(0.08);
+    let (fine, events) = err(0.04);
+    // the drogue's line stretch, its peak, the trigger, the main's line stretch and cuts,
+    // each stage's peak and fill end, the return's end, the wind levels and layer bases
+    assert!(events >= 10, "{events} events");
+    for (c, f) in coarse.iter().zip(&fine) {
+        assert!(*f < 1e-7, "{fine:?}");
+        // fourth order: halving the step divides the error by 16 (8: some margin)
+        assert!(*f < c / 8.0, "order: {coarse:?} -> {fine:?}");
+    }
+}
+
+/// The main alone, vertical, in still air of constant density, without over-inflation, is
+/// Parachute.fmu's descent: V = -v_z, x = h0 - h, the same F_D, F_max, t_O and every stage's
+/// peak, to 1e-10 (both integrate at rtol 1e-11 and 1e-12 with exact events: their own
+/// accuracies), unreefed and with one and two reefed stages.
+#[test]
+fn the_main_alone_in_still_air_is_parachute_fmu() {
+    use parachute::parachute_description::{block_vr as p_block, vr as p};
+    let (pa, da) = (api("Parachute"), api("ParachuteDescent"));
+    let m = block_vr::main_canopy;
+    let h0 = 1e5;
+    for K in 0..=2 {
+        let mut a = Fmu::new(&pa);
+        let mut b = Fmu::new(&da);
+        let c = p_block::canopy;
+        for (f, stages, times, ratios) in [
+            (
+                &mut a,
+                c.reef_stages,
+                [c.reef_time_1, c.reef_time_2],
+                [c.reef_ratio_1, c.reef_ratio_2],
+            ),
+            (
+                &mut b,
+                m.reef_stages,
+                [m.reef_time_1, m.reef_time_2],
+                [m.reef_ratio_1, m.reef_ratio_2],
+            ),
+        ] {
+            f.set_integer(stages, K);
+            for (r, v) in times.into_iter().zip([1.2, 2.5]) {
+                f.set_real(r, v);
+            }
+            for (r, v) in ratios.into_iter().zip([0.15, 0.4]) {
+                f.set_real(r, v);
+            }
+        }
+        b.set_integer(m.canopy, 3);
+        b.set_real(m.V_s, 10.0);
+        b.set_real(vr::main_rho_s, 1.2);
+        b.set_real(vr::main_Cx, 1.0);
+        b.set_real(vr::main_t_x, 0.0);
+        b.set_boolean(vr::drogue_used, false);
+        b.set_integer(vr::atmosphere, 0);
+        b.set_real(vr::rho_const, 1.2);
+        b.set_integer(vr::wind_levels, 0);
+        b.set_real(vr::m, 100.0);
+        b.set_real(vr::g, 9.81);
+        b.set_real(vr::CDA_v, 0.0);
+        b.set_real(vr::h0, h0);
+        b.set_real(vr::v_x0, 0.0);
+        b.set_real(vr::v_z0, -100.0);
+        b.set_integer(vr::main_trigger, 0);
+        b.set_real(vr::main_t_trigger, 0.0);
+        b.set_real(vr::main_lag, 0.0);
+        assert!(a.initialize(None) <= 1 && b.initialize(None) <= 1);
+        let mut t = 0.0;
+        for t_next in [0.3, 0.9, 1.2, 2.0, 2.5, 4.0, 9.0, 30.0] {
+            assert!(a.do_step(t, t_next - t) <= 1 && b.do_step(t, t_next - t) <= 1);
+            t = t_next;
+            let pairs = [
+                (a.get_real(p::V), -b.get_real(vr::v_z)),
+                (a.get_real(p::x), h0 - b.get_real(vr::h)),
+                (a.get_real(p::F_D), b.get_real(vr::main_F_D)),
+                (a.get_real(p::F_max), b.get_real(vr::main_F_max)),
+                (a.get_real(p::t_O), b.get_real(vr::main_t_O)),
+                (a.get_real(c.F_max_1), b.get_real(m.F_max_1)),
+                (a.get_real(c.F_max_2), b.get_real(m.F_max_2)),
+                (a.get_real(c.F_max_3), b.get_real(m.F_max_3)),
+                (a.get_real(c.t_O_1), b.get_real(m.t_O_1)),
+                (a.get_real(c.t_O_2), b.get_real(m.t_O_2)),
+                (a.get_real(c.t_O_3), b.get_real(m.t_O_3)),
+            ];
+            for (k, (x, y)) in pairs.iter().enumerate() {
+                // x = h0 - h loses the digits of h0 = 1e5 m: 1e-10 of h0
+                let scale = if k == 1 { h0 } else { x.abs().max(1e-300) };
+                assert!(
+                    (x - y).abs() <= 1e-10 * scale,
+                    "K = {K}, t = {t}, #{k}: {x} vs {y}"
+                );
+            }
+            assert_eq!(
+                a.get_integer(c.stage),
+                b.get_integer(m.stage),
+                "K = {K}, t = {t}"
+            );
+        }
+    }
+}
