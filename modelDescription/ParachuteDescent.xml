@@ -49,7 +49,7 @@
 
   <UnitDefinitions>
     <Unit name="1"/>
-    <Unit name="K"><BaseUnit K="1"/></Unit>
+    <Unit name="K"/>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>

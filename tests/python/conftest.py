@@ -23,10 +23,19 @@ def force_fmu():
     return str(p)
 
 
-@pytest.fixture(scope="session", params=["Parachute", "ParachuteForce"])
-def every_fmu(request, fmu_path, force_fmu):
+@pytest.fixture(scope="session")
+def descent_fmu():
+    p = pathlib.Path(os.environ.get("PARACHUTE_DESCENT_FMU",
+                                    ROOT / "target/fmu/ParachuteDescent.fmu"))
+    assert p.exists(), f"{p} is missing: run `cargo xtask fmu`"
+    return str(p)
+
+
+@pytest.fixture(scope="session", params=["Parachute", "ParachuteForce", "ParachuteDescent"])
+def every_fmu(request, fmu_path, force_fmu, descent_fmu):
     """Each FMU the project builds, for the checks that apply to any FMU."""
-    return {"Parachute": fmu_path, "ParachuteForce": force_fmu}[request.param]
+    return {"Parachute": fmu_path, "ParachuteForce": force_fmu,
+            "ParachuteDescent": descent_fmu}[request.param]
 
 
 def pythonfmu_build(tmp_path_factory, name):

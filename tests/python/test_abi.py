@@ -25,9 +25,19 @@ def fmu(every_fmu, tmp_path_factory):
     md = read_model_description(every_fmu)
     lib = C.CDLL(str(d / f"binaries/linux64/{md.coSimulation.modelIdentifier}.so"))
     vr = {v.name: v.valueReference for v in md.modelVariables}
+    # a model with two canopies: the canopy's variables are the main's (main_canopy, ...)
+    vr.update({n[len("main_"):]: r for n, r in list(vr.items())
+               if n.startswith("main_") and n[len("main_"):] not in vr})
     for name in ("fmi2Instantiate",):
         getattr(lib, name).restype = C.c_void_p
     return lib, md.guid, vr, md.coSimulation.modelIdentifier
+
+
+@pytest.fixture(scope="module")
+def parameters(every_fmu):
+    """The names of the FMU's parameters."""
+    md = read_model_description(every_fmu)
+    return {v.name for v in md.modelVariables if v.causality == "parameter"}
 
 
 class Inst:
@@ -93,9 +103,9 @@ def test_null_instance_is_an_error_not_a_crash(fmu):
     ("CD0_user", float("nan"), "CD0_user"), ("n_user", -8.0, "n_user"),
     ("beta_user", 0.0, "beta_user"), ("CDA_i", -0.1, "CDA_i"),
 ])
-def test_bad_parameter_values(fmu, name, value, words):
+def test_bad_parameter_values(fmu, parameters, name, value, words):
     i = Inst(fmu)
-    if name not in i.vr:
+    if name not in parameters:
         pytest.skip(f"this model has no parameter {name}")
     assert i.set_real(name, value) == ERROR
     assert words in i.last() and i.log[-1][0] == ERROR
@@ -223,7 +233,8 @@ def test_debug_logging_categories(fmu):
     assert i.DoStep(C.c_double(0), C.c_double(5.0), 1) == OK
     events = [m for _, c, _, m in i.log if c == "logEvents"]
     expected = {"Parachute": ["canopy filled", "steady descent", "drag force peak"],
-                "ParachuteForce": ["line stretch", "canopy filled"]}
+                "ParachuteForce": ["line stretch", "canopy filled"],
+                "ParachuteDescent": ["drogue's line stretch", "drogue's stage 1 peaks"]}
     for words in expected[fmu[3]]:
         assert any(words in m for m in events), (words, events)
     assert not [c for _, c, _, _ in i.log if c == "logCalls"]

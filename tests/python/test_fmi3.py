@@ -36,10 +36,16 @@ def force_fmu3():
     return fmi3_path("ParachuteForce", "PARACHUTE_FORCE_FMU3")
 
 
-@pytest.fixture(scope="session", params=["Parachute", "ParachuteForce"])
-def pair(request, fmu_path, force_fmu, fmu3, force_fmu3):
+@pytest.fixture(scope="session")
+def descent_fmu3():
+    return fmi3_path("ParachuteDescent", "PARACHUTE_DESCENT_FMU3")
+
+
+@pytest.fixture(scope="session", params=["Parachute", "ParachuteForce", "ParachuteDescent"])
+def pair(request, fmu_path, force_fmu, descent_fmu, fmu3, force_fmu3, descent_fmu3):
     """(FMI 2.0 FMU, FMI 3.0 FMU) of each model."""
-    return {"Parachute": (fmu_path, fmu3), "ParachuteForce": (force_fmu, force_fmu3)}[request.param]
+    return {"Parachute": (fmu_path, fmu3), "ParachuteForce": (force_fmu, force_fmu3),
+            "ParachuteDescent": (descent_fmu, descent_fmu3)}[request.param]
 
 
 def test_fmpy_validates_both_fmi3_fmus(pair):
@@ -71,8 +77,10 @@ def test_the_fmi3_description_is_the_fmi2_one_under_fmi3_names(pair):
         root = ElementTree.fromstring(z.read("modelDescription.xml"))
     for interface in ("CoSimulation", "ModelExchange"):
         e = root.find(interface)
-        assert e.get("providesDirectionalDerivatives") == "true", interface
-        assert e.get("providesAdjointDerivatives") == "true", interface
+        provides = str(getattr(md2, interface[0].lower() + interface[1:])
+                       .providesDirectionalDerivative).lower()
+        assert e.get("providesDirectionalDerivatives") == provides, interface
+        assert e.get("providesAdjointDerivatives") == provides, interface
     assert root.find("CoSimulation").get("hasEventMode") == "true"
     assert root.find("CoSimulation").get("mightReturnEarlyFromDoStep") == "true"
     platforms = {"x86_64-linux"}
@@ -276,6 +284,9 @@ def test_fmi_sim_with_event_mode_ends_steps_where_fmpy_does(pair, tmp_path):
                        use_event_mode=True, early_return_allowed=True)
     t_got, k_got = np.unique(got["time"], return_index=True)
     t_ref, k_ref = np.unique(ref["time"], return_index=True)
+    # fmi-sim runs to the DefaultExperiment's stopTime: its first 10 s are fmpy's
+    within = t_got <= t_ref[-1]
+    t_got, k_got = t_got[within], k_got[within]
     assert np.array_equal(t_got, t_ref)
     assert len(t_ref) > 21, "events between the regular points"
     for name in ref.dtype.names:
