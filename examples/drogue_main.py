@@ -1,9 +1,11 @@
 """A recovery sequence: a drogue opened at line stretch and released when the main deploys at a
 chosen altitude, the main opened in two reefed stages, on a 3-DoF point mass (z downwards, x
-along the flight path) falling through the ISA atmosphere. Each canopy is an instance of
-ParachuteForce.fmu (FMI 2.0 Co-Simulation, driven by fmpy); the vehicle takes the canopies'
-forces held over each step and integrates that step exactly. The whole sequence is run again
-with the same main unreefed, to show what reefing saves.
+along the flight path) falling through the U.S. Standard Atmosphere 1976 (ParachuteDescent.fmu's,
+read from its rho output). Each canopy is an instance of ParachuteForce.fmu (FMI 2.0
+Co-Simulation, driven by fmpy); the vehicle takes the canopies' forces held over each step and
+integrates that step exactly. The whole sequence is run again with the same main unreefed, to
+show what reefing saves. The same design in ParachuteDescent.fmu, which locates every event
+exactly, is what this explicit coupling converges to at first order in its step.
 
     cargo xtask examples                     # installs examples/requirements.txt, runs every example
     python examples/drogue_main.py [--h 0.002] [--main-at 1500] [--out target/drogue_main]
@@ -21,6 +23,7 @@ disreefed.
 
 import argparse
 import csv
+import ctypes
 import math
 import pathlib
 import sys
@@ -37,11 +40,50 @@ COLUMNS = ["t", "altitude", "v_x", "v_z", "rho", "drogue_F_D", "drogue_phase", "
            "main_phase", "main_stage", "unreefed_F_D"]
 
 
-def isa_density(altitude):
-    """ISA troposphere (0 to 11 km): T = 288.15 K - 6.5 K/km, p from the barometric law."""
-    T = 288.15 - 0.0065 * altitude
-    p = 101325.0 * (T / 288.15) ** 5.25588
-    return p / (287.05287 * T)
+DESCENT_FMU = ROOT / "target/fmu/ParachuteDescent.fmu"
+
+
+def descent_design(reefed=True, main_at=1500.0, altitude=4000.0, v=(150.0, 20.0)):
+    """This sequence as ParachuteDescent's parameters (h up, v_z0 = -v_z; no wind, no
+    over-inflation, the drogue's line stretch at release, the main's at its trigger)."""
+    d = {"m": M, "g": G, "CDA_v": 0.0, "h0": altitude, "v_x0": v[0], "v_y0": 0.0,
+         "v_z0": -v[1], "atmosphere": 1, "h_ground": 0.0, "dT": 0.0, "wind_levels": 0,
+         "drogue_used": True, "drogue_t_deploy": 0.0, "drogue_release": True,
+         "main_trigger": 1, "main_h_trigger": main_at, "main_lag": 0.0, "main_rho_s": 1.2,
+         "drogue_Cx": 1.0, "drogue_t_x": 0.0, "main_Cx": 1.0, "main_t_x": 0.0,
+         "main_reef_stages": 0}
+    for prefix, canopy in (("drogue_", DROGUE), ("main_", MAIN)):
+        d.update({prefix + k: v for k, v in canopy.items() if k != "m"})
+    if reefed:
+        d.update({"main_" + k: v for k, v in REEFING.items()})
+    return d
+
+
+class Atmosphere:
+    """ParachuteDescent's standard atmosphere: its rho output in Model Exchange at the
+    altitude set as its state (the US76 layer of the release holds: below 11 km)."""
+
+    def __init__(self, fmu=DESCENT_FMU):
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Model
+        md = read_model_description(fmu)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu, tempfile.mkdtemp()),
+                             modelIdentifier=md.modelExchange.modelIdentifier,
+                             instanceName="atmosphere")
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.fmu.newDiscreteStates()
+        self.fmu.enterContinuousTimeMode()
+        self.x = (ctypes.c_double * 6)(0.0, 0.0, 0.0, 0.0, 0.0, -1.0)
+
+    def rho(self, altitude):
+        assert altitude < 11000.0, "the troposphere's layer only"
+        self.x[2] = altitude
+        self.fmu.setContinuousStates(self.x, 6)
+        return self.fmu.getReal([self.vr["rho"]])[0]
 
 
 class Canopy:
@@ -83,9 +125,10 @@ class Canopy:
 
 
 def sequence(force_fmu, reefed=True, h=2e-3, main_at=1500.0, altitude=4000.0, v=(150.0, 20.0),
-             t_max=600.0, progress=None):
+             t_max=600.0, progress=None, atmosphere=None):
     """Rows of COLUMNS (but the last) from the release (t = 0, the drogue's line stretch) to
     the ground, and the canopies' peak outputs."""
+    air = atmosphere or Atmosphere()
     drogue = Canopy(force_fmu, "drogue", DROGUE)
     main = Canopy(force_fmu, "main", {**MAIN, **(REEFING if reefed else {})})
     drogue.set("deploy", True)
@@ -98,7 +141,7 @@ def sequence(force_fmu, reefed=True, h=2e-3, main_at=1500.0, altitude=4000.0, v=
             # the main deploys and the drogue is cut away at the same instant
             main.set("deploy", True)
             drogue.set("release", True)
-        rho = isa_density(h_alt)
+        rho = air.rho(h_alt)
         F = [0.0, 0.0]
         for c in (drogue, main):
             Fx, Fz, _ = c.step(t, h, (vx, vz), rho)
@@ -119,6 +162,7 @@ def sequence(force_fmu, reefed=True, h=2e-3, main_at=1500.0, altitude=4000.0, v=
         "main": [main.real(f"F_max_{k}") for k in (1, 2, 3)],
         "main_t_O": [main.real(f"t_O_{k}") for k in (1, 2, 3)],
         "main_F_max": main.real("F_max"),
+        "t_land": t,
     }
     for c in (drogue, main):
         c.fmu.terminate()
@@ -149,11 +193,25 @@ def plot(rows, path):
     fig.savefig(path, dpi=120)
 
 
+def exact(descent_fmu=DESCENT_FMU, reefed=True, **kw):
+    """The same sequence in ParachuteDescent.fmu (Co-Simulation to touchdown): the peaks as
+    :func:`sequence` gives them, and the touchdown instant."""
+    from fmpy import simulate_fmu
+    k = ("drogue_F_max", "main_F_max_1", "main_F_max_2", "main_F_max_3", "main_t_O_1",
+         "main_t_O_2", "main_t_O_3", "main_F_max", "t_td")
+    r = simulate_fmu(str(descent_fmu), start_values=descent_design(reefed, **kw), stop_time=1e3,
+                     output_interval=10.0, output=list(k))[-1]
+    return {"drogue": r["drogue_F_max"], "main": [r[f"main_F_max_{j}"] for j in (1, 2, 3)],
+            "main_t_O": [r[f"main_t_O_{j}"] for j in (1, 2, 3)], "main_F_max": r["main_F_max"],
+            "t_land": r["t_td"]}
+
+
 def both(force_fmu, progress=None, **kw):
     """The reefed run's rows with the unreefed run's main F_D at the same steps appended, and
     each run's peaks."""
-    rows, peaks = sequence(force_fmu, True, progress=progress, **kw)
-    plain, plain_peaks = sequence(force_fmu, False, **kw)
+    air = Atmosphere(kw.pop("descent_fmu", DESCENT_FMU))
+    rows, peaks = sequence(force_fmu, True, progress=progress, atmosphere=air, **kw)
+    plain, plain_peaks = sequence(force_fmu, False, atmosphere=air, **kw)
     F = COLUMNS.index("main_F_D")
     # the two runs are the same until the main deploys, step for step; the shorter one is
     # padded with its last value (the landed main)
@@ -180,12 +238,13 @@ def main():
     ap.add_argument("--h", type=float, default=2e-3)
     ap.add_argument("--main-at", type=float, default=1500.0)
     ap.add_argument("--fmu", default=str(ROOT / "target/fmu/ParachuteForce.fmu"))
+    ap.add_argument("--descent-fmu", default=str(DESCENT_FMU))
     ap.add_argument("--out", default=str(ROOT / "target/drogue_main"))
     a = ap.parse_args()
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     rows, peaks, plain_peaks = both(
-        a.fmu, h=a.h, main_at=a.main_at,
+        a.fmu, h=a.h, main_at=a.main_at, descent_fmu=a.descent_fmu,
         progress=lambda t, alt: print(f"\rt = {t:6.1f} s, altitude {alt:7.1f} m", end="",
                                       file=sys.stderr))
     print(file=sys.stderr)
@@ -196,6 +255,11 @@ def main():
     plot(rows, out / "drogue_main.png")
     for line in report(rows, peaks, plain_peaks):
         print(line)
+    ref = exact(a.descent_fmu, main_at=a.main_at)
+    worst = max(abs(F / R - 1.0) for F, R in zip(peaks["main"], ref["main"]))
+    print(f"ParachuteDescent.fmu (every event exact): main stage peaks "
+          f"{', '.join(f'{F / 1e3:.2f}' for F in ref['main'])} kN, landed at "
+          f"{ref['t_land']:.2f} s; this coupling at h = {a.h} s is {100 * worst:.2g} % off")
     print(f"wrote {out}/drogue_main.csv and drogue_main.png")
 
 

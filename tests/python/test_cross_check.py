@@ -18,7 +18,7 @@ from fmpy.cross_check.validate_vendor_repo import validate_repo
 from fmpy.util import read_ref_opt_file, validate_result
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-MODELS = ["Parachute", "ParachuteForce"]
+MODELS = ["Parachute", "ParachuteForce", "ParachuteDescent"]
 TOOL, VERSION = "parachute", "0.1.0"
 
 
@@ -57,7 +57,7 @@ def test_the_reference_lists_every_output_that_changes(repo, MODEL):
     """The reference lists the outputs, in the modelDescription's order, that change over the
     experiment; every other output is constant in it (a Co-Simulation run of the same
     experiment by fmpy says so), and fmpy's cross-check report, one row per signal, can
-    draw them all (at most 18)."""
+    draw them all (at most 17: plotly refuses 18 rows at its spacing)."""
     d = model_dir(repo, MODEL, "cs")
     md = read_model_description(str(d / f"{MODEL}.fmu"))
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
@@ -65,19 +65,22 @@ def test_the_reference_lists_every_output_that_changes(repo, MODEL):
     listed = list(ref.dtype.names)[1:]
     assert listed == [o for o in outputs if o in listed]
     assert all(np.ptp(ref[n]) > 0 for n in listed)
-    assert len(listed) <= 18
+    assert len(listed) <= 17
     opt = read_ref_opt_file(str(d / f"{MODEL}_ref.opt"))
     run = simulate_fmu(str(d / f"{MODEL}.fmu"), fmi_type="CoSimulation", stop_time=opt["StopTime"],
                        output_interval=opt["StepSize"], output=outputs)
-    for o in outputs:
-        if o not in listed:
-            assert np.all(run[o] == run[o][0]), o
+    # what is left out is constant, or beyond the first 17 that change
+    changing = [o for o in outputs if not np.all(run[o] == run[o][0])]
+    assert listed == changing[:17]
     assert ref["time"][0] == opt["StartTime"] and ref["time"][-1] == pytest.approx(opt["StopTime"])
     assert len(ref) <= 1000  # the rules' limit
-    # the experiment reaches steady descent (Parachute) or a full canopy (ParachuteForce), so
-    # every output moves
+    # the experiment reaches steady descent (Parachute), a full canopy (ParachuteForce) or
+    # the drogue's (ParachuteDescent's 10 s: the main opens below 1500 m, later), so every
+    # output of what opened moves
     if MODEL == "Parachute":
         assert ref["steady"][-1] == 1 and ref["x_steady"][-1] > 0
+    elif MODEL == "ParachuteDescent":
+        assert ref["drogue_phase"][-1] == 2 and ref["drogue_F_max"][-1] > 0
     else:
         assert ref["phase"][-1] == 2 and ref["F_max"][-1] > 0
 

@@ -31,6 +31,8 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 const START: f64 = 0.0;
 const STOP: f64 = 10.0;
 const STEP: f64 = 0.02;
+/// The most outputs a reference lists (see [`reference`]).
+const MAX_SIGNALS: usize = 17;
 /// fmpy's cross-check simulation uses RelTol for the ME solver; CS ignores it.
 const REL_TOL: f64 = 1e-6;
 
@@ -46,7 +48,8 @@ fn outputs(variables: &'static [VarInfo]) -> Vec<(&'static str, u32, VarType)> {
 /// The reference CSV, the packaged FMU run in Co-Simulation at STEP, and the outputs it
 /// lists: those that change over the run. One that is constant in the default case (the
 /// reefed stages' peaks and the stage without reefing, a flag) tells a cross-check nothing,
-/// and fmpy's cross-check report draws one row per signal and cannot draw more than 18.
+/// and fmpy's cross-check report draws one row per signal and cannot draw more than 17 (at
+/// its spacing plotly refuses 18 rows): the first 17 that change, in the XML's order.
 fn reference(
     fmu_path: &Path,
     variables: &'static [VarInfo],
@@ -94,7 +97,11 @@ fn reference(
     }
     let varies = |c: &Vec<String>| c.iter().any(|v| *v != c[0]);
     let mut kept = vec![0];
-    kept.extend((1..columns.len()).filter(|&k| varies(&columns[k])));
+    kept.extend(
+        (1..columns.len())
+            .filter(|&k| varies(&columns[k]))
+            .take(MAX_SIGNALS),
+    );
     let mut csv = String::from("\"time\"");
     for &k in &kept[1..] {
         write!(csv, ",\"{}\"", outs[k - 1].0).unwrap();
@@ -124,7 +131,7 @@ fn readme(m: &Product, fmi_type: &str, platform: &str, listed: &[&str]) -> Strin
          - Reference ({id}_ref.csv): the FMU's own Co-Simulation outputs every {STEP} s. They\n\
            do not depend on the communication step (exact events, closed forms where they\n\
            exist); the FMU's tests hold them to independent references.\n\
-         - Outputs: {}, those that change in this experiment (the others are constant).\n\
+         - Outputs: {}, the first 17 that change in this experiment (fmpy's report draws no more; the others are constant).\n\
            Booleans and Integers are written as integers.\n\
          - {}\n\
          - The FMU holds both binaries (linux64 and win64) and both interfaces; the FMU, the\n\

@@ -76,7 +76,9 @@ impl CanopyNow {
     /// (1-based, 0 before line stretch).
     pub fn of(m: &Motion<'_>, c: usize, run: &CanopyRun, stage: usize, t: f64, y: &Y6) -> Self {
         let open = m.config.canopy[c];
-        let phase = match (run.t_ls, open) {
+        // a run's record may hold a line stretch after `t` (a computed descent's)
+        let stretched = run.t_ls.filter(|&t_ls| t_ls <= t);
+        let phase = match (stretched, open) {
             (_, Some(o)) if o.piece == Piece::Filling => Phase::Filling,
             (_, Some(_)) if stage < run_stages(m.design, c) => Phase::Reefed,
             (_, Some(_)) => Phase::Inflated,

@@ -159,6 +159,19 @@ fn the_reference_descent_opens_both_canopies_and_lands() {
     let d = dc.canopy_at(DROGUE, td.t);
     assert_eq!(d.phase, Phase::Released);
     assert!(d.F_max > 0.0 && d.CDA == 0.0);
+    // each phase in its time: stowed before line stretch, filling, inflated, released
+    let at = |c: usize, t: f64| {
+        let now = dc.canopy_at(c, t);
+        (now.phase, now.stage)
+    };
+    assert_eq!(at(DROGUE, 0.5), (Phase::Stowed, 0));
+    assert_eq!(at(DROGUE, 1.1), (Phase::Filling, 1));
+    assert_eq!(at(DROGUE, t_trigger), (Phase::Inflated, 1));
+    assert_eq!(at(MAIN, t_trigger), (Phase::Stowed, 0));
+    assert_eq!(at(MAIN, t_trigger + 1.01), (Phase::Filling, 1));
+    assert_eq!(at(MAIN, t_trigger + 3.5), (Phase::Reefed, 1));
+    assert_eq!(at(MAIN, t_trigger + 4.01).1, 2);
+    assert_eq!(at(DROGUE, t_trigger + 1.0).0, Phase::Released);
 }
 
 /// A trigger altitude at or above the release altitude, or a canopy whose line stretch
