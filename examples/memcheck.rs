@@ -13,7 +13,12 @@
 //! steps, directional and adjoint derivatives, FMU states, a refused call and reset, Model
 //! Exchange.
 //!
-//! usage: memcheck LIBRARY [ROUNDS [FORCE_LIBRARY]]
+//! And ParachuteDescent's library when it is given: Co-Simulation to the touchdown (the
+//! step that ends there returns fmi2Discard), FMU states in flight, a refused call and
+//! reset, Model Exchange through time and state events; the FMI 3.0 step that ends the
+//! descent.
+//!
+//! usage: memcheck LIBRARY [ROUNDS [FORCE_LIBRARY [DESCENT_LIBRARY]]]
 
 use fmu_test_host::host;
 use fmu_test_host::host3;
@@ -89,9 +94,80 @@ fn main() {
             false,
         );
     }
+    if let Some(descent) = args.next() {
+        checksum += descent_rounds(&descent, rounds);
+    }
     host::take_log();
     host3::take_log();
     println!("{rounds} rounds, checksum {checksum:.6}");
+}
+
+/// ParachuteDescent's calls, `rounds` times (odd rounds without the drogue, every third
+/// with a time trigger); returns a checksum.
+fn descent_rounds(lib: &str, rounds: usize) -> f64 {
+    use parachute::parachute_descent_description::{vr, GUID};
+    // SAFETY: as for the first library.
+    let library = unsafe { libloading::Library::new(lib) }.expect("load the library");
+    let api = Api::load_model(&library, GUID);
+    let mut checksum = 0.0;
+    for k in 0..rounds {
+        let design = |f: &mut Fmu| {
+            f.set_boolean(vr::drogue_used, k % 2 == 0);
+            f.set_integer(vr::main_trigger, i32::from(k % 3 != 0));
+            f.set_real(vr::h0, 800.0 + 10.0 * k as f64);
+            f.set_real(vr::main_h_trigger, 500.0);
+        };
+        let mut f = Fmu::new(&api);
+        design(&mut f);
+        f.initialize(None);
+        let mut t = 0.0;
+        // to the touchdown: the step that reaches it returns fmi2Discard
+        while f.do_step(t, 5.0) <= WARNING {
+            t += 5.0;
+            if t == 20.0 {
+                f.fmu_state_round_trip();
+            }
+        }
+        checksum += f.get_real(vr::t_td) + f.get_real(vr::main_F_max);
+        let mut v = [0.0];
+        assert_eq!(f.get_reals(&[9999], &mut v), 3);
+        f.reset();
+        design(&mut f);
+        f.initialize(None);
+        assert!(f.do_step(0.0, 1.0) <= WARNING);
+        drop(f);
+        // Model Exchange: the states are six; a time event (the drogue's line stretch, or
+        // the main's time trigger) and a state event (below the trigger altitude)
+        let mut m = Fmu::new_me(&api);
+        design(&mut m);
+        m.initialize(None);
+        m.enter_continuous_time();
+        let n = 6;
+        checksum += m.derivatives_of(n)[5];
+        m.set_time(1.0);
+        m.enter_event_mode();
+        m.event_iteration();
+        m.enter_continuous_time_mode();
+        checksum += m.derivatives_of(n)[3] + m.get_real(vr::z_touchdown);
+        m.fmu_state_round_trip();
+    }
+    checksum + descent3(&library, GUID)
+}
+
+/// The FMI 3.0 step that ends ParachuteDescent's descent.
+fn descent3(library: &libloading::Library, guid: &'static str) -> f64 {
+    let api = host3::Api3::load(library, guid);
+    let mut f = host3::Fmu3::with_event_mode(&api, true);
+    f.initialize(false);
+    let mut t = 0.0;
+    loop {
+        let (st, _, _, last, stop) = f.do_step_end(t, 50.0);
+        assert!(st <= WARNING);
+        t = last;
+        if stop {
+            return t;
+        }
+    }
 }
 
 /// ParachuteForce's calls, `rounds` times; returns a checksum.

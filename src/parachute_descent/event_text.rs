@@ -64,7 +64,10 @@ pub(super) fn passed(
     with_peaks: bool,
 ) {
     let within = |t: f64| t0 < t && t <= t1;
-    if let Some(t) = t_trigger.filter(|&t| within(t)) {
+    // each instant that may be absent is NaN then (never within), so that no branch reads
+    // the payload of a None
+    let t = instant(t_trigger);
+    if within(t) {
         events(
             Report::Event,
             format_args!("the main is triggered at t = {t} s"),
@@ -75,14 +78,19 @@ pub(super) fn passed(
         if with_peaks {
             peaks(events, c, run, &within);
         }
-        if let Some(t) = run.released.filter(|&t| within(t)) {
+        let t = instant(run.released);
+        if within(t) {
             events(
                 Report::Event,
                 format_args!("the {} is cut away at t = {t} s", NAMES[c]),
             );
         }
     }
-    if let Some((t, y)) = touchdown.filter(|td| within(td.0)) {
+    let (t, y) = (
+        instant(touchdown.map(|td| td.0)),
+        touchdown.map_or([0.0; 6], |td| td.1),
+    );
+    if within(t) {
         let v = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5]).sqrt();
         events(
             Report::Event,
@@ -96,9 +104,10 @@ pub(super) fn passed(
 
 /// Canopy `c`'s line stretch and cuts within the window.
 fn stages(events: EventSink<'_>, c: usize, run: &CanopyRun, within: &dyn Fn(f64) -> bool) {
-    let Some(t_ls) = run.t_ls else {
+    let t_ls = instant(run.t_ls);
+    if t_ls.is_nan() {
         return;
-    };
+    }
     let name = NAMES[c];
     if within(t_ls) {
         let (h, V) = (run.h_ls, run.V_ls);
@@ -126,12 +135,20 @@ fn stages(events: EventSink<'_>, c: usize, run: &CanopyRun, within: &dyn Fn(f64)
 
 /// Canopy `c`'s stage peaks within the window.
 fn peaks(events: EventSink<'_>, c: usize, run: &CanopyRun, within: &dyn Fn(f64) -> bool) {
-    let Some(t_ls) = run.t_ls else {
+    let t_ls = instant(run.t_ls);
+    if t_ls.is_nan() {
         return;
-    };
+    }
     for (k, &(F, tau)) in run.peaks[..=run.stage].iter().enumerate() {
         if within(t_ls + tau) {
             peak(events, c, k + 1, F, t_ls + tau);
         }
     }
+}
+
+/// The instant `t`, or NaN for none. (The result is opaque to the optimizer, which would
+/// otherwise compare a None's undefined payload before its tag: harmless, but what
+/// valgrind reports.)
+fn instant(t: Option<f64>) -> f64 {
+    std::hint::black_box(t.unwrap_or(f64::NAN))
 }

@@ -51,7 +51,7 @@ pub fn run_python_tests() -> Result<(), String> {
     sh(pytest.env("PARACHUTE_FMI_SIM", fmi_sim))
 }
 
-/// valgrind memcheck over a host loop (examples/memcheck.rs) on both FMUs' binaries: any
+/// valgrind memcheck over a host loop (examples/memcheck.rs) on the FMUs' binaries: any
 /// memory error, or any definitely or indirectly lost byte, fails.
 fn memcheck() -> Result<(), String> {
     sh(Command::new(crate::cargo()).args(["build", "--release", "--example", "memcheck"]))?;
@@ -65,7 +65,8 @@ fn memcheck() -> Result<(), String> {
         .arg(root().join("target/release/examples/memcheck"))
         .arg(crate::fmu::linux_library())
         .arg("20")
-        .arg(crate::fmu::product("ParachuteForce").linux_library()))
+        .arg(crate::fmu::product("ParachuteForce").linux_library())
+        .arg(crate::fmu::product("ParachuteDescent").linux_library()))
 }
 
 /// Cargo of the nightly toolchain (through rustup: the CARGO this task runs under is the
