@@ -1,17 +1,20 @@
 //! `cargo xtask examples [--quick]`: the user's path to the examples in one command. It
 //! builds the FMUs, installs examples/requirements.txt into target/examples/.venv (once,
-//! and again when the pins change), and runs examples/airdrop.py, examples/dispersion.py and
-//! examples/drogue_main.py from there, each writing its CSV and PNG under target/examples/. `--quick` runs them
-//! small (what the test suite does, through the same install).
+//! and again when the pins change), and runs examples/airdrop.py, examples/dispersion.py,
+//! examples/drogue_main.py and examples/rocketpy_descent.py from there, each writing its CSV
+//! and PNG under target/examples/. `--quick` runs them small (what the test suite does,
+//! through the same install). rocketpy_descent.py also writes the comparison that
+//! docs/rocketpy.md must be.
 
 use crate::{fmu, root, run as sh, venv};
 use std::process::Command;
 
 /// Each example with its arguments: the full run, and the quick one.
-const EXAMPLES: [(&str, &[&str], &[&str]); 3] = [
+const EXAMPLES: [(&str, &[&str], &[&str]); 4] = [
     ("airdrop", &[], &["--h", "0.01"]),
     ("dispersion", &[], &["--samples", "200", "--workers", "2"]),
     ("drogue_main", &[], &["--h", "0.01"]),
+    ("rocketpy_descent", &[], &[]),
 ];
 
 pub fn run(quick: bool) -> Result<(), String> {
@@ -35,6 +38,22 @@ pub fn run(quick: bool) -> Result<(), String> {
                 return Err(format!("{name}.py wrote no {}", file.display()));
             }
         }
+    }
+    rocketpy_doc(&dir.join("rocketpy_descent/rocketpy_descent.md"))
+}
+
+/// docs/rocketpy.md must be what rocketpy_descent.py wrote at `written`.
+fn rocketpy_doc(written: &std::path::Path) -> Result<(), String> {
+    let read = |p: &std::path::Path| {
+        std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))
+    };
+    let doc = root().join("docs/rocketpy.md");
+    if read(written)? != read(&doc)? {
+        return Err(format!(
+            "{} is not what examples/rocketpy_descent.py writes now: copy {} there",
+            doc.display(),
+            written.display()
+        ));
     }
     Ok(())
 }
