@@ -122,6 +122,9 @@ const Z: usize = 8;
 struct MeHost<'a> {
     f: Fmu<'a>,
     events: usize,
+    /// Whether the indicators are evaluated again after a time event (fmpy does; CVode
+    /// inside fmusim does not: it keeps the values from before the event).
+    reinit: bool,
 }
 
 impl MeHost<'_> {
@@ -223,7 +226,11 @@ impl MeHost<'_> {
                 // SAFETY: N live outputs.
                 unsafe { (self.f.api.get_continuous_states)(self.f.c, y.as_mut_ptr(), N) };
             }
-            z = self.indicators();
+            z = if timed && !hit && !self.reinit {
+                z1
+            } else {
+                self.indicators()
+            };
             assert!(t < 1e3, "no touchdown by {t} s");
         }
     }
@@ -241,6 +248,7 @@ fn model_exchange_converges_to_co_simulation_at_fourth_order() {
         let mut host = MeHost {
             f: Fmu::new_me(&api),
             events: 0,
+            reinit: true,
         };
         assert_eq!(host.f.initialize(None), OK);
         host.run(dt);
@@ -355,4 +363,29 @@ fn the_main_alone_in_still_air_is_parachute_fmu() {
             );
         }
     }
+}
+
+/// A host that does not evaluate the indicators again after a time event (as CVode inside
+/// fmusim) sees the same events and gets the same descent: across every event each indicator
+/// keeps the sign the host saw, so none seems to cross where nothing happened.
+#[test]
+fn a_host_that_keeps_the_indicators_across_time_events_sees_the_same_events() {
+    let api = api("ParachuteDescent");
+    let run = |reinit: bool| {
+        let mut host = MeHost {
+            f: Fmu::new_me(&api),
+            events: 0,
+            reinit,
+        };
+        assert_eq!(host.f.initialize(None), OK);
+        host.run(0.04);
+        let vrs = landed();
+        let mut got = vec![0.0; vrs.len()];
+        assert_eq!(host.f.get_reals(&vrs, &mut got), OK);
+        (got, host.events)
+    };
+    let (a, n_a) = run(true);
+    let (b, n_b) = run(false);
+    assert_eq!(n_a, n_b, "events");
+    assert_eq!(a, b);
 }
