@@ -12,6 +12,9 @@
 
 #![allow(non_snake_case)] // the paper's nomenclature (F_max, ...)
 
+#[path = "perf/descent.rs"]
+mod descent;
+
 use fmu_test_host::host;
 
 use host::{Api, Fmu};
@@ -165,12 +168,14 @@ fn sci(v: f64) -> String {
 }
 
 #[allow(non_snake_case)]
-/// The command line: `--out DIR`, `--quick`, `--lib PATH`.
+/// The command line: `--out DIR`, `--quick`, `--lib PATH`, `--force-lib PATH`,
+/// `--descent-lib PATH`.
 struct Args {
     out_dir: PathBuf,
     quick: bool,
     lib: String,
     force_lib: String,
+    descent_lib: String,
 }
 
 fn args() -> Args {
@@ -181,6 +186,7 @@ fn args() -> Args {
         lib: std::env::var("PARACHUTE_LIB")
             .unwrap_or_else(|_| "target/release/libparachute_fmu.so".into()),
         force_lib: "target/release/libparachute_force_fmu.so".into(),
+        descent_lib: "target/release/libparachute_descent_fmu.so".into(),
     };
     while let Some(arg) = args.next() {
         match arg.as_str() {
@@ -188,6 +194,7 @@ fn args() -> Args {
             "--quick" => a.quick = true,
             "--lib" => a.lib = args.next().expect("--lib PATH"),
             "--force-lib" => a.force_lib = args.next().expect("--force-lib PATH"),
+            "--descent-lib" => a.descent_lib = args.next().expect("--descent-lib PATH"),
             _ => {} // cargo bench passes --bench
         }
     }
@@ -226,6 +233,7 @@ fn main() {
         quick,
         lib,
         force_lib,
+        descent_lib,
     } = args();
     std::fs::create_dir_all(&out_dir).expect("create the output directory");
     // SAFETY: loading the FMU's own shared library runs no initialisers beyond Rust's std.
@@ -247,6 +255,7 @@ fn main() {
         + TOLS.len()
         + SPANS.len()
         + 2
+        + 2
         + reference_dir.as_ref().map_or(0, |_| REFERENCE_FMUS.len());
     let mut b = Bench {
         h: Harness {
@@ -266,6 +275,7 @@ fn main() {
     });
     let summary = target_run(&mut b, post_1e3);
     full_runs(&mut b);
+    descent::section(&mut b.h, &mut b.md, &descent_lib);
     let csv = work_precision(&mut b);
     let init = span_cost(&mut b);
     let g = Goals {

@@ -561,3 +561,6 @@ impl ModelExchange for ParachuteDescentModel {
         Ok(false)
     }
 }
+
+#[cfg(test)]
+mod tests;

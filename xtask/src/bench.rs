@@ -52,7 +52,9 @@ pub fn run(quick: bool) -> Result<(), String> {
         .arg("--lib")
         .arg(&lib)
         .arg("--force-lib")
-        .arg(crate::fmu::product("ParachuteForce").linux_library());
+        .arg(crate::fmu::product("ParachuteForce").linux_library())
+        .arg("--descent-lib")
+        .arg(crate::fmu::product("ParachuteDescent").linux_library());
     if quick {
         bench.arg("--quick");
     }
