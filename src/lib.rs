@@ -15,6 +15,7 @@
 #![allow(non_snake_case)]
 
 pub mod canopy;
+pub mod experiment;
 pub mod parachute;
 pub mod parachute_descent;
 pub mod parachute_force;

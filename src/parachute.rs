@@ -402,17 +402,13 @@ impl Model for ParachuteModel {
     }
 }
 
-/// Phase codes of the serialized state.
-const SETUP: u32 = 0;
-const CS: u32 = 1;
-const ME: u32 = 2;
+use crate::experiment::{CS, ME, SETUP};
 
 /// The serialized state: the parameters, the experiment and the phase.
 impl ParachuteModel {
     fn save_state(&self, w: &mut Writer) {
         self.params.save(w);
-        w.f64(self.start_time);
-        w.f64(self.tolerance);
+        crate::experiment::save(w, self.start_time, self.tolerance);
         match &self.phase {
             // what Setup caches is derived from the above again on load
             Phase::Setup(_) => w.u32(SETUP),
@@ -432,14 +428,7 @@ impl ParachuteModel {
     fn load_state(r: &mut Reader<'_>, interface: Interface) -> Result<Self, ReadError> {
         let mut m = ParachuteModel::new();
         Params::load_into(r, &mut m)?;
-        m.start_time = finite("startTime", r.f64()?)?;
-        m.tolerance = r.f64()?;
-        if !(m.tolerance.is_finite() && m.tolerance > 0.0) {
-            return Err(ReadError::Value(format!(
-                "an invalid tolerance {}",
-                m.tolerance
-            )));
-        }
+        (m.start_time, m.tolerance) = crate::experiment::load(r)?;
         let start = m.start_time;
         m.phase = match (r.u32()?, interface) {
             (SETUP, _) => Phase::Setup(None),

@@ -11,10 +11,7 @@ use crate::physics::descent::motion::Y6;
 use crate::physics::descent::{CanopyRun, Course, Descent, Saved, DEFAULT_RTOL};
 use crate::physics::reefing::STAGES;
 
-/// Phase codes.
-const SETUP: u32 = 0;
-const CS: u32 = 1;
-const ME: u32 = 2;
+use crate::experiment::{CS, ME, SETUP};
 
 fn opt(w: &mut Writer, v: Option<f64>) {
     w.bool(v.is_some());
@@ -50,8 +47,7 @@ fn read_states(r: &mut Reader<'_>) -> Result<Y6, ReadError> {
 
 pub(super) fn save(m: &ParachuteDescentModel, w: &mut Writer) {
     m.params.save(w);
-    w.f64(m.start_time);
-    w.f64(m.tolerance);
+    crate::experiment::save(w, m.start_time, m.tolerance);
     match &m.phase {
         Phase::Setup(_) => w.u32(SETUP),
         Phase::Cs(cs) => {
@@ -102,14 +98,7 @@ pub(super) fn load(
 ) -> Result<ParachuteDescentModel, ReadError> {
     let mut m = ParachuteDescentModel::new();
     Params::load_into(r, &mut m)?;
-    m.start_time = finite(r.f64()?)?;
-    m.tolerance = r.f64()?;
-    if !(m.tolerance.is_finite() && m.tolerance > 0.0) {
-        return Err(ReadError::Value(format!(
-            "an invalid tolerance {}",
-            m.tolerance
-        )));
-    }
+    (m.start_time, m.tolerance) = crate::experiment::load(r)?;
     let invalid = |e: crate::physics::descent::DescentError| ReadError::Value(e.to_string());
     m.phase = match (r.u32()?, interface) {
         (SETUP, _) => Phase::Setup(None),

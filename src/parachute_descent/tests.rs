@@ -39,7 +39,10 @@ fn impossible_descents_are_refused_at_initialization() {
     let mut a = ParachuteDescentModel::new();
     a.set_real(vr::h0, 1000.0).unwrap();
     let e = init(&mut a).unwrap_err();
-    assert!(e.starts_with("h0 = 1000 m must be above main_h_trigger"), "{e}");
+    assert!(
+        e.starts_with("h0 = 1000 m must be above main_h_trigger"),
+        "{e}"
+    );
     let mut b = ParachuteDescentModel::new();
     b.set_real(vr::h_ground, 84_000.0).unwrap();
     let e = init(&mut b).unwrap_err();
@@ -47,7 +50,10 @@ fn impossible_descents_are_refused_at_initialization() {
     let mut c = ParachuteDescentModel::new();
     c.set_real(vr::wind_h_3, 100.0).unwrap();
     let e = init(&mut c).unwrap_err();
-    assert!(e.starts_with("wind_h_3 = 100 must exceed wind_h_2 = 500"), "{e}");
+    assert!(
+        e.starts_with("wind_h_3 = 100 must exceed wind_h_2 = 500"),
+        "{e}"
+    );
     // the same designs run once the cause is gone: an unused level is not checked
     let mut d = ParachuteDescentModel::new();
     d.set_real(vr::wind_h_6, -1e4).unwrap();
