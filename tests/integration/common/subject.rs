@@ -119,7 +119,17 @@ impl Subject {
                 }),*]
             };
         }
-        parachute::with_models!(all)
+        let all = parachute::with_models!(all);
+        // Under Miri (the C-ABI tests, stage 3), ParachuteDescent is left out: each of its
+        // initializations integrates a whole 200 s descent, minutes under Miri, and it has
+        // no unsafe code of its own; the layer's, which is generic, runs under Miri with
+        // the other two models, and the descent's C ABI runs natively and under ASan
+        #[cfg(miri)]
+        let all = all
+            .into_iter()
+            .filter(|s| s.name != "ParachuteDescent")
+            .collect();
+        all
     }
 
     /// A model's facts as its description gives them: its first Real output as progress,
