@@ -151,3 +151,17 @@ def test_table_2(fmu_path, row):
         assert abs(da - (-0.0200)) <= 5e-4, da
     else:
         assert abs(da) <= 1e-2, da
+
+
+def test_the_readmes_descent_example_runs(descent_fmu, monkeypatch, capsys):
+    # the README's ParachuteDescent block, as a user would paste it (from the root)
+    text = (ROOT / "README.md").read_text()
+    block = next(b.split("```")[0] for b in text.split("```python\n")[1:]
+                 if "ParachuteDescent.fmu" in b.split("```")[0])
+    monkeypatch.chdir(ROOT)
+    code = "from fmpy import simulate_fmu\n" + block.replace("target/fmu/ParachuteDescent.fmu",
+                                                            descent_fmu)
+    exec(compile(code, "README.md", "exec"), {})
+    t_td, x_td, y_td, F_1 = map(float, capsys.readouterr().out.split())
+    # the touchdown, downwind of the release; the first stage's peak load
+    assert 100 < t_td < 400 and x_td > 0 and y_td > 0 and F_1 > 0

@@ -1,7 +1,9 @@
-//! `cargo xtask demo`, the main job: builds the FMU, runs Table 2's 16 canopies through the
-//! packaged FMU's binary (loaded by the project's test host, which needs no bindgen, so a
-//! bare Rust toolchain suffices), prints them beside the paper with the deviations, and
-//! writes target/demo/table2.csv.
+//! `cargo xtask demo`, the main job: builds the FMUs, runs Table 2's 16 canopies through the
+//! packaged Parachute.fmu's binary (loaded by the project's test host, which needs no
+//! bindgen, so a bare Rust toolchain suffices), prints them beside the paper with the
+//! deviations, and writes target/demo/table2.csv; then the reference descent through
+//! ParachuteDescent.fmu's binary, from release to touchdown: each canopy's line stretch and
+//! stage peaks, the landing point, target/demo/descent.csv.
 
 use crate::{fmu, progress::Progress};
 use fmu_test_host::host::{open_library, Api, Fmu};
@@ -60,18 +62,18 @@ pub fn run_case(
     })
 }
 
-/// Extracts `binaries/linux64/<id>.so` from the FMU `fmu` into `dir`; its path.
-fn extract_binary(fmu: &Path, dir: &Path) -> std::result::Result<PathBuf, String> {
+/// Extracts `binaries/linux64/<id>.so` from the FMU `fmu` of model `id` into `dir`; its path.
+fn extract_binary(fmu: &Path, id: &str, dir: &Path) -> std::result::Result<PathBuf, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
-    let entry = format!("binaries/linux64/{}.so", DESCRIPTION.model_identifier);
+    let entry = format!("binaries/linux64/{id}.so");
     let mut bytes = Vec::new();
     zip.by_name(&entry)
         .map_err(|e| format!("{entry}: {e}"))?
         .read_to_end(&mut bytes)
         .map_err(|e| e.to_string())?;
     std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
-    let so = dir.join(format!("{}.so", DESCRIPTION.model_identifier));
+    let so = dir.join(format!("{id}.so"));
     std::fs::write(&so, bytes).map_err(|e| format!("{}: {e}", so.display()))?;
     Ok(so)
 }
@@ -82,7 +84,8 @@ fn rel(a: f64, b: f64) -> f64 {
 
 pub fn run() -> std::result::Result<(), String> {
     let path = fmu::build()?;
-    let lib = open_library(&extract_binary(&path, &crate::target_dir().join("demo"))?)?;
+    let dir = crate::target_dir().join("demo");
+    let lib = open_library(&extract_binary(&path, DESCRIPTION.model_identifier, &dir)?)?;
     let api = Api::load_model(&lib, DESCRIPTION.guid);
     let rows: Vec<_> = paper::rows().into_iter().filter(|r| r.table == 2).collect();
     // before the table: in a log that merges stdout and stderr, its line comes first
@@ -164,5 +167,66 @@ pub fn run() -> std::result::Result<(), String> {
     if bad > 0 {
         return Err(format!("{bad} rows outside the bounds"));
     }
+    descent(&dir)
+}
+
+/// The reference descent (ParachuteDescent's start values) from release to touchdown,
+/// sampled every 0.1 s into `dir`/descent.csv, with its events printed.
+fn descent(dir: &Path) -> std::result::Result<(), String> {
+    use parachute::parachute_descent_description::{block_vr, vr, DESCRIPTION as D};
+    let path = fmu::product("ParachuteDescent").path();
+    let lib = open_library(&extract_binary(&path, D.model_identifier, dir)?)?;
+    let api = Api::load_model(&lib, D.guid);
+    let mut f = Fmu::new(&api);
+    f.initialize(None);
+    let cols = [vr::x, vr::y, vr::h, vr::v_z, vr::drogue_F_D, vr::main_F_D];
+    let mut csv = String::from("t_s,x_m,y_m,h_m,v_z_m_s,drogue_F_D_N,main_F_D_N\n");
+    let (mut k, mut out) = (0u32, [0.0; 6]);
+    // the step that reaches touchdown ends there (fmi2Discard: fmi2Terminated)
+    while f.do_step(f64::from(k) * 0.1, 0.1) <= 1 {
+        k += 1;
+        f.get_reals(&cols, &mut out);
+        writeln!(
+            csv,
+            "{:.1},{}",
+            f64::from(k) * 0.1,
+            out.map(|v| format!("{v:.6}")).join(",")
+        )
+        .unwrap();
+    }
+    println!("\nThe reference descent through {} (its linux64 binary): 500 kg released at 3000 m at 80 m/s east, a drogue after 1 s, the main triggered at 1500 m, reefed twice, US76, four wind levels", path.display());
+    for (name, c, t_ls, h_ls, V_ls) in [
+        (
+            "drogue",
+            block_vr::drogue_canopy,
+            vr::drogue_t_ls,
+            vr::drogue_h_ls,
+            vr::drogue_V_ls,
+        ),
+        (
+            "main",
+            block_vr::main_canopy,
+            vr::main_t_ls,
+            vr::main_h_ls,
+            vr::main_V_ls,
+        ),
+    ] {
+        let peaks =
+            [c.F_max_1, c.F_max_2, c.F_max_3].map(|r| format!("{:.2}", f.get_real(r) / 1e3));
+        println!(
+            "{name:>6}: line stretch at {:.3} s, h = {:.1} m, {:.2} m/s; stage peaks {} kN",
+            f.get_real(t_ls),
+            f.get_real(h_ls),
+            f.get_real(V_ls),
+            peaks.join(", ")
+        );
+    }
+    let [t, x, y, v] = [vr::t_td, vr::x_td, vr::y_td, vr::v_td].map(|r| f.get_real(r));
+    let out = dir.join("descent.csv");
+    std::fs::write(&out, csv).map_err(|e| e.to_string())?;
+    println!(
+        "touchdown at {t:.3} s, {x:.1} m east, {y:.1} m north, at {v:.3} m/s; wrote {}",
+        out.display()
+    );
     Ok(())
 }
