@@ -126,3 +126,24 @@ def test_parachute_drives_a_load_cell_fmu(fmu_path, load_cell):
     assert sampled <= rows[-1]["chute::F_max"]
     assert sampled == pytest.approx(rows[-1]["chute::F_max"], rel=2e-2)
     assert np.isfinite([r["cell::n_load"] for r in rows]).all()
+
+
+def test_ecos_runs_the_descent_to_touchdown_as_fmpy_does(descent_fmu):
+    # ParachuteDescent ends Co-Simulation at the touchdown (fmi2Discard with fmi2Terminated);
+    # Ecos, which does not ask, steps on and reads the outputs, which hold the touchdown
+    h, stop = 1.0, 250.0
+    names = ["h", "x", "y", "main_F_max_1", "main_F_max_3", "t_td", "x_td"]
+    ss = EcosSimulationStructure()
+    ss.add_model("d", descent_fmu)
+    ecos = ecos_run(ss, h, stop, [f"d::{n}" for n in names])
+    ss.free()
+    ref = simulate_fmu(descent_fmu, fmi_type="CoSimulation", stop_time=stop, output_interval=h,
+                       step_size=h, output=names)
+    t_td = ref["t_td"][-1]
+    assert ref["time"][-1] == t_td < stop  # fmpy stops there
+    for row in ecos:
+        k = min(round(row["time"] / h), len(ref) - 1)
+        for n in names:
+            # before the touchdown the same instants; from it on, the values at touchdown
+            assert row[f"d::{n}"] == pytest.approx(ref[n][k], rel=1e-12, abs=1e-9), (row, n)
+    assert ecos[-1]["d::t_td"] == t_td
