@@ -68,7 +68,9 @@ impl Layer {
         let p = if self.L == 0.0 {
             self.p_b * (-HYDROSTATIC * (H - self.H_b) / self.T_b).exp()
         } else {
-            self.p_b * (self.T_b / T).powf(HYDROSTATIC / self.L)
+            // (T_b/T)^(g0·M0/(R*·L)) as exp(e·ln): the same to a few ulps, at half the
+            // cost of powf, in what a descent evaluates most
+            self.p_b * (HYDROSTATIC / self.L * (self.T_b / T).ln()).exp()
         };
         (T, p)
     }
