@@ -89,6 +89,8 @@ impl Solver {
         let (t0, y0) = (self.c.t, self.c.y);
         self.c.record_all(&m, t0, &y0);
         let mut hit = Vec::new();
+        // each pulling canopy's dF_D/dt at the last node (the next step's start)
+        let mut slope_a = [None; 2];
         while let Some(b) = stepper.step(&f, &self.tol)? {
             self.steps += 1;
             if self.steps > MAX_STEPS {
@@ -100,7 +102,7 @@ impl Solver {
             }
             let a = nodes[nodes.len() - 1];
             let b = self.first_crossing(&f, &watched, &a, &b).unwrap_or(b);
-            self.peaks_between(&m, &f, &a, &b);
+            self.peaks_between(&m, &f, &a, &b, &mut slope_a);
             nodes.push(b);
             // every watched event crossed by then (two at one altitude are one instant)
             hit = watched
@@ -150,20 +152,23 @@ impl Solver {
         Some(Node { t, y, dy: f(t, &y) })
     }
 
-    /// Each pulling canopy's local maxima of F_D in (a.t, b.t).
+    /// Each pulling canopy's local maxima of F_D in (a.t, b.t); `slope_a` holds each one's
+    /// dF_D/dt at `a` if known, and is left holding it at `b`.
     fn peaks_between<F: Fn(f64, &Y6) -> Y6>(
         &mut self,
         m: &Motion<'_>,
         f: &F,
         a: &Node<6>,
         b: &Node<6>,
+        slope_a: &mut [Option<f64>; 2],
     ) {
         for c in [DROGUE, MAIN] {
             if m.config.canopy[c].is_none() {
                 continue;
             }
-            let sa = m.dF_D_dt(c, a.t, &a.y, &a.dy);
+            let sa = slope_a[c].unwrap_or_else(|| m.dF_D_dt(c, a.t, &a.y, &a.dy));
             let sb = m.dF_D_dt(c, b.t, &b.y, &b.dy);
+            slope_a[c] = Some(sb);
             if !(sa > 0.0 && sb <= 0.0) {
                 continue;
             }
