@@ -22,8 +22,10 @@
 //! Each stage's peak drag force is the largest of its local maxima (roots of dF_D/dt) and
 //! its values at the ends of the segments it spans.
 
+pub mod canopy_run;
 pub mod course;
 pub mod motion;
+pub mod now;
 pub mod restore;
 pub mod run;
 pub mod sample;
@@ -35,10 +37,11 @@ use super::rules::{non_negative, positive, ParamError};
 use super::wind::Wind;
 use std::fmt;
 
-pub use course::{CanopyRun, Course, Event};
+pub use canopy_run::CanopyRun;
+pub use course::{Course, Event};
+pub use now::CanopyNow;
 pub use restore::Saved;
 pub use run::{Descent, Segment, Touchdown};
-pub use sample::CanopyNow;
 
 /// The relative tolerance at which a descent meets its validation against the independent
 /// reference (tests/integration/descent.rs: touchdown, landing point and every stage's peak

@@ -3,7 +3,8 @@
 //! cut before, the kinks below, the main's line stretch), and what is left is checked
 //! against what a run of the design could have reached.
 
-use super::course::{CanopyRun, Course};
+use super::canopy_run::CanopyRun;
+use super::course::Course;
 use super::motion::Y6;
 use super::{Design, Trigger, DROGUE, MAIN};
 use crate::filling::Side;

@@ -2,7 +2,8 @@
 //! segment of adaptive integration to the next time event or to the first state event on
 //! the way, located on the dense output; again until touchdown.
 
-use super::course::{CanopyRun, Course, Event};
+use super::canopy_run::CanopyRun;
+use super::course::{Course, Event};
 use super::motion::{Config, Motion, Y6};
 use super::{DescentError, Design, DROGUE, MAIN};
 use crate::dopri::{self, Node, SolverError, Stepper, Tolerance};
