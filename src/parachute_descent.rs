@@ -556,9 +556,12 @@ impl ModelExchange for ParachuteDescentModel {
         })
     }
 
+    /// Event mode is asked for where a state event has passed unhandled (a host that does
+    /// not locate the indicators' crossings).
     fn completed_integrator_step(&mut self, events: EventSink<'_>) -> Result<bool, Error> {
-        self.me()?.accepted(events);
-        Ok(false)
+        let me = self.me()?;
+        me.accepted(events);
+        Ok(me.event_due())
     }
 }
 

@@ -67,10 +67,40 @@ impl Me {
         std::array::from_fn(|i| self.sign[i] * z[i])
     }
 
-    /// Whether each canopy's dF_D/dt is positive now (its indicator before the sign).
+    /// Whether each canopy's dF_D/dt is positive now (whatever piece of its law holds: a
+    /// stage that has filled has a peak at its fill end when F_D falls after it).
     fn peaks_rising(&self) -> [bool; 2] {
-        let z = raw_indicators(&self.course, self.touchdown.is_some());
-        [z[6 + DROGUE] > 0.0, z[6 + MAIN] > 0.0]
+        let c = &self.course;
+        let m = c.motion();
+        let dy = m.rhs(c.t, &c.y);
+        [DROGUE, MAIN].map(|k| m.config.canopy[k].is_some() && m.dF_D_dt(k, c.t, &c.y, &dy) > 0.0)
+    }
+
+    /// Logs each canopy whose dF_D/dt has fallen through 0 since the last accepted point,
+    /// where F_D is its stage's peak so far (a local maximum below it, in a descent that
+    /// holds its drag area, is none of a stage's peaks).
+    fn log_peaks(&mut self, events: EventSink<'_>) {
+        let now = self.peaks_rising();
+        let p = self.point();
+        for c in [DROGUE, MAIN] {
+            let n = &p.canopy[c];
+            let k = n.stage.max(1) - 1;
+            if self.rising[c] && !now[c] && n.F_D >= n.F_max_k[k] {
+                event_text::peak(events, c, n.stage, n.F_D, self.course.t);
+            }
+        }
+        self.rising = now;
+    }
+
+    /// Whether a state event has passed since the last event: a watched indicator is <= 0
+    /// (a host without root-finding is asked for event mode at its next accepted point).
+    pub(super) fn event_due(&self) -> bool {
+        let c = &self.course;
+        let watched = c.watched();
+        self.touchdown.is_none()
+            && EVENTS
+                .iter()
+                .any(|e| watched.contains(e) && c.indicator(*e, &c.y) <= 0.0)
     }
 
     /// Takes every pulling canopy's F_D now into its stage's peak.
@@ -91,14 +121,7 @@ impl Me {
             return;
         }
         self.record();
-        let now = self.peaks_rising();
-        for c in [DROGUE, MAIN] {
-            if self.rising[c] && !now[c] {
-                let p = self.point();
-                event_text::peak(events, c, p.canopy[c].stage, p.canopy[c].F_D, self.course.t);
-            }
-        }
-        self.rising = now;
+        self.log_peaks(events);
     }
 
     /// The event update at the current point: the state events whose indicators have
@@ -123,10 +146,13 @@ impl Me {
             self.record();
         }
         self.log(events);
+        if !landed {
+            // a stage that filled just now peaked here if F_D falls from now on
+            self.log_peaks(events);
+        }
         let z = raw_indicators(&self.course, landed);
         let sgn = |v: f64| if v > 0.0 { 1.0 } else { -1.0 };
         self.sign = std::array::from_fn(|i| sgn(seen[i]) * sgn(z[i]));
-        self.rising = self.peaks_rising();
         let next = self.course.next_time();
         Ok(EventInfo {
             terminate_simulation: landed,

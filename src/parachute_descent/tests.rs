@@ -1,6 +1,6 @@
 //! ParachuteDescentModel's own rules, on the model directly.
 
-use super::ParachuteDescentModel;
+use super::{ParachuteDescentModel, Phase};
 use crate::fmi::model::{Interface, Model};
 use crate::parachute_descent_description::{block_vr, vr};
 
@@ -64,4 +64,74 @@ fn impossible_descents_are_refused_at_initialization() {
 #[test]
 fn every_parameter_reads_back() {
     crate::fmi::model::check_read_back::<ParachuteDescentModel>();
+}
+
+/// A Model Exchange instance of the start values, initialized.
+fn me() -> ParachuteDescentModel {
+    let mut m = ParachuteDescentModel::new();
+    m.exit_initialization_mode(Interface::ModelExchange, &mut |_, _| {})
+        .unwrap();
+    m
+}
+
+/// The Model Exchange state at release with the states `y` set at `t` \[s\].
+fn me_at(t: f64, y: [f64; 6]) -> ParachuteDescentModel {
+    use crate::fmi::model::ModelExchange;
+    let mut m = me();
+    m.set_time(t).unwrap();
+    m.set_continuous_states(&y).unwrap();
+    m
+}
+
+/// A host that stepped past several kinks at once (the wind levels at 1500 m and 500 m, and
+/// the trigger altitude) has them all passed in one event update: no kink is left below (the
+/// lowest level is the ground's, at 0 m), and the main is triggered.
+#[test]
+fn an_event_update_passes_every_kink_the_host_stepped_over() {
+    use crate::fmi::model::ModelExchange;
+    let mut m = me_at(40.0, [0.0, 0.0, 400.0, 10.0, 0.0, -20.0]);
+    assert!(
+        m.completed_integrator_step(&mut |_, _| {}).unwrap(),
+        "an event is due"
+    );
+    m.event_update(&mut |_, _| {}).unwrap();
+    let z_below = m.get_real(vr::z_below).unwrap();
+    // 1: none left below (one passed only would leave 400 - 500)
+    assert_eq!(z_below.abs(), 1.0);
+    let Phase::Me(me) = &m.phase else {
+        unreachable!()
+    };
+    assert_eq!(me.course.t_trigger, Some(40.0));
+}
+
+/// After the touchdown the event update keeps asking to terminate and gives no next time
+/// event; a restored state must not hold a touchdown after its own time.
+#[test]
+fn the_touchdown_ends_model_exchange_and_a_state_cannot_move_it_later() {
+    use crate::fmi::bytes::{Reader, Writer};
+    use crate::fmi::model::ModelExchange;
+    let mut m = me_at(50.0, [0.0, 0.0, -0.5, 10.0, 0.0, -20.0]);
+    for _ in 0..2 {
+        let info = m.event_update(&mut |_, _| {}).unwrap();
+        assert!(info.terminate_simulation && info.next_event_time.is_none());
+    }
+    assert!(m.get_boolean(vr::touchdown).unwrap());
+    let mut w = Writer::default();
+    m.save(&mut w);
+    let bytes = w.buf;
+    assert!(
+        ParachuteDescentModel::load(&mut Reader::new(&bytes), Interface::ModelExchange).is_ok()
+    );
+    let Phase::Me(me) = &mut m.phase else {
+        unreachable!()
+    };
+    me.touchdown = me.touchdown.map(|(t, y)| (t + 1.0, y));
+    let mut w = Writer::default();
+    m.save(&mut w);
+    let bytes = w.buf;
+    let e = ParachuteDescentModel::load(&mut Reader::new(&bytes), Interface::ModelExchange);
+    assert!(e
+        .unwrap_err()
+        .to_string()
+        .contains("a touchdown after the current time"));
 }

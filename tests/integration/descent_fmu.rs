@@ -5,7 +5,7 @@
 //! every event located exactly, so any step sizes give the same touchdown and peaks bit for
 //! bit.
 
-use crate::common::host::{api, Fmu};
+use crate::common::host::{api, take_log, Fmu};
 use crate::common::host3::{api3, Fmu3};
 use parachute::parachute_descent_description::{block_vr, vr};
 
@@ -125,9 +125,24 @@ struct MeHost<'a> {
     /// Whether the indicators are evaluated again after a time event (fmpy does; CVode
     /// inside fmusim does not: it keeps the values from before the event).
     reinit: bool,
+    /// Whether the host locates state events (false: a fixed-step host without
+    /// root-finding, which ends the run itself when h falls below 0).
+    roots: bool,
+    /// The largest of each canopy's F_D the host read after each accepted step.
+    seen: [f64; 2],
 }
 
-impl MeHost<'_> {
+impl<'a> MeHost<'a> {
+    fn new(api: &'a crate::common::host::Api, reinit: bool, roots: bool) -> MeHost<'a> {
+        MeHost {
+            f: Fmu::new_me(api),
+            events: 0,
+            reinit,
+            roots,
+            seen: [0.0; 2],
+        }
+    }
+
     fn set(&mut self, t: f64, y: &[f64; N]) {
         // SAFETY: a live instance; N states.
         unsafe {
@@ -201,7 +216,7 @@ impl MeHost<'_> {
             y = self.rk4(t, &y0, h);
             let z1 = self.indicators();
             let mut t1 = if timed { next } else { t + h };
-            let hit = crossed(&z, &z1);
+            let hit = self.roots && crossed(&z, &z1);
             if hit {
                 let (mut a, mut b) = (0.0, h);
                 for _ in 0..60 {
@@ -217,8 +232,14 @@ impl MeHost<'_> {
                 t1 = t + b;
             }
             t = t1;
-            self.f.completed_integrator_step();
-            if timed || hit {
+            let asked = self.f.completed_integrator_step();
+            for (c, r) in [vr::drogue_F_D, vr::main_F_D].into_iter().enumerate() {
+                self.seen[c] = self.seen[c].max(self.f.get_real(r));
+            }
+            if !self.roots && y[2] < 0.0 {
+                return;
+            }
+            if timed || hit || asked {
                 match self.event() {
                     Some(te) => next = te,
                     None => return,
@@ -245,13 +266,12 @@ fn model_exchange_converges_to_co_simulation_at_fourth_order() {
     let (want, _) = run2(0.1);
     let api = api("ParachuteDescent");
     let err = |dt: f64| {
-        let mut host = MeHost {
-            f: Fmu::new_me(&api),
-            events: 0,
-            reinit: true,
-        };
+        let mut host = MeHost::new(&api, true, true);
         assert_eq!(host.f.initialize(None), OK);
         host.run(dt);
+        // asked again after the touchdown, the event update still asks to terminate
+        host.f.enter_event_mode();
+        assert_ne!(host.f.event_iteration().terminate_simulation, 0);
         let vrs = landed();
         let mut got = vec![0.0; vrs.len()];
         assert_eq!(host.f.get_reals(&vrs, &mut got), OK);
@@ -372,11 +392,7 @@ fn the_main_alone_in_still_air_is_parachute_fmu() {
 fn a_host_that_keeps_the_indicators_across_time_events_sees_the_same_events() {
     let api = api("ParachuteDescent");
     let run = |reinit: bool| {
-        let mut host = MeHost {
-            f: Fmu::new_me(&api),
-            events: 0,
-            reinit,
-        };
+        let mut host = MeHost::new(&api, reinit, true);
         assert_eq!(host.f.initialize(None), OK);
         host.run(0.04);
         let vrs = landed();
@@ -388,4 +404,58 @@ fn a_host_that_keeps_the_indicators_across_time_events_sees_the_same_events() {
     let (b, n_b) = run(false);
     assert_eq!(n_a, n_b, "events");
     assert_eq!(a, b);
+}
+
+/// Without root-finding (a fixed-step host that handles the time events and the events the
+/// FMU asks for at completed integrator steps: a state event passed), the trigger and the
+/// touchdown come a step late at most, and each canopy's F_max is the running maximum of F_D
+/// over the points the host accepted: exactly the largest F_D it read after its steps,
+/// within the step's reach of the exact peak.
+#[test]
+fn without_root_finding_the_peaks_are_the_maxima_over_the_accepted_points() {
+    let (want, _) = run2(0.1);
+    let api = api("ParachuteDescent");
+    let mut host = MeHost::new(&api, true, false);
+    assert_eq!(host.f.initialize(None), OK);
+    host.run(0.01);
+    let got = [vr::drogue_F_max, vr::main_F_max].map(|r| host.f.get_real(r));
+    assert_eq!(got, host.seen);
+    // the main's exact peak (want[14]) is missed by at most the F_D change over a step
+    assert!(
+        got[1] <= want[14] && got[1] > 0.99 * want[14],
+        "{got:?} vs {}",
+        want[14]
+    );
+}
+
+/// Model Exchange logs each canopy's peaks as it passes them (each a fall of its dF_D/dt
+/// through 0 between two accepted points): the drogue's one and the main's three stages'.
+#[test]
+fn model_exchange_logs_each_stage_peak_once() {
+    let api = api("ParachuteDescent");
+    let mut host = MeHost::new(&api, true, true);
+    host.f.logging(&[c"logEvents"]);
+    assert_eq!(host.f.initialize(None), OK);
+    take_log();
+    host.run(0.04);
+    let log = take_log();
+    let peaks = |who: &str| {
+        log.iter()
+            .filter(|(_, m)| m.contains(&format!("the {who}'s stage")) && m.contains("peaks"))
+            .count()
+    };
+    assert_eq!((peaks("drogue"), peaks("main")), (1, 3), "{log:?}");
+    // and each of the other events once: line stretches, trigger, release, cuts, touchdown
+    for words in [
+        "the drogue's line stretch",
+        "the main is triggered",
+        "the drogue is cut away",
+        "the main's line stretch",
+        "the main's reefing line 1 cut",
+        "the main's reefing line 2 cut",
+        "touchdown at",
+    ] {
+        let n = log.iter().filter(|(_, m)| m.contains(words)).count();
+        assert_eq!(n, 1, "{words}: {log:?}");
+    }
 }
