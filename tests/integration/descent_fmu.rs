@@ -420,6 +420,9 @@ fn without_root_finding_the_peaks_are_the_maxima_over_the_accepted_points() {
     host.run(0.01);
     let got = [vr::drogue_F_max, vr::main_F_max].map(|r| host.f.get_real(r));
     assert_eq!(got, host.seen);
+    // event mode only where something happened: the time events, the kinks, the trigger,
+    // the touchdown (about 15), not at every step (20 000)
+    assert!(host.events < 40, "{} events", host.events);
     // the main's exact peak (want[14]) is missed by at most the F_D change over a step
     assert!(
         got[1] <= want[14] && got[1] > 0.99 * want[14],
