@@ -146,10 +146,9 @@ impl Me {
             self.record();
         }
         self.log(events);
-        if !landed {
-            // a stage that filled just now peaked here if F_D falls from now on
-            self.log_peaks(events);
-        }
+        // (a stage that fills now was logged above if it peaked here: the course's law from
+        // the fill end on already holds at its instant; a stage that starts now rises)
+        self.rising = self.peaks_rising();
         let z = raw_indicators(&self.course, landed);
         let sgn = |v: f64| if v > 0.0 { 1.0 } else { -1.0 };
         self.sign = std::array::from_fn(|i| sgn(seen[i]) * sgn(z[i]));

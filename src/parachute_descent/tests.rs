@@ -110,7 +110,8 @@ fn an_event_update_passes_every_kink_the_host_stepped_over() {
 fn the_touchdown_ends_model_exchange_and_a_state_cannot_move_it_later() {
     use crate::fmi::bytes::{Reader, Writer};
     use crate::fmi::model::ModelExchange;
-    let mut m = me_at(50.0, [0.0, 0.0, -0.5, 10.0, 0.0, -20.0]);
+    // before the drogue's line stretch (1 s): a time event is still ahead of the touchdown
+    let mut m = me_at(0.5, [0.0, 0.0, -0.5, 10.0, 0.0, -20.0]);
     for _ in 0..2 {
         let info = m.event_update(&mut |_, _| {}).unwrap();
         assert!(info.terminate_simulation && info.next_event_time.is_none());
@@ -134,4 +135,23 @@ fn the_touchdown_ends_model_exchange_and_a_state_cannot_move_it_later() {
         .unwrap_err()
         .to_string()
         .contains("a touchdown after the current time"));
+    // nor an indicator's sign other than 1 or -1
+    let Phase::Me(me) = &mut m.phase else {
+        unreachable!()
+    };
+    me.touchdown = me.touchdown.map(|(t, y)| (t - 1.0, y));
+    for (k, sign) in [(0, 0.5), (7, -2.0)] {
+        let mut c = m.clone();
+        let Phase::Me(me) = &mut c.phase else {
+            unreachable!()
+        };
+        me.sign[k] = sign;
+        let mut w = Writer::default();
+        c.save(&mut w);
+        let e = ParachuteDescentModel::load(&mut Reader::new(&w.buf), Interface::ModelExchange);
+        assert!(
+            e.unwrap_err().to_string().contains("an indicator's sign"),
+            "{sign}"
+        );
+    }
 }
