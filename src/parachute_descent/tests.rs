@@ -154,4 +154,16 @@ fn the_touchdown_ends_model_exchange_and_a_state_cannot_move_it_later() {
             "{sign}"
         );
     }
+    // and -1, which an event leaves where the host saw an indicator fall, is read back
+    let Phase::Me(me) = &mut m.phase else {
+        unreachable!()
+    };
+    me.sign[3] = -1.0;
+    let mut w = Writer::default();
+    m.save(&mut w);
+    let back = ParachuteDescentModel::load(&mut Reader::new(&w.buf), Interface::ModelExchange);
+    let Phase::Me(read) = &back.unwrap().phase else {
+        unreachable!()
+    };
+    assert_eq!(read.sign[3], -1.0);
 }
