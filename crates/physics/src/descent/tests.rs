@@ -197,3 +197,23 @@ fn impossible_designs_are_refused() {
         "{e}"
     );
 }
+
+/// A drogue cut away before its lines stretched (the main's line stretch came first) never
+/// opens: it reads Released from the cut on, Stowed before, and never pulls.
+#[test]
+fn a_drogue_cut_away_before_its_line_stretch_is_released_unopened() {
+    let mut d = reference();
+    d.drogue.as_mut().unwrap().t_ls = 20.0;
+    d.main.trigger = Trigger::After(2.0);
+    d.main.lag = 1.0;
+    let dc = Descent::new(&d, 1e-10).unwrap();
+    let [drogue, main] = &dc.canopy;
+    assert_eq!(main.t_ls, Some(3.0));
+    assert_eq!((drogue.t_ls, drogue.released), (None, Some(3.0)));
+    let at = |t: f64| dc.canopy_at(DROGUE, t);
+    assert_eq!((at(2.5).phase, at(2.5).stage), (Phase::Stowed, 0));
+    for t in [3.0, 25.0, dc.touchdown.t] {
+        let now = at(t);
+        assert_eq!((now.phase, now.F_D, now.F_max), (Phase::Released, 0.0, 0.0), "t = {t}");
+    }
+}
