@@ -214,6 +214,77 @@ fn a_drogue_cut_away_before_its_line_stretch_is_released_unopened() {
     assert_eq!((at(2.5).phase, at(2.5).stage), (Phase::Stowed, 0));
     for t in [3.0, 25.0, dc.touchdown.t] {
         let now = at(t);
-        assert_eq!((now.phase, now.F_D, now.F_max), (Phase::Released, 0.0, 0.0), "t = {t}");
+        assert_eq!(
+            (now.phase, now.F_D, now.F_max),
+            (Phase::Released, 0.0, 0.0),
+            "t = {t}"
+        );
     }
+}
+
+/// A course read back from its saved values: the one a run reached restores to itself, and
+/// each value no run of the design reaches is refused with its reason.
+#[test]
+fn a_saved_course_restores_and_every_crafted_one_is_refused() {
+    let mut d = reference();
+    d.drogue.as_mut().unwrap().t_ls = 0.0;
+    d.main.trigger = Trigger::After(0.0);
+    d.main.lag = 0.0;
+    // at release: the trigger, both line stretches and the drogue's release, all at t = 0
+    let mut c = Course::new(&d);
+    c.time_events().unwrap();
+    let design = c.design;
+    let m = super::motion::Motion {
+        design: &design,
+        config: c.config(),
+    };
+    let y = c.y;
+    c.record_all(&m, 0.0, &y);
+    let saved = c.saved();
+    let back = Course::restore(&d, &saved).unwrap();
+    assert_eq!(back.saved(), saved);
+    let refused = |change: &dyn Fn(&mut Saved), why: &str| {
+        let mut s = saved.clone();
+        change(&mut s);
+        assert_eq!(Course::restore(&d, &s).unwrap_err(), why);
+    };
+    let state = "a time or state that is not finite, or a time before release";
+    refused(&|s| s.t = f64::NAN, state);
+    refused(&|s| s.t = -1.0, state);
+    refused(&|s| s.y[4] = f64::INFINITY, state);
+    refused(&|s| s.rising = true, "a vehicle rising that never rose");
+    let trigger = "a trigger the design does not give at that instant";
+    refused(&|s| s.t_trigger = Some(0.5), trigger);
+    let cut = "a canopy cut away other than the drogue at the main's line stretch";
+    refused(&|s| s.canopy[MAIN].released = Some(0.0), cut);
+    refused(
+        &|s| s.canopy[DROGUE].released = None,
+        "a drogue release the design does not have",
+    );
+    let ls = "a line stretch the design does not give at that instant";
+    refused(&|s| s.canopy[DROGUE].t_ls = Some(0.5), ls);
+    refused(&|s| s.canopy[MAIN].V_ls = 0.0, ls);
+    refused(&|s| s.canopy[MAIN].V_start[0] = 1.0, ls);
+    refused(
+        &|s| s.canopy[MAIN].h_ls = f64::NAN,
+        "a line stretch at an altitude that is not finite",
+    );
+    refused(
+        &|s| s.canopy[MAIN].stage = 3,
+        "a stage the design does not have",
+    );
+    // later: a time after the trigger; the saved record still holds
+    let mut later = saved.clone();
+    later.t = 0.5;
+    assert!(Course::restore(&d, &later).is_ok());
+    // without the drogue, a drogue's record is refused
+    let mut plain = d;
+    plain.drogue = None;
+    let mut s = saved.clone();
+    s.canopy[DROGUE] = CanopyRun::new();
+    s.canopy[DROGUE].stage = 1;
+    assert_eq!(
+        Course::restore(&plain, &s).unwrap_err(),
+        "a canopy that has not stretched its lines with a stage or a peak"
+    );
 }
