@@ -273,6 +273,15 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
         &|s| s.canopy[MAIN].stage = 3,
         "a stage the design does not have",
     );
+    // released level (v_z0 = 0) it never rose either, and released rising it may still
+    let (mut level, mut up) = (d, d);
+    level.v0[2] = 0.0;
+    up.v0[2] = 5.0;
+    let mut s = saved.clone();
+    s.rising = true;
+    let never = "a vehicle rising that never rose";
+    assert_eq!(Course::restore(&level, &s).unwrap_err(), never);
+    assert!(Course::restore(&up, &s).is_ok());
     // later: a time after the trigger; the saved record still holds
     let mut later = saved.clone();
     later.t = 0.5;
