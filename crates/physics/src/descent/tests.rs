@@ -282,10 +282,19 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     let never = "a vehicle rising that never rose";
     assert_eq!(Course::restore(&level, &s).unwrap_err(), never);
     assert!(Course::restore(&up, &s).is_ok());
-    // later: a time after the trigger; the saved record still holds
+    // later: a time after the trigger; the saved record still holds, and a trigger by time
+    // at another instant before it is refused
     let mut later = saved.clone();
     later.t = 0.5;
     assert!(Course::restore(&d, &later).is_ok());
+    later.t_trigger = Some(0.25);
+    assert_eq!(Course::restore(&d, &later).unwrap_err(), trigger);
+    // an altitude trigger may come at any instant, but not after the current one
+    let mut below = d;
+    below.main.trigger = Trigger::Below(1000.0);
+    let mut s = saved.clone();
+    s.t_trigger = Some(1.0);
+    assert_eq!(Course::restore(&below, &s).unwrap_err(), trigger);
     // without the drogue, a drogue's record is refused
     let mut plain = d;
     plain.drogue = None;
