@@ -257,6 +257,8 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     refused(&|s| s.t_trigger = Some(0.5), trigger);
     let cut = "a canopy cut away other than the drogue at the main's line stretch";
     refused(&|s| s.canopy[MAIN].released = Some(0.0), cut);
+    let late = "a release after the current time";
+    refused(&|s| s.canopy[DROGUE].released = Some(0.5), late);
     refused(
         &|s| s.canopy[DROGUE].released = None,
         "a drogue release the design does not have",
