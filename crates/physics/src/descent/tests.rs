@@ -302,9 +302,19 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     plain.drogue = None;
     let mut s = saved.clone();
     s.canopy[DROGUE] = CanopyRun::new();
-    s.canopy[DROGUE].stage = 1;
-    assert_eq!(
-        Course::restore(&plain, &s).unwrap_err(),
-        "a canopy that has not stretched its lines with a stage or a peak"
-    );
+    let unopened = "a canopy that has not stretched its lines with a stage or a peak";
+    let changes: [&dyn Fn(&mut CanopyRun); 4] = [
+        &|r| r.stage = 1,
+        &|r| r.peaks[0] = (1.0, 0.0),
+        &|r| r.V_start[1] = 3.0,
+        &|r| r.released = Some(0.0),
+    ];
+    for change in changes {
+        let mut crafted = s.clone();
+        change(&mut crafted.canopy[DROGUE]);
+        assert_eq!(Course::restore(&plain, &crafted).unwrap_err(), unopened);
+    }
+    // its empty record is what it has
+    s.canopy[DROGUE].released = None;
+    assert!(Course::restore(&plain, &s).is_ok());
 }
