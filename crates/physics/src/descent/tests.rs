@@ -228,18 +228,23 @@ fn a_drogue_cut_away_before_its_line_stretch_is_released_unopened() {
 fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     let mut d = reference();
     d.drogue.as_mut().unwrap().t_ls = 0.0;
-    d.main.trigger = Trigger::After(0.0);
-    d.main.lag = 0.0;
-    // at release: the trigger, both line stretches and the drogue's release, all at t = 0
+    d.main.trigger = Trigger::After(0.25);
+    d.main.lag = 0.25;
+    // the drogue's line stretch at release, the trigger at 0.25 s, the main's line stretch
+    // and the drogue's release at 0.5 s (the course's states are not integrated here:
+    // restore checks the discrete record, not the motion)
     let mut c = Course::new(&d);
-    c.time_events().unwrap();
+    for t in [0.0, 0.25, 0.5] {
+        c.t = t;
+        c.time_events().unwrap();
+    }
     let design = c.design;
     let m = super::motion::Motion {
         design: &design,
         config: c.config(),
     };
     let y = c.y;
-    c.record_all(&m, 0.0, &y);
+    c.record_all(&m, 0.5, &y);
     let saved = c.saved();
     let back = Course::restore(&d, &saved).unwrap();
     assert_eq!(back.saved(), saved);
@@ -251,20 +256,22 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     let state = "a time or state that is not finite, or a time before release";
     refused(&|s| s.t = f64::NAN, state);
     refused(&|s| s.t = -1.0, state);
+    refused(&|s| s.t = 0.4, "a release after the current time");
     refused(&|s| s.y[4] = f64::INFINITY, state);
     refused(&|s| s.rising = true, "a vehicle rising that never rose");
     let trigger = "a trigger the design does not give at that instant";
     refused(&|s| s.t_trigger = Some(0.5), trigger);
     let cut = "a canopy cut away other than the drogue at the main's line stretch";
-    refused(&|s| s.canopy[MAIN].released = Some(0.0), cut);
+    refused(&|s| s.canopy[MAIN].released = Some(0.5), cut);
     let late = "a release after the current time";
-    refused(&|s| s.canopy[DROGUE].released = Some(0.5), late);
+    refused(&|s| s.canopy[DROGUE].released = Some(0.75), late);
     refused(
         &|s| s.canopy[DROGUE].released = None,
         "a drogue release the design does not have",
     );
     let ls = "a line stretch the design does not give at that instant";
-    refused(&|s| s.canopy[DROGUE].t_ls = Some(0.5), ls);
+    refused(&|s| s.canopy[DROGUE].t_ls = Some(0.25), ls);
+    refused(&|s| s.canopy[MAIN].t_ls = Some(0.25), ls);
     refused(&|s| s.canopy[MAIN].V_ls = 0.0, ls);
     refused(&|s| s.canopy[MAIN].V_start[0] = 1.0, ls);
     refused(
@@ -287,9 +294,9 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     // later: a time after the trigger; the saved record still holds, and a trigger by time
     // at another instant before it is refused
     let mut later = saved.clone();
-    later.t = 0.5;
+    later.t = 0.75;
     assert!(Course::restore(&d, &later).is_ok());
-    later.t_trigger = Some(0.25);
+    later.t_trigger = Some(0.125);
     assert_eq!(Course::restore(&d, &later).unwrap_err(), trigger);
     // an altitude trigger may come at any instant, but not after the current one
     let mut below = d;
@@ -297,6 +304,20 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     let mut s = saved.clone();
     s.t_trigger = Some(1.0);
     assert_eq!(Course::restore(&below, &s).unwrap_err(), trigger);
+    // a drogue cut away before its line stretch (the main's came first) restores as such
+    let mut first = d;
+    first.drogue.as_mut().unwrap().t_ls = 20.0;
+    let mut c = Course::new(&first);
+    for t in [0.0, 0.25, 0.5] {
+        c.t = t;
+        c.time_events().unwrap();
+    }
+    assert_eq!(
+        (c.canopy[DROGUE].t_ls, c.canopy[DROGUE].released),
+        (None, Some(0.5))
+    );
+    let back = Course::restore(&first, &c.saved()).unwrap();
+    assert_eq!(back.canopy[DROGUE].released, Some(0.5));
     // without the drogue, a drogue's record is refused
     let mut plain = d;
     plain.drogue = None;
