@@ -275,6 +275,13 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     refused(&|s| s.canopy[MAIN].V_ls = 0.0, ls);
     refused(&|s| s.canopy[MAIN].V_start[0] = 1.0, ls);
     refused(
+        &|s| {
+            s.canopy[MAIN].V_ls = 0.0;
+            s.canopy[MAIN].V_start[0] = 0.0;
+        },
+        ls,
+    );
+    refused(
         &|s| s.canopy[MAIN].h_ls = f64::NAN,
         "a line stretch at an altitude that is not finite",
     );
@@ -304,6 +311,18 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     let mut s = saved.clone();
     s.t_trigger = Some(1.0);
     assert_eq!(Course::restore(&below, &s).unwrap_err(), trigger);
+    // a line stretch after the current instant, alone (the drogue kept, no peaks recorded)
+    let mut kept = d;
+    kept.drogue.as_mut().unwrap().release = false;
+    let mut c = Course::new(&kept);
+    for t in [0.0, 0.25, 0.5] {
+        c.t = t;
+        c.time_events().unwrap();
+    }
+    let mut s = c.saved();
+    assert!(Course::restore(&kept, &s).is_ok());
+    s.t = 0.4;
+    assert_eq!(Course::restore(&kept, &s).unwrap_err(), ls);
     // a drogue cut away before its line stretch (the main's came first) restores as such
     let mut first = d;
     first.drogue.as_mut().unwrap().t_ls = 20.0;
