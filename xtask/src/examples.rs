@@ -1,30 +1,67 @@
 //! `cargo xtask examples [--quick]`: the user's path to the examples in one command. It
 //! builds the FMUs, installs examples/requirements.txt into target/examples/.venv (once,
-//! and again when the pins change), and runs examples/airdrop.py, examples/dispersion.py,
-//! examples/drogue_main.py and examples/rocketpy_descent.py from there, each writing its CSV
-//! and PNG under target/examples/. `--quick` runs them small (what the test suite does,
+//! and again when the pins change), and runs examples/airdrop.py, examples/dispersion.py (the
+//! dispersion tool on its default study), examples/drogue_main.py and
+//! examples/rocketpy_descent.py from there, each writing its tables and PNGs under
+//! target/examples/. `--quick` runs them small (what the test suite does,
 //! through the same install). rocketpy_descent.py also writes the comparison that
 //! docs/rocketpy.md must be.
 
 use crate::{fmu, root, run as sh, venv};
 use std::process::Command;
 
-/// Each example with its arguments: the full run, and the quick one.
-const EXAMPLES: [(&str, &[&str], &[&str]); 4] = [
-    ("airdrop", &[], &["--h", "0.01"]),
-    ("dispersion", &[], &["--samples", "200", "--workers", "2"]),
-    ("drogue_main", &[], &["--h", "0.01"]),
-    ("rocketpy_descent", &[], &[]),
+/// Each example with its arguments (the full run, the quick one) and the files it writes.
+type Example = (
+    &'static str,
+    &'static [&'static str],
+    &'static [&'static str],
+    &'static [&'static str],
+);
+const EXAMPLES: [Example; 4] = [
+    (
+        "airdrop",
+        &[],
+        &["--h", "0.01"],
+        &["airdrop.csv", "airdrop.png"],
+    ),
+    (
+        "dispersion",
+        &["--fresh"],
+        &["--samples", "200", "--workers", "2", "--fresh"],
+        &[
+            "summary.md",
+            "summary.json",
+            "footprint.png",
+            "exceedance.png",
+        ],
+    ),
+    (
+        "drogue_main",
+        &[],
+        &["--h", "0.01"],
+        &["drogue_main.csv", "drogue_main.png"],
+    ),
+    (
+        "rocketpy_descent",
+        &[],
+        &[],
+        &["rocketpy_descent.csv", "rocketpy_descent.png"],
+    ),
 ];
+
+/// The examples' venv (target/examples/.venv, examples/requirements.txt); its python.
+pub fn python() -> Result<std::path::PathBuf, String> {
+    venv::python_in(
+        &crate::target_dir().join("examples/.venv"),
+        &root().join("examples/requirements.txt"),
+    )
+}
 
 pub fn run(quick: bool) -> Result<(), String> {
     fmu::build()?;
     let dir = crate::target_dir().join("examples");
-    let py = venv::python_in(
-        &dir.join(".venv"),
-        &root().join("examples/requirements.txt"),
-    )?;
-    for (name, full, small) in EXAMPLES {
+    let py = python()?;
+    for (name, full, small, files) in EXAMPLES {
         let out = dir.join(name);
         eprintln!("xtask: examples: {name}.py, writing {}", out.display());
         sh(Command::new(&py)
@@ -32,8 +69,7 @@ pub fn run(quick: bool) -> Result<(), String> {
             .args(if quick { small } else { full })
             .arg("--out")
             .arg(&out))?;
-        for ext in ["csv", "png"] {
-            let file = out.join(format!("{name}.{ext}"));
+        for file in files.iter().map(|f| out.join(f)) {
             if !file.exists() {
                 return Err(format!("{name}.py wrote no {}", file.display()));
             }

@@ -4,6 +4,8 @@
 //!   fail rather than package linux64 only where the Windows cross toolchain is missing;
 //!   `--twice`: build again and check that every package is the same, byte for byte)
 //! - `demo`: the main job: Table 2 through the packaged FMU, beside the paper
+//! - `dispersion [STUDY] [OPTIONS]`: a dispersion study (python/parachute_dispersion; the
+//!   default study examples/studies/descent.toml) in the examples' venv
 //! - `test`: the whole test suite; checks (and where it may, installs) its prerequisites first
 //! - `report`: the whole paper through the FMU, into target/report/ and docs/validation/
 //!   (`--check`: fail if docs/validation/ is not what the code produces)
@@ -28,6 +30,7 @@ mod bench;
 #[cfg(feature = "importer")]
 mod cross_check;
 mod demo;
+mod dispersion;
 mod drift;
 mod examples;
 mod fmu;
@@ -124,6 +127,7 @@ fn main() -> ExitCode {
         Some("demo") => demo::run(),
         Some("prereqs") => prereq::list(),
         Some("examples") => examples::run(flag("--quick")),
+        Some("dispersion") => dispersion::run(&args[1..]),
         Some("test") => prereq::ensure().and_then(|()| {
             // the whole suite ships the Windows binary and tests it
             std::env::set_var("PARACHUTE_REQUIRE_WIN64", "1");
@@ -137,7 +141,7 @@ fn main() -> ExitCode {
             None => Err("usage: cargo xtask drift REV".into()),
         },
         _ => Err(
-            "usage: cargo xtask <fmu [--require-win64] [--twice] | demo | examples [--quick] | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--file GLOB] [--in-diff REV] [--ci] | drift REV>"
+            "usage: cargo xtask <fmu [--require-win64] [--twice] | demo | examples [--quick] | dispersion [STUDY] [OPTIONS] | test | prereqs | report [--check] | bench [--quick] | cross-check [--out DIR] | mutants [--file GLOB] [--in-diff REV] [--ci] | drift REV>"
                 .into(),
         ),
     };
