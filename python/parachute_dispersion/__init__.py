@@ -22,16 +22,16 @@ from .summary import summarize
 __all__ = ["load", "run", "Study", "StudyError", "WorkerLost", "batch_size", "local_cluster",
            "DEFAULT_STUDY"]
 
-# a task's work: long enough that the scheduler's few milliseconds per task stay below 1 %
-TASK_SECONDS = 0.5
-DESCENT_SECONDS = 5e-4
+# Dask: "each task suffers about 1 ms of overhead"; 200 descents (about 0.1 s) make it < 1 %
+MIN_BATCH = 200
+# 1000 descents (about 0.5 s): the grain of progress and of what a lost worker costs
+MAX_BATCH = 1000
 
 
 def batch_size(samples, workers):
-    """Samples per task: about TASK_SECONDS of descents, and at least 4 tasks per worker
-    (so that the last ones do not leave workers idle), between 20 and 2000."""
-    per_task = TASK_SECONDS / DESCENT_SECONDS
-    return int(max(20, min(2000, per_task, math.ceil(samples / (4 * workers)))))
+    """Samples per task: four tasks per worker (the last ones then leave no worker idle for
+    long), within [MIN_BATCH, MAX_BATCH]."""
+    return int(min(MAX_BATCH, max(MIN_BATCH, math.ceil(samples / (4 * workers)))))
 
 
 def run(study, out, workers=None, client=None, batch=None, fresh=False, progress=True):

@@ -373,3 +373,26 @@ def test_the_shipped_studies_run_from_the_command_line(descent_fmu, tmp_path):
             assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
         r = rows(out)
         assert r["sample"] == list(range(60)) and set(r["status"]) == {"ok"}
+
+
+def test_the_batch_size_is_four_tasks_a_worker_within_its_bounds():
+    assert pd.batch_size(96, 2) == pd.MIN_BATCH == 200
+    assert pd.batch_size(10_000, 2) == pd.MAX_BATCH == 1000
+    assert pd.batch_size(100_000, 100) == 250
+    assert pd.batch_size(4_001, 4) == 251
+
+
+def test_the_readmes_dispersion_example_runs(descent_fmu, tmp_path, monkeypatch, capsys):
+    # the README's Python block, as a user would paste it from the root (PYTHONPATH=python),
+    # with its sample count cut and its directory moved into the test's
+    text = (ROOT / "README.md").read_text()
+    block = next(b.split("```")[0] for b in text.split("```python\n")[1:]
+                 if "parachute_dispersion" in b.split("```")[0])
+    monkeypatch.chdir(ROOT)
+    code = block.replace("samples=2000", "samples=50").replace(
+        '"target/dispersion/descent"', repr(str(tmp_path / "out")))
+    assert code != block
+    exec(compile(code, "README.md", "exec"), {})
+    p99, ellipse = capsys.readouterr().out.split(" ", 1)
+    assert 5e3 < float(p99) < 5e4 and "'sigma': 3" in ellipse
+    assert (tmp_path / "out" / "summary.md").exists()

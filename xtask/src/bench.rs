@@ -1,6 +1,7 @@
 //! `cargo xtask bench [--quick]`: the performance harness (benches/perf.rs) on the packaged
-//! FMU's binary, fmpy's end-to-end picture (benches/fmpy_share.py), the work-precision plot,
-//! and docs/performance.md assembled from what this run measured. `--quick` is a short smoke
+//! FMU's binary, fmpy's end-to-end picture (benches/fmpy_share.py), the dispersion tool's
+//! descents a second (benches/dispersion_bench.py), the work-precision plot, and
+//! docs/performance.md assembled from what this run measured. `--quick` is a short smoke
 //! run into target/bench-quick that leaves docs/ alone.
 
 use crate::{fmu, root, run as sh};
@@ -71,16 +72,26 @@ pub fn run(quick: bool) -> Result<(), String> {
         share.arg("--quick");
     }
     sh(&mut share)?;
+    // the dispersion tool end to end, beside fmpy's and RocketPy's loops (the examples' venv)
+    let mut dispersion = Command::new(crate::examples::python()?);
+    dispersion
+        .arg("benches/dispersion_bench.py")
+        .arg(out.join("dispersion.md"));
+    if quick {
+        dispersion.arg("--quick");
+    }
+    sh(&mut dispersion)?;
     sh(Command::new(&py)
         .arg("benches/plot_work_precision.py")
         .arg(out.join("work_precision.csv"))
         .arg(out.join("work_precision.png")))?;
     let doc = format!(
-        "{}\n## Machine\n\n{}\n\n## Results of this run\n\n{}\n{}\n## Work-precision plot\n\n![error against cost](performance/work_precision.png)\n\n{}",
+        "{}\n## Machine\n\n{}\n\n## Results of this run\n\n{}\n{}\n{}\n## Work-precision plot\n\n![error against cost](performance/work_precision.png)\n\n{}",
         read(&root().join("benches/performance-head.md"))?,
         machine(),
         read(&out.join("tables.md"))?,
         read(&out.join("fmpy.md"))?,
+        read(&out.join("dispersion.md"))?,
         read(&root().join("benches/performance-tail.md"))?,
     );
     std::fs::write(out.join("performance.md"), &doc).map_err(|e| e.to_string())?;
