@@ -25,9 +25,11 @@ from parachute_dispersion import runner  # noqa: E402
 
 
 def timed(study, out, **kw):
-    t0 = time.perf_counter()
-    pd.run(study, out, progress=False, fresh=True, **kw)
-    return time.perf_counter() - t0
+    """The seconds of the descents (start-up, drawing, the FMU, the Parquet parts) and of
+    the summary with its PNGs."""
+    t = {}
+    pd.run(study, out, progress=False, fresh=True, timings=t, **kw)
+    return t["descents"], t["summary"]
 
 
 def inputs(study, n):
@@ -76,12 +78,12 @@ def main():
     rows = {}
     runs = []
     for name, workers in (("embedded", 1), ("embedded", 2)):
-        runs.append((name, workers, timed(study, tmp / f"{name}{workers}", workers=workers)))
+        runs.append((name, workers, *timed(study, tmp / f"{name}{workers}", workers=workers)))
         rows[name + str(workers)] = pq.read_table(tmp / f"{name}{workers}" / "rows").sort_by("sample")
     cluster, client = pd.local_cluster(2)
     try:
         client.run(lambda: None)
-        runs.append(("Dask LocalCluster", 2, timed(study, tmp / "dask", client=client)))
+        runs.append(("Dask LocalCluster", 2, *timed(study, tmp / "dask", client=client)))
         rows["dask"] = pq.read_table(tmp / "dask" / "rows").sort_by("sample")
     finally:
         client.close()
@@ -94,16 +96,17 @@ def main():
     t_rp = rocketpy_loop(study, first[:k_rp]) / k_rp
     base = study.samples / runs[0][2]
     lines = ["### Dispersion: descents a second, end to end", "",
-             f"The default study (examples/studies/descent.toml, {study.samples} samples): drawing, "
-             "ParachuteDescent.fmu (one instance per worker; per sample one reset, one set per "
-             "type, one step to the touchdown, one get per type), the Parquet parts, the summary "
-             "and its PNGs; start-up included. The three runs gave identical rows. Batch sizes as "
-             f"the tool chooses them (README). {os.cpu_count()} logical CPUs.", "",
-             "| run | workers | wall [s] | descents/s | per worker | / 1 embedded worker |",
-             "|---|---:|---:|---:|---:|---:|"]
-    for name, w, t in runs:
+             f"The default study (examples/studies/descent.toml, {study.samples} samples). "
+             "Descents: from the call to the last Parquet part written (the workers' start-up, "
+             "drawing, ParachuteDescent.fmu with one instance per worker and per sample one "
+             "reset, one set per type, one step to the touchdown, one get per type, the parts); "
+             "then the summary and its PNGs, apart. The three runs gave identical rows. Batch "
+             f"sizes as the tool chooses them (README). {os.cpu_count()} logical CPUs.", "",
+             "| run | workers | descents [s] | descents/s | per worker | / 1 embedded worker | summary and PNGs [s] |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    for name, w, t, t_sum in runs:
         rate = study.samples / t
-        lines.append(f"| {name} | {w} | {t:.2f} | {rate:.0f} | {rate / w:.0f} | {rate / base:.2f} |")
+        lines.append(f"| {name} | {w} | {t:.2f} | {rate:.0f} | {rate / w:.0f} | {rate / base:.2f} | {t_sum:.2f} |")
     lines += ["", "The first samples of the same study, one at a time, in the same run:", "",
               "| loop | samples | per descent | descents/s | 1 embedded worker is faster by |",
               "|---|---:|---:|---:|---:|",

@@ -34,9 +34,11 @@ def batch_size(samples, workers):
     return int(min(MAX_BATCH, max(MIN_BATCH, math.ceil(samples / (4 * workers)))))
 
 
-def run(study, out, workers=None, client=None, batch=None, fresh=False, progress=True):
+def run(study, out, workers=None, client=None, batch=None, fresh=False, progress=True,
+        timings=None):
     """Runs what `out` lacks of `study` (embedded on `workers` processes, or on the Dask
-    `client`), then writes the summary; returns it."""
+    `client`), then writes the summary; returns it. A dict `timings` receives the seconds
+    of the descents (start-up, drawing, the FMU, the Parquet parts) and of the summary."""
     if fresh and os.path.isdir(out):
         shutil.rmtree(out)
     store = Store(out, study.fingerprint())
@@ -48,15 +50,19 @@ def run(study, out, workers=None, client=None, batch=None, fresh=False, progress
     todo = spans(missing, batch)
     left = sum(b - a for a, b in todo)
     bar = Progress(study.samples, study.samples - left, engine.name, batch, enabled=progress)
+    t0 = time.perf_counter()
     for cols in engine.run(study.spec(), todo):
         store.write(cols)
         bar.add(len(cols["sample"]))
     bar.close()
+    t1 = time.perf_counter()
     table = store.table(study.samples)
     cols = {name: table.column(name).to_numpy(zero_copy_only=False) for name in table.column_names}
     s = summarize(cols)
     from . import report
     report.write(store.out, study, s, cols)
+    if timings is not None:
+        timings.update(descents=t1 - t0, summary=time.perf_counter() - t1)
     return s
 
 

@@ -16,7 +16,6 @@ OK, REFUSED, NO_TOUCHDOWN = "ok", "refused", "no touchdown"
 _LOCAL = threading.local()
 _DISCARD, _ERROR = 2, 3
 _KINDS = ("Real", "Integer", "Boolean")
-_CTYPE = {"Real": ctypes.c_double, "Integer": ctypes.c_int, "Boolean": ctypes.c_int}
 _DTYPE = {"Real": np.float64, "Integer": np.int32, "Boolean": np.int32}
 
 
@@ -95,8 +94,9 @@ class Runner:
                                modelIdentifier=md.coSimulation.modelIdentifier,
                                instanceName="dispersion")
         self.slave.instantiate(callbacks=self.callbacks)
-        self.f = self.slave._functions  # the C functions, called without fmpy's checks
-        self.c = self.slave.component
+        # the C functions again, typed to take addresses as integers: a call converts nothing
+        self.fn = {name: _bind(self.slave.dll, name, args) for name, args in _SIGNATURES.items()}
+        self.c = self.slave.component  # an address (fmpy keeps it as an int)
 
     def _log(self, env, instance, status, category, message):
         if status >= _ERROR or status == _DISCARD:
@@ -107,12 +107,19 @@ class Runner:
         drawn = draws(spec, start, stop)
         sets = settings(spec, drawn, n)
         gets = {k: np.zeros((n, len(spec["gets"][k])), dtype=_DTYPE[k]) for k in _KINDS}
+        calls = {part: [self._call(part, k, spec[part][k], (sets if part == "sets" else gets)[k])
+                        for k in _KINDS if spec[part][k]] for part in ("sets", "gets")}
         status = np.empty(n, dtype=object)
         message = np.full(n, "", dtype=object)
-        set_vr = {k: _vr_array([vr for _, vr in spec["sets"][k]]) for k in _KINDS}
-        get_vr = {k: _vr_array([vr for _, vr in spec["gets"][k]]) for k in _KINDS}
         for i in range(n):
-            status[i], message[i] = self.sample(spec, set_vr, get_vr, sets, gets, i)
+            status[i], message[i] = self.sample(spec["stop_time"], calls, i)
+        late = status == NO_TOUCHDOWN
+        if spec["touchdown"]:
+            message[late] = f"no touchdown by t = {spec['stop_time']:g} s"
+        else:  # an FMU without a touchdown: the step to the stop time is the run
+            status[late] = OK
+        bad = (status == OK) & ~np.isfinite(gets["Real"]).all(axis=1)
+        status[bad], message[bad] = REFUSED, "a non-finite output"
         cols = {"sample": np.arange(start, stop, dtype=np.int64)}
         cols.update(drawn)
         for k in _KINDS:
@@ -122,32 +129,35 @@ class Runner:
         cols["status"], cols["message"] = status, message
         return cols
 
-    def sample(self, spec, set_vr, get_vr, sets, gets, i):
-        """Sample i of the batch: its status and message; its outputs into row i of `gets`."""
-        f, c = self.f, self.c
+    def _call(self, part, kind, variables, m):
+        """One array call of a batch: (function, name, its leading arguments, the address of
+        the matrix `m`'s row 0 and its stride, the value references the arguments point to),
+        each sample's row passed as an integer."""
+        name = f"fmi2{'Set' if part == 'sets' else 'Get'}{kind}"
+        vr = _vr_array([vr for _, vr in variables])
+        args = (self.c, ctypes.addressof(vr), len(variables))
+        return self.fn[name], name, args, m.ctypes.data, m.strides[0], vr
+
+    def sample(self, stop_time, calls, i):
+        """Sample i of the batch (its values in row i of the set matrices, its outputs into
+        row i of the get matrices): its status and message."""
+        f, c = self.fn, self.c
         self.messages.clear()
         if f["fmi2Reset"](c) > 1:
             return REFUSED, self._refusal("fmi2Reset")
-        for k in _KINDS:
-            row = sets[k][i]
-            if len(row) and f[f"fmi2Set{k}"](c, set_vr[k], len(row), _ptr(row, k)) > 1:
-                return REFUSED, self._refusal(f"fmi2Set{k}")
-        for name, args in (("fmi2SetupExperiment", (0, 0.0, 0.0, 0, 0.0)),
-                           ("fmi2EnterInitializationMode", ()), ("fmi2ExitInitializationMode", ())):
-            if f[name](c, *args) > 1:
+        for fn, name, args, row0, stride, _ in calls["sets"]:
+            if fn(*args, row0 + i * stride) > 1:
                 return REFUSED, self._refusal(name)
-        s = f["fmi2DoStep"](c, 0.0, spec["stop_time"], 1)
+        if (f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) > 1
+                or f["fmi2EnterInitializationMode"](c) > 1 or f["fmi2ExitInitializationMode"](c) > 1):
+            return REFUSED, self._refusal("initialization")
+        s = f["fmi2DoStep"](c, 0.0, stop_time, 1)
         if s > _DISCARD:
             return REFUSED, self._refusal("fmi2DoStep")
-        for k in _KINDS:
-            row = gets[k][i]
-            if len(row) and f[f"fmi2Get{k}"](c, get_vr[k], len(row), _ptr(row, k)) > 1:
-                return REFUSED, self._refusal(f"fmi2Get{k}")
-        if not np.isfinite(gets["Real"][i]).all():
-            return REFUSED, "a non-finite output"
-        if s == _DISCARD or not spec["touchdown"]:
-            return OK, ""
-        return NO_TOUCHDOWN, f"no touchdown by t = {spec['stop_time']:g} s"
+        for fn, name, args, row0, stride, _ in calls["gets"]:
+            if fn(*args, row0 + i * stride) > 1:
+                return REFUSED, self._refusal(name)
+        return (OK, "") if s == _DISCARD else (NO_TOUCHDOWN, "")
 
     def _refusal(self, call):
         return " | ".join(self.messages) or f"{call} failed"
@@ -157,6 +167,18 @@ def _vr_array(vrs):
     return (ctypes.c_uint * max(1, len(vrs)))(*vrs)
 
 
-def _ptr(row, kind):
-    return row.ctypes.data_as(ctypes.POINTER(_CTYPE[kind]))
+_P, _I, _D, _N = ctypes.c_void_p, ctypes.c_int, ctypes.c_double, ctypes.c_size_t
+_SIGNATURES = {
+    "fmi2Reset": [_P], "fmi2SetupExperiment": [_P, _I, _D, _D, _I, _D],
+    "fmi2EnterInitializationMode": [_P], "fmi2ExitInitializationMode": [_P],
+    "fmi2DoStep": [_P, _D, _D, _I],
+    **{f"fmi2{d}{k}": [_P, _P, _N, _P] for d in ("Set", "Get") for k in _KINDS},
+}
 
+
+def _bind(dll, name, argtypes):
+    """A fresh function object for `name` (indexing a CDLL makes a new one, leaving fmpy's
+    typed object alone) that takes addresses as plain integers."""
+    fn = dll[name]
+    fn.argtypes, fn.restype = argtypes, ctypes.c_int
+    return fn

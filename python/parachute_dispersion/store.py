@@ -20,6 +20,8 @@ class Store:
         self.out = pathlib.Path(out)
         self.rows = self.out / "rows"
         self.rows.mkdir(parents=True, exist_ok=True)
+        for tmp in self.rows.glob(".part-*.tmp"):  # a write an interruption cut short
+            tmp.unlink()
         meta = self.out / "study.json"
         if meta.exists():
             if json.loads(meta.read_text()) != fingerprint:

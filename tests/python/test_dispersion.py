@@ -262,6 +262,48 @@ def test_a_killed_study_resumes_to_the_same_rows(descent_fmu, tmp_path):
     assert out.split("\nwrote ")[0] == out2.split("\nwrote ")[0]  # the summary printed
 
 
+def test_ctrl_c_stops_the_study_and_a_rerun_does_the_rest(descent_fmu, tmp_path):
+    path = study_file(tmp_path, SMALL.replace("samples = 96", "samples = 800"))
+    args = [path, "--fmu", descent_fmu, "--workers", "2", "--batch", "25"]
+    p = _cli(*args, "--out", tmp_path / "out")
+    deadline = time.time() + 120
+    while len(_parts(tmp_path / "out")) < 2 and time.time() < deadline and p.poll() is None:
+        time.sleep(0.02)
+    os.killpg(p.pid, signal.SIGINT)  # what a terminal's Ctrl-C sends: the whole process group
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130 and "interrupted: the finished batches are in" in err, err
+    assert 2 <= len(_parts(tmp_path / "out")) < 32
+    st = pd.load(path, fmu=descent_fmu)
+    pd.run(st, tmp_path / "out", workers=2, batch=25, progress=False)
+    pd.run(st, tmp_path / "whole", workers=1, progress=False)
+    assert rows(tmp_path / "out") == rows(tmp_path / "whole")
+    assert (tmp_path / "out" / "summary.json").read_text() == (tmp_path / "whole" / "summary.json").read_text()
+
+
+def test_a_lost_dask_worker_costs_nothing_but_its_tasks(descent_fmu, tmp_path):
+    import threading
+    st = pd.load(study_file(tmp_path, SMALL.replace("samples = 96", "samples = 1500")), fmu=descent_fmu)
+    cluster, client = pd.local_cluster(2)
+    try:
+        def kill_a_worker():
+            while len(_parts(tmp_path / "dask")) < 2:
+                time.sleep(0.02)
+            pids = client.run(os.getpid)
+            os.kill(next(iter(pids.values())), signal.SIGKILL)  # its nanny starts another
+
+        t = threading.Thread(target=kill_a_worker, daemon=True)
+        t.start()
+        s = pd.run(st, tmp_path / "dask", client=client, batch=25, progress=False)
+        t.join(timeout=10)
+        assert not t.is_alive()
+    finally:
+        client.close()
+        cluster.close()
+    assert s["ok"] == 1500
+    pd.run(st, tmp_path / "embedded", workers=2, progress=False)
+    assert rows(tmp_path / "dask") == rows(tmp_path / "embedded")
+
+
 def test_a_killed_worker_stops_the_study_and_a_rerun_completes(descent_fmu, tmp_path):
     import threading
     st = pd.load(study_file(tmp_path, SMALL.replace("samples = 96", "samples = 1000")), fmu=descent_fmu)
