@@ -7,6 +7,9 @@
 //! than the accepted one, so it is at least as accurate, and it never changes the grid of
 //! accepted nodes: results do not depend on where they are sampled.
 
+mod dop853;
+pub use dop853::Dop853;
+
 /// State vector [V, x]: velocity \[m/s\] and distance from line stretch \[m\].
 pub type Y = [f64; 2];
 
@@ -98,18 +101,6 @@ fn solution<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
     (y5, [k1, k2, k3, k4, k5, k6])
 }
 
-/// The 5th-order solution of a step of size `h` from (`t`, `y`) with slope `k1` = f(t, y):
-/// five evaluations of `f`. Dense output uses it from the nearest accepted node.
-pub fn advance<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
-    f: &F,
-    t: f64,
-    y: &State<N>,
-    k1: &State<N>,
-    h: f64,
-) -> State<N> {
-    solution(f, t, y, k1, h).0
-}
-
 /// One Dormand–Prince step of size `h` from (`t`, `y`) with slope `k1` = f(t, y): the
 /// 5th-order solution, the difference to the embedded 4th-order one (the local error
 /// estimate), and the slope at the new point (first same as last).
@@ -155,6 +146,73 @@ pub fn step_factor(err2: f64, lo: f64, hi: f64) -> f64 {
         y *= (11.0 - (x * y2) * (y4 * y4)) * 0.1;
     }
     (0.9 * y).clamp(lo, hi)
+}
+
+/// An embedded explicit Runge–Kutta pair, as [`Stepper`] drives it.
+pub trait Method {
+    /// One attempted step of size `h` from (`t`, `y`) with slope `dy` = f(t, y): the new
+    /// state, its slope, and the squared error norm under `tol` (the step is accepted at
+    /// <= 1).
+    fn attempt<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
+        f: &F,
+        t: f64,
+        y: &State<N>,
+        dy: &State<N>,
+        h: f64,
+        tol: &Tolerance<N>,
+    ) -> (State<N>, State<N>, f64);
+
+    /// The factor the next step size takes from the squared error norm `err2`, clamped to
+    /// \[`lo`, `hi`\].
+    fn factor(err2: f64, lo: f64, hi: f64) -> f64;
+
+    /// The solution of a step of size `h` from (`t`, `y`) with slope `dy`: dense output.
+    fn advance<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
+        f: &F,
+        t: f64,
+        y: &State<N>,
+        dy: &State<N>,
+        h: f64,
+    ) -> State<N>;
+}
+
+/// DOPRI5, the Dormand–Prince 5(4) pair of this module.
+#[derive(Clone, Copy, Debug)]
+pub struct Dopri5;
+
+impl Method for Dopri5 {
+    fn attempt<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
+        f: &F,
+        t: f64,
+        y: &State<N>,
+        dy: &State<N>,
+        h: f64,
+        tol: &Tolerance<N>,
+    ) -> (State<N>, State<N>, f64) {
+        let (y_new, e, dy_new) = step(f, t, y, dy, h);
+        let mut sum = 0.0;
+        for i in 0..N {
+            let inv_sc = 1.0 / (tol.atol[i] + tol.rtol * y[i].abs().max(y_new[i].abs()));
+            sum += (e[i] * inv_sc).powi(2);
+        }
+        // err² of II.4 (4.11), the mean of the squares: its root is taken by step_factor
+        (y_new, dy_new, sum / N as f64)
+    }
+
+    fn factor(err2: f64, lo: f64, hi: f64) -> f64 {
+        step_factor(err2, lo, hi)
+    }
+
+    /// The 5th-order solution: five evaluations of `f`.
+    fn advance<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
+        f: &F,
+        t: f64,
+        y: &State<N>,
+        dy: &State<N>,
+        h: f64,
+    ) -> State<N> {
+        solution(f, t, y, dy, h).0
+    }
 }
 
 /// One accepted point of the solution.
@@ -203,8 +261,8 @@ impl std::fmt::Display for SolverError {
 
 impl std::error::Error for SolverError {}
 
-/// Integrates y' = f(t, y) from (`t0`, `y0`) to exactly `t_end` with adaptive steps and
-/// returns every accepted node, the first being (`t0`, `y0`) and the last exactly `t_end`.
+/// Integrates y' = f(t, y) from (`t0`, `y0`) to exactly `t_end` with adaptive DOPRI5 steps
+/// and returns every accepted node, the first being (`t0`, `y0`) and the last exactly `t_end`.
 pub fn integrate<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
     f: &F,
     t0: f64,
@@ -213,7 +271,19 @@ pub fn integrate<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
     tol: &Tolerance<N>,
     max_steps: usize,
 ) -> Result<Vec<Node<N>>, SolverError> {
-    let mut stepper = Stepper::new(f, t0, y0, t_end);
+    integrate_with::<N, Dopri5, F>(f, t0, y0, t_end, tol, max_steps)
+}
+
+/// [`integrate`] with the method `M`.
+pub fn integrate_with<const N: usize, M: Method, F: Fn(f64, &State<N>) -> State<N>>(
+    f: &F,
+    t0: f64,
+    y0: State<N>,
+    t_end: f64,
+    tol: &Tolerance<N>,
+    max_steps: usize,
+) -> Result<Vec<Node<N>>, SolverError> {
+    let mut stepper = Stepper::<N, M>::new(f, t0, y0, t_end);
     let mut nodes = vec![stepper.node()];
     while !stepper.done() {
         if nodes.len() > max_steps {
@@ -230,7 +300,7 @@ pub fn integrate<const N: usize, F: Fn(f64, &State<N>) -> State<N>>(
 /// The adaptive integration from a node towards `t_end`, one accepted step at a time, so
 /// that a caller can stop it at an event between nodes (and start another from there).
 #[derive(Clone, Copy, Debug)]
-pub struct Stepper<const N: usize> {
+pub struct Stepper<const N: usize, M: Method = Dopri5> {
     t: f64,
     y: State<N>,
     dy: State<N>,
@@ -239,16 +309,17 @@ pub struct Stepper<const N: usize> {
     /// The next step size to try.
     h: f64,
     rejected_last: bool,
+    method: std::marker::PhantomData<M>,
 }
 
-impl<const N: usize> Stepper<N> {
+impl<const N: usize, M: Method> Stepper<N, M> {
     /// From (`t0`, `y0`) to `t_end`.
     pub fn new<F: Fn(f64, &State<N>) -> State<N>>(
         f: &F,
         t0: f64,
         y0: State<N>,
         t_end: f64,
-    ) -> Stepper<N> {
+    ) -> Stepper<N, M> {
         let span = t_end - t0;
         Stepper {
             t: t0,
@@ -261,6 +332,7 @@ impl<const N: usize> Stepper<N> {
             // d(CDA)/dt).
             h: span * 1e-4,
             rejected_last: false,
+            method: std::marker::PhantomData,
         }
     }
 
@@ -297,14 +369,7 @@ impl<const N: usize> Stepper<N> {
             if h <= f64::EPSILON * t.abs().max(self.span) * 0.5 {
                 return Err(SolverError::StepSizeUnderflow { t });
             }
-            let (y_new, e, dy_new) = step(f, t, &self.y, &self.dy, h);
-            let mut sum = 0.0;
-            for i in 0..N {
-                let inv_sc = 1.0 / (tol.atol[i] + tol.rtol * self.y[i].abs().max(y_new[i].abs()));
-                sum += (e[i] * inv_sc).powi(2);
-            }
-            // err² of II.4 (4.11), the mean of the squares: its root is taken by step_factor
-            let err2 = sum / N as f64;
+            let (y_new, dy_new, err2) = M::attempt(f, t, &self.y, &self.dy, h, tol);
             if !err2.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
                 self.h *= 0.1;
                 self.rejected_last = true;
@@ -314,7 +379,7 @@ impl<const N: usize> Stepper<N> {
                 self.t = if last { t_end } else { t + h };
                 self.y = y_new;
                 self.dy = dy_new;
-                let mut fac = step_factor(err2, 0.2, 5.0);
+                let mut fac = M::factor(err2, 0.2, 5.0);
                 if self.rejected_last {
                     fac = fac.min(1.0);
                 }
@@ -322,7 +387,7 @@ impl<const N: usize> Stepper<N> {
                 self.h *= fac;
                 return Ok(Some(self.node()));
             }
-            self.h *= step_factor(err2, 0.1, 0.9);
+            self.h *= M::factor(err2, 0.1, 0.9);
             self.rejected_last = true;
         }
     }

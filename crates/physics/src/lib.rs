@@ -3,7 +3,8 @@
 //! - [`atmosphere`]: constant density, or the U.S. Standard Atmosphere 1976.
 //! - [`canopy`]: Table 1 of the paper.
 //! - [`params`]: inputs, validation, sizing (Eq. 8), filling time (Eq. 2), drag area (Eq. 3).
-//! - [`dopri`]: the Dormand–Prince 5(4) integrator.
+//! - [`dopri`]: the Dormand–Prince integrators: DOPRI5 (the paper's descent) and DOP853 (a
+//!   descent in three dimensions).
 //! - [`descent`]: a descent in three dimensions from release to touchdown: a drogue and a
 //!   reefed main, triggers, the standard atmosphere, wind, over-inflation.
 //! - [`closed_form`]: the exact solution with constant drag area.

@@ -8,7 +8,7 @@
 //! with the same inputs give bit-identical results, whatever times they are sampled at.
 
 use super::closed_form::{ConstantDragDescent, VX};
-use super::dopri::{self, Node, SolverError, Tolerance, Y};
+use super::dopri::{self, Dopri5, Method, Node, SolverError, Tolerance, Y};
 use super::filling::{ratio_pow, Power};
 use super::params::{Motion, Parachute};
 use super::reefing::StageLaw;
@@ -260,7 +260,7 @@ impl StagePath {
         if tau == node.t {
             return node.y;
         }
-        with_rhs!(&self.motion, |rhs| dopri::advance(
+        with_rhs!(&self.motion, |rhs| Dopri5::advance(
             &rhs,
             node.t,
             &node.y,

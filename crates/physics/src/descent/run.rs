@@ -6,7 +6,7 @@ use super::canopy_run::CanopyRun;
 use super::course::{Course, Event};
 use super::motion::{Config, Motion, Y6};
 use super::{DescentError, Design, DROGUE, MAIN};
-use crate::dopri::{self, Node, SolverError, Stepper, Tolerance};
+use crate::dopri::{Dop853, Method, Node, SolverError, Stepper, Tolerance};
 
 /// The most accepted steps a descent may take.
 pub const MAX_STEPS: usize = 1_000_000;
@@ -84,7 +84,7 @@ impl Solver {
         let m = Motion { design: &d, config };
         let f = |t: f64, y: &Y6| m.rhs(t, y);
         let t_end = self.c.next_time().min(self.c.t + HORIZON);
-        let mut stepper = Stepper::new(&f, self.c.t, self.c.y, t_end);
+        let mut stepper = Stepper::<6, Dop853>::new(&f, self.c.t, self.c.y, t_end);
         let mut nodes = vec![stepper.node()];
         let watched = self.c.watched();
         let (t0, y0) = (self.c.t, self.c.y);
@@ -184,13 +184,13 @@ impl Solver {
     }
 }
 
-/// The state at `t` from node `a` (one more step of the 5th-order method: see
+/// The state at `t` from node `a` (one more step of DOP853, the descent's method: see
 /// [`crate::dopri`]).
-fn dense<F: Fn(f64, &Y6) -> Y6>(f: &F, a: &Node<6>, t: f64) -> Y6 {
+pub fn dense<F: Fn(f64, &Y6) -> Y6>(f: &F, a: &Node<6>, t: f64) -> Y6 {
     if t == a.t {
         a.y
     } else {
-        dopri::advance(f, a.t, &a.y, &a.dy, t - a.t)
+        Dop853::advance(f, a.t, &a.y, &a.dy, t - a.t)
     }
 }
 

@@ -5,8 +5,7 @@
 use super::canopy_run::CanopyRun;
 use super::motion::{Motion, Y6};
 use super::now::CanopyNow;
-use super::run::{Descent, Segment};
-use crate::dopri;
+use super::run::{dense, Descent, Segment};
 
 #[allow(non_snake_case)]
 impl Descent {
@@ -31,7 +30,7 @@ impl Descent {
             design: &self.design,
             config: s.config,
         };
-        dopri::advance(&|t, y: &Y6| m.rhs(t, y), n.t, &n.y, &n.dy, t - n.t)
+        dense(&|t, y: &Y6| m.rhs(t, y), n, t)
     }
 
     /// The motion (what pulls) at `t`.
