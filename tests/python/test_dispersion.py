@@ -238,24 +238,29 @@ def _parts(out):
     return sorted(d.glob("part-*.parquet")) if d.exists() else []
 
 
+def _interrupt(p, out, parts, sig):
+    """Sends `sig` to the command `p`'s process group once `out` holds `parts` parts."""
+    deadline = time.time() + 120
+    while len(_parts(out)) < parts and time.time() < deadline and p.poll() is None:
+        time.sleep(0.005)
+    os.killpg(p.pid, sig)
+
+
 def test_a_killed_study_resumes_to_the_same_rows(descent_fmu, tmp_path):
-    path = study_file(tmp_path, SMALL.replace("samples = 96", "samples = 1200"))
+    path = study_file(tmp_path, SMALL.replace("samples = 96", "samples = 4000"))
     args = [path, "--fmu", descent_fmu, "--workers", "1", "--batch", "40"]
     p = _cli(*args, "--out", tmp_path / "killed")
-    deadline = time.time() + 120
-    while len(_parts(tmp_path / "killed")) < 3 and time.time() < deadline and p.poll() is None:
-        time.sleep(0.05)
-    os.killpg(p.pid, signal.SIGKILL)  # the command, its worker and the forkserver at once
+    _interrupt(p, tmp_path / "killed", 3, signal.SIGKILL)  # the command, its worker, the forkserver
     p.wait()
     written = len(_parts(tmp_path / "killed"))
-    assert 3 <= written < 30
+    assert 3 <= written < 100
     again = _cli(*args, "--out", tmp_path / "killed", "--quiet")
     out, err = again.communicate(timeout=300)
     assert again.returncode == 0, err
     whole = _cli(*args, "--out", tmp_path / "whole")
     out2, err2 = whole.communicate(timeout=300)
     assert whole.returncode == 0, err2
-    assert f"1200 samples, 0 already done" in err2 and "1200/1200 samples (100 %)" in err2
+    assert "4000 samples, 0 already done" in err2 and "4000/4000 samples (100 %)" in err2
     assert rows(tmp_path / "killed") == rows(tmp_path / "whole")
     for f in ("summary.json", "summary.md"):
         assert (tmp_path / "killed" / f).read_text() == (tmp_path / "whole" / f).read_text()
@@ -263,16 +268,13 @@ def test_a_killed_study_resumes_to_the_same_rows(descent_fmu, tmp_path):
 
 
 def test_ctrl_c_stops_the_study_and_a_rerun_does_the_rest(descent_fmu, tmp_path):
-    path = study_file(tmp_path, SMALL.replace("samples = 96", "samples = 800"))
+    path = study_file(tmp_path, SMALL.replace("samples = 96", "samples = 4000"))
     args = [path, "--fmu", descent_fmu, "--workers", "2", "--batch", "25"]
     p = _cli(*args, "--out", tmp_path / "out")
-    deadline = time.time() + 120
-    while len(_parts(tmp_path / "out")) < 2 and time.time() < deadline and p.poll() is None:
-        time.sleep(0.02)
-    os.killpg(p.pid, signal.SIGINT)  # what a terminal's Ctrl-C sends: the whole process group
+    _interrupt(p, tmp_path / "out", 2, signal.SIGINT)  # a terminal's Ctrl-C: the process group
     _, err = p.communicate(timeout=60)
     assert p.returncode == 130 and "interrupted: the finished batches are in" in err, err
-    assert 2 <= len(_parts(tmp_path / "out")) < 32
+    assert 2 <= len(_parts(tmp_path / "out")) < 160
     st = pd.load(path, fmu=descent_fmu)
     pd.run(st, tmp_path / "out", workers=2, batch=25, progress=False)
     pd.run(st, tmp_path / "whole", workers=1, progress=False)
@@ -282,12 +284,12 @@ def test_ctrl_c_stops_the_study_and_a_rerun_does_the_rest(descent_fmu, tmp_path)
 
 def test_a_lost_dask_worker_costs_nothing_but_its_tasks(descent_fmu, tmp_path):
     import threading
-    st = pd.load(study_file(tmp_path, SMALL.replace("samples = 96", "samples = 1500")), fmu=descent_fmu)
+    st = pd.load(study_file(tmp_path, SMALL.replace("samples = 96", "samples = 4000")), fmu=descent_fmu)
     cluster, client = pd.local_cluster(2)
     try:
         def kill_a_worker():
             while len(_parts(tmp_path / "dask")) < 2:
-                time.sleep(0.02)
+                time.sleep(0.005)
             pids = client.run(os.getpid)
             os.kill(next(iter(pids.values())), signal.SIGKILL)  # its nanny starts another
 
@@ -299,18 +301,18 @@ def test_a_lost_dask_worker_costs_nothing_but_its_tasks(descent_fmu, tmp_path):
     finally:
         client.close()
         cluster.close()
-    assert s["ok"] == 1500
+    assert s["ok"] == 4000
     pd.run(st, tmp_path / "embedded", workers=2, progress=False)
     assert rows(tmp_path / "dask") == rows(tmp_path / "embedded")
 
 
 def test_a_killed_worker_stops_the_study_and_a_rerun_completes(descent_fmu, tmp_path):
     import threading
-    st = pd.load(study_file(tmp_path, SMALL.replace("samples = 96", "samples = 1000")), fmu=descent_fmu)
+    st = pd.load(study_file(tmp_path, SMALL.replace("samples = 96", "samples = 4000")), fmu=descent_fmu)
 
     def kill_a_worker():
         while len(_parts(tmp_path / "out")) < 2:
-            time.sleep(0.02)
+            time.sleep(0.005)
         import psutil
         # the pool's workers are the children of its forkserver
         server = [c for c in psutil.Process().children() if "forkserver" in " ".join(c.cmdline())]
@@ -321,10 +323,10 @@ def test_a_killed_worker_stops_the_study_and_a_rerun_completes(descent_fmu, tmp_
     with pytest.raises(pd.WorkerLost, match="run the study again"):
         pd.run(st, tmp_path / "out", workers=2, batch=25, progress=False)
     t.join(timeout=10)
-    assert 2 <= len(_parts(tmp_path / "out")) < 40
+    assert 2 <= len(_parts(tmp_path / "out")) < 160
     s = pd.run(st, tmp_path / "out", workers=2, batch=25, progress=False)
-    assert s["samples"] == 1000 and s["ok"] == 1000
-    assert rows(tmp_path / "out")["sample"] == list(range(1000))
+    assert s["samples"] == 4000 and s["ok"] == 4000
+    assert rows(tmp_path / "out")["sample"] == list(range(4000))
 
 
 def test_refused_samples_are_recorded_and_counted(descent_fmu, tmp_path):
