@@ -440,3 +440,22 @@ def test_the_readmes_dispersion_example_runs(descent_fmu, tmp_path, monkeypatch,
     p99, ellipse = capsys.readouterr().out.split(" ", 1)
     assert 5e3 < float(p99) < 5e4 and "'sigma': 3" in ellipse
     assert (tmp_path / "out" / "summary.md").exists()
+
+
+def test_the_command_line_runs_on_a_local_cluster_and_on_a_scheduler_address(descent_fmu, tmp_path):
+    path = study_file(tmp_path, SMALL)
+    p = _cli(path, "--fmu", descent_fmu, "--local-cluster", 2, "--batch", 30, "--out", tmp_path / "lc")
+    _, err = p.communicate(timeout=300)
+    assert p.returncode == 0, err
+    assert "Dask at tcp://" in err and "96/96 samples (100 %)" in err
+    cluster, client = pd.local_cluster(1)
+    try:
+        p = _cli(path, "--fmu", descent_fmu, "--scheduler", cluster.scheduler_address,
+                 "--out", tmp_path / "addr")
+        _, err = p.communicate(timeout=300)
+        assert p.returncode == 0, err
+    finally:
+        client.close()
+        cluster.close()
+    pd.run(pd.load(path, fmu=descent_fmu), tmp_path / "embedded", workers=1, progress=False)
+    assert rows(tmp_path / "lc") == rows(tmp_path / "addr") == rows(tmp_path / "embedded")
