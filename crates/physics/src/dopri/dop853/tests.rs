@@ -112,3 +112,44 @@ fn a_step_with_no_error_at_all_is_accepted_at_the_largest_growth() {
         assert!((w[1] / w[0] - 5.0).abs() < 1e-9, "{h:?}");
     }
 }
+
+#[test]
+fn the_error_norm_is_a_scaled_root_mean_square() {
+    // II.10's norm is homogeneous: err² falls as 1/λ² when every tolerance grows by λ; it
+    // does not change when a linear problem's state and absolute tolerances grow together,
+    // nor when a component is repeated (the mean over components). Powers of two keep every
+    // product exact, so the equalities hold to the last bits.
+    let f1 = |_t: f64, y: &[f64; 1]| [-y[0]];
+    let f2 = |_t: f64, y: &[f64; 2]| [-y[0], -y[1]];
+    let h = 0.3;
+    let err2_1 = |y0: f64, atol: f64, rtol: f64| {
+        let tol = Tolerance { rtol, atol: [atol] };
+        Dop853::attempt(&f1, 0.0, &[y0], &[-y0], h, &tol).2
+    };
+    let base = err2_1(1.0, 1.0, 0.0);
+    assert!(base > 0.0);
+    for lambda in [2f64.powi(-10), 16.0, 2f64.powi(13)] {
+        let scaled = err2_1(1.0, lambda, 0.0);
+        assert!(
+            (scaled * lambda * lambda / base - 1.0).abs() < 1e-14,
+            "lambda {lambda}"
+        );
+    }
+    let mixed = err2_1(1.0, 1e-9, 1e-6);
+    for mu in [2f64.powi(-14), 2f64.powi(20)] {
+        let got = err2_1(mu, 1e-9 * mu, 1e-6);
+        assert!(
+            (got / mixed - 1.0).abs() < 1e-14,
+            "mu {mu}: {got:e} vs {mixed:e}"
+        );
+    }
+    let tol2 = Tolerance {
+        rtol: 1e-6,
+        atol: [1e-9; 2],
+    };
+    let twice = Dop853::attempt(&f2, 0.0, &[1.0, 1.0], &[-1.0, -1.0], h, &tol2).2;
+    assert!(
+        (twice / mixed - 1.0).abs() < 1e-14,
+        "{twice:e} vs {mixed:e}"
+    );
+}
