@@ -22,10 +22,11 @@ from .summary import summarize
 __all__ = ["load", "run", "Study", "StudyError", "WorkerLost", "batch_size", "local_cluster",
            "DEFAULT_STUDY"]
 
-# Dask: "each task suffers about 1 ms of overhead"; 200 descents (about 0.1 s) make it < 1 %
-MIN_BATCH = 200
-# 1000 descents (about 0.5 s): the grain of progress and of what a lost worker costs
-MAX_BATCH = 1000
+# Dask: "each task suffers about 1 ms of overhead"; 400 descents (about 0.13 s at 0.32 ms
+# each, docs/performance.md) keep it below 1 %
+MIN_BATCH = 400
+# 2000 descents (about 0.6 s): the grain of progress and of what a lost worker costs
+MAX_BATCH = 2000
 
 
 def batch_size(samples, workers):

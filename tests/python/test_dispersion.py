@@ -420,10 +420,11 @@ def test_the_shipped_studies_run_from_the_command_line(descent_fmu, tmp_path):
 
 
 def test_the_batch_size_is_four_tasks_a_worker_within_its_bounds():
-    assert pd.batch_size(96, 2) == pd.MIN_BATCH == 200
-    assert pd.batch_size(10_000, 2) == pd.MAX_BATCH == 1000
-    assert pd.batch_size(100_000, 100) == 250
-    assert pd.batch_size(4_001, 4) == 251
+    assert pd.batch_size(96, 2) == pd.MIN_BATCH == 400
+    assert pd.batch_size(100_000, 2) == pd.MAX_BATCH == 2000
+    assert pd.batch_size(1_000_000, 100) == 2000
+    assert pd.batch_size(200_000, 100) == 500
+    assert pd.batch_size(8_001, 4) == 501
 
 
 def test_the_readmes_dispersion_example_runs(descent_fmu, tmp_path, monkeypatch, capsys):
