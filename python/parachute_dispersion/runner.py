@@ -1,8 +1,8 @@
 """A batch of samples through one FMU instance: per sample one fmi2Reset, one set of every
 value of each type, initialization, one doStep to the touchdown (the FMU ends the step there
 with fmi2Discard; an FMU without a `touchdown` output ends it at the stop time) and one get
-of the outputs of each type. The instance lives as long as its
-process (or Dask worker thread) and is reused by every batch it runs."""
+of the outputs of each type. The instance lives as long as its process (or Dask worker
+thread) and is reused by every batch of the same FMU (by its bytes' SHA-256) it runs."""
 
 import ctypes
 import tempfile
@@ -24,7 +24,7 @@ def run_batch(spec, start, stop, fmu_bytes=None):
     cache = getattr(_LOCAL, "runners", None)
     if cache is None:
         cache = _LOCAL.runners = {}
-    key = spec["fmu"]
+    key = spec["fmu_sha256"]  # a worker outliving a rebuild of the FMU at the same path
     if key not in cache:
         cache[key] = Runner(spec, fmu_bytes)
     return cache[key].run(spec, start, stop)

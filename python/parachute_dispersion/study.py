@@ -68,7 +68,8 @@ class Study:
         gets = {k: [n for n in self.outputs if v[n].kind == k] for k in ("Real", "Integer", "Boolean")}
         levels = int(self.value("wind_levels")) if self.wind else 0
         return {
-            "fmu": str(self.fmu), "seed": self.seed, "stop_time": self.stop_time,
+            "fmu": str(self.fmu), "fmu_sha256": self.fmu_sha256(), "seed": self.seed,
+            "stop_time": self.stop_time,
             "touchdown": "touchdown" in v,
             "sets": {k: [(n, v[n].vr) for n in names] for k, names in sets.items()},
             "gets": {k: [(n, v[n].vr) for n in names] for k, names in gets.items()},
@@ -95,6 +96,9 @@ class Study:
         """The drawn inputs' columns, in order."""
         return list(self.params) + [f"wind.{k}" for k in self.wind]
 
+    def fmu_sha256(self):
+        return hashlib.sha256(self.fmu.read_bytes()).hexdigest()
+
     def fingerprint(self):
         """What makes two runs the same study: the checked contents and the FMU's bytes (not
         the number of samples: a larger study reuses the rows of a smaller one)."""
@@ -102,7 +106,7 @@ class Study:
                 "nominal": self.nominal, "outputs": self.outputs,
                 "params": {n: vars(d) | {"dist": d.kind} for n, d in self.params.items()},
                 "wind": {n: vars(d) | {"dist": d.kind} for n, d in self.wind.items()},
-                "fmu_sha256": hashlib.sha256(self.fmu.read_bytes()).hexdigest()}
+                "fmu_sha256": self.fmu_sha256()}
         return json.loads(json.dumps(body, default=_plain))
 
 

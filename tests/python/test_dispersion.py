@@ -460,3 +460,16 @@ def test_the_command_line_runs_on_a_local_cluster_and_on_a_scheduler_address(des
         cluster.close()
     pd.run(pd.load(path, fmu=descent_fmu), tmp_path / "embedded", workers=1, progress=False)
     assert rows(tmp_path / "lc") == rows(tmp_path / "addr") == rows(tmp_path / "embedded")
+
+
+def test_a_worker_keeps_one_instance_per_fmu_content(descent_fmu, tmp_path):
+    # a long-lived (Dask) worker that meets the FMU rebuilt at the same path must not reuse
+    # the old instance: instances are keyed by the bytes' SHA-256, not the path
+    spec = pd.load(study_file(tmp_path, SMALL), fmu=descent_fmu).spec()
+    a = runner.run_batch(spec, 0, 2)
+    first = runner._LOCAL.runners[spec["fmu_sha256"]]
+    assert runner.run_batch(spec, 0, 2)["x_td"].tolist() == a["x_td"].tolist()
+    assert runner._LOCAL.runners[spec["fmu_sha256"]] is first
+    other = dict(spec, fmu_sha256="another build")
+    runner.run_batch(other, 0, 1)
+    assert runner._LOCAL.runners["another build"] is not first
