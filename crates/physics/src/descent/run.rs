@@ -45,12 +45,19 @@ struct Solver {
     tol: Tolerance<6>,
     segments: Vec<Segment>,
     steps: usize,
+    max_steps: usize,
 }
 
 impl Descent {
     /// Computes the descent of `d` at relative tolerance `rtol` (absolute: `rtol` m and
     /// `rtol`·0.1 m/s).
     pub fn new(d: &Design, rtol: f64) -> Result<Descent, DescentError> {
+        Descent::limited(d, rtol, MAX_STEPS)
+    }
+
+    /// [`Descent::new`] refused with [`SolverError::TooManySteps`] beyond `max_steps`
+    /// accepted steps.
+    pub fn limited(d: &Design, rtol: f64, max_steps: usize) -> Result<Descent, DescentError> {
         d.check()?;
         let mut r = Solver {
             c: Course::new(d),
@@ -60,6 +67,7 @@ impl Descent {
             },
             segments: Vec::new(),
             steps: 0,
+            max_steps,
         };
         loop {
             r.c.time_events()?;
@@ -94,10 +102,10 @@ impl Solver {
         let mut slope_a = [None; 2];
         while let Some(b) = stepper.step(&f, &self.tol)? {
             self.steps += 1;
-            if self.steps > MAX_STEPS {
+            if self.steps > self.max_steps {
                 return Err(SolverError::TooManySteps {
                     t: b.t,
-                    steps: MAX_STEPS,
+                    steps: self.max_steps,
                 }
                 .into());
             }

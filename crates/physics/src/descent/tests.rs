@@ -358,3 +358,41 @@ fn a_saved_course_restores_and_every_crafted_one_is_refused() {
     s.canopy[DROGUE].released = None;
     assert!(Course::restore(&plain, &s).is_ok());
 }
+
+#[test]
+fn two_events_in_one_step_end_it_at_the_earlier() {
+    // a wind level 1 cm below the trigger altitude: falling, both are crossed within one
+    // step, the trigger first; each is located at its own altitude
+    let mut d = reference();
+    let mut levels: Vec<Level> = d.wind.levels().to_vec();
+    levels[2].h = 1500.0 - 0.01;
+    d.wind = Wind::new(&levels).unwrap();
+    let dc = Descent::new(&d, 1e-10).unwrap();
+    let t_trigger = dc.t_trigger.unwrap();
+    assert!((dc.state(t_trigger)[2] - 1500.0).abs() < 1e-9);
+    let at_kink = dc
+        .segments
+        .iter()
+        .map(|s| s.nodes[0])
+        .find(|n| n.t > t_trigger)
+        .unwrap();
+    assert!(
+        (at_kink.y[2] - (1500.0 - 0.01)).abs() < 1e-9,
+        "{}",
+        at_kink.y[2]
+    );
+}
+
+#[test]
+fn a_descent_of_more_steps_than_its_limit_is_refused() {
+    let d = reference();
+    let dc = Descent::new(&d, DEFAULT_RTOL).unwrap();
+    let steps: usize = dc.segments.iter().map(|s| s.nodes.len() - 1).sum();
+    assert_eq!(Descent::limited(&d, DEFAULT_RTOL, steps), Ok(dc));
+    match Descent::limited(&d, DEFAULT_RTOL, steps - 1) {
+        Err(DescentError::Solver(SolverError::TooManySteps { steps: s, .. })) => {
+            assert_eq!(s, steps - 1)
+        }
+        other => panic!("{other:?}"),
+    }
+}
