@@ -49,8 +49,7 @@ struct Solver {
 }
 
 impl Descent {
-    /// Computes the descent of `d` at relative tolerance `rtol` (absolute: `rtol` m and
-    /// `rtol`·0.1 m/s).
+    /// Computes the descent of `d` at relative tolerance `rtol` (absolute: [`tolerance`]).
     pub fn new(d: &Design, rtol: f64) -> Result<Descent, DescentError> {
         Descent::limited(d, rtol, MAX_STEPS)
     }
@@ -61,10 +60,7 @@ impl Descent {
         d.check()?;
         let mut r = Solver {
             c: Course::new(d),
-            tol: Tolerance {
-                rtol,
-                atol: [rtol, rtol, rtol, 0.1 * rtol, 0.1 * rtol, 0.1 * rtol],
-            },
+            tol: tolerance(rtol),
             segments: Vec::new(),
             steps: 0,
             max_steps,
@@ -81,6 +77,16 @@ impl Descent {
                 });
             }
         }
+    }
+}
+
+/// The integration's tolerance for relative tolerance `rtol`: absolute `rtol` m on the
+/// position and `rtol`·0.1 m/s on the velocity.
+pub fn tolerance(rtol: f64) -> Tolerance<6> {
+    let v = 0.1 * rtol;
+    Tolerance {
+        rtol,
+        atol: [rtol, rtol, rtol, v, v, v],
     }
 }
 

@@ -396,3 +396,16 @@ fn a_descent_of_more_steps_than_its_limit_is_refused() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn the_absolute_tolerance_is_rtol_metres_and_a_tenth_of_it_in_metres_a_second() {
+    // the velocities' absolute tolerance matters only where a component is below 0.1 m/s
+    // (rtol·|v| dominates elsewhere), too rarely for a descent's outputs to show it: the
+    // documented scales are checked as they are
+    let t = super::run::tolerance(1e-11);
+    assert_eq!(t.rtol, 1e-11);
+    assert_eq!(t.atol[..3], [1e-11; 3]);
+    for v in &t.atol[3..] {
+        assert!((v / 1e-12 - 1.0).abs() < 1e-15, "{v:e}");
+    }
+}
